@@ -99,14 +99,90 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator) {
+PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator, const StateSection *restored) {
   PetscFunctionBeginUser;
-  PetscCall(Sample(integrator.GetParticles(), integrator.Time(), integrator.StepNumber()));
+  if (restored) {  // the checkpoint holds every sample up to and including the restart step
+    PetscCall(Load(*restored));
+    PetscCheck(!samples_.empty() && samples_.back().step == integrator.StepNumber(), comm_, PETSC_ERR_FILE_UNEXPECTED,
+               "restart: the impact diagnostics of the checkpoint end at step %d, the run restarts at step %d",
+               samples_.empty() ? -1 : (int)samples_.back().step, (int)integrator.StepNumber());
+    wall_start_ = MPI_Wtime();
+    wall_start_t_ = integrator.Time();
+  } else {
+    PetscCall(Sample(integrator.GetParticles(), integrator.Time(), integrator.StepNumber()));
+  }
   integrator.AddPostStepHook([this](Integrator &I) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(Sample(I.GetParticles(), I.Time(), I.StepNumber()));
     PetscFunctionReturn(0);
   });
+  integrator.AddCheckpointState("impact_diagnostics", [this](StateSection *st) { return Save(st); });
+  PetscFunctionReturn(0);
+}
+
+namespace {
+// Checkpoint layout of one sample: its reals, then its integers, in this order.
+constexpr size_t kSampleReals = 19, kSampleInts = 5, kHeadReals = 2, kHeadInts = 3;
+
+void PackSample(const ImpactSample &s, std::vector<Real> *r, std::vector<long long> *n) {
+  const Real v[kSampleReals] = {s.t,      s.mass,   s.x_cm[0], s.x_cm[1],   s.x_cm[2], s.u_cm[0],         s.u_cm[1],
+                                s.u_cm[2], s.q_N,   s.q_T,     s.z_min,     s.V_c,     s.S_c,             s.D_star,
+                                s.D_star_m1, s.contact_xy[0], s.contact_xy[1], s.slip, s.omega_roll};
+  r->insert(r->end(), v, v + kSampleReals);
+  const long long c[kSampleInts] = {s.step, s.droplet, s.contact, s.below_wall, s.sectors};
+  n->insert(n->end(), c, c + kSampleInts);
+}
+
+ImpactSample UnpackSample(const Real *v, const long long *c) {
+  ImpactSample s;
+  s.t = v[0];
+  s.mass = v[1];
+  for (int d = 0; d < 3; ++d) {
+    s.x_cm[d] = v[2 + d];
+    s.u_cm[d] = v[5 + d];
+  }
+  s.q_N = v[8];
+  s.q_T = v[9];
+  s.z_min = v[10];
+  s.V_c = v[11];
+  s.S_c = v[12];
+  s.D_star = v[13];
+  s.D_star_m1 = v[14];
+  s.contact_xy[0] = v[15];
+  s.contact_xy[1] = v[16];
+  s.slip = v[17];
+  s.omega_roll = v[18];
+  s.step = (PetscInt)c[0];
+  s.droplet = (PetscInt)c[1];
+  s.contact = (PetscInt)c[2];
+  s.below_wall = (PetscInt)c[3];
+  s.sectors = (PetscInt)c[4];
+  return s;
+}
+}  // namespace
+
+PetscErrorCode ImpactDiagnostics::Save(StateSection *st) const {
+  PetscFunctionBeginUser;
+  st->reals = {impact_xy_[0], impact_xy_[1]};
+  st->ints = {(long long)impact_index_, (long long)next_map_, (long long)total_particles_};
+  for (const ImpactSample &s : samples_) PackSample(s, &st->reals, &st->ints);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImpactDiagnostics::Load(const StateSection &st) {
+  PetscFunctionBeginUser;
+  const size_t ns = st.ints.size() >= kHeadInts ? (st.ints.size() - kHeadInts) / kSampleInts : 0;
+  PetscCheck(st.reals.size() == kHeadReals + ns * kSampleReals && st.ints.size() == kHeadInts + ns * kSampleInts, comm_,
+             PETSC_ERR_FILE_UNEXPECTED, "checkpoint section impact_diagnostics: %d reals and %d integers do not make whole samples",
+             (int)st.reals.size(), (int)st.ints.size());
+  impact_xy_[0] = st.reals[0];
+  impact_xy_[1] = st.reals[1];
+  impact_index_ = (long)st.ints[0];
+  next_map_ = (size_t)st.ints[1];
+  total_particles_ = (PetscInt)st.ints[2];
+  samples_.clear();
+  for (size_t k = 0; k < ns; ++k)
+    samples_.push_back(UnpackSample(&st.reals[kHeadReals + k * kSampleReals], &st.ints[kHeadInts + k * kSampleInts]));
   PetscFunctionReturn(0);
 }
 
@@ -159,7 +235,10 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   PetscCheck(!finished_, comm_, PETSC_ERR_ORDER, "ImpactDiagnostics::Sample after Finish");
   PetscCheck(samples_.empty() || t > samples_.back().t, comm_, PETSC_ERR_ARG_WRONG,
              "impact diagnostics: sample times must increase (t = %g s after %g s)", (double)t, (double)samples_.back().t);
-  if (samples_.empty()) wall_start_ = MPI_Wtime();
+  if (samples_.empty()) {
+    wall_start_ = MPI_Wtime();
+    wall_start_t_ = t;
+  }
   const Real dx = ref_.dx, zw = ref_.z_wall, dz = contact_layer_ * dx, trig = impact_distance_ * dx;
   const Real mu_ = ref_.rho * dx * dx * dx, U0 = ref_.U0;  // units of the fixed-point sums
   const Real dx3 = dx * dx * dx, dx4 = dx3 * dx;
@@ -341,8 +420,8 @@ PetscErrorCode ImpactDiagnostics::Monitor(const Particles &particles) {
   PetscCall(particles.GlobalSize(&N));
   char left[64] = "-";
   const double elapsed = MPI_Wtime() - wall_start_;
-  if (ref_.t_end > 0 && s.t > samples_.front().t && elapsed > 0) {
-    const double rate = elapsed / (double)(s.t - samples_.front().t);  // wall seconds per simulated second
+  if (ref_.t_end > 0 && s.t > wall_start_t_ && elapsed > 0) {
+    const double rate = elapsed / (double)(s.t - wall_start_t_);  // wall seconds per simulated second
     const double rem = std::max(0.0, (double)(ref_.t_end - s.t)) * rate;
     std::snprintf(left, sizeof left, "%.0f s", rem);
   }

@@ -26,6 +26,31 @@ void Openings::Attach(Integrator &integrator) {
   const ImpactGeometry g = g_;
   integrator.SetRemovalRegion([g](const Real *x) { return g.Removed(x); });
   integrator.AddPreMigrationHook([this](Integrator &I) { return PreMigration(I); });
+  integrator.AddCheckpointState("openings", [this](StateSection *s) { return Save(s); });
+}
+
+PetscErrorCode Openings::Save(StateSection *s) const {
+  PetscFunctionBeginUser;
+  s->reals = {w_, z_last_, t_last_, t_first_entry_, t_last_entry_};
+  s->ints = {(long long)next_id_, created_, entered_, n_first_entry_, n_last_entry_};
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Openings::Load(MPI_Comm comm, const StateSection &s) {
+  PetscFunctionBeginUser;
+  PetscCheck(s.reals.size() == 5 && s.ints.size() == 5, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint section openings: %d reals and %d integers, expected 5 and 5", (int)s.reals.size(), (int)s.ints.size());
+  w_ = s.reals[0];
+  z_last_ = s.reals[1];
+  t_last_ = s.reals[2];
+  t_first_entry_ = s.reals[3];
+  t_last_entry_ = s.reals[4];
+  next_id_ = (GlobalId)s.ints[0];
+  created_ = s.ints[1];
+  entered_ = s.ints[2];
+  n_first_entry_ = s.ints[3];
+  n_last_entry_ = s.ints[4];
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode Openings::PreMigration(Integrator &I) {

@@ -28,16 +28,20 @@ std::vector<std::array<Real, 2>> LayerPattern(LatticeKind kind, Real dx, Real ra
   return pts;
 }
 
+void SetLayerPatterns(LatticeKind kind, const ImpactGeometry &g, Placement *pl) {
+  pl->layer = LayerPattern(kind, g.dx, g.Rout());
+  pl->inlet.clear();
+  for (const auto &p : pl->layer)
+    if (p[0] * p[0] + p[1] * p[1] < g.Rin() * g.Rin()) pl->inlet.push_back(p);
+}
+
 PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, const ImpactGeometry &g, LatticeKind kind,
                                 const PhaseRoles &roles, Real inlet_speed, Real particle_volume, Placement *pl) {
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(particles.Comm(), &rank));
   const Real dx = g.dx;
-  pl->layer = LayerPattern(kind, dx, g.Rout());
-  pl->inlet.clear();
-  for (const auto &p : pl->layer)
-    if (p[0] * p[0] + p[1] * p[1] < g.Rin() * g.Rin()) pl->inlet.push_back(p);
+  SetLayerPatterns(kind, g, pl);
   const long long P = (long long)pl->layer.size();
   const long long nz = std::llround((g.ZtopBuffer() + g.wall) / dx);
   struct NewParticle {

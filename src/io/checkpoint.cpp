@@ -14,6 +14,7 @@ namespace {
 
 constexpr const char *kGroup = "/particles";  // the particle fields
 constexpr const char *kRun = "/run";          // the run state (attributes, per-phase counts)
+constexpr const char *kState = "/state";      // the modules' sections
 constexpr const char *kFormat = "impactsph-checkpoint-1";
 // PETSc 3.18's HDF5 attributes have no PETSC_INT64: 64-bit counts go as PETSC_LONG.
 static_assert(sizeof(long) == 8, "64-bit long needed for the checkpoint's id and count attributes");
@@ -66,6 +67,18 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator) {
   PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "removed_mass", PETSC_REAL, &removed_mass));
   PetscCall(WriteReplicatedInt64(v, comm, "/run/removed_per_phase", integrator.Book().removed_per_phase));
   PetscCall(WriteReplicatedInt64(v, comm, "/run/added_per_phase", integrator.Book().added_per_phase));
+  if (!integrator.CheckpointStates().empty()) {
+    PetscCall(PetscViewerHDF5PushGroup(v, kState));
+    PetscCall(PetscViewerHDF5WriteGroup(v, nullptr));
+    PetscCall(PetscViewerHDF5PopGroup(v));
+  }
+  for (const auto &entry : integrator.CheckpointStates()) {
+    StateSection section;
+    PetscCall(entry.second(&section));
+    const std::string base = std::string(kState) + "/" + entry.first;
+    PetscCall(WriteReplicatedReal(v, comm, (base + ".reals").c_str(), section.reals));
+    PetscCall(WriteReplicatedInt64(v, comm, (base + ".ints").c_str(), section.ints));
+  }
   PetscCall(PetscViewerDestroy(&v));
   int status = 0;
   if (rank == 0) status = std::rename(tmp.c_str(), path) == 0 ? 0 : 1;
@@ -206,6 +219,21 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
   st->ids.clear();
   st->values.clear();
   PetscCall(PetscPrintf(comm, "# restart: continuing at step %d, t = %.9e s\n", (int)st->step, (double)st->time));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name, StateSection *section, PetscBool *found) {
+  PetscFunctionBeginUser;
+  PetscViewer v;
+  PetscCall(PetscViewerHDF5Open(comm, path, FILE_MODE_READ, &v));
+  const std::string base = std::string(kState) + "/" + name;
+  long long rows, cols;
+  PetscBool is_int;
+  PetscCall(DatasetShape(v, kState, (std::string(name) + ".reals").c_str(), &rows, &cols, &is_int));
+  *found = rows >= 0 ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(ReadReplicatedReal(v, comm, (base + ".reals").c_str(), &section->reals));
+  PetscCall(ReadReplicatedInt64(v, comm, (base + ".ints").c_str(), &section->ints));
+  PetscCall(PetscViewerDestroy(&v));
   PetscFunctionReturn(0);
 }
 

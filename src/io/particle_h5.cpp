@@ -12,10 +12,11 @@ namespace {
     if ((expr) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #expr);     \
   } while (0)
 
-PetscErrorCode IntegerTypes(PetscDataType type, hid_t *mem) {
+PetscErrorCode NativeTypes(PetscDataType type, hid_t *mem) {
   PetscFunctionBeginUser;
   if (type == PETSC_INT) *mem = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32;
   else if (type == PETSC_INT64) *mem = H5T_NATIVE_INT64;
+  else if (type == PETSC_REAL && sizeof(PetscReal) == sizeof(double)) *mem = H5T_NATIVE_DOUBLE;  // small replicated arrays
   else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "particle field type %s is not supported by the HDF5 output", PetscDataTypes[type]);
   PetscFunctionReturn(0);
 }
@@ -64,12 +65,13 @@ PetscErrorCode SelectRows(hid_t fspace, int rank, long long offset, PetscInt n, 
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WriteIntegerField(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type,
+// Rows of an integer (or, for the small replicated arrays, real) dataset through the HDF5 C API.
+PetscErrorCode WriteRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type,
                                  const void *data, PetscInt n, PetscInt bs) {
   PetscFunctionBeginUser;
   hid_t file, mem = H5I_INVALID_HID;
   PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
-  PetscCall(IntegerTypes(type, &mem));
+  PetscCall(NativeTypes(type, &mem));
   long long offset, total;
   PetscCall(RowRange(comm, n, &offset, &total));
   const int rank = bs > 1 ? 2 : 1;
@@ -92,12 +94,12 @@ PetscErrorCode WriteIntegerField(PetscViewer viewer, MPI_Comm comm, const std::s
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ReadIntegerField(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, void *data,
+PetscErrorCode ReadRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, void *data,
                                 PetscInt n, PetscInt bs) {
   PetscFunctionBeginUser;
   hid_t file, mem = H5I_INVALID_HID;
   PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
-  PetscCall(IntegerTypes(type, &mem));
+  PetscCall(NativeTypes(type, &mem));
   long long offset, total;
   PetscCall(RowRange(comm, n, &offset, &total));
   hid_t dset = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
@@ -183,7 +185,7 @@ PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const cha
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   const PetscInt n = rank == 0 ? (PetscInt)values.size() : 0;
-  PetscCall(WriteIntegerField(viewer, comm, path, PETSC_INT64, values.data(), n, 1));
+  PetscCall(WriteRows(viewer, comm, path, PETSC_INT64, values.data(), n, 1));
   PetscFunctionReturn(0);
 }
 
@@ -201,8 +203,35 @@ PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   values->resize((size_t)rows);
-  PetscCall(ReadIntegerField(viewer, comm, path, PETSC_INT64, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
+  PetscCall(ReadRows(viewer, comm, path, PETSC_INT64, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
   PetscCallMPI(MPI_Bcast(values->data(), (int)rows, MPI_LONG_LONG, 0, comm));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values) {
+  PetscFunctionBeginUser;
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(WriteRows(viewer, comm, path, PETSC_REAL, values.data(), rank == 0 ? (PetscInt)values.size() : 0, 1));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values) {
+  PetscFunctionBeginUser;
+  std::string p(path);
+  const size_t slash = p.rfind('/');
+  const std::string group = slash == 0 ? "/" : p.substr(0, slash), name = p.substr(slash + 1);
+  long long rows, cols;
+  PetscBool is_int;
+  PetscCall(DatasetShape(viewer, group.c_str(), name.c_str(), &rows, &cols, &is_int));
+  values->clear();
+  if (rows < 0) PetscFunctionReturn(0);
+  PetscCheck(!is_int && cols == 1, comm, PETSC_ERR_FILE_UNEXPECTED, "dataset %s is not a 1D real array", path);
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  values->resize((size_t)rows);
+  PetscCall(ReadRows(viewer, comm, path, PETSC_REAL, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
+  PetscCallMPI(MPI_Bcast(values->data(), (int)rows, MPIU_REAL, 0, comm));
   PetscFunctionReturn(0);
 }
 
@@ -231,7 +260,7 @@ PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const 
     } else {
       void *data;
       PetscCall(particles.GetField(f.name.c_str(), &data));
-      PetscCall(WriteIntegerField(viewer, comm, path, f.type, data, n, f.bs));
+      PetscCall(WriteRows(viewer, comm, path, f.type, data, n, f.bs));
       PetscCall(particles.RestoreField(f.name.c_str(), &data));
     }
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, path.c_str(), "units", PETSC_STRING, FieldUnits(f.name, particles.Dim())));
@@ -274,7 +303,7 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
     } else {
       void *data;
       PetscCall(particles.GetField(f.name.c_str(), &data));
-      PetscCall(ReadIntegerField(viewer, comm, Join(group, f.name), f.type, data, n, f.bs));
+      PetscCall(ReadRows(viewer, comm, Join(group, f.name), f.type, data, n, f.bs));
       PetscCall(particles.RestoreField(f.name.c_str(), &data));
     }
   }

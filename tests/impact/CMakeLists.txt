@@ -4,16 +4,27 @@ impactsph_test(test_shape test_shape.cpp NP 1)
 # contact without blow-up; no fluid particle ends inside a wall; the mass balance by
 # particle counts is exactly zero; the time series is bitwise equal on 1 and 2 ranks.
 set(IMPACT_ARGS -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6
-    -impact_t_star_end 0.25 -sph_monitor 0)
+    -impact_t_star_end 0.25 -sph_monitor 0 -output_interval 5e-9)
 foreach(np 1 2)
   add_test(NAME impact_sand_coarse_np${np}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/impact_np${np}.log
                    "^time_of_impact [0-9]" "^fluid_particles_in_walls 0 " "^gas_mass_balance 0 " "^droplet_mass_balance 0 " --
                    ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${IMPACTSPH_MPI_FLAGS}
-                   $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/np${np})
+                   $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/np${np}
+                   -output_dir ${CMAKE_CURRENT_BINARY_DIR}/np${np})
   set_tests_properties(impact_sand_coarse_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300)
 endforeach()
 add_test(NAME impact_sand_coarse_1_vs_2_ranks
          COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/np1/impact.csv
                  ${CMAKE_CURRENT_BINARY_DIR}/np2/impact.csv)
 set_tests_properties(impact_sand_coarse_1_vs_2_ranks PROPERTIES DEPENDS "impact_sand_coarse_np1;impact_sand_coarse_np2")
+
+# Issue 5: interrupted (stopped at step 100, last checkpoint at step 80) and restarted on 2
+# and on 1 rank equals the uninterrupted runs above: impact.csv and summary.json byte for
+# byte, and on 2 ranks the snapshot file (h5diff) and its XDMF.
+add_test(NAME impact_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.sh ${CMAKE_CURRENT_BINARY_DIR}/restart
+                 ${CMAKE_CURRENT_BINARY_DIR}/np1 ${CMAKE_CURRENT_BINARY_DIR}/np2 --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS} --
+                 $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS})
+set_tests_properties(impact_restart PROPERTIES PROCESSORS 2 TIMEOUT 300 DEPENDS "impact_sand_coarse_np1;impact_sand_coarse_np2")

@@ -28,6 +28,7 @@
 namespace impactsph {
 
 class Integrator;
+struct StateSection;
 
 namespace field {
 constexpr const char *kContact = "contact";  // 1 for droplet particles in the contact layer (PetscInt)
@@ -115,8 +116,13 @@ class ImpactDiagnostics {
   // Measures the droplet now; fills the "contact" field when registered; writes a requested
   // (r, z) pressure map; prints a progress line every -diag_monitor samples. Collective.
   PetscErrorCode Sample(const Particles &particles, Real t, PetscInt step = -1);
-  // Sample() at the integrator's current state and after every step (post-step hook).
-  PetscErrorCode Attach(Integrator &integrator);
+  // Sample() at the integrator's current state and after every step (post-step hook);
+  // registers the checkpoint section "impact_diagnostics" (every sample so far). On a
+  // restart pass the section read from the checkpoint (ReadCheckpointState): the history
+  // is restored instead of sampling now. Collective.
+  PetscErrorCode Attach(Integrator &integrator, const StateSection *restored = nullptr);
+  PetscErrorCode Save(StateSection *section) const;
+  PetscErrorCode Load(const StateSection &section);
   // Derivatives, characteristic values; writes <dir>/<csv>, <dir>/summary.json; prints. Collective.
   PetscErrorCode Finish();
 
@@ -157,7 +163,8 @@ class ImpactDiagnostics {
   long impact_index_ = -1;
   Real impact_xy_[2] = {0, 0};
   PetscInt total_particles_ = 0;
-  double wall_start_ = 0;
+  double wall_start_ = 0;           // wall clock at the first sample of this process [s]
+  Real wall_start_t_ = 0;           // simulated time then [s]
   ImpactSeries series_;
   ImpactSummary summary_;
   bool finished_ = false;

@@ -24,7 +24,8 @@ class Openings {
   // Inlet speed w [m/s] (downward along -z) from time t [s] on.
   void SetInletSpeed(Real w, Real t);
   Real InletSpeed() const { return w_; }
-  // Registers the removal region and the pre-migration hook with the integrator.
+  // Registers the removal region, the pre-migration hook and the checkpoint section
+  // "openings" (inlet speed, top layer, ids and counts) with the integrator.
   void Attach(Integrator &integrator);
   // The hook: zone transitions and new inlet layers (collective).
   PetscErrorCode PreMigration(Integrator &integrator);
@@ -38,6 +39,9 @@ class Openings {
     return t_last_entry_ > t_first_entry_ ? (n_last_entry_ - n_first_entry_) * gas_mass_ / (t_last_entry_ - t_first_entry_) : NAN;
   }
   GlobalId NextId() const { return next_id_; }
+  // Checkpoint section (see Attach); Load replaces the state set by Setup/SetInletSpeed.
+  PetscErrorCode Save(StateSection *s) const;
+  PetscErrorCode Load(MPI_Comm comm, const StateSection &s);
 
  private:
   ImpactGeometry g_;

@@ -30,6 +30,10 @@ struct Placement {
 // In-plane pattern covering the disc r < radius.
 std::vector<std::array<Real, 2>> LayerPattern(LatticeKind kind, Real dx, Real radius);
 
+// placement->layer and ->inlet for geometry g (what FillImpactDomain sets; a restart or a
+// packed state needs them to create the next inlet layers).
+void SetLayerPatterns(LatticeKind kind, const ImpactGeometry &g, Placement *placement);
+
 // Appends this rank's particles of every role (collective); inlet buffer particles move
 // with velocity (0, 0, -inlet_speed). Walls are phases plate/top, the rest gas. Masses are
 // rho0 * particle_volume (LatticeParticleVolume in kernel/quintic.hpp for the Cartesian lattice).

@@ -3,7 +3,9 @@
 // attributes format, time [s], step, dt [s] (the step the TS takes next), next_id, dim,
 // particles, ranks (writer count), the MassBookkeeping's removed_count and removed_mass
 // [kg], and its per-phase counts as int64 datasets /run/removed_per_phase, added_per_phase.
-// State held by other modules (e.g. the impact case's inlet, Openings) is not included.
+// The state of other modules registered with Integrator::AddCheckpointState (the impact
+// case's inlet and initial counts, the impact diagnostics' samples) goes under /state as
+// datasets <name>.reals (double) and <name>.ints (int64); ReadCheckpointState reads one back.
 // It is written to <file>.tmp and renamed, so an interrupted write never destroys the last
 // good checkpoint.
 // Restart reads it on any number of ranks: the rows are split evenly, read, and migrated to
@@ -55,6 +57,10 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
 // After Integrator::Setup: restores time, step number, dt (TSSetTime, TSSetStepNumber,
 // TSSetTimeStep), the MassBookkeeping and the checkpointed field values. Collective.
 PetscErrorCode FinishRestart(RestartState *state, Integrator &integrator);
+
+// Reads the section `name` written from Integrator::AddCheckpointState; *found = false when
+// the checkpoint has none (e.g. written by a case without that module). Collective.
+PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name, StateSection *section, PetscBool *found);
 
 // Reads -checkpoint_every, -checkpoint_file, -checkpoint_final and adds a post-step hook
 // when checkpoints are enabled. Collective.

@@ -42,6 +42,9 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
 // dataset is missing). Collective.
 PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<long long> &values);
 PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values);
+// The same for a small real array (stored as native double: values round-trip bit for bit).
+PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values);
+PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values);
 
 // Shape of dataset group/name: *rows = -1 when it does not exist, *cols = 1 for a 1D
 // dataset; *is_integer tells the HDF5 type class. Collective (every rank gets the answer).

@@ -16,6 +16,13 @@
 
 namespace impactsph {
 
+// State of a module that a checkpoint carries besides the particles (the impact case's
+// inlet, the diagnostics' sampled history): small arrays, the same on every rank.
+struct StateSection {
+  std::vector<Real> reals;
+  std::vector<long long> ints;
+};
+
 class Integrator {
  public:
   using Hook = std::function<PetscErrorCode(Integrator &)>;
@@ -43,6 +50,11 @@ class Integrator {
   // Called after each step on the swarm state before migration: may change zones and
   // velocities, append particles (they migrate to their owners right after).
   void AddPreMigrationHook(Hook hook) { pre_hooks_.push_back(std::move(hook)); }
+  // A module's state for the checkpoints (io/checkpoint.hpp writes every registered one
+  // under /state/<name>; the module reads it back with ReadCheckpointState on restart).
+  using StateSaver = std::function<PetscErrorCode(StateSection *)>;
+  void AddCheckpointState(const std::string &name, StateSaver save) { states_.emplace_back(name, std::move(save)); }
+  const std::vector<std::pair<std::string, StateSaver>> &CheckpointStates() const { return states_; }
   // Particles inside this region are removed (and counted) at each migration.
   void SetRemovalRegion(RemovalRegion region) { removal_ = std::move(region); }
   // Recomputes V, rho, p of the swarm state (used at start and by diagnostics).
@@ -70,6 +82,7 @@ class Integrator {
   PetscInt monitor_every_ = 0;
   std::string dump_prefix_ = "blowup";
   std::vector<Hook> hooks_, pre_hooks_;
+  std::vector<std::pair<std::string, StateSaver>> states_;
   RemovalRegion removal_;
   std::vector<Real> x_, u_, dudt_;
 };

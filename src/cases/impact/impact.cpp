@@ -13,8 +13,9 @@
 #include "impactsph/impact/placement.hpp"
 #include "impactsph/impact/shape.hpp"
 #include "impactsph/io/checkpoint.hpp"
-#include "impactsph/kernel/quintic.hpp"
+#include "impactsph/io/output.hpp"
 #include "impactsph/io/snapshot.hpp"
+#include "impactsph/kernel/quintic.hpp"
 
 namespace impactsph {
 
@@ -175,10 +176,7 @@ PetscErrorCode LoadPackedState(const char *path, Simulation &sim, const ImpactGe
   PetscCallMPI(MPI_Allreduce(&umax, &gumax, 1, MPIU_REAL, MPI_MAX, sim.particles.Comm()));
   PetscCheck(std::isfinite(gtop), sim.particles.Comm(), PETSC_ERR_FILE_UNEXPECTED, "-impact_packed_state %s holds no inlet buffer", path);
   PetscCall(PetscPrintf(sim.particles.Comm(), "# packed state %s: residual gas speed %.3e m/s set to rest\n", path, (double)gumax));
-  pl->layer = LayerPattern(kind, g.dx, g.Rout());
-  pl->inlet.clear();
-  for (const auto &q : pl->layer)
-    if (q[0] * q[0] + q[1] * q[1] < g.Rin() * g.Rin()) pl->inlet.push_back(q);
+  SetLayerPatterns(kind, g, pl);
   pl->top_inlet_z = gtop;
   pl->next_id = (GlobalId)(gmax + 1);
   sim.particles.SetNextId(pl->next_id);
@@ -242,8 +240,14 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   const Real w_start = packing ? P.pack_flush_ratio * P.U0 : w;
   // eq. (3) volume of a lattice particle: masses rho0 V start every phase at rho0 exactly
   const Real vp = (LatticeKind)P.lattice == LatticeKind::Cartesian ? LatticeParticleVolume(3, sim.cfg.h_over_dx, dx) : dx * dx * dx;
+  // -restart <checkpoint>: particles, time and the modules' state from the file; the
+  // domain, materials and options must be those of the interrupted run.
+  PetscBool restarted;
+  PetscCall(RestartIfRequested(sim, &restarted));
   Placement pl;
-  if (P.packed[0]) {
+  if (restarted) {
+    SetLayerPatterns((LatticeKind)P.lattice, g, &pl);
+  } else if (P.packed[0]) {
     PetscCall(LoadPackedState(P.packed, sim, g, (LatticeKind)P.lattice, gas, w_start, &pl));
   } else {
     PetscCall(FillImpactDomain(sim.particles, sim.domain, g, (LatticeKind)P.lattice, roles, w_start, vp, &pl));
@@ -253,7 +257,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   // the mass keeps the particle's volume (m = rho_l V).
   const Phase &pd = sim.materials.Get((int)drop);
   const Real th = P.theta_deg * M_PI / 180;
-  if (has_droplet) {  // a centre shift of quarter dx that keeps the droplet volume nearest nominal
+  if (has_droplet && !restarted) {  // a centre shift of quarter dx that keeps the droplet volume nearest nominal
     PetscInt n, *phase, *zone;
     Real *x;
     std::vector<Real> pts;
@@ -286,7 +290,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
     PetscCall(sim.particles.GetField(field::kPhase, &phase));
     PetscCall(sim.particles.GetField(field::kZone, &zone));
     for (PetscInt i = 0; i < n; ++i) {
-      if (!has_droplet || phase[i] != gas || zone[i] != kInterior || !shape.Contains(x + 3 * i)) continue;
+      if (restarted || !has_droplet || phase[i] != gas || zone[i] != kInterior || !shape.Contains(x + 3 * i)) continue;
       phase[i] = drop;
       m[i] = pd.rho0 * m[i] / rho[i];
       rho[i] = pd.rho0;
@@ -306,6 +310,16 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   openings.Setup(g, gas, roles.rho_gas * vp, roles.rho_gas, pl.inlet, pl.top_inlet_z, pl.next_id);
   openings.SetInletSpeed(w_start, 0);
   openings.Attach(sim.integrator);
+  StateSection saved_openings, saved_counts, saved_diag;
+  if (restarted) {
+    PetscBool f1, f2, f3;
+    PetscCall(ReadCheckpointState(comm, sim.restart.file.c_str(), "openings", &saved_openings, &f1));
+    PetscCall(ReadCheckpointState(comm, sim.restart.file.c_str(), "impact", &saved_counts, &f2));
+    PetscCall(ReadCheckpointState(comm, sim.restart.file.c_str(), "impact_diagnostics", &saved_diag, &f3));
+    PetscCheck(f1 && f2 && f3, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a checkpoint of the impact case (no /state/%s)",
+               sim.restart.file.c_str(), !f1 ? "openings" : !f2 ? "impact" : "impact_diagnostics");
+    PetscCall(openings.Load(comm, saved_openings));
+  }
 
   const Real t_flush = P.pack_flush_t * P.D0 / P.U0;
   const Real t_end = packing ? (P.pack_flush_t + P.pack_relax_t) * P.D0 / P.U0 : P.t_star_end * P.D0 / P.U0;
@@ -326,9 +340,21 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   PetscCall(PetscPrintf(comm, "# Re = %.4g, We = %.4g, Oh = %.4g\n", (double)Re, (double)We, (double)(std::sqrt(We) / Re)));
   PetscCall(sim.Prepare(t_end, P.U0));
   PetscCall(AttachSnapshots(sim.integrator));  // -output_interval / -output_every (io/snapshot.hpp)
-  std::vector<long long> count0;
-  PetscCall(CountPhases(sim.particles, sim.materials.NumPhases(), &count0));
-  PetscCall(ReportDisorder(sim, gas, P.packed[0] ? "initial_packed" : "initial_lattice"));
+  std::vector<long long> count0;  // the initial particles per phase, for the mass balance
+  if (restarted) {
+    count0 = saved_counts.ints;
+    PetscCheck((PetscInt)count0.size() == sim.materials.NumPhases(), comm, PETSC_ERR_FILE_UNEXPECTED,
+               "-restart %s: %d phases in the checkpoint, %d in -phases", sim.restart.file.c_str(), (int)count0.size(),
+               (int)sim.materials.NumPhases());
+  } else {
+    PetscCall(CountPhases(sim.particles, sim.materials.NumPhases(), &count0));
+    PetscCall(ReportDisorder(sim, gas, P.packed[0] ? "initial_packed" : "initial_lattice"));
+  }
+  sim.integrator.AddCheckpointState("impact", [&count0](StateSection *st) {
+    st->reals.clear();
+    st->ints = count0;
+    return PetscErrorCode(0);
+  });
   PetscCall(PetscPrintf(comm, "# particles: droplet %lld, gas %lld, plate %lld, top and tube walls %lld\n", count0[drop], count0[gas],
                         count0[plate], count0[top]));
 
@@ -353,8 +379,10 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
                                                        : std::string());
   ImpactDiagnostics diag(ref);
   PetscCall(diag.SetFromOptions(comm));
-  PetscCall(diag.Attach(sim.integrator));
+  PetscCall(diag.Attach(sim.integrator, restarted ? &saved_diag : nullptr));
+  PetscCall(AttachCheckpoints(sim.integrator));  // after the diagnostics: a checkpoint holds its step's sample
   const double wall0 = MPI_Wtime();
+  const Real t_start = sim.integrator.Time();
   PetscCall(sim.integrator.Solve());
   const double wall = MPI_Wtime() - wall0;
   PetscCall(diag.Finish());
@@ -410,7 +438,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
     PetscCall(PetscPrintf(comm, "packed_state %s -\n", P.pack_out));
   }
   PetscCall(PetscPrintf(comm, "wall_time %.2f s\n", wall));
-  PetscCall(PetscPrintf(comm, "wall_time_per_t_star %.2f s\n", wall / (P.U0 * sim.integrator.Time() / P.D0)));
+  PetscCall(PetscPrintf(comm, "wall_time_per_t_star %.2f s\n", wall / (P.U0 * (sim.integrator.Time() - t_start) / P.D0)));
   PetscFunctionReturn(0);
 }
 

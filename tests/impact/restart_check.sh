@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# restart_check.sh <workdir> <reference-dir np1> <reference-dir np2> -- <mpiexec> <np-flag> <flags...> -- <impactsph> <args...>
+# The coarse impact interrupted at step 100 (last checkpoint at step 80, as if killed
+# there) and restarted from that checkpoint on 2 ranks and on 1 rank must end with the
+# time series and summary of the uninterrupted runs byte for byte, and with the same
+# snapshots (every field bitwise, matched by particle id).
+set -u
+work="$1"; ref1="$2"; ref2="$3"; shift 3
+[ "$1" = "--" ] && shift
+launcher=()
+while [ "$#" -gt 0 ] && [ "$1" != "--" ]; do launcher+=("$1"); shift; done
+shift
+mpiexec="${launcher[0]}"; npflag="${launcher[1]}"; flags=("${launcher[@]:2}")
+app="$1"; shift
+args=("$@")
+fail() { echo "FAIL: $*"; exit 1; }
+rm -rf "$work"; mkdir -p "$work"
+run() {  # run <np> <log> <extra args...>
+  local np="$1" log="$2"; shift 2
+  "$mpiexec" "$npflag" "$np" "${flags[@]}" "$app" "${args[@]}" "$@" > "$log" 2>&1
+  local rc=$?
+  [ $rc -eq 0 ] || { cat "$log"; fail "exit code $rc of: $*"; }
+}
+run 2 "$work/interrupted.log" -ts_max_steps 100 -checkpoint_every 40 -checkpoint_file "$work/ck.h5" \
+    -diag_output_dir "$work/interrupted" -output_dir "$work/interrupted"
+grep -q "checkpoint: step 80," "$work/interrupted.log" || fail "no checkpoint at step 80"
+grep -q "^steps 100 " "$work/interrupted.log" || fail "the interrupted run did not stop at step 100"
+for np in 2 1; do
+  cp -r "$work/interrupted" "$work/restart$np"  # the snapshots written before the interruption
+  run "$np" "$work/restart$np.log" -restart "$work/ck.h5" -diag_output_dir "$work/restart$np" -output_dir "$work/restart$np"
+  grep -q "restart: continuing at step 80," "$work/restart$np.log" || fail "restart on $np ranks did not continue at step 80"
+  for p in "^gas_mass_balance 0 " "^droplet_mass_balance 0 " "^fluid_particles_in_walls 0 "; do
+    grep -Eq "$p" "$work/restart$np.log" || fail "restart on $np ranks: no line matching '$p'"
+  done
+  ref="$ref1"; [ "$np" = 2 ] && ref="$ref2"
+  cmp "$ref/impact.csv" "$work/restart$np/impact.csv" || fail "impact.csv after the restart on $np ranks differs from the uninterrupted run"
+  echo "PASS: impact.csv after the restart on $np ranks equals the uninterrupted run's ($(wc -l < "$ref/impact.csv") lines)"
+  diff <(grep -v '"petsc_options"' "$ref/summary.json") <(grep -v '"petsc_options"' "$work/restart$np/summary.json") \
+    || fail "summary.json after the restart on $np ranks differs"
+  echo "PASS: summary.json values equal (petsc_options aside)"
+done
+here="$(cd "$(dirname "$0")" && pwd)"
+for np in 2 1; do
+  ref="$ref1"; [ "$np" = 2 ] && ref="$ref2"
+  /usr/bin/python3 "$here/compare_snapshots.py" "$ref/particles.h5" "$work/restart$np/particles.h5" \
+    || fail "snapshot file after the restart on $np ranks differs from the uninterrupted run's"
+  [ "$np" = 2 ] && { cmp "$ref/particles.xmf" "$work/restart$np/particles.xmf" || fail "XDMF after the 2-rank restart differs"; }
+done
+echo "PASS: particles.h5 equal by id after both restarts, particles.xmf equal after the 2-rank restart"
