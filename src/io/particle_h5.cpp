@@ -235,6 +235,20 @@ PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char 
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particles &particles) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = particles.Comm();
+  PetscInt n;
+  PetscCall(particles.LocalSize(&n));
+  long long offset, total;
+  PetscCall(RowRange(comm, n, &offset, &total));
+  PetscCheck(total <= PETSC_MAX_INT, comm, PETSC_ERR_SUP, "%lld particles: the row index of %s needs 64-bit PetscInt", total, path);
+  std::vector<PetscInt> rows((size_t)n);
+  for (PetscInt i = 0; i < n; ++i) rows[i] = (PetscInt)(offset + i);
+  PetscCall(WriteRows(viewer, comm, path, PETSC_INT, rows.data(), n, 1));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const Particles &particles,
                                    const std::vector<std::string> &names) {
   PetscFunctionBeginUser;

@@ -16,6 +16,7 @@ namespace impactsph {
 namespace {
 
 constexpr const char *kStepPrefix = "step_";
+constexpr const char *kConnectivity = "connectivity";  // 0..N-1 per step: the XDMF vertex list
 
 std::string StepGroup(PetscInt step) {
   char g[64];
@@ -147,15 +148,18 @@ PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name,
       if (nd >= 1 && nd <= 2) sets.push_back(ds);
     }
     H5Gclose(g);
-    const H5Dataset *pos = nullptr;
-    for (const auto &s : sets)
+    const H5Dataset *pos = nullptr, *conn = nullptr;
+    for (const auto &s : sets) {
       if (s.name == field::kPosition) pos = &s;
+      if (s.name == kConnectivity) conn = &s;
+    }
     if (!pos) continue;  // not a particle group
     const unsigned long long N = pos->dims[0];
     const int dim = pos->dims.size() == 2 ? (int)pos->dims[1] : 1;
     if (!have_header) {
       header << "  <!-- impactsph particle snapshots; fields [units]:";
-      for (const auto &s : sets) header << " " << s.name << " [" << (s.units.empty() ? "-" : s.units) << "]";
+      for (const auto &s : sets)
+        if (&s != conn) header << " " << s.name << " [" << (s.units.empty() ? "-" : s.units) << "]";
       header << " -->\n";
       have_header = true;
     }
@@ -169,12 +173,16 @@ PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name,
     std::snprintf(tbuf, sizeof tbuf, "%.17g", t);
     grids << "      <Grid Name=\"" << gname << "\" GridType=\"Uniform\">\n"
           << "        <Time Value=\"" << tbuf << "\"/>\n"
-          << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\"/>\n"
-          << "        <Geometry GeometryType=\"" << (dim == 2 ? "XY" : "XYZ") << "\">\n"
+          << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\"";
+    // ParaView's Xdmf3 readers make no cells from a Polyvertex without connectivity
+    // (the Xdmf2 reader does): the explicit vertex list makes both show the particles.
+    if (conn && conn->dims[0] == N) grids << ">\n          " << item(*conn) << "\n        </Topology>\n";
+    else grids << "/>\n";
+    grids << "        <Geometry GeometryType=\"" << (dim == 2 ? "XY" : "XYZ") << "\">\n"
           << "          " << item(*pos) << "\n"
           << "        </Geometry>\n";
     for (const auto &s : sets) {
-      if (&s == pos || s.dims[0] != N) continue;
+      if (&s == pos || &s == conn || s.dims[0] != N) continue;
       const unsigned long long cols = s.dims.size() == 2 ? s.dims[1] : 1;
       const char *type = cols == 1 ? "Scalar" : cols == (unsigned long long)dim ? "Vector" : "Matrix";
       grids << "        <Attribute Name=\"" << s.name << "\" AttributeType=\"" << type << "\" Center=\"Node\">\n"
@@ -293,6 +301,7 @@ PetscErrorCode SnapshotWriter::Write(PetscInt step, Real t, Real dt) {
                h5_.c_str());
   }
   PetscCall(WriteParticleFields(viewer, group.c_str(), *particles_, opt_.fields));
+  PetscCall(WriteRowIndex(viewer, (group + "/" + kConnectivity).c_str(), *particles_));
   PetscInt N;
   PetscCall(particles_->GlobalSize(&N));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group.c_str(), "time", PETSC_REAL, &t));

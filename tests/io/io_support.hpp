@@ -252,6 +252,7 @@ inline bool ReadH5Group(hid_t file, const std::string &group, FieldTable *t, std
   hid_t g = H5Gopen2(file, group.c_str(), H5P_DEFAULT);
   std::vector<std::vector<char>> raw;
   for (const auto &name : H5Links(g)) {
+    if (name == "connectivity") continue;  // a snapshot's XDMF vertex list, not a particle field
     hid_t d = H5Dopen2(g, name.c_str(), H5P_DEFAULT);
     if (d < 0) continue;
     H5Set s;

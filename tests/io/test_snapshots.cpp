@@ -5,7 +5,8 @@
 // multiple, plus step 0 and the last step), time and step attributes equal the run's,
 // every written field has the right shape and type and equals, bit for bit and by id, the
 // swarm at that step; the XDMF file lists one grid per snapshot with the right time, and
-// every DataItem names an existing dataset of the stated dimensions. Then the option errors.
+// every DataItem names an existing dataset of the stated dimensions (the Polyvertex topology
+// carries the vertex list 0..N-1, which ParaView's Xdmf3 readers need). Then the option errors.
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -81,6 +82,23 @@ void CheckXdmf(const std::string &xmf, const std::string &h5_name, hid_t file, c
             polyvertex == times.size() && geom == times.size());
 }
 
+// The Polyvertex vertex list of a snapshot: int32 [N] holding 0..N-1.
+bool ConnectivityIsRowIndex(hid_t file, const std::string &path, size_t N) {
+  if (H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) return false;
+  hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT), sp = H5Dget_space(d), ty = H5Dget_type(d);
+  hsize_t dims[2] = {0, 0};
+  const int nd = H5Sget_simple_extent_dims(sp, dims, nullptr);
+  const bool shape = nd == 1 && dims[0] == N && H5Tget_class(ty) == H5T_INTEGER && H5Tget_size(ty) == 4;
+  std::vector<int> v(shape ? N : 0);
+  const bool read = shape && (N == 0 || H5Dread(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
+  H5Tclose(ty);
+  H5Sclose(sp);
+  H5Dclose(d);
+  for (size_t i = 0; read && i < N; ++i)
+    if (v[i] != (int)i) return false;
+  return read;
+}
+
 // Reads every group of the file and compares it with the recorded swarm (rank 0).
 void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscInt> &expected_steps,
                const std::vector<std::string> &expected_fields, const Particles &particles, const char *label) {
@@ -112,6 +130,10 @@ void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscI
     std::set<std::string> names;
     for (const auto &x : sets) names.insert(x.name);
     if (names != std::set<std::string>(expected_fields.begin(), expected_fields.end())) ++bad_shape;
+    if (!ConnectivityIsRowIndex(file, std::string(group) + "/connectivity", swarm.id.size())) {
+      ++bad_shape;
+      std::printf("  %s %s/connectivity: not the int32 rows 0..N-1\n", label, group);
+    }
     for (const auto &x : sets) {
       const FieldSpec *spec = nullptr;
       for (const auto &f : particles.Fields())
@@ -144,7 +166,7 @@ void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscI
   CheckTrue((std::string(label) + ": time and step attributes equal the run's (exactly)").c_str(), bad_attr == 0);
   const std::string xmf = h5.substr(0, h5.size() - 3) + ".xmf";
   const std::string h5_name = h5.substr(h5.rfind('/') + 1);
-  CheckXdmf(xmf, h5_name, file, times, expected_fields.size(), particles.Dim() == 2 ? "XY" : "XYZ", label);
+  CheckXdmf(xmf, h5_name, file, times, expected_fields.size() + 1, particles.Dim() == 2 ? "XY" : "XYZ", label);
   H5Fclose(file);
 }
 

@@ -31,6 +31,10 @@ const char *FieldUnits(const std::string &name, int dim);
 PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const Particles &particles,
                                    const std::vector<std::string> &names);
 
+// The global row numbers 0..N-1 of the owned particles as an integer dataset at path (the
+// vertex list of the XDMF Polyvertex topology). Collective.
+PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particles &particles);
+
 // Reads every registered field from group into the owned particles: rows
 // [offset, offset + n) go to this rank, offset = sum of the local sizes of lower ranks, so
 // the local size must already be set. Errors name a missing field or a type/shape mismatch.
