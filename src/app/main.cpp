@@ -10,7 +10,9 @@
 static const char help[] =
     "impactsph: multiphase weakly compressible SPH (Chaussonnet et al. 2020) on PETSc DMSwarm.\n"
     "Run a case with -case NAME (see -help for the list), usually from an options file:\n"
-    "  mpiexec -n 2 impactsph -options_file examples/sand-reference.opts\n";
+    "  mpiexec -n 2 impactsph -options_file examples/sand-reference.opts\n"
+    "-help prints each option as the case reads it; add -ts_max_steps 0 to list a case's options\n"
+    "without running it, e.g. impactsph -options_file examples/sand-reference.opts -help -ts_max_steps 0\n";
 
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, help));

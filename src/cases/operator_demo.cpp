@@ -111,7 +111,7 @@ PetscErrorCode RunOperatorDemoCase(MPI_Comm comm) {
   cfg.dx = 1.0 / 32;
   PetscCall(SphConfigFromOptions(comm, &cfg));
   Domain domain;
-  PetscCall(domain.SetFromOptions(comm, cfg.dim, cfg.Radius(), cfg.Skin()));
+  PetscCall(domain.SetFromOptions(comm, cfg.dim, cfg.Radius(), cfg.Skin(), 1.0));  // 32 particles per metre by default
   OperatorDemoResult r;
   PetscCall(RunOperatorDemo(cfg, domain, &r));
   PetscCall(PetscPrintf(comm, "# operator demonstration: f = prod sin(2 pi x_d / L_d) on a periodic lattice\n"));

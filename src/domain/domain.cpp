@@ -11,9 +11,9 @@ Domain::~Domain() {
   if (da_) DMDestroy(&da_);
 }
 
-PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin) {
+PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin, Real default_length) {
   PetscFunctionBeginUser;
-  Real lower[3] = {0, 0, 0}, upper[3] = {1e-3, 1e-3, 1e-3};
+  Real lower[3] = {0, 0, 0}, upper[3] = {default_length, default_length, default_length};
   PetscInt bc[3] = {0, 0, 0};
   PetscInt n = dim, nb = dim;
   PetscBool set_lo = PETSC_FALSE, set_hi = PETSC_FALSE;

@@ -46,3 +46,16 @@ add_test(NAME app_good_operator_demo_2d
                  "-DARGS=-dim 2 -dx 0.05 -domain_upper 1,1" "-DSUCCEED=partition_of_unity_error"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
 set_tests_properties(app_good_operator_demo_2d PROPERTIES PROCESSORS 2 TIMEOUT 90 LABELS app)
+
+# No options: the default case (operator demonstration on a 1 m periodic box) runs.
+add_test(NAME app_good_no_options
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>" "-DARGS=" "-DSUCCEED=partition_of_unity_error"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+set_tests_properties(app_good_no_options PROPERTIES TIMEOUT 90 LABELS app)
+# -help with -ts_max_steps 0 lists a case's options (here the impact's, down to the
+# checkpoint options read last) without running it.
+add_test(NAME app_good_impact_help
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                 "-DARGS=-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -help -ts_max_steps 0 -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/help -output_dir ${CMAKE_CURRENT_BINARY_DIR}/help"
+                 "-DSUCCEED=-checkpoint_every" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+set_tests_properties(app_good_impact_help PROPERTIES TIMEOUT 90 LABELS app)

@@ -25,7 +25,8 @@ class Domain {
 
   // Reads -domain_lower, -domain_upper [m], -domain_bc, -neighbour_cells_per_radius.
   // interaction_radius R = 3h [m] and skin [m] set the cell size and the halo reach.
-  PetscErrorCode SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin);
+  // default_length [m]: the box edge when -domain_upper is not given (lower corner 0).
+  PetscErrorCode SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin, Real default_length = 1e-3);
   // Programmatic set-up (tests, cases); same checks as SetFromOptions.
   PetscErrorCode Setup(MPI_Comm comm, int dim, const Real lower[], const Real upper[],
                        const BoundaryKind bc[], Real interaction_radius, Real skin,
