@@ -22,10 +22,16 @@ void Openings::SetInletSpeed(Real w, Real t) {
   w_ = w;
 }
 
-void Openings::Attach(Integrator &integrator) {
+void Openings::Attach(Integrator &integrator, Scheme &scheme) {
   const ImpactGeometry g = g_;
   integrator.SetRemovalRegion([g](const Real *x) { return g.Removed(x); });
   integrator.AddPreMigrationHook([this](Integrator &I) { return PreMigration(I); });
+  scheme.SetOutflowNormal([](const Real *x, Real *n) {  // the outflow is radial, parallel to the plate
+    const Real r = std::hypot(x[0], x[1]);
+    n[0] = r > 0 ? x[0] / r : 0;
+    n[1] = r > 0 ? x[1] / r : 0;
+    n[2] = 0;
+  });
   integrator.AddCheckpointState("openings", [this](StateSection *s) { return Save(s); });
 }
 
@@ -90,8 +96,14 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
       zone[i] = r2 >= Rw2 ? kOutflowBuffer : kInterior;
       // an outflow buffer particle moves with the flow next to it (when it has interior
       // neighbours), so the buffer drains and does not dam the outflow
-      if (was == kOutflowBuffer && zone[i] == kOutflowBuffer && (size_t)(3 * i + 2) < bu.size() && std::isfinite(bu[3 * i]))
-        for (int d = 0; d < 2; ++d) u[3 * i + d] = bu[3 * i + d];
+      if (was == kOutflowBuffer && zone[i] == kOutflowBuffer && (size_t)(3 * i + 2) < bu.size() && std::isfinite(bu[3 * i])) {
+        // no backflow: the buffer takes only the outward part of the normal velocity, so it
+        // never recedes from the removal radius (which would empty its outer edge)
+        const Real r = std::sqrt(r2), n0 = xi[0] / r, n1 = xi[1] / r;
+        const Real un = std::min<Real>(0, bu[3 * i] * n0 + bu[3 * i + 1] * n1);
+        u[3 * i] = bu[3 * i] - un * n0;
+        u[3 * i + 1] = bu[3 * i + 1] - un * n1;
+      }
       // buffer particles feel no wall: they move parallel to the plate (the outflow is radial)
       if (zone[i] == kOutflowBuffer) u[3 * i + 2] = 0;
     }

@@ -33,6 +33,14 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
                              "Scheme", modes, mode, &mode, nullptr));
   PetscCall(PetscOptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "Scheme", K, &K, nullptr));
   PetscOptionsEnd();
+  PetscOptionsBegin(domain.Comm(), nullptr, "Openings", "impactsph");
+  PetscCall(PetscOptionsReal("-outflow_impedance",
+                             "Outflow buffer pressure p_back + Z rho0 c u_n: Z in units of rho0 c [-] (1: non-reflecting for "
+                             "normal plane waves; 0: p = p_back, which reflects them)",
+                             "Scheme", outflow_impedance_, &outflow_impedance_, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(std::isfinite(outflow_impedance_) && outflow_impedance_ >= 0 && outflow_impedance_ <= 10, domain.Comm(),
+             PETSC_ERR_ARG_OUTOFRANGE, "-outflow_impedance must be in [0, 10] (units of rho0 c), got %g", (double)outflow_impedance_);
   cleary_K_ = mode == 0 ? ClearyFactorLattice(domain.Dim(), cfg.h_over_dx, materials.EtaOverH()) : ClearyFactorContinuum(domain.Dim());
   if (K > 0) cleary_K_ = K;
   PetscFunctionReturn(0);
@@ -127,6 +135,18 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
   }
   PetscCall(Ghost({V_.data(), rho_.data(), p_.data(), nu_.data(), const_cast<Real *>(u)}, {1, 1, 1, 1, dim},
                   {&s_.V, &s_.rho, &s_.p, &s_.nu, &s_.u}));
+  PetscCall(BufferVelocities());
+  if (outflow_normal_) {  // impedance-matched outflow: outgoing acoustic waves are not reflected back
+    for (PetscInt i = 0; i < n; ++i) {
+      if (zone_owned_[i] != kOutflowBuffer || !std::isfinite(buffer_u_[dim * i])) continue;
+      Real nrm[3] = {0, 0, 0}, un = 0;
+      outflow_normal_(x + dim * i, nrm);
+      for (int d = 0; d < dim; ++d) un += buffer_u_[dim * i + d] * nrm[d];
+      const Phase &ph = mat.Get((int)phase_local_[i]);
+      p_[i] = mat.BackgroundPressure() + outflow_impedance_ * ph.rho0 * ph.c * un;
+    }
+    PetscCall(Ghost({p_.data()}, {1}, {&s_.p}));
+  }
   s_.visc.resize(nt);
   for (PetscInt k = 0; k < nt; ++k) s_.visc[k] = mat.Get((int)s_.phase[k]).wall == WallKind::Slip ? 0.0 : 1.0;
 
@@ -134,29 +154,6 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
     ueff_.assign(u, u + (size_t)n * dim);
     PetscCall(ExtrapolateWalls(cells, kernel_, mat, s_, u, p_.data(), rho_.data(), nu_.data(), ueff_.data()));
     PetscCall(Ghost({rho_.data(), p_.data(), nu_.data(), ueff_.data()}, {1, 1, 1, dim}, {&s_.rho, &s_.p, &s_.nu, &s_.u}));
-  }
-
-  // Outflow buffers: the Shepard mean velocity of their interior fluid neighbours, which
-  // the openings give them between steps so the buffer drains with the flow.
-  buffer_u_.assign((size_t)n * dim, NAN);
-  {
-    NeighbourList nl;
-    const auto &order = cells.Order();
-    for (PetscInt a : cells.OwnedSlots()) {
-      const PetscInt i = order[a];
-      if (zone_owned_[i] != kOutflowBuffer) continue;
-      cells.Neighbours(a, kernel_.Support(), nl);
-      Real sw = 0, su[3] = {0, 0, 0};
-      for (PetscInt j = 0; j < nl.n; ++j) {
-        const PetscInt b = nl.b[j];
-        if (zone_sorted_[b] != kInterior || mat.Get((int)s_.phase[b]).IsWall()) continue;
-        const Real wj = kernel_.W(std::sqrt(nl.r2[j]));
-        sw += wj;
-        for (int d = 0; d < dim; ++d) su[d] += wj * s_.u[dim * b + d];
-      }
-      if (sw > 0)
-        for (int d = 0; d < dim; ++d) buffer_u_[dim * i + d] = su[d] / sw;
-    }
   }
 
   // eq. (4): rho du/dt = f_p + f_v + f_st + rho g.
@@ -175,6 +172,35 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
       a2 += a * a;
     }
     amag_[i] = std::sqrt(a2);
+  }
+  PetscFunctionReturn(0);
+}
+
+// Outflow buffers: the Shepard mean velocity of their interior fluid neighbours (ghosted
+// velocities s_.u), which the openings give them between steps so the buffer drains with
+// the flow.
+PetscErrorCode Scheme::BufferVelocities() {
+  PetscFunctionBeginUser;
+  const int dim = domain_->Dim();
+  const Materials &mat = *materials_;
+  const CellList &cells = nb_.Cells();
+  buffer_u_.assign((size_t)nb_.NumOwned() * dim, NAN);
+  NeighbourList nl;
+  const auto &order = cells.Order();
+  for (PetscInt a : cells.OwnedSlots()) {
+    const PetscInt i = order[a];
+    if (zone_owned_[i] != kOutflowBuffer) continue;
+    cells.Neighbours(a, kernel_.Support(), nl);
+    Real sw = 0, su[3] = {0, 0, 0};
+    for (PetscInt j = 0; j < nl.n; ++j) {
+      const PetscInt b = nl.b[j];
+      if (zone_sorted_[b] != kInterior || mat.Get((int)s_.phase[b]).IsWall()) continue;
+      const Real wj = kernel_.W(std::sqrt(nl.r2[j]));
+      sw += wj;
+      for (int d = 0; d < dim; ++d) su[d] += wj * s_.u[dim * b + d];
+    }
+    if (sw > 0)
+      for (int d = 0; d < dim; ++d) buffer_u_[dim * i + d] = su[d] / sw;
   }
   PetscFunctionReturn(0);
 }

@@ -117,7 +117,7 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(TSCreate(comm, &ts_));
   PetscCall(TSSetApplicationContext(ts_, this));
   PetscCall(TSSetType(ts_, TSRK));
-  PetscCall(TSRKSetType(ts_, TSRK2B));
+  PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
   PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
   PetscCall(TSSetPostStep(ts_, PostStepTrampoline));

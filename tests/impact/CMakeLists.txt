@@ -19,7 +19,7 @@ add_test(NAME impact_sand_coarse_1_vs_2_ranks
                  ${CMAKE_CURRENT_BINARY_DIR}/np2/impact.csv)
 set_tests_properties(impact_sand_coarse_1_vs_2_ranks PROPERTIES DEPENDS "impact_sand_coarse_np1;impact_sand_coarse_np2")
 
-# Issue 5: interrupted (stopped at step 100, last checkpoint at step 80) and restarted on 2
+# Issue 5: interrupted (stopped at step 50, last checkpoint at step 40) and restarted on 2
 # and on 1 rank equals the uninterrupted runs above: impact.csv and summary.json byte for
 # byte, and on 2 ranks the snapshot file (h5diff) and its XDMF.
 add_test(NAME impact_restart

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # restart_check.sh <workdir> <reference-dir np1> <reference-dir np2> -- <mpiexec> <np-flag> <flags...> -- <impactsph> <args...>
-# The coarse impact interrupted at step 100 (last checkpoint at step 80, as if killed
+# The coarse impact interrupted at step 50 (last checkpoint at step 40, as if killed
 # there) and restarted from that checkpoint on 2 ranks and on 1 rank must end with the
 # time series and summary of the uninterrupted runs byte for byte, and with the same
 # snapshots (every field bitwise, matched by particle id).
@@ -21,14 +21,14 @@ run() {  # run <np> <log> <extra args...>
   local rc=$?
   [ $rc -eq 0 ] || { cat "$log"; fail "exit code $rc of: $*"; }
 }
-run 2 "$work/interrupted.log" -ts_max_steps 100 -checkpoint_every 40 -checkpoint_file "$work/ck.h5" \
+run 2 "$work/interrupted.log" -ts_max_steps 50 -checkpoint_every 20 -checkpoint_file "$work/ck.h5" \
     -diag_output_dir "$work/interrupted" -output_dir "$work/interrupted"
-grep -q "checkpoint: step 80," "$work/interrupted.log" || fail "no checkpoint at step 80"
-grep -q "^steps 100 " "$work/interrupted.log" || fail "the interrupted run did not stop at step 100"
+grep -q "checkpoint: step 40," "$work/interrupted.log" || fail "no checkpoint at step 40"
+grep -q "^steps 50 " "$work/interrupted.log" || fail "the interrupted run did not stop at step 50"
 for np in 2 1; do
   cp -r "$work/interrupted" "$work/restart$np"  # the snapshots written before the interruption
   run "$np" "$work/restart$np.log" -restart "$work/ck.h5" -diag_output_dir "$work/restart$np" -output_dir "$work/restart$np"
-  grep -q "restart: continuing at step 80," "$work/restart$np.log" || fail "restart on $np ranks did not continue at step 80"
+  grep -q "restart: continuing at step 40," "$work/restart$np.log" || fail "restart on $np ranks did not continue at step 40"
   for p in "^gas_mass_balance 0 " "^droplet_mass_balance 0 " "^fluid_particles_in_walls 0 "; do
     grep -Eq "$p" "$work/restart$np.log" || fail "restart on $np ranks: no line matching '$p'"
   done

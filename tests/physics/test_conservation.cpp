@@ -1,6 +1,7 @@
 // Conservation in a periodic two-phase box (no walls, no gravity): 2D 24x24 lattice with a
 // disc of a lighter, less viscous phase (rho ratio 10, mu ratio 100) and random velocities
-// seeded by particle id, 200 steps of the default integrator (rk 2b + eq. 10).
+// seeded by particle id, 200 steps with the step of eq. (10): the default integrator (rk 3)
+// for sigma = 0, rk 2b for sigma > 0 (below).
 // - Linear momentum: the pressure and viscous forces (5a, 5b) are pairwise antisymmetric,
 //   so sum_a m_a u_a is conserved to round-off (sigma = 0). The CSF surface tension (5c)
 //   is not pairwise: with sigma > 0 the momentum changes by its net impulse, which is
@@ -64,10 +65,13 @@ PetscErrorCode Run(Real sigma, int steps, double tol) {
   char value[16];
   std::snprintf(value, sizeof value, "%d", steps);
   PetscCall(PetscOptionsSetValue(nullptr, "-ts_max_steps", value));
+  // the CSF impulse is predicted from the one stage that makes an rk 2b update
+  if (sigma > 0) PetscCall(PetscOptionsSetValue(nullptr, "-ts_rk_type", "2b"));
   const impactsph_test::BoxProblem b = impactsph_test::TwoPhaseBox(sigma);
   Simulation sim;
   PetscCall(impactsph_test::SetupBox(comm, b, &sim, 1e9));
   PetscCall(PetscOptionsClearValue(nullptr, "-ts_max_steps"));
+  PetscCall(PetscOptionsClearValue(nullptr, "-ts_rk_type"));
   impactsph_test::State s0, s1;
   PetscCall(impactsph_test::GatherState(sim.particles, &s0));
   Real P0[3], scale0;

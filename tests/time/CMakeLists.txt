@@ -1,6 +1,8 @@
 # TS integration: defaults (rk 2b, adapt sph), initial step = eq. (10), exact -ts_max_time,
 # rk 4 / ssp, second order in time of rk 2b at fixed dt.
 impactsph_test(test_integrator test_integrator.cpp NP 1 LABELS time TIMEOUT 120)
+# Undamped acoustics: the default scheme does not amplify particle-scale modes (rk 2b does).
+impactsph_test(test_acoustic_stability test_acoustic_stability.cpp NP 1 2 LABELS time TIMEOUT 120)
 
 # Blow-up detection through the application (Poiseuille made unstable on purpose): non-zero
 # exit, message with step, time, particle id and position, per-rank dump of every particle.

@@ -1,5 +1,5 @@
 // The PETSc TS integration of eq. (4) on a periodic Taylor-Green flow (16x16, one phase) and
-// the two-phase box: the default scheme (rk 2b) and adapt ("sph"), the initial step against
+// the two-phase box: the default scheme (rk 3) and adapt ("sph"), the initial step against
 // an independent evaluation of eq. (10), -ts_max_time honoured exactly, other TS schemes
 // (rk 4, ssp) running to the same state, and second order in time of rk 2b at fixed dt
 // (-ts_adapt_type none -ts_dt) against a 16x finer reference (and fourth order of rk 4).
@@ -105,7 +105,7 @@ PetscErrorCode TestDefaults() {
   PetscCall(TSAdaptGetType(adapt, &atype));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# default TS: -ts_type %s -ts_rk_type %s -ts_adapt_type %s\n", type, rk, atype));
   CheckTrue("default -ts_type rk", std::string(type) == TSRK);
-  CheckTrue("default -ts_rk_type 2b (explicit midpoint)", std::string(rk) == TSRK2B);
+  CheckTrue("default -ts_rk_type 3 (three-stage third order)", std::string(rk) == TSRK3);
   CheckTrue("default -ts_adapt_type sph (eq. 10)", std::string(atype) == "sph");
   PetscFunctionReturn(0);
 }

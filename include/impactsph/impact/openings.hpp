@@ -25,8 +25,9 @@ class Openings {
   void SetInletSpeed(Real w, Real t);
   Real InletSpeed() const { return w_; }
   // Registers the removal region, the pre-migration hook and the checkpoint section
-  // "openings" (inlet speed, top layer, ids and counts) with the integrator.
-  void Attach(Integrator &integrator);
+  // "openings" (inlet speed, top layer, ids and counts) with the integrator, and the
+  // outflow normal (radial) with the scheme.
+  void Attach(Integrator &integrator, Scheme &scheme);
   // The hook: zone transitions and new inlet layers (collective).
   PetscErrorCode PreMigration(Integrator &integrator);
 

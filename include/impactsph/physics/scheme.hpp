@@ -3,6 +3,7 @@
 // wall extrapolation, pressure + viscous forces (5a, 5b, 6), surface tension (5c),
 // gravity (5d).
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "impactsph/core/config.hpp"
@@ -22,7 +23,8 @@ class Scheme {
   PetscErrorCode Rebuild(const Particles &particles);
   // du/dt of the owned particles (dim each, local order) at positions x and velocities u
   // (dim each). Wall and buffer particles get du/dt = 0 (their u is prescribed);
-  // buffer particles hold p = p_back and rho = rho0 (Zone in particles.hpp).
+  // buffer particles hold p = p_back and rho = rho0 (Zone in particles.hpp); with an
+  // outflow normal set, outflow-buffer particles hold p_back + Z rho0 c u_n (see below).
   PetscErrorCode Evaluate(const Real *x, const Real *u, Real *dudt);
   // Writes volume, density and pressure of the last evaluation into the swarm.
   PetscErrorCode StoreFields(Particles &particles) const;
@@ -44,6 +46,13 @@ class Scheme {
   // of their interior fluid neighbours at the last evaluation (NaN when none or not buffer).
   const std::vector<Real> &BufferVelocity() const { return buffer_u_; }
   Real ClearyK() const { return cleary_K_; }
+  // Outward unit normal n(x) of the outflow (in-plane radial for the impact domain). With it
+  // the outflow buffer is impedance-matched: p = p_back + Z rho0 c u_n, u_n = (Shepard
+  // velocity of the interior neighbours) . n, Z = -outflow_impedance (1: a plane acoustic
+  // wave leaves without reflection; 0: the reflecting pressure outlet p = p_back).
+  // Set on every rank (collective use in Evaluate).
+  void SetOutflowNormal(std::function<void(const Real *x, Real *n)> normal) { outflow_normal_ = std::move(normal); }
+  Real OutflowImpedance() const { return outflow_impedance_; }
 
  private:
   PetscErrorCode Ghost(const std::vector<Real *> &owned_fields, const std::vector<int> &bs,
@@ -58,6 +67,9 @@ class Scheme {
   Real cleary_K_ = 8;
   std::vector<PetscInt> phase_local_, zone_owned_, zone_sorted_;
   std::vector<Real> buffer_u_;
+  std::function<void(const Real *, Real *)> outflow_normal_;
+  Real outflow_impedance_ = 1;
+  PetscErrorCode BufferVelocities();
   std::vector<Real> mass_local_;
   std::vector<Real> V_, rho_, p_, nu_, ueff_, force_, amag_, pack_, packed_sorted_;
 };

@@ -309,7 +309,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   Openings openings;
   openings.Setup(g, gas, roles.rho_gas * vp, roles.rho_gas, pl.inlet, pl.top_inlet_z, pl.next_id);
   openings.SetInletSpeed(w_start, 0);
-  openings.Attach(sim.integrator);
+  openings.Attach(sim.integrator, sim.scheme);
   StateSection saved_openings, saved_counts, saved_diag;
   if (restarted) {
     PetscBool f1, f2, f3;

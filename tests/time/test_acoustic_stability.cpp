@@ -1,0 +1,118 @@
+// Undamped acoustics: inviscid gas at rest in a periodic box (24 x 24 lattice), random
+// particle velocities at Mach 1e-3, so every wavelength down to the particle scale is
+// excited, over 20 acoustic crossings L/c with the step of eq. (10). The kinetic energy
+// rises about 8.5x as the square lattice rearranges under the background pressure (the
+// lattice artefact the packing of Section 2.3 removes); that rise is converged in dt (rk 4
+// at C1 = 0.5 and 0.25 agree) and is the reference. The explicit midpoint rule (rk 2b)
+// amplifies an undamped oscillation of frequency omega by |G|^2 = 1 + (omega dt)^4 / 4 per
+// step: at the default C1 = 0.5 its kinetic energy grows far beyond the reference, at
+// C1 = 0.25 it does not. Three-stage third-order RK (rk 3, stable on the imaginary axis up
+// to |omega dt| = sqrt(3)) matches the reference at C1 = 0.5 for 3 evaluations per step
+// (rk 2b needs 4 per the same time): why rk 3 is the default (seen first as sloshing gas in
+// the impact domain).
+#include <petscts.h>
+
+#include <cmath>
+#include <string>
+
+#include "check.hpp"
+#include "periodic_box.hpp"
+
+using namespace impactsph;
+using impactsph_test::CheckClose;
+using impactsph_test::CheckTrue;
+
+namespace {
+
+impactsph_test::BoxProblem Acoustic() {
+  impactsph_test::BoxProblem b;
+  b.dim = 2;
+  b.n = 24;
+  Phase g;
+  g.name = "gas";
+  g.rho0 = 1;
+  g.mu = 0;  // inviscid: nothing but the time integrator can damp or amplify
+  g.c = 100;
+  b.phases = {g};
+  b.p_back = 0.05 * g.rho0 * g.c * g.c;  // Gamma = 0.05 (eq. 9)
+  b.init = impactsph_test::InitialVelocity::Random;
+  b.U = 1e-3 * g.c;
+  return b;
+}
+
+PetscErrorCode KineticEnergy(const Particles &p, Real *E) {
+  PetscFunctionBeginUser;
+  PetscInt n;
+  Real *u, *m, loc = 0;
+  PetscCall(p.LocalSize(&n));
+  PetscCall(p.GetField(field::kVelocity, &u));
+  PetscCall(p.GetField(field::kMass, &m));
+  const int dim = p.Dim();
+  for (PetscInt i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d) loc += 0.5 * m[i] * u[dim * i + d] * u[dim * i + d];
+  PetscCall(p.RestoreField(field::kMass, &m));
+  PetscCall(p.RestoreField(field::kVelocity, &u));
+  PetscCallMPI(MPI_Allreduce(&loc, E, 1, MPIU_REAL, MPI_SUM, p.Comm()));
+  PetscFunctionReturn(0);
+}
+
+// Runs with -ts_rk_type rk (empty: the default) and returns max over the run and final
+// kinetic energy relative to the initial one.
+PetscErrorCode Run(const char *rk, const char *C1, Real *peak, Real *final_ratio, PetscInt *steps) {
+  PetscFunctionBeginUser;
+  if (rk[0]) PetscCall(PetscOptionsSetValue(nullptr, "-ts_rk_type", rk));
+  if (C1[0]) PetscCall(PetscOptionsSetValue(nullptr, "-ts_sph_C1", C1));
+  const impactsph_test::BoxProblem b = Acoustic();
+  const Real T = 20 * b.L / b.phases[0].c;
+  Simulation sim;
+  PetscCall(impactsph_test::SetupBox(PETSC_COMM_WORLD, b, &sim, T));
+  if (rk[0]) PetscCall(PetscOptionsClearValue(nullptr, "-ts_rk_type"));
+  if (C1[0]) PetscCall(PetscOptionsClearValue(nullptr, "-ts_sph_C1"));
+  Real E0;
+  PetscCall(KineticEnergy(sim.particles, &E0));
+  Real Emax = E0;
+  sim.integrator.AddPostStepHook([&Emax](Integrator &I) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    Real E;
+    PetscCall(KineticEnergy(I.GetParticles(), &E));
+    Emax = std::max(Emax, E);
+    PetscFunctionReturn(0);
+  });
+  PetscCall(sim.integrator.Solve());
+  Real E1;
+  PetscCall(KineticEnergy(sim.particles, &E1));
+  *peak = Emax / E0;
+  *final_ratio = E1 / E0;
+  *steps = sim.integrator.StepNumber();
+  PetscFunctionReturn(0);
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
+  {
+    Real peak3, fin3, peak4, fin4, peak4s, fin4s, peak2, fin2;
+    PetscInt steps;
+    PetscCall(Run("", "", &peak3, &fin3, &steps));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# default (rk 3): %d steps, kinetic energy max %.4e, final %.4e of the initial\n", (int)steps,
+                          (double)peak3, (double)fin3));
+    PetscCall(Run("4", "", &peak4, &fin4, &steps));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# rk 4: kinetic energy max %.4e, final %.4e\n", (double)peak4, (double)fin4));
+    PetscCall(Run("4", "0.25", &peak4s, &fin4s, &steps));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# rk 4, C1 = 0.25: %d steps, kinetic energy max %.4e, final %.4e\n", (int)steps, (double)peak4s,
+                          (double)fin4s));
+    PetscCall(Run("2b", "", &peak2, &fin2, &steps));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# rk 2b: kinetic energy max %.4e, final %.4e\n", (double)peak2, (double)fin2));
+    CheckTrue("rk 2b at the default C1 = 0.5 amplifies: kinetic energy > 10x the reference's", peak2 > 10 * peak4s);
+    PetscCall(Run("2b", "0.25", &peak2, &fin2, &steps));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# rk 2b, C1 = 0.25: kinetic energy max %.4e, final %.4e\n", (double)peak2, (double)fin2));
+    CheckClose("rk 2b at C1 = 0.25 is stable: peak kinetic energy within 5% of the reference", peak2, peak4s, 0.05 * peak4s);
+    CheckClose("default rk 3 at C1 = 0.5: peak kinetic energy vs the reference (rk 4, C1 = 0.25), within 2%", peak3, peak4s, 0.02 * peak4s);
+    CheckClose("default rk 3 at C1 = 0.5: final kinetic energy within 2% of the reference", fin3, fin4s, 0.02 * fin4s);
+    CheckClose("rk 4: the reference is converged in dt (C1 = 0.5 vs 0.25, within 0.5%)", peak4, peak4s, 0.005 * peak4s);
+  }
+  const int rc = impactsph_test::Verdict();
+  PetscCall(PetscFinalize());
+  return rc;
+}
