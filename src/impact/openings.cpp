@@ -38,14 +38,14 @@ void Openings::Attach(Integrator &integrator, Scheme &scheme) {
 PetscErrorCode Openings::Save(StateSection *s) const {
   PetscFunctionBeginUser;
   s->reals = {w_, z_last_, t_last_, t_first_entry_, t_last_entry_};
-  s->ints = {(long long)next_id_, created_, entered_, n_first_entry_, n_last_entry_};
+  s->ints = {(long long)next_id_, created_, entered_, n_first_entry_, n_last_entry_, outflow_};
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode Openings::Load(MPI_Comm comm, const StateSection &s) {
   PetscFunctionBeginUser;
-  PetscCheck(s.reals.size() == 5 && s.ints.size() == 5, comm, PETSC_ERR_FILE_UNEXPECTED,
-             "checkpoint section openings: %d reals and %d integers, expected 5 and 5", (int)s.reals.size(), (int)s.ints.size());
+  PetscCheck(s.reals.size() == 5 && s.ints.size() == 6, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint section openings: %d reals and %d integers, expected 5 and 6", (int)s.reals.size(), (int)s.ints.size());
   w_ = s.reals[0];
   z_last_ = s.reals[1];
   t_last_ = s.reals[2];
@@ -56,6 +56,7 @@ PetscErrorCode Openings::Load(MPI_Comm comm, const StateSection &s) {
   entered_ = s.ints[2];
   n_first_entry_ = s.ints[3];
   n_last_entry_ = s.ints[4];
+  outflow_ = s.ints[5];
   PetscFunctionReturn(0);
 }
 
@@ -72,7 +73,7 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
   PetscCall(P.GetField(field::kVelocity, &u));
   PetscCall(P.GetField(field::kPhase, &phase));
   PetscCall(P.GetField(field::kZone, &zone));
-  long long entered = 0;
+  long long entered = 0, outflow = 0;
   const std::vector<Real> &bu = I.GetScheme().BufferVelocity();  // same order: before migration
   const Real Rw2 = g_.Rw() * g_.Rw();
   for (PetscInt i = 0; i < n; ++i) {
@@ -94,6 +95,7 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
     } else if (xi[2] < g_.H_out) {
       const PetscInt was = zone[i];
       zone[i] = r2 >= Rw2 ? kOutflowBuffer : kInterior;
+      outflow += (zone[i] == kOutflowBuffer) - (was == kOutflowBuffer);  // net crossings of r = D_w/2
       // an outflow buffer particle moves with the flow next to it (when it has interior
       // neighbours), so the buffer drains and does not dam the outflow
       if (was == kOutflowBuffer && zone[i] == kOutflowBuffer && (size_t)(3 * i + 2) < bu.size() && std::isfinite(bu[3 * i])) {
@@ -112,9 +114,11 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
   PetscCall(P.RestoreField(field::kPhase, &phase));
   PetscCall(P.RestoreField(field::kVelocity, &u));
   PetscCall(P.RestoreField(field::kPosition, &x));
-  long long gentered = 0;
-  PetscCallMPI(MPI_Allreduce(&entered, &gentered, 1, MPI_LONG_LONG, MPI_SUM, P.Comm()));
+  long long loc[2] = {entered, outflow}, glob[2];
+  PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPI_LONG_LONG, MPI_SUM, P.Comm()));
+  const long long gentered = glob[0];
   entered_ += gentered;
+  outflow_ += glob[1];
   if (gentered > 0) {
     if (t_first_entry_ < 0) {
       t_first_entry_ = t;

@@ -33,6 +33,7 @@ class Openings {
 
   long long Created() const { return created_; }    // particles created in the inlet buffer
   long long Entered() const { return entered_; }    // buffer particles that crossed z_in
+  long long OutflowCrossings() const { return outflow_; }  // net gas crossings of r = D_w/2 into the outflow buffer
   Real GasMass() const { return gas_mass_; }
   // Mass flux through the inlet plane [kg/s] measured between the first and the last step at
   // which buffer particles crossed it (whole layers cross together); NaN before two crossings.
@@ -51,7 +52,7 @@ class Openings {
   std::vector<std::array<Real, 2>> inlet_;
   Real w_ = 0, z_last_ = 0, t_last_ = 0;
   GlobalId next_id_ = 0;
-  long long created_ = 0, entered_ = 0;
+  long long created_ = 0, entered_ = 0, outflow_ = 0;
   Real t_first_entry_ = -1, t_last_entry_ = -1;
   long long n_first_entry_ = 0, n_last_entry_ = 0;
 };

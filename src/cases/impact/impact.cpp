@@ -381,6 +381,19 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   PetscCall(diag.SetFromOptions(comm));
   PetscCall(diag.Attach(sim.integrator, restarted ? &saved_diag : nullptr));
   PetscCall(AttachCheckpoints(sim.integrator));  // after the diagnostics: a checkpoint holds its step's sample
+  // Fluxes over the second half of the run (steady once the start-up transient has passed):
+  // net counts of gas through the inlet plane z_in and through the outflow radius D_w/2
+  // (into the buffer: removal lags it by the buffer's transit time).
+  Real t_half = NAN;
+  long long entered_half = 0, outflow_half = 0;
+  sim.integrator.AddPostStepHook([&](Integrator &I) -> PetscErrorCode {
+    if (std::isnan(t_half) && I.Time() >= 0.5 * t_end) {
+      t_half = I.Time();
+      entered_half = openings.Entered();
+      outflow_half = openings.OutflowCrossings();
+    }
+    return PetscErrorCode(0);
+  });
   const double wall0 = MPI_Wtime();
   const Real t_start = sim.integrator.Time();
   PetscCall(sim.integrator.Solve());
@@ -427,6 +440,11 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
     PetscCall(PetscPrintf(comm, "inlet_mass_flux_prescribed %.6e kg/s\n", (double)prescribed));
     PetscCall(PetscPrintf(comm, "inlet_mass_flux_measured %.6e kg/s\n", (double)measured));
     PetscCall(PetscPrintf(comm, "inlet_mass_flux_rel_error %.4e -\n", (double)(std::fabs(measured - prescribed) / prescribed)));
+    const Real span = sim.integrator.Time() - t_half, m = openings.GasMass();
+    const Real in2 = (openings.Entered() - entered_half) * m / span, out2 = (openings.OutflowCrossings() - outflow_half) * m / span;
+    PetscCall(PetscPrintf(comm, "inlet_mass_flux_second_half %.6e kg/s\n", (double)in2));
+    PetscCall(PetscPrintf(comm, "outflow_mass_flux_second_half %.6e kg/s\n", (double)out2));
+    PetscCall(PetscPrintf(comm, "outflow_over_inflow_second_half %.4f -\n", (double)(out2 / in2)));
   }
   PetscCall(PetscPrintf(comm, "gas_mass_balance %lld particles\n", balance));
   PetscCall(PetscPrintf(comm, "droplet_mass_balance %lld particles\n", balance_drop));
