@@ -43,3 +43,11 @@ add_test(NAME impact_inlet_flux_channel
                  -impact_inlet_ratio 1 -impact_t_star_end 2 -output_interval 0 -diag_monitor 0
                  -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/inlet_flux)
 set_tests_properties(impact_inlet_flux_channel PROPERTIES PROCESSORS 2 TIMEOUT 300)
+
+# Issue 4, packing (Section 2.3): a packed gas state written on 2 ranks reloads bitwise
+# (1 rank) and impacts from it agree on 1 and 2 ranks byte for byte.
+add_test(NAME impact_packed_state
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packed_check.sh ${CMAKE_CURRENT_BINARY_DIR}/packed --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS} --
+                 $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -output_interval 0 -diag_monitor 0)
+set_tests_properties(impact_packed_state PROPERTIES PROCESSORS 2 TIMEOUT 300)

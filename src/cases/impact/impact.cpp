@@ -100,10 +100,38 @@ PetscErrorCode CountPhases(const Particles &P, int nphase, std::vector<long long
 }
 
 
-// Disorder of the gas (Section 2.3): relative spread of the particle volume (3) and of
-// the pressure (7) over the interior gas, from the swarm's last evaluation.
+// Disorder of the gas (Section 2.3) over the interior gas, at the swarm's current state:
+// relative spread of the particle volume (3) and of the pressure (7), and the lattice
+// artefact itself, the cubic order of the nearest-neighbour directions n (pairs closer
+// than 1.25 dx): S = (<n_x^4 + n_y^4 + n_z^4> - 3/5) / (2/5), 1 on the Cartesian lattice,
+// 0 for directions without a preferred axis. Collective.
 PetscErrorCode ReportDisorder(Simulation &sim, PetscInt gas, const char *label) {
   PetscFunctionBeginUser;
+  PetscCall(sim.integrator.EvaluateSwarmState());  // V, p and the cell list at these positions
+  Real order_loc[2] = {0, 0}, order_glob[2];     // sum of n_x^4 + n_y^4 + n_z^4, pairs
+  {
+    const CellList &cells = sim.scheme.GetNeighbourhood().Cells();
+    const auto &order = cells.Order();
+    PetscInt *phase, *zone;
+    PetscCall(sim.particles.GetField(field::kPhase, &phase));
+    PetscCall(sim.particles.GetField(field::kZone, &zone));
+    NeighbourList nl;
+    const Real rmax = 1.25 * sim.cfg.dx;
+    for (PetscInt a : cells.OwnedSlots()) {
+      const PetscInt i = order[a];
+      if (phase[i] != gas || zone[i] != kInterior) continue;
+      cells.Neighbours(a, rmax, nl);
+      for (PetscInt j = 0; j < nl.n; ++j) {
+        if (nl.r2[j] <= 0 || nl.r2[j] >= rmax * rmax) continue;
+        const Real inv2 = 1 / nl.r2[j], x2 = nl.dx[j] * nl.dx[j] * inv2, y2 = nl.dy[j] * nl.dy[j] * inv2, z2 = nl.dz[j] * nl.dz[j] * inv2;
+        order_loc[0] += x2 * x2 + y2 * y2 + z2 * z2;
+        order_loc[1] += 1;
+      }
+    }
+    PetscCall(sim.particles.RestoreField(field::kZone, &zone));
+    PetscCall(sim.particles.RestoreField(field::kPhase, &phase));
+    PetscCallMPI(MPI_Allreduce(order_loc, order_glob, 2, MPIU_REAL, MPI_SUM, sim.particles.Comm()));
+  }
   PetscInt n, *phase, *zone;
   Real *V, *p;
   PetscCall(sim.particles.LocalSize(&n));
@@ -133,6 +161,9 @@ PetscErrorCode ReportDisorder(Simulation &sim, PetscInt gas, const char *label) 
   const Real meanp = g[3] / g[0], sdp = std::sqrt(std::max<Real>(g[4] / g[0] - meanp * meanp, 0));
   PetscCall(PetscPrintf(sim.particles.Comm(), "%s_volume_spread %.4e -\n", label, (double)(sdV / meanV)));
   PetscCall(PetscPrintf(sim.particles.Comm(), "%s_pressure_spread %.4e (std of (p - p_back) / (rho0 c^2))\n", label, (double)sdp));
+  const Real S = order_glob[1] > 0 ? (order_glob[0] / order_glob[1] - 0.6) / 0.4 : NAN;
+  PetscCall(PetscPrintf(sim.particles.Comm(), "%s_cubic_order %.4e (1: Cartesian lattice, 0: no preferred axis; %.0f pairs < 1.25 dx)\n", label,
+                        (double)S, (double)order_glob[1]));
   PetscFunctionReturn(0);
 }
 
@@ -436,7 +467,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   PetscCall(PetscPrintf(comm, "gas_entered_through_inlet %lld -\n", openings.Entered()));
   PetscCall(PetscPrintf(comm, "gas_removed_at_outflow %lld -\n", at(book.removed_per_phase, gas)));
   {  // Section 2.2: the inlet delivers rho_gas w pi (D_in/2)^2 (measured between layer crossings)
-    const Real prescribed = roles.rho_gas * w * M_PI * g.Rin() * g.Rin(), measured = openings.MeasuredInletMassFlux();
+    const Real prescribed = roles.rho_gas * (packing ? w_start : w) * M_PI * g.Rin() * g.Rin(), measured = openings.MeasuredInletMassFlux();
     PetscCall(PetscPrintf(comm, "inlet_mass_flux_prescribed %.6e kg/s\n", (double)prescribed));
     PetscCall(PetscPrintf(comm, "inlet_mass_flux_measured %.6e kg/s\n", (double)measured));
     PetscCall(PetscPrintf(comm, "inlet_mass_flux_rel_error %.4e -\n", (double)(std::fabs(measured - prescribed) / prescribed)));

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# packed_check.sh <workdir> -- <mpiexec> <np-flag> <flags...> -- <impactsph> <args...>
+# The packing procedure (Section 2.3) on 2 ranks writes a packed gas state; reloaded on
+# 1 rank it holds the packed particles bit for bit; the packing takes the cubic order of
+# the neighbour directions from 1 (lattice) below 0.5; impacts started from it on 1 and on 2
+# ranks give the same time series byte for byte, with exact mass balances.
+set -u
+work="$1"; shift
+[ "$1" = "--" ] && shift
+launcher=()
+while [ "$#" -gt 0 ] && [ "$1" != "--" ]; do launcher+=("$1"); shift; done
+shift
+mpiexec="${launcher[0]}"; npflag="${launcher[1]}"; flags=("${launcher[@]:2}")
+app="$1"; shift
+args=("$@")
+here="$(cd "$(dirname "$0")" && pwd)"
+fail() { echo "FAIL: $*"; exit 1; }
+rm -rf "$work"; mkdir -p "$work"
+run() {  # run <np> <log> <extra args...>
+  local np="$1" log="$2"; shift 2
+  "$mpiexec" "$npflag" "$np" "${flags[@]}" "$app" "${args[@]}" "$@" > "$log" 2>&1
+  local rc=$?
+  [ $rc -eq 0 ] || { cat "$log"; fail "exit code $rc of: $*"; }
+}
+run 2 "$work/pack.log" -impact_stage pack -impact_pack_flush_ratio 1 -impact_pack_flush_time 0.5 -impact_pack_relax_time 0.5 \
+    -impact_pack_output "$work/packed.h5" -diag_output_dir "$work/pack"
+grep -E "cubic_order|spread" "$work/pack.log"
+grep -q "^packed_state " "$work/pack.log" || fail "no packed state written"
+# the lattice artefact is measurably removed: cubic order of the neighbour directions from 1 to < 0.5
+lattice=$(awk '$1 == "initial_lattice_cubic_order" { print $2 }' "$work/pack.log")
+packed=$(awk '$1 == "packed_cubic_order" { print $2 }' "$work/pack.log")
+awk -v a="$lattice" -v b="$packed" 'BEGIN { exit !(a > 0.999 && b == b + 0 && b < 0.5) }' \
+  || fail "cubic order lattice $lattice -> packed $packed (want 1 -> < 0.5)"
+echo "PASS: cubic order of the neighbour directions: lattice $lattice -> packed $packed (< 0.5)"
+run 1 "$work/reload.log" -impact_packed_state "$work/packed.h5" -impact_shape none -ts_max_steps 0 -output_every 1 \
+    -output_dir "$work/reload" -diag_output_dir "$work/reload"
+/usr/bin/python3 "$here/compare_packed.py" "$work/packed.h5" "$work/reload/particles.h5" || fail "the packed state did not reload bitwise"
+for np in 1 2; do
+  run "$np" "$work/impact$np.log" -impact_packed_state "$work/packed.h5" -impact_t_star_end 0.1 -diag_output_dir "$work/impact$np"
+  for p in "^gas_mass_balance 0 " "^droplet_mass_balance 0 " "^fluid_particles_in_walls 0 "; do
+    grep -Eq "$p" "$work/impact$np.log" || fail "impact from the packed state on $np ranks: no line matching '$p'"
+  done
+done
+cmp "$work/impact1/impact.csv" "$work/impact2/impact.csv" || fail "impact.csv from the packed state differs between 1 and 2 ranks"
+echo "PASS: impacts from the packed state (written on 2 ranks) equal on 1 and 2 ranks ($(wc -l < "$work/impact1/impact.csv") lines)"
