@@ -37,20 +37,21 @@ void Openings::Attach(Integrator &integrator, Scheme &scheme) {
 
 PetscErrorCode Openings::Save(StateSection *s) const {
   PetscFunctionBeginUser;
-  s->reals = {w_, z_last_, t_last_, t_first_entry_, t_last_entry_};
+  s->reals = {w_, z_last_, t_last_, t_first_entry_, t_last_entry_, wt_};
   s->ints = {(long long)next_id_, created_, entered_, n_first_entry_, n_last_entry_, outflow_};
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode Openings::Load(MPI_Comm comm, const StateSection &s) {
   PetscFunctionBeginUser;
-  PetscCheck(s.reals.size() == 5 && s.ints.size() == 6, comm, PETSC_ERR_FILE_UNEXPECTED,
-             "checkpoint section openings: %d reals and %d integers, expected 5 and 6", (int)s.reals.size(), (int)s.ints.size());
+  PetscCheck(s.reals.size() == 6 && s.ints.size() == 6, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint section openings: %d reals and %d integers, expected 6 and 6", (int)s.reals.size(), (int)s.ints.size());
   w_ = s.reals[0];
   z_last_ = s.reals[1];
   t_last_ = s.reals[2];
   t_first_entry_ = s.reals[3];
   t_last_entry_ = s.reals[4];
+  wt_ = s.reals[5];
   next_id_ = (GlobalId)s.ints[0];
   created_ = s.ints[1];
   entered_ = s.ints[2];
@@ -87,6 +88,7 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
     if (zone[i] == kInletBuffer) {
       if (xi[2] < g_.Zin()) {
         zone[i] = kInterior;  // joins the flow in the tube
+        u[3 * i] += wt_;
         ++entered;
       } else {
         u[3 * i] = u[3 * i + 1] = 0;

@@ -179,60 +179,57 @@ PetscErrorCode DatasetShape(PetscViewer viewer, const char *group, const char *n
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<long long> &values) {
+namespace {
+// Reads a small 1D dataset on rank 0 and broadcasts it (empty when missing).
+template <typename T>
+PetscErrorCode ReadReplicated(PetscViewer viewer, MPI_Comm comm, const char *path, PetscDataType type, MPI_Datatype mpi_type,
+                              std::vector<T> *values) {
   PetscFunctionBeginUser;
-  static_assert(sizeof(long long) == sizeof(PetscInt64), "long long must be 64-bit");
+  std::string p(path);
+  const size_t slash = p.rfind('/');
+  const std::string group = slash == 0 ? "/" : p.substr(0, slash), name = p.substr(slash + 1);
+  long long rows, cols;
+  PetscBool is_int;
+  PetscCall(DatasetShape(viewer, group.c_str(), name.c_str(), &rows, &cols, &is_int));
+  values->clear();
+  if (rows < 0) PetscFunctionReturn(0);
+  const bool want_int = type != PETSC_REAL;
+  PetscCheck((is_int == PETSC_TRUE) == want_int && cols == 1, comm, PETSC_ERR_FILE_UNEXPECTED, "dataset %s is not a 1D %s array", path,
+             want_int ? "integer" : "real");
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  const PetscInt n = rank == 0 ? (PetscInt)values.size() : 0;
-  PetscCall(WriteRows(viewer, comm, path, PETSC_INT64, values.data(), n, 1));
+  values->resize((size_t)rows);
+  PetscCall(ReadRows(viewer, comm, path, type, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
+  PetscCallMPI(MPI_Bcast(values->data(), (int)rows, mpi_type, 0, comm));
   PetscFunctionReturn(0);
+}
+
+// Writes rank 0's copy of a small array known on every rank.
+template <typename T>
+PetscErrorCode WriteReplicated(PetscViewer viewer, MPI_Comm comm, const char *path, PetscDataType type, const std::vector<T> &values) {
+  PetscFunctionBeginUser;
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(WriteRows(viewer, comm, path, type, values.data(), rank == 0 ? (PetscInt)values.size() : 0, 1));
+  PetscFunctionReturn(0);
+}
+}  // namespace
+
+PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<long long> &values) {
+  static_assert(sizeof(long long) == sizeof(PetscInt64), "long long must be 64-bit");
+  return WriteReplicated(viewer, comm, path, PETSC_INT64, values);
 }
 
 PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values) {
-  PetscFunctionBeginUser;
-  std::string p(path);
-  const size_t slash = p.rfind('/');
-  const std::string group = slash == 0 ? "/" : p.substr(0, slash), name = p.substr(slash + 1);
-  long long rows, cols;
-  PetscBool is_int;
-  PetscCall(DatasetShape(viewer, group.c_str(), name.c_str(), &rows, &cols, &is_int));
-  values->clear();
-  if (rows < 0) PetscFunctionReturn(0);
-  PetscCheck(is_int && cols == 1, comm, PETSC_ERR_FILE_UNEXPECTED, "dataset %s is not a 1D integer array", path);
-  PetscMPIInt rank;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  values->resize((size_t)rows);
-  PetscCall(ReadRows(viewer, comm, path, PETSC_INT64, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
-  PetscCallMPI(MPI_Bcast(values->data(), (int)rows, MPI_LONG_LONG, 0, comm));
-  PetscFunctionReturn(0);
+  return ReadReplicated(viewer, comm, path, PETSC_INT64, MPI_LONG_LONG, values);
 }
 
 PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values) {
-  PetscFunctionBeginUser;
-  PetscMPIInt rank;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(WriteRows(viewer, comm, path, PETSC_REAL, values.data(), rank == 0 ? (PetscInt)values.size() : 0, 1));
-  PetscFunctionReturn(0);
+  return WriteReplicated(viewer, comm, path, PETSC_REAL, values);
 }
 
 PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values) {
-  PetscFunctionBeginUser;
-  std::string p(path);
-  const size_t slash = p.rfind('/');
-  const std::string group = slash == 0 ? "/" : p.substr(0, slash), name = p.substr(slash + 1);
-  long long rows, cols;
-  PetscBool is_int;
-  PetscCall(DatasetShape(viewer, group.c_str(), name.c_str(), &rows, &cols, &is_int));
-  values->clear();
-  if (rows < 0) PetscFunctionReturn(0);
-  PetscCheck(!is_int && cols == 1, comm, PETSC_ERR_FILE_UNEXPECTED, "dataset %s is not a 1D real array", path);
-  PetscMPIInt rank;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  values->resize((size_t)rows);
-  PetscCall(ReadRows(viewer, comm, path, PETSC_REAL, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
-  PetscCallMPI(MPI_Bcast(values->data(), (int)rows, MPIU_REAL, 0, comm));
-  PetscFunctionReturn(0);
+  return ReadReplicated(viewer, comm, path, PETSC_REAL, MPIU_REAL, values);
 }
 
 PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particles &particles) {

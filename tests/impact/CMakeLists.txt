@@ -35,14 +35,12 @@ set_tests_properties(impact_restart PROPERTIES PROCESSORS 2 TIMEOUT 300 DEPENDS 
 # flow is steady in the second half (outflow = inflow within 5%), nothing enters a wall and
 # the mass balance is exact.
 add_test(NAME impact_inlet_flux_channel
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_values.sh ${CMAKE_CURRENT_BINARY_DIR}/inlet_flux.log
-                 inlet_mass_flux_rel_error:0:0.02 outflow_over_inflow_second_half:0.95:1.05 fluid_particles_in_walls:0:0
-                 gas_mass_balance:0:0 --
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/inlet_flux.log
+                 =inlet_mass_flux_rel_error:0:0.02 =outflow_over_inflow_second_half:0.95:1.05 =fluid_particles_in_walls:0:0
+                 =gas_mass_balance:0:0 --
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
-                 -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_shape none
-                 -impact_inlet_ratio 1 -impact_t_star_end 2 -output_interval 0 -diag_monitor 0
-                 -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/inlet_flux)
-set_tests_properties(impact_inlet_flux_channel PROPERTIES PROCESSORS 2 TIMEOUT 300)
+                 -options_file examples/verification/inlet-channel.opts -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/inlet_flux)
+set_tests_properties(impact_inlet_flux_channel PROPERTIES PROCESSORS 2 TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # Issue 4, packing (Section 2.3): a packed gas state written on 2 ranks reloads bitwise
 # (1 rank) and impacts from it agree on 1 and 2 ranks byte for byte.

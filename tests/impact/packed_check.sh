@@ -7,21 +7,8 @@
 set -u
 work="$1"; shift
 [ "$1" = "--" ] && shift
-launcher=()
-while [ "$#" -gt 0 ] && [ "$1" != "--" ]; do launcher+=("$1"); shift; done
-shift
-mpiexec="${launcher[0]}"; npflag="${launcher[1]}"; flags=("${launcher[@]:2}")
-app="$1"; shift
-args=("$@")
-here="$(cd "$(dirname "$0")" && pwd)"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/launcher.sh" "$@"
 rm -rf "$work"; mkdir -p "$work"
-run() {  # run <np> <log> <extra args...>
-  local np="$1" log="$2"; shift 2
-  "$mpiexec" "$npflag" "$np" "${flags[@]}" "$app" "${args[@]}" "$@" > "$log" 2>&1
-  local rc=$?
-  [ $rc -eq 0 ] || { cat "$log"; fail "exit code $rc of: $*"; }
-}
 run 2 "$work/pack.log" -impact_stage pack -impact_pack_flush_ratio 1 -impact_pack_flush_time 0.5 -impact_pack_relax_time 0.5 \
     -impact_pack_output "$work/packed.h5" -diag_output_dir "$work/pack"
 grep -E "cubic_order|spread" "$work/pack.log"

@@ -7,20 +7,8 @@
 set -u
 work="$1"; ref1="$2"; ref2="$3"; shift 3
 [ "$1" = "--" ] && shift
-launcher=()
-while [ "$#" -gt 0 ] && [ "$1" != "--" ]; do launcher+=("$1"); shift; done
-shift
-mpiexec="${launcher[0]}"; npflag="${launcher[1]}"; flags=("${launcher[@]:2}")
-app="$1"; shift
-args=("$@")
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/launcher.sh" "$@"
 rm -rf "$work"; mkdir -p "$work"
-run() {  # run <np> <log> <extra args...>
-  local np="$1" log="$2"; shift 2
-  "$mpiexec" "$npflag" "$np" "${flags[@]}" "$app" "${args[@]}" "$@" > "$log" 2>&1
-  local rc=$?
-  [ $rc -eq 0 ] || { cat "$log"; fail "exit code $rc of: $*"; }
-}
 run 2 "$work/interrupted.log" -ts_max_steps 50 -checkpoint_every 20 -checkpoint_file "$work/ck.h5" \
     -diag_output_dir "$work/interrupted" -output_dir "$work/interrupted"
 grep -q "checkpoint: step 40," "$work/interrupted.log" || fail "no checkpoint at step 40"
@@ -39,7 +27,6 @@ for np in 2 1; do
     || fail "summary.json after the restart on $np ranks differs"
   echo "PASS: summary.json values equal (petsc_options aside)"
 done
-here="$(cd "$(dirname "$0")" && pwd)"
 for np in 2 1; do
   ref="$ref1"; [ "$np" = 2 ] && ref="$ref2"
   /usr/bin/python3 "$here/compare_snapshots.py" "$ref/particles.h5" "$work/restart$np/particles.h5" \

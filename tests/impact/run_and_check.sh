@@ -1,16 +1,32 @@
 #!/usr/bin/env bash
-# run_and_check.sh <log> <required-line-regex>... -- <command...>
-# Runs the command, fails on a non-zero exit, then requires every regex in its output.
+# run_and_check.sh <log> <check>... -- <command...>
+# Runs the command, fails on a non-zero exit, then requires every check in its output:
+#   <regex>              a line matching the regex
+#   =<name>:<min>:<max>  a line "<name> <value> ..." with min <= value <= max
 set -u
 log="$1"; shift
-patterns=()
-while [ "$#" -gt 0 ] && [ "$1" != "--" ]; do patterns+=("$1"); shift; done
+checks=()
+while [ "$#" -gt 0 ] && [ "$1" != "--" ]; do checks+=("$1"); shift; done
 shift
 "$@" > "$log" 2>&1
 rc=$?
 cat "$log"
 if [ $rc -ne 0 ]; then echo "FAIL: exit code $rc"; exit 1; fi
-for p in "${patterns[@]}"; do
-  if ! grep -Eq "$p" "$log"; then echo "FAIL: no line matching '$p'"; exit 1; fi
-  echo "PASS: $(grep -E "$p" "$log" | head -1)"
+status=0
+for c in "${checks[@]}"; do
+  if [ "${c:0:1}" = "=" ]; then
+    IFS=: read -r name lo hi <<< "${c:1}"
+    value=$(awk -v n="$name" '$1 == n { print $2; exit }' "$log")
+    if [ -z "$value" ]; then echo "FAIL: no line '$name <value>'"; status=1; continue; fi
+    if awk -v v="$value" -v lo="$lo" -v hi="$hi" 'BEGIN { exit !(v == v + 0 && v >= lo && v <= hi) }'; then
+      echo "PASS: $name = $value in [$lo, $hi]"
+    else
+      echo "FAIL: $name = $value not in [$lo, $hi]"; status=1
+    fi
+  elif grep -Eq "$c" "$log"; then
+    echo "PASS: $(grep -E "$c" "$log" | head -1)"
+  else
+    echo "FAIL: no line matching '$c'"; status=1
+  fi
 done
+exit $status

@@ -24,6 +24,9 @@ class Openings {
   // Inlet speed w [m/s] (downward along -z) from time t [s] on.
   void SetInletSpeed(Real w, Real t);
   Real InletSpeed() const { return w_; }
+  // Speed [m/s] along +x given to gas entering the tube through the inlet plane (the
+  // tangential part of an oblique inflow; the plug itself moves along the tube axis).
+  void SetInletTangentialSpeed(Real wt) { wt_ = wt; }
   // Registers the removal region, the pre-migration hook and the checkpoint section
   // "openings" (inlet speed, top layer, ids and counts) with the integrator, and the
   // outflow normal (radial) with the scheme.
@@ -50,7 +53,7 @@ class Openings {
   PetscInt gas_ = 0;
   Real gas_mass_ = 0, gas_rho_ = 1;
   std::vector<std::array<Real, 2>> inlet_;
-  Real w_ = 0, z_last_ = 0, t_last_ = 0;
+  Real w_ = 0, wt_ = 0, z_last_ = 0, t_last_ = 0;
   GlobalId next_id_ = 0;
   long long created_ = 0, entered_ = 0, outflow_ = 0;
   Real t_first_entry_ = -1, t_last_entry_ = -1;

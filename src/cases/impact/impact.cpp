@@ -267,7 +267,11 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   roles.rho_gas = sim.materials.Get((int)gas).rho0;
   roles.rho_plate = sim.materials.Get((int)plate).rho0;
   roles.rho_top = sim.materials.Get((int)top).rho0;
-  const Real w = P.inlet_ratio * P.U0;  // along the tube axis, towards the plate
+  // Section 2.2: the inlet air moves at inlet_ratio U0 along the droplet's direction
+  // (sin th_i, 0, -cos th_i): the plug slides down the tube at the normal part w, and the
+  // tangential part w_t is given to the air as it enters through the inlet plane.
+  const Real th_i = P.theta_deg * M_PI / 180;
+  const Real w = P.inlet_ratio * P.U0 * std::cos(th_i), w_t = packing ? 0 : P.inlet_ratio * P.U0 * std::sin(th_i);
   const Real w_start = packing ? P.pack_flush_ratio * P.U0 : w;
   // eq. (3) volume of a lattice particle: masses rho0 V start every phase at rho0 exactly
   const Real vp = (LatticeKind)P.lattice == LatticeKind::Cartesian ? LatticeParticleVolume(3, sim.cfg.h_over_dx, dx) : dx * dx * dx;
@@ -287,7 +291,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   // Section 2.3, last step: particles inside the droplet take its phase and velocity;
   // the mass keeps the particle's volume (m = rho_l V).
   const Phase &pd = sim.materials.Get((int)drop);
-  const Real th = P.theta_deg * M_PI / 180;
+  const Real th = th_i;
   if (has_droplet && !restarted) {  // a centre shift of quarter dx that keeps the droplet volume nearest nominal
     PetscInt n, *phase, *zone;
     Real *x;
@@ -340,6 +344,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   Openings openings;
   openings.Setup(g, gas, roles.rho_gas * vp, roles.rho_gas, pl.inlet, pl.top_inlet_z, pl.next_id);
   openings.SetInletSpeed(w_start, 0);
+  openings.SetInletTangentialSpeed(w_t);
   openings.Attach(sim.integrator, sim.scheme);
   StateSection saved_openings, saved_counts, saved_diag;
   if (restarted) {
@@ -487,7 +492,8 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
     PetscCall(PetscPrintf(comm, "packed_state %s -\n", P.pack_out));
   }
   PetscCall(PetscPrintf(comm, "wall_time %.2f s\n", wall));
-  PetscCall(PetscPrintf(comm, "wall_time_per_t_star %.2f s\n", wall / (P.U0 * (sim.integrator.Time() - t_start) / P.D0)));
+  const Real run_t_star = P.U0 * (sim.integrator.Time() - t_start) / P.D0;
+  PetscCall(PetscPrintf(comm, "wall_time_per_t_star %.2f s\n", run_t_star > 0 ? wall / run_t_star : (double)NAN));
   PetscFunctionReturn(0);
 }
 
