@@ -161,6 +161,7 @@ PetscErrorCode ReportDisorder(Simulation &sim, PetscInt gas, const char *label) 
   const Real meanp = g[3] / g[0], sdp = std::sqrt(std::max<Real>(g[4] / g[0] - meanp * meanp, 0));
   PetscCall(PetscPrintf(sim.particles.Comm(), "%s_volume_spread %.4e -\n", label, (double)(sdV / meanV)));
   PetscCall(PetscPrintf(sim.particles.Comm(), "%s_pressure_spread %.4e (std of (p - p_back) / (rho0 c^2))\n", label, (double)sdp));
+  PetscCall(PetscPrintf(sim.particles.Comm(), "%s_pressure_mean %.4e (mean of (p - p_back) / (rho0 c^2))\n", label, (double)meanp));
   const Real S = order_glob[1] > 0 ? (order_glob[0] / order_glob[1] - 0.6) / 0.4 : NAN;
   PetscCall(PetscPrintf(sim.particles.Comm(), "%s_cubic_order %.4e (1: Cartesian lattice, 0: no preferred axis; %.0f pairs < 1.25 dx)\n", label,
                         (double)S, (double)order_glob[1]));
