@@ -444,7 +444,7 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   auto at = [](const std::vector<long long> &v, PetscInt k) { return (size_t)k < v.size() ? v[k] : 0LL; };
   const long long balance = count1[gas] - count0[gas] - at(book.added_per_phase, gas) + at(book.removed_per_phase, gas);
   const long long balance_drop = count1[drop] - count0[drop] + at(book.removed_per_phase, drop);
-  long long inside = 0, ginside = 0;
+  long long inside = 0, ginside = 0, past_layer = 0, gpast_layer = 0;
   Real depth = 0, gdepth = 0;
   {
     PetscInt n, *phase;
@@ -458,13 +458,18 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
       const Role role = g.Classify(xi);
       if (role == Role::Plate || role == Role::TopWall) {
         ++inside;
-        depth = std::max(depth, std::max(-xi[2], xi[2] - g.H_out));
+        // distance past the nearest nominal wall surface [m]: the plate z = 0; the top wall
+        // z = H_out or the tube wall r = D_in/2, whichever is nearer
+        const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - g.H_out, std::hypot(xi[0], xi[1]) - g.Rin());
+        depth = std::max(depth, d);
+        past_layer += d > 0.5 * dx;  // beyond the first wall-particle layer (at dx/2)
       }
     }
     PetscCall(sim.particles.RestoreField(field::kPhase, &phase));
     PetscCall(sim.particles.RestoreField(field::kPosition, &x));
   }
   PetscCallMPI(MPI_Allreduce(&inside, &ginside, 1, MPI_LONG_LONG, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(&past_layer, &gpast_layer, 1, MPI_LONG_LONG, MPI_SUM, comm));
   PetscCallMPI(MPI_Allreduce(&depth, &gdepth, 1, MPIU_REAL, MPI_MAX, comm));
   PetscCall(PetscPrintf(comm, "# run\n"));
   PetscCall(PetscPrintf(comm, "steps %d -\n", (int)sim.integrator.StepNumber()));
@@ -486,7 +491,8 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   PetscCall(PetscPrintf(comm, "gas_mass_balance %lld particles\n", balance));
   PetscCall(PetscPrintf(comm, "droplet_mass_balance %lld particles\n", balance_drop));
   PetscCall(PetscPrintf(comm, "fluid_particles_in_walls %lld -\n", ginside));
-  PetscCall(PetscPrintf(comm, "deepest_wall_penetration %.3e m\n", (double)gdepth));
+  PetscCall(PetscPrintf(comm, "deepest_wall_penetration %.3e m (past the nominal wall surface)\n", (double)gdepth));
+  PetscCall(PetscPrintf(comm, "fluid_particles_past_first_wall_layer %lld - (deeper than dx/2)\n", gpast_layer));
   if (packing) {
     PetscCall(ReportDisorder(sim, gas, "packed"));
     PetscCall(WriteCheckpoint(P.pack_out, sim.integrator));
