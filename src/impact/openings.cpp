@@ -97,7 +97,7 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
     } else if (xi[2] < g_.H_out) {
       const PetscInt was = zone[i];
       zone[i] = r2 >= Rw2 ? kOutflowBuffer : kInterior;
-      outflow += (zone[i] == kOutflowBuffer) - (was == kOutflowBuffer);  // net crossings of r = D_w/2
+      if (phase[i] == gas_) outflow += (zone[i] == kOutflowBuffer) - (was == kOutflowBuffer);  // net gas crossings of r = D_w/2
       // an outflow buffer particle moves with the flow next to it (when it has interior
       // neighbours), so the buffer drains and does not dam the outflow
       if (was == kOutflowBuffer && zone[i] == kOutflowBuffer && (size_t)(3 * i + 2) < bu.size() && std::isfinite(bu[3 * i])) {

@@ -12,12 +12,12 @@ foreach(np 1 2)
                    ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${IMPACTSPH_MPI_FLAGS}
                    $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/np${np}
                    -output_dir ${CMAKE_CURRENT_BINARY_DIR}/np${np})
-  set_tests_properties(impact_sand_coarse_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300)
+  set_tests_properties(impact_sand_coarse_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 FIXTURES_SETUP impact_coarse)
 endforeach()
 add_test(NAME impact_sand_coarse_1_vs_2_ranks
          COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/np1/impact.csv
                  ${CMAKE_CURRENT_BINARY_DIR}/np2/impact.csv)
-set_tests_properties(impact_sand_coarse_1_vs_2_ranks PROPERTIES DEPENDS "impact_sand_coarse_np1;impact_sand_coarse_np2")
+set_tests_properties(impact_sand_coarse_1_vs_2_ranks PROPERTIES FIXTURES_REQUIRED impact_coarse)
 
 # Issue 5: interrupted (stopped at step 50, last checkpoint at step 40) and restarted on 2
 # and on 1 rank equals the uninterrupted runs above: impact.csv and summary.json byte for
@@ -27,7 +27,7 @@ add_test(NAME impact_restart
                  ${CMAKE_CURRENT_BINARY_DIR}/np1 ${CMAKE_CURRENT_BINARY_DIR}/np2 --
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS} --
                  $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS})
-set_tests_properties(impact_restart PROPERTIES PROCESSORS 2 TIMEOUT 300 DEPENDS "impact_sand_coarse_np1;impact_sand_coarse_np2")
+set_tests_properties(impact_restart PROPERTIES PROCESSORS 2 TIMEOUT 300 FIXTURES_REQUIRED impact_coarse)
 
 # Issue 4, inlet and outflow in a channel: the domain of Figure 2 with gas only, the inlet
 # plug at U0 (250 m/s, Mach 0.05), to t* = 2. The inlet delivers its prescribed mass flux

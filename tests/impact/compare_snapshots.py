@@ -11,6 +11,9 @@ import numpy as np
 def main(a_path, b_path):
     with h5py.File(a_path, "r") as a, h5py.File(b_path, "r") as b:
         steps = sorted(k for k in a if k.startswith("step_"))
+        if len(steps) < 2:
+            print(f"FAIL: {a_path} holds {len(steps)} snapshots (need at least 2 to compare a run)")
+            return 1
         if steps != sorted(k for k in b if k.startswith("step_")):
             print(f"FAIL: steps differ: {steps} vs {sorted(k for k in b if k.startswith('step_'))}")
             return 1

@@ -16,7 +16,8 @@ grep -q "^packed_state " "$work/pack.log" || fail "no packed state written"
 # the lattice artefact is measurably removed: cubic order of the neighbour directions from 1 to < 0.5
 lattice=$(awk '$1 == "initial_lattice_cubic_order" { print $2 }' "$work/pack.log")
 packed=$(awk '$1 == "packed_cubic_order" { print $2 }' "$work/pack.log")
-awk -v a="$lattice" -v b="$packed" 'BEGIN { exit !(a > 0.999 && b == b + 0 && b < 0.5) }' \
+num='^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$'
+awk -v a="$lattice" -v b="$packed" -v num="$num" 'BEGIN { exit !(a ~ num && b ~ num && a + 0 > 0.999 && b + 0 < 0.5) }' \
   || fail "cubic order lattice $lattice -> packed $packed (want 1 -> < 0.5)"
 echo "PASS: cubic order of the neighbour directions: lattice $lattice -> packed $packed (< 0.5)"
 run 1 "$work/reload.log" -impact_packed_state "$work/packed.h5" -impact_shape none -ts_max_steps 0 -output_every 1 \

@@ -26,6 +26,11 @@ for np in 2 1; do
   diff <(grep -v '"petsc_options"' "$ref/summary.json") <(grep -v '"petsc_options"' "$work/restart$np/summary.json") \
     || fail "summary.json after the restart on $np ranks differs"
   echo "PASS: summary.json values equal (petsc_options aside)"
+  runblock() { sed -n '/^# run$/,$p' "$1" | grep -v '^wall_time'; }
+  reflog="$(dirname "$ref")/impact_np$np.log"
+  [ -s "$reflog" ] || fail "no log of the uninterrupted $np-rank run ($reflog)"
+  diff <(runblock "$reflog") <(runblock "$work/restart$np.log") || fail "the run summary after the restart on $np ranks differs"
+  echo "PASS: run summary (steps, inlet/outflow counts and fluxes, balances, walls) equal ($(runblock "$reflog" | wc -l) lines)"
 done
 for np in 2 1; do
   ref="$ref1"; [ "$np" = 2 ] && ref="$ref2"

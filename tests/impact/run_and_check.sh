@@ -18,7 +18,9 @@ for c in "${checks[@]}"; do
     IFS=: read -r name lo hi <<< "${c:1}"
     value=$(awk -v n="$name" '$1 == n { print $2; exit }' "$log")
     if [ -z "$value" ]; then echo "FAIL: no line '$name <value>'"; status=1; continue; fi
-    if awk -v v="$value" -v lo="$lo" -v hi="$hi" 'BEGIN { exit !(v == v + 0 && v >= lo && v <= hi) }'; then
+    # a number (not nan/inf, which mawk would compare as strings), then in range
+    if awk -v v="$value" -v lo="$lo" -v hi="$hi" \
+        'BEGIN { exit !(v ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ && v + 0 >= lo + 0 && v + 0 <= hi + 0) }'; then
       echo "PASS: $name = $value in [$lo, $hi]"
     else
       echo "FAIL: $name = $value not in [$lo, $hi]"; status=1

@@ -82,20 +82,20 @@ void CheckXdmf(const std::string &xmf, const std::string &h5_name, hid_t file, c
             polyvertex == times.size() && geom == times.size());
 }
 
-// The Polyvertex vertex list of a snapshot: int32 [N] holding 0..N-1.
+// The Polyvertex vertex list of a snapshot: PetscInt [N] holding 0..N-1.
 bool ConnectivityIsRowIndex(hid_t file, const std::string &path, size_t N) {
   if (H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) return false;
   hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT), sp = H5Dget_space(d), ty = H5Dget_type(d);
   hsize_t dims[2] = {0, 0};
   const int nd = H5Sget_simple_extent_dims(sp, dims, nullptr);
-  const bool shape = nd == 1 && dims[0] == N && H5Tget_class(ty) == H5T_INTEGER && H5Tget_size(ty) == 4;
-  std::vector<int> v(shape ? N : 0);
-  const bool read = shape && (N == 0 || H5Dread(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
+  const bool shape = nd == 1 && dims[0] == N && H5Tget_class(ty) == H5T_INTEGER && H5Tget_size(ty) == sizeof(PetscInt);
+  std::vector<long long> v(shape ? N : 0);  // read as int64 whatever the stored width
+  const bool read = shape && (N == 0 || H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
   H5Tclose(ty);
   H5Sclose(sp);
   H5Dclose(d);
   for (size_t i = 0; read && i < N; ++i)
-    if (v[i] != (int)i) return false;
+    if (v[i] != (long long)i) return false;
   return read;
 }
 
@@ -132,7 +132,7 @@ void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscI
     if (names != std::set<std::string>(expected_fields.begin(), expected_fields.end())) ++bad_shape;
     if (!ConnectivityIsRowIndex(file, std::string(group) + "/connectivity", swarm.id.size())) {
       ++bad_shape;
-      std::printf("  %s %s/connectivity: not the int32 rows 0..N-1\n", label, group);
+      std::printf("  %s %s/connectivity: not the PetscInt rows 0..N-1\n", label, group);
     }
     for (const auto &x : sets) {
       const FieldSpec *spec = nullptr;

@@ -48,7 +48,7 @@ class Scheme {
   Real ClearyK() const { return cleary_K_; }
   // Outward unit normal n(x) of the outflow (in-plane radial for the impact domain). With it
   // the outflow buffer is impedance-matched: p = p_back + Z rho0 c u_n, u_n = (Shepard
-  // velocity of the interior neighbours) . n, Z = -outflow_impedance (1: a plane acoustic
+  // velocity of the interior neighbours) . n and Z the option -outflow_impedance (1: a plane acoustic
   // wave leaves without reflection; 0: the reflecting pressure outlet p = p_back).
   // Set on every rank (collective use in Evaluate).
   void SetOutflowNormal(std::function<void(const Real *x, Real *n)> normal) { outflow_normal_ = std::move(normal); }

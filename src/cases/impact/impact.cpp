@@ -417,12 +417,21 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   ImpactDiagnostics diag(ref);
   PetscCall(diag.SetFromOptions(comm));
   PetscCall(diag.Attach(sim.integrator, restarted ? &saved_diag : nullptr));
-  PetscCall(AttachCheckpoints(sim.integrator));  // after the diagnostics: a checkpoint holds its step's sample
   // Fluxes over the second half of the run (steady once the start-up transient has passed):
   // net counts of gas through the inlet plane z_in and through the outflow radius D_w/2
-  // (into the buffer: removal lags it by the buffer's transit time).
+  // (into the buffer: removal lags it by the buffer's transit time). Kept in the checkpoint.
   Real t_half = NAN;
   long long entered_half = 0, outflow_half = 0;
+  if (restarted) {
+    StateSection half;
+    PetscBool found;
+    PetscCall(ReadCheckpointState(comm, sim.restart.file.c_str(), "impact_half", &half, &found));
+    PetscCheck(found && half.reals.size() == 1 && half.ints.size() == 2, comm, PETSC_ERR_FILE_UNEXPECTED,
+               "-restart %s: no valid /state/impact_half", sim.restart.file.c_str());
+    t_half = half.reals[0];
+    entered_half = half.ints[0];
+    outflow_half = half.ints[1];
+  }
   sim.integrator.AddPostStepHook([&](Integrator &I) -> PetscErrorCode {
     if (std::isnan(t_half) && I.Time() >= 0.5 * t_end) {
       t_half = I.Time();
@@ -431,6 +440,12 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
     }
     return PetscErrorCode(0);
   });
+  sim.integrator.AddCheckpointState("impact_half", [&](StateSection *st) {
+    st->reals = {t_half};
+    st->ints = {entered_half, outflow_half};
+    return PetscErrorCode(0);
+  });
+  PetscCall(AttachCheckpoints(sim.integrator));  // after the post-step hooks above: a checkpoint holds its step's state
   const double wall0 = MPI_Wtime();
   const Real t_start = sim.integrator.Time();
   PetscCall(sim.integrator.Solve());
