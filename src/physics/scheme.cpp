@@ -38,6 +38,9 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
                              "Outflow buffer pressure p_back + Z rho0 c u_n: Z in units of rho0 c [-] (1: non-reflecting for "
                              "normal plane waves; 0: p = p_back, which reflects them)",
                              "Scheme", outflow_impedance_, &outflow_impedance_, nullptr));
+  PetscCall(PetscOptionsBool("-outflow_characteristic",
+                              "Outflow buffer at p_back moving with the outgoing invariant: u_n = u_n,interior + (p_interior - p_back) / (rho0 c) "
+                              "(instead of the impedance pressure)", "Scheme", outflow_characteristic_, &outflow_characteristic_, nullptr));
   PetscOptionsEnd();
   PetscCheck(std::isfinite(outflow_impedance_) && outflow_impedance_ >= 0 && outflow_impedance_ <= 10, domain.Comm(),
              PETSC_ERR_ARG_OUTOFRANGE, "-outflow_impedance must be in [0, 10] (units of rho0 c), got %g", (double)outflow_impedance_);
@@ -143,7 +146,12 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
       outflow_normal_(x + dim * i, nrm);
       for (int d = 0; d < dim; ++d) un += buffer_u_[dim * i + d] * nrm[d];
       const Phase &ph = mat.Get((int)phase_local_[i]);
-      p_[i] = mat.BackgroundPressure() + outflow_impedance_ * ph.rho0 * ph.c * un;
+      if (outflow_characteristic_) {  // p_back, and the velocity of the outgoing invariant p + rho0 c u_n
+        const Real du = (buffer_p_[i] - mat.BackgroundPressure()) / (ph.rho0 * ph.c);
+        for (int d = 0; d < dim; ++d) buffer_u_[dim * i + d] += du * nrm[d];
+      } else {
+        p_[i] = mat.BackgroundPressure() + outflow_impedance_ * ph.rho0 * ph.c * un;
+      }
     }
     PetscCall(Ghost({p_.data()}, {1}, {&s_.p}));
   }
@@ -185,22 +193,26 @@ PetscErrorCode Scheme::BufferVelocities() {
   const Materials &mat = *materials_;
   const CellList &cells = nb_.Cells();
   buffer_u_.assign((size_t)nb_.NumOwned() * dim, NAN);
+  buffer_p_.assign((size_t)nb_.NumOwned(), NAN);
   NeighbourList nl;
   const auto &order = cells.Order();
   for (PetscInt a : cells.OwnedSlots()) {
     const PetscInt i = order[a];
     if (zone_owned_[i] != kOutflowBuffer) continue;
     cells.Neighbours(a, kernel_.Support(), nl);
-    Real sw = 0, su[3] = {0, 0, 0};
+    Real sw = 0, sp = 0, su[3] = {0, 0, 0};
     for (PetscInt j = 0; j < nl.n; ++j) {
       const PetscInt b = nl.b[j];
       if (zone_sorted_[b] != kInterior || mat.Get((int)s_.phase[b]).IsWall()) continue;
       const Real wj = kernel_.W(std::sqrt(nl.r2[j]));
       sw += wj;
+      sp += wj * s_.p[b];
       for (int d = 0; d < dim; ++d) su[d] += wj * s_.u[dim * b + d];
     }
-    if (sw > 0)
+    if (sw > 0) {
       for (int d = 0; d < dim; ++d) buffer_u_[dim * i + d] = su[d] / sw;
+      buffer_p_[i] = sp / sw;
+    }
   }
   PetscFunctionReturn(0);
 }

@@ -49,3 +49,15 @@ add_test(NAME impact_packed_state
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS} --
                  $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -output_interval 0 -diag_monitor 0)
 set_tests_properties(impact_packed_state PROPERTIES PROCESSORS 2 TIMEOUT 300)
+
+# Issue 4, outflow in the impact: the coarse sand impact (D0/dx 6) to t* = 2 keeps the mean
+# interior gas density within 0.5% of rho0 (characteristic outflow of sand-reference.opts:
+# 1.7e-4 measured; the impedance outflow drifts to -2.8e-2, the p = p_back outlet further).
+add_test(NAME impact_gas_density_drift
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/gas_density.log
+                 =gas_density_mean_deviation:-0.005:0.005 =fluid_particles_in_walls:0:0 =gas_mass_balance:0:0
+                 =droplet_mass_balance:0:0 --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
+                 -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_t_star_end 2
+                 -output_interval 0 -diag_monitor 0 -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/gas_density)
+set_tests_properties(impact_gas_density_drift PROPERTIES PROCESSORS 2 TIMEOUT 300)

@@ -69,6 +69,8 @@ class Scheme {
   std::vector<Real> buffer_u_;
   std::function<void(const Real *, Real *)> outflow_normal_;
   Real outflow_impedance_ = 1;
+  PetscBool outflow_characteristic_ = PETSC_FALSE;
+  std::vector<Real> buffer_p_;  // Shepard mean pressure of the interior neighbours of outflow buffers
   PetscErrorCode BufferVelocities();
   std::vector<Real> mass_local_;
   std::vector<Real> V_, rho_, p_, nu_, ueff_, force_, amag_, pack_, packed_sorted_;

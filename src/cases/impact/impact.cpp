@@ -503,6 +503,29 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
     PetscCall(PetscPrintf(comm, "outflow_mass_flux_second_half %.6e kg/s\n", (double)out2));
     PetscCall(PetscPrintf(comm, "outflow_over_inflow_second_half %.4f -\n", (double)(out2 / in2)));
   }
+  {  // the gas state at the end: an outflow that drains or dams shows as a mean density drift
+    PetscCall(sim.integrator.EvaluateSwarmState());
+    PetscInt n, *phase, *zone;
+    Real *rho, loc[2] = {0, 0}, glob[2], dmax = 0, gdmax;
+    PetscCall(sim.particles.LocalSize(&n));
+    PetscCall(sim.particles.GetField(field::kDensity, &rho));
+    PetscCall(sim.particles.GetField(field::kPhase, &phase));
+    PetscCall(sim.particles.GetField(field::kZone, &zone));
+    const Real rho_g = sim.materials.Get((int)gas).rho0;
+    for (PetscInt i = 0; i < n; ++i) {
+      if (phase[i] != gas || zone[i] != kInterior) continue;
+      loc[0] += rho[i] / rho_g - 1;
+      loc[1] += 1;
+      dmax = std::max(dmax, std::fabs(rho[i] / rho_g - 1));
+    }
+    PetscCall(sim.particles.RestoreField(field::kZone, &zone));
+    PetscCall(sim.particles.RestoreField(field::kPhase, &phase));
+    PetscCall(sim.particles.RestoreField(field::kDensity, &rho));
+    PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_REAL, MPI_SUM, comm));
+    PetscCallMPI(MPI_Allreduce(&dmax, &gdmax, 1, MPIU_REAL, MPI_MAX, comm));
+    PetscCall(PetscPrintf(comm, "gas_density_mean_deviation %.4e - (interior gas, mean of rho/rho0 - 1)\n", (double)(glob[0] / glob[1])));
+    PetscCall(PetscPrintf(comm, "gas_density_max_deviation %.4e - (max |rho/rho0 - 1|)\n", (double)gdmax));
+  }
   PetscCall(PetscPrintf(comm, "gas_mass_balance %lld particles\n", balance));
   PetscCall(PetscPrintf(comm, "droplet_mass_balance %lld particles\n", balance_drop));
   PetscCall(PetscPrintf(comm, "fluid_particles_in_walls %lld -\n", ginside));
