@@ -100,14 +100,14 @@ PetscErrorCode CountPhases(const Particles &P, int nphase, std::vector<long long
 }
 
 
-// Disorder of the gas (Section 2.3) over the interior gas, at the swarm's current state:
+// Disorder of the gas (Section 2.3) over the interior gas, at the swarm's last evaluation
+// (Integrator::Setup, or MeasureEndState after the run):
 // relative spread of the particle volume (3) and of the pressure (7), and the lattice
 // artefact itself, the cubic order of the nearest-neighbour directions n (pairs closer
 // than 1.25 dx): S = (<n_x^4 + n_y^4 + n_z^4> - 3/5) / (2/5), 1 on the Cartesian lattice,
 // 0 for directions without a preferred axis. Collective.
 PetscErrorCode ReportDisorder(Simulation &sim, PetscInt gas, const char *label) {
   PetscFunctionBeginUser;
-  PetscCall(sim.integrator.EvaluateSwarmState());  // V, p and the cell list at these positions
   Real order_loc[2] = {0, 0}, order_glob[2];     // sum of n_x^4 + n_y^4 + n_z^4, pairs
   {
     const CellList &cells = sim.scheme.GetNeighbourhood().Cells();
@@ -165,6 +165,64 @@ PetscErrorCode ReportDisorder(Simulation &sim, PetscInt gas, const char *label) 
   const Real S = order_glob[1] > 0 ? (order_glob[0] / order_glob[1] - 0.6) / 0.4 : NAN;
   PetscCall(PetscPrintf(sim.particles.Comm(), "%s_cubic_order %.4e (1: Cartesian lattice, 0: no preferred axis; %.0f pairs < 1.25 dx)\n", label,
                         (double)S, (double)order_glob[1]));
+  PetscFunctionReturn(0);
+}
+
+// The state at the end of a run, in one pass after one evaluation at the final positions:
+// fluid particles past a wall's nominal surface (the plate z = 0; the top wall z = H_out or the
+// tube wall r = D_in/2, whichever is nearer), the deepest, those past the first wall-particle
+// layer (dx/2), and the interior gas density (an outflow that drains or dams shows as a drift).
+struct EndState {
+  long long in_walls = 0, past_layer = 0;
+  Real depth = 0;                          // [m]
+  Real rho_mean_dev = 0, rho_max_dev = 0;  // mean of rho/rho0 - 1, max |rho/rho0 - 1| [-]
+};
+
+PetscErrorCode MeasureEndState(Simulation &sim, const ImpactGeometry &g, PetscInt gas, EndState *e) {
+  PetscFunctionBeginUser;
+  PetscCall(sim.integrator.EvaluateSwarmState());  // V, rho, p and the cell list at the final positions
+  PetscInt n, *phase, *zone;
+  Real *x, *rho;
+  PetscCall(sim.particles.LocalSize(&n));
+  PetscCall(sim.particles.GetField(field::kPosition, &x));
+  PetscCall(sim.particles.GetField(field::kDensity, &rho));
+  PetscCall(sim.particles.GetField(field::kPhase, &phase));
+  PetscCall(sim.particles.GetField(field::kZone, &zone));
+  const Real rho_g = sim.materials.Get((int)gas).rho0;
+  long long cnt[2] = {0, 0};           // in walls, past the first layer
+  Real sum[2] = {0, 0}, mx[2] = {0, 0};  // sum of rho/rho0 - 1, gas count; depth, max deviation
+  for (PetscInt i = 0; i < n; ++i) {
+    if (sim.materials.Get((int)phase[i]).IsWall()) continue;
+    const Real *xi = x + 3 * i;
+    const Role role = g.Classify(xi);
+    if (role == Role::Plate || role == Role::TopWall) {
+      const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - g.H_out, std::hypot(xi[0], xi[1]) - g.Rin());
+      ++cnt[0];
+      cnt[1] += d > 0.5 * g.dx;
+      mx[0] = std::max(mx[0], d);
+    }
+    if (phase[i] == gas && zone[i] == kInterior) {
+      const Real dev = rho[i] / rho_g - 1;
+      sum[0] += dev;
+      sum[1] += 1;
+      mx[1] = std::max(mx[1], std::fabs(dev));
+    }
+  }
+  PetscCall(sim.particles.RestoreField(field::kZone, &zone));
+  PetscCall(sim.particles.RestoreField(field::kPhase, &phase));
+  PetscCall(sim.particles.RestoreField(field::kDensity, &rho));
+  PetscCall(sim.particles.RestoreField(field::kPosition, &x));
+  MPI_Comm comm = sim.particles.Comm();
+  long long gcnt[2];
+  Real gsum[2], gmx[2];
+  PetscCallMPI(MPI_Allreduce(cnt, gcnt, 2, MPI_LONG_LONG, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(sum, gsum, 2, MPIU_REAL, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(mx, gmx, 2, MPIU_REAL, MPI_MAX, comm));
+  e->in_walls = gcnt[0];
+  e->past_layer = gcnt[1];
+  e->depth = gmx[0];
+  e->rho_mean_dev = gsum[1] > 0 ? gsum[0] / gsum[1] : NAN;
+  e->rho_max_dev = gmx[1];
   PetscFunctionReturn(0);
 }
 
@@ -459,33 +517,8 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
   auto at = [](const std::vector<long long> &v, PetscInt k) { return (size_t)k < v.size() ? v[k] : 0LL; };
   const long long balance = count1[gas] - count0[gas] - at(book.added_per_phase, gas) + at(book.removed_per_phase, gas);
   const long long balance_drop = count1[drop] - count0[drop] + at(book.removed_per_phase, drop);
-  long long inside = 0, ginside = 0, past_layer = 0, gpast_layer = 0;
-  Real depth = 0, gdepth = 0;
-  {
-    PetscInt n, *phase;
-    Real *x;
-    PetscCall(sim.particles.LocalSize(&n));
-    PetscCall(sim.particles.GetField(field::kPosition, &x));
-    PetscCall(sim.particles.GetField(field::kPhase, &phase));
-    for (PetscInt i = 0; i < n; ++i) {
-      if (sim.materials.Get((int)phase[i]).IsWall()) continue;
-      const Real *xi = x + 3 * i;
-      const Role role = g.Classify(xi);
-      if (role == Role::Plate || role == Role::TopWall) {
-        ++inside;
-        // distance past the nearest nominal wall surface [m]: the plate z = 0; the top wall
-        // z = H_out or the tube wall r = D_in/2, whichever is nearer
-        const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - g.H_out, std::hypot(xi[0], xi[1]) - g.Rin());
-        depth = std::max(depth, d);
-        past_layer += d > 0.5 * dx;  // beyond the first wall-particle layer (at dx/2)
-      }
-    }
-    PetscCall(sim.particles.RestoreField(field::kPhase, &phase));
-    PetscCall(sim.particles.RestoreField(field::kPosition, &x));
-  }
-  PetscCallMPI(MPI_Allreduce(&inside, &ginside, 1, MPI_LONG_LONG, MPI_SUM, comm));
-  PetscCallMPI(MPI_Allreduce(&past_layer, &gpast_layer, 1, MPI_LONG_LONG, MPI_SUM, comm));
-  PetscCallMPI(MPI_Allreduce(&depth, &gdepth, 1, MPIU_REAL, MPI_MAX, comm));
+  EndState end;
+  PetscCall(MeasureEndState(sim, g, gas, &end));
   PetscCall(PetscPrintf(comm, "# run\n"));
   PetscCall(PetscPrintf(comm, "steps %d -\n", (int)sim.integrator.StepNumber()));
   PetscCall(PetscPrintf(comm, "t_end %.6e s\n", (double)sim.integrator.Time()));
@@ -503,34 +536,13 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
     PetscCall(PetscPrintf(comm, "outflow_mass_flux_second_half %.6e kg/s\n", (double)out2));
     PetscCall(PetscPrintf(comm, "outflow_over_inflow_second_half %.4f -\n", (double)(out2 / in2)));
   }
-  {  // the gas state at the end: an outflow that drains or dams shows as a mean density drift
-    PetscCall(sim.integrator.EvaluateSwarmState());
-    PetscInt n, *phase, *zone;
-    Real *rho, loc[2] = {0, 0}, glob[2], dmax = 0, gdmax;
-    PetscCall(sim.particles.LocalSize(&n));
-    PetscCall(sim.particles.GetField(field::kDensity, &rho));
-    PetscCall(sim.particles.GetField(field::kPhase, &phase));
-    PetscCall(sim.particles.GetField(field::kZone, &zone));
-    const Real rho_g = sim.materials.Get((int)gas).rho0;
-    for (PetscInt i = 0; i < n; ++i) {
-      if (phase[i] != gas || zone[i] != kInterior) continue;
-      loc[0] += rho[i] / rho_g - 1;
-      loc[1] += 1;
-      dmax = std::max(dmax, std::fabs(rho[i] / rho_g - 1));
-    }
-    PetscCall(sim.particles.RestoreField(field::kZone, &zone));
-    PetscCall(sim.particles.RestoreField(field::kPhase, &phase));
-    PetscCall(sim.particles.RestoreField(field::kDensity, &rho));
-    PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_REAL, MPI_SUM, comm));
-    PetscCallMPI(MPI_Allreduce(&dmax, &gdmax, 1, MPIU_REAL, MPI_MAX, comm));
-    PetscCall(PetscPrintf(comm, "gas_density_mean_deviation %.4e - (interior gas, mean of rho/rho0 - 1)\n", (double)(glob[0] / glob[1])));
-    PetscCall(PetscPrintf(comm, "gas_density_max_deviation %.4e - (max |rho/rho0 - 1|)\n", (double)gdmax));
-  }
+  PetscCall(PetscPrintf(comm, "gas_density_mean_deviation %.4e - (interior gas, mean of rho/rho0 - 1)\n", (double)end.rho_mean_dev));
+  PetscCall(PetscPrintf(comm, "gas_density_max_deviation %.4e - (max |rho/rho0 - 1|)\n", (double)end.rho_max_dev));
   PetscCall(PetscPrintf(comm, "gas_mass_balance %lld particles\n", balance));
   PetscCall(PetscPrintf(comm, "droplet_mass_balance %lld particles\n", balance_drop));
-  PetscCall(PetscPrintf(comm, "fluid_particles_in_walls %lld -\n", ginside));
-  PetscCall(PetscPrintf(comm, "deepest_wall_penetration %.3e m (past the nominal wall surface)\n", (double)gdepth));
-  PetscCall(PetscPrintf(comm, "fluid_particles_past_first_wall_layer %lld - (deeper than dx/2)\n", gpast_layer));
+  PetscCall(PetscPrintf(comm, "fluid_particles_in_walls %lld -\n", end.in_walls));
+  PetscCall(PetscPrintf(comm, "deepest_wall_penetration %.3e m (past the nominal wall surface)\n", (double)end.depth));
+  PetscCall(PetscPrintf(comm, "fluid_particles_past_first_wall_layer %lld - (deeper than dx/2)\n", end.past_layer));
   if (packing) {
     PetscCall(ReportDisorder(sim, gas, "packed"));
     PetscCall(WriteCheckpoint(P.pack_out, sim.integrator));
