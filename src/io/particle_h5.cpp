@@ -65,9 +65,11 @@ PetscErrorCode SelectRows(hid_t fspace, int rank, long long offset, PetscInt n, 
   PetscFunctionReturn(0);
 }
 
-// Rows of an integer (or, for the small replicated arrays, real) dataset through the HDF5 C API.
-PetscErrorCode WriteRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type,
-                                 const void *data, PetscInt n, PetscInt bs) {
+// Rows [offset, offset + n) of an integer (or, for the small replicated arrays, real) dataset
+// through the HDF5 C API, offset = the rows of the lower ranks: write creates the dataset of
+// all ranks' rows, read opens it. Collective.
+PetscErrorCode TransferRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, void *data, PetscInt n,
+                            PetscInt bs, bool write) {
   PetscFunctionBeginUser;
   hid_t file, mem = H5I_INVALID_HID;
   PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
@@ -75,50 +77,42 @@ PetscErrorCode WriteRows(PetscViewer viewer, MPI_Comm comm, const std::string &p
   long long offset, total;
   PetscCall(RowRange(comm, n, &offset, &total));
   const int rank = bs > 1 ? 2 : 1;
-  const hsize_t dims[2] = {(hsize_t)total, (hsize_t)bs};
-  hid_t fspace = H5Screate_simple(rank, dims, nullptr);
-  IMPACTSPH_H5(fspace);
-  hid_t dset = H5Dcreate2(file, path.c_str(), mem, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  PetscCheck(dset >= 0, comm, PETSC_ERR_FILE_WRITE, "cannot create HDF5 dataset %s (does it exist already?)", path.c_str());
+  hid_t fspace, dset;
+  if (write) {
+    const hsize_t dims[2] = {(hsize_t)total, (hsize_t)bs};
+    fspace = H5Screate_simple(rank, dims, nullptr);
+    IMPACTSPH_H5(fspace);
+    dset = H5Dcreate2(file, path.c_str(), mem, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    PetscCheck(dset >= 0, comm, PETSC_ERR_FILE_WRITE, "cannot create HDF5 dataset %s (does it exist already?)", path.c_str());
+  } else {
+    dset = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+    PetscCheck(dset >= 0, comm, PETSC_ERR_FILE_READ, "cannot open HDF5 dataset %s", path.c_str());
+    fspace = H5Dget_space(dset);
+    IMPACTSPH_H5(fspace);
+  }
   hid_t mspace;
   PetscCall(SelectRows(fspace, rank, offset, n, bs, &mspace));
-  if (total > 0) {  // an empty contiguous dataset has no file address: a collective write of it fails
+  if (total > 0) {  // an empty contiguous dataset has no file address: a collective transfer of it fails
     hid_t dxpl = TransferList();
     IMPACTSPH_H5(dxpl);
-    IMPACTSPH_H5(H5Dwrite(dset, mem, mspace, fspace, dxpl, data));
+    if (write) IMPACTSPH_H5(H5Dwrite(dset, mem, mspace, fspace, dxpl, data));
+    else IMPACTSPH_H5(H5Dread(dset, mem, mspace, fspace, dxpl, data));  // HDF5 converts stored integer widths
     IMPACTSPH_H5(H5Pclose(dxpl));
   }
   IMPACTSPH_H5(H5Sclose(mspace));
-  IMPACTSPH_H5(H5Dclose(dset));
   IMPACTSPH_H5(H5Sclose(fspace));
+  IMPACTSPH_H5(H5Dclose(dset));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ReadRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, void *data,
-                                PetscInt n, PetscInt bs) {
-  PetscFunctionBeginUser;
-  hid_t file, mem = H5I_INVALID_HID;
-  PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
-  PetscCall(NativeTypes(type, &mem));
-  long long offset, total;
-  PetscCall(RowRange(comm, n, &offset, &total));
-  hid_t dset = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  PetscCheck(dset >= 0, comm, PETSC_ERR_FILE_READ, "cannot open HDF5 dataset %s", path.c_str());
-  hid_t fspace = H5Dget_space(dset);
-  IMPACTSPH_H5(fspace);
-  const int rank = bs > 1 ? 2 : 1;
-  hid_t mspace;
-  PetscCall(SelectRows(fspace, rank, offset, n, bs, &mspace));
-  if (total > 0) {
-    hid_t dxpl = TransferList();
-    IMPACTSPH_H5(dxpl);
-    IMPACTSPH_H5(H5Dread(dset, mem, mspace, fspace, dxpl, data));  // HDF5 converts stored integer widths
-    IMPACTSPH_H5(H5Pclose(dxpl));
-  }
-  IMPACTSPH_H5(H5Sclose(mspace));
-  IMPACTSPH_H5(H5Sclose(fspace));
-  IMPACTSPH_H5(H5Dclose(dset));
-  PetscFunctionReturn(0);
+PetscErrorCode WriteRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, const void *data, PetscInt n,
+                         PetscInt bs) {
+  return TransferRows(viewer, comm, path, type, const_cast<void *>(data), n, bs, true);  // only read from
+}
+
+PetscErrorCode ReadRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, void *data, PetscInt n,
+                        PetscInt bs) {
+  return TransferRows(viewer, comm, path, type, data, n, bs, false);
 }
 
 }  // namespace
