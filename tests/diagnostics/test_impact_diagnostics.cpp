@@ -52,6 +52,14 @@ ImpactReference Reference(Real theta, Real U0) {
   return r;
 }
 
+// Oblique: the tangential direction 20 deg from x in the plate plane (no axis is special).
+ImpactReference ObliqueReference(Real theta, Real U0) {
+  ImpactReference r = Reference(theta, U0);
+  r.tangent[0] = std::cos(20 * M_PI / 180);
+  r.tangent[1] = std::sin(20 * M_PI / 180);
+  return r;
+}
+
 // Policy 0: particle k on rank k % size, natural order; policy 1: all on the last rank,
 // reversed order. Not collective beyond the swarm's own bookkeeping.
 PetscErrorCode Load(Particles &P, const std::vector<Part> &all, int policy) {
@@ -287,9 +295,7 @@ PetscErrorCode TestDeceleration() {
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- uniform deceleration: F*, p* (eqs. 13, 16, 17)\n"));
   const Real theta = 30, U0 = 2.0, W = 0.02;
-  ImpactReference r = Reference(theta, U0);
-  r.tangent[0] = std::cos(20 * M_PI / 180);
-  r.tangent[1] = std::sin(20 * M_PI / 180);
+  ImpactReference r = ObliqueReference(theta, U0);
   const Real UN0 = r.UN0(), UT0 = r.UT0();
   const std::vector<Real> ts = TimesStar(0.3);
   const Real T = ts.back() * D0 / U0;
@@ -363,9 +369,7 @@ PetscErrorCode TestPulse() {
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- oblique pulse: impulse, smoothed peak, slip L* (eq. 19)\n"));
   const Real theta = 30, U0 = 2.0, W = 0.02;
-  ImpactReference r = Reference(theta, U0);
-  r.tangent[0] = std::cos(20 * M_PI / 180);
-  r.tangent[1] = std::sin(20 * M_PI / 180);
+  ImpactReference r = ObliqueReference(theta, U0);
   const Real UN0 = r.UN0(), UT0 = r.UT0();
   const std::vector<Real> ts = TimesStar(0.5);
   const Real cx = -1e-4, cy = 1e-4;
@@ -451,9 +455,7 @@ PetscErrorCode TestRoll() {
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- rigidly rolling cube: angular velocity about n x t and roll angle\n"));
   const Real U0 = 2.0, omega = 2000;  // [rad/s]
-  ImpactReference r = Reference(45, U0);
-  r.tangent[0] = std::cos(20 * M_PI / 180);
-  r.tangent[1] = std::sin(20 * M_PI / 180);
+  ImpactReference r = ObliqueReference(45, U0);
   const Real ax[3] = {-r.tangent[1], r.tangent[0], 0};
   const Real c0[3] = {5e-5, -5e-5, zw + 8 * dx};
   std::vector<Part> cube;
