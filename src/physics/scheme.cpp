@@ -139,7 +139,7 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
   PetscCall(Ghost({V_.data(), rho_.data(), p_.data(), nu_.data(), const_cast<Real *>(u)}, {1, 1, 1, 1, dim},
                   {&s_.V, &s_.rho, &s_.p, &s_.nu, &s_.u}));
   PetscCall(BufferVelocities());
-  if (outflow_normal_) {  // impedance-matched outflow: outgoing acoustic waves are not reflected back
+  if (outflow_normal_) {  // outflow condition (impedance or characteristic): outgoing acoustic waves leave
     for (PetscInt i = 0; i < n; ++i) {
       if (zone_owned_[i] != kOutflowBuffer || !std::isfinite(buffer_u_[dim * i])) continue;
       Real nrm[3] = {0, 0, 0}, un = 0;
@@ -153,7 +153,7 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
         p_[i] = mat.BackgroundPressure() + outflow_impedance_ * ph.rho0 * ph.c * un;
       }
     }
-    PetscCall(Ghost({p_.data()}, {1}, {&s_.p}));
+    if (!outflow_characteristic_) PetscCall(Ghost({p_.data()}, {1}, {&s_.p}));  // only the impedance pressure changed p
   }
   s_.visc.resize(nt);
   for (PetscInt k = 0; k < nt; ++k) s_.visc[k] = mat.Get((int)s_.phase[k]).wall == WallKind::Slip ? 0.0 : 1.0;
