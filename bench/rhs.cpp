@@ -10,7 +10,7 @@
 #include "impactsph/cases/lattice.hpp"
 #include "impactsph/core/log.hpp"
 #include "impactsph/parallel/migrate.hpp"
-#include "impactsph/physics/scheme.hpp"
+#include "impactsph/scheme/scheme.hpp"
 
 using namespace impactsph;
 
@@ -74,21 +74,30 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   PetscEventPerfInfo before[5], after[5];
   const PetscLogEvent list[5] = {ev.neighbour_search, ev.ghost_update, ev.kernel_sums, ev.ghost_build, ev.migrate};
   for (int k = 0; k < 5; ++k) PetscCall(PetscLogEventGetPerfInfo(0, list[k], &before[k]));
+  const auto &units = scheme.Units();  // each unit of the scheme has its own event
+  std::vector<PetscEventPerfInfo> ubefore(units.size()), uafter(units.size());
+  for (size_t k = 0; k < units.size(); ++k) PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &ubefore[k]));
   PetscCallMPI(MPI_Barrier(comm));
   double t0 = MPI_Wtime();
   for (PetscInt r = 0; r < repeats; ++r) PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
   double t = MPI_Wtime() - t0, tmax;
   PetscCallMPI(MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, comm));
   for (int k = 0; k < 5; ++k) PetscCall(PetscLogEventGetPerfInfo(0, list[k], &after[k]));
+  for (size_t k = 0; k < units.size(); ++k) PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &uafter[k]));
   PetscInt N;
   PetscCall(P.GlobalSize(&N));
   const char *suffix = st ? "_surface_tension" : "";
   PetscCall(PetscPrintf(comm, "rhs_rate%s %.6e particles/s/core\n", suffix, (double)N * repeats / (size * tmax)));
-  const char *names[3] = {"neighbour_search", "ghost_update", "kernel_sums"};
-  for (int k = 0; k < 3; ++k) {
+  const char *names[2] = {"neighbour_search", "ghost_update"};
+  for (int k = 0; k < 2; ++k) {
     double dt = (after[k].time - before[k].time) / repeats, dmax;
     PetscCallMPI(MPI_Allreduce(&dt, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm));
     PetscCall(PetscPrintf(comm, "rhs%s_%s_time %.6e s\n", suffix, names[k], dmax));
+  }
+  for (size_t k = 0; k < units.size(); ++k) {  // per unit (inclusive: its own ghost refreshes are in ghost_update too)
+    double dt = (uafter[k].time - ubefore[k].time) / repeats, dmax;
+    PetscCallMPI(MPI_Allreduce(&dt, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm));
+    PetscCall(PetscPrintf(comm, "rhs%s_unit_%s_time %.6e s\n", suffix, units[k]->Name(), dmax));
   }
   PetscCall(PetscPrintf(comm, "rhs%s_total_time %.6e s\n", suffix, tmax / repeats));
   PetscFunctionReturn(0);

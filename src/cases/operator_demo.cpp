@@ -13,6 +13,7 @@
 
 namespace impactsph {
 
+// (About 90 lines: the demo prints one table of operators and errors, row after row.)
 PetscErrorCode RunOperatorDemo(const SphConfig &cfg, const Domain &domain, OperatorDemoResult *res) {
   PetscFunctionBeginUser;
   MPI_Comm comm = domain.Comm();

@@ -1,5 +1,7 @@
 #include "impactsph/cases/setup.hpp"
 
+#include "impactsph/io/snapshot.hpp"
+
 namespace impactsph {
 
 PetscErrorCode Simulation::Begin(MPI_Comm comm, const std::function<PetscErrorCode(Particles &)> &register_fields) {
@@ -12,12 +14,54 @@ PetscErrorCode Simulation::Begin(MPI_Comm comm, const std::function<PetscErrorCo
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode Simulation::BeginCase(MPI_Comm comm, const char *case_name, int dim, Real default_dx,
+                                     std::initializer_list<PhaseRequest> phases) {
+  PetscFunctionBeginUser;
+  cfg.dim = dim;
+  cfg.dx = default_dx;
+  PetscCall(Begin(comm));
+  PetscCheck(cfg.dim == dim, comm, PETSC_ERR_ARG_WRONG, "%s is %d-dimensional: -dim %d", case_name, dim, dim);
+  for (const PhaseRequest &r : phases) PetscCall(RequirePhase(comm, materials, r.name, r.index));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
   PetscFunctionBeginUser;
   PetscCall(materials.ReportStability(particles.Comm(), u_max));
   PetscCall(scheme.Setup(cfg, domain, materials));
   PetscCall(integrator.Setup(particles, domain, scheme, default_max_time));
   if (restart.pending) PetscCall(FinishRestart(&restart, integrator));
+  if (!restart_read) {
+    PetscBool set = PETSC_FALSE;
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, "-restart", &set));
+    PetscCheck(!set, particles.Comm(), PETSC_ERR_SUP, "-restart: this case does not continue from checkpoints");
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = sim.particles.Comm();
+  char file[PETSC_MAX_PATH_LEN] = "";
+  PetscBool set = PETSC_FALSE;
+  PetscOptionsBegin(comm, nullptr, "Restart", "impactsph");
+  PetscCall(PetscOptionsString("-restart", "Continue the run from this checkpoint file (written by -checkpoint_every or "
+                               "-checkpoint_final), on any number of ranks", "RestartIfRequested", file, file, sizeof file, &set));
+  PetscOptionsEnd();
+  sim.restart_read = true;
+  set = set && file[0] ? PETSC_TRUE : PETSC_FALSE;
+  if (set) PetscCall(LoadCheckpoint(file, sim.particles, sim.domain, &sim.restart));
+  if (restarted) *restarted = set;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode AttachOutput(Simulation &sim) {
+  PetscFunctionBeginUser;
+  PetscCheck(!sim.restart.pending, sim.particles.Comm(), PETSC_ERR_ORDER, "AttachOutput: call sim.Prepare first");
+  if (sim.output_attached) PetscFunctionReturn(0);
+  PetscCall(AttachSnapshots(sim.integrator));
+  PetscCall(AttachCheckpoints(sim.integrator));
+  sim.output_attached = true;
   PetscFunctionReturn(0);
 }
 

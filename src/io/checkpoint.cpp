@@ -88,6 +88,7 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator) {
   PetscFunctionReturn(0);
 }
 
+// (About 90 lines: one collective read — counts, even split, every field, migration — in file order.)
 PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *st) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
@@ -253,7 +254,7 @@ PetscErrorCode AttachCheckpoints(Integrator &integrator) {
   PetscCheck(file[0], comm, PETSC_ERR_ARG_WRONG, "-checkpoint_file must not be empty");
   if (every == 0 && !fin) PetscFunctionReturn(0);
   const std::string path = file;
-  integrator.AddPostStepHook([every, fin, path](Integrator &I) -> PetscErrorCode {
+  PetscCall(integrator.AddProcess(StepStage::kOutput, "checkpoint", [every, fin, path](Integrator &I) -> PetscErrorCode {
     PetscFunctionBeginUser;
     bool last;
     PetscCall(IsLastStep(I, &last));
@@ -265,7 +266,7 @@ PetscErrorCode AttachCheckpoints(Integrator &integrator) {
                             path.c_str(), MPI_Wtime() - t0));
     }
     PetscFunctionReturn(0);
-  });
+  }));
   PetscFunctionReturn(0);
 }
 

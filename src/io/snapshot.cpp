@@ -117,6 +117,7 @@ int PruneLaterSteps(const std::string &h5, PetscInt last_step) {
 
 }  // namespace
 
+// (About 90 lines: writes one XML document from top to bottom.)
 PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name, const std::string &xmf_path) {
   PetscFunctionBeginUser;
   hid_t f = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -375,7 +376,7 @@ PetscErrorCode AttachSnapshots(Integrator &integrator, std::shared_ptr<SnapshotW
     PetscCall(TSGetTimeStep(integrator.GetTS(), &dt));
     PetscCall(writer->Write(0, integrator.Time(), dt));
   }
-  integrator.AddPostStepHook([writer](Integrator &I) -> PetscErrorCode { return writer->MaybeWrite(I); });
+  PetscCall(integrator.AddProcess(StepStage::kOutput, "snapshots", [writer](Integrator &I) -> PetscErrorCode { return writer->MaybeWrite(I); }));
   if (out) *out = writer;
   PetscFunctionReturn(0);
 }

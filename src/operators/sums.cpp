@@ -3,37 +3,9 @@
 #include <cmath>
 
 #include "impactsph/core/log.hpp"
-#include "impactsph/core/simd.hpp"
-#include "impactsph/operators/kernel_values.hpp"
+#include "impactsph/operators/pair_loop.hpp"
 
 namespace impactsph {
-
-namespace {
-
-IMPACTSPH_SIMD_CLONES void KernelValuesLoop(const QuinticKernel k, PetscInt n, const Real *__restrict r2,
-                                            Real *__restrict W) {
-  for (PetscInt j = 0; j < n; ++j) W[j] = k.W(std::sqrt(r2[j]));
-}
-
-IMPACTSPH_SIMD_CLONES void KernelDerivativesLoop(const QuinticKernel k, PetscInt n, const Real *__restrict r2,
-                                                 Real *__restrict F) {
-  for (PetscInt j = 0; j < n; ++j) {
-    const Real r = std::sqrt(r2[j]);
-    F[j] = k.dWdr(r) / std::max<Real>(r, 1e-300);  // self term: W'(0) = 0
-  }
-}
-
-}  // namespace
-
-void KernelValues(const QuinticKernel &k, const NeighbourList &nl, std::vector<Real> &w) {
-  if (w.size() < (size_t)nl.n) w.resize(nl.n);
-  KernelValuesLoop(k, nl.n, nl.r2.data(), w.data());
-}
-
-void KernelDerivatives(const QuinticKernel &k, const NeighbourList &nl, std::vector<Real> &F) {
-  if (F.size() < (size_t)nl.n) F.resize(nl.n);
-  KernelDerivativesLoop(k, nl.n, nl.r2.data(), F.data());
-}
 
 namespace {
 
@@ -43,12 +15,8 @@ PetscErrorCode Gradient(const CellList &cells, const QuinticKernel &kernel, cons
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(Events().kernel_sums, 0, 0, 0, 0));
   const int dim = kernel.Dim();
-  NeighbourList nl;
-  std::vector<Real> F;
-  const auto &order = cells.Order();
-  for (PetscInt a : cells.OwnedSlots()) {
-    cells.Neighbours(a, kernel.Support(), nl);
-    KernelDerivatives(kernel, nl, F);
+  PairWork work;
+  ForEachOwnedNeighbourhood<PairValues::kF, true>(cells, kernel, work, [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
     Real g[3] = {0, 0, 0};
     const Real fa = f[a];
     for (PetscInt j = 0; j < nl.n; ++j) {
@@ -58,8 +26,8 @@ PetscErrorCode Gradient(const CellList &cells, const QuinticKernel &kernel, cons
       g[1] += s * nl.dy[j];
       g[2] += s * nl.dz[j];
     }
-    for (int d = 0; d < dim; ++d) grad_owned[dim * order[a] + d] = g[d];
-  }
+    for (int d = 0; d < dim; ++d) grad_owned[dim * i + d] = g[d];
+  });
   PetscCall(PetscLogFlops(20.0 * cells.NumOwned()));
   PetscCall(PetscLogEventEnd(Events().kernel_sums, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -71,18 +39,14 @@ PetscErrorCode ComputeVolumes(const CellList &cells, const QuinticKernel &kernel
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());
   PetscCall(PetscLogEventBegin(Events().kernel_sums, 0, 0, 0, 0));
-  NeighbourList nl;
-  std::vector<Real> w;
-  const auto &order = cells.Order();
   PetscLogDouble pairs = 0;
-  for (PetscInt a : cells.OwnedSlots()) {
-    cells.NeighbourDistances(a, kernel.Support(), nl);
-    KernelValues(kernel, nl, w);
+  PairWork work;
+  ForEachOwnedNeighbourhood<PairValues::kW, false>(cells, kernel, work, [&](PetscInt, PetscInt i, const NeighbourList &nl, const Real *w) {
     Real sum = 0;
     for (PetscInt j = 0; j < nl.n; ++j) sum += w[j];
-    V_owned[order[a]] = 1.0 / sum;
+    V_owned[i] = 1.0 / sum;
     pairs += nl.n;
-  }
+  });
   PetscCall(PetscLogFlops(25.0 * pairs));
   PetscCall(PetscLogEventEnd(Events().kernel_sums, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -93,16 +57,12 @@ PetscErrorCode Interpolate(const CellList &cells, const QuinticKernel &kernel, c
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());
   PetscCall(PetscLogEventBegin(Events().kernel_sums, 0, 0, 0, 0));
-  NeighbourList nl;
-  std::vector<Real> w;
-  const auto &order = cells.Order();
-  for (PetscInt a : cells.OwnedSlots()) {
-    cells.NeighbourDistances(a, kernel.Support(), nl);
-    KernelValues(kernel, nl, w);
+  PairWork work;
+  ForEachOwnedNeighbourhood<PairValues::kW, false>(cells, kernel, work, [&](PetscInt, PetscInt i, const NeighbourList &nl, const Real *w) {
     Real sum = 0;
     for (PetscInt j = 0; j < nl.n; ++j) sum += V[nl.b[j]] * f[nl.b[j]] * w[j];
-    f_owned[order[a]] = sum;
-  }
+    f_owned[i] = sum;
+  });
   PetscCall(PetscLogEventEnd(Events().kernel_sums, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -31,6 +31,8 @@ PetscErrorCode Halo::Unit(MPI_Datatype base, int bs, MPI_Datatype *unit) {
   PetscFunctionReturn(0);
 }
 
+// (About 90 lines: one collective sequence — send lists, the two-sided exchange of (rank, index)
+// pairs, the SF — whose steps share their arrays; split, each piece would take them all.)
 PetscErrorCode Halo::Build(const Domain &domain, PetscInt n_owned, const Real *x_owned) {
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());

@@ -7,6 +7,7 @@
 
 namespace impactsph {
 
+// (About 80 lines: one collective sequence — wrap, owner ranks, removal count, DMSwarmMigrate.)
 PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeeping *book, const RemovalRegion &remove) {
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());

@@ -24,7 +24,6 @@ PetscErrorCode Particles::Create(MPI_Comm comm, int dim) {
   PetscCall(RegisterField(field::kPressure, PETSC_REAL, 1));
   PetscCall(RegisterField(field::kPhase, PETSC_INT, 1));
   PetscCall(RegisterField(field::kId, PETSC_INT64, 1));
-  PetscCall(RegisterField(field::kZone, PETSC_INT, 1));
   PetscFunctionReturn(0);
 }
 
@@ -73,7 +72,6 @@ PetscErrorCode Particles::GetCoreFields(CoreFields *f) const {
   PetscCall(GetField(field::kDensity, &f->rho));
   PetscCall(GetField(field::kPressure, &f->p));
   PetscCall(GetField(field::kPhase, &f->phase));
-  PetscCall(GetField(field::kZone, &f->zone));
   PetscCall(GetField(field::kId, &f->id));
   PetscFunctionReturn(0);
 }
@@ -81,7 +79,6 @@ PetscErrorCode Particles::GetCoreFields(CoreFields *f) const {
 PetscErrorCode Particles::RestoreCoreFields(CoreFields *f) const {
   PetscFunctionBeginUser;
   PetscCall(RestoreField(field::kId, &f->id));
-  PetscCall(RestoreField(field::kZone, &f->zone));
   PetscCall(RestoreField(field::kPhase, &f->phase));
   PetscCall(RestoreField(field::kPressure, &f->p));
   PetscCall(RestoreField(field::kDensity, &f->rho));

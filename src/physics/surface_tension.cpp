@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "impactsph/core/log.hpp"
-#include "impactsph/operators/kernel_values.hpp"
+#include "impactsph/operators/pair_loop.hpp"
 
 namespace impactsph {
 
@@ -24,21 +24,63 @@ void SurfaceTension::Setup(const Materials &materials, const QuinticKernel &kern
       }
 }
 
+namespace {
+
+// kappa from the moments A (normals) and B (positions) of pass 2: Adami's d tr(A) / tr(B), or
+// tr(A B^-1) (Corrected) where B is well conditioned.
+Real CurvatureFromMoments(const Real A[3][3], const Real B[3][3], int dim, CurvatureMode curvature_) {
+  Real trA = 0, trB = 0;
+  for (int k = 0; k < dim; ++k) {
+    trA += A[k][k];
+    trB += B[k][k];
+  }
+  Real kappa = trB > 0 ? dim * trA / trB : 0.0;
+  if (curvature_ == CurvatureMode::Corrected && trB > 0) {
+    // tr(A B^-1) = sum_kl A_kl adj(B)_lk / det(B); B is symmetric positive semi-definite.
+    Real adj[3][3], det;
+    if (dim == 2) {
+      adj[0][0] = B[1][1], adj[0][1] = -B[0][1], adj[1][0] = -B[1][0], adj[1][1] = B[0][0];
+      det = B[0][0] * B[1][1] - B[0][1] * B[1][0];
+    } else {
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) {
+          const int k1 = (l + 1) % 3, k2 = (l + 2) % 3, l1 = (k + 1) % 3, l2 = (k + 2) % 3;
+          adj[k][l] = B[k1][l1] * B[k2][l2] - B[k1][l2] * B[k2][l1];
+        }
+      det = B[0][0] * adj[0][0] + B[0][1] * adj[1][0] + B[0][2] * adj[2][0];
+    }
+    // det > 1e-2 (tr B / d)^d: the smallest eigenvalue of B above ~3e-3 of the others.
+    if (det > 1e-2 * std::pow(trB / dim, dim)) {
+      Real t = 0;
+      for (int k = 0; k < dim; ++k)
+        for (int l = 0; l < dim; ++l) t += A[k][l] * adj[l][k];
+      kappa = t / det;
+    }
+  }
+  return kappa;
+}
+
+}  // namespace
+
 PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s, Real *force_owned) {
   PetscFunctionBeginUser;
   if (!active_) PetscFunctionReturn(0);
-  PetscCall(PetscLogEventBegin(Events().kernel_sums, 0, 0, 0, 0));
-  const CellList &cells = nb.Cells();
-  const int dim = kernel_.Dim(), nph = materials_->NumPhases();
+  const int dim = kernel_.Dim();
   const PetscInt n = nb.NumOwned();
-  const Real h = kernel_.H();
   gradC_.assign((size_t)n * dim, 0.0);
   normal_.assign((size_t)n * (dim + 1), 0.0);  // n (dim) and the interface flag as a real
   kappa_.assign(n, 0.0);
   flag_.assign(n, 0);
-  NeighbourList nl;
-  std::vector<Real> F;
-  const auto &order = cells.Order();
+  NormalsPass(nb.Cells(), s);
+  PetscCall(nb.GhostedSorted(normal_.data(), nsorted_, dim + 1));
+  CurvaturePass(nb.Cells(), s, force_owned);
+  PetscFunctionReturn(0);
+}
+
+void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
+  const int dim = kernel_.Dim(), nph = materials_->NumPhases();
+  const Real h = kernel_.H();
+  PairWork work;
   // Pass 1: grad C_a = 1/V_a sum_b (V_a^2 + V_b^2) C_ab grad_a W_ab over particles b of phases
   // that share a surface tension with a (colour 0 in a's phase, 1 in the other), with the
   // density-weighted C_ab = rho_a/(rho_a + rho_b) of Hu & Adams (2006) / Adami et al. (2010)
@@ -46,11 +88,13 @@ PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s,
   // geometry of the interface): with the weighted one the light phase's gradient is
   // rho_l/rho_h of the heavy phase's, falls under the threshold at large density ratios, and
   // the curvature sums of pass 2 became one-sided (+91% in 2D at rho ratio 1000).
-  for (PetscInt a : cells.OwnedSlots()) {
+  auto no_sigma = [&](PetscInt a, PetscInt) {
     const PetscInt pa = s.phase[a];
-    if (materials_->SigmaMax((int)pa) <= 0 || materials_->Get((int)pa).IsWall()) continue;
-    cells.Neighbours(a, kernel_.Support(), nl);
-    KernelDerivatives(kernel_, nl, F);
+    return materials_->SigmaMax((int)pa) <= 0 || materials_->Get((int)pa).IsWall();
+  };
+  ForEachOwnedNeighbourhood<PairValues::kF, true>(cells, kernel_, kernel_.Support(), work, no_sigma,
+                                                  [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
+    const PetscInt pa = s.phase[a];
     const Real Va = s.V[a], rhoa = s.rho[a];
     Real g[3] = {0, 0, 0}, q[3] = {0, 0, 0};
     for (PetscInt j = 0; j < nl.n; ++j) {
@@ -65,7 +109,6 @@ PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s,
       q[1] += 0.5 * c * nl.dy[j];
       q[2] += 0.5 * c * nl.dz[j];
     }
-    const PetscInt i = order[a];
     const Real mag = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
     for (int d = 0; d < dim; ++d) gradC_[dim * i + d] = g[d];
     if (mag > threshold_ / h) {
@@ -73,8 +116,12 @@ PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s,
       for (int d = 0; d < dim; ++d) normal_[(dim + 1) * i + d] = q[d] / mag;
       normal_[(dim + 1) * i + dim] = 1.0;
     }
-  }
-  PetscCall(nb.GhostedSorted(normal_.data(), nsorted_, dim + 1));
+  });
+}
+
+void SurfaceTension::CurvaturePass(const CellList &cells, const SortedState &s, Real *force_owned) {
+  const int dim = kernel_.Dim(), nph = materials_->NumPhases();
+  PairWork work;
   // Pass 2: kappa_a = div n from A_kl = sum_b phi_ab V_b (n_b - n_a)_k (grad_a W_ab)_l and
   // B_kl = sum_b phi_ab V_b (r_b - r_a)_k (grad_a W_ab)_l, phi_ab = 1 for neighbours with a normal
   // (sign of n_b flipped in the other phase so that both point the same way). Adami et al.
@@ -83,12 +130,10 @@ PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s,
   // +4% (3D) at every resolution. Corrected (default): kappa = tr(A B^-1), exact for linear
   // fields on any neighbourhood; Adami's form where B is near-singular.
   const int dn = dim + 1;
-  for (PetscInt a : cells.OwnedSlots()) {
-    const PetscInt i = order[a];
-    if (!flag_[i]) continue;
+  ForEachOwnedNeighbourhood<PairValues::kF, true>(cells, kernel_, kernel_.Support(), work,
+                                                  [&](PetscInt, PetscInt i) { return !flag_[i]; },
+                                                  [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
     const PetscInt pa = s.phase[a];
-    cells.Neighbours(a, kernel_.Support(), nl);
-    KernelDerivatives(kernel_, nl, F);
     const Real *na = &nsorted_[dn * a];
     Real A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     for (PetscInt j = 0; j < nl.n; ++j) {
@@ -107,40 +152,11 @@ PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s,
         }
       }
     }
-    Real trA = 0, trB = 0;
-    for (int k = 0; k < dim; ++k) {
-      trA += A[k][k];
-      trB += B[k][k];
-    }
-    Real kappa = trB > 0 ? dim * trA / trB : 0.0;
-    if (curvature_ == CurvatureMode::Corrected && trB > 0) {
-      // tr(A B^-1) = sum_kl A_kl adj(B)_lk / det(B); B is symmetric positive semi-definite.
-      Real adj[3][3], det;
-      if (dim == 2) {
-        adj[0][0] = B[1][1], adj[0][1] = -B[0][1], adj[1][0] = -B[1][0], adj[1][1] = B[0][0];
-        det = B[0][0] * B[1][1] - B[0][1] * B[1][0];
-      } else {
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) {
-            const int k1 = (l + 1) % 3, k2 = (l + 2) % 3, l1 = (k + 1) % 3, l2 = (k + 2) % 3;
-            adj[k][l] = B[k1][l1] * B[k2][l2] - B[k1][l2] * B[k2][l1];
-          }
-        det = B[0][0] * adj[0][0] + B[0][1] * adj[1][0] + B[0][2] * adj[2][0];
-      }
-      // det > 1e-2 (tr B / d)^d: the smallest eigenvalue of B above ~3e-3 of the others.
-      if (det > 1e-2 * std::pow(trB / dim, dim)) {
-        Real t = 0;
-        for (int k = 0; k < dim; ++k)
-          for (int l = 0; l < dim; ++l) t += A[k][l] * adj[l][k];
-        kappa = t / det;
-      }
-    }
+    const Real kappa = CurvatureFromMoments(A, B, dim, curvature_);
     kappa_[i] = kappa;
     const Real sigma = materials_->SigmaMax((int)pa);
     for (int d = 0; d < dim; ++d) force_owned[dim * i + d] += -sigma * kappa * gradC_[dim * i + d];  // eq. (5c)
-  }
-  PetscCall(PetscLogEventEnd(Events().kernel_sums, 0, 0, 0, 0));
-  PetscFunctionReturn(0);
+  });
 }
 
 }  // namespace impactsph

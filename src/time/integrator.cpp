@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "impactsph/core/log.hpp"
+
 namespace impactsph {
 
 namespace {
@@ -330,11 +332,30 @@ PetscErrorCode Integrator::PostStep() {
   PetscCall(VecToSwarm(X));
   PetscCall(scheme_->StoreFields(*particles_));  // V, rho, p of the last stage travel with the particles
   PetscCall(CheckBlowUp());
-  for (auto &hook : pre_hooks_) PetscCall(hook(*this));
+  PetscCall(RunStage(StepStage::kBeforeMigration));
   PetscCall(Migrate(*particles_, *domain_, &book_, removal_));
   PetscCall(scheme_->Rebuild(*particles_));
   PetscCall(NewSolution());
-  for (auto &hook : hooks_) PetscCall(hook(*this));
+  PetscCall(RunStage(StepStage::kAfterMigration));
+  PetscCall(RunStage(StepStage::kOutput));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::AddProcess(StepStage stage, const std::string &name, Hook hook) {
+  PetscFunctionBeginUser;
+  PetscLogEvent ev = 0;
+  if (!name.empty()) PetscCall(NamedEvent(name.c_str(), &ev));
+  processes_[(int)stage].push_back({name, ev, std::move(hook)});
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::RunStage(StepStage stage) {
+  PetscFunctionBeginUser;
+  for (auto &p : processes_[(int)stage]) {
+    if (p.event) PetscCall(PetscLogEventBegin(p.event, 0, 0, 0, 0));
+    PetscCall(p.hook(*this));
+    if (p.event) PetscCall(PetscLogEventEnd(p.event, 0, 0, 0, 0));
+  }
   PetscFunctionReturn(0);
 }
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "check.hpp"
-#include "impactsph/diagnostics/impact.hpp"
+#include "impactsph/diagnostics/impact_diagnostics.hpp"
 
 using namespace impactsph;
 using impactsph_test::CheckClose;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "check.hpp"
-#include "impactsph/impact/shape.hpp"
+#include "impactsph/impact_setup/shape.hpp"
 
 using namespace impactsph;
 

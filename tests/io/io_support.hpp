@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/io/output.hpp"
+#include "impactsph/cases/setup.hpp"
 #include "particle_fixture.hpp"
 
 namespace impactsph_test {

@@ -40,8 +40,9 @@ PetscErrorCode AddSurfaceTensionImpulse(Integrator &in, Real sigma, Drift *dr) {
   if (sigma <= 0) PetscFunctionReturn(0);
   const Scheme &sc = in.GetScheme();
   const int dim = in.GetDomain().Dim();
-  const auto &g = sc.GetSurfaceTension().ColourGradient();
-  const auto &kappa = sc.GetSurfaceTension().Curvature();
+  const SurfaceTension &st = sc.Find<SurfaceTensionTerm>()->Model();
+  const auto &g = st.ColourGradient();
+  const auto &kappa = st.Curvature();
   const auto &V = sc.Volume();  // same (pre-migration) order as the surface-tension arrays
   Real loc[4] = {0, 0, 0, 0}, glob[4];
   for (size_t i = 0; i < kappa.size(); ++i) {

@@ -126,7 +126,7 @@ PetscErrorCode ShearOnLattice(int dim, int n, const char *mode, ShearResult *res
   }
   res->ratio = num / den;
   res->cross = cross / lapmax;
-  res->K = sim.scheme.ClearyK();
+  res->K = sim.scheme.Find<MomentumTerm>()->K();
   res->predicted = PredictedShearRatio(dim, n, res->K, sim.materials.EtaOverH());
   PetscFunctionReturn(0);
 }

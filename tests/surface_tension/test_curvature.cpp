@@ -16,7 +16,7 @@
 #include "impactsph/cases/lattice.hpp"
 #include "impactsph/core/log.hpp"
 #include "impactsph/parallel/migrate.hpp"
-#include "impactsph/physics/scheme.hpp"
+#include "impactsph/scheme/scheme.hpp"
 
 using namespace impactsph;
 using impactsph_test::CheckClose;
@@ -119,7 +119,7 @@ PetscErrorCode RunDroplet(MPI_Comm comm, int dim, int R_over_dx, Real rho_gas, b
     PetscCall(particles.RestoreField(field::kPosition, &px));
   }
   PetscCall(scheme.Evaluate(x.data(), u.data(), dudt.data()));
-  const SurfaceTension &st = scheme.GetSurfaceTension();
+  const SurfaceTension &st = scheme.Find<SurfaceTensionTerm>()->Model();
   const auto &flag = st.InterfaceFlag();
   const auto &kappa = st.Curvature();
   const auto &gradC = st.ColourGradient();

@@ -2,11 +2,12 @@
 // other, and the standard way to run them.
 #pragma once
 #include <functional>
+#include <initializer_list>
 
 #include "impactsph/cases/lattice.hpp"
 #include "impactsph/core/config.hpp"
 #include "impactsph/io/checkpoint.hpp"
-#include "impactsph/physics/scheme.hpp"
+#include "impactsph/scheme/scheme.hpp"
 #include "impactsph/time/integrator.hpp"
 
 namespace impactsph {
@@ -18,15 +19,42 @@ struct Simulation {
   Particles particles;
   Scheme scheme;
   Integrator integrator;
-  RestartState restart;  // filled by RestartIfRequested (io/output.hpp), applied by Prepare
+  RestartState restart;  // filled by RestartIfRequested, applied by Prepare
   // Reads the SPH config (defaults in cfg), materials and particle fields; the domain is
   // set by the case. register_fields (optional) adds the case's own particle fields before
   // FinalizeFields, e.g. RegisterImpactFields. Collective.
   PetscErrorCode Begin(MPI_Comm comm, const std::function<PetscErrorCode(Particles &)> &register_fields = nullptr);
+  // The common opening of a case: the case's dim and default dx [m], Begin, a check that
+  // -dim was not changed, and the phases it needs by name (an error names -phases).
+  struct PhaseRequest {
+    const char *name;
+    PetscInt *index;
+  };
+  PetscErrorCode BeginCase(MPI_Comm comm, const char *case_name, int dim, Real default_dx, std::initializer_list<PhaseRequest> phases);
   // After the particles are placed: migrate, scheme, TS set-up, stability report; then a
-  // pending restart's time, step, dt and field values.
+  // pending restart's time, step, dt and field values. A -restart that the case did not
+  // read (RestartIfRequested) is an error.
   PetscErrorCode Prepare(Real default_max_time, Real u_max);
+  bool restart_read = false;   // RestartIfRequested was called
+  bool output_attached = false;
 };
+
+// The pattern of a case:
+//   PetscCall(sim.Begin(comm));  ... set up sim.domain ...
+//   PetscBool restarted;
+//   PetscCall(RestartIfRequested(sim, &restarted));   // -restart <file>
+//   if (!restarted) { ... place the particles ... }
+//   PetscCall(sim.Prepare(t_end, u_max));              // restart's time/step/dt
+//   PetscCall(AttachOutput(sim));                      // -output_*, -checkpoint_*
+//   PetscCall(sim.integrator.Solve());
+// Reads -restart <file>; when given, replaces the swarm by the checkpoint's particles
+// (sim.domain must be set up) and leaves the run state for Simulation::Prepare.
+// *restarted may be null. RestartIfRequested may also be called after placing the
+// particles: it then discards them. Collective.
+PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted);
+
+// After Prepare: AttachSnapshots + AttachCheckpoints (once). Every case calls it. Collective.
+PetscErrorCode AttachOutput(Simulation &sim);
 
 // Phase index by name, or an error naming the -phases option.
 PetscErrorCode RequirePhase(MPI_Comm comm, const Materials &m, const char *name, PetscInt *index);

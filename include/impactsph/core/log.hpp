@@ -2,6 +2,7 @@
 #pragma once
 #include <petscsys.h>
 
+
 namespace impactsph {
 
 struct LogEvents {
@@ -10,10 +11,13 @@ struct LogEvents {
   PetscLogEvent ghost_update = 0;
   PetscLogEvent migrate = 0;
   PetscLogEvent kernel_sums = 0;
+  PetscClassId classid = 0;
 };
 
 // Registers the events once (idempotent); safe to call from every entry point.
 PetscErrorCode RegisterLogEvents();
 const LogEvents &Events();
+// The event "SPH_<name>" of a scheme unit or a step process, registered once per name.
+PetscErrorCode NamedEvent(const char *name, PetscLogEvent *event);
 
 }  // namespace impactsph

@@ -3,6 +3,7 @@
 #include <petscsys.h>
 
 #include <cstdint>
+#include <vector>
 
 namespace impactsph {
 
@@ -16,5 +17,12 @@ inline int ShiftComponent(int code, int axis) {
   for (int d = 0; d < axis; ++d) code /= 3;
   return code % 3 - 1;
 }
+
+// State of a module that a checkpoint carries besides the particles (the openings, the
+// diagnostics' sampled history): small arrays, the same on every rank.
+struct StateSection {
+  std::vector<Real> reals;
+  std::vector<long long> ints;
+};
 
 }  // namespace impactsph

@@ -20,7 +20,7 @@
 //   -checkpoint_file <path>  checkpoint file, overwritten each time [checkpoint.h5]
 //   -checkpoint_final <bool> also write one after the last step [false]
 //   -restart <path>          continue from this checkpoint (see RestartIfRequested in
-//                            io/output.hpp)
+//                            cases/setup.hpp)
 // The case must rebuild the same domain and materials (from the same options) before the
 // restart; only the particles and the run state come from the file.
 #pragma once

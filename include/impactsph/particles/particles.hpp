@@ -19,18 +19,12 @@ constexpr const char *kDensity = "density";    // [kg/m^3]
 constexpr const char *kPressure = "pressure";  // [Pa]
 constexpr const char *kPhase = "phase";        // material index (PetscInt)
 constexpr const char *kId = "id";              // unique 64-bit id
-constexpr const char *kZone = "zone";          // Zone (PetscInt): interior or an open-boundary buffer
 }  // namespace field
-
-// Interior particles follow eq. (4); buffer particles of the inlet and the outflow move
-// with a prescribed velocity and hold the background pressure (they give the interior a
-// complete kernel support at an opening).
-enum Zone : PetscInt { kInterior = 0, kInletBuffer = 1, kOutflowBuffer = 2 };
 
 // Pointers to every core field, checked out together (Particles::GetCoreFields).
 struct CoreFields {
   Real *x = nullptr, *u = nullptr, *m = nullptr, *V = nullptr, *rho = nullptr, *p = nullptr;
-  PetscInt *phase = nullptr, *zone = nullptr;
+  PetscInt *phase = nullptr;
   GlobalId *id = nullptr;
 };
 
@@ -93,6 +87,40 @@ class Particles {
   bool finalized_ = false;
   std::vector<FieldSpec> fields_;
   GlobalId next_id_ = 0;
+};
+
+// One field checked out for a scope: Get, index, Restore (or the destructor restores it).
+//   FieldView<Real> x;  PetscCall(x.Get(particles, field::kPosition));  ... x[3 * i] ...
+template <typename T>
+class FieldView {
+ public:
+  FieldView() = default;
+  FieldView(const FieldView &) = delete;
+  FieldView &operator=(const FieldView &) = delete;
+  ~FieldView() {
+    if (data_) PetscCallAbort(particles_->Comm(), particles_->RestoreField(name_, &data_));
+  }
+  PetscErrorCode Get(const Particles &particles, const char *name) {
+    PetscFunctionBeginUser;
+    PetscCall(Restore());
+    particles_ = &particles;
+    name_ = name;
+    PetscCall(particles.GetField(name, &data_));
+    PetscFunctionReturn(0);
+  }
+  PetscErrorCode Restore() {
+    PetscFunctionBeginUser;
+    if (data_) PetscCall(particles_->RestoreField(name_, &data_));
+    data_ = nullptr;
+    PetscFunctionReturn(0);
+  }
+  T &operator[](PetscInt i) const { return data_[i]; }
+  T *Data() const { return data_; }
+
+ private:
+  const Particles *particles_ = nullptr;
+  const char *name_ = nullptr;
+  T *data_ = nullptr;
 };
 
 }  // namespace impactsph

@@ -8,9 +8,17 @@
 
 namespace impactsph {
 
-// force_owned (dim per owned particle, local order) += f_p + f_v [N/m^3] for fluid
+// Which of the two forces one pass sums: both in one pair loop (the explicit default), or
+// each alone (the viscous one is linear in u, for an implicit treatment).
+enum class MomentumParts { kPressureViscous, kPressure, kViscous };
+
+// force_owned (dim per owned particle, local order) += f_p and/or f_v [N/m^3] for fluid
 // particles; walls get nothing. eta2 = eta^2 [m^2], K the factor of eq. (5b).
-PetscErrorCode AddPressureViscousForces(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
-                                        const SortedState &s, Real eta2, Real K, Real *force_owned);
+PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, const QuinticKernel &kernel,
+                                 const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned);
+inline PetscErrorCode AddPressureViscousForces(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
+                                               const SortedState &s, Real eta2, Real K, Real *force_owned) {
+  return AddMomentumForces(MomentumParts::kPressureViscous, cells, kernel, materials, s, eta2, K, force_owned);
+}
 
 }  // namespace impactsph

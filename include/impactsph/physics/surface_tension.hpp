@@ -35,6 +35,8 @@ class SurfaceTension {
   const std::vector<PetscInt> &InterfaceFlag() const { return flag_; }
 
  private:
+  void NormalsPass(const CellList &cells, const SortedState &s);  // grad C, normals, interface flags
+  void CurvaturePass(const CellList &cells, const SortedState &s, Real *force_owned);  // kappa, eq. (5c)
   const Materials *materials_ = nullptr;
   QuinticKernel kernel_;
   bool active_ = false;

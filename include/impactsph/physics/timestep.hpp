@@ -11,6 +11,7 @@ struct TimeStepConstants {
   // C1..C4 of eq. (10). The paper's C2 is 0.25; with the midpoint rule, no-slip walls
   // and the lattice-exact viscous K, Poiseuille flow at h = dx blows up at C2 = 0.25
   // and 0.2 and is stable at 0.15: the default is 0.125 (-ts_sph_C2 0.25 restores it).
+  // (Measured with rk 2b; under the default rk 3 the main job is stable at 0.25.)
   Real C[4] = {0.5, 0.125, 0.25, 0.5};
 };
 
@@ -27,15 +28,23 @@ struct TimeStepLimit {
   }
 };
 
-// eq. (10) for one particle: h [m], |u| [m/s], c [m/s], nu [m^2/s], rho [kg/m^3],
-// sigma [N/m] (0: no surface tension), |a| [m/s^2].
+// The four bounds of eq. (10), each owned by the unit whose physics it limits (physics/
+// terms.hpp): h [m], |u| [m/s], c [m/s], nu [m^2/s], rho [kg/m^3], sigma [N/m], |a| [m/s^2].
+inline Real ConvectionStep(const TimeStepConstants &k, Real h, Real speed, Real c) { return k.C[0] * h / (speed + c); }
+inline Real ViscousStep(const TimeStepConstants &k, Real h, Real nu) { return k.C[1] * h * h / nu; }
+inline Real SurfaceTensionStep(const TimeStepConstants &k, Real h, Real rho, Real sigma) {
+  return k.C[2] * std::sqrt(rho * h * h * h / (2.0 * M_PI * sigma));
+}
+inline Real AccelerationStep(const TimeStepConstants &k, Real h, Real accel) { return k.C[3] * std::sqrt(h / accel); }
+
+// eq. (10) for one particle (sigma = 0: no surface tension).
 inline TimeStepLimit ParticleTimeStep(const TimeStepConstants &k, Real h, Real speed, Real c, Real nu, Real rho,
                                       Real sigma, Real accel) {
   TimeStepLimit lim;
-  lim.Min(k.C[0] * h / (speed + c), kConvection);
-  if (nu > 0) lim.Min(k.C[1] * h * h / nu, kViscosity);
-  if (sigma > 0) lim.Min(k.C[2] * std::sqrt(rho * h * h * h / (2.0 * M_PI * sigma)), kSurfaceTension);
-  if (accel > 0) lim.Min(k.C[3] * std::sqrt(h / accel), kAcceleration);
+  lim.Min(ConvectionStep(k, h, speed, c), kConvection);
+  if (nu > 0) lim.Min(ViscousStep(k, h, nu), kViscosity);
+  if (sigma > 0) lim.Min(SurfaceTensionStep(k, h, rho, sigma), kSurfaceTension);
+  if (accel > 0) lim.Min(AccelerationStep(k, h, accel), kAcceleration);
   return lim;
 }
 

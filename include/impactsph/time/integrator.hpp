@@ -1,9 +1,12 @@
 // Time integration of eq. (4) with PETSc TS. The TS solution vector packs, per owned
 // particle, [position (dim), velocity (dim)]; the right-hand side is Scheme::Evaluate.
-// Default: explicit midpoint (-ts_type rk -ts_rk_type 2b), the paper's predictor-corrector,
-// with the step of eq. (10) from the TSAdapt type "sph" (registered here, the default).
-// Between steps the state goes back to the swarm, particles migrate, the halo is rebuilt
-// and the TS gets a vector of the new local size (TSReset + TSSetSolution).
+// Default: three-stage third-order Runge-Kutta (-ts_type rk -ts_rk_type 3; the midpoint rule
+// 2b amplifies the gas's undamped acoustic modes), with the step of eq. (10) from the
+// TSAdapt type "sph" (registered here, the default). After each step (PostStep): the state
+// goes back to the swarm, blow-up check, the processes of the stage before migration (the
+// openings), migration, halo and units rebuilt, a TS vector of the new local size
+// (TSReset + TSSetSolution), then the processes after migration (the case, diagnostics)
+// and the output processes (snapshots, checkpoints). See docs/architecture.md.
 #pragma once
 #include <petscts.h>
 
@@ -12,15 +15,15 @@
 #include <vector>
 
 #include "impactsph/parallel/migrate.hpp"
-#include "impactsph/physics/scheme.hpp"
+#include "impactsph/scheme/scheme.hpp"
 
 namespace impactsph {
 
-// State of a module that a checkpoint carries besides the particles (the impact case's
-// inlet, the diagnostics' sampled history): small arrays, the same on every rank.
-struct StateSection {
-  std::vector<Real> reals;
-  std::vector<long long> ints;
+// When a process runs after a step, in this order; within a stage, in the order added.
+enum class StepStage {
+  kBeforeMigration = 0,  // on the swarm state of the step: may change zones and velocities, add particles
+  kAfterMigration = 1,   // once the swarm holds the migrated state: the case's logic, diagnostics
+  kOutput = 2            // last: snapshots and checkpoints see the step's final state
 };
 
 class Integrator {
@@ -45,11 +48,11 @@ class Integrator {
   Real Time() const;
   const TimeStepLimit &LastLimit() const { return last_limit_; }
   TimeStepConstants &Constants() { return constants_; }
-  // Called after each step, once the swarm holds the new state (after migration).
-  void AddPostStepHook(Hook hook) { hooks_.push_back(std::move(hook)); }
-  // Called after each step on the swarm state before migration: may change zones and
-  // velocities, append particles (they migrate to their owners right after).
-  void AddPreMigrationHook(Hook hook) { pre_hooks_.push_back(std::move(hook)); }
+  // A process run after each step at its stage, with its own -log_view event "SPH_<name>".
+  PetscErrorCode AddProcess(StepStage stage, const std::string &name, Hook hook);
+  // Shorthands: an unnamed process after migration / before migration.
+  void AddPostStepHook(Hook hook) { processes_[(int)StepStage::kAfterMigration].push_back({"", 0, std::move(hook)}); }
+  void AddPreMigrationHook(Hook hook) { processes_[(int)StepStage::kBeforeMigration].push_back({"", 0, std::move(hook)}); }
   // A module's state for the checkpoints (io/checkpoint.hpp writes every registered one
   // under /state/<name>; the module reads it back with ReadCheckpointState on restart).
   using StateSaver = std::function<PetscErrorCode(StateSection *)>;
@@ -81,7 +84,13 @@ class Integrator {
   Real blowup_speed_ = 0;  // [m/s]
   PetscInt monitor_every_ = 0;
   std::string dump_prefix_ = "blowup";
-  std::vector<Hook> hooks_, pre_hooks_;
+  struct Process {
+    std::string name;
+    PetscLogEvent event;
+    Hook hook;
+  };
+  std::vector<Process> processes_[3];
+  PetscErrorCode RunStage(StepStage stage);
   std::vector<std::pair<std::string, StateSaver>> states_;
   RemovalRegion removal_;
   std::vector<Real> x_, u_, dudt_;

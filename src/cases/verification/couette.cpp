@@ -61,16 +61,11 @@ PetscErrorCode RunCouette2D(MPI_Comm comm) {
   PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be > 0 m, got %g", (double)L);
   PetscCheck(V != 0 && std::isfinite(V), comm, PETSC_ERR_ARG_OUTOFRANGE, "-couette_velocity must be finite and != 0 m/s, got %g", (double)V);
   PetscCheck(t_transient >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_transient_time must be >= 0 s, got %g", (double)t_transient);
-  sim.cfg.dim = 2;
-  sim.cfg.dx = L / 20;
-  PetscCall(sim.Begin(comm));
-  PetscCheck(sim.cfg.dim == 2, comm, PETSC_ERR_ARG_WRONG, "couette-2d is two-dimensional: -dim 2");
+  PetscInt fluid, wall;
+  PetscCall(sim.BeginCase(comm, "couette-2d", 2, L / 20, {{"fluid", &fluid}, {"wall", &wall}}));
   const Real dx = sim.cfg.dx;
   PetscCheck(std::fabs(L / dx - std::round(L / dx)) < 1e-9 * L / dx, comm, PETSC_ERR_ARG_WRONG,
              "-channel_width %g m must be a multiple of -dx %g m", (double)L, (double)dx);
-  PetscInt fluid, wall;
-  PetscCall(RequirePhase(comm, sim.materials, "fluid", &fluid));
-  PetscCall(RequirePhase(comm, sim.materials, "wall", &wall));
   PetscCheck(sim.materials.Get((int)wall).wall == WallKind::NoSlip, comm, PETSC_ERR_ARG_WRONG, "couette-2d needs -wall_wall noslip");
   Channel ch;
   PetscCall(ch.Setup(comm, sim, L, columns));
@@ -90,6 +85,7 @@ PetscErrorCode RunCouette2D(MPI_Comm comm) {
   const Real nu = pf.Nu();
   PetscCheck(nu > 0, comm, PETSC_ERR_ARG_WRONG, "couette-2d needs -fluid_mu > 0");
   PetscCall(sim.Prepare(0.5, std::fabs(V)));
+  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
 
   // Transient check at the first step reaching t_transient (compared at that step's time).
   Real t_tr = -1, err_tr = 0, v_tr = 0;

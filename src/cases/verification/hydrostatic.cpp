@@ -40,13 +40,35 @@ Real LatticeUnity(Real dx, Real h) {
 }
 }  // namespace
 
-PetscErrorCode RunHydrostatic2D(MPI_Comm comm) {
-  PetscFunctionBeginUser;
+// The case in its steps: options, tank and particles, start (masses), run, check.
+class Hydrostatic {
+ public:
+  explicit Hydrostatic(MPI_Comm c) : comm(c) {}
+  PetscErrorCode Run();
+
+ private:
+  PetscErrorCode ReadOptions();
+  PetscErrorCode Build();
+  PetscErrorCode Start();
+  PetscErrorCode MassEquivalentDepth();
+  PetscErrorCode Check();
+  Real Ramp(Real t) const { return T > 0 && t < T ? 0.5 * (1 - std::cos(M_PI * t / T)) : 1.0; }
+  void SetGravity(Real t) {
+    const Real gt[3] = {0, g_full[1] * Ramp(t), 0};
+    sim.materials.SetGravity(gt);
+  }
+  MPI_Comm comm;
   Simulation sim;
   Real W = 2, H = 0.9, headroom = 0.3, T = 1, tol = 0.02, tol_mean = 0.01;
   char above[64] = "";
   PetscBool volume_masses = PETSC_TRUE;
   PetscInt wall_layers = 0;
+  PetscInt fluid = -1, wall = -1, light = -1;
+  Real g_full[3] = {0, 0, 0}, g = 0, Hm = 0;  // gravity [m/s^2], mass-equivalent depth [m]
+};
+
+PetscErrorCode Hydrostatic::ReadOptions() {
+  PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Hydrostatic column", "impactsph");
   PetscCall(PetscOptionsReal("-tank_width", "Inner width W of the tank [m]", "hydrostatic", W, &W, nullptr));
   PetscCall(PetscOptionsReal("-column_height", "Fluid depth H [m]", "hydrostatic", H, &H, nullptr));
@@ -68,26 +90,27 @@ PetscErrorCode RunHydrostatic2D(MPI_Comm comm) {
   PetscCheck(W > 0 && H > 0 && headroom >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-tank_width and -column_height must be > 0 m and -tank_headroom >= 0 m, got %g, %g, %g", (double)W, (double)H, (double)headroom);
   PetscCheck(T >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-gravity_ramp_time must be >= 0 s, got %g", (double)T);
-  sim.cfg.dim = 2;
-  sim.cfg.dx = H / 18;
-  PetscCall(sim.Begin(comm));
-  PetscCheck(sim.cfg.dim == 2, comm, PETSC_ERR_ARG_WRONG, "hydrostatic-2d is two-dimensional: -dim 2");
+  PetscFunctionReturn(0);
+}
+
+// The tank: fluid column, bottom and side walls >= 3h thick (with -column_above a light
+// phase and a lid); the fluid masses give rho0 exactly on the lattice.
+PetscErrorCode Hydrostatic::Build() {
+  PetscFunctionBeginUser;
+  PetscCall(sim.BeginCase(comm, "hydrostatic-2d", 2, H / 18, {{"fluid", &fluid}, {"wall", &wall}}));
   const Real dx = sim.cfg.dx;
   for (Real len : {W, H, headroom})
     PetscCheck(std::fabs(len / dx - std::round(len / dx)) < 1e-9 * std::max<Real>(len / dx, 1), comm, PETSC_ERR_ARG_WRONG,
                "-tank_width %g m, -column_height %g m and -tank_headroom %g m must be multiples of -dx %g m", (double)W, (double)H,
                (double)headroom, (double)dx);
   const Real t3 = std::max<Real>(wall_layers, std::ceil(sim.cfg.Radius() / dx)) * dx;  // wall thickness >= 3h
-  PetscInt fluid, wall, light = -1;
-  PetscCall(RequirePhase(comm, sim.materials, "fluid", &fluid));
   if (above[0]) PetscCall(RequirePhase(comm, sim.materials, above, &light));
   PetscCheck(light < 0 || (!sim.materials.Get((int)light).IsWall() && light != fluid), comm, PETSC_ERR_ARG_WRONG,
              "-column_above %s must name a fluid phase other than 'fluid'", above);
-  PetscCall(RequirePhase(comm, sim.materials, "wall", &wall));
   PetscCheck(sim.materials.Get((int)wall).IsWall(), comm, PETSC_ERR_ARG_WRONG, "hydrostatic-2d needs -wall_wall noslip (or slip)");
-  const Real g_full[3] = {sim.materials.Gravity()[0], sim.materials.Gravity()[1], 0};
+  for (int d = 0; d < 2; ++d) g_full[d] = sim.materials.Gravity()[d];
   PetscCheck(g_full[0] == 0 && g_full[1] < 0, comm, PETSC_ERR_ARG_WRONG, "hydrostatic-2d needs -gravity 0,-g with g > 0");
-  const Real g = -g_full[1];
+  g = -g_full[1];
   const Real top = H + headroom;
   const Real lo[2] = {-t3, -t3}, hi[2] = {W + t3, light >= 0 ? top + t3 : top};
   const BoundaryKind bc[2] = {BoundaryKind::Closed, BoundaryKind::Closed};
@@ -119,13 +142,14 @@ PetscErrorCode RunHydrostatic2D(MPI_Comm comm) {
     PetscCall(add(0, W, H, top, light, sim.materials.Get((int)light).rho0 / unity));
     PetscCall(add(-t3, W + t3, top, top + t3, wall, rw));  // lid
   }
-  auto ramp = [&](Real t) { return T > 0 && t < T ? 0.5 * (1 - std::cos(M_PI * t / T)) : 1.0; };
-  auto set_gravity = [&](Real t) {
-    const Real gt[3] = {0, g_full[1] * ramp(t), 0};
-    sim.materials.SetGravity(gt);
-  };
-  set_gravity(0);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Hydrostatic::Start() {
+  PetscFunctionBeginUser;
+  SetGravity(0);
   PetscCall(sim.Prepare(T + 2, std::sqrt(2 * g * H)));  // u_max: free-fall speed over H, a bound
+  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   if (volume_masses) {  // the set-up evaluated V (eq. 3) of the initial positions into the swarm
     PetscInt n;
     Real *m, *V;
@@ -142,8 +166,13 @@ PetscErrorCode RunHydrostatic2D(MPI_Comm comm) {
     PetscCall(sim.scheme.Rebuild(sim.particles));  // the scheme caches the masses
     PetscCall(sim.integrator.EvaluateSwarmState());
   }
-  // Mass-equivalent depth: the static column's weight sets p at the bottom, p(0) = rho0 g H_m.
-  Real Hm;
+  PetscFunctionReturn(0);
+}
+
+// Mass-equivalent depth: the static column's weight sets p at the bottom, p(0) = rho0 g H_m.
+PetscErrorCode Hydrostatic::MassEquivalentDepth() {
+  PetscFunctionBeginUser;
+  const Phase &pf = sim.materials.Get((int)fluid);
   {
     PetscInt n;
     Real *m, lm = 0;
@@ -158,14 +187,31 @@ PetscErrorCode RunHydrostatic2D(MPI_Comm comm) {
     PetscCallMPI(MPI_Allreduce(&lm, &Hm, 1, MPIU_REAL, MPI_SUM, comm));
     Hm /= pf.rho0 * W;
   }
-  sim.integrator.AddPostStepHook([&](Integrator &in) -> PetscErrorCode {
-    set_gravity(in.Time());  // g for the next step, constant within it
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Hydrostatic::Run() {
+  PetscFunctionBeginUser;
+  PetscCall(ReadOptions());
+  PetscCall(Build());
+  PetscCall(Start());
+  PetscCall(MassEquivalentDepth());
+  sim.integrator.AddPostStepHook([this](Integrator &in) -> PetscErrorCode {
+    SetGravity(in.Time());  // g for the next step, constant within it
     return 0;
   });
   PetscCall(sim.integrator.Solve());
   const Real t = sim.integrator.Time();
-  PetscCheck(ramp(t) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g s must exceed -gravity_ramp_time %g s", (double)t, (double)T);
+  PetscCheck(Ramp(t) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g s must exceed -gravity_ramp_time %g s", (double)t, (double)T);
+  PetscCall(Check());
+  PetscFunctionReturn(0);
+}
 
+// max |p - p_exact| / (rho0 g H) and its mean below the surface layer.
+PetscErrorCode Hydrostatic::Check() {
+  PetscFunctionBeginUser;
+  const Real t = sim.integrator.Time(), dx = sim.cfg.dx;
+  const Phase &pf = sim.materials.Get((int)fluid);
   // Solve() re-evaluated the final state: the swarm's pressure is that of the particles' positions.
   PetscInt n;
   Real *x, *u, *p;
@@ -218,6 +264,13 @@ PetscErrorCode RunHydrostatic2D(MPI_Comm comm) {
   PetscCall(report.Check("pressure_max_error_over_rho_g_H", gmx[0], 0, tol, pscale));
   PetscCall(report.Check("pressure_mean_error_over_rho_g_H", gsm[0] / gsm[1], 0, tol_mean, pscale));
   PetscCall(report.Finish());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RunHydrostatic2D(MPI_Comm comm) {
+  PetscFunctionBeginUser;
+  Hydrostatic c(comm);
+  PetscCall(c.Run());
   PetscFunctionReturn(0);
 }
 

@@ -32,14 +32,9 @@ PetscErrorCode RunPoiseuille2D(MPI_Comm comm) {
   PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / u_max [-]", "poiseuille", tol, &tol, nullptr));
   PetscOptionsEnd();
   PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be > 0 m, got %g", (double)L);
-  sim.cfg.dim = 2;
-  sim.cfg.dx = L / 20;
-  PetscCall(sim.Begin(comm));
-  PetscCheck(sim.cfg.dim == 2, comm, PETSC_ERR_ARG_WRONG, "poiseuille-2d is two-dimensional: -dim 2");
-  const Real dx = sim.cfg.dx;
   PetscInt fluid, wall;
-  PetscCall(RequirePhase(comm, sim.materials, "fluid", &fluid));
-  PetscCall(RequirePhase(comm, sim.materials, "wall", &wall));
+  PetscCall(sim.BeginCase(comm, "poiseuille-2d", 2, L / 20, {{"fluid", &fluid}, {"wall", &wall}}));
+  const Real dx = sim.cfg.dx;
   Channel ch;
   PetscCall(ch.Setup(comm, sim, L, columns));
   const Phase &pf = sim.materials.Get((int)fluid);
@@ -50,6 +45,7 @@ PetscErrorCode RunPoiseuille2D(MPI_Comm comm) {
   PetscCheck(F != 0 && nu > 0, comm, PETSC_ERR_ARG_WRONG, "poiseuille-2d needs -gravity F,0 with F != 0 and -fluid_mu > 0");
   const Real umax = F * L * L / (8 * nu);
   PetscCall(sim.Prepare(0.5, std::fabs(umax)));
+  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   PetscCall(sim.integrator.Solve());
   const Real t = sim.integrator.Time();
   // Compare the fluid velocity profile with the series solution at the final time.

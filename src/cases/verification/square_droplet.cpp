@@ -71,40 +71,79 @@ PetscErrorCode Measure(const Particles &particles, int dim, PetscInt liquid, Rea
   PetscFunctionReturn(0);
 }
 
+struct SquareOptions {
+  Real L = 1.0, a = 0.3, tol = 0.1, margin_over_h = 3.0, settle_fraction = 0.5;  // [m], [m], [-], [h], [-]
+  PetscInt report_every = 0;
+};
+
+PetscErrorCode ReadSquareOptions(MPI_Comm comm, const char *name, SquareOptions *o) {
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, nullptr, "Square droplet", "impactsph");
+  PetscCall(PetscOptionsReal("-box_length", "Side of the periodic box [m]", name, o->L, &o->L, nullptr));
+  PetscCall(PetscOptionsReal("-droplet_side", "Side a of the initial square / cube of liquid [m]", name, o->a, &o->a, nullptr));
+  PetscCall(PetscOptionsReal("-droplet_margin_over_h", "Pressures are averaged farther than this from r = R, in h [-]", name,
+                             o->margin_over_h, &o->margin_over_h, nullptr));
+  PetscCall(PetscOptionsReal("-droplet_settle_fraction", "dp is time-averaged (max|u| maximised) over this last fraction of the run [-]",
+                             name, o->settle_fraction, &o->settle_fraction, nullptr));
+  PetscCall(PetscOptionsInt("-droplet_report_every", "Print t, dp, max|u| every N steps (0: never)", name, o->report_every,
+                            &o->report_every, nullptr));
+  PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on |dp - dp_Laplace| / dp_Laplace [-]", name, o->tol, &o->tol, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(o->L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-box_length must be > 0 m, got %g", (double)o->L);
+  PetscCheck(o->a > 0 && o->a < o->L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_side must be in (0, -box_length), got %g", (double)o->a);
+  PetscCheck(o->margin_over_h >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_margin_over_h must be >= 0, got %g", (double)o->margin_over_h);
+  PetscCheck(o->settle_fraction > 0 && o->settle_fraction <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_settle_fraction must be in (0, 1], got %g", (double)o->settle_fraction);
+  PetscCheck(o->report_every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_report_every must be >= 0, got %d", (int)o->report_every);
+  PetscFunctionReturn(0);
+}
+
+// The square (cube) of liquid: lattice gas particles inside [sq_lo, sq_lo + a_lat)^dim take
+// the liquid's phase, density and mass rho_l dx^dim.
+PetscErrorCode PaintSquare(Simulation &sim, int dim, PetscInt liquid, Real sq_lo, Real a_lat) {
+  PetscFunctionBeginUser;
+  const Real dx = sim.cfg.dx;
+  PetscInt n;
+  Real *x, *m, *rho;
+  PetscInt *ph;
+  const Real rho_l = sim.materials.Get((int)liquid).rho0;
+  PetscCall(sim.particles.LocalSize(&n));
+  PetscCall(sim.particles.GetField(field::kPosition, &x));
+  PetscCall(sim.particles.GetField(field::kMass, &m));
+  PetscCall(sim.particles.GetField(field::kDensity, &rho));
+  PetscCall(sim.particles.GetField(field::kPhase, &ph));
+  for (PetscInt i = 0; i < n; ++i) {
+    bool inside = true;
+    for (int d = 0; d < dim; ++d) inside = inside && x[dim * i + d] > sq_lo && x[dim * i + d] < sq_lo + a_lat;
+    if (!inside) continue;
+    ph[i] = liquid;
+    m[i] = rho_l * std::pow(dx, dim);
+    rho[i] = rho_l;
+  }
+  PetscCall(sim.particles.RestoreField(field::kPhase, &ph));
+  PetscCall(sim.particles.RestoreField(field::kDensity, &rho));
+  PetscCall(sim.particles.RestoreField(field::kMass, &m));
+  PetscCall(sim.particles.RestoreField(field::kPosition, &x));
+
+  PetscFunctionReturn(0);
+}
+
+// (About 100 lines: the case in order — box, square, run with the time-averaging process that
+// captures its locals, report; options and the painting of the square are apart.)
 PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   PetscFunctionBeginUser;
   const char *name = dim == 2 ? "square-droplet-2d" : "square-droplet-3d";
   Simulation sim;
-  Real L = 1.0, a = 0.3, tol = 0.1, margin_over_h = 3.0, settle_fraction = 0.5;
-  PetscInt report_every = 0;
-  PetscOptionsBegin(comm, nullptr, "Square droplet", "impactsph");
-  PetscCall(PetscOptionsReal("-box_length", "Side of the periodic box [m]", name, L, &L, nullptr));
-  PetscCall(PetscOptionsReal("-droplet_side", "Side a of the initial square / cube of liquid [m]", name, a, &a, nullptr));
-  PetscCall(PetscOptionsReal("-droplet_margin_over_h", "Pressures are averaged farther than this from r = R, in h [-]", name,
-                             margin_over_h, &margin_over_h, nullptr));
-  PetscCall(PetscOptionsReal("-droplet_settle_fraction", "dp is time-averaged (max|u| maximised) over this last fraction of the run [-]",
-                             name, settle_fraction, &settle_fraction, nullptr));
-  PetscCall(PetscOptionsInt("-droplet_report_every", "Print t, dp, max|u| every N steps (0: never)", name, report_every,
-                            &report_every, nullptr));
-  PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on |dp - dp_Laplace| / dp_Laplace [-]", name, tol, &tol, nullptr));
-  PetscOptionsEnd();
-  PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-box_length must be > 0 m, got %g", (double)L);
-  PetscCheck(a > 0 && a < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_side must be in (0, -box_length), got %g", (double)a);
-  PetscCheck(margin_over_h >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_margin_over_h must be >= 0, got %g", (double)margin_over_h);
-  PetscCheck(settle_fraction > 0 && settle_fraction <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-droplet_settle_fraction must be in (0, 1], got %g", (double)settle_fraction);
-  PetscCheck(report_every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_report_every must be >= 0, got %d", (int)report_every);
-  sim.cfg.dim = dim;
-  sim.cfg.dx = L / (dim == 2 ? 50 : 30);
-  PetscCall(sim.Begin(comm));
-  PetscCheck(sim.cfg.dim == dim, comm, PETSC_ERR_ARG_WRONG, "%s is %d-dimensional: -dim %d", name, dim, dim);
+  SquareOptions o;
+  PetscCall(ReadSquareOptions(comm, name, &o));
+  const Real L = o.L, a = o.a, tol = o.tol, margin_over_h = o.margin_over_h, settle_fraction = o.settle_fraction;
+  const PetscInt report_every = o.report_every;
+  PetscInt liquid, gas;
+  PetscCall(sim.BeginCase(comm, name, dim, L / (dim == 2 ? 50 : 30), {{"liquid", &liquid}, {"gas", &gas}}));
   const Real dx = sim.cfg.dx, h = sim.cfg.H();
   const Real ncell = L / dx;
   PetscCheck(std::fabs(ncell - std::round(ncell)) < 1e-9 * ncell, comm, PETSC_ERR_ARG_WRONG,
              "-box_length %g m must be a multiple of -dx %g m", (double)L, (double)dx);
-  PetscInt liquid, gas;
-  PetscCall(RequirePhase(comm, sim.materials, "liquid", &liquid));
-  PetscCall(RequirePhase(comm, sim.materials, "gas", &gas));
   const Real sigma = sim.materials.Sigma((int)liquid, (int)gas);
   PetscCheck(sigma > 0, comm, PETSC_ERR_ARG_WRONG, "%s needs -sigma_liquid_gas > 0 N/m", name);
   const Real lo[3] = {0, 0, 0}, hi[3] = {L, L, L};
@@ -122,29 +161,7 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   s.phase = gas;
   long long ntotal;
   PetscCall(AddLattice(sim.particles, sim.domain, s, &ntotal));
-  {
-    PetscInt n;
-    Real *x, *m, *rho;
-    PetscInt *ph;
-    const Real rho_l = sim.materials.Get((int)liquid).rho0;
-    PetscCall(sim.particles.LocalSize(&n));
-    PetscCall(sim.particles.GetField(field::kPosition, &x));
-    PetscCall(sim.particles.GetField(field::kMass, &m));
-    PetscCall(sim.particles.GetField(field::kDensity, &rho));
-    PetscCall(sim.particles.GetField(field::kPhase, &ph));
-    for (PetscInt i = 0; i < n; ++i) {
-      bool inside = true;
-      for (int d = 0; d < dim; ++d) inside = inside && x[dim * i + d] > sq_lo && x[dim * i + d] < sq_lo + a_lat;
-      if (!inside) continue;
-      ph[i] = liquid;
-      m[i] = rho_l * std::pow(dx, dim);
-      rho[i] = rho_l;
-    }
-    PetscCall(sim.particles.RestoreField(field::kPhase, &ph));
-    PetscCall(sim.particles.RestoreField(field::kDensity, &rho));
-    PetscCall(sim.particles.RestoreField(field::kMass, &m));
-    PetscCall(sim.particles.RestoreField(field::kPosition, &x));
-  }
+  PetscCall(PaintSquare(sim, dim, liquid, sq_lo, a_lat));
   // R of the circle / sphere of the same area / volume.
   const Real R = dim == 2 ? a_lat / std::sqrt(M_PI) : a_lat * std::cbrt(3.0 / (4.0 * M_PI));
   const Real dp_exact = (dim - 1) * sigma / R;
@@ -156,6 +173,7 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
                         name, ntotal, (double)dx, (double)a_lat, na, (double)a, (double)R, (double)(R / dx),
                         (double)dp_exact, (double)u_cap, (double)(pl.mu / std::sqrt(pl.rho0 * sigma * R))));
   PetscCall(sim.Prepare(1.0, u_cap));
+  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   const Real margin = margin_over_h * h;
   PetscReal t_end;
   PetscCall(TSGetMaxTime(sim.integrator.GetTS(), &t_end));

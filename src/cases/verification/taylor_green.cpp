@@ -48,6 +48,34 @@ Real LogSlope(const std::vector<Real> &t, const std::vector<Real> &y) {
   }
   return (n * sty - st * sy) / (n * stt - st * st);
 }
+// u = (-U cos kx sin ky, U sin kx cos ky); with init_p the exact pressure
+// p_back - rho U^2/4 (cos 2kx + cos 2ky) put in the masses through the inverse of eq. (7).
+PetscErrorCode SetVortex(Simulation &sim, const Phase &pf, Real U, Real k, PetscBool init_p) {
+  PetscFunctionBeginUser;
+  const Real dx = sim.cfg.dx;
+  PetscInt n;
+  Real *x, *u, *m;
+  PetscCall(sim.particles.LocalSize(&n));
+  PetscCall(sim.particles.GetField(field::kPosition, &x));
+  PetscCall(sim.particles.GetField(field::kVelocity, &u));
+  PetscCall(sim.particles.GetField(field::kMass, &m));
+  const Real pb = sim.materials.BackgroundPressure();
+  for (PetscInt i = 0; i < n; ++i) {
+    const Real xi = x[2 * i], yi = x[2 * i + 1];
+    u[2 * i] = -U * std::cos(k * xi) * std::sin(k * yi);
+    u[2 * i + 1] = U * std::sin(k * xi) * std::cos(k * yi);
+    if (init_p) {  // rho = m / V with V = dx^2 on the lattice, so the mass carries rho(p)
+      const Real p = pb - pf.rho0 * U * U / 4 * (std::cos(2 * k * xi) + std::cos(2 * k * yi));
+      m[i] = DensityFromPressure(pf, pb, p) * dx * dx;
+    }
+  }
+  PetscCall(sim.particles.RestoreField(field::kMass, &m));
+  PetscCall(sim.particles.RestoreField(field::kVelocity, &u));
+  PetscCall(sim.particles.RestoreField(field::kPosition, &x));
+
+  PetscFunctionReturn(0);
+}
+
 }  // namespace
 
 PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
@@ -71,15 +99,11 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   PetscOptionsEnd();
   PetscCheck(L > 0 && U > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_length and -tg_velocity must be > 0, got %g m, %g m/s", (double)L, (double)U);
   PetscCheck(t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start must be >= 0 s, got %g", (double)t_fit);
-  sim.cfg.dim = 2;
-  sim.cfg.dx = L / 50;
-  PetscCall(sim.Begin(comm));
-  PetscCheck(sim.cfg.dim == 2, comm, PETSC_ERR_ARG_WRONG, "taylor-green-2d is two-dimensional: -dim 2");
+  PetscInt fluid;
+  PetscCall(sim.BeginCase(comm, "taylor-green-2d", 2, L / 50, {{"fluid", &fluid}}));
   const Real dx = sim.cfg.dx;
   PetscCheck(std::fabs(L / dx - std::round(L / dx)) < 1e-9 * L / dx, comm, PETSC_ERR_ARG_WRONG,
              "-tg_length %g m must be a multiple of -dx %g m", (double)L, (double)dx);
-  PetscInt fluid;
-  PetscCall(RequirePhase(comm, sim.materials, "fluid", &fluid));
   PetscCheck(!sim.materials.AnyWall(), comm, PETSC_ERR_ARG_WRONG, "taylor-green-2d is wall-free: -phases fluid");
   const Real lo[2] = {0, 0}, hi[2] = {L, L};
   const BoundaryKind bc[2] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
@@ -94,28 +118,9 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   s.density = pf.rho0;
   s.phase = fluid;
   PetscCall(AddLattice(sim.particles, sim.domain, s, nullptr));
-  {
-    PetscInt n;
-    Real *x, *u, *m;
-    PetscCall(sim.particles.LocalSize(&n));
-    PetscCall(sim.particles.GetField(field::kPosition, &x));
-    PetscCall(sim.particles.GetField(field::kVelocity, &u));
-    PetscCall(sim.particles.GetField(field::kMass, &m));
-    const Real pb = sim.materials.BackgroundPressure();
-    for (PetscInt i = 0; i < n; ++i) {
-      const Real xi = x[2 * i], yi = x[2 * i + 1];
-      u[2 * i] = -U * std::cos(k * xi) * std::sin(k * yi);
-      u[2 * i + 1] = U * std::sin(k * xi) * std::cos(k * yi);
-      if (init_p) {  // rho = m / V with V = dx^2 on the lattice, so the mass carries rho(p)
-        const Real p = pb - pf.rho0 * U * U / 4 * (std::cos(2 * k * xi) + std::cos(2 * k * yi));
-        m[i] = DensityFromPressure(pf, pb, p) * dx * dx;
-      }
-    }
-    PetscCall(sim.particles.RestoreField(field::kMass, &m));
-    PetscCall(sim.particles.RestoreField(field::kVelocity, &u));
-    PetscCall(sim.particles.RestoreField(field::kPosition, &x));
-  }
+  PetscCall(SetVortex(sim, pf, U, k, init_p));
   PetscCall(sim.Prepare(1.0, U));
+  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   std::vector<Real> ts, vs, es;
   Real v0, e0;
   PetscCall(Sample(sim, &v0, &e0));

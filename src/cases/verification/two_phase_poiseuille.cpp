@@ -52,18 +52,12 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
   PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be > 0 m, got %g", (double)L);
   if (a < 0) a = L / 2;
   PetscCheck(a > 0 && a < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-interface_height must be in (0, %g) m, got %g", (double)L, (double)a);
-  sim.cfg.dim = 2;
-  sim.cfg.dx = L / 20;
-  PetscCall(sim.Begin(comm));
-  PetscCheck(sim.cfg.dim == 2, comm, PETSC_ERR_ARG_WRONG, "two-phase-poiseuille-2d is two-dimensional: -dim 2");
+  PetscInt lower, upper, wall;
+  PetscCall(sim.BeginCase(comm, "two-phase-poiseuille-2d", 2, L / 20, {{"lower", &lower}, {"upper", &upper}, {"wall", &wall}}));
   const Real dx = sim.cfg.dx;
   for (Real len : {L, a})
     PetscCheck(std::fabs(len / dx - std::round(len / dx)) < 1e-9 * len / dx, comm, PETSC_ERR_ARG_WRONG,
                "-channel_width %g m and -interface_height %g m must be multiples of -dx %g m", (double)L, (double)a, (double)dx);
-  PetscInt lower, upper, wall;
-  PetscCall(RequirePhase(comm, sim.materials, "lower", &lower));
-  PetscCall(RequirePhase(comm, sim.materials, "upper", &upper));
-  PetscCall(RequirePhase(comm, sim.materials, "wall", &wall));
   PetscCheck(sim.materials.Get((int)wall).wall == WallKind::NoSlip, comm, PETSC_ERR_ARG_WRONG, "two-phase-poiseuille-2d needs -wall_wall noslip");
   Channel ch;
   PetscCall(ch.Setup(comm, sim, L, columns));
@@ -79,6 +73,7 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
   Real umax = 0;
   for (int k = 0; k <= 1000; ++k) umax = std::max(umax, std::fabs(exact(L * k / 1000)));
   PetscCall(sim.Prepare(0.35, umax));
+  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   PetscCall(sim.integrator.Solve());
   const Real t = sim.integrator.Time();
   Real glob[4];  // max |u - u_exact|, max u, max u_exact (at the particles), max |v|

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "impactsph/diagnostics/impact.hpp"
+#include "impactsph/diagnostics/impact_diagnostics.hpp"
 
 namespace impactsph {
 
@@ -90,6 +90,7 @@ PetscErrorCode ImpactDiagnostics::RootCheck(int ok, const std::string &error) co
   PetscFunctionReturn(0);
 }
 
+// (About 85 lines: the derived series in the order in which the later ones use the earlier.)
 PetscErrorCode ImpactDiagnostics::Derive() {
   PetscFunctionBeginUser;
   const size_t n = samples_.size();

@@ -1,4 +1,4 @@
-#include "impactsph/impact/shape.hpp"
+#include "impactsph/impact_setup/shape.hpp"
 
 #include <algorithm>
 #include <cmath>

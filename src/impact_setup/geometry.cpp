@@ -1,4 +1,4 @@
-#include "impactsph/impact/geometry.hpp"
+#include "impactsph/impact_setup/geometry.hpp"
 
 #include <cmath>
 

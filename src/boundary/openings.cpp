@@ -1,4 +1,4 @@
-#include "impactsph/impact/openings.hpp"
+#include "impactsph/boundary/openings.hpp"
 
 #include <cmath>
 
@@ -22,17 +22,23 @@ void Openings::SetInletSpeed(Real w, Real t) {
   w_ = w;
 }
 
-void Openings::Attach(Integrator &integrator, Scheme &scheme) {
-  const ImpactGeometry g = g_;
-  integrator.SetRemovalRegion([g](const Real *x) { return g.Removed(x); });
-  integrator.AddPreMigrationHook([this](Integrator &I) { return PreMigration(I); });
-  scheme.SetOutflowNormal([](const Real *x, Real *n) {  // the outflow is radial, parallel to the plate
+PetscErrorCode Openings::RegisterFields(Particles &particles) {
+  PetscFunctionBeginUser;
+  PetscCall(particles.RegisterField(field::kZone, PETSC_INT, 1));
+  PetscFunctionReturn(0);
+}
+
+void Openings::MakeUnits(std::unique_ptr<Term> *buffers, std::unique_ptr<Term> *outflow) {
+  auto zones = std::make_unique<BufferState>();
+  auto out = std::make_unique<OutflowBuffer>(zones.get(), [](const Real *x, Real *n) {  // radial, parallel to the plate
     const Real r = std::hypot(x[0], x[1]);
     n[0] = r > 0 ? x[0] / r : 0;
     n[1] = r > 0 ? x[1] / r : 0;
     n[2] = 0;
   });
-  integrator.AddCheckpointState("openings", [this](StateSection *s) { return Save(s); });
+  outflow_unit_ = out.get();
+  *buffers = std::move(zones);
+  *outflow = std::move(out);
 }
 
 PetscErrorCode Openings::Save(StateSection *s) const {
@@ -61,11 +67,17 @@ PetscErrorCode Openings::Load(MPI_Comm comm, const StateSection &s) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Openings::PreMigration(Integrator &I) {
+PetscErrorCode Openings::PreMigration(Particles &P, const Materials &mat, Real t, MassBookkeeping *book) {
   PetscFunctionBeginUser;
-  Particles &P = I.GetParticles();
-  const Materials &mat = I.GetScheme().GetMaterials();
-  const Real t = I.Time();
+  PetscCheck(outflow_unit_, P.Comm(), PETSC_ERR_ORDER, "Openings::PreMigration: MakeUnits first");
+  PetscCall(UpdateZones(P, mat, t));
+  PetscCall(CreateInletLayers(P, mat, t, book));
+  PetscFunctionReturn(0);
+}
+
+// Zone transitions through the inlet plane and the outflow radius, and the buffers' motion.
+PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t) {
+  PetscFunctionBeginUser;
   PetscInt n;
   Real *x, *u;
   PetscInt *phase, *zone;
@@ -75,7 +87,7 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
   PetscCall(P.GetField(field::kPhase, &phase));
   PetscCall(P.GetField(field::kZone, &zone));
   long long entered = 0, outflow = 0;
-  const std::vector<Real> &bu = I.GetScheme().BufferVelocity();  // same order: before migration
+  const std::vector<Real> &bu = outflow_unit_->BufferVelocity();  // local order of the last evaluation: before migration
   const Real Rw2 = g_.Rw() * g_.Rw();
   for (PetscInt i = 0; i < n; ++i) {
     if (mat.Get((int)phase[i]).IsWall()) continue;
@@ -129,8 +141,13 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
     t_last_entry_ = t;
     n_last_entry_ = entered_;
   }
+  PetscFunctionReturn(0);
+}
 
-  // New inlet layers, all created on rank 0 (they migrate to their owners right after).
+// New inlet layers whenever the top layer has moved down by dx, all created on rank 0 (they
+// migrate to their owners right after).
+PetscErrorCode Openings::CreateInletLayers(Particles &P, const Materials &mat, Real t, MassBookkeeping *book) {
+  PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(P.Comm(), &rank));
   const Real dx = g_.dx;
@@ -142,6 +159,8 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
       PetscCall(P.AppendZeroed((PetscInt)nl, &first));
       CoreFields f;
       PetscCall(P.GetCoreFields(&f));
+      FieldView<PetscInt> zv;
+      PetscCall(zv.Get(P, field::kZone));
       for (long long q = 0; q < nl; ++q) {
         const PetscInt a = first + (PetscInt)q;
         f.x[3 * a] = inlet_[q][0];
@@ -153,14 +172,15 @@ PetscErrorCode Openings::PreMigration(Integrator &I) {
         f.rho[a] = gas_rho_;
         f.p[a] = mat.BackgroundPressure();
         f.phase[a] = gas_;
-        f.zone[a] = kInletBuffer;
+        zv[a] = kInletBuffer;
         f.id[a] = next_id_ + q;  // deterministic: the same on any number of ranks
       }
+      PetscCall(zv.Restore());
       PetscCall(P.RestoreCoreFields(&f));
     }
     next_id_ += nl;
     created_ += nl;
-    I.Book().Count(I.Book().added_per_phase, gas_, nl);
+    book->Count(book->added_per_phase, gas_, nl);
     z_last_ = z;
     t_last_ = t;
   }

@@ -1,7 +1,7 @@
 // Sampling of the impact diagnostics (Sections 3.2, 4.1, 4.4): one pass over the droplet's
 // particles for the order-independent sums, a second one over the contact layer for the
 // sectors of Method 1. Post-processing and output: impact_output.cpp.
-#include "impactsph/diagnostics/impact.hpp"
+#include "impactsph/diagnostics/impact_diagnostics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -111,11 +111,11 @@ PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator, const StateSect
   } else {
     PetscCall(Sample(integrator.GetParticles(), integrator.Time(), integrator.StepNumber()));
   }
-  integrator.AddPostStepHook([this](Integrator &I) -> PetscErrorCode {
+  PetscCall(integrator.AddProcess(StepStage::kAfterMigration, "impact_diagnostics", [this](Integrator &I) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(Sample(I.GetParticles(), I.Time(), I.StepNumber()));
     PetscFunctionReturn(0);
-  });
+  }));
   integrator.AddCheckpointState("impact_diagnostics", [this](StateSection *st) { return Save(st); });
   PetscFunctionReturn(0);
 }
@@ -226,41 +226,17 @@ void Solve3(const Real A[3][3], const Real b[3], Real w[3]) {
     w[c] = det3(M) / d;
   }
 }
-}  // namespace
 
-PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, PetscInt step) {
-  PetscFunctionBeginUser;
-  PetscCheck(comm_ != MPI_COMM_NULL, particles.Comm(), PETSC_ERR_ORDER, "ImpactDiagnostics::SetFromOptions must come before Sample");
-  PetscCheck(particles.Dim() == 3, comm_, PETSC_ERR_ARG_WRONG, "impact diagnostics are three-dimensional, got dim %d", particles.Dim());
-  PetscCheck(!finished_, comm_, PETSC_ERR_ORDER, "ImpactDiagnostics::Sample after Finish");
-  PetscCheck(samples_.empty() || t > samples_.back().t, comm_, PETSC_ERR_ARG_WRONG,
-             "impact diagnostics: sample times must increase (t = %g s after %g s)", (double)t, (double)samples_.back().t);
-  if (samples_.empty()) {
-    wall_start_ = MPI_Wtime();
-    wall_start_t_ = t;
-  }
-  const Real dx = ref_.dx, zw = ref_.z_wall, dz = contact_layer_ * dx, trig = impact_distance_ * dx;
-  const Real mu_ = ref_.rho * dx * dx * dx, U0 = ref_.U0;  // units of the fixed-point sums
+// One pass over the local droplet particles: the fixed-point sums of mass, momentum, first and
+// second moments, angular momentum, the particles closer than trig to the wall and the
+// contact layer [0, dz) (listed in in_layer; the contact field set when registered).
+void AccumulateDroplet(PetscInt n, const Real *x, const Real *u, const Real *m, const Real *V, const PetscInt *phase, PetscInt *contact,
+                       PetscInt drop, Real zw, Real dx, Real dz, Real trig, Real mu_, Real U0, ExactSums &S, long long *cnt, Real *zmin,
+                       std::vector<PetscInt> *in_layer) {
   const Real dx3 = dx * dx * dx, dx4 = dx3 * dx;
-  const bool flag = HasField(particles, field::kContact);
-
-  PetscInt n;
-  Real *x, *u, *m, *V;
-  PetscInt *phase, *contact = nullptr;
-  PetscCall(particles.LocalSize(&n));
-  PetscCall(particles.GetField(field::kPosition, &x));
-  PetscCall(particles.GetField(field::kVelocity, &u));
-  PetscCall(particles.GetField(field::kMass, &m));
-  PetscCall(particles.GetField(field::kVolume, &V));
-  PetscCall(particles.GetField(field::kPhase, &phase));
-  if (flag) PetscCall(particles.GetField(field::kContact, &contact));
-  ExactSums S(kNumSlots);
-  long long cnt[kNumCounts] = {0, 0, 0, 0}, gcnt[kNumCounts];
-  Real zmin = INFINITY;
-  std::vector<PetscInt> in_layer;
   for (PetscInt i = 0; i < n; ++i) {
-    if (flag) contact[i] = 0;
-    if (phase[i] != ref_.droplet_phase) continue;
+    if (contact) contact[i] = 0;
+    if (phase[i] != drop) continue;
     const Real r[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2] - zw}, *v = &u[3 * i], mi = m[i];
     ++cnt[kNDrop];
     S.Add(kM, mi, mu_);
@@ -277,7 +253,7 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
     S.Add(kMRR + 3, mi * r[0] * r[1], mu_ * dx * dx);
     S.Add(kMRR + 4, mi * r[0] * r[2], mu_ * dx * dx);
     S.Add(kMRR + 5, mi * r[1] * r[2], mu_ * dx * dx);
-    zmin = std::min(zmin, r[2]);
+    *zmin = std::min(*zmin, r[2]);
     if (r[2] < 0) ++cnt[kNBelow];
     if (r[2] < trig) {  // Section 3.2: closer than 0.75 dx to the wall
       ++cnt[kNTrig];
@@ -289,22 +265,17 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
       S.Add(kVc, V[i], dx3);
       S.Add(kVcR + 0, V[i] * r[0], dx4);
       S.Add(kVcR + 1, V[i] * r[1], dx4);
-      in_layer.push_back(i);
-      if (flag) contact[i] = 1;
+      in_layer->push_back(i);
+      if (contact) contact[i] = 1;
     }
   }
-  PetscCall(S.Reduce(comm_));
-  PetscCallMPI(MPI_Allreduce(cnt, gcnt, kNumCounts, MPI_LONG_LONG, MPI_SUM, comm_));
-  Real gzmin;
-  PetscCallMPI(MPI_Allreduce(&zmin, &gzmin, 1, MPIU_REAL, MPI_MIN, comm_));
+}
 
-  ImpactSample s;
-  s.step = step;
-  s.t = t;
-  s.droplet = (PetscInt)gcnt[kNDrop];
-  s.contact = (PetscInt)gcnt[kNContact];
-  s.below_wall = (PetscInt)gcnt[kNBelow];
-  s.z_min = gzmin;
+// Centre of mass, velocity, roll-over rate about n x t (angular momentum and inertia about
+// the centre of mass) and q_N, q_T of eq. (15), from the droplet's fixed-point sums.
+void RigidBodyMotion(const ExactSums &S, const ImpactReference &ref_, Real mu_, Real zw, ImpactSample *sp) {
+  ImpactSample &s = *sp;
+  const Real dx = ref_.dx, U0 = ref_.U0;
   const Real M = S.Value(kM, mu_);
   s.mass = M;
   Real c[3] = {0, 0, 0};  // centre of mass relative to o
@@ -341,6 +312,83 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
     for (int d = 0; d < 3; ++d) s.x_cm[d] = s.u_cm[d] = NAN;
     s.q_N = s.q_T = NAN;
   }
+}
+
+// Method 1 (Section 3.2): cylindrical coordinates about (cx, cy), the largest radius per
+// sector of the contact-layer particles; empty sectors are left out of the mean. Collective.
+PetscErrorCode ContactDiameterMethod1(MPI_Comm comm_, const Real *x, const std::vector<PetscInt> &in_layer, Real cx, Real cy,
+                                      PetscInt sectors_, Real D0, ImpactSample *sp) {
+  PetscFunctionBeginUser;
+  ImpactSample &s = *sp;
+  std::vector<Real> R(sectors_, -1.0), gR(sectors_);
+  for (PetscInt i : in_layer) {
+    const Real ex = x[3 * i] - cx, ey = x[3 * i + 1] - cy;
+    const Real phi = std::atan2(ey, ex);  // [-pi, pi]
+    PetscInt k = (PetscInt)std::floor((phi + M_PI) / (2 * M_PI) * (Real)sectors_);
+    k = std::min<PetscInt>(std::max<PetscInt>(k, 0), sectors_ - 1);
+    R[k] = std::max(R[k], std::hypot(ex, ey));
+  }
+  PetscCallMPI(MPI_Allreduce(R.data(), gR.data(), (int)sectors_, MPIU_REAL, MPI_MAX, comm_));
+  Real sum = 0;
+  PetscInt filled = 0;
+  for (PetscInt k = 0; k < sectors_; ++k)
+    if (gR[k] >= 0) {
+      sum += gR[k];
+      ++filled;
+    }
+  s.sectors = filled;
+  s.D_star_m1 = filled > 0 ? 2.0 * (sum / filled) / D0 : 0;
+  PetscFunctionReturn(0);
+}
+
+}  // namespace
+
+// (About 90 lines: one check-out of the fields and one collective reduction, then the sample's
+// derived values in order; the per-particle pass and the rigid-body and Method 1 parts are apart.)
+PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, PetscInt step) {
+  PetscFunctionBeginUser;
+  PetscCheck(comm_ != MPI_COMM_NULL, particles.Comm(), PETSC_ERR_ORDER, "ImpactDiagnostics::SetFromOptions must come before Sample");
+  PetscCheck(particles.Dim() == 3, comm_, PETSC_ERR_ARG_WRONG, "impact diagnostics are three-dimensional, got dim %d", particles.Dim());
+  PetscCheck(!finished_, comm_, PETSC_ERR_ORDER, "ImpactDiagnostics::Sample after Finish");
+  PetscCheck(samples_.empty() || t > samples_.back().t, comm_, PETSC_ERR_ARG_WRONG,
+             "impact diagnostics: sample times must increase (t = %g s after %g s)", (double)t, (double)samples_.back().t);
+  if (samples_.empty()) {
+    wall_start_ = MPI_Wtime();
+    wall_start_t_ = t;
+  }
+  const Real dx = ref_.dx, zw = ref_.z_wall, dz = contact_layer_ * dx, trig = impact_distance_ * dx;
+  const Real mu_ = ref_.rho * dx * dx * dx, U0 = ref_.U0;  // units of the fixed-point sums
+  const Real dx3 = dx * dx * dx, dx4 = dx3 * dx;
+  const bool flag = HasField(particles, field::kContact);
+
+  PetscInt n;
+  Real *x, *u, *m, *V;
+  PetscInt *phase, *contact = nullptr;
+  PetscCall(particles.LocalSize(&n));
+  PetscCall(particles.GetField(field::kPosition, &x));
+  PetscCall(particles.GetField(field::kVelocity, &u));
+  PetscCall(particles.GetField(field::kMass, &m));
+  PetscCall(particles.GetField(field::kVolume, &V));
+  PetscCall(particles.GetField(field::kPhase, &phase));
+  if (flag) PetscCall(particles.GetField(field::kContact, &contact));
+  ExactSums S(kNumSlots);
+  long long cnt[kNumCounts] = {0, 0, 0, 0}, gcnt[kNumCounts];
+  Real zmin = INFINITY;
+  std::vector<PetscInt> in_layer;
+  AccumulateDroplet(n, x, u, m, V, phase, contact, ref_.droplet_phase, zw, dx, dz, trig, mu_, U0, S, cnt, &zmin, &in_layer);
+  PetscCall(S.Reduce(comm_));
+  PetscCallMPI(MPI_Allreduce(cnt, gcnt, kNumCounts, MPI_LONG_LONG, MPI_SUM, comm_));
+  Real gzmin;
+  PetscCallMPI(MPI_Allreduce(&zmin, &gzmin, 1, MPIU_REAL, MPI_MIN, comm_));
+
+  ImpactSample s;
+  s.step = step;
+  s.t = t;
+  s.droplet = (PetscInt)gcnt[kNDrop];
+  s.contact = (PetscInt)gcnt[kNContact];
+  s.below_wall = (PetscInt)gcnt[kNBelow];
+  s.z_min = gzmin;
+  RigidBodyMotion(S, ref_, mu_, zw, &s);
   s.V_c = S.Value(kVc, dx3);
   s.S_c = s.V_c / dz;                                  // Method 2
   s.D_star = 2.0 / ref_.D0 * std::sqrt(s.S_c / M_PI);  // eq. (11)
@@ -365,29 +413,10 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   else
     s.slip = s.V_c > 0 ? std::hypot(s.contact_xy[0] - impact_xy_[0], s.contact_xy[1] - impact_xy_[1]) : NAN;
 
-  // Method 1: cylindrical coordinates about the impact point (before it is known: about the
-  // contact centroid), the largest radius per sector; empty sectors are left out of the mean.
-  {
+  {  // Method 1 about the impact point (before it is known: about the contact centroid)
     const Real cx = impact_index_ >= 0 ? impact_xy_[0] : (s.V_c > 0 ? s.contact_xy[0] : ref_.impact_point[0]);
     const Real cy = impact_index_ >= 0 ? impact_xy_[1] : (s.V_c > 0 ? s.contact_xy[1] : ref_.impact_point[1]);
-    std::vector<Real> R(sectors_, -1.0), gR(sectors_);
-    for (PetscInt i : in_layer) {
-      const Real ex = x[3 * i] - cx, ey = x[3 * i + 1] - cy;
-      const Real phi = std::atan2(ey, ex);  // [-pi, pi]
-      PetscInt k = (PetscInt)std::floor((phi + M_PI) / (2 * M_PI) * (Real)sectors_);
-      k = std::min<PetscInt>(std::max<PetscInt>(k, 0), sectors_ - 1);
-      R[k] = std::max(R[k], std::hypot(ex, ey));
-    }
-    PetscCallMPI(MPI_Allreduce(R.data(), gR.data(), (int)sectors_, MPIU_REAL, MPI_MAX, comm_));
-    Real sum = 0;
-    PetscInt filled = 0;
-    for (PetscInt k = 0; k < sectors_; ++k)
-      if (gR[k] >= 0) {
-        sum += gR[k];
-        ++filled;
-      }
-    s.sectors = filled;
-    s.D_star_m1 = filled > 0 ? 2.0 * (sum / filled) / ref_.D0 : 0;
+    PetscCall(ContactDiameterMethod1(comm_, x, in_layer, cx, cy, sectors_, ref_.D0, &s));
   }
   if (flag) PetscCall(particles.RestoreField(field::kContact, &contact));
   PetscCall(particles.RestoreField(field::kPhase, &phase));

@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "impactsph/domain/domain.hpp"
-#include "impactsph/impact/geometry.hpp"
+#include "impactsph/impact_setup/geometry.hpp"
+#include "impactsph/impact_setup/shape.hpp"
 #include "impactsph/particles/particles.hpp"
 
 namespace impactsph {
@@ -39,5 +40,13 @@ void SetLayerPatterns(LatticeKind kind, const ImpactGeometry &g, Placement *plac
 // rho0 * particle_volume (LatticeParticleVolume in kernel/quintic.hpp for the Cartesian lattice).
 PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, const ImpactGeometry &g, LatticeKind kind,
                                 const PhaseRoles &roles, Real inlet_speed, Real particle_volume, Placement *placement);
+
+// Section 2.3, last step: the droplet painted into the placed gas. The centre moves by the
+// quarter-dx search that keeps the lattice volume nearest nominal (shape's centre is
+// updated); interior gas particles inside the shape take the droplet's phase, density rho_d
+// [kg/m^3] and velocity u0 [m/s], with m = rho_d V (each keeps its volume).
+// *volume_error: lattice volume / nominal - 1. Collective.
+PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop, Real rho_d, const Real u0[3],
+                            Real dx, Real *volume_error);
 
 }  // namespace impactsph

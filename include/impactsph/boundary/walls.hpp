@@ -5,6 +5,7 @@
 #include "impactsph/neighbour/cell_list.hpp"
 #include "impactsph/physics/material.hpp"
 #include "impactsph/physics/state.hpp"
+#include "impactsph/physics/term.hpp"
 
 namespace impactsph {
 
@@ -16,5 +17,24 @@ namespace impactsph {
 PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
                                 const SortedState &s, const Real *wall_u_owned, Real *p_owned, Real *rho_owned,
                                 Real *nu_owned, Real *u_owned);
+
+// The unit "walls": the extrapolation above in every evaluation, when -phases has walls.
+// Runs after the openings (priority 10) so that buffer particles hold their values.
+class WallBoundary : public Term {
+ public:
+  const char *Name() const override { return "walls"; }
+  TermGroup Group() const override { return TermGroup::kBoundary; }
+  int Priority() const override { return 10; }
+  unsigned Writes() const override { return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u; }
+  unsigned ReadsNeighbours() const override { return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u; }
+  PetscErrorCode SetFromOptions(const TermEnv &env) override {
+    active_ = env.materials->AnyWall();
+    return 0;
+  }
+  PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
+
+ private:
+  bool active_ = false;  // -phases has walls
+};
 
 }  // namespace impactsph

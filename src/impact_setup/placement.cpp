@@ -1,4 +1,6 @@
-#include "impactsph/impact/placement.hpp"
+#include "impactsph/impact_setup/placement.hpp"
+
+#include "impactsph/boundary/openings.hpp"
 
 #include <cmath>
 
@@ -67,6 +69,8 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
   PetscCall(particles.AppendZeroed((PetscInt)mine.size(), &first));
   CoreFields f;
   PetscCall(particles.GetCoreFields(&f));
+  FieldView<PetscInt> zone;
+  PetscCall(zone.Get(particles, field::kZone));
   const Real vol = particle_volume;
   for (size_t q = 0; q < mine.size(); ++q) {
     const PetscInt a = first + (PetscInt)q;
@@ -74,12 +78,12 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
     for (int d = 0; d < 3; ++d) f.x[3 * a + d] = np.x[d];
     Real density = roles.rho_gas;
     f.phase[a] = roles.gas;
-    f.zone[a] = kInterior;
+    zone[a] = kInterior;
     switch (np.role) {
       case Role::Plate: f.phase[a] = roles.plate; density = roles.rho_plate; break;
       case Role::TopWall: f.phase[a] = roles.top; density = roles.rho_top; break;
-      case Role::InletBuffer: f.zone[a] = kInletBuffer; f.u[3 * a + 2] = -inlet_speed; break;
-      case Role::OutflowBuffer: f.zone[a] = kOutflowBuffer; break;
+      case Role::InletBuffer: zone[a] = kInletBuffer; f.u[3 * a + 2] = -inlet_speed; break;
+      case Role::OutflowBuffer: zone[a] = kOutflowBuffer; break;
       default: break;
     }
     f.m[a] = density * vol;
@@ -88,8 +92,41 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
     f.p[a] = 0;
     f.id[a] = np.id;
   }
+  PetscCall(zone.Restore());
   PetscCall(particles.RestoreCoreFields(&f));
   particles.SetNextId(pl->next_id);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop, Real rho_d, const Real u0[3],
+                            Real dx, Real *volume_error) {
+  PetscFunctionBeginUser;
+  PetscInt n;
+  PetscCall(particles.LocalSize(&n));
+  FieldView<Real> x, u, m, rho;
+  FieldView<PetscInt> phase, zone;
+  PetscCall(x.Get(particles, field::kPosition));
+  PetscCall(phase.Get(particles, field::kPhase));
+  PetscCall(zone.Get(particles, field::kZone));
+  std::vector<Real> pts;
+  for (PetscInt i = 0; i < n; ++i)
+    if (phase[i] == gas && zone[i] == kInterior)
+      for (int d = 0; d < 3; ++d) pts.push_back(x[3 * i + d]);
+  Real shift[3];
+  PetscCall(shape.BestCentreShift(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx, shift, volume_error));
+  const Real *c = shape.Centre();
+  const Real c2[3] = {c[0] + shift[0], c[1] + shift[1], c[2] + shift[2]};
+  shape.SetCentre(c2);
+  PetscCall(u.Get(particles, field::kVelocity));
+  PetscCall(m.Get(particles, field::kMass));
+  PetscCall(rho.Get(particles, field::kDensity));
+  for (PetscInt i = 0; i < n; ++i) {
+    if (phase[i] != gas || zone[i] != kInterior || !shape.Contains(x.Data() + 3 * i)) continue;
+    phase[i] = drop;
+    m[i] = rho_d * m[i] / rho[i];
+    rho[i] = rho_d;
+    for (int d = 0; d < 3; ++d) u[3 * i + d] = u0[d];
+  }
   PetscFunctionReturn(0);
 }
 

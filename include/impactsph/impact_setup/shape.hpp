@@ -18,6 +18,7 @@ class DropletShape {
   void SetCentre(const Real c[3]) {
     for (int d = 0; d < 3; ++d) centre_[d] = c[d];
   }
+  const Real *Centre() const { return centre_; }
   ShapeKind Kind() const { return kind_; }
   Real D0() const { return D0_; }
   Real Side() const { return side_; }  // cube side a = D0 (pi/6)^(1/3) [m]

@@ -1,0 +1,107 @@
+// The unit of the scheme (PySPH's Equation, ABLATE's process): one physical term of eq. (4)
+// or one boundary condition. A unit reads its options (SetFromOptions, its own prefix),
+// declares the fields it writes and the fields it reads from neighbours, logs its own event,
+// may bound the step (eq. 10) and says whether it may be treated implicitly. The scheme runs
+// the units in their groups and refreshes ghost copies only where a unit reads a field that
+// an earlier one wrote (docs/architecture.md).
+#pragma once
+#include <petscsys.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "impactsph/core/config.hpp"
+#include "impactsph/kernel/quintic.hpp"
+#include "impactsph/neighbour/neighbourhood.hpp"
+#include "impactsph/physics/material.hpp"
+#include "impactsph/physics/state.hpp"
+#include "impactsph/physics/timestep.hpp"
+
+namespace impactsph {
+
+// Fields of one evaluation with ghost copies (SortedState): a unit that writes one (owned
+// part) marks it stale; a later unit reading it from neighbours gets it refreshed first.
+enum EvalField : unsigned { kFieldV = 1u, kFieldRho = 2u, kFieldP = 4u, kFieldNu = 8u, kFieldU = 16u };
+
+// Order of the groups in one evaluation: per-particle state (eqs. 3, 7), boundary values
+// (openings, walls), force densities summed into force (eq. 4: 5a-5c), then accelerations
+// (per unit mass: gravity 5d, body forces) after du/dt = force / rho.
+enum class TermGroup { kState = 0, kBoundary = 1, kForce = 2, kAcceleration = 3 };
+
+// One evaluation's data. Owned arrays in local order, n = owned particles; sorted arrays
+// (s) over owned + ghosts in cell-list order.
+struct Evaluation {
+  int dim = 3;
+  PetscInt n = 0, n_total = 0;
+  const Real *x = nullptr;       // owned positions [m], dim each
+  const Real *u_given = nullptr;  // owned velocities given to Evaluate [m/s] (walls: their prescribed motion)
+  std::vector<PetscInt> phase;   // owned + ghost tail (local order), constant between migrations
+  std::vector<Real> m;           // owned + ghost tail [kg]
+  std::vector<Real> V, rho, p, nu;  // owned: eq. (3) [m^3], [kg/m^3], eq. (7) [Pa], [m^2/s]
+  std::vector<Real> u;           // owned velocity as neighbours see it [m/s] (no-slip walls: mirrored)
+  std::vector<Real> force;       // owned force density [N/m^3], dim each
+  std::vector<Real> accel;       // owned du/dt [m/s^2], dim each
+  std::vector<unsigned char> prescribed;  // owned: 1 where the motion is prescribed (walls, buffers): du/dt = 0
+  SortedState s;                 // sorted slots
+};
+
+// What every unit may use, fixed for a run.
+struct TermEnv {
+  MPI_Comm comm = MPI_COMM_NULL;
+  const SphConfig *cfg = nullptr;
+  const Domain *domain = nullptr;
+  const Materials *materials = nullptr;
+  const QuinticKernel *kernel = nullptr;
+  Neighbourhood *nb = nullptr;
+};
+
+class Particles;
+
+class Term {
+ public:
+  virtual ~Term() = default;
+  // Registry name; also the -log_view event "SPH<Name>" and the options prefix's stem.
+  virtual const char *Name() const = 0;
+  virtual TermGroup Group() const = 0;
+  // Within a group, lower runs first (openings set fluid buffer values before walls
+  // extrapolate from the fluid).
+  virtual int Priority() const { return 0; }
+  virtual unsigned Writes() const { return 0; }           // EvalField bits (owned part written)
+  virtual unsigned ReadsNeighbours() const { return 0; }  // EvalField bits read at neighbour slots
+  // May be integrated implicitly (IMEX): linear in the velocities at fixed positions.
+  virtual bool ImplicitCapable() const { return false; }
+  // Options and constants; after the materials and the kernel are known. Collective.
+  virtual PetscErrorCode SetFromOptions(const TermEnv &env) { return 0; }
+  // After each migration (new local particles and halo). Collective.
+  virtual PetscErrorCode Rebuild(const TermEnv &env, const Particles &particles) { return 0; }
+  // The unit's contribution to one evaluation. Collective.
+  virtual PetscErrorCode Apply(const TermEnv &env, Evaluation &e) = 0;
+  // Its bound of eq. (10) on the owned particles at velocities u (the new state) with the
+  // fields of the last evaluation; lim->Min(dt, TimeStepTerm).
+  virtual void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
+                         TimeStepLimit *lim) const {}
+  PetscLogEvent Event() const { return event_; }
+  void SetEvent(PetscLogEvent ev) { event_ = ev; }
+
+ private:
+  PetscLogEvent event_ = 0;
+};
+
+// Units by name. The built-in ones are registered by RegisterBuiltinTerms (physics/terms.hpp);
+// a case, a test or a plug-in adds its own with Register before Scheme::Setup and enables
+// it with -sph_terms_add name.
+class TermRegistry {
+ public:
+  using Factory = std::function<std::unique_ptr<Term>()>;
+  static PetscErrorCode Register(const std::string &name, Factory factory);
+  static PetscErrorCode Create(MPI_Comm comm, const std::string &name, std::unique_ptr<Term> *term);
+  static std::vector<std::string> Names();
+
+ private:
+  static std::map<std::string, Factory> &Table();
+};
+
+}  // namespace impactsph

@@ -1,0 +1,83 @@
+// The built-in physical terms of eq. (4) as scheme units (physics/term.hpp), one file each
+// in src/physics/terms/. Default composition (-sph_terms): volume, eos, walls,
+// pressure_viscous, surface_tension, gravity; the openings add theirs (boundary/openings.hpp).
+#pragma once
+#include "impactsph/physics/momentum.hpp"
+#include "impactsph/physics/surface_tension.hpp"
+#include "impactsph/physics/term.hpp"
+
+namespace impactsph {
+
+// Registers every built-in unit by name (idempotent).
+PetscErrorCode RegisterBuiltinTerms();
+
+// "volume": V_a = 1 / sum_b W_ab and rho_a = m_a / V_a, eq. (3).
+class VolumeTerm : public Term {
+ public:
+  const char *Name() const override { return "volume"; }
+  TermGroup Group() const override { return TermGroup::kState; }
+  unsigned Writes() const override { return kFieldV | kFieldRho; }
+  PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
+};
+
+// "eos": p from eq. (7) with the background pressure (walls: p_back until extrapolated) and
+// the kinematic viscosity nu = mu / rho that eq. (6) averages; bounds dt by C1 h / (|u| + c).
+class EquationOfStateTerm : public Term {
+ public:
+  const char *Name() const override { return "eos"; }
+  TermGroup Group() const override { return TermGroup::kState; }
+  int Priority() const override { return 1; }
+  unsigned Writes() const override { return kFieldP | kFieldNu; }
+  PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
+  void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
+                 TimeStepLimit *lim) const override;
+};
+
+// "pressure_viscous" (5a + 5b in one pair loop, the default), "pressure" (5a) and
+// "viscosity" (5b with eq. 6; linear in u: implicit-capable). Options -viscosity_K_mode,
+// -viscosity_K. The viscous ones bound dt by C2 h^2 / nu.
+class MomentumTerm : public Term {
+ public:
+  explicit MomentumTerm(MomentumParts parts) : parts_(parts) {}
+  const char *Name() const override;
+  TermGroup Group() const override { return TermGroup::kForce; }
+  unsigned ReadsNeighbours() const override;
+  bool ImplicitCapable() const override { return parts_ == MomentumParts::kViscous; }
+  PetscErrorCode SetFromOptions(const TermEnv &env) override;
+  PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
+  void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
+                 TimeStepLimit *lim) const override;
+  Real K() const { return K_; }  // K of eq. (5b) [-]
+
+ private:
+  MomentumParts parts_;
+  Real K_ = 8;
+};
+
+// "surface_tension": eq. (5c) (CSF; physics/surface_tension.hpp). Options
+// -surface_tension_curvature, -surface_tension_normal_threshold. Bounds dt by C3.
+class SurfaceTensionTerm : public Term {
+ public:
+  const char *Name() const override { return "surface_tension"; }
+  TermGroup Group() const override { return TermGroup::kForce; }
+  int Priority() const override { return 10; }
+  unsigned ReadsNeighbours() const override { return kFieldV | kFieldRho; }
+  PetscErrorCode SetFromOptions(const TermEnv &env) override;
+  PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
+  void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
+                 TimeStepLimit *lim) const override;
+  const SurfaceTension &Model() const { return st_; }
+
+ private:
+  SurfaceTension st_;
+};
+
+// "gravity": eq. (5d), g per unit mass (-gravity) on every particle whose motion is not prescribed.
+class GravityTerm : public Term {
+ public:
+  const char *Name() const override { return "gravity"; }
+  TermGroup Group() const override { return TermGroup::kAcceleration; }
+  PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
+};
+
+}  // namespace impactsph

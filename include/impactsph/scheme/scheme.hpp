@@ -1,0 +1,75 @@
+// The multiphase WCSPH scheme of Section 2.1: the right-hand side of eq. (4) as a list of
+// units (physics/term.hpp) run in their groups: state (3, 7), boundaries (openings, walls),
+// forces (5a-5c), accelerations (5d). The scheme owns the evaluation's data and refreshes
+// ghost copies where a unit reads what an earlier one wrote; it knows no physics itself.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "impactsph/physics/term.hpp"
+#include "impactsph/physics/terms.hpp"
+
+namespace impactsph {
+
+// The built-in physical terms (physics/terms.hpp) and boundary units (boundary/walls.hpp)
+// in the registry (idempotent; Scheme::Setup calls it).
+PetscErrorCode RegisterBuiltinUnits();
+
+class Scheme {
+ public:
+  // Reads -sph_terms (the list of units, default volume,eos,walls,pressure_viscous,
+  // surface_tension,gravity) and -sph_terms_add (extra registered units), creates them and
+  // runs their SetFromOptions. Collective.
+  PetscErrorCode Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials);
+  // A unit made by the caller (the openings' buffers), before or after Setup; its
+  // SetFromOptions runs once the scheme is set up. Collective.
+  PetscErrorCode AddUnit(std::unique_ptr<Term> unit);
+  // After every migration: halo plan, ghosted constant fields (phase, mass), units. Collective.
+  PetscErrorCode Rebuild(const Particles &particles);
+  // du/dt of the owned particles (dim each, local order) at positions x and velocities u
+  // (dim each). Particles with prescribed motion (walls, buffers) get du/dt = 0. Collective.
+  PetscErrorCode Evaluate(const Real *x, const Real *u, Real *dudt);
+  // Writes volume, density and pressure of the last evaluation into the swarm.
+  PetscErrorCode StoreFields(Particles &particles) const;
+  // Global eq. (10) limit: every unit's bound from the last evaluation at velocities u, and
+  // the acceleration bound C4 sqrt(h / |a|). Collective.
+  PetscErrorCode StableTimeStep(const Real *u, const TimeStepConstants &k, TimeStepLimit *limit) const;
+
+  const QuinticKernel &Kernel() const { return kernel_; }
+  const Materials &GetMaterials() const { return *materials_; }
+  Neighbourhood &GetNeighbourhood() { return nb_; }
+  PetscInt NumOwned() const { return nb_.NumOwned(); }
+  const std::vector<Real> &Volume() const { return e_.V; }
+  const std::vector<Real> &Density() const { return e_.rho; }
+  const std::vector<Real> &Pressure() const { return e_.p; }
+  const std::vector<Real> &AccelerationMagnitude() const { return amag_; }
+  const std::vector<PetscInt> &PhaseOwned() const { return e_.phase; }  // first NumOwned() entries
+  const SortedState &State() const { return e_.s; }
+  const Evaluation &LastEvaluation() const { return e_; }
+  const std::vector<std::unique_ptr<Term>> &Units() const { return units_; }
+  // The first unit of type T (nullptr if none), e.g. Find<MomentumTerm>().
+  template <typename T>
+  T *Find() const {
+    for (const auto &u : units_)
+      if (auto *t = dynamic_cast<T *>(u.get())) return t;
+    return nullptr;
+  }
+
+ private:
+  PetscErrorCode RefreshGhosts(unsigned fields);
+  PetscErrorCode Insert(std::unique_ptr<Term> unit);
+  bool setup_ = false;
+  std::vector<std::unique_ptr<Term>> pending_;
+  SphConfig cfg_;
+  const Domain *domain_ = nullptr;
+  const Materials *materials_ = nullptr;
+  QuinticKernel kernel_;
+  Neighbourhood nb_;
+  TermEnv env_;
+  std::vector<std::unique_ptr<Term>> units_;  // in run order (group, priority, order added)
+  Evaluation e_;
+  std::vector<Real> amag_, pack_, packed_sorted_;
+};
+
+}  // namespace impactsph

@@ -1,0 +1,59 @@
+// The options of the impact case (-impact_*), checked against their ranges.
+#include "impact_case.hpp"
+
+#include <cmath>
+
+namespace impactsph {
+
+const char *const kImpactShapeNames[] = {"sphere", "cube", "none", "ShapeKind", "SHAPE_", nullptr};
+
+namespace {
+const char *const kStageNames[] = {"run", "pack", "Stage", "STAGE_", nullptr};
+}  // namespace
+
+PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
+  PetscFunctionBeginUser;
+  PetscInt na = 2;
+  PetscOptionsBegin(comm, "impact_", "Droplet impact (Sections 2.2-2.3, 4)", "impactsph");
+  PetscCall(PetscOptionsReal("-D0", "Droplet diameter D0 (cube: of the sphere of equal volume) [m]", "impact", P->D0, &P->D0, nullptr));
+  PetscCall(PetscOptionsReal("-U0", "Impact velocity magnitude U0 [m/s]", "impact", P->U0, &P->U0, nullptr));
+  PetscCall(PetscOptionsReal("-theta", "Impact angle theta_i from the wall normal [deg]", "impact", P->theta_deg, &P->theta_deg, nullptr));
+  PetscCall(PetscOptionsReal("-resolution", "Particles per droplet diameter D0/dx [-]", "impact", P->resolution, &P->resolution, nullptr));
+  PetscCall(PetscOptionsEnum("-shape", "Droplet shape", "impact", kImpactShapeNames, P->shape, &P->shape, nullptr));
+  PetscCall(PetscOptionsRealArray("-cube_angles", "Cube rotation about x, then y [deg]: 0,0 face; 45,0 edge; 45,45 corner", "impact",
+                                  P->angles, &na, nullptr));
+  PetscCall(PetscOptionsEnum("-lattice", "Initial arrangement (Section 2.3)", "impact", kLatticeKindNames, P->lattice, &P->lattice, nullptr));
+  PetscCall(PetscOptionsReal("-gap", "Initial gap between the droplet's lowest point and the plate, in dx [-]", "impact", P->gap_over_dx, &P->gap_over_dx, nullptr));
+  PetscCall(PetscOptionsReal("-t_star_end", "End of the run in t* = U0 t / D0 [-]", "impact", P->t_star_end, &P->t_star_end, nullptr));
+  PetscCall(PetscOptionsReal("-inlet_ratio", "Inlet air speed along the tube / U0 [-] (paper: 0.1)", "impact", P->inlet_ratio, &P->inlet_ratio, nullptr));
+  PetscCall(PetscOptionsReal("-D_in", "Inlet tube diameter D_in [m] (Table 1)", "impact", P->g.D_in, &P->g.D_in, nullptr));
+  PetscCall(PetscOptionsReal("-D_w", "Plate diameter D_w [m] (Table 1)", "impact", P->g.D_w, &P->g.D_w, nullptr));
+  PetscCall(PetscOptionsReal("-H_in", "Inlet tube length H_in [m] (Table 1)", "impact", P->g.H_in, &P->g.H_in, nullptr));
+  PetscCall(PetscOptionsReal("-H_out", "Air layer thickness H_out [m] (Table 1)", "impact", P->g.H_out, &P->g.H_out, nullptr));
+  PetscCall(PetscOptionsString("-droplet_phase", "Name of the droplet's phase in -phases", "impact", P->droplet_phase, P->droplet_phase,
+                               sizeof P->droplet_phase, nullptr));
+  PetscCall(PetscOptionsEnum("-stage", "run: the impact; pack: the packing procedure of Section 2.3 (gas only)", "impact", kStageNames,
+                             P->stage, &P->stage, nullptr));
+  PetscCall(PetscOptionsReal("-pack_flush_ratio", "Packing: flush speed at the inlet / U0 [-]", "impact", P->pack_flush_ratio, &P->pack_flush_ratio, nullptr));
+  PetscCall(PetscOptionsReal("-pack_flush_time", "Packing: flush duration in D0/U0 [-]", "impact", P->pack_flush_t, &P->pack_flush_t, nullptr));
+  PetscCall(PetscOptionsReal("-pack_relax_time", "Packing: relaxation with the inlet closed, in D0/U0 [-]", "impact", P->pack_relax_t, &P->pack_relax_t, nullptr));
+  PetscCall(PetscOptionsString("-pack_output", "Packing: file of the packed gas state (HDF5)", "impact", P->pack_out, P->pack_out, sizeof P->pack_out, nullptr));
+  PetscCall(PetscOptionsString("-packed_state", "Start from this packed gas state (from -impact_stage pack) instead of a lattice", "impact",
+                               P->packed, P->packed, sizeof P->packed, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(P->pack_flush_ratio >= 0 && P->pack_flush_t >= 0 && P->pack_relax_t >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-impact_pack_flush_ratio, -impact_pack_flush_time and -impact_pack_relax_time must be >= 0");
+  PetscCheck(P->D0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_D0 must be > 0 m, got %g", (double)P->D0);
+  PetscCheck(P->U0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_U0 must be > 0 m/s, got %g", (double)P->U0);
+  PetscCheck(P->theta_deg >= 0 && P->theta_deg < 90, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_theta must be in [0, 90) deg, got %g", (double)P->theta_deg);
+  PetscCheck(P->resolution >= 4 && P->resolution <= 400, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_resolution must be in [4, 400], got %g", (double)P->resolution);
+  PetscCheck(P->t_star_end > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_t_star_end must be > 0, got %g", (double)P->t_star_end);
+  PetscCheck(P->gap_over_dx >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_gap must be >= 0, got %g", (double)P->gap_over_dx);
+  PetscCheck(P->inlet_ratio >= 0 && P->inlet_ratio <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_inlet_ratio must be in [0, 1], got %g", (double)P->inlet_ratio);
+  PetscCheck(P->g.D_in > 0 && P->g.D_w > P->g.D_in && P->g.H_in > 0 && P->g.H_out > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "need -impact_D_w > -impact_D_in > 0 and -impact_H_in, -impact_H_out > 0 (got %g, %g, %g, %g m)", (double)P->g.D_w,
+             (double)P->g.D_in, (double)P->g.H_in, (double)P->g.H_out);
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph

@@ -1,0 +1,168 @@
+// The start of the impact case: options and phases, the domain of Figure 2, the particles
+// (a lattice, a packed state of Section 2.3 or a checkpoint) and the droplet in them.
+#include <cmath>
+
+#include "impact_case.hpp"
+#include "impactsph/io/checkpoint.hpp"
+
+namespace impactsph {
+
+PetscErrorCode ImpactCase::ReadOptions() {
+  PetscFunctionBeginUser;
+  PetscCall(ReadImpactParams(comm_, &P_));
+  sim_.cfg.dim = 3;
+  sim_.cfg.dx = P_.D0 / P_.resolution;
+  PetscCall(sim_.Begin(comm_, [](Particles &p) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    PetscCall(RegisterImpactFields(p));
+    PetscCall(Openings::RegisterFields(p));
+    PetscFunctionReturn(0);
+  }));
+  PetscCheck(sim_.cfg.dim == 3, comm_, PETSC_ERR_ARG_WRONG, "the impact case is three-dimensional: -dim 3");
+  dx_ = P_.D0 / P_.resolution;
+  PetscCheck(std::fabs(sim_.cfg.dx - dx_) <= 1e-12 * dx_, comm_, PETSC_ERR_ARG_WRONG, "set the resolution with -impact_resolution (D0/dx), not -dx");
+  PetscCall(RequirePhase(comm_, sim_.materials, "gas", &gas_));
+  PetscCall(RequirePhase(comm_, sim_.materials, P_.droplet_phase, &drop_));
+  PetscCall(RequirePhase(comm_, sim_.materials, "plate", &plate_));
+  PetscCall(RequirePhase(comm_, sim_.materials, "top", &top_));
+  PetscCheck(sim_.materials.Get((int)plate_).wall == WallKind::NoSlip, comm_, PETSC_ERR_ARG_WRONG, "-plate_wall must be noslip");
+  PetscCheck(sim_.materials.Get((int)top_).wall == WallKind::Slip, comm_, PETSC_ERR_ARG_WRONG, "-top_wall must be slip");
+  PetscFunctionReturn(0);
+}
+
+// Figure 2 / Table 1: wall layers >= R thick, buffers of R + dx; the droplet's shape and
+// start position; the inlet speeds of Section 2.2; the domain box.
+PetscErrorCode ImpactCase::BuildGeometry() {
+  PetscFunctionBeginUser;
+  ImpactGeometry &g = P_.g;
+  g.dx = dx_;
+  g.wall = std::ceil(sim_.cfg.Radius() / dx_) * dx_;
+  g.outflow = g.wall + dx_;
+  g.inlet = g.wall + dx_;
+  const bool packing = P_.Packing();
+  if (packing) P_.shape = kNoDroplet;  // Section 2.3: the domain holds gas only while packing
+  const bool has_droplet = P_.shape != kNoDroplet;
+  shape_.Set(has_droplet ? (ShapeKind)P_.shape : ShapeKind::Sphere, P_.D0, P_.angles[0], P_.angles[1]);
+  zc_ = P_.gap_over_dx * dx_ - shape_.LowestOffset();
+  const Real centre[3] = {0, 0, zc_};
+  shape_.SetCentre(centre);
+  Real top_of_drop = 0;
+  if (shape_.Kind() == ShapeKind::Sphere) top_of_drop = zc_ + 0.5 * P_.D0;
+  else
+    for (const auto &v : shape_.Vertices()) top_of_drop = std::max(top_of_drop, v[2]);
+  PetscCheck(top_of_drop + dx_ <= g.H_out + g.H_in, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "the droplet (top at %g m) does not fit below the inlet plane: allowed -impact_H_out + -impact_H_in >= %g m",
+             (double)top_of_drop, (double)(top_of_drop + dx_));
+  Real lo[3], hi[3];
+  g.Box(lo, hi);
+  const BoundaryKind bc[3] = {BoundaryKind::Closed, BoundaryKind::Closed, BoundaryKind::Closed};
+  PetscCall(sim_.domain.Setup(comm_, 3, lo, hi, bc, sim_.cfg.Radius(), sim_.cfg.Skin(), sim_.domain.CellsPerRadius()));
+  roles_.gas = gas_;
+  roles_.plate = plate_;
+  roles_.top = top_;
+  roles_.rho_gas = sim_.materials.Get((int)gas_).rho0;
+  roles_.rho_plate = sim_.materials.Get((int)plate_).rho0;
+  roles_.rho_top = sim_.materials.Get((int)top_).rho0;
+  // Section 2.2: the inlet air moves at inlet_ratio U0 along the droplet's direction
+  // (sin th_i, 0, -cos th_i): the plug slides down the tube at the normal part w, and the
+  // tangential part w_t is given to the air as it enters through the inlet plane.
+  const Real th_i = P_.theta_deg * M_PI / 180;
+  w_ = P_.inlet_ratio * P_.U0 * std::cos(th_i);
+  w_t_ = packing ? 0 : P_.inlet_ratio * P_.U0 * std::sin(th_i);
+  w_start_ = packing ? P_.pack_flush_ratio * P_.U0 : w_;
+  // eq. (3) volume of a lattice particle: masses rho0 V start every phase at rho0 exactly
+  vp_ = (LatticeKind)P_.lattice == LatticeKind::Cartesian ? LatticeParticleVolume(3, sim_.cfg.h_over_dx, dx_) : dx_ * dx_ * dx_;
+  t_flush_ = P_.pack_flush_t * P_.D0 / P_.U0;
+  t_end_ = packing ? (P_.pack_flush_t + P_.pack_relax_t) * P_.D0 / P_.U0 : P_.t_star_end * P_.D0 / P_.U0;
+  PetscFunctionReturn(0);
+}
+
+// -restart <checkpoint>: particles, time and the modules' state from the file (the domain,
+// materials and options must be those of the interrupted run); else a packed state or the
+// lattice of the chosen arrangement.
+PetscErrorCode ImpactCase::PlaceParticles() {
+  PetscFunctionBeginUser;
+  PetscCall(RestartIfRequested(sim_, &restarted_));
+  if (restarted_) SetLayerPatterns((LatticeKind)P_.lattice, P_.g, &pl_);
+  else if (P_.packed[0]) PetscCall(LoadPackedState());
+  else PetscCall(FillImpactDomain(sim_.particles, sim_.domain, P_.g, (LatticeKind)P_.lattice, roles_, w_start_, vp_, &pl_));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImpactCase::PlaceTheDroplet() {
+  PetscFunctionBeginUser;
+  if (restarted_ || P_.shape == kNoDroplet) PetscFunctionReturn(0);
+  const Real th = P_.theta_deg * M_PI / 180;
+  const Real u0[3] = {P_.U0 * std::sin(th), 0, -P_.U0 * std::cos(th)};
+  Real err;
+  PetscCall(PlaceDroplet(sim_.particles, shape_, gas_, drop_, sim_.materials.Get((int)drop_).rho0, u0, dx_, &err));
+  const Real *c = shape_.Centre();
+  PetscCall(PetscPrintf(comm_, "# droplet centre (%g, %g, %g) m; lattice volume / nominal - 1 = %.3e\n", (double)c[0], (double)c[1],
+                        (double)c[2], (double)err));
+  PetscFunctionReturn(0);
+}
+
+// The gas of a packed state (from -impact_stage pack) instead of a lattice: particles
+// from the file, gas at rest, the inlet buffer moving at the inlet speed.
+PetscErrorCode ImpactCase::LoadPackedState() {
+  PetscFunctionBeginUser;
+  const char *path = P_.packed;
+  RestartState state;
+  PetscCall(LoadCheckpoint(path, sim_.particles, sim_.domain, &state));
+  PetscInt n;
+  PetscCall(sim_.particles.LocalSize(&n));
+  FieldView<Real> x, u;
+  FieldView<PetscInt> phase, zone;
+  FieldView<GlobalId> id;
+  PetscCall(x.Get(sim_.particles, field::kPosition));
+  PetscCall(u.Get(sim_.particles, field::kVelocity));
+  PetscCall(phase.Get(sim_.particles, field::kPhase));
+  PetscCall(zone.Get(sim_.particles, field::kZone));
+  PetscCall(id.Get(sim_.particles, field::kId));
+  Real ztop = -INFINITY, umax = 0;
+  long long maxid = -1;
+  for (PetscInt i = 0; i < n; ++i) {
+    maxid = std::max<long long>(maxid, (long long)id[i]);
+    if (phase[i] != gas_) continue;
+    umax = std::max(umax, std::sqrt(u[3 * i] * u[3 * i] + u[3 * i + 1] * u[3 * i + 1] + u[3 * i + 2] * u[3 * i + 2]));
+    u[3 * i] = u[3 * i + 1] = u[3 * i + 2] = 0;
+    if (zone[i] == kInletBuffer) {
+      ztop = std::max(ztop, x[3 * i + 2]);
+      u[3 * i + 2] = -w_start_;
+    }
+  }
+  long long gmax;
+  Real gtop, gumax;
+  PetscCallMPI(MPI_Allreduce(&maxid, &gmax, 1, MPI_LONG_LONG, MPI_MAX, comm_));
+  PetscCallMPI(MPI_Allreduce(&ztop, &gtop, 1, MPIU_REAL, MPI_MAX, comm_));
+  PetscCallMPI(MPI_Allreduce(&umax, &gumax, 1, MPIU_REAL, MPI_MAX, comm_));
+  PetscCheck(std::isfinite(gtop), comm_, PETSC_ERR_FILE_UNEXPECTED, "-impact_packed_state %s holds no inlet buffer", path);
+  PetscCall(PetscPrintf(comm_, "# packed state %s: residual gas speed %.3e m/s set to rest\n", path, (double)gumax));
+  SetLayerPatterns((LatticeKind)P_.lattice, P_.g, &pl_);
+  pl_.top_inlet_z = gtop;
+  pl_.next_id = (GlobalId)(gmax + 1);
+  sim_.particles.SetNextId(pl_.next_id);
+  PetscFunctionReturn(0);
+}
+
+// The modules' sections of a checkpoint (openings, initial counts, diagnostics, fluxes).
+PetscErrorCode ImpactCase::ReadRestartSections() {
+  PetscFunctionBeginUser;
+  const char *file = sim_.restart.file.c_str();
+  PetscBool f1, f2, f3, f4;
+  StateSection half;
+  PetscCall(ReadCheckpointState(comm_, file, "openings", &saved_openings_, &f1));
+  PetscCall(ReadCheckpointState(comm_, file, "impact", &saved_counts_, &f2));
+  PetscCall(ReadCheckpointState(comm_, file, "impact_diagnostics", &saved_diag_, &f3));
+  PetscCheck(f1 && f2 && f3, comm_, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a checkpoint of the impact case (no /state/%s)", file,
+             !f1 ? "openings" : !f2 ? "impact" : "impact_diagnostics");
+  PetscCall(ReadCheckpointState(comm_, file, "impact_half", &half, &f4));
+  PetscCheck(f4 && half.reals.size() == 1 && half.ints.size() == 2, comm_, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: no valid /state/impact_half", file);
+  t_half_ = half.reals[0];
+  entered_half_ = half.ints[0];
+  outflow_half_ = half.ints[1];
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph

@@ -1,0 +1,57 @@
+#include "impactsph/physics/term.hpp"
+
+#include <string>
+
+#include "impactsph/physics/terms.hpp"
+
+namespace impactsph {
+
+std::map<std::string, TermRegistry::Factory> &TermRegistry::Table() {
+  static std::map<std::string, Factory> table;
+  return table;
+}
+
+PetscErrorCode TermRegistry::Register(const std::string &name, Factory factory) {
+  PetscFunctionBeginUser;
+  PetscCheck(!name.empty() && name.find(',') == std::string::npos, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
+             "scheme unit name '%s': non-empty, without commas", name.c_str());
+  Table()[name] = std::move(factory);
+  PetscFunctionReturn(0);
+}
+
+std::vector<std::string> TermRegistry::Names() {
+  std::vector<std::string> names;
+  for (const auto &kv : Table()) names.push_back(kv.first);
+  return names;
+}
+
+PetscErrorCode TermRegistry::Create(MPI_Comm comm, const std::string &name, std::unique_ptr<Term> *term) {
+  PetscFunctionBeginUser;
+  auto it = Table().find(name);
+  if (it == Table().end()) {
+    std::string known;
+    for (const auto &n : Names()) known += (known.empty() ? "" : ", ") + n;
+    SETERRQ(comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "-sph_terms / -sph_terms_add: unknown unit '%s' (registered: %s)", name.c_str(),
+            known.c_str());
+  }
+  *term = it->second();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RegisterBuiltinTerms() {
+  static bool done = false;
+  PetscFunctionBeginUser;
+  if (done) PetscFunctionReturn(0);
+  PetscCall(TermRegistry::Register("volume", [] { return std::unique_ptr<Term>(new VolumeTerm); }));
+  PetscCall(TermRegistry::Register("eos", [] { return std::unique_ptr<Term>(new EquationOfStateTerm); }));
+  PetscCall(TermRegistry::Register("pressure_viscous",
+                                   [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous)); }));
+  PetscCall(TermRegistry::Register("pressure", [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressure)); }));
+  PetscCall(TermRegistry::Register("viscosity", [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kViscous)); }));
+  PetscCall(TermRegistry::Register("surface_tension", [] { return std::unique_ptr<Term>(new SurfaceTensionTerm); }));
+  PetscCall(TermRegistry::Register("gravity", [] { return std::unique_ptr<Term>(new GravityTerm); }));
+  done = true;
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph

@@ -1,0 +1,251 @@
+#include "impactsph/scheme/scheme.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "impactsph/boundary/walls.hpp"
+#include "impactsph/core/log.hpp"
+
+namespace impactsph {
+
+namespace {
+
+std::vector<std::string> SplitList(const char *s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+PetscErrorCode RegisterBuiltinUnits() {
+  static bool done = false;
+  PetscFunctionBeginUser;
+  if (done) PetscFunctionReturn(0);
+  PetscCall(RegisterBuiltinTerms());
+  PetscCall(TermRegistry::Register("walls", [] { return std::unique_ptr<Term>(new WallBoundary); }));
+  done = true;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials) {
+  PetscFunctionBeginUser;
+  PetscCall(RegisterLogEvents());
+  PetscCall(RegisterBuiltinUnits());
+  cfg_ = cfg;
+  domain_ = &domain;
+  materials_ = &materials;
+  kernel_.Set(domain.Dim(), cfg.H());
+  e_.dim = e_.s.dim = domain.Dim();
+  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_};
+  char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
+  PetscOptionsBegin(domain.Comm(), nullptr, "Scheme: the units of eq. (4)", "impactsph");
+  PetscCall(PetscOptionsString("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
+                               "Scheme", list, list, sizeof list, nullptr));
+  PetscCall(PetscOptionsString("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
+                               sizeof extra, nullptr));
+  PetscOptionsEnd();
+  units_.clear();
+  std::vector<std::string> names = SplitList(list), more = SplitList(extra);
+  names.insert(names.end(), more.begin(), more.end());
+  for (const auto &name : names) {
+    for (const auto &u : units_)
+      PetscCheck(name != u->Name(), domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add: unit '%s' given twice", name.c_str());
+    std::unique_ptr<Term> unit;
+    PetscCall(TermRegistry::Create(domain.Comm(), name, &unit));
+    PetscCall(Insert(std::move(unit)));
+  }
+  for (auto &unit : pending_) PetscCall(Insert(std::move(unit)));
+  pending_.clear();
+  setup_ = true;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::AddUnit(std::unique_ptr<Term> unit) {
+  PetscFunctionBeginUser;
+  if (setup_) PetscCall(Insert(std::move(unit)));
+  else pending_.push_back(std::move(unit));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::Insert(std::unique_ptr<Term> unit) {
+  PetscFunctionBeginUser;
+  PetscCall(unit->SetFromOptions(env_));
+  PetscLogEvent ev;
+  PetscCall(NamedEvent(unit->Name(), &ev));
+  unit->SetEvent(ev);
+  // stable: units of one group and priority keep the order in which they were added
+  auto pos = std::upper_bound(units_.begin(), units_.end(), unit, [](const std::unique_ptr<Term> &a, const std::unique_ptr<Term> &b) {
+    return std::make_pair((int)a->Group(), a->Priority()) < std::make_pair((int)b->Group(), b->Priority());
+  });
+  units_.insert(pos, std::move(unit));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::Rebuild(const Particles &particles) {
+  PetscFunctionBeginUser;
+  PetscCall(nb_.Rebuild(particles, *domain_));
+  const PetscInt n = nb_.NumOwned(), nt = nb_.NumTotal();
+  PetscInt *phase;
+  Real *m;
+  e_.phase.resize(nt);
+  e_.m.resize(nt);
+  PetscCall(particles.GetField(field::kPhase, &phase));
+  PetscCall(particles.GetField(field::kMass, &m));
+  for (PetscInt i = 0; i < n; ++i) {
+    PetscCheck(phase[i] >= 0 && phase[i] < materials_->NumPhases(), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+               "particle %d has phase %d; -phases defines %d phases", (int)i, (int)phase[i], materials_->NumPhases());
+    e_.phase[i] = phase[i];
+    e_.m[i] = m[i];
+  }
+  PetscCall(particles.RestoreField(field::kMass, &m));
+  PetscCall(particles.RestoreField(field::kPhase, &phase));
+  PetscCall(nb_.FillGhosts(e_.phase.data()));
+  PetscCall(nb_.FillGhosts(e_.m.data()));
+  for (auto &u : units_) PetscCall(u->Rebuild(env_, particles));
+  PetscFunctionReturn(0);
+}
+
+// The owned values of the given fields to their ghost copies and into sorted order, in one
+// broadcast (the packing order is irrelevant: values are copied, not combined).
+PetscErrorCode Scheme::RefreshGhosts(unsigned fields) {
+  PetscFunctionBeginUser;
+  const int dim = e_.dim;
+  struct Item {
+    const Real *owned;
+    std::vector<Real> *sorted;
+    int bs;
+  };
+  std::vector<Item> items;
+  if (fields & kFieldV) items.push_back({e_.V.data(), &e_.s.V, 1});
+  if (fields & kFieldRho) items.push_back({e_.rho.data(), &e_.s.rho, 1});
+  if (fields & kFieldP) items.push_back({e_.p.data(), &e_.s.p, 1});
+  if (fields & kFieldNu) items.push_back({e_.nu.data(), &e_.s.nu, 1});
+  if (fields & kFieldU) items.push_back({e_.u.data(), &e_.s.u, dim});
+  const PetscInt n = e_.n, nt = e_.n_total;
+  int width = 0;
+  for (const Item &it : items) width += it.bs;
+  pack_.resize((size_t)n * width);
+  for (PetscInt i = 0; i < n; ++i) {
+    int off = 0;
+    for (const Item &it : items) {
+      for (int c = 0; c < it.bs; ++c) pack_[(size_t)i * width + off + c] = it.owned[(size_t)i * it.bs + c];
+      off += it.bs;
+    }
+  }
+  PetscCall(nb_.GhostedSorted(pack_.data(), packed_sorted_, width));
+  for (const Item &it : items) it.sorted->resize((size_t)nt * it.bs);
+  for (PetscInt k = 0; k < nt; ++k) {
+    int off = 0;
+    for (const Item &it : items) {
+      for (int c = 0; c < it.bs; ++c) (*it.sorted)[(size_t)k * it.bs + c] = packed_sorted_[(size_t)k * width + off + c];
+      off += it.bs;
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+// One evaluation of eq. (4): positions to the neighbourhood, then the units group by group;
+// before a unit that reads a field of its neighbours written since the last refresh, the
+// stale fields are refreshed together. After the forces: du/dt = force / rho, then the
+// accelerations.
+PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
+  PetscFunctionBeginUser;
+  const int dim = e_.dim;
+  PetscCall(nb_.Update(x));
+  const CellList &cells = nb_.Cells();
+  const PetscInt n = nb_.NumOwned(), nt = nb_.NumTotal();
+  e_.n = n;
+  e_.n_total = nt;
+  e_.x = x;
+  e_.u_given = u;
+  e_.s.phase.resize(nt);
+  e_.s.m.resize(nt);
+  cells.Gather(e_.phase.data(), e_.s.phase.data());
+  cells.Gather(e_.m.data(), e_.s.m.data());
+  e_.V.resize(n);
+  e_.rho.resize(n);
+  e_.p.resize(n);
+  e_.nu.resize(n);
+  e_.u.assign(u, u + (size_t)n * dim);
+  e_.force.assign((size_t)n * dim, 0.0);
+  e_.accel.resize((size_t)n * dim);
+  e_.prescribed.resize(n);
+  for (PetscInt i = 0; i < n; ++i) e_.prescribed[i] = materials_->Get((int)e_.phase[i]).IsWall();
+  unsigned stale = kFieldV | kFieldRho | kFieldP | kFieldNu | kFieldU;
+  bool accelerations = false;
+  for (auto &unit : units_) {
+    if (unit->Group() == TermGroup::kAcceleration && !accelerations) {  // eq. (4): rho du/dt = sum of the force densities
+      for (PetscInt i = 0; i < n; ++i)
+        for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
+      accelerations = true;
+    }
+    if (unit->ReadsNeighbours() & stale) {
+      PetscCall(RefreshGhosts(stale));
+      stale = 0;
+    }
+    PetscCall(PetscLogEventBegin(unit->Event(), 0, 0, 0, 0));
+    PetscCall(unit->Apply(env_, e_));
+    PetscCall(PetscLogEventEnd(unit->Event(), 0, 0, 0, 0));
+    stale |= unit->Writes();
+  }
+  if (!accelerations)
+    for (PetscInt i = 0; i < n; ++i)
+      for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
+  amag_.resize(n);
+  for (PetscInt i = 0; i < n; ++i) {
+    Real a2 = 0;
+    for (int d = 0; d < dim; ++d) {
+      const Real a = e_.accel[dim * i + d];
+      dudt[dim * i + d] = a;
+      a2 += a * a;
+    }
+    amag_[i] = std::sqrt(a2);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::StoreFields(Particles &particles) const {
+  PetscFunctionBeginUser;
+  PetscInt n;
+  PetscCall(particles.LocalSize(&n));
+  PetscCheck(n == (PetscInt)e_.V.size(), PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "StoreFields: %d particles, %d evaluated", (int)n,
+             (int)e_.V.size());
+  Real *V, *rho, *p;
+  PetscCall(particles.GetField(field::kVolume, &V));
+  PetscCall(particles.GetField(field::kDensity, &rho));
+  PetscCall(particles.GetField(field::kPressure, &p));
+  for (PetscInt i = 0; i < n; ++i) {
+    V[i] = e_.V[i];
+    rho[i] = e_.rho[i];
+    p[i] = e_.p[i];
+  }
+  PetscCall(particles.RestoreField(field::kPressure, &p));
+  PetscCall(particles.RestoreField(field::kDensity, &rho));
+  PetscCall(particles.RestoreField(field::kVolume, &V));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::StableTimeStep(const Real *u, const TimeStepConstants &k, TimeStepLimit *limit) const {
+  PetscFunctionBeginUser;
+  TimeStepLimit lim;
+  for (const auto &unit : units_) unit->StepLimit(env_, e_, u, k, &lim);
+  const Real h = kernel_.H();
+  for (PetscInt i = 0; i < e_.n; ++i)
+    if (!materials_->Get((int)e_.phase[i]).IsWall() && amag_[i] > 0) lim.Min(AccelerationStep(k, h, amag_[i]), kAcceleration);
+  // Global minimum, keeping which term bound it.
+  struct {
+    double dt;
+    int term;
+  } in{(double)lim.dt, lim.binding}, out;
+  PetscCallMPI(MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, domain_->Comm()));
+  limit->dt = out.dt;
+  limit->binding = out.term;
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph
