@@ -122,12 +122,12 @@ PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator, const StateSect
 
 namespace {
 // Checkpoint layout of one sample: its reals, then its integers, in this order.
-constexpr size_t kSampleReals = 19, kSampleInts = 5, kHeadReals = 2, kHeadInts = 3;
+constexpr size_t kSampleReals = 22, kSampleInts = 5, kHeadReals = 2, kHeadInts = 3;
 
 void PackSample(const ImpactSample &s, std::vector<Real> *r, std::vector<long long> *n) {
   const Real v[kSampleReals] = {s.t,      s.mass,   s.x_cm[0], s.x_cm[1],   s.x_cm[2], s.u_cm[0],         s.u_cm[1],
                                 s.u_cm[2], s.q_N,   s.q_T,     s.z_min,     s.V_c,     s.S_c,             s.D_star,
-                                s.D_star_m1, s.contact_xy[0], s.contact_xy[1], s.slip, s.omega_roll};
+                                s.D_star_m1, s.contact_xy[0], s.contact_xy[1], s.slip, s.omega_roll, s.V_c3, s.S_c3, s.D_star3};
   r->insert(r->end(), v, v + kSampleReals);
   const long long c[kSampleInts] = {s.step, s.droplet, s.contact, s.below_wall, s.sectors};
   n->insert(n->end(), c, c + kSampleInts);
@@ -152,6 +152,9 @@ ImpactSample UnpackSample(const Real *v, const long long *c) {
   s.contact_xy[1] = v[16];
   s.slip = v[17];
   s.omega_roll = v[18];
+  s.V_c3 = v[19];
+  s.S_c3 = v[20];
+  s.D_star3 = v[21];
   s.step = (PetscInt)c[0];
   s.droplet = (PetscInt)c[1];
   s.contact = (PetscInt)c[2];
@@ -197,7 +200,8 @@ enum Slot {
   kVc = 16,       // sum V over the contact layer [dx^3]
   kVcR = 17,      // sum V x, V y (2)            [dx^4]
   kTrig = 19,     // sum x, y of particles within impact_distance (2) [dx]
-  kNumSlots = 21
+  kVc3 = 21,      // sum V w of Method 3 (hat-weighted layer) [dx^3]
+  kNumSlots = 22
 };
 enum Count { kNDrop = 0, kNContact, kNBelow, kNTrig, kNumCounts };
 
@@ -260,6 +264,8 @@ void AccumulateDroplet(PetscInt n, const Real *x, const Real *u, const Real *m, 
       S.Add(kTrig + 0, r[0], dx);
       S.Add(kTrig + 1, r[1], dx);
     }
+    const Real sh = r[2] / dz;  // Method 3: the hat 1 - |s - 1| on s = z / dz in [0, 2], of unit area in s
+    if (sh > 0 && sh < 2) S.Add(kVc3, V[i] * (1 - std::fabs(sh - 1)), dx3);
     if (r[2] >= 0 && r[2] < dz) {  // contact layer of Method 2
       ++cnt[kNContact];
       S.Add(kVc, V[i], dx3);
@@ -392,6 +398,9 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   s.V_c = S.Value(kVc, dx3);
   s.S_c = s.V_c / dz;                                  // Method 2
   s.D_star = 2.0 / ref_.D0 * std::sqrt(s.S_c / M_PI);  // eq. (11)
+  s.V_c3 = S.Value(kVc3, dx3);
+  s.S_c3 = s.V_c3 / dz;                                  // Method 3
+  s.D_star3 = 2.0 / ref_.D0 * std::sqrt(s.S_c3 / M_PI);
   if (s.V_c > 0) {
     s.contact_xy[0] = S.Value(kVcR, dx4) / s.V_c;
     s.contact_xy[1] = S.Value(kVcR + 1, dx4) / s.V_c;

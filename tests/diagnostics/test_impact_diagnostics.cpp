@@ -8,6 +8,7 @@
 #include <petscsys.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -178,9 +179,9 @@ bool SameBits(const ImpactSample &a, const ImpactSample &b) {
   auto same = [](Real x, Real y) { return std::memcmp(&x, &y, sizeof x) == 0; };
   bool ok = a.droplet == b.droplet && a.contact == b.contact && a.below_wall == b.below_wall && a.sectors == b.sectors;
   const Real va[] = {a.mass, a.q_N, a.q_T, a.z_min, a.V_c, a.S_c, a.D_star, a.D_star_m1, a.contact_xy[0], a.contact_xy[1], a.slip,
-                     a.omega_roll, a.x_cm[0], a.x_cm[1], a.x_cm[2], a.u_cm[0], a.u_cm[1], a.u_cm[2]};
+                     a.omega_roll, a.x_cm[0], a.x_cm[1], a.x_cm[2], a.u_cm[0], a.u_cm[1], a.u_cm[2], a.V_c3, a.S_c3, a.D_star3};
   const Real vb[] = {b.mass, b.q_N, b.q_T, b.z_min, b.V_c, b.S_c, b.D_star, b.D_star_m1, b.contact_xy[0], b.contact_xy[1], b.slip,
-                     b.omega_roll, b.x_cm[0], b.x_cm[1], b.x_cm[2], b.u_cm[0], b.u_cm[1], b.u_cm[2]};
+                     b.omega_roll, b.x_cm[0], b.x_cm[1], b.x_cm[2], b.u_cm[0], b.u_cm[1], b.u_cm[2], b.V_c3, b.S_c3, b.D_star3};
   for (size_t k = 0; k < sizeof va / sizeof va[0]; ++k) ok = ok && same(va[k], vb[k]);
   return ok;
 }
@@ -260,6 +261,8 @@ PetscErrorCode TestDisc() {
   CheckClose("disc D* Method 1 = 2R/D0", s.D_star_m1, 2 * R / D0, 1e-13);
   CheckClose("disc sectors filled", s.sectors, 360, 0);
   CheckClose("disc V_c = pi R^2 dz [m^3]", s.V_c / (M_PI * R * R * dx), 1.0, 1e-13);
+  // Method 3: the disc at dz/2 and the 8 x 8 block's first layer at 3 dz/2 weigh 1/2 each.
+  CheckClose("disc S_c3 = (pi R^2 + 64 dx^2) / 2 [m^2]", s.S_c3 / (0.5 * (M_PI * R * R + 64 * dx * dx)), 1.0, 1e-13);
   CheckClose("disc contact particles", s.contact, (double)ncontact, 0);
   CheckClose("disc below-wall particles", s.below_wall, 1, 0);
   CheckClose("disc z_min = -0.2 dx [m]", s.z_min / dx, -0.2, 1e-12);
@@ -287,6 +290,97 @@ PetscErrorCode TestDisc() {
   CheckClose("half disc sectors filled", h.sectors, 180, 0);
   CheckClose("half disc D* Method 1 = 2R/D0 (empty sectors excluded)", h.D_star_m1, 2 * R / D0, 1e-13);
   CheckClose("half disc D* Method 2 = 2 sqrt(R^2/2)/D0", h.D_star, 2 * R / std::sqrt(2.0) / D0, 1e-13);
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// A lattice sphere (spacing D0/N, fixed relative to its centre) moving down through the plate
+// plane at constant speed, truncated there (particles below z_wall removed). Exact contact
+// diameter: D*(t*) = 2 sqrt(t* - t*^2), t* = penetration / D0; Method 3 measures the section
+// dz above the plane, 2 sqrt((t* + e)(1 - t* - e)), e = dz / D0. Over t* in [0.15, 0.85]:
+// the largest errors, and the largest change |dD*| between consecutive samples dt* apart.
+struct TruncatedSphereResult {
+  Real err2 = 0, err3 = 0, err3_section = 0, jump2 = 0, jump3 = 0;
+};
+
+PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
+  PetscFunctionBeginUser;
+  const Real h = D0 / N, U0 = 2.0, e = h / D0;
+  ImpactReference r = Reference(0, U0);
+  r.dx = h;
+  r.has_impact_point = true;  // the sphere's axis
+  Pair pr(r);
+  PetscCall(pr.Setup("truncated_sphere_" + std::to_string(N)));
+  std::vector<std::array<Real, 3>> rel;  // lattice points inside the sphere, relative to its centre
+  for (int i = -N; i < N; ++i)
+    for (int j = -N; j < N; ++j)
+      for (int k = -N; k < N; ++k) {
+        const Real p[3] = {(i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h};
+        if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < 0.25 * D0 * D0) rel.push_back({p[0], p[1], p[2]});
+      }
+  Real prev2 = NAN, prev3 = NAN;
+  const int nsteps = (int)std::lround(0.7 / dts);
+  for (int step = 0; step <= nsteps; ++step) {
+    const Real ts = 0.15 + step * dts, zc = zw + 0.5 * D0 - ts * D0;
+    std::vector<Part> all;
+    for (const auto &q : rel) {
+      if (zc + q[2] < zw) continue;  // truncated at the plate plane
+      Part p;
+      p.x[0] = q[0];
+      p.x[1] = q[1];
+      p.x[2] = zc + q[2];
+      p.u[2] = -U0;
+      p.m = rho * h * h * h;
+      p.V = h * h * h;
+      all.push_back(p);
+    }
+    PetscCall(pr.Sample(all, ts * D0 / U0, step));
+    const ImpactSample &s = pr.d0.Samples().back();
+    const Real exact = 2 * std::sqrt(ts - ts * ts), section = 2 * std::sqrt((ts + e) * (1 - ts - e));
+    res->err2 = std::max(res->err2, std::fabs(s.D_star - exact));
+    res->err3 = std::max(res->err3, std::fabs(s.D_star3 - exact));
+    res->err3_section = std::max(res->err3_section, std::fabs(s.D_star3 - section));
+    if (step > 0) {
+      res->jump2 = std::max(res->jump2, std::fabs(s.D_star - prev2));
+      res->jump3 = std::max(res->jump3, std::fabs(s.D_star3 - prev3));
+    }
+    prev2 = s.D_star;
+    prev3 = s.D_star3;
+  }
+  CheckTrue(("truncated sphere D0/dx " + std::to_string(N) + ": samples bitwise equal on both distributions").c_str(), pr.bitwise);
+  PetscFunctionReturn(0);
+}
+
+// Method 3 converges with dx and changes continuously (its largest step between samples halves
+// with the sample spacing); Method 2 staircases (its largest step stays one layer's jump).
+PetscErrorCode TestContactConvergence() {
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- truncated sphere through the plate: D*(t*) = 2 sqrt(t* - t*^2), Methods 2 and 3\n"));
+  const int Ns[3] = {10, 20, 40};
+  TruncatedSphereResult R[3], Rh[3];
+  for (int k = 0; k < 3; ++k) {  // the halved sampling at D0/dx 10 and 20 only (the cost of 40)
+    PetscCall(TruncatedSphere(Ns[k], 1.0 / (4 * Ns[k]), &R[k]));
+    if (k < 2) PetscCall(TruncatedSphere(Ns[k], 1.0 / (8 * Ns[k]), &Rh[k]));
+    else Rh[k].jump2 = Rh[k].jump3 = NAN;
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "# D0/dx %d: max|D* - exact| Method 2 %.4f, Method 3 %.4f (vs its section dz above: %.4f); largest step "
+                          "between samples dt* = 1/(4 N) and 1/(8 N): Method 2 %.4f, %.4f; Method 3 %.4f, %.4f\n",
+                          Ns[k], (double)R[k].err2, (double)R[k].err3, (double)R[k].err3_section, (double)R[k].jump2,
+                          (double)Rh[k].jump2, (double)R[k].jump3, (double)Rh[k].jump3));
+  }
+  const Real order3 = std::log2(R[1].err3 / R[2].err3), order3s = std::log2(R[1].err3_section / R[2].err3_section);
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# Method 3 observed order 20 -> 40: %.2f against the plane, %.2f against its section\n",
+                        (double)order3, (double)order3s));
+  CheckTrue("Method 3 error against the plane falls with dx: 10 > 20 > 40", R[0].err3 > R[1].err3 && R[1].err3 > R[2].err3);
+  CheckTrue("Method 3 converges at first order (observed order 20 -> 40 >= 0.9)", order3 >= 0.9);
+  CheckTrue("Method 3 against its section dz above the plane: error falls with dx", R[0].err3_section > R[1].err3_section &&
+                                                                                        R[1].err3_section > R[2].err3_section);
+  CheckTrue("Method 3 against its section at D0/dx 40 below 0.01 (the lattice count of the circle)", R[2].err3_section < 0.01);
+  for (int k = 0; k < 2; ++k) {
+    const std::string n = " (D0/dx " + std::to_string(Ns[k]) + ")";
+    CheckTrue(("Method 3 is continuous: halving dt* at least 1.7x smaller largest step" + n).c_str(), R[k].jump3 > 1.7 * Rh[k].jump3);
+    CheckTrue(("Method 2 staircases: halving dt* leaves its largest step within 30%" + n).c_str(), R[k].jump2 < 1.3 * Rh[k].jump2);
+  }
   PetscFunctionReturn(0);
 }
 
@@ -645,6 +739,7 @@ int main(int argc, char **argv) {
   g_outdir = std::string(dir) + "/np" + std::to_string(size);  // runs on 1 and 2 ranks may overlap
   PetscCall(TestSeriesFunctions());
   PetscCall(TestDisc());
+  PetscCall(TestContactConvergence());
   PetscCall(TestDeceleration());
   PetscCall(TestPulse());
   PetscCall(TestRoll());

@@ -72,6 +72,15 @@ struct ImpactSample {
   Real V_c = 0, S_c = 0;             // contact volume [m^3], S_c = V_c / dz [m^2] (Method 2)
   Real D_star = 0;                   // eq. (11) with S_c of Method 2 [-]
   Real D_star_m1 = 0;                // Method 1: 2 <R_i> / D0 over the filled sectors [-]
+  // Method 3 (not in the paper): the contact layer of Method 2 with its box indicator in z
+  // replaced by the hat w(s) = 1 - |s - 1|, s = (z - z_wall) / dz in [0, 2]: V_c3 = sum V w.
+  // The hats of lattice layers dz apart sum to 1 (a resting column gives its cross-section
+  // exactly, as Method 2), and a particle's weight goes to 0 at the wall and at 2 dz, so S_c3
+  // changes continuously as particles move: no staircase in whole particles. S_c3 is the
+  // cross-section dz above the wall, interpolated linearly between the particle layers on
+  // either side (a single layer at dz/2 counts half).
+  Real V_c3 = 0, S_c3 = 0;           // [m^3], S_c3 = V_c3 / dz [m^2]
+  Real D_star3 = 0;                  // eq. (11) with S_c3 [-]
   PetscInt sectors = 0;              // filled sectors of Method 1
   Real contact_xy[2] = {NAN, NAN};   // volume centroid of the contact layer [m]
   Real slip = 0;                     // L: in-plane distance impact point -> contact centroid [m]
@@ -84,6 +93,7 @@ struct ImpactSeries {
   std::vector<Real> t_star_impact, t_N_star_impact;   // eq. (12) from the time of impact [-]
   std::vector<Real> F_N_raw, F_T_raw, F_N, F_T;       // eq. (13)/(16), raw and smoothed [-]
   std::vector<Real> p_N_raw, p_T_raw, p_N, p_T;       // eq. (17), p_T* = tau* [-]
+  std::vector<Real> p_N3;                             // eq. (17) with S_c3 of Method 3 [-]
   std::vector<Real> L_star;                           // eq. (19) [-]
   std::vector<Real> roll_angle;                       // int omega_roll dt [deg]
 };
@@ -97,6 +107,10 @@ struct ImpactSummary {
   bool T95_found = false;
   Real T95_D = NAN;
   PulseValues F_N, p_N, tau;           // peak, T_max, T_5%, mean
+  Real D_star3_end = NAN;              // Method 3
+  bool T95_3_found = false;
+  Real T95_D3 = NAN;
+  PulseValues p_N3;                    // eq. (17) with S_c3
   Real L_star_end = NAN, slip_end_over_D0 = NAN;
   Real roll_angle_end = 0;             // [deg]
   int tips = 0;                        // dips of D* deeper than -diag_tip_prominence
