@@ -30,6 +30,15 @@ target_compile_options(impactsph PRIVATE -Wall -Wextra -Wno-unused-parameter ${I
 if(IMPACTSPH_NATIVE)
   target_compile_options(impactsph PUBLIC -march=native)
 endif()
+# Code version recorded in checkpoints, packed states and summary.json: the project version
+# and `git describe`, regenerated at every build (src/core/version.cpp includes the header).
+set(IMPACTSPH_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/impactsph_version.h)
+add_custom_target(impactsph-version
+                  COMMAND ${CMAKE_COMMAND} -DVERSION=${PROJECT_VERSION} -DSRC=${CMAKE_SOURCE_DIR}
+                          -DOUT=${IMPACTSPH_VERSION_HEADER} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+                  BYPRODUCTS ${IMPACTSPH_VERSION_HEADER})
+add_dependencies(impactsph impactsph-version)
+target_include_directories(impactsph PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 add_executable(impactsph-app src/app/main.cpp)
 set_target_properties(impactsph-app PROPERTIES OUTPUT_NAME impactsph)

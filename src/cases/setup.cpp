@@ -1,6 +1,7 @@
 #include "impactsph/cases/setup.hpp"
 
 #include "impactsph/io/snapshot.hpp"
+#include "impactsph/io/run_identity.hpp"
 
 namespace impactsph {
 
@@ -8,6 +9,11 @@ PetscErrorCode Simulation::Begin(MPI_Comm comm, const std::function<PetscErrorCo
   PetscFunctionBeginUser;
   PetscCall(SphConfigFromOptions(comm, &cfg));
   PetscCall(materials.SetFromOptions(comm, cfg.dim));
+  for (int a = 0; a < materials.NumPhases(); ++a)
+    for (int b = 0; b < a; ++b)
+      PetscCheck(materials.Get(a).name != materials.Get(b).name, comm, PETSC_ERR_ARG_WRONG,
+                 "-phases names the phase %s twice; each phase name must appear once", materials.Get(a).name.c_str());
+  SetRunDiscretisation(cfg.dim, cfg.dx, cfg.h_over_dx, materials);  // recorded in checkpoints (io/run_identity.hpp)
   PetscCall(particles.Create(comm, cfg.dim));
   if (register_fields) PetscCall(register_fields(particles));
   PetscCall(particles.FinalizeFields());
@@ -46,11 +52,21 @@ PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted) {
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Restart", "impactsph");
   PetscCall(PetscOptionsString("-restart", "Continue the run from this checkpoint file (written by -checkpoint_every or "
-                               "-checkpoint_final), on any number of ranks", "RestartIfRequested", file, file, sizeof file, &set));
+                               "-checkpoint_final), on any number of ranks; latest: the newest valid one of -checkpoint_file", "RestartIfRequested", file, file, sizeof file, &set));
   PetscOptionsEnd();
   sim.restart_read = true;
   set = set && file[0] ? PETSC_TRUE : PETSC_FALSE;
-  if (set) PetscCall(LoadCheckpoint(file, sim.particles, sim.domain, &sim.restart));
+  std::string path = file;
+  if (set && path == "latest") {  // the newest valid checkpoint of the -checkpoint_file set (-run_dir)
+    std::string ck;
+    PetscInt step;
+    PetscCall(CheckpointFileOption(&ck));
+    PetscCall(FindLatestCheckpoint(comm, ck, &path, &step));
+    PetscCheck(!path.empty(), comm, PETSC_ERR_FILE_OPEN,
+               "-restart latest: no valid checkpoint %s or %s.<N> (set by -checkpoint_file or -run_dir)", ck.c_str(), ck.c_str());
+    PetscCall(PetscPrintf(comm, "# restart latest: %s (step %d)\n", path.c_str(), (int)step));
+  }
+  if (set) PetscCall(LoadCheckpoint(path.c_str(), sim.particles, sim.domain, &sim.restart));
   if (restarted) *restarted = set;
   PetscFunctionReturn(0);
 }

@@ -1,11 +1,22 @@
 #include "impactsph/io/checkpoint.hpp"
 
+#include <dirent.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
+#include <sstream>
 
+#include "impactsph/core/version.hpp"
 #include "impactsph/io/particle_h5.hpp"
+#include "impactsph/io/paths.hpp"
+#include "impactsph/io/run_identity.hpp"
 #include "impactsph/io/snapshot.hpp"
 
 namespace impactsph {
@@ -15,7 +26,8 @@ namespace {
 constexpr const char *kGroup = "/particles";  // the particle fields
 constexpr const char *kRun = "/run";          // the run state (attributes, per-phase counts)
 constexpr const char *kState = "/state";      // the modules' sections
-constexpr const char *kFormat = "impactsph-checkpoint-1";
+constexpr const char *kFormat = "impactsph-checkpoint-2";         // with the record of the run (run_identity.hpp)
+constexpr const char *kLegacyFormat = "impactsph-checkpoint-1";  // without it: loaded unchecked, with a warning
 // PETSc 3.18's HDF5 attributes have no PETSC_INT64: 64-bit counts go as PETSC_LONG.
 static_assert(sizeof(long) == 8, "64-bit long needed for the checkpoint's id and count attributes");
 
@@ -31,10 +43,160 @@ PetscErrorCode ReadAttr(PetscViewer v, const char *path, const char *name, Petsc
 
 bool KeepsSetupValue(const std::string &name) { return name == field::kPosition || name == field::kVelocity; }
 
+// Testing (-checkpoint_kill_at_step): rank 0 kills itself in the middle of this step's write.
+PetscInt g_kill_at_step = -1;
+
+PetscErrorCode ReadStringAttr(PetscViewer v, const char *path, const char *name, std::string *value) {
+  PetscFunctionBeginUser;
+  char *text = nullptr;
+  PetscCall(ReadAttr(v, path, name, PETSC_STRING, &text));
+  *value = text ? text : "";
+  PetscCall(PetscFree(text));
+  PetscFunctionReturn(0);
+}
+
+std::string Join(const std::vector<std::string> &items) {
+  std::string s;
+  for (const auto &i : items) s += (s.empty() ? "" : ",") + i;
+  return s;
+}
+
+std::vector<std::string> Split(const std::string &s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// "-impact_D0=2.5000000000000001e-05;..." (exact round trip) for the domain or droplet options
+std::string GeometryText(const RunIdentity &r, bool domain) {
+  std::string s;
+  for (const auto &g : r.geometry) {
+    if (g.domain != domain) continue;
+    char v[64];
+    std::snprintf(v, sizeof v, "%.17g", (double)g.value);
+    s += (s.empty() ? "" : ";") + g.option + "=" + v;
+  }
+  return s;
+}
+
+void ParseGeometry(const std::string &text, bool domain, std::vector<GeometryOption> *out) {
+  for (const auto &item : Split(text, ';')) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) continue;
+    out->push_back({item.substr(0, eq), (Real)std::strtod(item.c_str() + eq + 1, nullptr), domain});
+  }
+}
+
+bool SameReal(Real a, Real b) { return a == b || std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b)); }
+
+const char *WallName(Real w) { return w == 1 ? "noslip" : w == 2 ? "slip" : "none (fluid)"; }
+
+// Particle count per phase over the swarm (nphase >= 1 + the largest phase index).
+PetscErrorCode CountPerPhase(const Particles &particles, int nphase, std::vector<long long> *count) {
+  PetscFunctionBeginUser;
+  PetscInt n, *phase;
+  PetscCall(particles.LocalSize(&n));
+  PetscCall(particles.GetField(field::kPhase, &phase));
+  PetscInt top = -1;
+  for (PetscInt i = 0; i < n; ++i) top = std::max(top, phase[i]);
+  PetscInt gtop;
+  PetscCallMPI(MPI_Allreduce(&top, &gtop, 1, MPIU_INT, MPI_MAX, particles.Comm()));
+  nphase = std::max(nphase, (int)gtop + 1);
+  std::vector<long long> loc(nphase, 0);
+  for (PetscInt i = 0; i < n; ++i)
+    if (phase[i] >= 0) loc[phase[i]]++;
+  PetscCall(particles.RestoreField(field::kPhase, &phase));
+  count->assign(nphase, 0);
+  PetscCallMPI(MPI_Allreduce(loc.data(), count->data(), nphase, MPI_LONG_LONG, MPI_SUM, particles.Comm()));
+  PetscFunctionReturn(0);
+}
+
+// The record of the file against this run's (CurrentRun); an error naming the mismatch.
+PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, const char *option, StateKind expect, PetscInt step,
+                             Real t, std::vector<long long> *counts) {
+  PetscFunctionBeginUser;
+  const RunIdentity &run = CurrentRun();
+  std::string kind, case_name, version, phases_text, dom_text, drop_text;
+  PetscReal dx, h_over_dx;
+  PetscCall(ReadStringAttr(v, path, "kind", &kind));
+  PetscCall(ReadStringAttr(v, path, "case", &case_name));
+  PetscCall(ReadStringAttr(v, path, "code_version", &version));
+  PetscCall(ReadStringAttr(v, path, "phases", &phases_text));
+  PetscCall(ReadStringAttr(v, path, "geometry_domain", &dom_text));
+  PetscCall(ReadStringAttr(v, path, "geometry_droplet", &drop_text));
+  PetscCall(ReadAttr(v, path, "dx", PETSC_REAL, &dx));
+  PetscCall(ReadAttr(v, path, "h_over_dx", PETSC_REAL, &h_over_dx));
+  std::vector<Real> mat;
+  PetscCall(ReadReplicatedReal(v, comm, "/run/materials", &mat));
+  PetscCall(ReadReplicatedInt64(v, comm, "/run/count_per_phase", counts));
+  const bool packed = kind == StateKindName(StateKind::PackedState);
+  PetscCheck(kind == StateKindName(StateKind::Checkpoint) || packed, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: unknown kind '%s'", option,
+             path, kind.c_str());
+  PetscCheck(!(expect == StateKind::Checkpoint && packed), comm, PETSC_ERR_ARG_WRONG,
+             "%s %s is a packed state (written by -impact_stage pack), not a checkpoint: start a run from it with "
+             "-impact_packed_state %s",
+             option, path, path);
+  PetscCheck(!(expect == StateKind::PackedState && !packed), comm, PETSC_ERR_ARG_WRONG,
+             "%s %s is a checkpoint (step %d, t = %g s), not a packed state: continue that run with -restart %s, or write a "
+             "packed state with -impact_stage pack",
+             option, path, (int)step, (double)t, path);
+  PetscCheck(run.case_name.empty() || case_name == run.case_name, comm, PETSC_ERR_ARG_WRONG,
+             "%s %s was written by -case %s; this run is -case %s", option, path, case_name.c_str(), run.case_name.c_str());
+  // the options that shape the geometry (a packed state: those of the domain only)
+  std::vector<GeometryOption> file_geometry;
+  ParseGeometry(dom_text, true, &file_geometry);
+  if (!packed) ParseGeometry(drop_text, false, &file_geometry);
+  for (const auto &fg : file_geometry)
+    for (const auto &rg : run.geometry)
+      PetscCheck(rg.option != fg.option || SameReal(rg.value, fg.value), comm, PETSC_ERR_ARG_WRONG,
+                 "%s %s was written with %s %g; this run has %s %g (the geometry must be the same)", option, path, fg.option.c_str(),
+                 (double)fg.value, rg.option.c_str(), (double)rg.value);
+  PetscCheck(run.dx <= 0 || SameReal(dx, run.dx), comm, PETSC_ERR_ARG_WRONG,
+             "%s %s has the particle spacing dx = %g m; this run has dx = %g m (another resolution: -impact_resolution or -dx)", option,
+             path, (double)dx, (double)run.dx);
+  PetscCheck(run.h_over_dx <= 0 || SameReal(h_over_dx, run.h_over_dx), comm, PETSC_ERR_ARG_WRONG,
+             "%s %s was written with -sph_h_over_dx %g; this run has %g", option, path, (double)h_over_dx, (double)run.h_over_dx);
+  const std::vector<std::string> fp = Split(phases_text, ',');
+  if (!run.phases.empty() && fp != run.phases) {
+    std::vector<std::string> a = fp, b = run.phases;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    PetscCheck(a != b, comm, PETSC_ERR_ARG_WRONG,
+               "%s %s holds the phases %s in this order, -phases gives %s: each particle stores its phase number, so give "
+               "-phases %s",
+               option, path, phases_text.c_str(), Join(run.phases).c_str(), phases_text.c_str());
+    SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s holds the phases %s; this run's -phases are %s", option, path, phases_text.c_str(),
+            Join(run.phases).c_str());
+  }
+  PetscCheck(mat.size() == 5 * fp.size() && counts->size() == fp.size(), comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: the materials or counts of its %d phases are incomplete", option, path, (int)fp.size());
+  if (!run.phases.empty())
+    for (size_t i = 0; i < fp.size(); ++i) {
+      if (packed && (*counts)[i] == 0) continue;  // a phase without particles in a packed state (the droplet's)
+      for (int k = 0; k < 5; ++k) {
+        const Real f = mat[5 * i + k], r = run.materials[i][k];
+        if (SameReal(f, r)) continue;
+        if (k == 4)
+          SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s: phase %s is a wall of kind %s in the file; this run has -%s_wall %s", option, path,
+                  fp[i].c_str(), WallName(f), fp[i].c_str(), WallName(r));
+        SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s: phase %s has %s = %g in the file; this run has -%s_%s %g", option, path, fp[i].c_str(),
+                kMaterialOptionSuffix[k], (double)f, fp[i].c_str(), kMaterialOptionSuffix[k], (double)r);
+      }
+    }
+  PetscCall(PetscPrintf(comm, "# %s %s: %s of -case %s, dx = %g m, phases %s, written by impactsph %s\n", option, path, kind.c_str(),
+                        case_name.c_str(), (double)dx, phases_text.c_str(), version.c_str()));
+  PetscFunctionReturn(0);
+}
+
 }  // namespace
 
-PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator) {
+PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKind kind, PetscInt keep) {
   PetscFunctionBeginUser;
+  if (ListingOnly()) PetscFunctionReturn(0);  // -help writes nothing
+  PetscCheck(keep >= 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "WriteCheckpoint: keep must be >= 1, got %d", (int)keep);
   Particles &particles = integrator.GetParticles();
   MPI_Comm comm = particles.Comm();
   const std::string tmp = std::string(path) + ".tmp";
@@ -42,11 +204,16 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator) {
   PetscCall(GetIOEvents(&ev));
   PetscCall(PetscLogEventBegin(ev->checkpoint, 0, 0, 0, 0));
   PetscViewer v;
-  PetscCall(PetscViewerHDF5Open(comm, tmp.c_str(), FILE_MODE_WRITE, &v));
+  PetscCall(OpenHDF5(comm, tmp, FILE_MODE_WRITE, &v));
   PetscCall(WriteParticleFields(v, kGroup, particles, {}));
   PetscMPIInt size, rank;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (integrator.StepNumber() == g_kill_at_step && kind == StateKind::Checkpoint) {  // testing: a crash in mid-write
+    PetscCallMPI(MPI_Barrier(comm));
+    if (rank == 0) raise(SIGKILL);
+    PetscCallMPI(MPI_Barrier(comm));
+  }
   PetscReal t = integrator.Time(), dt, removed_mass = integrator.Book().removed_mass;
   PetscCall(TSGetTimeStep(integrator.GetTS(), &dt));
   PetscInt step = integrator.StepNumber(), dim = particles.Dim(), ranks = size, N;
@@ -67,6 +234,26 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator) {
   PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "removed_mass", PETSC_REAL, &removed_mass));
   PetscCall(WriteReplicatedInt64(v, comm, "/run/removed_per_phase", integrator.Book().removed_per_phase));
   PetscCall(WriteReplicatedInt64(v, comm, "/run/added_per_phase", integrator.Book().added_per_phase));
+  {  // what the file is and which run wrote it (run_identity.hpp)
+    const RunIdentity &run = CurrentRun();
+    const std::string phases = Join(run.phases), dom = GeometryText(run, true), drop = GeometryText(run, false);
+    PetscReal rdx = run.dx, rh = run.h_over_dx;
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "kind", PETSC_STRING, StateKindName(kind)));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "case", PETSC_STRING, run.case_name.c_str()));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "code_version", PETSC_STRING, CodeVersion()));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "phases", PETSC_STRING, phases.c_str()));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_domain", PETSC_STRING, dom.c_str()));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_droplet", PETSC_STRING, drop.c_str()));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "dx", PETSC_REAL, &rdx));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "h_over_dx", PETSC_REAL, &rh));
+    std::vector<Real> mat;
+    for (const auto &m : run.materials) mat.insert(mat.end(), m.begin(), m.end());
+    std::vector<long long> counts;
+    PetscCall(CountPerPhase(particles, (int)run.phases.size(), &counts));
+    if (run.phases.empty()) mat.assign(5 * counts.size(), 0);  // no record of the materials (a unit test)
+    PetscCall(WriteReplicatedReal(v, comm, "/run/materials", mat));
+    PetscCall(WriteReplicatedInt64(v, comm, "/run/count_per_phase", counts));
+  }
   if (!integrator.CheckpointStates().empty()) {
     PetscCall(PetscViewerHDF5PushGroup(v, kState));
     PetscCall(PetscViewerHDF5WriteGroup(v, nullptr));
@@ -80,16 +267,27 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator) {
     PetscCall(WriteReplicatedInt64(v, comm, (base + ".ints").c_str(), section.ints));
   }
   PetscCall(PetscViewerDestroy(&v));
+  // Rotation (keep > 1): <path>.<keep-2> -> <path>.<keep-1>, ..., <path> -> <path>.1, then the new file -> <path>. Each rename
+  // is atomic, so at any moment every file of the set is a complete checkpoint (-restart latest takes the newest).
   int status = 0;
-  if (rank == 0) status = std::rename(tmp.c_str(), path) == 0 ? 0 : 1;
+  std::string failed;
+  if (rank == 0) {
+    auto name = [&](PetscInt k) { return k == 0 ? std::string(path) : std::string(path) + "." + std::to_string((long long)k); };
+    for (PetscInt k = keep - 1; k >= 1 && !status; --k) {
+      if (access(name(k - 1).c_str(), F_OK) != 0) continue;
+      if (std::rename(name(k - 1).c_str(), name(k).c_str()) != 0) status = errno, failed = name(k - 1) + " to " + name(k);
+    }
+    if (!status && std::rename(tmp.c_str(), path) != 0) status = errno, failed = tmp + " to " + path;
+  }
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
-  PetscCheck(!status, comm, PETSC_ERR_FILE_WRITE, "cannot rename checkpoint %s to %s", tmp.c_str(), path);
+  PetscCheck(!status, comm, PETSC_ERR_FILE_WRITE, "cannot rename checkpoint %s: %s", rank == 0 ? failed.c_str() : path,
+             std::strerror(status));
   PetscCall(PetscLogEventEnd(ev->checkpoint, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
-// (About 90 lines: one collective read — counts, even split, every field, migration — in file order.)
-PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *st) {
+PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *st, StateKind expect,
+                              const char *option) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
   PetscCheck(domain.Comm() != MPI_COMM_NULL, comm, PETSC_ERR_ORDER, "restart: set up the domain before loading %s", path);
@@ -99,17 +297,21 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   PetscBool exists = PETSC_FALSE;
   if (rank == 0) PetscCall(PetscTestFile(path, 'r', &exists));
   PetscCallMPI(MPI_Bcast(&exists, 1, MPIU_BOOL, 0, comm));
-  PetscCheck(exists, comm, PETSC_ERR_FILE_OPEN, "-restart: cannot read checkpoint file %s", path);
+  PetscCheck(exists, comm, PETSC_ERR_FILE_OPEN, "%s: cannot read the file %s", option, path);
   const IOEvents *ev;
   PetscCall(GetIOEvents(&ev));
   PetscCall(PetscLogEventBegin(ev->restart, 0, 0, 0, 0));
   PetscViewer v;
-  PetscCall(PetscViewerHDF5Open(comm, path, FILE_MODE_READ, &v));
-  char *format = nullptr;
-  PetscCall(ReadAttr(v, path, "format", PETSC_STRING, &format));
-  const bool ok = std::strcmp(format, kFormat) == 0;
-  PetscCall(PetscFree(format));
-  PetscCheck(ok, comm, PETSC_ERR_FILE_UNEXPECTED, "%s is not an impactsph checkpoint of format %s", path, kFormat);
+  PetscCall(OpenHDF5(comm, path, FILE_MODE_READ, &v));
+  PetscBool has_format;
+  PetscCall(PetscViewerHDF5HasAttribute(v, kRun, "format", &has_format));
+  PetscCheck(has_format, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is not an impactsph checkpoint or packed state (no %s/format)", option,
+             path, kRun);
+  std::string format;
+  PetscCall(ReadStringAttr(v, path, "format", &format));
+  const bool legacy = format == kLegacyFormat;
+  PetscCheck(legacy || format == kFormat, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s has the format '%s'; this impactsph reads %s (and %s)",
+             option, path, format.c_str(), kFormat, kLegacyFormat);
   PetscInt dim, step, ranks;
   long n64, next_id, removed;
   PetscReal t, dt, removed_mass;
@@ -122,8 +324,15 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   PetscCall(ReadAttr(v, path, "time", PETSC_REAL, &t));
   PetscCall(ReadAttr(v, path, "dt", PETSC_REAL, &dt));
   PetscCall(ReadAttr(v, path, "removed_mass", PETSC_REAL, &removed_mass));
-  PetscCheck(dim == particles.Dim(), comm, PETSC_ERR_ARG_WRONG, "checkpoint %s is %dD, this run is %dD (-dim)", path, (int)dim,
+  PetscCheck(dim == particles.Dim(), comm, PETSC_ERR_ARG_WRONG, "%s %s is %dD, this run is %dD (-dim)", option, path, (int)dim,
              particles.Dim());
+  std::vector<long long> counts;  // per phase, as recorded
+  if (legacy)
+    PetscCall(PetscPrintf(comm, "# WARNING: %s %s was written by an older impactsph without a record of its run: its kind, case, phases, "
+                                "materials and geometry cannot be checked against this run\n",
+                          option, path));
+  else
+    PetscCall(CheckIdentity(comm, v, path, option, expect, step, t, &counts));
   PetscCheck(n64 >= 0 && n64 <= PETSC_MAX_INT, comm, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: bad particle count %lld", path,
              (long long)n64);
   // Even split in file order; Migrate below sends each particle to its owner.
@@ -134,6 +343,12 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   PetscCall(ReadReplicatedInt64(v, comm, "/run/removed_per_phase", &st->book.removed_per_phase));
   PetscCall(ReadReplicatedInt64(v, comm, "/run/added_per_phase", &st->book.added_per_phase));
   PetscCall(PetscViewerDestroy(&v));
+  if (!legacy) {  // the particles read hold the recorded counts per phase
+    std::vector<long long> read;
+    PetscCall(CountPerPhase(particles, (int)counts.size(), &read));
+    PetscCheck(read == counts, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is damaged: its particles' phases do not match its counts per phase",
+               option, path);
+  }
   particles.SetNextId(next_id);
   MassBookkeeping scratch;
   PetscCall(Migrate(particles, domain, &scratch));
@@ -226,7 +441,7 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
 PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name, StateSection *section, PetscBool *found) {
   PetscFunctionBeginUser;
   PetscViewer v;
-  PetscCall(PetscViewerHDF5Open(comm, path, FILE_MODE_READ, &v));
+  PetscCall(OpenHDF5(comm, path, FILE_MODE_READ, &v));
   const std::string base = std::string(kState) + "/" + name;
   long long rows, cols;
   PetscBool is_int;
@@ -238,30 +453,95 @@ PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest, PetscInt *latest_step) {
+  PetscFunctionBeginUser;
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  std::string best;
+  long long best_step = -1;
+  if (rank == 0) {
+    const std::string dir = DirName(file), base = BaseName(file);
+    if (DIR *d = opendir(dir.c_str())) {
+      H5E_auto2_t func;
+      void *data;
+      H5Eget_auto2(H5E_DEFAULT, &func, &data);
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // an unreadable candidate is skipped quietly
+      while (struct dirent *e = readdir(d)) {
+        const std::string name = e->d_name;
+        const bool rotated = name.size() > base.size() + 1 && name.compare(0, base.size() + 1, base + ".") == 0 &&
+                             name.find_first_not_of("0123456789", base.size() + 1) == std::string::npos;
+        if (name != base && !rotated) continue;
+        const std::string path = dir + "/" + name;
+        hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        if (f < 0) continue;
+        int step = -1;
+        if (H5Aexists_by_name(f, kRun, "format", H5P_DEFAULT) > 0 && H5Aexists_by_name(f, kRun, "step", H5P_DEFAULT) > 0) {
+          hid_t a = H5Aopen_by_name(f, kRun, "step", H5P_DEFAULT, H5P_DEFAULT);
+          if (a >= 0) {
+            if (H5Aread(a, H5T_NATIVE_INT, &step) < 0) step = -1;
+            H5Aclose(a);
+          }
+        }
+        H5Fclose(f);
+        if (step > best_step || (step == best_step && step >= 0 && name == base)) {
+          best_step = step;
+          best = path;
+        }
+      }
+      closedir(d);
+      H5Eset_auto2(H5E_DEFAULT, func, data);
+    }
+  }
+  int len = (int)best.size();
+  PetscCallMPI(MPI_Bcast(&len, 1, MPI_INT, 0, comm));
+  PetscCallMPI(MPI_Bcast(&best_step, 1, MPI_LONG_LONG, 0, comm));
+  best.resize(len);
+  if (len) PetscCallMPI(MPI_Bcast(&best[0], len, MPI_CHAR, 0, comm));
+  *latest = best;
+  if (latest_step) *latest_step = (PetscInt)best_step;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointFileOption(std::string *file) {
+  PetscFunctionBeginUser;
+  char buf[PETSC_MAX_PATH_LEN] = "checkpoint.h5";
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-checkpoint_file", buf, sizeof buf, nullptr));
+  *file = buf;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode AttachCheckpoints(Integrator &integrator) {
   PetscFunctionBeginUser;
   MPI_Comm comm = integrator.GetParticles().Comm();
-  PetscInt every = 0;
+  PetscInt every = 0, keep = 1, kill = -1;
   char file[PETSC_MAX_PATH_LEN] = "checkpoint.h5";
   PetscBool fin = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Checkpoint / restart", "impactsph");
   PetscCall(PetscOptionsInt("-checkpoint_every", "Steps between checkpoints [-] (0: never)", "AttachCheckpoints", every, &every, nullptr));
-  PetscCall(PetscOptionsString("-checkpoint_file", "Checkpoint file (HDF5), overwritten each time; continue with -restart <file>",
+  PetscCall(PetscOptionsString("-checkpoint_file", "Checkpoint file (HDF5); continue with -restart <file> or -restart latest",
                                "AttachCheckpoints", file, file, sizeof file, nullptr));
+  PetscCall(PetscOptionsInt("-checkpoint_keep", "Checkpoints kept [-]: the newest is <file>, older ones <file>.1, <file>.2, ...",
+                            "AttachCheckpoints", keep, &keep, nullptr));
   PetscCall(PetscOptionsBool("-checkpoint_final", "Also write a checkpoint after the last step", "AttachCheckpoints", fin, &fin, nullptr));
+  PetscCall(PetscOptionsInt("-checkpoint_kill_at_step", "Testing only: kill rank 0 (SIGKILL) in the middle of the checkpoint write of this step [-]",
+                            "AttachCheckpoints", kill, &kill, nullptr));
   PetscOptionsEnd();
   PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_every must be >= 0 steps, got %d", (int)every);
+  PetscCheck(keep >= 1 && keep <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_keep must be in [1, 1000], got %d", (int)keep);
   PetscCheck(file[0], comm, PETSC_ERR_ARG_WRONG, "-checkpoint_file must not be empty");
-  if (every == 0 && !fin) PetscFunctionReturn(0);
+  g_kill_at_step = kill;
+  if ((every == 0 && !fin) || ListingOnly()) PetscFunctionReturn(0);  // -help writes nothing
   const std::string path = file;
-  PetscCall(integrator.AddProcess(StepStage::kOutput, "checkpoint", [every, fin, path](Integrator &I) -> PetscErrorCode {
+  PetscCall(CheckPathLength(comm, "-checkpoint_file", path + "." + std::to_string((long long)keep)));
+  PetscCall(PrepareOutputDir(comm, "-checkpoint_file", DirName(path)));
+  PetscCall(integrator.AddProcess(StepStage::kOutput, "checkpoint", [every, fin, path, keep](Integrator &I) -> PetscErrorCode {
     PetscFunctionBeginUser;
     bool last;
     PetscCall(IsLastStep(I, &last));
     const PetscInt step = I.StepNumber();
     if ((every > 0 && step % every == 0) || (fin && last)) {
       const double t0 = MPI_Wtime();
-      PetscCall(WriteCheckpoint(path.c_str(), I));
+      PetscCall(WriteCheckpoint(path.c_str(), I, StateKind::Checkpoint, keep));
       PetscCall(PetscPrintf(I.GetParticles().Comm(), "# checkpoint: step %d, t = %.9e s -> %s (%.3f s)\n", (int)step, (double)I.Time(),
                             path.c_str(), MPI_Wtime() - t0));
     }

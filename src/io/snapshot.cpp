@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "impactsph/io/particle_h5.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -22,23 +23,6 @@ std::string StepGroup(PetscInt step) {
   char g[64];
   std::snprintf(g, sizeof g, "/%s%08d", kStepPrefix, (int)step);
   return g;
-}
-
-// mkdir -p; returns 0 or errno.
-int MakeDirs(const std::string &dir) {
-  std::string part;
-  std::stringstream ss(dir);
-  std::string item;
-  if (!dir.empty() && dir[0] == '/') part = "/";
-  while (std::getline(ss, item, '/')) {
-    if (item.empty()) continue;
-    part += item;
-    if (mkdir(part.c_str(), 0777) != 0 && errno != EEXIST) return errno;
-    part += '/';
-  }
-  struct stat st;
-  if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return ENOTDIR;
-  return 0;
 }
 
 // Runs a rank-0-only task and makes its failure an error on every rank.
@@ -237,6 +221,7 @@ PetscErrorCode SnapshotOptions::SetFromOptions(MPI_Comm comm, const Particles &p
   PetscCheck(dirbuf[0], comm, PETSC_ERR_ARG_WRONG, "-output_dir must not be empty");
   dir = dirbuf;
   basename = basebuf;
+  PetscCall(CheckPathLength(comm, "-output_dir, -output_basename", dir + "/" + basename + ".h5"));
   final = fin == PETSC_TRUE;
   fields.clear();
   if (fields_set && fieldbuf[0]) {
@@ -264,7 +249,7 @@ PetscErrorCode SnapshotWriter::Setup(const SnapshotOptions &opt, const Particles
   h5_name_ = opt.basename + ".h5";
   h5_ = opt.dir + "/" + h5_name_;
   xmf_ = opt.dir + "/" + opt.basename + ".xmf";
-  PetscCall(OnRankZero(comm, "creating -output_dir", [&]() { return MakeDirs(opt_.dir); }));
+  PetscCall(PrepareOutputDir(comm, "-output_dir", opt_.dir));
   file_exists_ = false;
   if (first_step > 0) {  // restart: keep the earlier snapshots, drop the later ones
     PetscBool exists = PETSC_FALSE;
@@ -291,7 +276,7 @@ PetscErrorCode SnapshotWriter::Write(PetscInt step, Real t, Real dt) {
   PetscCall(GetIOEvents(&ev));
   PetscCall(PetscLogEventBegin(ev->snapshot, 0, 0, 0, 0));
   PetscViewer viewer;
-  PetscCall(PetscViewerHDF5Open(comm, h5_.c_str(), file_exists_ ? FILE_MODE_APPEND : FILE_MODE_WRITE, &viewer));
+  PetscCall(OpenHDF5(comm, h5_, file_exists_ ? FILE_MODE_APPEND : FILE_MODE_WRITE, &viewer));
   const std::string group = StepGroup(step);
   PetscBool has;
   PetscCall(PetscViewerHDF5HasGroup(viewer, group.c_str(), &has));
@@ -355,7 +340,7 @@ PetscErrorCode AttachSnapshots(Integrator &integrator, std::shared_ptr<SnapshotW
   SnapshotOptions opt;
   PetscCall(opt.SetFromOptions(comm, particles));
   if (out) out->reset();
-  if (!opt.Enabled()) PetscFunctionReturn(0);
+  if (!opt.Enabled() || ListingOnly()) PetscFunctionReturn(0);  // -help writes nothing
   auto writer = std::make_shared<SnapshotWriter>();
   const PetscInt step0 = integrator.StepNumber();
   PetscCall(writer->Setup(opt, particles, step0, integrator.Time()));

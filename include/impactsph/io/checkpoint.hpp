@@ -17,16 +17,24 @@
 // monitors see exactly what the uninterrupted run saw.
 // Options:
 //   -checkpoint_every <N>    steps between checkpoints (0: never) [0]
-//   -checkpoint_file <path>  checkpoint file, overwritten each time [checkpoint.h5]
+//   -checkpoint_file <path>  checkpoint file [checkpoint.h5; <-run_dir>/checkpoint.h5]
+//   -checkpoint_keep <N>     checkpoints kept [1]: the newest is <file>, the older ones
+//                            <file>.1 ... <file>.N-1, rotated by renames (each atomic)
 //   -checkpoint_final <bool> also write one after the last step [false]
-//   -restart <path>          continue from this checkpoint (see RestartIfRequested in
-//                            cases/setup.hpp)
+//   -restart <path>|latest   continue from this checkpoint, or from the newest valid one of
+//                            the -checkpoint_file set (see RestartIfRequested in cases/setup.hpp)
+//   -checkpoint_kill_at_step <N>  testing: rank 0 kills itself in the middle of that write
+// Each file records what it is and which run wrote it (io/run_identity.hpp: kind checkpoint or
+// packed state, case, dim, dx, h/dx, phases with materials and counts, the geometry options,
+// the code version, in /run); LoadCheckpoint stops with a message naming any mismatch with
+// the current run. Files of the older format impactsph-checkpoint-1 load with a warning.
 // The case must rebuild the same domain and materials (from the same options) before the
 // restart; only the particles and the run state come from the file.
 #pragma once
 #include <string>
 #include <vector>
 
+#include "impactsph/io/run_identity.hpp"
 #include "impactsph/time/integrator.hpp"
 
 namespace impactsph {
@@ -47,12 +55,22 @@ struct RestartState {
 
 // Writes the current state of the integrator's swarm and TS. Call between steps (a
 // post-step hook) or before Solve. Collective.
-PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator);
+// kind is recorded in the file (a packed state is written by the packing stage); keep > 1
+// rotates the older files as described above. Writes nothing when ListingOnly() (-help).
+PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKind kind = StateKind::Checkpoint, PetscInt keep = 1);
 
 // Replaces the swarm's particles (any present are discarded) by those of the checkpoint,
 // split evenly over the ranks and migrated on domain (which must be set up); fills *state
-// (pending = true). Errors name a dimension, field or size mismatch. Collective.
-PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *state);
+// (pending = true). The file must be of kind expect and match the current run's record
+// (CurrentRun); errors name the option (e.g. -restart), the file and the mismatch. Collective.
+PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *state,
+                              StateKind expect = StateKind::Checkpoint, const char *option = "-restart");
+
+// The newest valid checkpoint (largest step) among <file> and its rotated copies <file>.N;
+// empty when there is none. Collective.
+PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest, PetscInt *step);
+// The value of -checkpoint_file (default checkpoint.h5).
+PetscErrorCode CheckpointFileOption(std::string *file);
 
 // After Integrator::Setup: restores time, step number, dt (TSSetTime, TSSetStepNumber,
 // TSSetTimeStep), the MassBookkeeping and the checkpointed field values. Collective.
@@ -62,8 +80,9 @@ PetscErrorCode FinishRestart(RestartState *state, Integrator &integrator);
 // the checkpoint has none (e.g. written by a case without that module). Collective.
 PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name, StateSection *section, PetscBool *found);
 
-// Reads -checkpoint_every, -checkpoint_file, -checkpoint_final and adds a post-step hook
-// when checkpoints are enabled. Collective.
+// Reads -checkpoint_every, -checkpoint_file, -checkpoint_keep, -checkpoint_final and, when
+// checkpoints are enabled, checks the path, creates its directory and adds a post-step hook.
+// Collective.
 PetscErrorCode AttachCheckpoints(Integrator &integrator);
 
 }  // namespace impactsph

@@ -1,0 +1,41 @@
+#include "impactsph/io/run_identity.hpp"
+
+namespace impactsph {
+
+const char *const kMaterialOptionSuffix[5] = {"rho0", "c", "mu", "gamma", "wall"};
+
+const char *StateKindName(StateKind kind) { return kind == StateKind::Checkpoint ? "checkpoint" : "packed_state"; }
+
+RunIdentity &CurrentRun() {
+  static RunIdentity run;
+  return run;
+}
+
+void SetRunCase(const std::string &name) { CurrentRun().case_name = name; }
+
+std::vector<Real> MaterialRecord(const Phase &p) { return {p.rho0, p.c, p.mu, p.gamma, (Real)(int)p.wall}; }
+
+void SetRunDiscretisation(int dim, Real dx, Real h_over_dx, const Materials &materials) {
+  RunIdentity &r = CurrentRun();
+  r.dim = dim;
+  r.dx = dx;
+  r.h_over_dx = h_over_dx;
+  r.phases.clear();
+  r.materials.clear();
+  for (int i = 0; i < materials.NumPhases(); ++i) {
+    r.phases.push_back(materials.Get(i).name);
+    r.materials.push_back(MaterialRecord(materials.Get(i)));
+  }
+}
+
+void AddGeometryOption(const std::string &option, Real value, bool domain) {
+  for (auto &g : CurrentRun().geometry)
+    if (g.option == option) {
+      g.value = value;
+      g.domain = domain;
+      return;
+    }
+  CurrentRun().geometry.push_back({option, value, domain});
+}
+
+}  // namespace impactsph
