@@ -6,13 +6,36 @@
 
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/core/log.hpp"
+#include "impactsph/io/run_dir.hpp"
+#include "impactsph/io/run_identity.hpp"
 
 static const char help[] =
     "impactsph: multiphase weakly compressible SPH (Chaussonnet et al. 2020) on PETSc DMSwarm.\n"
     "Run a case with -case NAME (see -help for the list), usually from an options file:\n"
     "  mpiexec -n 2 impactsph -options_file examples/sand-reference.opts\n"
-    "-help prints each option as the case reads it; add -ts_max_steps 0 to list a case's options\n"
-    "without running it, e.g. impactsph -options_file examples/sand-reference.opts -help -ts_max_steps 0\n";
+    "-help lists each option as the case reads it: the case is set up, no step is taken and no file is\n"
+    "written, e.g. impactsph -options_file examples/sand-reference.opts -help -ts_max_steps 0\n";
+
+// Options that are accepted by PETSc but wrong for this application, rejected before the case.
+static PetscErrorCode CheckAppOptions(MPI_Comm comm, const std::string &case_name) {
+  PetscFunctionBeginUser;
+  PetscBool set;
+  PetscReal t_max = 0;
+  PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-ts_max_time", &t_max, &set));
+  PetscCheck(!set || t_max > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time must be > 0 s (the end of the run), got %g", (double)t_max);
+  for (const char *vtk : {"-ts_monitor_solution_vtk", "-ts_monitor_solution_vtk_interval"}) {
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, vtk, &set));
+    PetscCheck(!set, comm, PETSC_ERR_SUP,
+               "%s is not supported: the TS solution is the particles' state without a mesh, so PETSc's VTK monitor writes nothing; use "
+               "-output_every <N> or -output_interval <s> (HDF5 + XDMF snapshots for ParaView)", vtk);
+  }
+  // Only the impact case continues from checkpoints; the others would silently start afresh.
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-restart", &set));
+  PetscCheck(!set || case_name == "impact", comm, PETSC_ERR_SUP,
+             "-restart is not supported by -case %s (only -case impact writes checkpoints and restarts); run it from the start",
+             case_name.c_str());
+  PetscFunctionReturn(0);
+}
 
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
@@ -31,7 +54,11 @@ int main(int argc, char **argv) {
   for (const auto &c : cases)
     if (name == std::string(c.name)) which = &c;
   PetscCheck(which, PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -case %s; allowed: %s", name, list.c_str());
+  PetscCall(CheckAppOptions(PETSC_COMM_WORLD, which->name));
+  impactsph::SetRunCase(which->name);
+  PetscCall(impactsph::SetupRunDirectory(PETSC_COMM_WORLD));
   PetscCall(which->run(PETSC_COMM_WORLD));
+  PetscCall(impactsph::CheckUnusedOptions(PETSC_COMM_WORLD));  // the cases without checkpoints (the impact case checks before its first step)
   PetscCall(PetscFinalize());
   return 0;
 }
