@@ -296,6 +296,7 @@ PetscErrorCode Integrator::CheckBlowUp() {
     char path[PETSC_MAX_PATH_LEN];
     PetscCall(PetscSNPrintf(path, sizeof path, "%s-rank%d.csv", dump_prefix_.c_str(), (int)rank));
     FILE *fp = std::fopen(path, "w");
+    bool dumped = fp != nullptr;
     if (fp) {
       std::fprintf(fp, "id,x[m],y[m],z[m],ux[m/s],uy[m/s],uz[m/s]\n");
       for (PetscInt i = 0; i < n; ++i) {
@@ -304,15 +305,18 @@ PetscErrorCode Integrator::CheckBlowUp() {
         for (int d = 0; d < 3; ++d) std::fprintf(fp, ",%.17g", d < dim ? (double)us[dim * i + d] : 0.0);
         std::fprintf(fp, "\n");
       }
-      std::fclose(fp);
+      dumped = !std::ferror(fp);
+      dumped = std::fclose(fp) == 0 && dumped;
     }
+    const std::string dump_note = dumped ? std::string("state dumped to ") + path
+                                         : std::string("no state dump: cannot write ") + path + " (-blowup_dump, -run_dir)";
     if (bad >= 0)
       PetscCall(PetscPrintf(PETSC_COMM_SELF,
                             "[%d] impactsph: blow-up at step %d, t = %.9e s: particle id %lld at (%g, %g, %g) m has |u| = %g m/s "
-                            "(limit %g m/s = -blowup_speed_over_c x max c); state dumped to %s\n",
+                            "(limit %g m/s = -blowup_speed_over_c x max c); %s\n",
                             (int)rank, (int)StepNumber(), (double)Time(), (long long)id[bad], (double)xs[dim * bad],
                             (double)xs[dim * bad + 1], dim == 3 ? (double)xs[dim * bad + 2] : 0.0, (double)worst,
-                            (double)blowup_speed_, path));
+                            (double)blowup_speed_, dump_note.c_str()));
     // The error below may abort all ranks: every rank's message and dump must be out first.
     std::fflush(stdout);
     PetscCallMPI(MPI_Barrier(particles_->Comm()));
