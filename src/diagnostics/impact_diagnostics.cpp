@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "impactsph/diagnostics/exact_sum.hpp"
+#include "impactsph/io/paths.hpp"
 #include "impactsph/time/integrator.hpp"
 
 namespace impactsph {
@@ -71,6 +73,11 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscOptionsEnd();
   output_dir_ = dir;
   csv_name_ = csv;
+  PetscCheck(csv[0] && !std::strchr(csv, '/'), comm, PETSC_ERR_ARG_WRONG,
+             "-diag_csv must be a file name without '/', got '%s' (use -diag_output_dir for the directory)", csv);
+  PetscCall(CheckPathLength(comm, "-diag_output_dir, -diag_csv", OutputPath(csv_name_)));
+  PetscCall(PrepareOutputDir(comm, "-diag_output_dir", output_dir_));  // before the first step, not after the run
+  PetscCallMPI(MPI_Comm_size(comm, &ranks_));
   PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_monitor must be >= 0, got %d", (int)monitor_every_);
   PetscCheck(smooth_window_ >= 0 && std::isfinite(smooth_window_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_smooth_window must be >= 0 (t*), got %g", (double)smooth_window_);

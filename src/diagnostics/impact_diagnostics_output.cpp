@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <string>
 
+#include "impactsph/core/version.hpp"
 #include "impactsph/diagnostics/impact_diagnostics.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -229,11 +231,11 @@ bool ImpactDiagnostics::WriteCSV(std::string *error) const {
   return std::fclose(fp) == 0;
 }
 
-bool ImpactDiagnostics::WriteJSON(const std::string &options, std::string *error) const {
-  const std::string path = OutputPath("summary.json");
-  FILE *fp = std::fopen(path.c_str(), "w");
+bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<RunResult> &results, std::string *error) const {
+  const std::string path = OutputPath("summary.json"), tmp = path + ".tmp";  // written whole, then renamed
+  FILE *fp = std::fopen(tmp.c_str(), "w");
   if (!fp) {
-    *error = "cannot write " + path + " (-diag_output_dir)";
+    *error = "cannot write " + tmp + " (-diag_output_dir)";
     return false;
   }
   const ImpactReference &r = ref_;
@@ -241,7 +243,23 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, std::string *error
   const Real Re = r.rho * r.U0 * r.D0 / r.mu, We = r.rho * r.U0 * r.U0 * r.D0 / r.sigma;
   const Real Oh = r.mu / std::sqrt(r.rho * r.sigma * r.D0);
   const ImpactSample *first = samples_.empty() ? nullptr : &samples_.front();
-  std::fprintf(fp, "{\n  \"inputs\": {\n");
+  std::fprintf(fp, "{\n  \"code_version\": %s, \"ranks\": %d,\n", Quote(CodeVersion()).c_str(), ranks_);
+  // the unit of every dimensional entry ("-": dimensionless; "t*": U0 t / D0 from the impact)
+  std::fprintf(fp, "  \"units\": {\"inputs.D0\": \"m\", \"inputs.U0\": \"m/s\", \"inputs.theta_i\": \"deg\", \"inputs.U_N0\": \"m/s\", "
+                   "\"inputs.U_T0\": \"m/s\", \"inputs.tangent\": \"-\", \"inputs.rho\": \"kg/m^3\", \"inputs.mu\": \"Pa s\", "
+                   "\"inputs.sigma\": \"N/m\", \"inputs.rho_gas\": \"kg/m^3\", \"inputs.mu_gas\": \"Pa s\", \"inputs.dx\": \"m\", "
+                   "\"inputs.D0_over_dx\": \"-\", \"inputs.z_wall\": \"m\", \"inputs.droplet_particles\": \"-\", "
+                   "\"inputs.total_particles\": \"-\", \"inputs.Re\": \"-\", \"inputs.We\": \"-\", \"inputs.Oh\": \"-\", "
+                   "\"settings.smooth_window_t_star\": \"t*\", \"settings.impact_distance_dx\": \"dx\", "
+                   "\"settings.contact_layer_dx\": \"dx\", \"settings.sectors\": \"-\", \"settings.pressure_min_contact\": \"-\", "
+                   "\"settings.tip_prominence\": \"-\", \"samples\": \"-\", \"t_last\": \"s\", \"characteristic.t_impact\": \"s\", "
+                   "\"characteristic.impact_point\": \"m\", \"characteristic.D_star_end\": \"-\", \"characteristic.D_star_m1_end\": \"-\", "
+                   "\"characteristic.T95_D\": \"t*\", \"characteristic.*.max\": \"-\", \"characteristic.*.T_max\": \"t*\", "
+                   "\"characteristic.*.T_5\": \"t*\", \"characteristic.*.mean\": \"-\", \"characteristic.L_star_end\": \"-\", "
+                   "\"characteristic.slip_end_over_D0\": \"-\", \"characteristic.roll_angle_end_deg\": \"deg\", \"characteristic.tips\": \"-\", "
+                   "\"characteristic.q_*\": \"-\", \"characteristic.impulse_*\": \"-\", \"table4_correlation.T_*\": \"t*\", "
+                   "\"table4_correlation.*\": \"-\", \"run.*\": \"see run_units\"},\n");
+  std::fprintf(fp, "  \"inputs\": {\n");
   std::fprintf(fp, "    \"label\": %s,\n", Quote(r.label).c_str());
   std::fprintf(fp, "    \"D0\": %s, \"D0_unit\": \"m\",\n", Num(r.D0).c_str());
   std::fprintf(fp, "    \"U0\": %s, \"U0_unit\": \"m/s\",\n", Num(r.U0).c_str());
@@ -284,8 +302,44 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, std::string *error
     std::fprintf(fp, "    %s: %s%s\n", Quote(c.name).c_str(), Num(v).c_str(), k + 1 < nc ? "," : "");
   }
   std::fprintf(fp, "  },\n");
+  if (!results.empty()) {  // the run's results (also printed), one per line; run_units gives their units
+    std::fprintf(fp, "  \"run\": {\n");
+    for (size_t k = 0; k < results.size(); ++k)
+      std::fprintf(fp, "    %s: %s%s\n", Quote(results[k].name).c_str(), Num(results[k].value).c_str(), k + 1 < results.size() ? "," : "");
+    std::fprintf(fp, "  },\n  \"run_units\": {");
+    for (size_t k = 0; k < results.size(); ++k)
+      std::fprintf(fp, "%s: %s%s", Quote(results[k].name).c_str(), Quote(results[k].unit).c_str(), k + 1 < results.size() ? ", " : "");
+    std::fprintf(fp, "},\n");
+  }
   std::fprintf(fp, "  \"petsc_options\": %s\n}\n", Quote(options).c_str());
-  return std::fclose(fp) == 0;
+  const bool written = !std::ferror(fp);
+  if (std::fclose(fp) != 0 || !written || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    *error = "cannot write " + path + " (-diag_output_dir)";
+    return false;
+  }
+  return true;
+}
+
+PetscErrorCode ImpactDiagnostics::Report(std::vector<RunResult> *results, const char *name, const char *fmt, double value,
+                                         const char *rest, const char *unit) {
+  PetscFunctionBeginUser;
+  const std::string format = std::string("%s ") + fmt + " %s\n";
+  PetscCall(PetscPrintf(comm_, format.c_str(), name, value, rest));
+  results->push_back({name, (Real)value, unit});
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImpactDiagnostics::WriteRunResults(const std::vector<RunResult> &results) {
+  PetscFunctionBeginUser;
+  PetscCheck(finished_, comm_, PETSC_ERR_ORDER, "ImpactDiagnostics::WriteRunResults needs Finish first");
+  if (ListingOnly()) PetscFunctionReturn(0);
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  std::string error;
+  int ok = 1;
+  if (rank == 0) ok = WriteJSON(options_, results, &error);
+  PetscCall(RootCheck(ok, error));
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImpactDiagnostics::Print() const {
@@ -334,7 +388,7 @@ PetscErrorCode ImpactDiagnostics::Finish() {
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
   std::string error;
   int ok = 1;
-  if (rank == 0) ok = MakeOutputDir(&error) && WriteCSV(&error) && WriteJSON(options_, &error);
+  if (rank == 0 && !ListingOnly()) ok = MakeOutputDir(&error) && WriteCSV(&error) && WriteJSON(options_, {}, &error);  // -help: nothing
   PetscCall(RootCheck(ok, error));
   PetscCall(Print());
   finished_ = true;

@@ -105,6 +105,14 @@ struct ImpactSummary {
   Real q_T_start = NAN, q_T_end = NAN, impulse_T = NAN;
 };
 
+// One result of the run printed as "<name> <value> <unit>" and recorded in summary.json
+// ("run" block, with its unit): steps, mass balance, gas density drift, fluxes, wall time.
+struct RunResult {
+  std::string name;
+  Real value;
+  std::string unit;
+};
+
 class ImpactDiagnostics {
  public:
   explicit ImpactDiagnostics(const ImpactReference &ref) : ref_(ref) {}
@@ -125,6 +133,13 @@ class ImpactDiagnostics {
   PetscErrorCode Load(const StateSection &section);
   // Derivatives, characteristic values; writes <dir>/<csv>, <dir>/summary.json; prints. Collective.
   PetscErrorCode Finish();
+  // After Finish: rewrites summary.json with the run's results (block "run", each with its
+  // unit) next to the diagnostics. Nothing under -help. Collective.
+  PetscErrorCode WriteRunResults(const std::vector<RunResult> &results);
+  // Prints "<name> <value printed with fmt> <rest>" (rest: the unit and any comment) and
+  // records the result with its unit for WriteRunResults. Collective.
+  PetscErrorCode Report(std::vector<RunResult> *results, const char *name, const char *fmt, double value, const char *rest,
+                        const char *unit);
 
   const ImpactReference &Reference() const { return ref_; }
   const std::vector<ImpactSample> &Samples() const { return samples_; }
@@ -140,7 +155,7 @@ class ImpactDiagnostics {
   // rank 0 only: false with a message on failure; RootCheck makes it a collective error
   bool MakeOutputDir(std::string *error) const;
   bool WriteCSV(std::string *error) const;
-  bool WriteJSON(const std::string &options, std::string *error) const;
+  bool WriteJSON(const std::string &options, const std::vector<RunResult> &results, std::string *error) const;
   PetscErrorCode RootCheck(int ok, const std::string &error) const;
   PetscErrorCode Print() const;
 
@@ -154,6 +169,7 @@ class ImpactDiagnostics {
   Real contact_layer_ = 1.0;        // dz [dx]
   Real tip_prominence_ = 0.15;      // [-] (D*): above the particle-count noise of D* at D0/dx ~ 6-10
   std::string options_;             // PetscOptionsGetAll at SetFromOptions
+  int ranks_ = 1;                   // MPI ranks of the run
   std::vector<Real> map_times_;     // t* from the impact
   Real map_dr_ = 1, map_dz_ = 1;    // [dx]
   Real map_rmax_ = 1, map_zmax_ = 1.5;  // [D0]
