@@ -59,3 +59,75 @@ add_test(NAME app_good_impact_help
                  "-DARGS=-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -help -ts_max_steps 0 -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/help -output_dir ${CMAKE_CURRENT_BINARY_DIR}/help"
                  "-DSUCCEED=-checkpoint_every" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
 set_tests_properties(app_good_impact_help PROPERTIES TIMEOUT 90 LABELS app)
+
+# ---- Issue 13: bad inputs that used to pass silently, each rejected with a message naming
+# the option or file (exit status non-zero), on the coarse impact (D0/dx = 6), set-up only.
+set(IMPACT_OPTS "-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -sph_monitor 0 -diag_monitor 0 -output_interval 0")
+set(NOT_DIR ${CMAKE_SOURCE_DIR}/README.md/sub)  # a directory that cannot be created, also as root
+impactsph_app_case(phases_duplicate 1 "-phases names the phase gas twice" "${IMPACT_OPTS} -phases gas,sand,plate,top,gas -ts_max_steps 0")
+impactsph_app_case(cube_angles_count 1 "-impact_cube_angles takes 2 values" "${IMPACT_OPTS} -impact_shape cube -impact_cube_angles 45,0,10,20 -ts_max_steps 0")
+impactsph_app_case(plate_smaller_than_droplet 1 "-impact_D_w" "${IMPACT_OPTS} -impact_D_w 20e-6 -impact_D_in 10e-6 -ts_max_steps 0")
+impactsph_app_case(droplet_wider_than_tube 1 "-impact_D_in" "${IMPACT_OPTS} -impact_H_out 10e-6 -impact_H_in 60e-6 -impact_D_in 20e-6 -ts_max_steps 0")
+impactsph_app_case(ts_max_time_negative 1 "-ts_max_time must be > 0" "${IMPACT_OPTS} -ts_max_time -1")
+impactsph_app_case(ts_max_time_zero 1 "-ts_max_time must be > 0" "${IMPACT_OPTS} -ts_max_time 0")
+impactsph_app_case(ts_monitor_solution_vtk 1 "-ts_monitor_solution_vtk is not supported" "${IMPACT_OPTS} -ts_monitor_solution_vtk out-%03d.vts -ts_max_steps 0")
+impactsph_app_case(unused_option_strict 1 "-impact_U00 250" "${IMPACT_OPTS} -impact_U00 250 -unused_options error -ts_max_steps 1")
+impactsph_app_case(restart_verification_case 1 "-restart is not supported by -case poiseuille-2d" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -restart checkpoint.h5")
+impactsph_app_case(diag_output_dir_uncreatable 1 "-diag_output_dir: cannot create the directory" "${IMPACT_OPTS} -diag_output_dir ${NOT_DIR} -ts_max_steps 1")
+impactsph_app_case(diag_output_dir_uncreatable_np2 2 "-diag_output_dir: cannot create the directory" "${IMPACT_OPTS} -diag_output_dir ${NOT_DIR} -ts_max_steps 1")
+impactsph_app_case(run_dir_uncreatable 1 "-run_dir: cannot create the directory" "${IMPACT_OPTS} -run_dir ${NOT_DIR}")
+impactsph_app_case(run_dir_uncreatable_np2 2 "-run_dir: cannot create the directory" "${IMPACT_OPTS} -run_dir ${NOT_DIR}")
+impactsph_app_case(checkpoint_dir_uncreatable 1 "-checkpoint_file: cannot create the directory" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_file ${NOT_DIR}/ck.h5 -ts_max_steps 1")
+string(REPEAT "n" 260 LONG_NAME)
+impactsph_app_case(checkpoint_name_too_long 1 "NAME_MAX" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_file ${CMAKE_CURRENT_BINARY_DIR}/${LONG_NAME}.h5 -ts_max_steps 1")
+string(REPEAT "p/" 2100 LONG_PATH)
+impactsph_app_case(run_dir_too_long 1 "PATH_MAX" "${IMPACT_OPTS} -run_dir ${CMAKE_CURRENT_BINARY_DIR}/${LONG_PATH}")
+impactsph_app_case(checkpoint_keep_zero 1 "-checkpoint_keep must be in [1, 1000]" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_keep 0 -ts_max_steps 1")
+# A misspelt option is reported as unused before the first step (and the run goes on).
+add_test(NAME app_good_unused_option_warning
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>" "-DARGS=${IMPACT_OPTS} -impact_U00 250 -ts_max_steps 0 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/unused"
+                 "-DSUCCEED=option -impact_U00 was given but is not used" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+set_tests_properties(app_good_unused_option_warning PROPERTIES TIMEOUT 90 LABELS app)
+# Blow-up with a dump that cannot be written: the message must not claim a dump.
+add_test(NAME app_bad_blowup_dump_unwritable
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                 "-DARGS=${IMPACT_OPTS} -blowup_speed_over_c 1e-3 -blowup_dump ${NOT_DIR}/blowup -run_dir ${CMAKE_CURRENT_BINARY_DIR}/blowup"
+                 "-DEXPECT=numerical blow-up" "-DOUTPUT=no state dump: cannot write" "-DFORBID=state dumped to"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+set_tests_properties(app_bad_blowup_dump_unwritable PROPERTIES TIMEOUT 90 LABELS app)
+add_test(NAME app_good_blowup_dump_written
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                 "-DARGS=${IMPACT_OPTS} -blowup_speed_over_c 1e-3 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/blowup_ok"
+                 "-DEXPECT=numerical blow-up" "-DOUTPUT=state dumped to ${CMAKE_CURRENT_BINARY_DIR}/blowup_ok/blowup-rank0.csv"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+set_tests_properties(app_good_blowup_dump_written PROPERTIES TIMEOUT 90 LABELS app)
+
+# Files given to -restart and -impact_packed_state must be what the run expects.
+set(STATE_DIR ${CMAKE_CURRENT_BINARY_DIR}/state_files)
+add_test(NAME app_state_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/state_files.sh ${STATE_DIR} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS}
+                 -- $<TARGET_FILE:impactsph-app> -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6
+                 -sph_monitor 0 -diag_monitor 0 -output_interval 0)
+set_tests_properties(app_state_files PROPERTIES PROCESSORS 2 TIMEOUT 120 LABELS app FIXTURES_SETUP app_state_files)
+function(impactsph_state_case name np expect args)
+  impactsph_app_case(${name} ${np} "${expect}" "${args}")
+  set_tests_properties(app_bad_${name} PROPERTIES FIXTURES_REQUIRED app_state_files)
+endfunction()
+impactsph_state_case(restart_phases_reordered 1 "give -phases gas,sand,plate,top" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -phases sand,gas,plate,top")
+impactsph_state_case(restart_phases_reordered_np2 2 "give -phases gas,sand,plate,top" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -phases sand,gas,plate,top")
+impactsph_state_case(restart_packed_state 1 "is a packed state" "${IMPACT_OPTS} -restart ${STATE_DIR}/packed.h5")
+impactsph_state_case(restart_packed_state_np2 2 "is a packed state" "${IMPACT_OPTS} -restart ${STATE_DIR}/packed.h5")
+impactsph_state_case(packed_state_is_checkpoint 1 "is a checkpoint (step 4" "${IMPACT_OPTS} -impact_packed_state ${STATE_DIR}/ck.h5 -ts_max_steps 0")
+impactsph_state_case(restart_other_resolution 1 "-impact_resolution 7" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck7.h5")
+impactsph_state_case(restart_other_material 1 "-sand_mu 5" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -sand_mu 5")
+impactsph_state_case(restart_other_geometry 1 "-impact_D_w" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_D_w 0.13e-3")
+impactsph_state_case(restart_nothing_left 1 "nothing left to run" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -ts_max_steps 3")
+impactsph_state_case(restart_latest_none 1 "-restart latest: no valid checkpoint" "${IMPACT_OPTS} -restart latest -run_dir ${STATE_DIR}/empty")
+impactsph_state_case(restart_latest_none_np2 2 "-restart latest: no valid checkpoint" "${IMPACT_OPTS} -restart latest -run_dir ${STATE_DIR}/empty")
+
+# The README's listing (-help, with or without -ts_max_steps 0) leaves a finished run's
+# directory byte for byte (checksums before and after) and creates nothing.
+add_test(NAME app_help_writes_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/help_writes_nothing.sh ${CMAKE_CURRENT_BINARY_DIR}/help_nothing ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:impactsph-app>)
+set_tests_properties(app_help_writes_nothing PROPERTIES TIMEOUT 120 LABELS app)

@@ -5,12 +5,26 @@
 #                     (its "PETSC ERROR:" lines before "Petsc Release Version", i.e. not
 #                     the echo of the option table that follows) must contain <text>
 #   -DSUCCEED=<text>  good options: the run must exit 0 and print <text>
+#   -DOUTPUT=<text>   (optional) the whole output (stdout and stderr) must contain <text>
+#   -DFORBID=<text>   (optional) the whole output must not contain <text>
 separate_arguments(launch UNIX_COMMAND "${LAUNCH}")
 separate_arguments(args UNIX_COMMAND "${ARGS}")
 execute_process(COMMAND ${launch} ${EXE} ${args}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
 set(all "${out}\n${err}")
 message(STATUS "impactsph ${ARGS}: exit status ${rc}")
+if(DEFINED OUTPUT)
+  string(FIND "${all}" "${OUTPUT}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "the output lacks '${OUTPUT}':\n${all}")
+  endif()
+endif()
+if(DEFINED FORBID)
+  string(FIND "${all}" "${FORBID}" at)
+  if(NOT at LESS 0)
+    message(FATAL_ERROR "the output has '${FORBID}':\n${all}")
+  endif()
+endif()
 
 if(DEFINED SUCCEED)
   if(NOT rc STREQUAL "0")

@@ -61,3 +61,12 @@ add_test(NAME impact_gas_density_drift
                  -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_t_star_end 2
                  -output_interval 0 -diag_monitor 0 -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/gas_density)
 set_tests_properties(impact_gas_density_drift PROPERTIES PROCESSORS 2 TIMEOUT 300)
+
+# Issue 13, fault: a 2-rank run killed in the middle of a checkpoint write continues with
+# -restart latest from what is left (the previous checkpoint) to the uninterrupted run's
+# impact.csv byte for byte.
+add_test(NAME impact_checkpoint_kill_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_check.sh ${CMAKE_CURRENT_BINARY_DIR}/fault ${CMAKE_CURRENT_BINARY_DIR}/np2 --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS} --
+                 $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS})
+set_tests_properties(impact_checkpoint_kill_restart PROPERTIES PROCESSORS 2 TIMEOUT 300 FIXTURES_REQUIRED impact_coarse)

@@ -23,9 +23,10 @@ for np in 2 1; do
   ref="$ref1"; [ "$np" = 2 ] && ref="$ref2"
   cmp "$ref/impact.csv" "$work/restart$np/impact.csv" || fail "impact.csv after the restart on $np ranks differs from the uninterrupted run"
   echo "PASS: impact.csv after the restart on $np ranks equals the uninterrupted run's ($(wc -l < "$ref/impact.csv") lines)"
-  diff <(grep -v '"petsc_options"' "$ref/summary.json") <(grep -v '"petsc_options"' "$work/restart$np/summary.json") \
+  diff <(grep -v -e '"petsc_options"' -e 'wall_time' "$ref/summary.json") \
+       <(grep -v -e '"petsc_options"' -e 'wall_time' "$work/restart$np/summary.json") \
     || fail "summary.json after the restart on $np ranks differs"
-  echo "PASS: summary.json values equal (petsc_options aside)"
+  echo "PASS: summary.json values equal (petsc_options and wall times aside)"
   runblock() { sed -n '/^# run$/,$p' "$1" | grep -v '^wall_time'; }
   reflog="$(dirname "$ref")/impact_np$np.log"
   [ -s "$reflog" ] || fail "no log of the uninterrupted $np-rank run ($reflog)"

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# state_files.sh <dir> <mpiexec> <np-flag> <flags...> -- <impactsph> <args...>
+# Writes the files the restart / packed-state mismatch tests load: a 2-rank checkpoint of
+# the coarse impact at step 4 (ck.h5), one of another resolution (ck7.h5), a packed state
+# (packed.h5, a packing of a few steps) and an empty run directory (empty/).
+set -eu
+dir="$1"; shift
+mpiexec="$1"; npflag="$2"; shift 2
+flags=()
+while [ "$1" != "--" ]; do flags+=("$1"); shift; done
+shift
+app="$1"; shift
+rm -rf "$dir"; mkdir -p "$dir/empty"
+"$mpiexec" "$npflag" 2 "${flags[@]}" "$app" "$@" -ts_max_steps 4 -checkpoint_every 4 -checkpoint_file "$dir/ck.h5" -run_dir "$dir/ck" > "$dir/ck.log" 2>&1
+"$mpiexec" "$npflag" 1 "${flags[@]}" "$app" "$@" -impact_resolution 7 -ts_max_steps 2 -checkpoint_every 2 -checkpoint_file "$dir/ck7.h5" \
+  -run_dir "$dir/ck7" > "$dir/ck7.log" 2>&1
+"$mpiexec" "$npflag" 2 "${flags[@]}" "$app" "$@" -impact_stage pack -impact_pack_flush_time 0.005 -impact_pack_relax_time 0.005 \
+  -impact_pack_output "$dir/packed.h5" -run_dir "$dir/pack" > "$dir/pack.log" 2>&1
+for f in ck.h5 ck7.h5 packed.h5; do [ -s "$dir/$f" ] || { echo "FAIL: no $f"; exit 1; }; done
+echo "PASS: state files written"
