@@ -41,8 +41,8 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   char dir[PETSC_MAX_PATH_LEN], csv[PETSC_MAX_PATH_LEN];
   PetscCall(PetscStrncpy(dir, output_dir_.c_str(), sizeof dir));
   PetscCall(PetscStrncpy(csv, csv_name_.c_str(), sizeof csv));
-  Real point[2] = {r.impact_point[0], r.impact_point[1]};
-  PetscInt npoint = 2, ntimes = 64;
+  Real point[3] = {r.impact_point[0], r.impact_point[1], 0};  // a slot more: a third value is seen, not dropped
+  PetscInt npoint = 3, ntimes = 65;  // at most 64 times; the 65th slot shows one too many
   PetscBool point_set = PETSC_FALSE;
   std::vector<Real> times(ntimes);
   PetscOptionsBegin(comm, "diag_", "Impact diagnostics (Sections 3.2, 4.1-4.4)", "impactsph");
@@ -87,6 +87,7 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscCheck(sectors_ >= 1 && sectors_ <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_sectors must be in [1, 100000], got %d",
              (int)sectors_);
   PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
+  PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ, "-diag_axisymmetric_pressure_times takes at most 64 times");
   PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG, "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
   PetscCheck(tip_prominence_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_tip_prominence must be > 0, got %g", (double)tip_prominence_);
   PetscCheck(map_dr_ > 0 && map_dz_ > 0 && map_rmax_ > 0 && map_zmax_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
