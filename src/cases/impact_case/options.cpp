@@ -13,7 +13,9 @@ const char *const kStageNames[] = {"run", "pack", "Stage", "STAGE_", nullptr};
 
 PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscFunctionBeginUser;
-  PetscInt na = 2;
+  PetscInt na = 8;  // room beyond the 2 angles: PETSc drops values past the array's end, extra ones must be seen
+  Real angles[8] = {P->angles[0], P->angles[1]};
+  PetscBool angles_set = PETSC_FALSE;
   PetscOptionsBegin(comm, "impact_", "Droplet impact (Sections 2.2-2.3, 4)", "impactsph");
   PetscCall(PetscOptionsReal("-D0", "Droplet diameter D0 (cube: of the sphere of equal volume) [m]", "impact", P->D0, &P->D0, nullptr));
   PetscCall(PetscOptionsReal("-U0", "Impact velocity magnitude U0 [m/s]", "impact", P->U0, &P->U0, nullptr));
@@ -21,7 +23,7 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCall(PetscOptionsReal("-resolution", "Particles per droplet diameter D0/dx [-]", "impact", P->resolution, &P->resolution, nullptr));
   PetscCall(PetscOptionsEnum("-shape", "Droplet shape", "impact", kImpactShapeNames, P->shape, &P->shape, nullptr));
   PetscCall(PetscOptionsRealArray("-cube_angles", "Cube rotation about x, then y [deg]: 0,0 face; 45,0 edge; 45,45 corner", "impact",
-                                  P->angles, &na, nullptr));
+                                  angles, &na, &angles_set));
   PetscCall(PetscOptionsEnum("-lattice", "Initial arrangement (Section 2.3)", "impact", kLatticeKindNames, P->lattice, &P->lattice, nullptr));
   PetscCall(PetscOptionsReal("-gap", "Initial gap between the droplet's lowest point and the plate, in dx [-]", "impact", P->gap_over_dx, &P->gap_over_dx, nullptr));
   PetscCall(PetscOptionsReal("-t_star_end", "End of the run in t* = U0 t / D0 [-]", "impact", P->t_star_end, &P->t_star_end, nullptr));
@@ -41,6 +43,9 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCall(PetscOptionsString("-packed_state", "Start from this packed gas state (from -impact_stage pack) instead of a lattice", "impact",
                                P->packed, P->packed, sizeof P->packed, nullptr));
   PetscOptionsEnd();
+  PetscCheck(!angles_set || na == 2, comm, PETSC_ERR_ARG_SIZ, "-impact_cube_angles takes 2 values (about x, then y [deg]), got %d", (int)na);
+  P->angles[0] = angles[0];
+  P->angles[1] = angles[1];
   PetscCheck(P->pack_flush_ratio >= 0 && P->pack_flush_t >= 0 && P->pack_relax_t >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-impact_pack_flush_ratio, -impact_pack_flush_time and -impact_pack_relax_time must be >= 0");
   PetscCheck(P->D0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_D0 must be > 0 m, got %g", (double)P->D0);

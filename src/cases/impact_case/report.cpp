@@ -144,37 +144,44 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   EndState end;
   PetscCall(MeasureEndState(&end));
   PetscCall(PetscPrintf(comm_, "# run\n"));
-  PetscCall(PetscPrintf(comm_, "steps %d -\n", (int)sim_.integrator.StepNumber()));
-  PetscCall(PetscPrintf(comm_, "t_end %.6e s\n", (double)sim_.integrator.Time()));
-  PetscCall(PetscPrintf(comm_, "gas_created_at_inlet %lld -\n", openings_.Created()));
-  PetscCall(PetscPrintf(comm_, "gas_entered_through_inlet %lld -\n", openings_.Entered()));
-  PetscCall(PetscPrintf(comm_, "gas_removed_at_outflow %lld -\n", at(book.removed_per_phase, gas)));
+  std::vector<RunResult> results;  // printed and recorded in summary.json
+  {
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(comm_, &size));
+    results.push_back({"ranks", (Real)size, "-"});
+  }
+  PetscCall(diag_->Report(&results, "steps", "%.0f", (double)sim_.integrator.StepNumber(), "-", "-"));
+  PetscCall(diag_->Report(&results, "t_end", "%.6e", (double)sim_.integrator.Time(), "s", "s"));
+  PetscCall(diag_->Report(&results, "gas_created_at_inlet", "%.0f", (double)openings_.Created(), "-", "particles"));
+  PetscCall(diag_->Report(&results, "gas_entered_through_inlet", "%.0f", (double)openings_.Entered(), "-", "particles"));
+  PetscCall(diag_->Report(&results, "gas_removed_at_outflow", "%.0f", (double)at(book.removed_per_phase, gas), "-", "particles"));
   {  // Section 2.2: the inlet delivers rho_gas w pi (D_in/2)^2 (measured between layer crossings)
     const Real prescribed = roles_.rho_gas * (packing ? w_start_ : w_) * M_PI * g.Rin() * g.Rin(), measured = openings_.MeasuredInletMassFlux();
-    PetscCall(PetscPrintf(comm_, "inlet_mass_flux_prescribed %.6e kg/s\n", (double)prescribed));
-    PetscCall(PetscPrintf(comm_, "inlet_mass_flux_measured %.6e kg/s\n", (double)measured));
-    PetscCall(PetscPrintf(comm_, "inlet_mass_flux_rel_error %.4e -\n", (double)(std::fabs(measured - prescribed) / prescribed)));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_prescribed", "%.6e", (double)prescribed, "kg/s", "kg/s"));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_measured", "%.6e", (double)measured, "kg/s", "kg/s"));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_rel_error", "%.4e", (double)(std::fabs(measured - prescribed) / prescribed), "-", "-"));
     const Real span = sim_.integrator.Time() - t_half_, m = openings_.GasMass();
     const Real in2 = (openings_.Entered() - entered_half_) * m / span, out2 = (openings_.OutflowCrossings() - outflow_half_) * m / span;
-    PetscCall(PetscPrintf(comm_, "inlet_mass_flux_second_half %.6e kg/s\n", (double)in2));
-    PetscCall(PetscPrintf(comm_, "outflow_mass_flux_second_half %.6e kg/s\n", (double)out2));
-    PetscCall(PetscPrintf(comm_, "outflow_over_inflow_second_half %.4f -\n", (double)(out2 / in2)));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_second_half", "%.6e", (double)in2, "kg/s", "kg/s"));
+    PetscCall(diag_->Report(&results, "outflow_mass_flux_second_half", "%.6e", (double)out2, "kg/s", "kg/s"));
+    PetscCall(diag_->Report(&results, "outflow_over_inflow_second_half", "%.4f", (double)(out2 / in2), "-", "-"));
   }
-  PetscCall(PetscPrintf(comm_, "gas_density_mean_deviation %.4e - (interior gas, mean of rho/rho0 - 1)\n", (double)end.rho_mean_dev));
-  PetscCall(PetscPrintf(comm_, "gas_density_max_deviation %.4e - (max |rho/rho0 - 1|)\n", (double)end.rho_max_dev));
-  PetscCall(PetscPrintf(comm_, "gas_mass_balance %lld particles\n", balance));
-  PetscCall(PetscPrintf(comm_, "droplet_mass_balance %lld particles\n", balance_drop));
-  PetscCall(PetscPrintf(comm_, "fluid_particles_in_walls %lld -\n", end.in_walls));
-  PetscCall(PetscPrintf(comm_, "deepest_wall_penetration %.3e m (past the nominal wall surface)\n", (double)end.depth));
-  PetscCall(PetscPrintf(comm_, "fluid_particles_past_first_wall_layer %lld - (deeper than dx/2)\n", end.past_layer));
+  PetscCall(diag_->Report(&results, "gas_density_mean_deviation", "%.4e", (double)end.rho_mean_dev, "- (interior gas, mean of rho/rho0 - 1)", "-"));
+  PetscCall(diag_->Report(&results, "gas_density_max_deviation", "%.4e", (double)end.rho_max_dev, "- (max |rho/rho0 - 1|)", "-"));
+  PetscCall(diag_->Report(&results, "gas_mass_balance", "%.0f", (double)balance, "particles", "particles"));
+  PetscCall(diag_->Report(&results, "droplet_mass_balance", "%.0f", (double)balance_drop, "particles", "particles"));
+  PetscCall(diag_->Report(&results, "fluid_particles_in_walls", "%.0f", (double)end.in_walls, "-", "particles"));
+  PetscCall(diag_->Report(&results, "deepest_wall_penetration", "%.3e", (double)end.depth, "m (past the nominal wall surface)", "m"));
+  PetscCall(diag_->Report(&results, "fluid_particles_past_first_wall_layer", "%.0f", (double)end.past_layer, "- (deeper than dx/2)", "particles"));
   if (packing) {
     PetscCall(ReportDisorder("packed"));
-    PetscCall(WriteCheckpoint(P_.pack_out, sim_.integrator));
+    PetscCall(WriteCheckpoint(P_.pack_out, sim_.integrator, StateKind::PackedState));
     PetscCall(PetscPrintf(comm_, "packed_state %s -\n", P_.pack_out));
   }
-  PetscCall(PetscPrintf(comm_, "wall_time %.2f s\n", wall));
+  PetscCall(diag_->Report(&results, "wall_time", "%.2f", wall, "s", "s"));
   const Real run_t_star = P_.U0 * (sim_.integrator.Time() - t_start) / P_.D0;
-  PetscCall(PetscPrintf(comm_, "wall_time_per_t_star %.2f s\n", run_t_star > 0 ? wall / run_t_star : (double)NAN));
+  PetscCall(diag_->Report(&results, "wall_time_per_t_star", "%.2f", run_t_star > 0 ? wall / run_t_star : (double)NAN, "s", "s"));
+  PetscCall(diag_->WriteRunResults(results));  // summary.json with the results above
   PetscFunctionReturn(0);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "impact_case.hpp"
+#include "impactsph/impact_setup/run_checks.hpp"
 #include "impactsph/io/checkpoint.hpp"
 
 namespace impactsph {
@@ -53,6 +54,8 @@ PetscErrorCode ImpactCase::BuildGeometry() {
   PetscCheck(top_of_drop + dx_ <= g.H_out + g.H_in, comm_, PETSC_ERR_ARG_OUTOFRANGE,
              "the droplet (top at %g m) does not fit below the inlet plane: allowed -impact_H_out + -impact_H_in >= %g m",
              (double)top_of_drop, (double)(top_of_drop + dx_));
+  if (has_droplet) PetscCall(CheckDropletFits(comm_, g, shape_, P_.D0));
+  RecordImpactGeometry(g, P_.D0, P_.resolution, (int)P_.shape, P_.angles, P_.theta_deg, P_.gap_over_dx, (int)P_.lattice);  // for checkpoints
   Real lo[3], hi[3];
   g.Box(lo, hi);
   const BoundaryKind bc[3] = {BoundaryKind::Closed, BoundaryKind::Closed, BoundaryKind::Closed};
@@ -108,7 +111,7 @@ PetscErrorCode ImpactCase::LoadPackedState() {
   PetscFunctionBeginUser;
   const char *path = P_.packed;
   RestartState state;
-  PetscCall(LoadCheckpoint(path, sim_.particles, sim_.domain, &state));
+  PetscCall(LoadCheckpoint(path, sim_.particles, sim_.domain, &state, StateKind::PackedState, "-impact_packed_state"));
   PetscInt n;
   PetscCall(sim_.particles.LocalSize(&n));
   FieldView<Real> x, u;
