@@ -171,7 +171,7 @@ PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, con
     SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s holds the phases %s; this run's -phases are %s", option, path, phases_text.c_str(),
             Join(run.phases).c_str());
   }
-  PetscCheck(mat.size() == 5 * fp.size() && counts->size() == fp.size(), comm, PETSC_ERR_FILE_UNEXPECTED,
+  PetscCheck(fp.empty() || (mat.size() == 5 * fp.size() && counts->size() == fp.size()), comm, PETSC_ERR_FILE_UNEXPECTED,
              "%s %s: the materials or counts of its %d phases are incomplete", option, path, (int)fp.size());
   if (!run.phases.empty())
     for (size_t i = 0; i < fp.size(); ++i) {
@@ -404,6 +404,19 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
   PetscCall(TSSetTime(ts, st->time));
   PetscCall(TSSetStepNumber(ts, st->step));
   PetscCall(TSSetTimeStep(ts, st->dt));
+  {  // a restart must have something left to run
+    PetscReal t_max;
+    PetscInt max_steps;
+    PetscCall(TSGetMaxTime(ts, &t_max));
+    PetscCall(TSGetMaxSteps(ts, &max_steps));
+    PetscCheck(st->time < t_max * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-restart %s: the checkpoint is at t = %.9e s, at or after the end of the run t = %.9e s (-ts_max_time, "
+               "-impact_t_star_end): nothing left to run",
+               st->file.c_str(), (double)st->time, (double)t_max);
+    PetscCheck(st->step < max_steps, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-restart %s: the checkpoint is at step %d, -ts_max_steps is %d: nothing left to run", st->file.c_str(), (int)st->step,
+               (int)max_steps);
+  }
   integrator.Book() = st->book;
   PetscInt n;
   PetscCall(particles.LocalSize(&n));
