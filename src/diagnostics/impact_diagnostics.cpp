@@ -41,8 +41,8 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   char dir[PETSC_MAX_PATH_LEN], csv[PETSC_MAX_PATH_LEN];
   PetscCall(PetscStrncpy(dir, output_dir_.c_str(), sizeof dir));
   PetscCall(PetscStrncpy(csv, csv_name_.c_str(), sizeof csv));
-  Real point[3] = {r.impact_point[0], r.impact_point[1], 0};  // a slot more: a third value is seen, not dropped
-  PetscInt npoint = 3, ntimes = 65;  // at most 64 times; the 65th slot shows one too many
+  Real point[8] = {r.impact_point[0], r.impact_point[1]};  // room beyond 2: extra values are seen, not dropped
+  PetscInt npoint = 8, ntimes = 65;  // at most 64 times; the 65th slot shows one too many
   PetscBool point_set = PETSC_FALSE;
   std::vector<Real> times(ntimes);
   PetscOptionsBegin(comm, "diag_", "Impact diagnostics (Sections 3.2, 4.1-4.4)", "impactsph");

@@ -13,20 +13,20 @@ Domain::~Domain() {
 
 PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin, Real default_length) {
   PetscFunctionBeginUser;
-  // one slot more than an axis count, so that a value too many is seen (PETSc stops reading at the array size)
-  Real lower[4] = {0, 0, 0, 0}, upper[4] = {default_length, default_length, default_length, default_length};
-  PetscInt bc[4] = {0, 0, 0, 0};
-  PetscInt n = 4, nb = 4;
+  // room beyond the axis count, so that values too many are seen (PETSc stops reading at the array size)
+  Real lower[8] = {0, 0, 0}, upper[8] = {default_length, default_length, default_length};
+  PetscInt bc[8] = {0, 0, 0};
+  PetscInt n = 8, nb = 8;
   PetscBool set_lo = PETSC_FALSE, set_hi = PETSC_FALSE;
   PetscInt cells_per_radius = 2;
   PetscOptionsBegin(comm, nullptr, "Domain (box) options", "impactsph");
-  n = 4;
+  n = 8;
   PetscCall(PetscOptionsRealArray("-domain_lower", "Lower corner of the box [m]", "Domain", lower, &n, &set_lo));
   if (set_lo) PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_lower needs %d values (one per axis), got %d", dim, (int)n);
-  n = 4;
+  n = 8;
   PetscCall(PetscOptionsRealArray("-domain_upper", "Upper corner of the box [m]", "Domain", upper, &n, &set_hi));
   if (set_hi) PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_upper needs %d values (one per axis), got %d", dim, (int)n);
-  nb = 4;
+  nb = 8;
   PetscBool set_bc = PETSC_FALSE;
   PetscCall(PetscOptionsEnumArray("-domain_bc", "Boundary kind per axis", "Domain", kBoundaryKindNames,
                                   (PetscEnum *)bc, &nb, &set_bc));

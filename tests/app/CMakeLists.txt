@@ -65,7 +65,7 @@ set_tests_properties(app_good_impact_help PROPERTIES TIMEOUT 90 LABELS app)
 set(IMPACT_OPTS "-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -sph_monitor 0 -diag_monitor 0 -output_interval 0")
 set(NOT_DIR ${CMAKE_SOURCE_DIR}/README.md/sub)  # a directory that cannot be created, also as root
 impactsph_app_case(phases_duplicate 1 "-phases names the phase gas twice" "${IMPACT_OPTS} -phases gas,sand,plate,top,gas -ts_max_steps 0")
-impactsph_app_case(cube_angles_count 1 "-impact_cube_angles takes 2 values" "${IMPACT_OPTS} -impact_shape cube -impact_cube_angles 45,0,10,20 -ts_max_steps 0")
+impactsph_app_case(cube_angles_count 1 "-impact_cube_angles takes 2 values (about x, then y [deg]), got 4" "${IMPACT_OPTS} -impact_shape cube -impact_cube_angles 45,0,10,20 -ts_max_steps 0")
 impactsph_app_case(plate_smaller_than_droplet 1 "-impact_D_w" "${IMPACT_OPTS} -impact_D_w 20e-6 -impact_D_in 10e-6 -ts_max_steps 0")
 impactsph_app_case(droplet_wider_than_tube 1 "-impact_D_in" "${IMPACT_OPTS} -impact_H_out 10e-6 -impact_H_in 60e-6 -impact_D_in 20e-6 -ts_max_steps 0")
 impactsph_app_case(ts_max_time_negative 1 "-ts_max_time must be > 0" "${IMPACT_OPTS} -ts_max_time -1")
@@ -131,3 +131,6 @@ add_test(NAME app_help_writes_nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/help_writes_nothing.sh ${CMAKE_CURRENT_BINARY_DIR}/help_nothing ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:impactsph-app>)
 set_tests_properties(app_help_writes_nothing PROPERTIES TIMEOUT 120 LABELS app)
+# Array options with a value too many (PETSc dropped the extra values silently).
+impactsph_app_case(upper_count_extra 1 "-domain_upper needs 3 values (one per axis), got 4" "-dx 0.1 -domain_upper 1,1,1,1")
+impactsph_app_case(diag_impact_point_count 1 "-diag_impact_point takes x,y (2 values), got 3" "${IMPACT_OPTS} -diag_impact_point 0,0,0 -ts_max_steps 0")
