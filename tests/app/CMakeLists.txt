@@ -134,3 +134,10 @@ set_tests_properties(app_help_writes_nothing PROPERTIES TIMEOUT 120 LABELS app)
 # Array options with a value too many (PETSc dropped the extra values silently).
 impactsph_app_case(upper_count_extra 1 "-domain_upper needs 3 values (one per axis), got 4" "-dx 0.1 -domain_upper 1,1,1,1")
 impactsph_app_case(diag_impact_point_count 1 "-diag_impact_point takes x,y (2 values), got 3" "${IMPACT_OPTS} -diag_impact_point 0,0,0 -ts_max_steps 0")
+# -help of a verification case lists its options and exits 0 (its checks need steps; the
+# README's -help -ts_max_steps 0 used to end in "check(s) failed").
+add_test(NAME app_good_verification_help
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                 "-DARGS=-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -help -ts_max_steps 0"
+                 "-DSUCCEED=-ts_max_time" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+set_tests_properties(app_good_verification_help PROPERTIES TIMEOUT 90 LABELS app)

@@ -10,6 +10,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -99,6 +100,7 @@ PetscErrorCode RunCouette2D(MPI_Comm comm) {
       PetscFunctionReturn(0);
     });
   PetscCall(sim.integrator.Solve());
+  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
   Real err, vmax;
   PetscCall(ProfileError(sim, fluid, V, nu, L, t, &err, &vmax));

@@ -21,6 +21,7 @@
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
 #include "impactsph/kernel/quintic.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -201,6 +202,7 @@ PetscErrorCode Hydrostatic::Run() {
     return 0;
   });
   PetscCall(sim.integrator.Solve());
+  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
   PetscCheck(Ramp(t) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g s must exceed -gravity_ramp_time %g s", (double)t, (double)T);
   PetscCall(Check());

@@ -6,6 +6,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -47,6 +48,7 @@ PetscErrorCode RunPoiseuille2D(MPI_Comm comm) {
   PetscCall(sim.Prepare(0.5, std::fabs(umax)));
   PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   PetscCall(sim.integrator.Solve());
+  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
   // Compare the fluid velocity profile with the series solution at the final time.
   Real g[4];  // max |u - u_exact|, max u, max u_exact, max |v|

@@ -8,6 +8,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -203,6 +204,7 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   });
   const double w0 = MPI_Wtime();
   PetscCall(sim.integrator.Solve());
+  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const double wall = MPI_Wtime() - w0;
   DropletStats st;
   PetscCall(Measure(sim.particles, dim, liquid, R, margin, &st));

@@ -11,6 +11,7 @@
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
 #include "impactsph/physics/eos.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -139,6 +140,7 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
     PetscFunctionReturn(0);
   });
   PetscCall(sim.integrator.Solve());
+  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
   PetscCheck(ts.size() >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start %g s leaves fewer than 2 samples before t_end = %g s",
              (double)t_fit, (double)t);

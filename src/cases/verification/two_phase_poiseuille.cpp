@@ -14,6 +14,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -75,6 +76,7 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
   PetscCall(sim.Prepare(0.35, umax));
   PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   PetscCall(sim.integrator.Solve());
+  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
   Real glob[4];  // max |u - u_exact|, max u, max u_exact (at the particles), max |v|
   PetscCall(ParticleMax(
