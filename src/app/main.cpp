@@ -17,7 +17,7 @@ static const char help[] =
     "written, e.g. impactsph -options_file examples/sand-reference.opts -help -ts_max_steps 0\n";
 
 // Options that are accepted by PETSc but wrong for this application, rejected before the case.
-static PetscErrorCode CheckAppOptions(MPI_Comm comm, const std::string &case_name) {
+static PetscErrorCode CheckAppOptions(MPI_Comm comm) {
   PetscFunctionBeginUser;
   PetscBool set;
   PetscReal t_max = 0;
@@ -29,11 +29,6 @@ static PetscErrorCode CheckAppOptions(MPI_Comm comm, const std::string &case_nam
                "%s is not supported: the TS solution is the particles' state without a mesh, so PETSc's VTK monitor writes nothing; use "
                "-output_every <N> or -output_interval <s> (HDF5 + XDMF snapshots for ParaView)", vtk);
   }
-  // Only the impact case continues from checkpoints; the others would silently start afresh.
-  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-restart", &set));
-  PetscCheck(!set || case_name == "impact", comm, PETSC_ERR_SUP,
-             "-restart is not supported by -case %s (only -case impact writes checkpoints and restarts); run it from the start",
-             case_name.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -54,7 +49,7 @@ int main(int argc, char **argv) {
   for (const auto &c : cases)
     if (name == std::string(c.name)) which = &c;
   PetscCheck(which, PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -case %s; allowed: %s", name, list.c_str());
-  PetscCall(CheckAppOptions(PETSC_COMM_WORLD, which->name));
+  PetscCall(CheckAppOptions(PETSC_COMM_WORLD));
   impactsph::SetRunCase(which->name);
   PetscCall(impactsph::SetupRunDirectory(PETSC_COMM_WORLD));
   PetscCall(which->run(PETSC_COMM_WORLD));

@@ -72,7 +72,7 @@ impactsph_app_case(ts_max_time_negative 1 "-ts_max_time must be > 0" "${IMPACT_O
 impactsph_app_case(ts_max_time_zero 1 "-ts_max_time must be > 0" "${IMPACT_OPTS} -ts_max_time 0")
 impactsph_app_case(ts_monitor_solution_vtk 1 "-ts_monitor_solution_vtk is not supported" "${IMPACT_OPTS} -ts_monitor_solution_vtk out-%03d.vts -ts_max_steps 0")
 impactsph_app_case(unused_option_strict 1 "-impact_U00 250" "${IMPACT_OPTS} -impact_U00 250 -unused_options error -ts_max_steps 1")
-impactsph_app_case(restart_verification_case 1 "-restart is not supported by -case poiseuille-2d" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -restart checkpoint.h5")
+impactsph_app_case(restart_verification_case 1 "-restart: this case does not continue from checkpoints" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -restart checkpoint.h5")
 impactsph_app_case(diag_output_dir_uncreatable 1 "-diag_output_dir: cannot create the directory" "${IMPACT_OPTS} -diag_output_dir ${NOT_DIR} -ts_max_steps 1")
 impactsph_app_case(diag_output_dir_uncreatable_np2 2 "-diag_output_dir: cannot create the directory" "${IMPACT_OPTS} -diag_output_dir ${NOT_DIR} -ts_max_steps 1")
 impactsph_app_case(run_dir_uncreatable 1 "-run_dir: cannot create the directory" "${IMPACT_OPTS} -run_dir ${NOT_DIR}")
