@@ -87,4 +87,10 @@ class ImpactCase {
   long long entered_half_ = 0, outflow_half_ = 0;
 };
 
+// Records the geometry options for checkpoints and packed states (identity.cpp): the domain
+// (-impact_D_in, _D_w, _H_in, _H_out, _lattice) and the droplet (-impact_D0, _resolution,
+// _shape, _cube_angles, _theta, _gap).
+void RecordImpactGeometry(const ImpactGeometry &g, Real D0, Real resolution, int shape, const Real angles[2], Real theta_deg,
+                          Real gap_over_dx, int lattice);
+
 }  // namespace impactsph
