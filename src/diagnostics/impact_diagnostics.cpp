@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "impactsph/diagnostics/exact_sum.hpp"
+#include "impactsph/io/paths.hpp"
 #include "impactsph/time/integrator.hpp"
 
 namespace impactsph {
@@ -39,8 +41,8 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   char dir[PETSC_MAX_PATH_LEN], csv[PETSC_MAX_PATH_LEN];
   PetscCall(PetscStrncpy(dir, output_dir_.c_str(), sizeof dir));
   PetscCall(PetscStrncpy(csv, csv_name_.c_str(), sizeof csv));
-  Real point[2] = {r.impact_point[0], r.impact_point[1]};
-  PetscInt npoint = 2, ntimes = 64;
+  Real point[8] = {r.impact_point[0], r.impact_point[1]};  // room beyond 2: extra values are seen, not dropped
+  PetscInt npoint = 8, ntimes = 65;  // at most 64 times; the 65th slot shows one too many
   PetscBool point_set = PETSC_FALSE;
   std::vector<Real> times(ntimes);
   PetscOptionsBegin(comm, "diag_", "Impact diagnostics (Sections 3.2, 4.1-4.4)", "impactsph");
@@ -71,6 +73,11 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscOptionsEnd();
   output_dir_ = dir;
   csv_name_ = csv;
+  PetscCheck(csv[0] && !std::strchr(csv, '/'), comm, PETSC_ERR_ARG_WRONG,
+             "-diag_csv must be a file name without '/', got '%s' (use -diag_output_dir for the directory)", csv);
+  PetscCall(CheckPathLength(comm, "-diag_output_dir, -diag_csv", OutputPath(csv_name_)));
+  PetscCall(PrepareOutputDir(comm, "-diag_output_dir", output_dir_));  // before the first step, not after the run
+  PetscCallMPI(MPI_Comm_size(comm, &ranks_));
   PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_monitor must be >= 0, got %d", (int)monitor_every_);
   PetscCheck(smooth_window_ >= 0 && std::isfinite(smooth_window_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_smooth_window must be >= 0 (t*), got %g", (double)smooth_window_);
@@ -80,6 +87,7 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscCheck(sectors_ >= 1 && sectors_ <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_sectors must be in [1, 100000], got %d",
              (int)sectors_);
   PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
+  PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ, "-diag_axisymmetric_pressure_times takes at most 64 times");
   PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG, "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
   PetscCheck(tip_prominence_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_tip_prominence must be > 0, got %g", (double)tip_prominence_);
   PetscCheck(map_dr_ > 0 && map_dz_ > 0 && map_rmax_ > 0 && map_zmax_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
