@@ -1,0 +1,133 @@
+#include "fit.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace impactsph::fit {
+
+PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y, const std::vector<std::string> &names) {
+  PowerLawFit f;
+  const int n = (int)X.rows(), k = (int)X.cols();
+  f.names = names;
+  f.n = n;
+  f.beta = Eigen::VectorXd::Zero(k + 1);
+  f.se = Eigen::VectorXd::Constant(k + 1, NAN);
+  f.used.assign(k, false);
+  Eigen::VectorXd ly = y.array().log().matrix();
+  Eigen::MatrixXd L = X.array().log().matrix();
+  // Columns one at a time: keep a column only if it raises the rank of [1, kept columns].
+  std::vector<int> keep;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Ones(n, 1);
+  for (int j = 0; j < k; ++j) {
+    const double spread = n ? L.col(j).maxCoeff() - L.col(j).minCoeff() : 0;
+    if (!(spread > 1e-12)) {
+      f.notes.push_back(names[j] + " not varied: exponent dropped");
+      continue;
+    }
+    Eigen::MatrixXd B(n, A.cols() + 1);
+    B << A, L.col(j);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(B);
+    qr.setThreshold(1e-10);
+    if (qr.rank() < B.cols()) {
+      f.notes.push_back(names[j] + " varies together with other variables: exponent dropped");
+      continue;
+    }
+    A = B;
+    keep.push_back(j);
+    f.used[j] = true;
+  }
+  const int p = (int)A.cols();
+  f.dof = n - p;
+  if (n < p) {
+    f.notes.push_back("fewer rows than parameters: no fit");
+    f.fitted = Eigen::VectorXd::Constant(n, NAN);
+    return f;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  const Eigen::VectorXd b = qr.solve(ly);
+  const Eigen::VectorXd res = ly - A * b;
+  const double rss = res.squaredNorm(), tss = (ly.array() - ly.mean()).square().sum();
+  f.r2 = tss > 0 ? 1 - rss / tss : (rss == 0 ? 1.0 : NAN);
+  Eigen::VectorXd se = Eigen::VectorXd::Constant(p, NAN);
+  if (f.dof > 0) {  // cov = s^2 (A^T A)^-1, s^2 = RSS / (n - p)
+    const Eigen::MatrixXd inv = (A.transpose() * A).inverse();
+    const double s2 = rss / f.dof;
+    for (int i = 0; i < p; ++i) se[i] = std::sqrt(s2 * inv(i, i));
+  }
+  f.beta[0] = b[0];
+  f.se[0] = se[0];
+  for (size_t i = 0; i < keep.size(); ++i) {
+    f.beta[keep[i] + 1] = b[i + 1];
+    f.se[keep[i] + 1] = se[i + 1];
+  }
+  f.fitted = (A * b).array().exp().matrix();
+  f.max_rel_dev = 0;
+  f.within5 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double d = std::fabs(f.fitted[i] / y[i] - 1);
+    f.max_rel_dev = std::max(f.max_rel_dev, d);
+    if (d <= 0.05) ++f.within5;
+  }
+  return f;
+}
+
+namespace {
+std::vector<std::string> SplitCSV(const std::string &line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) out.push_back(cur), cur.clear();
+    else if (c != '\r') cur += c;
+  }
+  out.push_back(cur);
+  return out;
+}
+}  // namespace
+
+bool ReadTable(const std::string &path, Table *t, std::string *error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = "cannot read " + path;
+    return false;
+  }
+  std::string line;
+  if (!std::getline(in, line)) {
+    *error = path + " is empty";
+    return false;
+  }
+  for (const std::string &h : SplitCSV(line)) {
+    const size_t b = h.find('[');
+    t->columns.push_back(b == std::string::npos ? h : h.substr(0, b));
+    t->units.push_back(b == std::string::npos ? "" : h.substr(b + 1, h.size() - b - 2));
+  }
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    auto r = SplitCSV(line);
+    if (r.size() != t->columns.size()) {
+      *error = path + ": a row has " + std::to_string(r.size()) + " fields, the header " + std::to_string(t->columns.size());
+      return false;
+    }
+    t->rows.push_back(r);
+  }
+  return true;
+}
+
+int Table::Column(const std::string &name) const {
+  for (size_t j = 0; j < columns.size(); ++j)
+    if (columns[j] == name) return (int)j;
+  return -1;
+}
+
+double Table::Number(size_t row, int col) const {
+  if (col < 0) return NAN;
+  const std::string &s = rows[row][col];
+  char *end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return (end == s.c_str() || *end) ? NAN : v;
+}
+
+}  // namespace impactsph::fit

@@ -1,0 +1,41 @@
+// Least squares on logarithms for the power laws of eq. (18) and eqs. (20)-(21) (Eigen).
+#pragma once
+
+#include <Eigen/Dense>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace impactsph::fit {
+
+// ln y = beta_0 + sum_j beta_j ln x_j. A column that never varies, or that is a linear
+// combination of the intercept and earlier columns, is dropped (beta_j = 0, se_j = NaN, noted).
+struct PowerLawFit {
+  std::vector<std::string> names;  // the k variables
+  Eigen::VectorXd beta;            // 1 + k: ln a, exponents (0 where dropped)
+  Eigen::VectorXd se;              // standard errors of beta (NaN: dropped, or no degree of freedom)
+  std::vector<bool> used;          // k: the variable took part in the fit
+  std::vector<std::string> notes;  // why a variable was dropped
+  int n = 0, dof = 0;              // rows, n - parameters
+  double r2 = NAN;                 // on ln y
+  double max_rel_dev = NAN;        // max |fit / y - 1| over the rows
+  int within5 = 0;                 // rows with |fit / y - 1| <= 5%
+  Eigen::VectorXd fitted;          // n: the fit at each row (not logarithmic)
+  double a() const { return std::exp(beta[0]); }
+  double se_a() const { return a() * se[0]; }  // delta method
+};
+
+// X: n x k values of the variables already divided by their normalisers (> 0); y: n values (> 0).
+PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y, const std::vector<std::string> &names);
+
+// A CSV with a header "name[unit],..." (as written by the study runner and impact.csv).
+struct Table {
+  std::vector<std::string> columns;  // names without [unit]
+  std::vector<std::string> units;
+  std::vector<std::vector<std::string>> rows;
+  int Column(const std::string &name) const;  // -1 if absent
+  double Number(size_t row, int col) const;   // NaN if empty, "nan" or not a number
+};
+bool ReadTable(const std::string &path, Table *t, std::string *error);
+
+}  // namespace impactsph::fit

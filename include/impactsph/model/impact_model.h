@@ -1,0 +1,95 @@
+/* Low-order impact model of a molten sand particle (or droplet) on a wall: the correlations of
+ * Chaussonnet et al. (2020), eq. (18) with Table 4 (normal impact), eqs. (19)-(21) (oblique),
+ * or coefficients fitted by impactsph-fit. C interface, callable from C, C++ and Fortran
+ * (ISO_C_BINDING: see model/impactsph_model.f90). No PETSc, no MPI.
+ *
+ * Non-dimensionalisation (paper eqs. 12-17): t* = U0 t / D0 from the impact, F_N* = F_N D0 /
+ * (m0 U_N0 U0), p_N* = F_N* D0^2 / S_c, tau* likewise with U_T0, m0 = rho pi D0^3 / 6,
+ * D* = 2 sqrt(S_c / pi) / D0 (eq. 11), L* = L / D0 cot(theta_i) (eq. 19). */
+#ifndef IMPACTSPH_MODEL_IMPACT_MODEL_H
+#define IMPACTSPH_MODEL_IMPACT_MODEL_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Return codes. */
+#define IMPACTSPH_MODEL_OK 0
+#define IMPACTSPH_MODEL_ERR_FILE 1   /* coefficient file cannot be read */
+#define IMPACTSPH_MODEL_ERR_FORMAT 2 /* coefficient file malformed */
+#define IMPACTSPH_MODEL_ERR_INPUT 3  /* input out of its physical range (e.g. U <= 0) */
+
+/* Shapes (Figure 12): a cube is given by the diameter of the sphere of equal volume. */
+#define IMPACTSPH_SHAPE_SPHERE 0
+#define IMPACTSPH_SHAPE_CUBE_FACE 1
+#define IMPACTSPH_SHAPE_CUBE_EDGE_PERPENDICULAR 2
+#define IMPACTSPH_SHAPE_CUBE_EDGE_PARALLEL 3
+#define IMPACTSPH_SHAPE_CUBE_CORNER 4
+
+/* Bits of impactsph_model_output.out_of_range: an input outside the range of the fit. */
+#define IMPACTSPH_RANGE_U 1
+#define IMPACTSPH_RANGE_D 2
+#define IMPACTSPH_RANGE_MU 4
+#define IMPACTSPH_RANGE_RHO 8
+#define IMPACTSPH_RANGE_SIGMA 16
+#define IMPACTSPH_RANGE_THETA 32 /* outside the theta_i range of a power law used */
+#define IMPACTSPH_RANGE_SHAPE 64 /* eq. (18) was fitted on spheres; applied to a cube */
+
+/* Number and order of the characteristic values of Section 4.2 (eq. 18, Table 4). */
+#define IMPACTSPH_MODEL_NQ 10
+
+typedef struct impactsph_model impactsph_model; /* opaque */
+
+typedef struct {
+  double U;         /* impact speed U0 [m/s] */
+  double D;         /* diameter D0 [m] (cube: of the sphere of equal volume) */
+  double mu;        /* dynamic viscosity [Pa s] */
+  double rho;       /* density [kg/m^3] */
+  double sigma;     /* surface tension [N/m] */
+  double theta_deg; /* impact angle from the wall normal, [0, 90) [deg] */
+  int shape;        /* IMPACTSPH_SHAPE_* */
+} impactsph_model_input;
+
+typedef struct {
+  /* non-dimensional, times in t* from the impact (Section 4.2) */
+  double D_star_end, T95_D;                      /* final spread (eq. 11), time to 95% of it */
+  double F_N_max, F_N_T_max, F_N_T_5, F_N_mean;  /* normal force (eq. 13): peak, its time, back to 5%, mean */
+  double p_N_max, p_N_T_max, p_N_T_5, p_N_mean;  /* normal contact pressure (eq. 17) */
+  double tau_max;                                /* peak shear stress p_T* (eqs. 20-21); NaN: no correlation */
+  double L_star_end;                             /* slip (eq. 19); NaN at theta_i = 0 */
+  /* dimensional */
+  double contact_diameter;           /* D*_end D0 [m] */
+  double F_N_max_N, F_N_mean_N;      /* [N] */
+  double p_N_max_Pa, p_N_mean_Pa;    /* [Pa] */
+  double tau_max_Pa;                 /* [Pa] */
+  double slip;                       /* L = L* D0 tan(theta_i) [m] */
+  double T95_D_s, F_N_T_max_s, F_N_T_5_s, p_N_T_max_s, p_N_T_5_s; /* [s] from the impact */
+  int out_of_range;                  /* IMPACTSPH_RANGE_* bits */
+} impactsph_model_output;
+
+/* file == NULL (or ""): the paper's Table 4 and eqs. (19)-(21). Otherwise a coefficient file of
+ * impactsph-fit (lines "ref", "range", "eq18", "powerlaw"); returns IMPACTSPH_MODEL_OK or an
+ * error code, with the message in impactsph_model_last_error(). */
+int impactsph_model_create(const char *file, impactsph_model **model);
+void impactsph_model_destroy(impactsph_model *model);
+int impactsph_model_evaluate(const impactsph_model *model, const impactsph_model_input *in, impactsph_model_output *out);
+
+/* The k-th characteristic value of eq. (18) (0 <= k < IMPACTSPH_MODEL_NQ): its name as in
+ * summary.json / the collected CSV (e.g. "F_N_max") and its value in out. NULL / NaN if k is out of range. */
+const char *impactsph_model_quantity_name(int k);
+double impactsph_model_quantity_value(const impactsph_model_output *out, int k);
+
+/* Text of the last error (this thread) and of the range warnings of one evaluation. */
+const char *impactsph_model_last_error(void);
+size_t impactsph_model_range_message(const impactsph_model *model, const impactsph_model_input *in, char *buf, size_t n);
+
+/* The paper's Table 4 row k: a, b, c, d, e; the normalising values U0, D0, mu0, rho0. */
+int impactsph_model_table4(int k, double coef[5]);
+void impactsph_model_table4_reference(double ref[4]);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,15 @@
+! The reference sand particle of Table 3 through the impact model, from Fortran.
+program example_fortran
+  use impactsph_model
+  implicit none
+  type(c_ptr) :: m
+  type(impactsph_model_input) :: in
+  type(impactsph_model_output) :: out
+  if (impactsph_model_create(c_null_char, m) /= IMPACTSPH_MODEL_OK) stop 1
+  in = impactsph_model_input(250d0, 25d-6, 11d0, 2665d0, 0.4d0, 0d0, IMPACTSPH_SHAPE_SPHERE)
+  if (impactsph_model_evaluate(m, in, out) /= IMPACTSPH_MODEL_OK) stop 2
+  print '(a, f8.4, a, es11.4, a)', 'D*_end = ', out%D_star_end, ', contact diameter = ', out%contact_diameter, ' m'
+  print '(a, f8.4, a, es11.4, a)', 'F_N*,max = ', out%F_N_max, ', F_N,max = ', out%F_N_max_N, ' N'
+  print '(a, f8.4, a, es11.4, a)', 'p_N*,max = ', out%p_N_max, ', p_N,max = ', out%p_N_max_Pa, ' Pa'
+  call impactsph_model_destroy(m)
+end program

@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""Figure-10-style parity plot of eq. (18): the correlation against the simulated values, one
+panel per characteristic value, y = x with a +-5% band; filled: our fit, open: Table 4.
+
+  /usr/bin/python3 scripts/plot_parity.py fit/predictions.csv -o parity.png [--title TEXT]
+"""
+import argparse
+import csv
+import math
+import sys
+
+LABELS = {"D_star_end": "D*_end", "T95_D": "T_95%,D*", "F_N_mean": "F_N*,mean", "F_N_max": "F_N*,max",
+          "F_N_T_max": "T_max,F_N", "F_N_T_5": "T_5%,F_N", "p_N_mean": "p_N*,mean", "p_N_max": "p_N*,max",
+          "p_N_T_max": "T_max,p_N", "p_N_T_5": "T_5%,p_N"}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("predictions")
+    ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--title", default="")
+    a = ap.parse_args()
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("plot_parity.py: matplotlib is not available", file=sys.stderr)
+        return 1
+    data = {}
+    with open(a.predictions) as f:
+        for row in csv.DictReader(f):
+            q = row["quantity[-]"]
+            data.setdefault(q, []).append((float(row["simulated[-]"]), float(row["fitted[-]"]), float(row["table4[-]"])))
+    if not data:
+        print("plot_parity.py: %s has no rows" % a.predictions, file=sys.stderr)
+        return 1
+    qs = [q for q in LABELS if q in data]
+    cols = min(5, len(qs))
+    rows = int(math.ceil(len(qs) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(3.0 * cols, 3.0 * rows), squeeze=False)
+    for ax in axes.flat[len(qs):]:
+        ax.axis("off")
+    for ax, q in zip(axes.flat, qs):
+        sim = [p[0] for p in data[q]]
+        fit = [p[1] for p in data[q]]
+        t4 = [p[2] for p in data[q]]
+        lo = min(sim + fit + t4) * 0.9
+        hi = max(sim + fit + t4) * 1.1
+        x = [lo, hi]
+        ax.plot(x, x, "k-", lw=1)
+        ax.plot(x, [v * 1.05 for v in x], color="0.5", ls="--", lw=0.8)
+        ax.plot(x, [v * 0.95 for v in x], color="0.5", ls="--", lw=0.8)
+        ax.plot(sim, fit, "o", color="C0", ms=4, label="fit")
+        ax.plot(sim, t4, "o", mfc="none", color="C3", ms=4, label="Table 4")
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(lo, hi)
+        ax.set_title(LABELS[q], fontsize=10)
+        ax.set_xlabel("simulation", fontsize=8)
+        ax.set_ylabel("eq. (18)", fontsize=8)
+        ax.tick_params(labelsize=7)
+    axes.flat[0].legend(fontsize=7, loc="upper left")
+    if a.title:
+        fig.suptitle(a.title + " (dashed: +-5%)", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(a.output, dpi=110)
+    print("plot_parity.py: wrote %s" % a.output)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
