@@ -1,0 +1,26 @@
+# Issue 11: the study pipeline, the eq. (18) fit and the impact model.
+add_executable(test_fit_synthetic test_fit_synthetic.cpp)
+target_link_libraries(test_fit_synthetic PRIVATE impactsph_fit)
+add_test(NAME studies_fit_synthetic COMMAND test_fit_synthetic)
+
+add_executable(test_model test_model.c)
+target_link_libraries(test_model PRIVATE impactsph_model m)
+add_test(NAME studies_model COMMAND test_model ${CMAKE_CURRENT_BINARY_DIR})
+
+add_test(NAME studies_bad_specs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_specs.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                                        ${CMAKE_CURRENT_BINARY_DIR}/bad_specs)
+set_tests_properties(studies_bad_specs PROPERTIES TIMEOUT 120)
+
+# three runs at D0/dx = 6 to t* = 0.3 on 2 cores (the fourth, uninterrupted copy checks the resume)
+add_test(NAME studies_pipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                                       ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+set_tests_properties(studies_pipeline PROPERTIES TIMEOUT 400 PROCESSORS 2 FIXTURES_SETUP studies_pipeline)
+
+add_executable(test_model_vs_fit test_model_vs_fit.c)
+target_link_libraries(test_model_vs_fit PRIVATE impactsph_model m)
+# every fitted (run, quantity) pair of the pipeline: 3 runs x 6 quantities reached by t* = 0.3
+add_test(NAME studies_model_vs_fit COMMAND test_model_vs_fit ${CMAKE_CURRENT_BINARY_DIR}/pipeline/out/fit 18)
+set_tests_properties(studies_model_vs_fit PROPERTIES FIXTURES_REQUIRED studies_pipeline)
+
+add_test(NAME studies_model_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_cli.sh $<TARGET_FILE:impactsph-model>
+                                        $<$<TARGET_EXISTS:impactsph-model-fortran>:$<TARGET_FILE:impactsph-model-fortran>>)

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Bad study specs are rejected before any run starts, with exit code 2 and a message naming the
+# problem. usage: bad_specs.sh SOURCE_DIR BUILD_DIR WORK_DIR
+set -uo pipefail
+src=$1 build=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+base=$src/examples/sand-reference.opts
+n=0
+expect() {  # expect NAME EXPECTED_FRAGMENT SPEC_JSON [command]
+  local name=$1 frag=$2 json=$3 cmd=${4:-check}
+  printf '%s\n' "$json" > "$work/$name.json"
+  /usr/bin/python3 "$src/scripts/study" $cmd "$work/$name.json" -o "$work/out-$name" --build "$build" > "$work/$name.log" 2>&1
+  local rc=$?
+  if [ $rc -ne 2 ] || ! grep -qF -- "$frag" "$work/$name.log"; then
+    echo "FAIL $name: exit $rc (expected 2), output:"; cat "$work/$name.log"; echo "expected fragment: $frag"; exit 1
+  fi
+  if [ -d "$work/out-$name" ] && [ -n "$(ls -A "$work/out-$name")" ]; then echo "FAIL $name: a run folder was created"; exit 1; fi
+  echo "ok $name: $(cat "$work/$name.log")"
+  n=$((n + 1))
+}
+expect unknown_option "run 'b': unknown option -impact_DO (not in the application's -help); similar: -impact_D0" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\", \"options\": {\"-impact_DO\": 3e-5}}]}"
+expect unknown_option_run "unknown option -sand_viscosity" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"options\": {\"-sand_viscosity\": 5}}]}" run
+expect missing_base "base options file no-such-file.opts not found" \
+  "{\"base\": \"no-such-file.opts\", \"runs\": [{\"name\": \"a\"}]}"
+expect missing_base_run "run 'b': base options file ../missing.opts not found" \
+  "{\"runs\": [{\"name\": \"a\", \"base\": \"$base\"}, {\"name\": \"b\", \"base\": \"../missing.opts\"}]}"
+expect duplicate_names "duplicate run name 'a' (runs 1 and 3)" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\"}, {\"name\": \"a\"}]}" run
+expect not_json "is not valid JSON" "{\"base\": \"$base\", \"runs\": [}"
+expect runner_option "-checkpoint_file is set by the runner" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"options\": {\"-checkpoint_file\": \"x.h5\"}}]}"
+expect unknown_key "run 'a' has unknown key(s) option" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"option\": {}}]}"
+expect no_runs "\"runs\" must be a non-empty list" "{\"base\": \"$base\", \"runs\": []}"
+echo "bad specs: $n rejected as expected"

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# A three-run study through the whole pipeline (issue 11): one run interrupted after its first
+# checkpoint and resumed (its impact.csv byte-identical to an uninterrupted run), finished runs
+# skipped, collect (CSV with units), fit (eq. 18 with the unvaried exponents dropped) and plot.
+# usage: pipeline.sh SOURCE_DIR BUILD_DIR WORK_DIR
+set -uo pipefail
+src=$1 build=$2 work=$3
+fail() { echo "FAIL: $*"; exit 1; }
+rm -rf "$work" && mkdir -p "$work" || fail "cannot create $work"
+study() { /usr/bin/python3 "$src/scripts/study" "$@"; }
+spec=$work/pipeline.json
+cat > "$spec" <<JSON
+{"name": "pipeline", "base": "$src/examples/sand-reference.opts",
+ "options": {"-impact_resolution": 6, "-impact_t_star_end": 0.3, "-output_interval": 0, "-diag_monitor": 5},
+ "runs": [{"name": "reference"}, {"name": "U0-20", "options": {"-impact_U0": 200}},
+          {"name": "U0+20", "options": {"-impact_U0": 300}}],
+ "fit": {"kind": "eq18"}}
+JSON
+out=$work/out
+
+# 1. start one run, stop the runner once the run's first checkpoint exists
+/usr/bin/python3 "$src/scripts/study" run "$spec" -o "$out" --build "$build" --only U0+20 --checkpoint-every 10 > "$work/run1.log" 2>&1 &
+pid=$!  # the runner itself (not a subshell), so that it gets the signal
+for i in $(seq 600); do
+  [ -f "$out/U0+20/checkpoint.h5" ] && break
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.2
+done
+[ -f "$out/U0+20/checkpoint.h5" ] || { cat "$work/run1.log"; fail "no checkpoint of U0+20 appeared"; }
+kill -TERM $pid
+wait $pid
+rc=$?
+cat "$work/run1.log"
+[ $rc -ne 0 ] || fail "an interrupted study must exit non-zero (got 0)"
+grep -q "interrupted: U0+20" "$work/run1.log" || fail "the runner did not report U0+20 as interrupted"
+study status "$spec" -o "$out" > "$work/status.log"
+cat "$work/status.log"
+grep -Eq "^U0\+20 +partial" "$work/status.log" || fail "status does not show U0+20 as partial"
+grep -Eq "^reference +new" "$work/status.log" || fail "status does not show reference as new"
+
+# 2. the whole study: U0+20 continues from its checkpoint, the others start; beside it the
+#    uninterrupted copy of U0+20 for step 4 (four runs in two slots on two cores)
+/usr/bin/python3 "$src/scripts/study" run "$spec" -o "$work/fresh" --build "$build" --only U0+20 > "$work/run4.log" 2>&1 &
+fresh=$!
+trap 'kill -TERM $fresh 2>/dev/null' EXIT  # a failing step does not leave the copy running
+study run "$spec" -o "$out" --build "$build" -n 1 -j 2 --checkpoint-every 10 > "$work/run2.log" 2>&1
+rc=$?
+cat "$work/run2.log"
+[ $rc -eq 0 ] || fail "study run exited $rc"
+grep -q "U0+20: continuing from checkpoint" "$work/run2.log" || fail "U0+20 did not continue from its checkpoint"
+grep -q "# restart: continuing at step" "$out/U0+20/log.txt" || fail "the application did not restart U0+20"
+grep -q "reference: starting" "$work/run2.log" || fail "reference did not start"
+grep -q "progress: 3/3 done" "$work/run2.log" || fail "no final progress line 3/3"
+
+# 3. again: every run finished with the same options, nothing runs
+study run "$spec" -o "$out" --build "$build" -n 1 -j 2 > "$work/run3.log" 2>&1 || fail "third study run failed"
+[ "$(grep -c 'done already (same options), skipped' "$work/run3.log")" -eq 3 ] || { cat "$work/run3.log"; fail "finished runs not skipped"; }
+grep -q "starting" "$work/run3.log" && fail "a finished run was started again"
+
+# 4. the resumed run equals an uninterrupted one (run beside step 2)
+wait $fresh || { cat "$work/run4.log"; fail "uninterrupted U0+20 failed"; }
+cmp "$out/U0+20/impact.csv" "$work/fresh/U0+20/impact.csv" || fail "resumed impact.csv differs from the uninterrupted run"
+echo "resumed U0+20: impact.csv byte-identical to the uninterrupted run ($(wc -l < "$out/U0+20/impact.csv") lines)"
+
+# 5. collect
+study collect "$spec" -o "$out" || fail "collect failed"
+csv=$out/collected.csv
+[ "$(wc -l < "$csv")" -eq 4 ] || fail "collected.csv must hold a header and 3 runs"
+head -1 "$csv" | grep -q "U0\[m/s\]" || fail "no U0[m/s] column"
+head -1 "$csv" | grep -q "mu\[Pa s\]" || fail "no mu[Pa s] column"
+head -1 "$csv" | grep -q "D_star_end\[-\]" || fail "no D_star_end[-] column"
+
+# 6. fit and plot
+study fit "$spec" -o "$out" --build "$build" > "$work/fit.log" 2>&1
+rc=$?
+cat "$work/fit.log"
+[ $rc -eq 0 ] || fail "study fit exited $rc"
+for f in table4.md table4.csv predictions.csv coefficients.txt parity.png; do
+  [ -s "$out/fit/$f" ] || fail "fit/$f missing"
+done
+grep -q "D0 not varied: exponent dropped" "$out/fit/table4.md" || fail "the unvaried D0 is not reported as dropped"
+grep -Eq "^\| D\*_end \| fit \| [0-9.]+ ± [0-9.]+ \| -?[0-9.]+ ± [0-9.]+ \| \(not fitted\)" "$out/fit/table4.md" ||
+  fail "no fitted D*_end row with a and b and their standard errors"
+echo "pipeline passed"
