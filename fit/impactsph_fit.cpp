@@ -284,7 +284,7 @@ int PowerLaws(const Args &a) {
   const Table t = Load(a);
   const std::string csv = a.Get("csv", ""), out = a.Get("out", "");
   const int crun = Need(t, "run", csv), cgrp = Need(t, "group", csv), cth = Need(t, "theta_i", csv);
-  const char *qs[] = {"D_star_end", "L_star_end", "p_N_max", "tau_max"};
+  const char *qs[] = {"p_N_max", "tau_max"};  // eqs. (20)-(21); D*_end and L*_end are reported as means (Section 4.4)
   std::map<std::string, std::vector<size_t>> groups;
   for (size_t i = 0; i < t.rows.size(); ++i) groups[t.rows[i][cgrp].empty() ? t.rows[i][Need(t, "shape", csv)] : t.rows[i][cgrp]].push_back(i);
   FILE *md = Open(out, "oblique.md"), *pc = Open(out, "powerlaw.csv"), *cf = Open(out, "coefficients.txt");
@@ -416,7 +416,7 @@ int Spread(const Args &a) {
     std::fprintf(md, "| %s | %s | %s | %s | %zu | %s | %s | %s |\n", name.c_str(), resol.c_str(), ok ? PM(f.a(), f.se_a()).c_str() : "-",
                  ok ? PM(f.beta[1], f.se[1]).c_str() : "-", T.size(), ok ? Fmt(f.r2, "%.4f").c_str() : "-", Fmt(Dat, "%.3f").c_str(),
                  Fmt(tlast, "%.3f").c_str());
-    std::fprintf(pc, "%s,%s,%.10g,%.6g,%.10g,%.6g,%zu,%.8g,%.8g,%.8g\n", name.c_str(), resol.c_str(), ok ? f.a() : NAN, ok ? f.se_a() : NAN,
+    std::fprintf(pc, "%s,%s,%.10g,%.6g,%.10g,%.6g,%zu,%.10g,%.17g,%.10g\n", name.c_str(), resol.c_str(), ok ? f.a() : NAN, ok ? f.se_a() : NAN,
                  ok ? f.beta[1] : NAN, ok ? f.se[1] : NAN, T.size(), ok ? f.r2 : NAN, Dat, tlast);
   }
   if (!at.empty()) {

@@ -24,3 +24,6 @@ set_tests_properties(studies_model_vs_fit PROPERTIES FIXTURES_REQUIRED studies_p
 
 add_test(NAME studies_model_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_cli.sh $<TARGET_FILE:impactsph-model>
                                         $<$<TARGET_EXISTS:impactsph-model-fortran>:$<TARGET_FILE:impactsph-model-fortran>>)
+
+add_test(NAME studies_fit_modes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_modes.py $<TARGET_FILE:impactsph-fit>
+                                        $<TARGET_FILE:impactsph-model> ${CMAKE_CURRENT_BINARY_DIR}/fit_modes)

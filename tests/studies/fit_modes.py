@@ -1,0 +1,103 @@
+#!/usr/bin/python3
+"""impactsph-fit powerlaw / spread / table / eq18 errors on synthetic inputs with known answers,
+and impactsph-model reading the power laws the fit wrote.
+usage: fit_modes.py IMPACTSPH_FIT IMPACTSPH_MODEL WORK_DIR"""
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+fit, model, work = sys.argv[1:4]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+failures = []
+
+
+def check(cond, msg):
+    if not cond:
+        failures.append(msg)
+        print("FAIL: " + msg)
+
+
+def close(a, b, tol):
+    return abs(a - b) <= tol * abs(b)
+
+
+def run(args, expect=0):
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    check(p.returncode == expect, "%s exited %d (expected %d): %s" % (" ".join(args[:2]), p.returncode, expect, p.stdout))
+    return p.stdout
+
+
+# 1. eqs. (20)-(21): the paper's laws as data
+head = ["run[-]", "group[-]", "shape[-]", "cube_angles[deg]", "theta_i[deg]", "D0_over_dx[-]", "D_star_end[-]", "L_star_end[-]",
+        "p_N_max[-]", "tau_max[-]", "roll_angle_end_deg[deg]", "tips[-]"]
+rows = []
+for th in (15, 30, 45, 60, 75):
+    rows.append(["sphere-%d" % th, "sphere", "sphere", "0 0", th, 10, 0.79, 0.6, 11.6, 16.7 * th ** -0.391, 5, 0])
+for th in (30, 45, 60, 75):  # 30 deg lies outside eq. (21)'s range and must be left out
+    rows.append(["face-%d" % th, "cube-face", "cube", "0 0", th, 10, 0.8, 0.5, 167 * th ** -0.686 * (1.3 if th == 30 else 1),
+                 2073 * th ** -1.68, 90, 1])
+with open(os.path.join(work, "oblique.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(head)
+    w.writerows(rows)
+out = os.path.join(work, "pl")
+run([fit, "powerlaw", "-csv", os.path.join(work, "oblique.csv"), "-out", out])
+laws = {(r["group[-]"], r["quantity[-]"]): r for r in csv.DictReader(open(os.path.join(out, "powerlaw.csv")))}
+for (g, q, A, B, n) in (("sphere", "tau_max", 16.7, -0.391, 5), ("cube-face", "p_N_max", 167, -0.686, 3),
+                        ("cube-face", "tau_max", 2073, -1.68, 3), ("sphere", "p_N_max", 11.6, 0.0, 5)):
+    r = laws.get((g, q))
+    check(r is not None, "no power law %s %s" % (g, q))
+    if r:
+        check(close(float(r["A[-]"]), A, 1e-9) and abs(float(r["B[-]"]) - B) < 1e-9, "%s %s: A %s B %s" % (g, q, r["A[-]"], r["B[-]"]))
+        check(int(r["runs[-]"]) == n, "%s %s: %s runs, expected %d" % (g, q, r["runs[-]"], n))
+md = open(os.path.join(out, "oblique.md")).read()
+check("| sphere | 0.790 (4 runs) | 0.600 (3) | 0.600 (2) |" in md, "sphere means row missing in oblique.md")
+# the model with these coefficients: eq. (20) as fitted
+p = run([model, "-U", "250", "-D", "25e-6", "-mu", "11", "-rho", "2665", "-theta", "30", "-csv", "-coefficients",
+         os.path.join(out, "coefficients.txt")])
+tau = [float(l.split(",")[1]) for l in p.splitlines() if l.startswith("tau_max,") and l.endswith(",-")]
+check(tau and close(tau[0], 16.7 * 30 ** -0.391, 1e-8), "model tau* from the fitted law: %s" % tau)
+
+# 2. D* = C t*^a from a time series
+series = os.path.join(work, "case")
+os.makedirs(series)
+with open(os.path.join(series, "impact.csv"), "w") as f:
+    f.write("step[-],t_star_impact[-],D_star[-]\n")
+    for k in range(-5, 200):
+        t = k * 0.002
+        f.write("%d,%.17g,%.17g\n" % (k, t, 1.1 * t ** 0.52 if t > 0 else 0.0))
+out = os.path.join(work, "sp")
+run([fit, "spread", "-out", out, "-series", "caseA=" + os.path.join(series, "impact.csv"), "-t_min", "0.02", "-t_max", "0.3"])
+r = next(csv.DictReader(open(os.path.join(out, "spread.csv"))))
+check(close(float(r["C[-]"]), 1.1, 1e-10) and abs(float(r["a[-]"]) - 0.52) < 1e-10, "spread C %s a %s" % (r["C[-]"], r["a[-]"]))
+check(close(float(r["D_star_at_t_max[-]"]), 1.1 * 0.3 ** 0.52, 1e-10), "D* at 0.3: %s" % r["D_star_at_t_max[-]"])
+check(int(r["samples[-]"]) == 141, "samples in [0.02, 0.3]: %s" % r["samples[-]"])
+
+# 3. shapes table: mean of the group only
+with open(os.path.join(work, "shapes.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["run[-]", "group[-]", "cube_angles[deg]", "D0_over_dx[-]", "D_star_end[-]", "F_N_max[-]", "p_N_max[-]"])
+    w.writerows([["sphere", "sphere", "0 0", 10, 0.9, 3.7, 18], ["c1", "cube", "0 0", 10, 0.80, 4, 15],
+                 ["c2", "cube", "45 0", 10, 0.82, 3, 14], ["c3", "cube", "45 45", 10, 0.84, 2, 30]])
+out = os.path.join(work, "tb")
+p = run([fit, "table", "-csv", os.path.join(work, "shapes.csv"), "-out", out, "-group", "cube", "-paper_mean", "0.811"])
+check("mean D*_end of 3 runs = 0.82" in p, "table mean: %s" % p)
+check("Mean final D* over the 3 runs of group cube: 0.820 (standard deviation 0.020), paper 0.811." in
+      open(os.path.join(out, "shapes.md")).read(), "shapes.md mean line")
+
+# 4. errors name the problem, exit 2
+p = run([fit, "eq18", "-csv", os.path.join(work, "shapes.csv"), "-out", os.path.join(work, "e1")], expect=2)
+check("no column 'U0'" in p, "missing column message: %s" % p)
+p = run([fit, "eq18", "-csv", os.path.join(work, "none.csv"), "-out", os.path.join(work, "e2")], expect=2)
+check("cannot read" in p and "none.csv" in p, "missing file message: %s" % p)
+p = run([fit, "powerlaw", "-csv", os.path.join(work, "oblique.csv"), "-out", os.path.join(work, "e3"), "-ref_U0", "1"], expect=2)
+check("mode powerlaw: unknown option -ref_U0" in p, "unknown option message: %s" % p)
+p = run([fit, "spread", "-out", os.path.join(work, "e4"), "-series", "x=" + os.path.join(series, "impact.csv"), "-t_min", "abc"], expect=2)
+check("-t_min must be a number" in p, "bad number message: %s" % p)
+
+print("fit modes: %s (%d failures)" % ("FAILED" if failures else "passed", len(failures)))
+sys.exit(1 if failures else 0)
