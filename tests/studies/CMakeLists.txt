@@ -27,3 +27,7 @@ add_test(NAME studies_model_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_c
 
 add_test(NAME studies_fit_modes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_modes.py $<TARGET_FILE:impactsph-fit>
                                         $<TARGET_FILE:impactsph-model> ${CMAKE_CURRENT_BINARY_DIR}/fit_modes)
+
+add_test(NAME studies_failed_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failed_run.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                                         ${CMAKE_CURRENT_BINARY_DIR}/failed_run)
+set_tests_properties(studies_failed_run PROPERTIES TIMEOUT 120)
