@@ -265,7 +265,7 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
                    "\"settings.contact_layer_dx\": \"dx\", \"settings.sectors\": \"-\", \"settings.pressure_min_contact\": \"-\", "
                    "\"settings.tip_prominence\": \"-\", \"samples\": \"-\", \"t_last\": \"s\", \"characteristic.t_impact\": \"s\", "
                    "\"characteristic.impact_point\": \"m\", \"characteristic.D_star_end\": \"-\", \"characteristic.D_star_m1_end\": \"-\", "
-                   "\"characteristic.T95_D\": \"t*\", \"characteristic.*.max\": \"-\", \"characteristic.*.T_max\": \"t*\", "
+                   "\"characteristic.T95_D\": \"t*\", \"characteristic.D_star3_end\": \"-\", \"characteristic.T95_D3\": \"t*\", \"characteristic.*.max\": \"-\", \"characteristic.*.T_max\": \"t*\", "
                    "\"characteristic.*.T_5\": \"t*\", \"characteristic.*.mean\": \"-\", \"characteristic.L_star_end\": \"-\", "
                    "\"characteristic.slip_end_over_D0\": \"-\", \"characteristic.roll_angle_end_deg\": \"deg\", \"characteristic.tips\": \"-\", "
                    "\"characteristic.q_*\": \"-\", \"characteristic.impulse_*\": \"-\", \"table4_correlation.T_*\": \"t*\", "
