@@ -7,6 +7,8 @@
 #include "impactsph/boundary/walls.hpp"
 #include "impactsph/core/log.hpp"
 
+#include <petscts.h>
+
 namespace impactsph {
 
 namespace {
@@ -49,15 +51,37 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscCall(PetscOptionsString("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
   PetscOptionsEnd();
+  // IMEX when the TS will be ARKIMEX (the integrator's TSSetFromOptions reads -ts_type later)
+  char ts_type[64] = "";
+  PetscBool has_type = PETSC_FALSE;
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
+  imex_ = has_type && std::string(ts_type) == TSARKIMEX;
+  if (imex_) PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
   units_.clear();
-  std::vector<std::string> names = SplitList(list), more = SplitList(extra);
+  std::vector<std::string> names = SplitList(list), more = SplitList(extra), expanded;
   names.insert(names.end(), more.begin(), more.end());
+  std::vector<std::unique_ptr<Term>> made;
   for (const auto &name : names) {
-    for (const auto &u : units_)
-      PetscCheck(name != u->Name(), domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add: unit '%s' given twice", name.c_str());
     std::unique_ptr<Term> unit;
     PetscCall(TermRegistry::Create(domain.Comm(), name, &unit));
-    PetscCall(Insert(std::move(unit)));
+    const std::vector<std::string> split = imex_ ? unit->ImexSplit() : std::vector<std::string>();
+    if (split.empty()) {
+      expanded.push_back(name);
+      made.push_back(std::move(unit));
+    } else {
+      for (const auto &part : split) {
+        std::unique_ptr<Term> piece;
+        PetscCall(TermRegistry::Create(domain.Comm(), part, &piece));
+        expanded.push_back(part);
+        made.push_back(std::move(piece));
+      }
+    }
+  }
+  for (size_t k = 0; k < made.size(); ++k) {
+    for (size_t l = 0; l < k; ++l)
+      PetscCheck(expanded[k] != expanded[l], domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add: unit '%s' given twice%s",
+                 expanded[k].c_str(), imex_ ? " (under -ts_type arkimex pressure_viscous is pressure + viscosity)" : "");
+    PetscCall(Insert(std::move(made[k])));
   }
   for (auto &unit : pending_) PetscCall(Insert(std::move(unit)));
   pending_.clear();
@@ -106,6 +130,17 @@ PetscErrorCode Scheme::Rebuild(const Particles &particles) {
   PetscCall(particles.RestoreField(field::kPhase, &phase));
   PetscCall(nb_.FillGhosts(e_.phase.data()));
   PetscCall(nb_.FillGhosts(e_.m.data()));
+  if (imex_) {  // global particle index of owned and ghost particles (Jacobian columns)
+    PetscInt first = 0, nn = n;
+    PetscCallMPI(MPI_Exscan(&nn, &first, 1, MPIU_INT, MPI_SUM, domain_->Comm()));
+    PetscMPIInt rank;
+    PetscCallMPI(MPI_Comm_rank(domain_->Comm(), &rank));
+    first_gid_ = rank ? first : 0;
+    gid_local_.resize(nt);
+    for (PetscInt i = 0; i < n; ++i) gid_local_[i] = first_gid_ + i;
+    PetscCall(nb_.FillGhosts(gid_local_.data()));
+    for (auto &a : accel_part_) a.clear();
+  }
   for (auto &u : units_) PetscCall(u->Rebuild(env_, particles));
   PetscFunctionReturn(0);
 }
@@ -153,7 +188,12 @@ PetscErrorCode Scheme::RefreshGhosts(unsigned fields) {
 // before a unit that reads a field of its neighbours written since the last refresh, the
 // stale fields are refreshed together. After the forces: du/dt = force / rho, then the
 // accelerations.
-PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
+bool Scheme::Runs(const Term &unit, EvalPart part) const {
+  if (unit.Group() == TermGroup::kState || unit.Group() == TermGroup::kBoundary || part == EvalPart::kAll) return true;
+  return (part == EvalPart::kImplicit) == unit.ImplicitCapable();
+}
+
+PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPart part) {
   PetscFunctionBeginUser;
   const int dim = e_.dim;
   PetscCall(nb_.Update(x));
@@ -179,6 +219,7 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
   unsigned stale = kFieldV | kFieldRho | kFieldP | kFieldNu | kFieldU;
   bool accelerations = false;
   for (auto &unit : units_) {
+    if (!Runs(*unit, part)) continue;
     if (unit->Group() == TermGroup::kAcceleration && !accelerations) {  // eq. (4): rho du/dt = sum of the force densities
       for (PetscInt i = 0; i < n; ++i)
         for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
@@ -197,15 +238,47 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt) {
     for (PetscInt i = 0; i < n; ++i)
       for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
   amag_.resize(n);
+  if (part == EvalPart::kAll) {
+    for (PetscInt i = 0; i < n; ++i) {
+      Real a2 = 0;
+      for (int d = 0; d < dim; ++d) {
+        const Real a = e_.accel[dim * i + d];
+        dudt[dim * i + d] = a;
+        a2 += a * a;
+      }
+      amag_[i] = std::sqrt(a2);
+    }
+    PetscFunctionReturn(0);
+  }
+  // IMEX: |a| for eq. (10) from the last evaluation of each part
+  std::vector<Real> &mine = accel_part_[part == EvalPart::kImplicit], &other = accel_part_[part != EvalPart::kImplicit];
+  mine.assign(e_.accel.begin(), e_.accel.end());
+  const bool both = other.size() == mine.size();
   for (PetscInt i = 0; i < n; ++i) {
     Real a2 = 0;
     for (int d = 0; d < dim; ++d) {
-      const Real a = e_.accel[dim * i + d];
-      dudt[dim * i + d] = a;
+      dudt[dim * i + d] = mine[dim * i + d];
+      const Real a = mine[dim * i + d] + (both ? other[dim * i + d] : 0.0);
       a2 += a * a;
     }
     amag_[i] = std::sqrt(a2);
   }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {
+  PetscFunctionBeginUser;
+  PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE, "AssembleImplicitJacobian: the scheme is not in IMEX mode (-ts_type arkimex)");
+  PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
+  gid_sorted_.resize(e_.n_total);
+  nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
+  for (auto pass : {JacobianRows::Pass::kCount, JacobianRows::Pass::kInsert}) {
+    rows_.Begin(pass, e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J);
+    for (auto &unit : units_)
+      if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
+    PetscCall(rows_.End());
+  }
+  PetscCall(PetscLogEventEnd(jacobian_event_, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
@@ -233,7 +306,8 @@ PetscErrorCode Scheme::StoreFields(Particles &particles) const {
 PetscErrorCode Scheme::StableTimeStep(const Real *u, const TimeStepConstants &k, TimeStepLimit *limit) const {
   PetscFunctionBeginUser;
   TimeStepLimit lim;
-  for (const auto &unit : units_) unit->StepLimit(env_, e_, u, k, &lim);
+  for (const auto &unit : units_)
+    if (!(imex_ && unit->ImplicitCapable())) unit->StepLimit(env_, e_, u, k, &lim);  // implicit units do not bound dt
   const Real h = kernel_.H();
   for (PetscInt i = 0; i < e_.n; ++i)
     if (!materials_->Get((int)e_.phase[i]).IsWall() && amag_[i] > 0) lim.Min(AccelerationStep(k, h, amag_[i]), kAcceleration);

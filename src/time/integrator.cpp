@@ -18,6 +18,26 @@ PetscErrorCode RHSTrampoline(TS ts, PetscReal t, Vec X, Vec F, void *ctx) {
   return static_cast<Integrator *>(ctx)->RHS(X, F);
 }
 
+PetscErrorCode IFunctionTrampoline(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, void *ctx) {
+  return static_cast<Integrator *>(ctx)->IFunction(X, Xdot, F);
+}
+
+PetscErrorCode IJacobianTrampoline(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal shift, Mat J, Mat P, void *ctx) {
+  return static_cast<Integrator *>(ctx)->IJacobian(X, shift, J, P);
+}
+
+PetscErrorCode PreStageTrampoline(TS ts, PetscReal t) {
+  void *ctx;
+  PetscCall(TSGetApplicationContext(ts, &ctx));
+  return static_cast<Integrator *>(ctx)->PreStage();
+}
+
+PetscErrorCode PostStageTrampoline(TS ts, PetscReal t, PetscInt i, Vec *Y) {
+  void *ctx;
+  PetscCall(TSGetApplicationContext(ts, &ctx));
+  return static_cast<Integrator *>(ctx)->PostStage();
+}
+
 PetscErrorCode PostStepTrampoline(TS ts) {
   void *ctx;
   PetscCall(TSGetApplicationContext(ts, &ctx));
@@ -67,6 +87,7 @@ PetscErrorCode RegisterTSAdaptSPH() {
 
 Integrator::~Integrator() {
   if (X_) VecDestroy(&X_);
+  if (J_) MatDestroy(&J_);
   if (ts_) TSDestroy(&ts_);
 }
 
@@ -102,6 +123,9 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
                              "Integrator", blowup_factor, &blowup_factor, nullptr));
   PetscCall(PetscOptionsInt("-sph_monitor", "Print a monitor line every N steps (0: never)", "Integrator", monitor_every_, &monitor_every_, nullptr));
   PetscCall(PetscOptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up", "Integrator", prefix, prefix, sizeof prefix, nullptr));
+  if (scheme.Imex())
+    PetscCall(PetscOptionsBool("-imex_check_jacobian", "IMEX: check the assembled viscous Jacobian against differences at start (error above 1e-9)",
+                               "Integrator", check_jacobian_, &check_jacobian_, nullptr));
   PetscOptionsEnd();
   for (int k = 0; k < 4; ++k)
     PetscCheck(std::isfinite(constants_.C[k]) && constants_.C[k] > 0 && constants_.C[k] <= 2, comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -122,6 +146,28 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
   PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
+  if (scheme.Imex()) {
+    // f_I is linear in u at fixed x but not in x: Newton (basic line search) converges in two
+    // iterations (the first makes x exact, the x rows being shift I; the second removes the
+    // residual of the moved positions) with the Jacobian of the first (lag 2: one assembly
+    // per stage). Defaults; -snes_*, -ksp_*, -pc_* override.
+    PetscCall(TSSetIFunction(ts_, nullptr, IFunctionTrampoline, this));
+    SNES snes;
+    KSP ksp;
+    SNESLineSearch ls;
+    PetscCall(TSGetSNES(ts_, &snes));
+    PetscCall(SNESSetType(snes, SNESNEWTONLS));
+    PetscCall(SNESGetLineSearch(snes, &ls));
+    PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
+    PetscCall(SNESSetTolerances(snes, PETSC_DEFAULT, 1e-8, PETSC_DEFAULT, 10, PETSC_DEFAULT));
+    PetscCall(SNESSetLagJacobian(snes, 2));
+    PetscCall(SNESGetKSP(snes, &ksp));
+    PetscCall(KSPSetType(ksp, KSPGMRES));
+    PetscCall(KSPSetTolerances(ksp, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 200));
+    PetscCall(TSSetPreStage(ts_, PreStageTrampoline));
+    PetscCall(TSSetPostStage(ts_, PostStageTrampoline));
+    PetscCall(NamedEvent("implicit_stage", &solve_event_));
+  }
   PetscCall(TSSetPostStep(ts_, PostStepTrampoline));
   PetscCall(TSSetMaxTime(ts_, default_max_time));
   PetscCall(TSSetMaxSteps(ts_, PETSC_MAX_INT));
@@ -134,6 +180,23 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(EvaluateSwarmState());
   PetscCall(TSSetTimeStep(ts_, last_limit_.dt));
   PetscCall(TSSetFromOptions(ts_));
+  if (scheme.Imex()) {
+    TSType type;
+    PetscCall(TSGetType(ts_, &type));
+    PetscCheck(std::string(type) == TSARKIMEX, comm, PETSC_ERR_ARG_WRONG, "IMEX scheme but TS type %s (-ts_type arkimex)", type);
+    PetscCall(PetscPrintf(comm, "IMEX (TS arkimex): implicit units:"));
+    for (const auto &u : scheme.Units())
+      if (u->ImplicitCapable()) PetscCall(PetscPrintf(comm, " %s", u->Name()));
+    PetscCall(PetscPrintf(comm, "; their bound (C2 h^2/nu) is not part of eq. (10)\n"));
+    if (check_jacobian_) {
+      Real err;
+      PetscCall(CheckImplicitJacobian(&err));
+      const Real tol = 1e-9;
+      PetscCall(PetscPrintf(comm, "IMEX Jacobian check: max|J v - (a_I(u + v) - a_I(u))| / max|a_I(u + v) - a_I(u)| = %.3e tolerance=%.1e %s\n",
+                            (double)err, (double)tol, err <= tol ? "PASS" : "FAIL"));
+      PetscCheck(err <= tol, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the assembled Jacobian differs from the differences by %g", (double)err);
+    }
+  }
   if (monitor_every_ > 0) PetscCall(TSMonitorSet(ts_, MonitorTrampoline, this, nullptr));
   PetscFunctionReturn(0);
 }
@@ -166,6 +229,16 @@ PetscErrorCode Integrator::NewSolution() {
   }
   X_ = X;
   PetscCall(TSSetSolution(ts_, X_));
+  if (scheme_->Imex()) {  // a matrix of the new size (preallocated at each assembly)
+    if (J_) PetscCall(MatDestroy(&J_));
+    PetscCall(MatCreate(particles_->Comm(), &J_));
+    PetscCall(MatSetSizes(J_, n * 2 * dim, n * 2 * dim, PETSC_DETERMINE, PETSC_DETERMINE));
+    PetscCall(MatSetBlockSize(J_, dim));
+    PetscCall(MatSetType(J_, MATAIJ));
+    PetscCall(MatXAIJSetPreallocation(J_, dim, nullptr, nullptr, nullptr, nullptr));
+    PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobianTrampoline, this));
+    x_implicit_.clear();
+  }
   PetscFunctionReturn(0);
 }
 
@@ -188,14 +261,13 @@ PetscErrorCode Integrator::EvaluateSwarmState() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Integrator::RHS(Vec X, Vec F) {
+PetscErrorCode Integrator::Unpack(Vec X) {
   PetscFunctionBeginUser;
   const int dim = domain_->Dim();
   PetscInt nl;
   PetscCall(VecGetLocalSize(X, &nl));
   const PetscInt n = nl / (2 * dim);
   const Real *a;
-  Real *f;
   x_.resize((size_t)n * dim);
   u_.resize((size_t)n * dim);
   dudt_.resize((size_t)n * dim);
@@ -206,7 +278,16 @@ PetscErrorCode Integrator::RHS(Vec X, Vec F) {
       u_[dim * i + d] = a[2 * dim * i + dim + d];
     }
   PetscCall(VecRestoreArrayRead(X, &a));
-  PetscCall(scheme_->Evaluate(x_.data(), u_.data(), dudt_.data()));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::RHS(Vec X, Vec F) {
+  PetscFunctionBeginUser;
+  const int dim = domain_->Dim();
+  Real *f;
+  PetscCall(Unpack(X));
+  const PetscInt n = (PetscInt)(u_.size() / dim);
+  PetscCall(scheme_->Evaluate(x_.data(), u_.data(), dudt_.data(), scheme_->Imex() ? EvalPart::kExplicit : EvalPart::kAll));
   PetscCall(VecGetArray(F, &f));
   for (PetscInt i = 0; i < n; ++i)
     for (int d = 0; d < dim; ++d) {
@@ -214,6 +295,125 @@ PetscErrorCode Integrator::RHS(Vec X, Vec F) {
       f[2 * dim * i + dim + d] = dudt_[dim * i + d];
     }
   PetscCall(VecRestoreArray(F, &f));
+  PetscFunctionReturn(0);
+}
+
+// F = Xdot - [0 ; a_I(X)]: the x rows are Xdot_x (dx/dt = u is explicit).
+PetscErrorCode Integrator::IFunction(Vec X, Vec Xdot, Vec F) {
+  PetscFunctionBeginUser;
+  const int dim = domain_->Dim();
+  PetscCall(EvaluateImplicit(X));
+  const PetscInt n = (PetscInt)(u_.size() / dim);
+  const Real *xd;
+  Real *f;
+  PetscCall(VecGetArrayRead(Xdot, &xd));
+  PetscCall(VecGetArray(F, &f));
+  for (PetscInt i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d) {
+      f[2 * dim * i + d] = xd[2 * dim * i + d];
+      f[2 * dim * i + dim + d] = xd[2 * dim * i + dim + d] - dudt_[dim * i + d];
+    }
+  PetscCall(VecRestoreArray(F, &f));
+  PetscCall(VecRestoreArrayRead(Xdot, &xd));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::EvaluateImplicit(Vec X) {
+  PetscFunctionBeginUser;
+  PetscCall(Unpack(X));
+  PetscCall(scheme_->Evaluate(x_.data(), u_.data(), dudt_.data(), EvalPart::kImplicit));
+  const Real *a;
+  PetscInt nl;
+  PetscCall(VecGetLocalSize(X, &nl));
+  PetscCall(VecGetArrayRead(X, &a));
+  x_implicit_.assign(a, a + nl);
+  PetscCall(VecRestoreArrayRead(X, &a));
+  PetscFunctionReturn(0);
+}
+
+// J = shift I - d[0 ; a_I]/dX at fixed positions (the x derivative is left out; Newton's
+// second iteration takes up the move of the positions).
+PetscErrorCode Integrator::IJacobian(Vec X, Real shift, Mat J, Mat P) {
+  PetscFunctionBeginUser;
+  PetscInt nl;
+  const Real *a;
+  PetscCall(VecGetLocalSize(X, &nl));
+  PetscCall(VecGetArrayRead(X, &a));
+  int same = (PetscInt)x_implicit_.size() == nl && std::equal(a, a + nl, x_implicit_.begin()), all = 0;
+  PetscCall(VecRestoreArrayRead(X, &a));
+  PetscCallMPI(MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, particles_->Comm()));
+  if (!all) PetscCall(EvaluateImplicit(X));  // the scheme's state must be that of X
+  PetscCall(scheme_->AssembleImplicitJacobian(shift, P));
+  if (J != P) {
+    PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::PreStage() {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(solve_event_, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::PostStage() {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventEnd(solve_event_, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::CheckImplicitJacobian(Real *rel_error) {
+  PetscFunctionBeginUser;
+  const int dim = domain_->Dim();
+  Vec X, Y, V, JV;
+  PetscCall(TSGetSolution(ts_, &X));
+  PetscCall(VecDuplicate(X, &Y));
+  PetscCall(VecDuplicate(X, &V));
+  PetscCall(VecDuplicate(X, &JV));
+  PetscInt nl, lo;
+  PetscCall(VecGetLocalSize(X, &nl));
+  PetscCall(VecGetOwnershipRange(X, &lo, nullptr));
+  const PetscInt n = nl / (2 * dim);
+  // v: a fixed pattern of the global particle index (the same on any number of ranks), of
+  // the size of the largest speed of sound
+  Real cmax = 0;
+  for (const auto &ph : scheme_->GetMaterials().Phases()) cmax = std::max(cmax, ph.c);
+  Real *v;
+  PetscCall(VecGetArray(V, &v));
+  for (PetscInt i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d) {
+      const PetscInt g = lo / (2 * dim) + i;
+      v[2 * dim * i + d] = 0;
+      v[2 * dim * i + dim + d] = 1e-2 * cmax * std::sin(1.0 + 0.7 * (Real)g + 2.1 * d);
+    }
+  PetscCall(VecRestoreArray(V, &v));
+  PetscCall(VecWAXPY(Y, 1.0, V, X));
+  PetscCall(EvaluateImplicit(Y));
+  std::vector<Real> a1 = dudt_;
+  PetscCall(EvaluateImplicit(X));
+  std::vector<Real> a0 = dudt_;
+  std::vector<unsigned char> rows(n);
+  for (PetscInt i = 0; i < n; ++i) rows[i] = !scheme_->LastEvaluation().prescribed[i];
+  PetscCall(scheme_->AssembleImplicitJacobian(0.0, J_));
+  PetscCall(MatMult(J_, V, JV));  // -A v
+  const Real *jv;
+  PetscCall(VecGetArrayRead(JV, &jv));
+  Real loc[2] = {0, 0}, glob[2];
+  for (PetscInt i = 0; i < n; ++i) {
+    if (!rows[i]) continue;
+    for (int d = 0; d < dim; ++d) {
+      const Real fd = a1[dim * i + d] - a0[dim * i + d];
+      loc[0] = std::max(loc[0], std::fabs(-jv[2 * dim * i + dim + d] - fd));
+      loc[1] = std::max(loc[1], std::fabs(fd));
+    }
+  }
+  PetscCall(VecRestoreArrayRead(JV, &jv));
+  PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_REAL, MPI_MAX, particles_->Comm()));
+  *rel_error = glob[1] > 0 ? glob[0] / glob[1] : 0;
+  PetscCall(VecDestroy(&JV));
+  PetscCall(VecDestroy(&V));
+  PetscCall(VecDestroy(&Y));
   PetscFunctionReturn(0);
 }
 
@@ -382,8 +582,9 @@ PetscErrorCode Integrator::Monitor(PetscInt step, Real t) {
   PetscCall(particles_->RestoreField(field::kPhase, &ph));
   PetscCall(particles_->RestoreField(field::kDensity, &rho));
   PetscCallMPI(MPI_Allreduce(dev.data(), gdev.data(), (int)dev.size(), MPIU_REAL, MPI_MAX, particles_->Comm()));
-  PetscCall(PetscPrintf(particles_->Comm(), "%6d SPH t=%.6e s dt=%.4e s (%s) N=%d", (int)step, (double)t, (double)dt,
-                        last_limit_.binding >= 0 ? kTermNames[last_limit_.binding] : "-", (int)N));
+  PetscCall(PetscPrintf(particles_->Comm(), "%6d SPH t=%.6e s dt=%.4e s (%s%s) N=%d", (int)step, (double)t, (double)dt,
+                        last_limit_.binding >= 0 ? kTermNames[last_limit_.binding] : "-",
+                        scheme_->Imex() ? "; viscosity implicit, not in eq. 10" : "", (int)N));
   for (int k = 0; k < mat.NumPhases(); ++k)
     if (!mat.Get(k).IsWall()) PetscCall(PetscPrintf(particles_->Comm(), " max|rho/rho0-1|_%s=%.2e", mat.Get(k).name.c_str(), (double)gdev[k]));
   PetscCall(PetscPrintf(particles_->Comm(), "\n"));

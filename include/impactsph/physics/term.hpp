@@ -59,6 +59,13 @@ struct TermEnv {
 };
 
 class Particles;
+class JacobianRows;
+
+// Which units one evaluation runs (IMEX, -ts_type arkimex): every unit (explicit time
+// stepping); the explicit part (state, boundaries, the units not treated implicitly,
+// accelerations: the RHSFunction); the implicit part (state, boundaries, the implicit
+// units only: f_I of the IFunction F = Xdot - f_I).
+enum class EvalPart { kAll, kExplicit, kImplicit };
 
 class Term {
  public:
@@ -73,6 +80,12 @@ class Term {
   virtual unsigned ReadsNeighbours() const { return 0; }  // EvalField bits read at neighbour slots
   // May be integrated implicitly (IMEX): linear in the velocities at fixed positions.
   virtual bool ImplicitCapable() const { return false; }
+  // Under IMEX a fused unit is replaced by these registered units (one of them implicit-
+  // capable); empty: the unit stays as it is.
+  virtual std::vector<std::string> ImexSplit() const { return {}; }
+  // An implicit-capable unit: adds d(force density)/du of the owned particles at the state
+  // of the last evaluation e (fixed positions, V, rho, nu) to rows. Collective.
+  virtual PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) { return 0; }
   // Options and constants; after the materials and the kernel are known. Collective.
   virtual PetscErrorCode SetFromOptions(const TermEnv &env) { return 0; }
   // After each migration (new local particles and halo). Collective.

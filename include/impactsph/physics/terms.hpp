@@ -43,6 +43,11 @@ class MomentumTerm : public Term {
   TermGroup Group() const override { return TermGroup::kForce; }
   unsigned ReadsNeighbours() const override;
   bool ImplicitCapable() const override { return parts_ == MomentumParts::kViscous; }
+  std::vector<std::string> ImexSplit() const override {
+    if (parts_ == MomentumParts::kPressureViscous) return {"pressure", "viscosity"};
+    return {};
+  }
+  PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) override;
   PetscErrorCode SetFromOptions(const TermEnv &env) override;
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
   void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
@@ -52,6 +57,8 @@ class MomentumTerm : public Term {
  private:
   MomentumParts parts_;
   Real K_ = 8;
+  std::vector<Real> shepard_;  // walls' Shepard weights of the Jacobian being assembled
+  int shepard_width_ = 0;
 };
 
 // "surface_tension": eq. (5c) (CSF; physics/surface_tension.hpp). Options

@@ -9,6 +9,7 @@
 
 #include "impactsph/physics/term.hpp"
 #include "impactsph/physics/terms.hpp"
+#include "impactsph/physics/viscous_operator.hpp"
 
 namespace impactsph {
 
@@ -20,7 +21,8 @@ class Scheme {
  public:
   // Reads -sph_terms (the list of units, default volume,eos,walls,pressure_viscous,
   // surface_tension,gravity) and -sph_terms_add (extra registered units), creates them and
-  // runs their SetFromOptions. Collective.
+  // runs their SetFromOptions. With -ts_type arkimex (IMEX) a fused unit is replaced by its
+  // ImexSplit() units (pressure_viscous -> pressure, viscosity). Collective.
   PetscErrorCode Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials);
   // A unit made by the caller (the openings' buffers), before or after Setup; its
   // SetFromOptions runs once the scheme is set up. Collective.
@@ -29,11 +31,20 @@ class Scheme {
   PetscErrorCode Rebuild(const Particles &particles);
   // du/dt of the owned particles (dim each, local order) at positions x and velocities u
   // (dim each). Particles with prescribed motion (walls, buffers) get du/dt = 0. Collective.
-  PetscErrorCode Evaluate(const Real *x, const Real *u, Real *dudt);
+  // part: which units run (EvalPart, physics/term.hpp); kImplicit gives f_I's du/dt.
+  PetscErrorCode Evaluate(const Real *x, const Real *u, Real *dudt, EvalPart part = EvalPart::kAll);
+  // IMEX: J = shift I - d[0 ; du/dt of the implicit units]/dX at the state of the last
+  // kImplicit evaluation, into J (MATAIJ, block size dim, 2 dim rows per owned particle in
+  // local order; preallocated here). Collective.
+  PetscErrorCode AssembleImplicitJacobian(Real shift, Mat J);
+  bool Imex() const { return imex_; }
+  // Whether a unit runs in an evaluation of this part.
+  bool Runs(const Term &unit, EvalPart part) const;
   // Writes volume, density and pressure of the last evaluation into the swarm.
   PetscErrorCode StoreFields(Particles &particles) const;
   // Global eq. (10) limit: every unit's bound from the last evaluation at velocities u, and
-  // the acceleration bound C4 sqrt(h / |a|). Collective.
+  // the acceleration bound C4 sqrt(h / |a|) (IMEX: |a| of the last explicit plus implicit
+  // evaluation); units treated implicitly (IMEX) do not bound the step. Collective.
   PetscErrorCode StableTimeStep(const Real *u, const TimeStepConstants &k, TimeStepLimit *limit) const;
 
   const QuinticKernel &Kernel() const { return kernel_; }
@@ -60,6 +71,12 @@ class Scheme {
   PetscErrorCode RefreshGhosts(unsigned fields);
   PetscErrorCode Insert(std::unique_ptr<Term> unit);
   bool setup_ = false;
+  bool imex_ = false;
+  PetscLogEvent jacobian_event_ = 0;
+  std::vector<PetscInt> gid_local_, gid_sorted_;  // global particle index, local order / sorted slots
+  PetscInt first_gid_ = 0;
+  JacobianRows rows_;
+  std::vector<Real> accel_part_[2];  // IMEX: du/dt of the last explicit / implicit evaluation
   std::vector<std::unique_ptr<Term>> pending_;
   SphConfig cfg_;
   const Domain *domain_ = nullptr;

@@ -7,6 +7,10 @@
 // openings), migration, halo and units rebuilt, a TS vector of the new local size
 // (TSReset + TSSetSolution), then the processes after migration (the case, diagnostics)
 // and the output processes (snapshots, checkpoints). See docs/architecture.md.
+// IMEX (-ts_type arkimex, any -ts_arkimex_type): the implicit-capable units (the viscous
+// force, eqs. 5b-6) in the IFunction F = Xdot - [0 ; a_I(X)] with the Jacobian assembled by
+// Scheme::AssembleImplicitJacobian (a new matrix after each migration), everything else in
+// the RHSFunction; their bound C2 h^2/nu leaves eq. (10).
 #pragma once
 #include <petscts.h>
 
@@ -65,12 +69,26 @@ class Integrator {
 
   // TS callbacks (public for the C trampolines).
   PetscErrorCode RHS(Vec X, Vec F);
+  PetscErrorCode IFunction(Vec X, Vec Xdot, Vec F);
+  PetscErrorCode IJacobian(Vec X, Real shift, Mat J, Mat P);
+  PetscErrorCode PreStage();
+  PetscErrorCode PostStage();
+  // Checks the assembled d a_I/du against differences of a_I at fixed positions (a_I is
+  // linear in u: exact up to round-off) for a velocity perturbation of every particle;
+  // returns max |J v - FD| / max |FD| over the u rows of particles with implicit terms. Collective.
+  PetscErrorCode CheckImplicitJacobian(Real *rel_error);
   PetscErrorCode PostStep();
   PetscErrorCode ChooseStep(Real h, Real *next_h);
   PetscErrorCode Monitor(PetscInt step, Real t);
 
  private:
   PetscErrorCode NewSolution();
+  PetscErrorCode Unpack(Vec X);  // x_, u_ from the packed state
+  PetscErrorCode EvaluateImplicit(Vec X);
+  Mat J_ = nullptr;
+  std::vector<Real> x_implicit_;  // the packed state of the last implicit evaluation
+  PetscLogEvent solve_event_ = 0;
+  PetscBool check_jacobian_ = PETSC_FALSE;
   PetscErrorCode VecToSwarm(Vec X);
   PetscErrorCode CheckBlowUp();
   Particles *particles_ = nullptr;

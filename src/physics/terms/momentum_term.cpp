@@ -1,6 +1,7 @@
 // eqs. (5a), (5b), (6) as scheme units; the viscous bound of eq. (10).
 #include "impactsph/physics/terms.hpp"
 #include "impactsph/physics/viscosity.hpp"
+#include "impactsph/physics/viscous_operator.hpp"
 
 namespace impactsph {
 
@@ -42,6 +43,15 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
   }
   const Real eta = mat.EtaOverH() * env.kernel->H();
   PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data()));
+  PetscFunctionReturn(0);
+}
+
+// d f_v / du (physics/viscous_operator.hpp); the walls' weights once per assembly (count pass).
+PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) {
+  PetscFunctionBeginUser;
+  if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
+  if (rows.GetPass() == JacobianRows::Pass::kCount) PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_));
+  PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows));
   PetscFunctionReturn(0);
 }
 

@@ -1,0 +1,215 @@
+#include "impactsph/physics/viscous_operator.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "impactsph/operators/pair_loop.hpp"
+#include "impactsph/physics/viscosity.hpp"
+
+namespace impactsph {
+
+void JacobianRows::Begin(Pass pass, int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
+                         const unsigned char *prescribed, Real shift, Mat J) {
+  pass_ = pass;
+  dim_ = dim;
+  n_ = n;
+  first_ = first_gid;
+  gid_ = gid;
+  rho_ = rho;
+  prescribed_ = prescribed;
+  shift_ = shift;
+  J_ = J;
+  row_ = -1;
+  written_.assign(n, 0);
+  if (pass == Pass::kCount) {
+    dnnz_.assign(2 * n, 0);
+    onnz_.assign(2 * n, 0);
+  }
+}
+
+void JacobianRows::BeginRow(PetscInt i) {
+  row_ = i;
+  cols_.clear();
+  vals_.clear();
+}
+
+void JacobianRows::AddOuter(PetscInt col, Real c, const Real *r) {
+  cols_.push_back(col);
+  for (int p = 0; p < dim_; ++p)
+    for (int q = 0; q < dim_; ++q) vals_.push_back(c * r[p] * r[q]);
+}
+
+// Columns merged in ascending order, each column's contributions summed in the order given;
+// J = shift I - (1/rho_a) d(force density)/du.
+PetscErrorCode JacobianRows::EndRow() {
+  PetscFunctionBeginUser;
+  const PetscInt i = row_, self = first_ + i;
+  const int bs2 = dim_ * dim_;
+  PetscCheck(i >= 0 && i < n_ && !written_[i], PETSC_COMM_SELF, PETSC_ERR_PLIB, "Jacobian row %d written twice", (int)i);
+  cols_.push_back(self);  // the diagonal block, even if no term touched it
+  vals_.resize(vals_.size() + bs2, 0.0);
+  perm_.resize(cols_.size());
+  std::iota(perm_.begin(), perm_.end(), 0);
+  std::stable_sort(perm_.begin(), perm_.end(), [&](PetscInt a, PetscInt b) { return cols_[a] < cols_[b]; });
+  ucols_.clear();
+  uvals_.clear();
+  for (PetscInt k : perm_) {
+    if (ucols_.empty() || ucols_.back() != cols_[k]) {
+      ucols_.push_back(cols_[k]);
+      uvals_.resize(uvals_.size() + bs2, 0.0);
+    }
+    Real *dst = &uvals_[uvals_.size() - bs2];
+    for (int c = 0; c < bs2; ++c) dst[c] += vals_[(size_t)k * bs2 + c];
+  }
+  const Real s = -1.0 / rho_[i];
+  for (size_t k = 0; k < ucols_.size(); ++k) {
+    Real *blk = &uvals_[k * bs2];
+    for (int c = 0; c < bs2; ++c) blk[c] *= s;
+    if (ucols_[k] == self)
+      for (int d = 0; d < dim_; ++d) blk[d * dim_ + d] += shift_;
+  }
+  written_[i] = 1;
+  PetscCall(WriteRow(i));
+  row_ = -1;
+  PetscFunctionReturn(0);
+}
+
+// The u row of particle i from ucols_ / uvals_ (particle columns, dim x dim blocks).
+PetscErrorCode JacobianRows::WriteRow(PetscInt i) {
+  PetscFunctionBeginUser;
+  const PetscInt nc = (PetscInt)ucols_.size();
+  if (pass_ == Pass::kCount) {
+    for (PetscInt c : ucols_) {
+      if (c >= first_ && c < first_ + n_) dnnz_[2 * i + 1]++;
+      else onnz_[2 * i + 1]++;
+    }
+    PetscFunctionReturn(0);
+  }
+  // MatSetValuesBlocked, row oriented: value (p, k, q) at p * nc * dim + k * dim + q
+  const int bs = dim_;
+  rowvals_.resize((size_t)bs * nc * bs);
+  for (PetscInt k = 0; k < nc; ++k)
+    for (int p = 0; p < bs; ++p)
+      for (int q = 0; q < bs; ++q) rowvals_[(size_t)p * nc * bs + k * bs + q] = uvals_[(size_t)k * bs * bs + p * bs + q];
+  for (PetscInt &c : ucols_) c = 2 * c + 1;  // the u block of particle c
+  const PetscInt brow = 2 * (first_ + i) + 1;
+  PetscCall(MatSetValuesBlocked(J_, 1, &brow, nc, ucols_.data(), rowvals_.data(), INSERT_VALUES));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode JacobianRows::End() {
+  PetscFunctionBeginUser;
+  const int bs = dim_;
+  for (PetscInt i = 0; i < n_; ++i) {
+    if (!written_[i]) {  // no implicit term (walls, buffers): shift I
+      ucols_.assign(1, first_ + i);
+      uvals_.assign((size_t)bs * bs, 0.0);
+      for (int d = 0; d < bs; ++d) uvals_[d * bs + d] = shift_;
+      PetscCall(WriteRow(i));
+    }
+    if (pass_ == Pass::kCount) {
+      dnnz_[2 * i] = 1;  // x rows: f_I has no x part
+    } else {
+      const PetscInt b = 2 * (first_ + i);
+      std::vector<Real> blk((size_t)bs * bs, 0.0);
+      for (int d = 0; d < bs; ++d) blk[d * bs + d] = shift_;
+      PetscCall(MatSetValuesBlocked(J_, 1, &b, 1, &b, blk.data(), INSERT_VALUES));
+    }
+  }
+  if (pass_ == Pass::kCount) {
+    PetscCall(MatXAIJSetPreallocation(J_, bs, dnnz_.data(), onnz_.data(), nullptr, nullptr));
+    PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  } else {
+    PetscCall(MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, const JacobianRows &rows, std::vector<Real> *shepard,
+                                  int *width) {
+  PetscFunctionBeginUser;
+  const Materials &mat = *env.materials;
+  const CellList &cells = env.nb->Cells();
+  const SortedState &s = e.s;
+  std::vector<Real> is_fluid(mat.NumPhases());
+  for (int k = 0; k < mat.NumPhases(); ++k) is_fluid[k] = mat.Get(k).IsWall() ? 0.0 : 1.0;
+  auto skip = [&](PetscInt a, PetscInt) { return mat.Get((int)s.phase[a]).wall != WallKind::NoSlip; };
+  // The fluid neighbours of each owned no-slip wall particle (those of ExtrapolateWalls)
+  std::vector<std::vector<std::pair<PetscInt, Real>>> lists(e.n);
+  std::vector<Real> factor(e.n, 0.0);
+  PairWork work;
+  ForEachOwnedNeighbourhood<PairValues::kW, false>(cells, *env.kernel, env.kernel->Support(), work, skip,
+                                                   [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *W) {
+                                                     Real sw = 0;
+                                                     for (PetscInt j = 0; j < nl.n; ++j) sw += W[j] * is_fluid[s.phase[nl.b[j]]];
+                                                     if (sw > 0) {
+                                                       factor[i] = 2;  // u_w = 2 u_wall - sum_f W u_f / sum_f W
+                                                       for (PetscInt j = 0; j < nl.n; ++j) {
+                                                         const Real w = W[j] * is_fluid[s.phase[nl.b[j]]];
+                                                         if (w != 0) lists[i].push_back({rows.GlobalIndex(nl.b[j]), w / sw});
+                                                       }
+                                                     } else {
+                                                       factor[i] = 1;  // no fluid in reach: u_w = u_wall
+                                                     }
+                                                   });
+  int m = 0, gm = 0;
+  for (const auto &l : lists) m = std::max(m, (int)l.size());
+  PetscCallMPI(MPI_Allreduce(&m, &gm, 1, MPI_INT, MPI_MAX, env.comm));
+  const int w = 1 + 2 * gm;  // factor, then (global index, weight) pairs
+  std::vector<Real> owned((size_t)e.n * w, 0.0);
+  for (PetscInt i = 0; i < e.n; ++i) {
+    Real *o = &owned[(size_t)i * w];
+    o[0] = factor[i];
+    for (int k = 0; k < gm; ++k) {
+      o[1 + 2 * k] = k < (int)lists[i].size() ? (Real)lists[i][k].first : -1.0;  // exact below 2^53
+      o[2 + 2 * k] = k < (int)lists[i].size() ? lists[i][k].second : 0.0;
+    }
+  }
+  PetscCall(env.nb->GhostedSorted(owned.data(), *shepard, w));
+  *width = w;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const std::vector<Real> &shepard, int width,
+                                  JacobianRows &rows) {
+  PetscFunctionBeginUser;
+  const Materials &mat = *env.materials;
+  const SortedState &s = e.s;
+  const int dim = env.kernel->Dim();
+  const Real eta = mat.EtaOverH() * env.kernel->H(), eta2 = eta * eta;
+  const Real *V = s.V.data(), *rho = s.rho.data(), *nu = s.nu.data(), *visc = s.visc.data();
+  PetscErrorCode ierr = 0;
+  PairWork work;
+  ForEachOwnedNeighbourhood<PairValues::kF, true>(
+      env.nb->Cells(), *env.kernel, env.kernel->Support(), work,
+      [&](PetscInt a, PetscInt i) { return mat.Get((int)s.phase[a]).IsWall() || e.prescribed[i] || ierr; },
+      [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
+        const Real rhoa = rho[a], nua = nu[a];
+        const PetscInt ga = rows.GlobalIndex(a);
+        rows.BeginRow(i);
+        for (PetscInt j = 0; j < nl.n; ++j) {
+          const PetscInt b = nl.b[j];
+          const Real mu_ab = InterParticleViscosity(rhoa, rho[b], nua, nu[b]) * visc[b];  // eq. (6)
+          const Real c = V[b] * F[j] * K * mu_ab / (nl.r2[j] + eta2);                   // eq. (5b)
+          if (c == 0) continue;
+          const Real r[3] = {nl.dx[j], nl.dy[j], nl.dz[j]};
+          rows.AddOuter(ga, c, r);
+          const Phase &pb = mat.Get((int)s.phase[b]);
+          if (pb.wall == WallKind::NoSlip) {  // u_b = factor u_wall - sum_f w_bf u_f
+            const Real *sh = &shepard[(size_t)b * width];
+            rows.AddOuter(rows.GlobalIndex(b), -sh[0] * c, r);
+            if (sh[0] == 2)
+              for (int k = 0; k < (width - 1) / 2 && sh[1 + 2 * k] >= 0; ++k) rows.AddOuter((PetscInt)sh[1 + 2 * k], c * sh[2 + 2 * k], r);
+          } else {
+            rows.AddOuter(rows.GlobalIndex(b), -c, r);
+          }
+        }
+        ierr = rows.EndRow();
+      });
+  PetscCall(ierr);
+  PetscCall(PetscLogFlops(20.0 * dim * dim));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph
