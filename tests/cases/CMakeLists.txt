@@ -22,3 +22,40 @@ impactsph_verify(couette-2d 1 2)                # ~1 s
 impactsph_verify(two-phase-poiseuille-2d 1)     # ~3 s
 impactsph_verify(hydrostatic-2d 1 2)            # ~2 s
 impactsph_verify(taylor-green-2d 1)             # ~4 s, decay rate reported only
+
+# IMEX (-ts_type arkimex: eqs. 5b-6 implicit) at fixed steps far above the explicit viscous
+# limit C2 h^2/nu (h^2/nu = 2.5e-3 s; two-phase: 6.25e-4 s for nu2): Poiseuille and
+# two-phase Poiseuille at dt = 0.01 s (4 and 16 h^2/nu, 32x and 128x the C2 = 0.125 step),
+# Couette at dt = 5e-3 s (2 h^2/nu, 16x). At these steps the explicit rk 3 blows up
+# (blowup_fixed_dt_np2 in tests/time, couette_explicit_blowup_np1 below). Same tolerances.
+function(impactsph_verify_imex name np extra)
+  add_test(NAME verify_${name}_imex_np${np}
+           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_VERIFY_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                   "-DOPTS=${CMAKE_SOURCE_DIR}/examples/verification/${name}.opts" "-DEXTRA=-ts_type arkimex ${extra}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_verify.cmake)
+  set_tests_properties(verify_${name}_imex_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;imex"
+                       PASS_REGULAR_EXPRESSION "VERIFY" FAIL_REGULAR_EXPRESSION "VERIFY-RUN-FAILED")
+endfunction()
+impactsph_verify_imex(poiseuille-2d 2 "-ts_adapt_type none -ts_dt 0.01")            # 50 steps, ~1 s CPU
+impactsph_verify_imex(couette-2d 1 "-ts_adapt_type none -ts_dt 5e-3")               # 100 steps, ~2 s
+impactsph_verify_imex(two-phase-poiseuille-2d 1 "-ts_adapt_type none -ts_dt 0.01")  # 35 steps, ~1 s
+# with the step of eq. (10) (no viscous bound under IMEX)
+impactsph_verify_imex(hydrostatic-2d 2 "")
+impactsph_verify_imex(square-droplet-2d 1 "-droplet_report_every 0")
+add_test(NAME couette_explicit_blowup_np1
+         COMMAND sh ${CMAKE_SOURCE_DIR}/tests/time/check_blowup.sh ${CMAKE_CURRENT_BINARY_DIR}/couette_explicit_blowup_np1 1
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
+                 -options_file ${CMAKE_SOURCE_DIR}/examples/verification/couette-2d.opts -ts_adapt_type none -ts_dt 5e-3)
+set_tests_properties(couette_explicit_blowup_np1 PROPERTIES PROCESSORS 1 TIMEOUT 60 LABELS "time;imex")
+
+# The assembled implicit Jacobian (viscous term with the no-slip walls' mirrored velocity)
+# against differences of a_I at fixed positions, on 2 ranks (ghosts across ranks and
+# periodic images): two-phase Poiseuille (periodic x, no-slip walls, two phases). a_I is
+# linear in u, so the differences are exact up to round-off (measured 5e-16); 1e-9 fails a
+# missing or wrong term by orders of magnitude.
+add_test(NAME imex_jacobian_check_np2
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
+                 -options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts
+                 -ts_type arkimex -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
+set_tests_properties(imex_jacobian_check_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
+                     PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS" FAIL_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* FAIL")

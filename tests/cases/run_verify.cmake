@@ -3,8 +3,10 @@
 # on failure it prints VERIFY-RUN-FAILED, the FAIL_REGULAR_EXPRESSION of the tests (with a
 # PASS_REGULAR_EXPRESSION set, CTest ignores the exit code).
 # -DLAUNCH="mpiexec -n 2 ..." (empty: run the executable directly) -DEXE=... -DOPTS=file
+# [-DEXTRA="further options"]
 separate_arguments(launch UNIX_COMMAND "${LAUNCH}")
-execute_process(COMMAND ${launch} ${EXE} -options_file ${OPTS} -sph_monitor 0
+separate_arguments(extra UNIX_COMMAND "${EXTRA}")
+execute_process(COMMAND ${launch} ${EXE} -options_file ${OPTS} -sph_monitor 0 ${extra}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(err)

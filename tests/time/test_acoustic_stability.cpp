@@ -9,7 +9,9 @@
 // C1 = 0.25 it does not. Three-stage third-order RK (rk 3, stable on the imaginary axis up
 // to |omega dt| = sqrt(3)) matches the reference at C1 = 0.5 for 3 evaluations per step
 // (rk 2b needs 4 per the same time): why rk 3 is the default (seen first as sloshing gas in
-// the impact domain).
+// the impact domain). IMEX (-ts_type arkimex): with mu = 0 the implicit part is empty and
+// the explicit tableau of each offered -ts_arkimex_type carries the acoustics alone, at the
+// same C1 = 0.5 (the viscous bound, which IMEX drops from eq. 10, is absent here anyway).
 #include <petscts.h>
 
 #include <cmath>
@@ -56,17 +58,26 @@ PetscErrorCode KineticEnergy(const Particles &p, Real *E) {
   PetscFunctionReturn(0);
 }
 
-// Runs with -ts_rk_type rk (empty: the default) and returns max over the run and final
-// kinetic energy relative to the initial one.
+// Runs with -ts_rk_type rk (empty: the default; "arkimex:T": -ts_type arkimex
+// -ts_arkimex_type T) and returns max over the run and final kinetic energy relative to the
+// initial one.
 PetscErrorCode Run(const char *rk, const char *C1, Real *peak, Real *final_ratio, PetscInt *steps) {
   PetscFunctionBeginUser;
-  if (rk[0]) PetscCall(PetscOptionsSetValue(nullptr, "-ts_rk_type", rk));
+  const std::string spec(rk);
+  const bool imex = spec.rfind("arkimex:", 0) == 0;
+  if (imex) {
+    PetscCall(PetscOptionsSetValue(nullptr, "-ts_type", "arkimex"));
+    PetscCall(PetscOptionsSetValue(nullptr, "-ts_arkimex_type", spec.substr(8).c_str()));
+  } else if (rk[0]) PetscCall(PetscOptionsSetValue(nullptr, "-ts_rk_type", rk));
   if (C1[0]) PetscCall(PetscOptionsSetValue(nullptr, "-ts_sph_C1", C1));
   const impactsph_test::BoxProblem b = Acoustic();
   const Real T = 20 * b.L / b.phases[0].c;
   Simulation sim;
   PetscCall(impactsph_test::SetupBox(PETSC_COMM_WORLD, b, &sim, T));
-  if (rk[0]) PetscCall(PetscOptionsClearValue(nullptr, "-ts_rk_type"));
+  if (imex) {
+    PetscCall(PetscOptionsClearValue(nullptr, "-ts_type"));
+    PetscCall(PetscOptionsClearValue(nullptr, "-ts_arkimex_type"));
+  } else if (rk[0]) PetscCall(PetscOptionsClearValue(nullptr, "-ts_rk_type"));
   if (C1[0]) PetscCall(PetscOptionsClearValue(nullptr, "-ts_sph_C1"));
   Real E0;
   PetscCall(KineticEnergy(sim.particles, &E0));
@@ -115,6 +126,18 @@ int main(int argc, char **argv) {
     CheckTrue("default rk 3 at C1 = 0.5 damps at most 5%: peak and final kinetic energy >= 0.95 x the reference's",
               peak3 >= 0.95 * peak4s && fin3 >= 0.95 * fin4s);
     CheckClose("rk 4: the reference is converged in dt (C1 = 0.5 vs 0.25, within 0.5%)", peak4, peak4s, 0.005 * peak4s);
+    // IMEX types offered (README): the explicit tableau at C1 = 0.5 neither amplifies nor
+    // damps the acoustics by more than rk 3 may
+    for (const char *type : {"3", "2e", "4", "ars443"}) {
+      Real peak, fin;
+      const std::string spec = std::string("arkimex:") + type;
+      PetscCall(Run(spec.c_str(), "", &peak, &fin, &steps));
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# arkimex %s: %d steps, kinetic energy max %.4e, final %.4e\n", type, (int)steps,
+                            (double)peak, (double)fin));
+      CheckTrue((std::string("arkimex ") + type + " at C1 = 0.5 does not amplify: peak <= 1.005 x the reference").c_str(),
+                peak <= 1.005 * peak4s);
+      CheckTrue((std::string("arkimex ") + type + " at C1 = 0.5 damps at most 5%").c_str(), peak >= 0.95 * peak4s && fin >= 0.95 * fin4s);
+    }
   }
   const int rc = impactsph_test::Verdict();
   PetscCall(PetscFinalize());
