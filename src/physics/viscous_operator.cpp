@@ -25,42 +25,67 @@ void JacobianRows::Begin(Pass pass, int dim, PetscInt n, PetscInt first_gid, con
     dnnz_.assign(2 * n, 0);
     onnz_.assign(2 * n, 0);
   }
+  // accumulator columns: one per distinct global index among the slots (a periodic image
+  // and its particle share one), built in the count pass and kept (with the columns added
+  // beyond the slots) for the insert pass
+  if (pass == Pass::kInsert) return;
+  const PetscInt nt = (PetscInt)gid->size();
+  gid_col_.resize(nt);
+  for (PetscInt k = 0; k < nt; ++k) gid_col_[k] = {(*gid)[k], k};
+  std::sort(gid_col_.begin(), gid_col_.end());
+  slot_col_.assign(nt, -1);
+  col_gid_.clear();
+  for (PetscInt k = 0; k < nt; ++k) {
+    if (k == 0 || gid_col_[k].first != gid_col_[k - 1].first) col_gid_.push_back(gid_col_[k].first);
+    slot_col_[gid_col_[k].second] = (PetscInt)col_gid_.size() - 1;
+  }
+  extra_col_.clear();
+  acc_.assign(col_gid_.size() * dim * dim, 0.0);
+  touched_flag_.assign(col_gid_.size(), 0);
+  touched_.clear();
 }
 
-void JacobianRows::BeginRow(PetscInt i) {
-  row_ = i;
-  cols_.clear();
-  vals_.clear();
+PetscInt JacobianRows::ColumnOfGlobal(PetscInt gid) {
+  auto it = std::lower_bound(gid_col_.begin(), gid_col_.end(), std::make_pair(gid, (PetscInt)-1));
+  if (it != gid_col_.end() && it->first == gid) return slot_col_[it->second];
+  auto ex = extra_col_.find(gid);
+  if (ex != extra_col_.end()) return ex->second;
+  const PetscInt k = (PetscInt)col_gid_.size();
+  col_gid_.push_back(gid);
+  acc_.resize(col_gid_.size() * dim_ * dim_, 0.0);
+  touched_flag_.resize(col_gid_.size(), 0);
+  extra_col_[gid] = k;
+  return k;
 }
 
-void JacobianRows::AddOuter(PetscInt col, Real c, const Real *r) {
-  cols_.push_back(col);
-  for (int p = 0; p < dim_; ++p)
-    for (int q = 0; q < dim_; ++q) vals_.push_back(c * r[p] * r[q]);
-}
+void JacobianRows::BeginRow(PetscInt i) { row_ = i; }
 
-// Columns merged in ascending order, each column's contributions summed in the order given;
-// J = shift I - (1/rho_a) d(force density)/du.
+// Columns in ascending global index, each column's contributions summed in the order given
+// (from zero); J = shift I - (1/rho_a) d(force density)/du.
 PetscErrorCode JacobianRows::EndRow() {
   PetscFunctionBeginUser;
   const PetscInt i = row_, self = first_ + i;
   const int bs2 = dim_ * dim_;
   PetscCheck(i >= 0 && i < n_ && !written_[i], PETSC_COMM_SELF, PETSC_ERR_PLIB, "Jacobian row %d written twice", (int)i);
-  cols_.push_back(self);  // the diagonal block, even if no term touched it
-  vals_.resize(vals_.size() + bs2, 0.0);
-  perm_.resize(cols_.size());
-  std::iota(perm_.begin(), perm_.end(), 0);
-  std::stable_sort(perm_.begin(), perm_.end(), [&](PetscInt a, PetscInt b) { return cols_[a] < cols_[b]; });
-  ucols_.clear();
-  uvals_.clear();
-  for (PetscInt k : perm_) {
-    if (ucols_.empty() || ucols_.back() != cols_[k]) {
-      ucols_.push_back(cols_[k]);
-      uvals_.resize(uvals_.size() + bs2, 0.0);
-    }
-    Real *dst = &uvals_[uvals_.size() - bs2];
-    for (int c = 0; c < bs2; ++c) dst[c] += vals_[(size_t)k * bs2 + c];
+  const PetscInt kself = ColumnOfGlobal(self);
+  if (!touched_flag_[kself]) {  // the diagonal block, even if no term touched it
+    touched_flag_[kself] = 1;
+    touched_.push_back(kself);
   }
+  std::sort(touched_.begin(), touched_.end(), [&](PetscInt a, PetscInt b) { return col_gid_[a] < col_gid_[b]; });
+  ucols_.resize(touched_.size());
+  uvals_.resize(touched_.size() * bs2);
+  for (size_t t = 0; t < touched_.size(); ++t) {
+    const PetscInt k = touched_[t];
+    ucols_[t] = col_gid_[k];
+    Real *a = &acc_[(size_t)k * bs2];
+    for (int c = 0; c < bs2; ++c) {
+      uvals_[t * bs2 + c] = a[c];
+      a[c] = 0;
+    }
+    touched_flag_[k] = 0;
+  }
+  touched_.clear();
   const Real s = -1.0 / rho_[i];
   for (size_t k = 0; k < ucols_.size(); ++k) {
     Real *blk = &uvals_[k * bs2];
@@ -126,7 +151,7 @@ PetscErrorCode JacobianRows::End() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, const JacobianRows &rows, std::vector<Real> *shepard,
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows, std::vector<Real> *shepard,
                                   int *width) {
   PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
@@ -167,6 +192,12 @@ PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, const
     }
   }
   PetscCall(env.nb->GhostedSorted(owned.data(), *shepard, w));
+  for (PetscInt k = 0; k < e.n_total; ++k) {  // global index -> this rank's column
+    Real *o = &(*shepard)[(size_t)k * w];
+    for (int j = 0; j < gm && o[1 + 2 * j] >= 0; ++j) {
+      o[1 + 2 * j] = (Real)rows.ColumnOfGlobal((PetscInt)o[1 + 2 * j]);
+    }
+  }
   *width = w;
   PetscFunctionReturn(0);
 }
@@ -186,7 +217,7 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
       [&](PetscInt a, PetscInt i) { return mat.Get((int)s.phase[a]).IsWall() || e.prescribed[i] || ierr; },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
         const Real rhoa = rho[a], nua = nu[a];
-        const PetscInt ga = rows.GlobalIndex(a);
+        const PetscInt ka = rows.ColumnOfSlot(a);
         rows.BeginRow(i);
         for (PetscInt j = 0; j < nl.n; ++j) {
           const PetscInt b = nl.b[j];
@@ -194,15 +225,15 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
           const Real c = V[b] * F[j] * K * mu_ab / (nl.r2[j] + eta2);                   // eq. (5b)
           if (c == 0) continue;
           const Real r[3] = {nl.dx[j], nl.dy[j], nl.dz[j]};
-          rows.AddOuter(ga, c, r);
+          rows.AddOuter(ka, c, r);
           const Phase &pb = mat.Get((int)s.phase[b]);
           if (pb.wall == WallKind::NoSlip) {  // u_b = factor u_wall - sum_f w_bf u_f
             const Real *sh = &shepard[(size_t)b * width];
-            rows.AddOuter(rows.GlobalIndex(b), -sh[0] * c, r);
+            rows.AddOuter(rows.ColumnOfSlot(b), -sh[0] * c, r);
             if (sh[0] == 2)
               for (int k = 0; k < (width - 1) / 2 && sh[1 + 2 * k] >= 0; ++k) rows.AddOuter((PetscInt)sh[1 + 2 * k], c * sh[2 + 2 * k], r);
           } else {
-            rows.AddOuter(rows.GlobalIndex(b), -c, r);
+            rows.AddOuter(rows.ColumnOfSlot(b), -c, r);
           }
         }
         ierr = rows.EndRow();

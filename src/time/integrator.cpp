@@ -163,6 +163,9 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
     PetscCall(SNESSetLagJacobian(snes, 2));
     PetscCall(SNESGetKSP(snes, &ksp));
     PetscCall(KSPSetType(ksp, KSPGMRES));
+    PC pc;
+    PetscCall(KSPGetPC(ksp, &pc));
+    PetscCall(PCSetType(pc, PCJACOBI));  // ILU costs more than its saved iterations (impact: 6 vs 8)
     PetscCall(KSPSetTolerances(ksp, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 200));
     PetscCall(TSSetPreStage(ts_, PreStageTrampoline));
     PetscCall(TSSetPostStage(ts_, PostStageTrampoline));

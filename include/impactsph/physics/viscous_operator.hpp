@@ -7,6 +7,8 @@
 #pragma once
 #include <petscmat.h>
 
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "impactsph/physics/term.hpp"
@@ -26,10 +28,22 @@ class JacobianRows {
   int Dim() const { return dim_; }
   Pass GetPass() const { return pass_; }
   PetscInt GlobalIndex(PetscInt slot) const { return (*gid_)[slot]; }
+  // Column index of this rank's accumulator: of a sorted slot; of a global particle index
+  // (a new column if no slot here holds it: fluid beyond the halo seen through a ghost wall).
+  PetscInt ColumnOfSlot(PetscInt slot) const { return slot_col_[slot]; }
+  PetscInt ColumnOfGlobal(PetscInt gid);
   // Row of the owned particle i (local order): BeginRow, Add..., EndRow. A row is written once.
   void BeginRow(PetscInt i);
-  // d(force density of the row's particle) / d(u of particle col) += c r r^T (r: dim values).
-  void AddOuter(PetscInt col, Real c, const Real *r);
+  // d(force density of the row's particle) / d(u of column k's particle) += c r r^T (r: dim values).
+  void AddOuter(PetscInt k, Real c, const Real *r) {
+    if (!touched_flag_[k]) {
+      touched_flag_[k] = 1;
+      touched_.push_back(k);
+    }
+    Real *a = &acc_[(size_t)k * dim_ * dim_];
+    for (int p = 0; p < dim_; ++p)
+      for (int q = 0; q < dim_; ++q) a[p * dim_ + q] += c * r[p] * r[q];
+  }
   PetscErrorCode EndRow();
   // Rows no unit wrote (walls, buffers, particles without implicit terms: shift I) and the x
   // rows (shift I); kCount: the preallocation; kInsert: the assembly. Collective.
@@ -47,23 +61,27 @@ class JacobianRows {
   Mat J_ = nullptr;
   std::vector<unsigned char> written_;
   std::vector<PetscInt> dnnz_, onnz_;  // per block row: 2 per particle
-  std::vector<PetscInt> cols_, perm_, ucols_;
-  std::vector<Real> vals_, uvals_, rowvals_;
+  std::vector<PetscInt> slot_col_, col_gid_, touched_, ucols_;  // column k: its global index col_gid_[k]
+  std::vector<unsigned char> touched_flag_;
+  std::vector<Real> acc_, uvals_, rowvals_;  // acc_: dim x dim per column, zero outside the row being built
+  std::vector<std::pair<PetscInt, PetscInt>> gid_col_;  // sorted (global index, slot)
+  std::map<PetscInt, PetscInt> extra_col_;               // global index -> column, beyond the slots
 };
 
 // d(viscous force density, eq. 5b with eq. 6)/du for the owned fluid particles: for a pair
 // (a, b), c_ab r r^T with c_ab = V_b F_ab K mu_ab / (r^2 + eta^2) on the columns a (+) and
 // b (-); a no-slip wall b (u_b = 2 u_wall - sum_f W_bf u_f / sum_f W_bf, Adami 2012) passes
 // -c_ab r r^T on to its prescribed velocity (x2) and +c_ab W_bf / sum W r r^T to each of its
-// fluid neighbours f. Slip walls take no part. shepard: per sorted slot, width pairs
-// (global index, weight) of no-slip walls (global index -1: padding). Collective.
+// fluid neighbours f. Slip walls take no part. shepard: per sorted slot of a no-slip wall,
+// the factor of u_wall (2; 1 without fluid in reach), then pairs (column, weight) (column -1:
+// padding). Collective.
 PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const std::vector<Real> &shepard, int width,
                                   JacobianRows &rows);
 
 // The walls' Shepard weights W_wf / sum_f W_wf of every owned no-slip wall particle over its
-// fluid neighbours (those of ExtrapolateWalls), as width pairs (global index, weight) per
-// sorted slot, ghosts included; width is the global maximum count. Collective.
-PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, const JacobianRows &rows,
+// fluid neighbours (those of ExtrapolateWalls), as pairs (column of rows, weight) per sorted
+// slot, ghosts included (sent by global index); width = 1 + 2 x the global maximum count. Collective.
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows,
                                   std::vector<Real> *shepard, int *width);
 
 }  // namespace impactsph
