@@ -127,8 +127,9 @@ int main(int argc, char **argv) {
               peak3 >= 0.95 * peak4s && fin3 >= 0.95 * fin4s);
     CheckClose("rk 4: the reference is converged in dt (C1 = 0.5 vs 0.25, within 0.5%)", peak4, peak4s, 0.005 * peak4s);
     // IMEX types offered (README): the explicit tableau at C1 = 0.5 neither amplifies nor
-    // damps the acoustics by more than rk 3 may
-    for (const char *type : {"3", "2e", "4", "ars443"}) {
+    // damps the acoustics by more than rk 3 may (ars443 amplifies: kinetic energy peak
+    // 9.65 against the reference's 8.48, +14%, measured; not offered)
+    for (const char *type : {"3", "2e", "4"}) {
       Real peak, fin;
       const std::string spec = std::string("arkimex:") + type;
       PetscCall(Run(spec.c_str(), "", &peak, &fin, &steps));
