@@ -1,0 +1,87 @@
+// The implicit part of IMEX time stepping (-ts_type arkimex): the Jacobian of
+// f_I = [0 ; a_visc] with respect to the packed state X = [x (dim), u (dim)] per particle,
+// J = shift I - d f_I / dX, as a MATAIJ with block size dim (two blocks per particle: x rows,
+// u rows). The viscous force of eqs. (5b)-(6) is linear in u at fixed positions and
+// densities; its derivative with respect to the positions is not assembled (the x rows of J
+// are shift I: f_I has no x part).
+#pragma once
+#include <petscmat.h>
+
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "impactsph/physics/term.hpp"
+
+namespace impactsph {
+
+// Rows of J for the owned particles in two passes over the same loops: kCount (distinct
+// block columns per row, for the preallocation), then kInsert. Row order does not matter;
+// within a row, contributions to one column are summed in the order given (the neighbour
+// order of pair_loop.hpp), so J is the same on any number of ranks.
+class JacobianRows {
+ public:
+  enum class Pass { kCount, kInsert };
+  // gid: global particle index per sorted slot (owned + ghosts); rho, prescribed: owned.
+  void Begin(Pass pass, int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
+             const unsigned char *prescribed, Real shift, Mat J);
+  int Dim() const { return dim_; }
+  Pass GetPass() const { return pass_; }
+  PetscInt GlobalIndex(PetscInt slot) const { return (*gid_)[slot]; }
+  // Column index of this rank's accumulator: of a sorted slot; of a global particle index
+  // (a new column if no slot here holds it: fluid beyond the halo seen through a ghost wall).
+  PetscInt ColumnOfSlot(PetscInt slot) const { return slot_col_[slot]; }
+  PetscInt ColumnOfGlobal(PetscInt gid);
+  // Row of the owned particle i (local order): BeginRow, Add..., EndRow. A row is written once.
+  void BeginRow(PetscInt i);
+  // d(force density of the row's particle) / d(u of column k's particle) += c r r^T (r: dim values).
+  void AddOuter(PetscInt k, Real c, const Real *r) {
+    if (!touched_flag_[k]) {
+      touched_flag_[k] = 1;
+      touched_.push_back(k);
+    }
+    Real *a = &acc_[(size_t)k * dim_ * dim_];
+    for (int p = 0; p < dim_; ++p)
+      for (int q = 0; q < dim_; ++q) a[p * dim_ + q] += c * r[p] * r[q];
+  }
+  PetscErrorCode EndRow();
+  // Rows no unit wrote (walls, buffers, particles without implicit terms: shift I) and the x
+  // rows (shift I); kCount: the preallocation; kInsert: the assembly. Collective.
+  PetscErrorCode End();
+
+ private:
+  PetscErrorCode WriteRow(PetscInt i);
+  Pass pass_ = Pass::kCount;
+  int dim_ = 3;
+  PetscInt n_ = 0, first_ = 0, row_ = -1;
+  const std::vector<PetscInt> *gid_ = nullptr;
+  const Real *rho_ = nullptr;
+  const unsigned char *prescribed_ = nullptr;
+  Real shift_ = 0;
+  Mat J_ = nullptr;
+  std::vector<unsigned char> written_;
+  std::vector<PetscInt> dnnz_, onnz_;  // per block row: 2 per particle
+  std::vector<PetscInt> slot_col_, col_gid_, touched_, ucols_;  // column k: its global index col_gid_[k]
+  std::vector<unsigned char> touched_flag_;
+  std::vector<Real> acc_, uvals_, rowvals_;  // acc_: dim x dim per column, zero outside the row being built
+  std::vector<std::pair<PetscInt, PetscInt>> gid_col_;  // sorted (global index, slot)
+  std::map<PetscInt, PetscInt> extra_col_;               // global index -> column, beyond the slots
+};
+
+// d(viscous force density, eq. 5b with eq. 6)/du for the owned fluid particles: for a pair
+// (a, b), c_ab r r^T with c_ab = V_b F_ab K mu_ab / (r^2 + eta^2) on the columns a (+) and
+// b (-); a no-slip wall b (u_b = 2 u_wall - sum_f W_bf u_f / sum_f W_bf, Adami 2012) passes
+// -c_ab r r^T on to its prescribed velocity (x2) and +c_ab W_bf / sum W r r^T to each of its
+// fluid neighbours f. Slip walls take no part. shepard: per sorted slot of a no-slip wall,
+// the factor of u_wall (2; 1 without fluid in reach), then pairs (column, weight) (column -1:
+// padding). Collective.
+PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const std::vector<Real> &shepard, int width,
+                                  JacobianRows &rows);
+
+// The walls' Shepard weights W_wf / sum_f W_wf of every owned no-slip wall particle over its
+// fluid neighbours (those of ExtrapolateWalls), as pairs (column of rows, weight) per sorted
+// slot, ghosts included (sent by global index); width = 1 + 2 x the global maximum count. Collective.
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows,
+                                  std::vector<Real> *shepard, int *width);
+
+}  // namespace impactsph
