@@ -39,9 +39,14 @@ endfunction()
 impactsph_verify_imex(poiseuille-2d 2 "-ts_adapt_type none -ts_dt 0.01")            # 50 steps, ~1 s CPU
 impactsph_verify_imex(couette-2d 1 "-ts_adapt_type none -ts_dt 5e-3")               # 100 steps, ~2 s
 impactsph_verify_imex(two-phase-poiseuille-2d 1 "-ts_adapt_type none -ts_dt 0.01")  # 35 steps, ~1 s
-# with the step of eq. (10) (no viscous bound under IMEX)
-impactsph_verify_imex(hydrostatic-2d 2 "")
-impactsph_verify_imex(square-droplet-2d 1 "-droplet_report_every 0")
+# With the step of eq. (10) (no viscous bound under IMEX): these two are bound by the
+# acoustic step, where IMEX only adds cost (hydrostatic ~34 s of CPU on 1 rank, several times
+# the explicit run), so they are long tests: cmake -DIMPACTSPH_LONG_TESTS=ON registers them.
+option(IMPACTSPH_LONG_TESTS "Also register the long tests (IMEX hydrostatic and square droplet)" OFF)
+if(IMPACTSPH_LONG_TESTS)
+  impactsph_verify_imex(hydrostatic-2d 2 "")
+  impactsph_verify_imex(square-droplet-2d 1 "-droplet_report_every 0")
+endif()
 add_test(NAME couette_explicit_blowup_np1
          COMMAND sh ${CMAKE_SOURCE_DIR}/tests/time/check_blowup.sh ${CMAKE_CURRENT_BINARY_DIR}/couette_explicit_blowup_np1 1
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
