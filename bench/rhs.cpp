@@ -4,6 +4,8 @@
 // in gas, densities 1000 / 100 kg/m^3), h = dx, R = 3h.
 #include "rhs.hpp"
 
+#include <time.h>
+
 #include <cmath>
 #include <vector>
 
@@ -78,16 +80,24 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   std::vector<PetscEventPerfInfo> ubefore(units.size()), uafter(units.size());
   for (size_t k = 0; k < units.size(); ++k) PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &ubefore[k]));
   PetscCallMPI(MPI_Barrier(comm));
-  double t0 = MPI_Wtime();
+  auto cpu = [] {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
+  double t0 = MPI_Wtime(), c0 = cpu();
   for (PetscInt r = 0; r < repeats; ++r) PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
-  double t = MPI_Wtime() - t0, tmax;
+  double t = MPI_Wtime() - t0, tmax, c = cpu() - c0, cmax;
   PetscCallMPI(MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, comm));
+  PetscCallMPI(MPI_Allreduce(&c, &cmax, 1, MPI_DOUBLE, MPI_MAX, comm));
   for (int k = 0; k < 5; ++k) PetscCall(PetscLogEventGetPerfInfo(0, list[k], &after[k]));
   for (size_t k = 0; k < units.size(); ++k) PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &uafter[k]));
   PetscInt N;
   PetscCall(P.GlobalSize(&N));
   const char *suffix = st ? "_surface_tension" : "";
   PetscCall(PetscPrintf(comm, "rhs_rate%s %.6e particles/s/core\n", suffix, (double)N * repeats / (size * tmax)));
+  // from the calling thread's CPU time (less sensitive to other jobs on a shared machine)
+  PetscCall(PetscPrintf(comm, "rhs_rate%s_cpu %.6e particles/s/core\n", suffix, (double)N * repeats / (size * cmax)));
   const char *names[2] = {"neighbour_search", "ghost_update"};
   for (int k = 0; k < 2; ++k) {
     double dt = (after[k].time - before[k].time) / repeats, dmax;

@@ -65,12 +65,14 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
     for (int d = 0; d < 3; ++d) sx_[d][k] = d < dim_ ? x[dim_ * i + d] : 0.0;
     if (i < n_owned) owned_slots_.push_back(k);
   }
+  kept_valid_ = false;
   PetscCall(PetscLogEventEnd(Events().neighbour_search, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
 size_t CellList::MemoryBytes() const {
   return order_.capacity() * sizeof(PetscInt) + owned_slots_.capacity() * sizeof(PetscInt) +
+         (kept_.capacity() + kept_start_.capacity()) * sizeof(PetscInt) +
          cell_start_.capacity() * sizeof(PetscInt) + key_.capacity() * sizeof(PetscInt) +
          (sx_[0].capacity() + sx_[1].capacity() + sx_[2].capacity()) * sizeof(Real);
 }
@@ -176,8 +178,62 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
   nl.n = n;
 }
 
-void CellList::Neighbours(PetscInt a, Real radius, NeighbourList &nl) const { Scan<true>(a, radius, nl); }
+void CellList::KeepLists() const {
+  const PetscInt nt = NumTotal();
+  kept_start_.assign(nt + 1, 0);
+  kept_.clear();
+  size_t k = 0;
+  for (PetscInt a = 0; a < nt; ++a) {
+    if (k < owned_slots_.size() && owned_slots_[k] == a) {
+      Scan<false>(a, keep_radius_, kept_work_);
+      kept_.insert(kept_.end(), kept_work_.b.begin(), kept_work_.b.begin() + kept_work_.n);
+      ++k;
+    }
+    kept_start_[a + 1] = (PetscInt)kept_.size();
+  }
+  kept_valid_ = true;
+}
 
-void CellList::NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const { Scan<false>(a, radius, nl); }
+// The kept list of slot a with the scan's expressions: r_ab = r_a - r_b, r2 as in RowDistances.
+template <bool kDisplacements>
+IMPACTSPH_SIMD_CLONES void CellList::FromKept(PetscInt a, NeighbourList &nl) const {
+  const PetscInt begin = kept_start_[a], n = kept_start_[a + 1] - begin;
+  nl.Reserve((size_t)n);
+  const PetscInt *__restrict L = kept_.data() + begin;
+  const Real *__restrict X = sx_[0].data(), *__restrict Y = sx_[1].data(), *__restrict Z = sx_[2].data();
+  const Real xa = X[a], ya = Y[a], za = Z[a];
+  PetscInt *__restrict B = nl.b.data();
+  Real *__restrict RR = nl.r2.data(), *__restrict DX = nl.dx.data(), *__restrict DY = nl.dy.data(), *__restrict DZ = nl.dz.data();
+  for (PetscInt j = 0; j < n; ++j) {
+    const PetscInt b = L[j];
+    const Real dx = xa - X[b], dy = ya - Y[b], dz = za - Z[b];
+    B[j] = b;
+    RR[j] = dx * dx + dy * dy + dz * dz;
+    if (kDisplacements) {
+      DX[j] = dx;
+      DY[j] = dy;
+      DZ[j] = dz;
+    }
+  }
+  nl.n = n;
+}
+
+void CellList::Neighbours(PetscInt a, Real radius, NeighbourList &nl) const {
+  if (radius == keep_radius_) {
+    if (!kept_valid_) KeepLists();
+    FromKept<true>(a, nl);
+  } else {
+    Scan<true>(a, radius, nl);
+  }
+}
+
+void CellList::NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const {
+  if (radius == keep_radius_) {
+    if (!kept_valid_) KeepLists();
+    FromKept<false>(a, nl);
+  } else {
+    Scan<false>(a, radius, nl);
+  }
+}
 
 }  // namespace impactsph

@@ -40,6 +40,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   domain_ = &domain;
   materials_ = &materials;
   kernel_.Set(domain.Dim(), cfg.H());
+  nb_.KeepListsAt(kernel_.Support());  // one neighbour scan per evaluation, shared by the units
   e_.dim = e_.s.dim = domain.Dim();
   env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_};
   char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";

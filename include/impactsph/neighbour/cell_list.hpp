@@ -52,6 +52,11 @@ class CellList {
   // All particles b (self included) with |r_a - r_b|^2 < radius^2, radius <= the
   // domain's interaction radius; order: z-row, y-row, then (cell, id).
   void Neighbours(PetscInt a, Real radius, NeighbourList &nl) const;
+  // Lists at this radius (the kernel support) are kept from their first use until the next
+  // Build: one scan per evaluation for all units. Only the slots are kept; r_ab and r2 are
+  // recomputed with the scan's own expressions, so lists and values are bitwise those of a scan.
+  void KeepListsAt(Real radius) { keep_radius_ = radius; }
+  size_t KeptPairs() const { return kept_.size(); }
   // The same list (n, b, r2: same particles, order and bits) without the displacements
   // dx, dy, dz, which are left unspecified: for sums that need only |r_ab| (eq. 3, 1a).
   void NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const;
@@ -64,8 +69,15 @@ class CellList {
   std::vector<PetscInt> order_, owned_slots_, cell_start_;
   std::vector<Real> sx_[3];
   std::vector<PetscInt> key_;  // work space
+  Real keep_radius_ = -1;
+  mutable bool kept_valid_ = false;
+  mutable std::vector<PetscInt> kept_start_, kept_;  // per sorted slot: [start, start+1) into kept_
+  mutable NeighbourList kept_work_;
   template <bool kDisplacements>
   void Scan(PetscInt a, Real radius, NeighbourList &nl) const;
+  void KeepLists() const;
+  template <bool kDisplacements>
+  void FromKept(PetscInt a, NeighbourList &nl) const;
 };
 
 }  // namespace impactsph

@@ -24,6 +24,8 @@ class Neighbourhood {
   const Domain &GetDomain() const { return *domain_; }
   Halo &GetHalo() { return halo_; }
   const CellList &Cells() const { return cells_; }
+  // Neighbour lists at this radius are scanned once per Update and shared by every sum.
+  void KeepListsAt(Real radius) { cells_.KeepListsAt(radius); }
   const std::vector<Real> &Positions() const { return x_; }  // local order, owned first
   const std::vector<GlobalId> &Ids() const { return id_; }
 
