@@ -108,6 +108,15 @@ PetscErrorCode Halo::Build(const Domain &domain, PetscInt n_owned, const Real *x
   PetscSFNode *remote;
   PetscCall(PetscMalloc1(nghost, &remote));
   shift_.resize(nghost);
+  PetscMPIInt self;
+  PetscCallMPI(MPI_Comm_rank(comm_, &self));
+  n_remote_ = 0;
+  n_sources_ = 0;
+  for (PetscMPIInt k = 0; k < nfrom; ++k)
+    if (fromranks[order[k]] != self) {
+      n_remote_ += offset[k + 1] - offset[k];
+      ++n_sources_;
+    }
   for (PetscMPIInt k = 0; k < nfrom; ++k) {
     for (PetscInt g = offset[k]; g < offset[k + 1]; ++g) {
       remote[g].rank = fromranks[order[k]];
@@ -133,6 +142,10 @@ PetscErrorCode Halo::Broadcast(const void *owned, void *ghost, MPI_Datatype base
   PetscCall(Unit(base, bs, &unit));
   PetscCall(PetscSFBcastBegin(sf_, unit, owned, ghost, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(sf_, unit, owned, ghost, MPI_REPLACE));
+  PetscMPIInt usize;
+  PetscCallMPI(MPI_Type_size(unit, &usize));
+  ++broadcasts_;
+  bytes_received_ += (double)n_remote_ * usize;
   PetscCall(PetscLogEventEnd(Events().ghost_update, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -26,6 +26,13 @@ class Halo {
   PetscInt NumOwned() const { return n_owned_; }
   PetscInt NumGhosts() const { return (PetscInt)shift_.size(); }
   const std::vector<int> &ShiftCodes() const { return shift_; }
+  // Traffic of this rank (for cost models): ghosts received from other ranks, the ranks they
+  // come from (messages per broadcast), and since construction the broadcasts and their bytes
+  // received from other ranks.
+  PetscInt NumRemoteGhosts() const { return n_remote_; }
+  int NumSourceRanks() const { return n_sources_; }
+  long long Broadcasts() const { return broadcasts_; }
+  double BytesReceived() const { return bytes_received_; }
 
   // ghost[g*bs .. g*bs+bs) = owned[root(g)*bs ..]. Collective.
   PetscErrorCode Broadcast(const void *owned, void *ghost, MPI_Datatype base, int bs);
@@ -40,6 +47,10 @@ class Halo {
   MPI_Comm comm_ = MPI_COMM_NULL;  // private duplicate for the build messages
   PetscInt n_owned_ = 0;
   std::vector<int> shift_;
+  PetscInt n_remote_ = 0;
+  int n_sources_ = 0;
+  long long broadcasts_ = 0;
+  double bytes_received_ = 0;
   PetscSF sf_ = nullptr;
   std::map<std::pair<MPI_Datatype, int>, MPI_Datatype> units_;
 };

@@ -21,6 +21,8 @@ PetscErrorCode RunImpact(MPI_Comm comm) {
 PetscErrorCode ImpactCase::Run() {
   PetscFunctionBeginUser;
   PetscCall(ReadOptions());
+  // first contact: the lowest point starts gap dx above the plate, approaching at U0 cos(theta)
+  PetscCall(cost_.SetFromOptions(comm_, P_.gap_over_dx / (P_.resolution * std::cos(P_.theta_deg * M_PI / 180))));
   PetscCall(BuildGeometry());
   PetscCall(PlaceParticles());
   PetscCall(PlaceTheDroplet());
@@ -40,12 +42,15 @@ PetscErrorCode ImpactCase::Run() {
   PetscCall(PetscPrintf(comm_, "# particles: droplet %lld, gas %lld, plate %lld, top and tube walls %lld\n", count0_[drop_],
                         count0_[gas_], count0_[plate_], count0_[top_]));
   PetscCall(AttachDiagnostics());
+  PetscCall(cost_.Attach(sim_, P_.D0 / P_.U0));
   const double wall0 = MPI_Wtime();
   const Real t_start = sim_.integrator.Time();
   PetscCall(sim_.integrator.Solve());
   const double wall = MPI_Wtime() - wall0;
+  PetscCall(cost_.Stop(sim_));
   PetscCall(diag_->Finish());
   PetscCall(Report(wall, t_start));
+  PetscCall(cost_.Print(sim_, P_.resolution));
   PetscFunctionReturn(0);
 }
 

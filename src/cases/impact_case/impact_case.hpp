@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "impactsph/boundary/openings.hpp"
+#include "impactsph/cases/cost_meter.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/diagnostics/impact_diagnostics.hpp"
 #include "impactsph/impact_setup/placement.hpp"
@@ -82,6 +83,7 @@ class ImpactCase {
   StateSection saved_openings_, saved_counts_, saved_diag_;
   std::vector<long long> count0_;  // the initial particles per phase, for the mass balance
   std::unique_ptr<ImpactDiagnostics> diag_;
+  CostMeter cost_;  // -cost_report: the benchmark of the impact (bench/impact-bench)
   // Fluxes over the second half of the run: net gas counts through z_in and r = D_w/2.
   Real t_half_ = NAN;
   long long entered_half_ = 0, outflow_half_ = 0;

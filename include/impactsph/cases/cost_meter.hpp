@@ -1,0 +1,50 @@
+// The cost of a window of a run, for the benchmark of the impact (bench/impact-bench):
+// particles, steps and evaluations per t*, core-seconds per t*, the binding term of eq. (10),
+// the split per log event, the halo's ghosts and traffic, and the projection of the cost to
+// another resolution. Printed as "name value unit" lines. Enabled by -cost_report.
+#pragma once
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+#include "impactsph/cases/setup.hpp"
+
+namespace impactsph {
+
+class CostMeter {
+ public:
+  // Reads -cost_report, -cost_from_t_star, -cost_project_resolution; turns PETSc's event
+  // logging on when enabled (before any event of the run is open). default_from [s].
+  PetscErrorCode SetFromOptions(MPI_Comm comm, Real default_from_t_star);
+  bool Enabled() const { return enabled_; }
+  // Adds the per-step sampling to the integrator (after migration).
+  PetscErrorCode Attach(Simulation &sim, Real t_unit);
+  // Ends the window (right after the solve).
+  PetscErrorCode Stop(Simulation &sim);
+  // Prints the lines; resolution: D0/dx of the run. Collective.
+  PetscErrorCode Print(Simulation &sim, Real resolution);
+
+ private:
+  struct Snapshot {
+    double wall = 0, cpu = 0;
+    Real t = 0;
+    PetscInt step = 0;
+    long long broadcasts = 0;
+    double bytes = 0;
+    std::vector<double> event_time;
+    std::vector<int> event_count;
+  };
+  PetscErrorCode Take(Simulation &sim, Snapshot *s);
+  PetscErrorCode Sample(Simulation &sim);
+  bool enabled_ = false, started_ = false;
+  Real from_t_star_ = 0, project_to_ = 41.7, t_unit_ = 1;  // t_unit_: D0/U0 [s]
+  std::vector<std::string> event_names_;
+  std::vector<PetscLogEvent> events_;
+  Snapshot start_, end_;
+  double steps_ = 0, owned_sum_ = 0, ghost_sum_ = 0, remote_sum_ = 0, ghost_max_ = 0, remote_max_ = 0;
+  int sources_max_ = 0;
+  double binding_[4] = {0, 0, 0, 0};
+};
+
+}  // namespace impactsph

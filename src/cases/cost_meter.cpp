@@ -1,0 +1,221 @@
+#include "impactsph/cases/cost_meter.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "impactsph/physics/timestep.hpp"
+
+namespace impactsph {
+
+namespace {
+
+double ThreadCpu() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+const char *const kBindingNames[] = {"convection", "viscosity", "surface_tension", "acceleration"};
+
+}  // namespace
+
+PetscErrorCode CostMeter::SetFromOptions(MPI_Comm comm, Real default_from_t_star) {
+  PetscFunctionBeginUser;
+  PetscBool on = PETSC_FALSE;
+  from_t_star_ = default_from_t_star;
+  PetscOptionsBegin(comm, nullptr, "Cost of the run (benchmark of the impact)", "impactsph");
+  PetscCall(PetscOptionsBool("-cost_report", "Print the cost of the window (cost_* lines): steps, evaluations, core-seconds per t*, "
+                             "event split, ghosts, projection", "CostMeter", on, &on, nullptr));
+  PetscCall(PetscOptionsReal("-cost_from_t_star", "Start of the measured window in t* = U0 t / D0 [-] (default: first contact)",
+                             "CostMeter", from_t_star_, &from_t_star_, nullptr));
+  PetscCall(PetscOptionsReal("-cost_project_resolution", "Resolution D0/dx of the projected cost [-]", "CostMeter", project_to_,
+                             &project_to_, nullptr));
+  PetscOptionsEnd();
+  enabled_ = on;
+  if (enabled_) PetscCall(PetscLogDefaultBegin());  // the event split needs logging (as -log_view)
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CostMeter::Take(Simulation &sim, Snapshot *s) {
+  PetscFunctionBeginUser;
+  s->wall = MPI_Wtime();
+  s->cpu = ThreadCpu();
+  s->t = sim.integrator.Time();
+  s->step = sim.integrator.StepNumber();
+  Halo &halo = sim.scheme.GetNeighbourhood().GetHalo();
+  s->broadcasts = halo.Broadcasts();
+  s->bytes = halo.BytesReceived();
+  s->event_time.resize(events_.size());
+  s->event_count.resize(events_.size());
+  for (size_t k = 0; k < events_.size(); ++k) {
+    PetscEventPerfInfo info;
+    PetscCall(PetscLogEventGetPerfInfo(0, events_[k], &info));
+    s->event_time[k] = info.time;
+    s->event_count[k] = info.count;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CostMeter::Sample(Simulation &sim) {
+  PetscFunctionBeginUser;
+  if (!started_) {
+    if (sim.integrator.Time() < from_t_star_ * t_unit_) PetscFunctionReturn(0);
+    // Events: PETSc's step and right-hand side, the engine's, the scheme's units, the step processes.
+    event_names_ = {"TSStep", "TSFunctionEval", "SPHNeighbours", "SPHGhostUpdate", "SPHGhostBuild", "SPHMigrate"};
+    for (const auto &u : sim.scheme.Units()) event_names_.push_back(std::string("SPH_") + u->Name());
+    for (const char *p : {"SPH_openings", "SPH_impact_diagnostics", "SPH_snapshots", "SPH_checkpoint"}) event_names_.push_back(p);
+    events_.clear();
+    std::vector<std::string> found;
+    for (const auto &name : event_names_) {
+      PetscLogEvent ev = -1;
+      PetscCall(PetscLogEventGetId(name.c_str(), &ev));
+      if (ev < 0) continue;
+      events_.push_back(ev);
+      found.push_back(name);
+    }
+    event_names_ = found;
+    PetscCall(Take(sim, &start_));
+    started_ = true;
+    PetscFunctionReturn(0);
+  }
+  Neighbourhood &nb = sim.scheme.GetNeighbourhood();
+  const double ghosts = nb.NumGhosts(), remote = nb.GetHalo().NumRemoteGhosts();
+  steps_ += 1;
+  owned_sum_ += nb.NumOwned();
+  ghost_sum_ += ghosts;
+  remote_sum_ += remote;
+  ghost_max_ = std::max(ghost_max_, ghosts);
+  remote_max_ = std::max(remote_max_, remote);
+  sources_max_ = std::max(sources_max_, nb.GetHalo().NumSourceRanks());
+  const int b = sim.integrator.LastLimit().binding;
+  if (b >= 0 && b < 4) binding_[b] += 1;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CostMeter::Attach(Simulation &sim, Real t_unit) {
+  PetscFunctionBeginUser;
+  t_unit_ = t_unit;
+  if (!enabled_) PetscFunctionReturn(0);
+  PetscCall(sim.integrator.AddProcess(StepStage::kAfterMigration, "", [this, &sim](Integrator &) { return Sample(sim); }));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CostMeter::Stop(Simulation &sim) {
+  PetscFunctionBeginUser;
+  if (enabled_ && started_) PetscCall(Take(sim, &end_));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
+  PetscFunctionBeginUser;
+  if (!enabled_) PetscFunctionReturn(0);
+  MPI_Comm comm = sim.domain.Comm();
+  PetscMPIInt P;
+  PetscCallMPI(MPI_Comm_size(comm, &P));
+  auto line = [&](const char *name, double v, const char *unit) { return PetscPrintf(comm, "cost_%s %.6e %s\n", name, v, unit); };
+  if (!started_) {
+    PetscCall(PetscPrintf(comm, "# cost: the run ended before the window (t* >= %g)\n", (double)from_t_star_));
+    PetscFunctionReturn(0);
+  }
+  const Snapshot &end = end_;
+  // Sums and maxima over ranks.
+  double loc[6] = {owned_sum_, ghost_sum_, remote_sum_, end.cpu - start_.cpu, end.bytes - start_.bytes, end.wall - start_.wall};
+  double sum[6], mx[6];
+  PetscCallMPI(MPI_Allreduce(loc, sum, 6, MPI_DOUBLE, MPI_SUM, comm));
+  double lmx[4] = {ghost_max_, remote_max_, (double)sources_max_, end.bytes - start_.bytes}, gmx[4];
+  PetscCallMPI(MPI_Allreduce(lmx, gmx, 4, MPI_DOUBLE, MPI_MAX, comm));
+  PetscCallMPI(MPI_Allreduce(loc, mx, 6, MPI_DOUBLE, MPI_MAX, comm));
+  const double wall = mx[5], cpu = sum[3];
+  const double steps = steps_, span = (end.t - start_.t) / t_unit_;
+  const double N = steps > 0 ? sum[0] / steps : 0;
+  int fe = -1;
+  for (size_t k = 0; k < event_names_.size(); ++k)
+    if (event_names_[k] == "TSFunctionEval") fe = (int)k;
+  const double evals = fe >= 0 ? end.event_count[fe] - start_.event_count[fe] : 3 * steps;
+  const double core_s = wall * P;
+  PetscCall(PetscPrintf(comm, "# cost: window t* %.4f .. %.4f (%d steps) on %d ranks; core-seconds = wall x ranks\n",
+                        (double)(start_.t / t_unit_), (double)(end.t / t_unit_), (int)steps, (int)P));
+  PetscCall(line("resolution", r, "D0/dx"));
+  PetscCall(line("ranks", P, "-"));
+  PetscCall(line("window_t_star", span, "-"));
+  PetscCall(line("particles", N, "-"));
+  PetscCall(line("dx", sim.cfg.dx, "m"));
+  for (int d = 0; d < sim.domain.Dim(); ++d) {
+    const char *names[3] = {"domain_extent_x", "domain_extent_y", "domain_extent_z"};
+    PetscCall(line(names[d], sim.domain.Upper()[d] - sim.domain.Lower()[d], "m"));
+  }
+  PetscCall(line("steps_per_t_star", steps / span, "1/t*"));
+  PetscCall(line("evaluations_per_t_star", evals / span, "1/t*"));
+  PetscCall(line("evaluations_per_step", evals / std::max(steps, 1.0), "-"));
+  PetscCall(line("dt_mean", (end.t - start_.t) / std::max(steps, 1.0), "s"));
+  PetscCall(line("core_seconds_per_t_star", core_s / span, "core-s/t*"));
+  PetscCall(line("cpu_seconds_per_t_star", cpu / span, "core-s/t*"));
+  const double rate = N * evals / core_s, rate_cpu = N * evals / cpu;
+  PetscCall(line("job_rhs_rate", rate, "particles/s/core"));
+  PetscCall(line("job_rhs_rate_cpu", rate_cpu, "particles/s/core"));
+  int bind = 0;
+  for (int k = 1; k < 4; ++k)
+    if (binding_[k] > binding_[bind]) bind = k;
+  PetscCall(PetscPrintf(comm, "cost_binding_term %s (eq. 10, most steps; rank 0's view of the global minimum)\n", kBindingNames[bind]));
+  for (int k = 0; k < 4; ++k) {
+    char name[64];
+    PetscCall(PetscSNPrintf(name, sizeof name, "binding_share_%s", kBindingNames[k]));
+    PetscCall(line(name, binding_[k] / std::max(steps, 1.0), "-"));
+  }
+  // Per event: inclusive time (nested events overlap), maximum over ranks, as core-seconds.
+  for (size_t k = 0; k < event_names_.size(); ++k) {
+    double t = end.event_time[k] - start_.event_time[k], tmax;
+    PetscCallMPI(MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, comm));
+    char name[128];
+    PetscCall(PetscSNPrintf(name, sizeof name, "event_%s_share", event_names_[k].c_str()));
+    PetscCall(line(name, tmax / wall, "-"));
+  }
+  // Halo: ghosts per rank, messages, bytes received from other ranks per evaluation.
+  const double bcasts = (double)(end.broadcasts - start_.broadcasts);
+  PetscCall(line("ghosts_per_rank_mean", sum[1] / std::max(steps, 1.0) / P, "-"));
+  PetscCall(line("ghosts_per_rank_max", gmx[0], "-"));
+  PetscCall(line("remote_ghosts_per_rank_mean", sum[2] / std::max(steps, 1.0) / P, "-"));
+  PetscCall(line("remote_ghosts_per_rank_max", gmx[1], "-"));
+  PetscCall(line("source_ranks_max", gmx[2], "-"));
+  PetscCall(line("halo_broadcasts_per_evaluation", bcasts / std::max(evals, 1.0), "-"));
+  PetscCall(line("halo_bytes_per_evaluation_per_rank_mean", sum[4] / std::max(evals, 1.0) / P, "B"));
+  PetscCall(line("halo_bytes_per_evaluation_per_rank_max", gmx[3] / std::max(evals, 1.0), "B"));
+  // Projection. Step bounds of eq. (10) at rest: acoustic C1 h/(c + U0) ~ dx, viscous
+  // C2 h^2/nu ~ dx^2, surface tension C3 (rho h^3/(2 pi sigma))^1/2 ~ dx^1.5.
+  const TimeStepConstants &k = sim.integrator.Constants();
+  const Real h = sim.scheme.Kernel().H(), U0 = sim.cfg.dx * r / t_unit_;
+  Real dta = INFINITY, dtv = INFINITY, dts = INFINITY;
+  const auto &phases = sim.materials.Phases();
+  for (size_t i = 0; i < phases.size(); ++i) {
+    const Phase &ph = phases[i];
+    if (ph.IsWall()) continue;
+    dta = std::min(dta, ConvectionStep(k, h, U0, ph.c));
+    if (ph.mu > 0) dtv = std::min(dtv, ViscousStep(k, h, ph.mu / ph.rho0));
+    const Real sigma = sim.materials.SigmaMax((int)i);
+    if (sigma > 0) dts = std::min(dts, SurfaceTensionStep(k, h, ph.rho0, sigma));
+  }
+  const Real s = r / project_to_;
+  const Real dt_r = std::min({dta, dtv, dts}), dt_p = std::min({dta * s, dtv * s * s, dts * s * std::sqrt(s)});
+  PetscCall(line("dt_bound_acoustic", dta, "s"));
+  PetscCall(line("dt_bound_viscous", dtv, "s"));
+  PetscCall(line("dt_bound_surface_tension", dts, "s"));
+  const double q = project_to_ / r;
+  const double N_p = N * q * q * q, steps_p = steps / span * dt_r / dt_p, evals_p = steps_p * evals / std::max(steps, 1.0);
+  PetscCall(PetscPrintf(comm,
+                        "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5), s = r/%g; "
+                        "steps/t* = steps_r/t* x dt_r/dt; core-h/t* = N x evaluations/t* / job_rhs_rate / 3600\n",
+                        (double)project_to_, (double)project_to_, (double)project_to_));
+  PetscCall(line("projected_resolution", project_to_, "D0/dx"));
+  PetscCall(line("projected_particles", N_p, "-"));
+  PetscCall(line("projected_steps_per_t_star", steps_p, "1/t*"));
+  PetscCall(line("projected_evaluations_per_t_star", evals_p, "1/t*"));
+  PetscCall(PetscPrintf(comm, "cost_projected_binding_term %s -\n",
+                        dt_p == dta * s ? "convection" : dt_p == dtv * s * s ? "viscosity" : "surface_tension"));
+  PetscCall(line("projected_core_hours_per_t_star", N_p * evals_p / rate / 3600, "core-h/t*"));
+  PetscCall(line("projected_core_hours_per_t_star_cpu", N_p * evals_p / rate_cpu / 3600, "core-h/t*"));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph
