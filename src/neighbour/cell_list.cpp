@@ -218,6 +218,14 @@ IMPACTSPH_SIMD_CLONES void CellList::FromKept(PetscInt a, NeighbourList &nl) con
   nl.n = n;
 }
 
+const PetscInt *CellList::KeptSlots(PetscInt a, Real radius, PetscInt *n) const {
+  *n = 0;
+  if (radius != keep_radius_) return nullptr;
+  if (!kept_valid_) KeepLists();
+  *n = kept_start_[a + 1] - kept_start_[a];
+  return kept_.data() + kept_start_[a];
+}
+
 void CellList::Neighbours(PetscInt a, Real radius, NeighbourList &nl) const {
   if (radius == keep_radius_) {
     if (!kept_valid_) KeepLists();

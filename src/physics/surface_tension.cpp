@@ -88,9 +88,18 @@ void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
   // geometry of the interface): with the weighted one the light phase's gradient is
   // rho_l/rho_h of the heavy phase's, falls under the threshold at large density ratios, and
   // the curvature sums of pass 2 became one-sided (+91% in 2D at rho ratio 1000).
+  // A particle without a neighbour of a phase it interacts with sums exact zeros (grad C = +0,
+  // no flag): it is skipped on its kept slots, before its list and kernel values are formed.
   auto no_sigma = [&](PetscInt a, PetscInt) {
     const PetscInt pa = s.phase[a];
-    return materials_->SigmaMax((int)pa) <= 0 || materials_->Get((int)pa).IsWall();
+    if (materials_->SigmaMax((int)pa) <= 0 || materials_->Get((int)pa).IsWall()) return true;
+    PetscInt nk;
+    const PetscInt *kept = cells.KeptSlots(a, kernel_.Support(), &nk);
+    if (!kept) return false;
+    const Real *on = &interacts_[pa * nph];
+    for (PetscInt j = 0; j < nk; ++j)
+      if (on[s.phase[kept[j]]] != 0) return false;
+    return true;
   };
   ForEachOwnedNeighbourhood<PairValues::kF, true>(cells, kernel_, kernel_.Support(), work, no_sigma,
                                                   [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {

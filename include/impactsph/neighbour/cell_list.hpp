@@ -57,6 +57,9 @@ class CellList {
   // recomputed with the scan's own expressions, so lists and values are bitwise those of a scan.
   void KeepListsAt(Real radius) { keep_radius_ = radius; }
   size_t KeptPairs() const { return kept_.size(); }
+  // The kept list of slot a (ascending slots, as Neighbours gives them) when lists at this
+  // radius are kept, else nullptr; *n its length.
+  const PetscInt *KeptSlots(PetscInt a, Real radius, PetscInt *n) const;
   // The same list (n, b, r2: same particles, order and bits) without the displacements
   // dx, dy, dz, which are left unspecified: for sums that need only |r_ab| (eq. 3, 1a).
   void NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const;
