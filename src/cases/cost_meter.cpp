@@ -124,8 +124,8 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   double loc[6] = {owned_sum_, ghost_sum_, remote_sum_, end.cpu - start_.cpu, end.bytes - start_.bytes, end.wall - start_.wall};
   double sum[6], mx[6];
   PetscCallMPI(MPI_Allreduce(loc, sum, 6, MPI_DOUBLE, MPI_SUM, comm));
-  double lmx[4] = {ghost_max_, remote_max_, (double)sources_max_, end.bytes - start_.bytes}, gmx[4];
-  PetscCallMPI(MPI_Allreduce(lmx, gmx, 4, MPI_DOUBLE, MPI_MAX, comm));
+  double lmx[5] = {ghost_max_, remote_max_, (double)sources_max_, end.bytes - start_.bytes, owned_sum_}, gmx[5];
+  PetscCallMPI(MPI_Allreduce(lmx, gmx, 5, MPI_DOUBLE, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(loc, mx, 6, MPI_DOUBLE, MPI_MAX, comm));
   const double wall = mx[5], cpu = sum[3];
   const double steps = steps_, span = (end.t - start_.t) / t_unit_;
@@ -174,6 +174,8 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   }
   // Halo: ghosts per rank, messages, bytes received from other ranks per evaluation.
   const double bcasts = (double)(end.broadcasts - start_.broadcasts);
+  PetscCall(line("owned_per_rank_max", gmx[4] / std::max(steps, 1.0), "-"));
+  PetscCall(line("load_imbalance", N > 0 ? gmx[4] / std::max(steps, 1.0) / (N / P) : 1.0, "max/mean"));
   PetscCall(line("ghosts_per_rank_mean", sum[1] / std::max(steps, 1.0) / P, "-"));
   PetscCall(line("ghosts_per_rank_max", gmx[0], "-"));
   PetscCall(line("remote_ghosts_per_rank_mean", sum[2] / std::max(steps, 1.0) / P, "-"));

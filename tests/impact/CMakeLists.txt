@@ -61,3 +61,13 @@ add_test(NAME impact_gas_density_drift
                  -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_t_star_end 2
                  -output_interval 0 -diag_monitor 0 -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/gas_density)
 set_tests_properties(impact_gas_density_drift PROPERTIES PROCESSORS 2 TIMEOUT 300)
+
+# Issue 10: the benchmark driver of the impact (bench/impact-bench) parses its arguments and
+# the run prints its cost lines and projection (D0/dx = 6, a few steps after first contact).
+# A smoke test only: no figure is checked.
+string(REPLACE ";" " " IMPACT_BENCH_MPIEXEC "${MPIEXEC_EXECUTABLE};${IMPACTSPH_MPI_FLAGS}")
+add_test(NAME impact_bench_driver
+         COMMAND ${CMAKE_COMMAND} -E env IMPACTSPH=$<TARGET_FILE:impactsph-app> "MPIEXEC=${IMPACT_BENCH_MPIEXEC}"
+                 bash ${CMAKE_SOURCE_DIR}/bench/impact-bench -n 1 -r 6 -t 0.18 -- -sph_monitor 0)
+set_tests_properties(impact_bench_driver PROPERTIES TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "cost_projected_core_hours_per_t_star [0-9]")
