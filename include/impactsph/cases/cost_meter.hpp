@@ -15,7 +15,7 @@ namespace impactsph {
 class CostMeter {
  public:
   // Reads -cost_report, -cost_from_t_star, -cost_project_resolution; turns PETSc's event
-  // logging on when enabled (before any event of the run is open). default_from [s].
+  // logging on when enabled (before any event of the run is open). default_from_t_star [-].
   PetscErrorCode SetFromOptions(MPI_Comm comm, Real default_from_t_star);
   bool Enabled() const { return enabled_; }
   // Adds the per-step sampling to the integrator (after migration).
