@@ -43,8 +43,8 @@ PetscErrorCode ImpactCase::Run() {
   PetscCall(PetscPrintf(comm_, "# particles: droplet %lld, gas %lld, plate %lld, top and tube walls %lld\n", count0_[drop_],
                         count0_[gas_], count0_[plate_], count0_[top_]));
   PetscCall(AttachDiagnostics());
-  PetscCall(CheckUnusedOptions(comm_));  // every option of the run has been read: report the others before the first step
   PetscCall(cost_.Attach(sim_, P_.D0 / P_.U0));
+  PetscCall(CheckUnusedOptions(comm_));  // every option of the run has been read: report the others before the first step
   const double wall0 = MPI_Wtime();
   const Real t_start = sim_.integrator.Time();
   PetscCall(sim_.integrator.Solve());
