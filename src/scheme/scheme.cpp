@@ -219,13 +219,14 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   for (PetscInt i = 0; i < n; ++i) e_.prescribed[i] = materials_->Get((int)e_.phase[i]).IsWall();
   unsigned stale = kFieldV | kFieldRho | kFieldP | kFieldNu | kFieldU;
   bool accelerations = false;
+  auto to_accelerations = [&]() {  // eq. (4): rho du/dt = sum of the force densities
+    for (PetscInt i = 0; i < n; ++i)
+      for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
+    accelerations = true;
+  };
   for (auto &unit : units_) {
     if (!Runs(*unit, part)) continue;
-    if (unit->Group() == TermGroup::kAcceleration && !accelerations) {  // eq. (4): rho du/dt = sum of the force densities
-      for (PetscInt i = 0; i < n; ++i)
-        for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
-      accelerations = true;
-    }
+    if (unit->Group() == TermGroup::kAcceleration && !accelerations) to_accelerations();
     if (unit->ReadsNeighbours() & stale) {
       PetscCall(RefreshGhosts(stale));
       stale = 0;
@@ -235,9 +236,7 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
     PetscCall(PetscLogEventEnd(unit->Event(), 0, 0, 0, 0));
     stale |= unit->Writes();
   }
-  if (!accelerations)
-    for (PetscInt i = 0; i < n; ++i)
-      for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
+  if (!accelerations) to_accelerations();
   amag_.resize(n);
   if (part == EvalPart::kAll) {
     for (PetscInt i = 0; i < n; ++i) {
