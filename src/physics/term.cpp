@@ -50,6 +50,7 @@ PetscErrorCode RegisterBuiltinTerms() {
   PetscCall(TermRegistry::Register("viscosity", [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kViscous)); }));
   PetscCall(TermRegistry::Register("surface_tension", [] { return std::unique_ptr<Term>(new SurfaceTensionTerm); }));
   PetscCall(TermRegistry::Register("gravity", [] { return std::unique_ptr<Term>(new GravityTerm); }));
+  PetscCall(TermRegistry::Register("shifting", [] { return std::unique_ptr<Term>(new ShiftingTerm); }));
   done = true;
   PetscFunctionReturn(0);
 }

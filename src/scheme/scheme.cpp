@@ -216,6 +216,7 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   e_.force.assign((size_t)n * dim, 0.0);
   e_.accel.resize((size_t)n * dim);
   e_.prescribed.resize(n);
+  e_.drift.clear();
   for (PetscInt i = 0; i < n; ++i) e_.prescribed[i] = materials_->Get((int)e_.phase[i]).IsWall();
   unsigned stale = kFieldV | kFieldRho | kFieldP | kFieldNu | kFieldU;
   bool accelerations = false;

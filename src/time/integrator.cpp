@@ -297,6 +297,10 @@ PetscErrorCode Integrator::RHS(Vec X, Vec F) {
       f[2 * dim * i + d] = u_[dim * i + d];  // dx/dt = u
       f[2 * dim * i + dim + d] = dudt_[dim * i + d];
     }
+  const std::vector<Real> &drift = scheme_->LastEvaluation().drift;  // particle shifting: dx/dt = u + du_s
+  if (!drift.empty())
+    for (PetscInt i = 0; i < n; ++i)
+      for (int d = 0; d < dim; ++d) f[2 * dim * i + d] += drift[dim * i + d];
   PetscCall(VecRestoreArray(F, &f));
   PetscFunctionReturn(0);
 }

@@ -22,6 +22,7 @@ impactsph_verify(couette-2d 1 2)                # ~1 s
 impactsph_verify(two-phase-poiseuille-2d 1)     # ~3 s
 impactsph_verify(hydrostatic-2d 1 2)            # ~2 s
 impactsph_verify(taylor-green-2d 1)             # ~4 s, decay rate reported only
+impactsph_verify(taylor-green-2d-shifting 1 2)  # ~6 s, particle shifting: decay rate asserted at 5%
 
 # IMEX (-ts_type arkimex: eqs. 5b-6 implicit) at fixed steps far above the explicit viscous
 # limit C2 h^2/nu (h^2/nu = 2.5e-3 s; two-phase: 6.25e-4 s for nu2): Poiseuille and

@@ -45,6 +45,7 @@ struct Evaluation {
   std::vector<Real> force;       // owned force density [N/m^3], dim each
   std::vector<Real> accel;       // owned du/dt [m/s^2], dim each
   std::vector<unsigned char> prescribed;  // owned: 1 where the motion is prescribed (walls, buffers): du/dt = 0
+  std::vector<Real> drift;       // owned dx/dt - u [m/s], dim each (particle shifting); empty: dx/dt = u
   SortedState s;                 // sorted slots
 };
 

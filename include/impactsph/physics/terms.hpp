@@ -87,4 +87,30 @@ class GravityTerm : public Term {
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
 };
 
+// "shifting" (not in the default composition; -sph_terms_add shifting): particle shifting
+// after Lind et al. (2012) in rate form. The particles move with u + du_s instead of u,
+// du_s = -A h U grad C (Skillen et al. 2013's D = A h U dt per step, divided by dt), with
+// grad C_a = sum_b V_b (1 + R (W_ab / W(dx))^n) grad_a W_ab (the (W/W(dx))^n term of
+// Monaghan 2000 against pairing, as in Sun et al. 2017's delta+-SPH); U is the largest fluid
+// speed of the evaluation (or -shifting_speed). The velocity is carried to the shifted
+// position to first order (Lind et al.'s Taylor correction, the ALE term of a frame moving
+// with du_s): du/dt += (du_s . grad) u, grad u_a = sum_b V_b (u_b - u_a) grad_a W_ab. The
+// volume (3) follows the positions and the mass stays, so mass is conserved exactly.
+// Particles with prescribed motion are not shifted. Options -shifting_A, -shifting_R,
+// -shifting_n, -shifting_speed, -shifting_velocity_correction.
+class ShiftingTerm : public Term {
+ public:
+  const char *Name() const override { return "shifting"; }
+  TermGroup Group() const override { return TermGroup::kAcceleration; }
+  int Priority() const override { return 100; }
+  unsigned ReadsNeighbours() const override { return kFieldV | kFieldU; }
+  PetscErrorCode SetFromOptions(const TermEnv &env) override;
+  PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
+
+ private:
+  Real A_ = 2, R_ = 0.2, n_ = 4, speed_ = 0, w_dx_ = 1;
+  PetscBool correct_ = PETSC_TRUE;
+  std::vector<PetscInt> slot_;  // sorted slot of each owned local index
+};
+
 }  // namespace impactsph

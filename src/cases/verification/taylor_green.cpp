@@ -83,7 +83,7 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   PetscFunctionBeginUser;
   Simulation sim;
   Real L = 1, U = 1, t_fit = 0.1, tol = 0.05, tol_vmax = 0.05;
-  PetscBool init_p = PETSC_FALSE;
+  PetscBool init_p = PETSC_FALSE, assert_targets = PETSC_FALSE;
   PetscInt every = 0;
   PetscOptionsBegin(comm, nullptr, "Taylor-Green vortex", "impactsph");
   PetscCall(PetscOptionsReal("-tg_length", "Side L of the periodic box [m]", "taylor-green", L, &L, nullptr));
@@ -97,6 +97,8 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   PetscCall(PetscOptionsReal("-verify_tolerance", "Target on the relative decay-rate error (reported, not asserted) [-]", "taylor-green", tol, &tol, nullptr));
   PetscCall(PetscOptionsReal("-verify_vmax_tolerance", "Target on max|v| at t_end relative to max|v|(0) e^{bt} (reported, not asserted) [-]", "taylor-green",
                              tol_vmax, &tol_vmax, nullptr));
+  PetscCall(PetscOptionsBool("-verify_assert", "Assert the targets (-verify_tolerance, -verify_vmax_tolerance) instead of reporting them",
+                             "taylor-green", assert_targets, &assert_targets, nullptr));
   PetscOptionsEnd();
   PetscCheck(L > 0 && U > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_length and -tg_velocity must be > 0, got %g m, %g m/s", (double)L, (double)U);
   PetscCheck(t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start must be >= 0 s, got %g", (double)t_fit);
@@ -150,14 +152,17 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
                         (double)t, (int)sim.integrator.StepNumber(), (double)dx, (double)(U * L / nu), (double)b, (double)v0,
                         (int)ts.size(), (double)t_fit, (double)t, init_p ? "exact" : "p_back"));
   VerifyReport report(comm, "taylor-green-2d");
-  // Informative only: at h = dx the scheme misses the 5% target by far (see the options
-  // file): the Cleary term (5b) with the lattice K over-damps this flow by ~40-50% (the
-  // lattice moment sum x^4 F / sum x^2 y^2 F is 3.80, not the isotropic 3: factor (3.80-1)/2),
-  // and at U = 1 the vortex breaks up between t = 0.1 and 0.25 s (kinetic energy goes into
-  // density noise, also without viscosity).
-  PetscCall(report.Report("decay_rate_max_v", bv, b, tol));
-  PetscCall(report.Report("decay_rate_kinetic_energy", be, b, tol));
-  PetscCall(report.Report("max_v_at_t_end", vs.back(), v0 * std::exp(b * t), tol_vmax));
+  // The paper's scheme misses the 5% target by far (report only; see the options file): the
+  // Cleary term (5b) with the lattice K over-damps this flow by ~40-50% (the lattice moment
+  // sum x^4 F / sum x^2 y^2 F is 3.80, not the isotropic 3: factor (3.80-1)/2), and at U = 1
+  // the vortex breaks up between t = 0.1 and 0.25 s. With particle shifting (taylor-green-2d-
+  // shifting.opts) it holds, and -verify_assert makes the targets checks.
+  auto check = [&](const char *q, Real measured, Real expected, Real target) {
+    return assert_targets ? report.Check(q, measured, expected, target) : report.Report(q, measured, expected, target);
+  };
+  PetscCall(check("decay_rate_max_v", bv, b, tol));
+  PetscCall(check("decay_rate_kinetic_energy", be, b, tol));
+  PetscCall(check("max_v_at_t_end", vs.back(), v0 * std::exp(b * t), tol_vmax));
   PetscCall(report.Finish());
   PetscFunctionReturn(0);
 }

@@ -1,0 +1,86 @@
+// Particle shifting in rate form (Lind et al. 2012; Skillen et al. 2013; the anti-pairing
+// term of Monaghan 2000 as in Sun et al. 2017). Not part of the paper's scheme: an option.
+#include <cmath>
+
+#include "impactsph/operators/pair_loop.hpp"
+#include "impactsph/physics/terms.hpp"
+
+namespace impactsph {
+
+PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(env.comm, nullptr, "Particle shifting", "impactsph");
+  PetscCall(PetscOptionsReal("-shifting_A", "Shifting coefficient A of du_s = -A h U grad C [-] (Skillen et al. 2013: 1-6)",
+                             "ShiftingTerm", A_, &A_, nullptr));
+  PetscCall(PetscOptionsReal("-shifting_R", "Anti-pairing weight R of (1 + R (W/W(dx))^n) [-]", "ShiftingTerm", R_, &R_, nullptr));
+  PetscCall(PetscOptionsReal("-shifting_n", "Anti-pairing exponent n [-]", "ShiftingTerm", n_, &n_, nullptr));
+  PetscCall(PetscOptionsReal("-shifting_speed", "Reference speed U [m/s]; 0: the largest fluid speed of each evaluation",
+                             "ShiftingTerm", speed_, &speed_, nullptr));
+  PetscCall(PetscOptionsBool("-shifting_velocity_correction", "Carry u to the shifted position: du/dt += (du_s . grad) u",
+                             "ShiftingTerm", correct_, &correct_, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(std::isfinite(A_) && A_ >= 0 && A_ <= 20, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_A must be in [0, 20], got %g",
+             (double)A_);
+  PetscCheck(std::isfinite(R_) && R_ >= 0 && R_ <= 1, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_R must be in [0, 1], got %g",
+             (double)R_);
+  PetscCheck(std::isfinite(n_) && n_ >= 1 && n_ <= 8, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_n must be in [1, 8], got %g",
+             (double)n_);
+  PetscCheck(std::isfinite(speed_) && speed_ >= 0, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-shifting_speed must be >= 0 m/s (0: the largest fluid speed), got %g", (double)speed_);
+  w_dx_ = env.kernel->W(env.cfg->dx);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShiftingTerm::Apply(const TermEnv &env, Evaluation &e) {
+  PetscFunctionBeginUser;
+  const int dim = e.dim;
+  const PetscInt n = e.n;
+  Real U = speed_;
+  if (U == 0) {  // a maximum is exact in any order: rank-independent
+    Real u2 = 0;
+    for (PetscInt i = 0; i < n; ++i) {
+      if (e.prescribed[i]) continue;
+      Real s = 0;
+      for (int d = 0; d < dim; ++d) s += e.u_given[dim * i + d] * e.u_given[dim * i + d];
+      u2 = std::max(u2, s);
+    }
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &u2, 1, MPIU_REAL, MPI_MAX, env.comm));
+    U = std::sqrt(u2);
+  }
+  const Real D = A_ * env.kernel->H() * U;  // [m^2/s]
+  const Real inv_w = 1.0 / w_dx_, R = R_, pw = n_;
+  const bool integer4 = pw == 4;
+  const QuinticKernel &kernel = *env.kernel;
+  const std::vector<Real> &V = e.s.V, &us = e.s.u;
+  e.drift.assign((size_t)n * dim, 0.0);
+  PairWork work;
+  ForEachOwnedNeighbourhood<PairValues::kF, true>(
+      env.nb->Cells(), kernel, kernel.Support(), work, [&](PetscInt, PetscInt i) { return e.prescribed[i] != 0; },
+      [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
+        Real gc[3] = {0, 0, 0}, gu[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        const Real *ua = &us[(size_t)dim * a];
+        for (PetscInt j = 0; j < nl.n; ++j) {
+          const PetscInt b = nl.b[j];
+          const Real r[3] = {nl.dx[j], nl.dy[j], nl.dz[j]};
+          const Real q = kernel.W(std::sqrt(nl.r2[j])) * inv_w;
+          const Real tensile = integer4 ? (q * q) * (q * q) : std::pow(q, pw);
+          const Real s = V[b] * F[j];
+          for (int d = 0; d < dim; ++d) gc[d] += s * (1.0 + R * tensile) * r[d];
+          for (int c = 0; c < dim; ++c) {
+            const Real du = us[(size_t)dim * b + c] - ua[c];
+            for (int d = 0; d < dim; ++d) gu[c][d] += s * du * r[d];
+          }
+        }
+        Real *drift = &e.drift[(size_t)dim * i];
+        for (int d = 0; d < dim; ++d) drift[d] = -D * gc[d];
+        if (!correct_) return;
+        for (int c = 0; c < dim; ++c) {
+          Real conv = 0;
+          for (int d = 0; d < dim; ++d) conv += gu[c][d] * drift[d];
+          e.accel[(size_t)dim * i + c] += conv;
+        }
+      });
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph
