@@ -3,6 +3,9 @@
 //   powerlaw  eqs. (20)-(21): q = A theta_i^B per group of an oblique study, with D*_end, L*_end (eq. 19)
 //   spread    D* = C (t*)^a over the kinematic phase of each run's impact.csv (Section 3.1)
 //   table     per-run D*_end, F_N*,max, p_N*,max and the mean final D* of a group (Section 4.3)
+//   convergence  per group of a resolution study: observed order, Richardson value and GCI of
+//             every characteristic value (fit/convergence.hpp), beside eq. (18) with Table 4
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "convergence.hpp"
 #include "fit.hpp"
 #include "impactsph/model/impact_model.h"
 
@@ -49,11 +53,12 @@ struct Args {
 };
 
 const char *const kUsage =
-    "usage: impactsph-fit eq18|powerlaw|spread|table -csv COLLECTED.csv -out DIR [options]\n"
+    "usage: impactsph-fit eq18|powerlaw|spread|table|convergence -csv COLLECTED.csv -out DIR [options]\n"
     "  eq18:     -ref_U0 241 -ref_D0 24.7e-6 -ref_mu 11 -ref_rho 2665 -ref_sigma 0.4  normalisers [SI] (Table 4, Table 3)\n"
     "  powerlaw: (groups of the 'group' column; theta_i from the CSV)\n"
     "  spread:   -series NAME=impact.csv ... -t_min 0.02 -t_max 0.3   t* window after the impact [-]\n"
-    "  table:    -group NAME -paper_mean 0.811   mean D*_end over the runs of that group\n";
+    "  table:    -group NAME -paper_mean 0.811   mean D*_end over the runs of that group\n"
+    "  convergence: -assumed_order 1 -order_min 0.5 -order_max 2   order used without an observed one, bounds [-]\n";
 
 Args Parse(int argc, char **argv) {
   Args a;
@@ -77,9 +82,10 @@ Args Parse(int argc, char **argv) {
       {"eq18", {"csv", "out", "ref_U0", "ref_D0", "ref_mu", "ref_rho", "ref_sigma"}},
       {"powerlaw", {"csv", "out"}},
       {"spread", {"csv", "out", "series", "t_min", "t_max"}},
-      {"table", {"csv", "out", "group", "paper_mean"}}};
+      {"table", {"csv", "out", "group", "paper_mean"}},
+      {"convergence", {"csv", "out", "assumed_order", "order_min", "order_max"}}};
   auto it = allowed.find(a.mode);
-  if (it == allowed.end()) Die("unknown mode '" + a.mode + "'; allowed: eq18, powerlaw, spread, table\n" + kUsage);
+  if (it == allowed.end()) Die("unknown mode '" + a.mode + "'; allowed: eq18, powerlaw, spread, table, convergence\n" + kUsage);
   for (auto &kv : a.opt)
     if (!it->second.count(kv.first)) Die("mode " + a.mode + ": unknown option -" + kv.first + "\n" + kUsage);
   if (a.Get("out", "").empty()) Die("-out DIR is required");
@@ -467,6 +473,93 @@ int ShapesTable(const Args &a) {
   return 0;
 }
 
+
+// ---------------------------------------------------------------- resolution study
+// The characteristic values of Section 4.2 (Methods 1-2 and the Method 3 contact measure) and
+// the eq. (18) column with Table 4 beside which each is reported.
+struct ConvergenceQuantity {
+  const char *column, *label, *paper;
+};
+const ConvergenceQuantity kConvergenceQuantities[] = {
+    {"D_star_end", "D*_end", "table4_D_star_end"},       {"T95_D", "T_95%,D*", "table4_T95_D"},
+    {"F_N_mean", "F_N*,mean", "table4_F_N_mean"},        {"F_N_max", "F_N*,max", "table4_F_N_max"},
+    {"F_N_T_max", "T_max,F_N", "table4_T_max_F_N"},      {"F_N_T_5", "T_5%,F_N", "table4_T_5_F_N"},
+    {"p_N_mean", "p_N*,mean", "table4_p_N_mean"},        {"p_N_max", "p_N*,max", "table4_p_N_max"},
+    {"p_N_T_max", "T_max,p_N", "table4_T_max_p_N"},      {"p_N_T_5", "T_5%,p_N", "table4_T_5_p_N"},
+    {"D_star3_end", "D*_end (Method 3)", "table4_D_star_end"}, {"T95_D3", "T_95%,D* (Method 3)", "table4_T95_D"},
+    {"p_N3_mean", "p_N*,mean (Method 3)", "table4_p_N_mean"},  {"p_N3_max", "p_N*,max (Method 3)", "table4_p_N_max"},
+    {"p_N3_T_max", "T_max,p_N (Method 3)", "table4_T_max_p_N"}};
+
+int Convergence(const Args &a) {
+  using impactsph::fit::EstimateGridConvergence;
+  using impactsph::fit::GridConvergence;
+  const Table t = Load(a);
+  const std::string csv = a.Get("csv", ""), out = a.Get("out", "");
+  const double p_assumed = a.Real("assumed_order", 1, 0.1, 10), p_min = a.Real("order_min", 0.5, 0.01, 10),
+               p_max = a.Real("order_max", 2, 0.01, 10);
+  if (p_min > p_max) Die("-order_min must not exceed -order_max");
+  const int crun = Need(t, "run", csv), cgrp = Need(t, "group", csv), cres = Need(t, "D0_over_dx", csv);
+  std::vector<std::string> groups;
+  for (size_t i = 0; i < t.rows.size(); ++i)
+    if (std::find(groups.begin(), groups.end(), t.rows[i][cgrp]) == groups.end()) groups.push_back(t.rows[i][cgrp]);
+  FILE *md = Open(out, "convergence.md"), *cc = Open(out, "convergence.csv");
+  std::fprintf(md, "# Resolution study: discretisation uncertainty of the characteristic values\n\n"
+                   "Per group, the three finest resolutions give the observed order p (Celik et al. 2008, the procedure of\n"
+                   "ASME V&V 20), the Richardson value f_ext and the grid convergence index GCI = Fs |f1 - f2| / |f1| / (r^p - 1)\n"
+                   "of the finest run (Fs = 1.25; 3 with two resolutions, without an observed order (assumed p = %g) or with\n"
+                   "p outside [%g, %g], clipped). The exact value lies in f1 ± U, U = GCI |f1| (about 95%%). 'eq. (18)' is the\n"
+                   "paper's correlation with Table 4 at the finest run's parameters; 'within' says whether it lies in f1 ± U.\n",
+               p_assumed, p_min, p_max);
+  std::fprintf(cc, "group[-],quantity[-],column[-],resolutions[-],values[-],kind[-],p_observed[-],p_used[-],Fs[-],f_fine[-],"
+                   "f_extrapolated[-],GCI[-],uncertainty[-],eq18_table4[-],within[-]\n");
+  int written = 0;
+  for (const std::string &g : groups) {
+    std::vector<size_t> rows;
+    for (size_t i = 0; i < t.rows.size(); ++i)
+      if (t.rows[i][cgrp] == g && t.Number(i, cres) > 0) rows.push_back(i);
+    std::sort(rows.begin(), rows.end(), [&](size_t x, size_t y) { return t.Number(x, cres) < t.Number(y, cres); });
+    std::string runs;
+    for (size_t i : rows) runs += (runs.empty() ? "" : ", ") + t.rows[i][crun] + " (D0/dx " + Fmt(t.Number(i, cres), "%.3g") + ")";
+    std::fprintf(md, "\n## %s: %s\n\n| quantity | values (coarse to fine) | kind | p obs. | p used | f_ext | f1 ± U | GCI | eq. (18) | within |\n"
+                     "|---|---|---|---|---|---|---|---|---|---|\n",
+                 g.c_str(), runs.c_str());
+    for (const ConvergenceQuantity &q : kConvergenceQuantities) {
+      const int cq = t.Column(q.column);
+      if (cq < 0) continue;
+      std::vector<double> h, f;
+      std::string res, vals;
+      for (size_t i : rows) {
+        const double v = t.Number(i, cq);
+        if (!std::isfinite(v)) continue;
+        h.push_back(1.0 / t.Number(i, cres));  // dx / D0
+        f.push_back(v);
+        res += (res.empty() ? "" : ";") + Fmt(t.Number(i, cres), "%.4g");
+        vals += (vals.empty() ? "" : ";") + Fmt(v, "%.6g");
+      }
+      if (f.empty()) continue;
+      const GridConvergence c = EstimateGridConvergence(h, f, p_assumed, p_min, p_max);
+      const double paper = rows.empty() ? NAN : t.Number(rows.back(), t.Column(q.paper));
+      const bool has_u = std::isfinite(c.uncertainty);
+      const char *within = !(has_u && std::isfinite(paper)) ? "-" : std::fabs(paper - c.f_fine) <= c.uncertainty ? "yes" : "no";
+      std::string shown;
+      for (size_t k = 0; k < f.size(); ++k) shown += (k ? ", " : "") + Fmt(f[k], "%.4g");
+      std::fprintf(md, "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", q.label, shown.c_str(), ToString(c.kind),
+                   Fmt(c.p_observed, "%.2f").c_str(), Fmt(c.p, "%.2f").c_str(), Fmt(c.f_extrapolated, "%.4g").c_str(),
+                   (Fmt(c.f_fine, "%.4g") + (has_u ? " ± " + Fmt(c.uncertainty, "%.2g") : "")).c_str(),
+                   has_u ? (Fmt(100 * c.gci, "%.1f") + "%").c_str() : "-", Fmt(paper, "%.4g").c_str(), within);
+      std::fprintf(cc, "%s,\"%s\",%s,%s,%s,%s,%.10g,%.10g,%.4g,%.10g,%.10g,%.10g,%.10g,%.10g,%s\n", g.c_str(), q.label, q.column, res.c_str(),
+                   vals.c_str(), ToString(c.kind), c.p_observed, c.p, c.safety, c.f_fine, c.f_extrapolated, c.gci, c.uncertainty, paper,
+                   within);
+      ++written;
+    }
+  }
+  std::fclose(md), std::fclose(cc);
+  if (!written) Die(csv + ": no characteristic value with a D0_over_dx in any run");
+  std::printf("impactsph-fit convergence: %zu groups, %d quantities; %s/convergence.md, convergence.csv\n", groups.size(), written,
+              out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -474,5 +567,6 @@ int main(int argc, char **argv) {
   if (a.mode == "eq18") return Eq18(a);
   if (a.mode == "powerlaw") return PowerLaws(a);
   if (a.mode == "spread") return Spread(a);
+  if (a.mode == "convergence") return Convergence(a);
   return ShapesTable(a);
 }

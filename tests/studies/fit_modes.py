@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""impactsph-fit powerlaw / spread / table / eq18 errors on synthetic inputs with known answers,
+"""impactsph-fit powerlaw / spread / table / convergence / eq18 errors on synthetic inputs with known answers,
 and impactsph-model reading the power laws the fit wrote.
 usage: fit_modes.py IMPACTSPH_FIT IMPACTSPH_MODEL WORK_DIR"""
 import csv
@@ -89,7 +89,34 @@ check("mean D*_end of 3 runs = 0.82" in p, "table mean: %s" % p)
 check("Mean final D* over the 3 runs of group cube: 0.820 (standard deviation 0.020), paper 0.811." in
       open(os.path.join(out, "shapes.md")).read(), "shapes.md mean line")
 
-# 4. errors name the problem, exit 2
+# 4. resolution study: per group, f = f0 + C (dx/D0)^p on D0/dx 10, 14, 20 (lattice) and two
+#    resolutions (packed); the paper value inside / outside f1 +- U
+with open(os.path.join(work, "resolution.csv"), "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["run[-]", "group[-]", "D0_over_dx[-]", "D_star_end[-]", "p_N_max[-]", "table4_D_star_end[-]", "table4_p_N_max[-]"])
+    for n in (10, 14, 20):
+        w.writerow(["lat-%d" % n, "lattice", n, 0.807 + 0.9 * (1.0 / n) ** 1.3, 12.8 + 300 * (1.0 / n) ** 2.0, 0.807, 11.0])
+    for n in (10, 14):
+        w.writerow(["pk-%d" % n, "packed", n, 0.80 + 0.5 / n, 13.0, 0.807, 12.8])
+out = os.path.join(work, "cv")
+run([fit, "convergence", "-csv", os.path.join(work, "resolution.csv"), "-out", out])
+cv = {(r["group[-]"], r["column[-]"]): r for r in csv.DictReader(open(os.path.join(out, "convergence.csv")))}
+r = cv.get(("lattice", "D_star_end"))
+check(r is not None and abs(float(r["p_observed[-]"]) - 1.3) < 1e-9 and close(float(r["f_extrapolated[-]"]), 0.807, 1e-11),
+      "lattice D*_end: p %s f_ext %s" % (r and r["p_observed[-]"], r and r["f_extrapolated[-]"]))
+check(r is not None and r["within[-]"] == "yes" and r["kind[-]"] == "monotone", "lattice D*_end within / kind: %s" % (r and r["within[-]"]))
+r = cv.get(("lattice", "p_N_max"))
+check(r is not None and abs(float(r["p_observed[-]"]) - 2) < 1e-9 and r["within[-]"] == "no", "lattice p_N*,max: %s" % r)
+r = cv.get(("packed", "D_star_end"))
+check(r is not None and r["kind[-]"] == "two grids" and float(r["Fs[-]"]) == 3, "packed D*_end two grids: %s" % r)
+r = cv.get(("packed", "p_N_max"))
+check(r is not None and r["kind[-]"] == "converged" and float(r["uncertainty[-]"]) == 0, "packed p_N*,max converged: %s" % r)
+check("## lattice: lat-10 (D0/dx 10), lat-14 (D0/dx 14), lat-20 (D0/dx 20)" in open(os.path.join(out, "convergence.md")).read(),
+      "convergence.md group heading")
+p = run([fit, "convergence", "-csv", os.path.join(work, "resolution.csv"), "-out", out, "-order_min", "3"], expect=2)
+check("-order_min must not exceed -order_max" in p, "order bounds message: %s" % p)
+
+# 5. errors name the problem, exit 2
 p = run([fit, "eq18", "-csv", os.path.join(work, "shapes.csv"), "-out", os.path.join(work, "e1")], expect=2)
 check("no column 'U0'" in p, "missing column message: %s" % p)
 p = run([fit, "eq18", "-csv", os.path.join(work, "none.csv"), "-out", os.path.join(work, "e2")], expect=2)

@@ -1,11 +1,14 @@
 // The eq. (18) fit (fit/fit.cpp) on synthetic data: exact power laws are recovered to round-off,
 // unvaried and collinear variables are dropped, and with noise the reported standard errors
-// match the scatter of the estimates over many noise draws (fixed seed).
+// match the scatter of the estimates over many noise draws (fixed seed). The grid convergence
+// estimate (fit/convergence.cpp) on f(h) = f0 + C h^p: order and limit to round-off, and the
+// oscillatory, diverging, two-grid and out-of-bounds cases.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
 
+#include "convergence.hpp"
 #include "fit.hpp"
 
 using impactsph::fit::FitPowerLaw;
@@ -146,6 +149,49 @@ int main() {
     for (int i = 0; i < 5; ++i) X(i, 0) = 15.0 * (i + 1), y[i] = 16.7 * std::pow(X(i, 0), -0.391);
     const PowerLawFit f = FitPowerLaw(X, y, {"theta_i"});
     CHECK(std::fabs(f.a() / 16.7 - 1) < 1e-13 && std::fabs(f.beta[1] + 0.391) < 1e-13, "A %.17g B %.17g", f.a(), f.beta[1]);
+  }
+  // 7. grid convergence: f = f0 + C h^p on the resolution study's D0/dx = 10, 14, 20 (ratios
+  //    1.4, 1.43: Celik's iteration), a fourth coarse value off the law is ignored
+  {
+    using impactsph::fit::Convergence;
+    using impactsph::fit::EstimateGridConvergence;
+    const double f0 = 0.807, C = -0.9, p = 1.3;
+    std::vector<double> h = {1 / 6.0, 1 / 10.0, 1 / 14.0, 1 / 20.0}, f;
+    for (double x : h) f.push_back(f0 + C * std::pow(x, p));
+    f[0] += 0.2;
+    const auto g = EstimateGridConvergence(h, f, 1, 0.5, 2);
+    CHECK(g.kind == Convergence::kMonotone && g.grids == 3, "kind %s grids %d", ToString(g.kind), g.grids);
+    CHECK(std::fabs(g.p_observed - p) < 1e-10 && g.p == g.p_observed, "p %.17g", g.p_observed);
+    CHECK(std::fabs(g.f_extrapolated - f0) < 1e-12, "f_ext %.17g", g.f_extrapolated);
+    const double r = 20.0 / 14.0, e = std::fabs(f[2] - f[3]) / std::fabs(f[3]);
+    CHECK(std::fabs(g.gci - 1.25 * e / (std::pow(r, p) - 1)) < 1e-12 && g.safety == 1.25, "GCI %.17g", g.gci);
+    CHECK(std::fabs(f[3] - f0) < g.uncertainty && g.uncertainty < 1.3 * std::fabs(f[3] - f0), "error %g within U %g (Fs 1.25)",
+          std::fabs(f[3] - f0), g.uncertainty);
+    // the order of the values does not matter
+    const auto g2 = EstimateGridConvergence({h[3], h[1], h[2]}, {f[3], f[1], f[2]}, 1, 0.5, 2);
+    CHECK(g2.p_observed == g.p_observed && g2.f_extrapolated == g.f_extrapolated, "order of the input changes the estimate");
+  }
+  // 8. oscillatory (differences change sign, magnitudes halve at r = 2: p = 1), diverging
+  //    (differences grow toward the fine grid: assumed order, Fs = 3), two grids, clipped order
+  {
+    using impactsph::fit::Convergence;
+    using impactsph::fit::EstimateGridConvergence;
+    const auto osc = EstimateGridConvergence({4, 2, 1}, {1.2, 0.9, 1.05}, 1, 0.5, 2);
+    CHECK(osc.kind == Convergence::kOscillatory && std::fabs(osc.p_observed - 1) < 1e-12 && osc.safety == 1.25,
+          "oscillatory: kind %s p %.17g", ToString(osc.kind), osc.p_observed);
+    const auto div = EstimateGridConvergence({4, 2, 1}, {1.0, 1.1, 1.3}, 1.5, 0.5, 2);
+    CHECK(div.kind == Convergence::kDiverging && std::isnan(div.p_observed) && div.p == 1.5 && div.safety == 3,
+          "diverging: kind %s p_obs %g p %g Fs %g", ToString(div.kind), div.p_observed, div.p, div.safety);
+    const auto two = EstimateGridConvergence({1 / 10.0, 1 / 14.0}, {0.9, 0.85}, 1, 0.5, 2);
+    CHECK(two.kind == Convergence::kTwoGrids && two.safety == 3 && std::fabs(two.f_extrapolated - (1.4 * 0.85 - 0.9) / 0.4) < 1e-12,
+          "two grids: kind %s f_ext %.17g", ToString(two.kind), two.f_extrapolated);
+    std::vector<double> h = {0.4, 0.2, 0.1}, f;
+    for (double x : h) f.push_back(2 + std::pow(x, 3.0));
+    const auto clip = EstimateGridConvergence(h, f, 1, 0.5, 2);
+    CHECK(clip.kind == Convergence::kMonotone && std::fabs(clip.p_observed - 3) < 1e-10 && clip.p == 2 && clip.safety == 3,
+          "clipped: p_obs %.17g p %g Fs %g", clip.p_observed, clip.p, clip.safety);
+    const auto same = EstimateGridConvergence({0.4, 0.2, 0.1}, {1.5, 1.2, 1.2}, 1, 0.5, 2);
+    CHECK(same.kind == Convergence::kConverged && same.uncertainty == 0, "converged: kind %s", ToString(same.kind));
   }
   std::printf("%s (%d failures)\n", failures ? "FAILED" : "passed", failures);
   return failures ? 1 : 0;
