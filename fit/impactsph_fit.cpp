@@ -379,11 +379,13 @@ int Spread(const Args &a) {
   if (it == a.opt.end() || it->second.empty()) Die("-series NAME=impact.csv ... is required");
   FILE *md = Open(out, "spread.md"), *pc = Open(out, "spread.csv");
   std::fprintf(md, "# D* = C (t*)^a over %g <= t* <= %g after the impact (Section 3.1: a close to 0.5)\n\n"
-                   "Standard errors from the residuals of the samples, which are correlated in time: read them as lower bounds.\n\n"
-                   "| run | D0/dx | C | a | samples | R^2 | D*(t* = %g) | t* reached |\n|---|---|---|---|---|---|---|---|\n",
+                   "D* of Method 2 (eq. 12, whole contact particles) and, where the series has it, of Method 3 (the\n"
+                   "kernel-weighted contact measure that converges with dx). Standard errors from the residuals of the\n"
+                   "samples, which are correlated in time: read them as lower bounds.\n\n"
+                   "| run | D0/dx | method | C | a | samples | R^2 | D*(t* = %g) | t* reached |\n|---|---|---|---|---|---|---|---|---|\n",
                tmin, tmax, tmax);
-  std::fprintf(pc, "run[-],D0_over_dx[-],C[-],se_C[-],a[-],se_a[-],samples[-],R2[-],D_star_at_t_max[-],t_star_last[-]\n");
-  std::vector<double> at;
+  std::fprintf(pc, "run[-],D0_over_dx[-],method[-],C[-],se_C[-],a[-],se_a[-],samples[-],R2[-],D_star_at_t_max[-],t_star_last[-]\n");
+  std::map<int, std::vector<double>> at;  // per method: D* at t_max over the runs
   for (const std::string &s : it->second) {
     const size_t eq = s.find('=');
     if (eq == std::string::npos) Die("-series takes NAME=impact.csv, got " + s);
@@ -391,23 +393,6 @@ int Spread(const Args &a) {
     Table t;
     std::string err;
     if (!ReadTable(path, &t, &err)) Die(err);
-    const int ct = Need(t, "t_star_impact", path), cd = Need(t, "D_star", path);
-    std::vector<double> T, D;
-    double Dat = NAN, tlast = NAN, tp = NAN, dp = NAN;
-    for (size_t i = 0; i < t.rows.size(); ++i) {
-      const double ti = t.Number(i, ct), di = t.Number(i, cd);
-      if (!std::isfinite(ti)) continue;
-      if (ti >= tmax && std::isnan(Dat) && std::isfinite(tp) && tp <= tmax) Dat = dp + (di - dp) * (tmax - tp) / (ti - tp);
-      tp = ti, dp = di, tlast = ti;
-      if (ti >= tmin && ti <= tmax && di > 0) T.push_back(ti), D.push_back(di);
-    }
-    Eigen::MatrixXd X(T.size(), 1);
-    Eigen::VectorXd y(T.size());
-    for (size_t i = 0; i < T.size(); ++i) X(i, 0) = T[i], y[i] = D[i];
-    PowerLawFit f;
-    if (T.size() >= 3) f = FitPowerLaw(X, y, {"t*"});
-    const bool ok = T.size() >= 3 && f.used[0];
-    if (std::isfinite(Dat)) at.push_back(Dat);
     std::string resol = "-";
     {  // D0/dx from the summary.json beside the series
       const std::filesystem::path sj = std::filesystem::path(path).parent_path() / "summary.json";
@@ -419,17 +404,39 @@ int Spread(const Args &a) {
         if (const char *p = std::strstr(buf, "\"D0_over_dx\":")) resol = Fmt(std::strtod(p + 13, nullptr), "%.3g");
       }
     }
-    std::fprintf(md, "| %s | %s | %s | %s | %zu | %s | %s | %s |\n", name.c_str(), resol.c_str(), ok ? PM(f.a(), f.se_a()).c_str() : "-",
-                 ok ? PM(f.beta[1], f.se[1]).c_str() : "-", T.size(), ok ? Fmt(f.r2, "%.4f").c_str() : "-", Fmt(Dat, "%.3f").c_str(),
-                 Fmt(tlast, "%.3f").c_str());
-    std::fprintf(pc, "%s,%s,%.10g,%.6g,%.10g,%.6g,%zu,%.10g,%.17g,%.10g\n", name.c_str(), resol.c_str(), ok ? f.a() : NAN, ok ? f.se_a() : NAN,
-                 ok ? f.beta[1] : NAN, ok ? f.se[1] : NAN, T.size(), ok ? f.r2 : NAN, Dat, tlast);
+    const int ct = Need(t, "t_star_impact", path);
+    Need(t, "D_star", path);
+    for (const auto &m : {std::make_pair(2, "D_star"), std::make_pair(3, "D_star3")}) {
+      const int cd = t.Column(m.second);
+      if (cd < 0) continue;
+      std::vector<double> T, D;
+      double Dat = NAN, tlast = NAN, tp = NAN, dp = NAN;
+      for (size_t i = 0; i < t.rows.size(); ++i) {
+        const double ti = t.Number(i, ct), di = t.Number(i, cd);
+        if (!std::isfinite(ti)) continue;
+        if (ti >= tmax && std::isnan(Dat) && std::isfinite(tp) && tp <= tmax) Dat = dp + (di - dp) * (tmax - tp) / (ti - tp);
+        tp = ti, dp = di, tlast = ti;
+        if (ti >= tmin && ti <= tmax && di > 0) T.push_back(ti), D.push_back(di);
+      }
+      Eigen::MatrixXd X(T.size(), 1);
+      Eigen::VectorXd y(T.size());
+      for (size_t i = 0; i < T.size(); ++i) X(i, 0) = T[i], y[i] = D[i];
+      PowerLawFit f;
+      if (T.size() >= 3) f = FitPowerLaw(X, y, {"t*"});
+      const bool ok = T.size() >= 3 && f.used[0];
+      if (std::isfinite(Dat)) at[m.first].push_back(Dat);
+      std::fprintf(md, "| %s | %s | %d | %s | %s | %zu | %s | %s | %s |\n", name.c_str(), resol.c_str(), m.first,
+                   ok ? PM(f.a(), f.se_a()).c_str() : "-", ok ? PM(f.beta[1], f.se[1]).c_str() : "-", T.size(),
+                   ok ? Fmt(f.r2, "%.4f").c_str() : "-", Fmt(Dat, "%.3f").c_str(), Fmt(tlast, "%.3f").c_str());
+      std::fprintf(pc, "%s,%s,%d,%.10g,%.6g,%.10g,%.6g,%zu,%.10g,%.17g,%.10g\n", name.c_str(), resol.c_str(), m.first, ok ? f.a() : NAN,
+                   ok ? f.se_a() : NAN, ok ? f.beta[1] : NAN, ok ? f.se[1] : NAN, T.size(), ok ? f.r2 : NAN, Dat, tlast);
+    }
   }
-  if (!at.empty()) {
-    double lo = INFINITY, hi = -INFINITY, m = 0;
-    for (double v : at) lo = std::min(lo, v), hi = std::max(hi, v), m += v / at.size();
-    std::fprintf(md, "\nSpread at t* = %g: D* from %.3f to %.3f over %zu runs, (max - min)/mean = %.1f%%.\n", tmax, lo, hi, at.size(),
-                 100 * (hi - lo) / m);
+  for (const auto &m : at) {
+    double lo = INFINITY, hi = -INFINITY, mean = 0;
+    for (double v : m.second) lo = std::min(lo, v), hi = std::max(hi, v), mean += v / m.second.size();
+    std::fprintf(md, "\nSpread at t* = %g (Method %d): D* from %.3f to %.3f over %zu runs, (max - min)/mean = %.1f%%.\n", tmax, m.first, lo,
+                 hi, m.second.size(), 100 * (hi - lo) / mean);
   }
   std::fclose(md), std::fclose(pc);
   std::printf("impactsph-fit spread: %zu runs; %s/spread.md, spread.csv\n", it->second.size(), out.c_str());

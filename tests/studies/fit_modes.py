@@ -66,14 +66,17 @@ check(tau and close(tau[0], 16.7 * 30 ** -0.391, 1e-8), "model tau* from the fit
 series = os.path.join(work, "case")
 os.makedirs(series)
 with open(os.path.join(series, "impact.csv"), "w") as f:
-    f.write("step[-],t_star_impact[-],D_star[-]\n")
+    f.write("step[-],t_star_impact[-],D_star[-],D_star3[-]\n")
     for k in range(-5, 200):
         t = k * 0.002
-        f.write("%d,%.17g,%.17g\n" % (k, t, 1.1 * t ** 0.52 if t > 0 else 0.0))
+        f.write("%d,%.17g,%.17g,%.17g\n" % (k, t, 1.1 * t ** 0.52 if t > 0 else 0.0, 2 * t ** 0.5 if t > 0 else 0.0))
 out = os.path.join(work, "sp")
 run([fit, "spread", "-out", out, "-series", "caseA=" + os.path.join(series, "impact.csv"), "-t_min", "0.02", "-t_max", "0.3"])
-r = next(csv.DictReader(open(os.path.join(out, "spread.csv"))))
+sp = {r["method[-]"]: r for r in csv.DictReader(open(os.path.join(out, "spread.csv")))}
+r = sp["2"]
 check(close(float(r["C[-]"]), 1.1, 1e-10) and abs(float(r["a[-]"]) - 0.52) < 1e-10, "spread C %s a %s" % (r["C[-]"], r["a[-]"]))
+check("3" in sp and close(float(sp["3"]["C[-]"]), 2.0, 1e-10) and abs(float(sp["3"]["a[-]"]) - 0.5) < 1e-10,
+      "spread Method 3: %s" % sp.get("3"))
 check(close(float(r["D_star_at_t_max[-]"]), 1.1 * 0.3 ** 0.52, 1e-10), "D* at 0.3: %s" % r["D_star_at_t_max[-]"])
 check(int(r["samples[-]"]) == 141, "samples in [0.02, 0.3]: %s" % r["samples[-]"])
 
