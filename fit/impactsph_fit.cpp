@@ -57,7 +57,7 @@ const char *const kUsage =
     "  eq18:     -ref_U0 241 -ref_D0 24.7e-6 -ref_mu 11 -ref_rho 2665 -ref_sigma 0.4  normalisers [SI] (Table 4, Table 3)\n"
     "  powerlaw: (groups of the 'group' column; theta_i from the CSV)\n"
     "  spread:   -series NAME=impact.csv ... -t_min 0.02 -t_max 0.3   t* window after the impact [-]\n"
-    "  table:    -group NAME -paper_mean 0.811   mean D*_end over the runs of that group\n"
+    "  table:    -group NAME -paper_mean 0.811   mean D*_end over the runs of that group; -reference RUN: changes from it\n"
     "  convergence: -assumed_order 1 -order_min 0.5 -order_max 2   order used without an observed one, bounds [-]\n";
 
 Args Parse(int argc, char **argv) {
@@ -82,7 +82,7 @@ Args Parse(int argc, char **argv) {
       {"eq18", {"csv", "out", "ref_U0", "ref_D0", "ref_mu", "ref_rho", "ref_sigma"}},
       {"powerlaw", {"csv", "out"}},
       {"spread", {"csv", "out", "series", "t_min", "t_max"}},
-      {"table", {"csv", "out", "group", "paper_mean"}},
+      {"table", {"csv", "out", "group", "paper_mean", "reference"}},
       {"convergence", {"csv", "out", "assumed_order", "order_min", "order_max"}}};
   auto it = allowed.find(a.mode);
   if (it == allowed.end()) Die("unknown mode '" + a.mode + "'; allowed: eq18, powerlaw, spread, table, convergence\n" + kUsage);
@@ -443,7 +443,77 @@ int Spread(const Args &a) {
   return 0;
 }
 
+// ---------------------------------------------------------------- resolution study
+// The characteristic values of Section 4.2 (Methods 1-2 and the Method 3 contact measure) and
+// the eq. (18) column with Table 4 beside which each is reported.
+struct ConvergenceQuantity {
+  const char *column, *label, *paper;
+};
+const ConvergenceQuantity kConvergenceQuantities[] = {
+    {"D_star_end", "D*_end", "table4_D_star_end"},       {"T95_D", "T_95%,D*", "table4_T95_D"},
+    {"F_N_mean", "F_N*,mean", "table4_F_N_mean"},        {"F_N_max", "F_N*,max", "table4_F_N_max"},
+    {"F_N_T_max", "T_max,F_N", "table4_T_max_F_N"},      {"F_N_T_5", "T_5%,F_N", "table4_T_5_F_N"},
+    {"p_N_mean", "p_N*,mean", "table4_p_N_mean"},        {"p_N_max", "p_N*,max", "table4_p_N_max"},
+    {"p_N_T_max", "T_max,p_N", "table4_T_max_p_N"},      {"p_N_T_5", "T_5%,p_N", "table4_T_5_p_N"},
+    {"D_star3_end", "D*_end (Method 3)", "table4_D_star_end"}, {"T95_D3", "T_95%,D* (Method 3)", "table4_T95_D"},
+    {"p_N3_mean", "p_N*,mean (Method 3)", "table4_p_N_mean"},  {"p_N3_max", "p_N*,max (Method 3)", "table4_p_N_max"},
+    {"p_N3_T_max", "T_max,p_N (Method 3)", "table4_T_max_p_N"}};
+
 // ---------------------------------------------------------------- shapes table
+// Every characteristic value per run (values.md): with -reference RUN the change of each run
+// from that run [%]; per group of two or more runs, the mean, the standard deviation and
+// (max - min) / |mean| (the spread of a start-up study).
+void AllValues(const Args &a, const Table &t) {
+  const std::string csv = a.Get("csv", ""), out = a.Get("out", ""), ref = a.Get("reference", "");
+  const int crun = Need(t, "run", csv), cgrp = Need(t, "group", csv);
+  int iref = -1;
+  for (size_t i = 0; i < t.rows.size(); ++i)
+    if (t.rows[i][crun] == ref) iref = (int)i;
+  if (!ref.empty() && iref < 0) Die("-reference " + ref + ": no such run in " + csv);
+  FILE *md = Open(out, "values.md");
+  std::fprintf(md, "# Characteristic values per run (D0/dx = %s)%s\n\n| quantity |", Resolutions(t).c_str(),
+               iref >= 0 ? (", change from run " + ref + " in %").c_str() : "");
+  for (const auto &r : t.rows) std::fprintf(md, " %s |", r[crun].c_str());
+  std::fprintf(md, "\n|---|");
+  for (size_t i = 0; i < t.rows.size(); ++i) std::fprintf(md, "---|");
+  std::fprintf(md, "\n");
+  std::vector<std::string> groups;
+  for (const auto &r : t.rows)
+    if (std::find(groups.begin(), groups.end(), r[cgrp]) == groups.end()) groups.push_back(r[cgrp]);
+  std::string stats;
+  for (const ConvergenceQuantity &q : kConvergenceQuantities) {
+    const int c = t.Column(q.column);
+    if (c < 0) continue;
+    std::fprintf(md, "| %s |", q.label);
+    const double vref = iref >= 0 ? t.Number(iref, c) : NAN;
+    for (size_t i = 0; i < t.rows.size(); ++i) {
+      const double v = t.Number(i, c);
+      std::string cell = Fmt(v, "%.4g");
+      if (iref >= 0 && (int)i != iref && std::isfinite(v) && std::isfinite(vref) && vref != 0)
+        cell += " (" + Fmt(100 * (v / vref - 1), "%+.1f") + "%)";
+      std::fprintf(md, " %s |", cell.c_str());
+    }
+    std::fprintf(md, "\n");
+    for (const std::string &g : groups) {
+      double s = 0, s2 = 0, lo = INFINITY, hi = -INFINITY;
+      int n = 0;
+      for (size_t i = 0; i < t.rows.size(); ++i) {
+        const double v = t.Number(i, c);
+        if (t.rows[i][cgrp] != g || !std::isfinite(v)) continue;
+        s += v, s2 += v * v, ++n, lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      if (n < 2) continue;
+      const double m = s / n, sd = std::sqrt(std::max(0.0, (s2 - n * m * m) / (n - 1)));
+      stats += "| " + g + " | " + q.label + " | " + std::to_string(n) + " | " + Fmt(m, "%.4g") + " | " + Fmt(sd, "%.2g") + " | " +
+               Fmt(100 * (hi - lo) / std::fabs(m), "%.1f") + "% |\n";
+    }
+  }
+  if (!stats.empty())
+    std::fprintf(md, "\n## Per group\n\n| group | quantity | runs | mean | standard deviation | (max - min) / mean |\n|---|---|---|---|---|---|\n%s",
+                 stats.c_str());
+  std::fclose(md);
+}
+
 int ShapesTable(const Args &a) {
   const Table t = Load(a);
   const std::string csv = a.Get("csv", ""), out = a.Get("out", ""), group = a.Get("group", "");
@@ -475,27 +545,12 @@ int ShapesTable(const Args &a) {
                Fmt(mean, "%.3f").c_str(), Fmt(sd, "%.3f").c_str(),
                std::isfinite(paper) ? (", paper " + Fmt(paper, "%.3f")).c_str() : "");
   std::fclose(md), std::fclose(pc);
-  std::printf("impactsph-fit table: %zu runs, mean D*_end of %d runs = %s; %s/shapes.md, shapes.csv\n", t.rows.size(), n,
+  AllValues(a, t);
+  std::printf("impactsph-fit table: %zu runs, mean D*_end of %d runs = %s; %s/shapes.md, shapes.csv, values.md\n", t.rows.size(), n,
               Fmt(mean, "%.4f").c_str(), out.c_str());
   return 0;
 }
 
-
-// ---------------------------------------------------------------- resolution study
-// The characteristic values of Section 4.2 (Methods 1-2 and the Method 3 contact measure) and
-// the eq. (18) column with Table 4 beside which each is reported.
-struct ConvergenceQuantity {
-  const char *column, *label, *paper;
-};
-const ConvergenceQuantity kConvergenceQuantities[] = {
-    {"D_star_end", "D*_end", "table4_D_star_end"},       {"T95_D", "T_95%,D*", "table4_T95_D"},
-    {"F_N_mean", "F_N*,mean", "table4_F_N_mean"},        {"F_N_max", "F_N*,max", "table4_F_N_max"},
-    {"F_N_T_max", "T_max,F_N", "table4_T_max_F_N"},      {"F_N_T_5", "T_5%,F_N", "table4_T_5_F_N"},
-    {"p_N_mean", "p_N*,mean", "table4_p_N_mean"},        {"p_N_max", "p_N*,max", "table4_p_N_max"},
-    {"p_N_T_max", "T_max,p_N", "table4_T_max_p_N"},      {"p_N_T_5", "T_5%,p_N", "table4_T_5_p_N"},
-    {"D_star3_end", "D*_end (Method 3)", "table4_D_star_end"}, {"T95_D3", "T_95%,D* (Method 3)", "table4_T95_D"},
-    {"p_N3_mean", "p_N*,mean (Method 3)", "table4_p_N_mean"},  {"p_N3_max", "p_N*,max (Method 3)", "table4_p_N_max"},
-    {"p_N3_T_max", "T_max,p_N (Method 3)", "table4_T_max_p_N"}};
 
 int Convergence(const Args &a) {
   using impactsph::fit::EstimateGridConvergence;
