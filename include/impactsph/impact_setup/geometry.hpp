@@ -4,6 +4,8 @@
 // own (slip) wall, an inlet buffer above the tube, and an outflow buffer ring beyond
 // r = D_w/2 from which particles leave at r = D_w/2 + buffer.
 #pragma once
+#include <cmath>
+
 #include "impactsph/core/types.hpp"
 
 namespace impactsph {
@@ -28,6 +30,14 @@ struct ImpactGeometry {
     hi[0] = hi[1] = Rout() + wall;
     lo[2] = -wall;
     hi[2] = ZtopBuffer() + 2 * dx;
+  }
+  // The top wall's discrete surface: its first particle layer (the lattice planes
+  // z = -wall + (k + 1/2) dx, the first at or above H_out) minus dx/2. Equal to H_out when
+  // H_out + wall is a whole number of dx (the sand cases); otherwise up to dx above it (the
+  // validation cases: H_out = 7.58 dx at D0/dx 10 gives 8 dx), which is where the gas meets the wall.
+  Real TopSurface() const {
+    const Real k = std::ceil((H_out + wall) / dx - 0.5 - 1e-9);
+    return -wall + k * dx;
   }
   Role Classify(const Real x[3]) const;
   bool Removed(const Real x[3]) const { return x[0] * x[0] + x[1] * x[1] > Rout() * Rout(); }

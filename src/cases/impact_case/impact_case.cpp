@@ -147,6 +147,9 @@ PetscErrorCode ImpactCase::PrintInputs() const {
                         " t_end = %g s (t* = %g)\n",
                         kImpactShapeNames[P_.shape], (double)P_.D0, (double)P_.U0, (double)P_.theta_deg, (double)P_.resolution,
                         (double)g.D_in, (double)g.D_w, (double)g.H_in, (double)g.H_out, (double)t_end_, (double)P_.t_star_end));
+  if (std::fabs(g.TopSurface() - g.H_out) > 1e-6 * g.dx)  // the wall layers sit on the lattice of the plate
+    PetscCall(PetscPrintf(comm_, "# impact: the top wall's discrete surface is at z = %g m = H_out + %.3f dx (-impact_H_out is not a whole number of dx)\n",
+                          (double)g.TopSurface(), (double)((g.TopSurface() - g.H_out) / g.dx)));
   const Phase &pd = sim_.materials.Get((int)drop_);
   const Real Re = pd.rho0 * P_.U0 * P_.D0 / pd.mu;
   const Real sigma = sim_.materials.Sigma((int)gas_, (int)drop_);

@@ -80,9 +80,12 @@ PetscErrorCode ImpactCase::ReportDisorder(const char *label) {
 }
 
 // In one pass after one evaluation at the final positions: fluid particles past a wall's
-// nominal surface (the plate z = 0; the top wall z = H_out or the tube wall r = D_in/2,
-// whichever is nearer), the deepest, those past the first wall-particle layer (dx/2), and
-// the interior gas density (an outflow that drains or dams shows as a drift).
+// discrete surface (the plate z = 0; the top wall's first particle layer minus dx/2,
+// ImpactGeometry::TopSurface, or the tube wall r = D_in/2, whichever is nearer), the deepest,
+// those past the first wall-particle layer (dx/2), and the interior gas density (an outflow
+// that drains or dams shows as a drift). Against the nominal H_out instead, the gas of a
+// validation case (H_out = 7.58 dx) sat "in the top wall" by up to 0.06 dx while 0.42 dx
+// below the wall's discrete surface.
 PetscErrorCode ImpactCase::MeasureEndState(EndState *e) {
   PetscFunctionBeginUser;
   const ImpactGeometry &g = P_.g;
@@ -95,15 +98,16 @@ PetscErrorCode ImpactCase::MeasureEndState(EndState *e) {
   PetscCall(rho.Get(sim_.particles, field::kDensity));
   PetscCall(phase.Get(sim_.particles, field::kPhase));
   PetscCall(zone.Get(sim_.particles, field::kZone));
-  const Real rho_g = sim_.materials.Get((int)gas_).rho0;
+  const Real rho_g = sim_.materials.Get((int)gas_).rho0, top = g.TopSurface();
   long long cnt[2] = {0, 0};             // in walls, past the first layer
   Real sum[2] = {0, 0}, mx[2] = {0, 0};  // sum of rho/rho0 - 1, gas count; depth, max deviation
   for (PetscInt i = 0; i < n; ++i) {
     if (sim_.materials.Get((int)phase[i]).IsWall()) continue;
     const Real *xi = x.Data() + 3 * i;
     const Role role = g.Classify(xi);
-    if (role == Role::Plate || role == Role::TopWall) {
-      const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - g.H_out, std::hypot(xi[0], xi[1]) - g.Rin());
+    const bool in_top = role == Role::TopWall && xi[2] >= top;  // between H_out and the discrete surface: air layer
+    if (role == Role::Plate || in_top) {
+      const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - top, std::hypot(xi[0], xi[1]) - g.Rin());
       ++cnt[0];
       cnt[1] += d > 0.5 * g.dx;
       mx[0] = std::max(mx[0], d);
