@@ -31,3 +31,9 @@ add_test(NAME studies_fit_modes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
 add_test(NAME studies_failed_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failed_run.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                                          ${CMAKE_CURRENT_BINARY_DIR}/failed_run)
 set_tests_properties(studies_failed_run PROPERTIES TIMEOUT 120)
+
+# "after" and {run:NAME}: a packing at D0/dx = 6 (interrupted, continued), an impact from its packed
+# state, a failed packing blocking its impact beside an independent run (about 35 s on 2 busy cores)
+add_test(NAME studies_deps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                                   ${CMAKE_CURRENT_BINARY_DIR}/deps)
+set_tests_properties(studies_deps PROPERTIES TIMEOUT 180 PROCESSORS 2 LABELS studies)

@@ -34,4 +34,20 @@ expect runner_option "-checkpoint_file is set by the runner" \
 expect unknown_key "run 'a' has unknown key(s) option" \
   "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"option\": {}}]}"
 expect no_runs "\"runs\" must be a non-empty list" "{\"base\": \"$base\", \"runs\": []}"
+# "after" (dependencies between runs) and {run:NAME} (another run's folder in an option value)
+expect after_unknown "run 'b': \"after\" names 'pakc', not a run of this spec; similar: pack" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"pack\"}, {\"name\": \"b\", \"after\": [\"pakc\"]}]}" run
+expect after_self "run 'a': \"after\" lists the run itself" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"after\": [\"a\"]}]}"
+expect after_cycle "run 'a': \"after\" makes a cycle: a -> c -> b -> a" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"after\": [\"c\"]}, {\"name\": \"b\", \"after\": [\"a\"]},
+    {\"name\": \"c\", \"after\": [\"b\"]}, {\"name\": \"d\"}]}" run
+expect after_not_list "run 'b': \"after\" must be a list of run names" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\", \"after\": \"a\"}]}"
+expect ref_not_after "run 'b': option -impact_packed_state refers to {run:a}, which is not in its \"after\" list" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\", \"options\": {\"-impact_packed_state\": \"{run:a}/packed.h5\"}}]}" run
+expect ref_unknown "run 'b': option -impact_packed_state refers to {run:x}, not a run of this spec" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\", \"after\": [\"a\"], \"options\": {\"-impact_packed_state\": \"{run:x}/p.h5\"}}]}"
+expect ref_malformed "run 'b': option -impact_packed_state: malformed placeholder in '{run:a/p.h5' (write {run:NAME})" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\", \"after\": [\"a\"], \"options\": {\"-impact_packed_state\": \"{run:a/p.h5\"}}]}"
 echo "bad specs: $n rejected as expected"
