@@ -5,10 +5,11 @@ run, the Richardson value at dx = 0 (open symbol) and eq. (18) with Table 4 (das
 
   /usr/bin/python3 scripts/plot_convergence.py fit/convergence.csv -o convergence.png [--title TEXT]
 """
-import argparse
 import csv
 import math
 import sys
+
+import plot_common
 
 
 def num(s):
@@ -20,17 +21,9 @@ def num(s):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("convergence")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--title", default="")
-    a = ap.parse_args()
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("plot_convergence.py: matplotlib is not available", file=sys.stderr)
+    a = plot_common.parse(__doc__, "convergence")
+    plt = plot_common.pyplot("plot_convergence.py")
+    if plt is None:
         return 1
     with open(a.convergence, newline="") as f:
         rows = list(csv.DictReader(f))

@@ -4,10 +4,11 @@ panel per characteristic value, y = x with a +-5% band; filled: our fit, open: T
 
   /usr/bin/python3 scripts/plot_parity.py fit/predictions.csv -o parity.png [--title TEXT]
 """
-import argparse
 import csv
 import math
 import sys
+
+import plot_common
 
 LABELS = {"D_star_end": "D*_end", "T95_D": "T_95%,D*", "F_N_mean": "F_N*,mean", "F_N_max": "F_N*,max",
           "F_N_T_max": "T_max,F_N", "F_N_T_5": "T_5%,F_N", "p_N_mean": "p_N*,mean", "p_N_max": "p_N*,max",
@@ -15,17 +16,9 @@ LABELS = {"D_star_end": "D*_end", "T95_D": "T_95%,D*", "F_N_mean": "F_N*,mean", 
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("predictions")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--title", default="")
-    a = ap.parse_args()
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("plot_parity.py: matplotlib is not available", file=sys.stderr)
+    a = plot_common.parse(__doc__, "predictions")
+    plt = plot_common.pyplot("plot_parity.py")
+    if plt is None:
         return 1
     data = {}
     with open(a.predictions) as f:
