@@ -123,9 +123,14 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
                              "Integrator", blowup_factor, &blowup_factor, nullptr));
   PetscCall(PetscOptionsInt("-sph_monitor", "Print a monitor line every N steps (0: never)", "Integrator", monitor_every_, &monitor_every_, nullptr));
   PetscCall(PetscOptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up", "Integrator", prefix, prefix, sizeof prefix, nullptr));
-  if (scheme.Imex())
+  if (scheme.Imex()) {
     PetscCall(PetscOptionsBool("-imex_check_jacobian", "IMEX: check the assembled viscous Jacobian against differences at start (error above 1e-9)",
                                "Integrator", check_jacobian_, &check_jacobian_, nullptr));
+    PetscCall(PetscOptionsBool("-imex_jacobian_per_step",
+                               "IMEX: assemble the viscous Jacobian once per step (at the first stage's state) and only shift it "
+                               "for the later stages and Newton iterations",
+                               "Integrator", jacobian_per_step_, &jacobian_per_step_, nullptr));
+  }
   PetscOptionsEnd();
   for (int k = 0; k < 4; ++k)
     PetscCheck(std::isfinite(constants_.C[k]) && constants_.C[k] > 0 && constants_.C[k] <= 2, comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -342,6 +347,19 @@ PetscErrorCode Integrator::EvaluateImplicit(Vec X) {
 // second iteration takes up the move of the positions).
 PetscErrorCode Integrator::IJacobian(Vec X, Real shift, Mat J, Mat P) {
   PetscFunctionBeginUser;
+  PetscInt step;
+  PetscCall(TSGetStepNumber(ts_, &step));
+  if (jacobian_per_step_ && P == jacobian_mat_ && step == jacobian_step_) {
+    // J = shift I - d[0 ; a_I]/dX: a new shift moves the diagonal only (a Newton matrix at
+    // the positions of the step's first assembly; the residual stays exact)
+    if (shift != jacobian_shift_) PetscCall(MatShift(P, shift - jacobian_shift_));
+    jacobian_shift_ = shift;
+    if (J != P) {
+      PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+      PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+    }
+    PetscFunctionReturn(0);
+  }
   PetscInt nl;
   const Real *a;
   PetscCall(VecGetLocalSize(X, &nl));
@@ -351,6 +369,9 @@ PetscErrorCode Integrator::IJacobian(Vec X, Real shift, Mat J, Mat P) {
   PetscCallMPI(MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, particles_->Comm()));
   if (!all) PetscCall(EvaluateImplicit(X));  // the scheme's state must be that of X
   PetscCall(scheme_->AssembleImplicitJacobian(shift, P));
+  jacobian_mat_ = P;
+  jacobian_step_ = step;
+  jacobian_shift_ = shift;
   if (J != P) {
     PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));

@@ -89,6 +89,10 @@ class Integrator {
   std::vector<Real> x_implicit_;  // the packed state of the last implicit evaluation
   PetscLogEvent solve_event_ = 0;
   PetscBool check_jacobian_ = PETSC_FALSE;
+  PetscBool jacobian_per_step_ = PETSC_TRUE;  // -imex_jacobian_per_step
+  Mat jacobian_mat_ = nullptr;                 // the matrix of the last assembly, its step and shift
+  PetscInt jacobian_step_ = -1;
+  Real jacobian_shift_ = 0;
   PetscErrorCode VecToSwarm(Vec X);
   PetscErrorCode CheckBlowUp();
   Particles *particles_ = nullptr;
