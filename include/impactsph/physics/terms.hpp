@@ -96,8 +96,9 @@ class GravityTerm : public Term {
 // position to first order (Lind et al.'s Taylor correction, the ALE term of a frame moving
 // with du_s): du/dt += (du_s . grad) u, grad u_a = sum_b V_b (u_b - u_a) grad_a W_ab. The
 // volume (3) follows the positions and the mass stays, so mass is conserved exactly.
-// Particles with prescribed motion are not shifted. Options -shifting_A, -shifting_R,
-// -shifting_n, -shifting_speed, -shifting_velocity_correction.
+// Particles with prescribed motion are not shifted, nor those of phases left out of
+// -shifting_phases (the impact's gas: shifted, it drifts out through the outflow buffer).
+// Options -shifting_A, -shifting_R, -shifting_n, -shifting_speed, -shifting_velocity_correction.
 class ShiftingTerm : public Term {
  public:
   const char *Name() const override { return "shifting"; }
@@ -110,7 +111,7 @@ class ShiftingTerm : public Term {
  private:
   Real A_ = 2, R_ = 0.2, n_ = 4, speed_ = 0, w_dx_ = 1;
   PetscBool correct_ = PETSC_TRUE;
-  std::vector<PetscInt> slot_;  // sorted slot of each owned local index
+  std::vector<char> shifted_;  // per phase: its particles are shifted (-shifting_phases)
 };
 
 }  // namespace impactsph

@@ -1,6 +1,7 @@
 // Particle shifting in rate form (Lind et al. 2012; Skillen et al. 2013; the anti-pairing
 // term of Monaghan 2000 as in Sun et al. 2017). Not part of the paper's scheme: an option.
 #include <cmath>
+#include <string>
 
 #include "impactsph/operators/pair_loop.hpp"
 #include "impactsph/physics/terms.hpp"
@@ -9,6 +10,10 @@ namespace impactsph {
 
 PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
   PetscFunctionBeginUser;
+  const Materials &mat = *env.materials;
+  char *names[16];
+  PetscInt nnames = 16;
+  PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(env.comm, nullptr, "Particle shifting", "impactsph");
   PetscCall(PetscOptionsReal("-shifting_A", "Shifting coefficient A of du_s = -A h U grad C [-] (Skillen et al. 2013: 1-6)",
                              "ShiftingTerm", A_, &A_, nullptr));
@@ -18,7 +23,19 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
                              "ShiftingTerm", speed_, &speed_, nullptr));
   PetscCall(PetscOptionsBool("-shifting_velocity_correction", "Carry u to the shifted position: du/dt += (du_s . grad) u",
                              "ShiftingTerm", correct_, &correct_, nullptr));
+  PetscCall(PetscOptionsStringArray("-shifting_phases", "Phases whose particles are shifted (default: every fluid phase)", "ShiftingTerm",
+                                    names, &nnames, &set));
   PetscOptionsEnd();
+  shifted_.assign(mat.NumPhases(), 0);
+  for (int k = 0; k < mat.NumPhases(); ++k) shifted_[k] = !set && !mat.Get(k).IsWall();
+  for (PetscInt j = 0; set && j < nnames; ++j) {
+    const int k = mat.Find(names[j]);
+    std::string given = names[j];
+    PetscCall(PetscFree(names[j]));
+    PetscCheck(k >= 0 && !mat.Get(k).IsWall(), env.comm, PETSC_ERR_ARG_WRONG,
+               "-shifting_phases: %s is not a fluid phase of -phases", given.c_str());
+    shifted_[k] = 1;
+  }
   PetscCheck(std::isfinite(A_) && A_ >= 0 && A_ <= 20, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_A must be in [0, 20], got %g",
              (double)A_);
   PetscCheck(std::isfinite(R_) && R_ >= 0 && R_ <= 1, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_R must be in [0, 1], got %g",
@@ -39,7 +56,7 @@ PetscErrorCode ShiftingTerm::Apply(const TermEnv &env, Evaluation &e) {
   if (U == 0) {  // a maximum is exact in any order: rank-independent
     Real u2 = 0;
     for (PetscInt i = 0; i < n; ++i) {
-      if (e.prescribed[i]) continue;
+      if (e.prescribed[i] || !shifted_[e.phase[i]]) continue;
       Real s = 0;
       for (int d = 0; d < dim; ++d) s += e.u_given[dim * i + d] * e.u_given[dim * i + d];
       u2 = std::max(u2, s);
@@ -55,7 +72,8 @@ PetscErrorCode ShiftingTerm::Apply(const TermEnv &env, Evaluation &e) {
   e.drift.assign((size_t)n * dim, 0.0);
   PairWork work;
   ForEachOwnedNeighbourhood<PairValues::kF, true>(
-      env.nb->Cells(), kernel, kernel.Support(), work, [&](PetscInt, PetscInt i) { return e.prescribed[i] != 0; },
+      env.nb->Cells(), kernel, kernel.Support(), work,
+      [&](PetscInt, PetscInt i) { return e.prescribed[i] != 0 || !shifted_[e.phase[i]]; },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
         Real gc[3] = {0, 0, 0}, gu[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
         const Real *ua = &us[(size_t)dim * a];
