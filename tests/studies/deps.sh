@@ -6,11 +6,7 @@
 # finished runs (packing included) skipped, the packing runs left out of collect, identities
 # that follow the dependency's options but not the output root.
 # usage: deps.sh SOURCE_DIR BUILD_DIR WORK_DIR
-set -uo pipefail
-src=$1 build=$2 work=$3
-fail() { echo "FAIL: $*"; exit 1; }
-rm -rf "$work" && mkdir -p "$work" || fail "cannot create $work"
-study() { /usr/bin/python3 "$src/scripts/study" "$@"; }
+source "$(dirname "$0")/common.sh"
 write_spec() {  # write_spec FILE RELAX_TIME: the packing's relaxation time (changes its identity)
   cat > "$1" <<JSON
 {"name": "deps", "base": "$src/examples/sand-reference.opts",
@@ -31,19 +27,9 @@ out=$work/out
 
 # 1. one at a time; stop the runner once the packing's first checkpoint exists: one final
 #    progress line (not one per run it never started), the packing partial
-/usr/bin/python3 "$src/scripts/study" run "$spec" -o "$out" --build "$build" -j 1 --checkpoint-every 5 --progress-every 1000 \
-  > "$work/run1.log" 2>&1 &
-pid=$!
-for i in $(seq 600); do
-  [ -f "$out/pack/checkpoint.h5" ] && break
-  kill -0 $pid 2>/dev/null || break
-  sleep 0.2
-done
-[ -f "$out/pack/checkpoint.h5" ] || { cat "$work/run1.log"; fail "no checkpoint of pack appeared"; }
-kill -TERM $pid
-wait $pid
+run_until_checkpoint "$out/pack/checkpoint.h5" "$work/run1.log" "$spec" -o "$out" --build "$build" -j 1 --checkpoint-every 5 \
+  --progress-every 1000
 rc=$?
-cat "$work/run1.log"
 [ $rc -ne 0 ] || fail "an interrupted study must exit non-zero"
 grep -q "interrupted: pack$" "$work/run1.log" || fail "pack not reported as interrupted"
 [ "$(grep -c 'progress:' "$work/run1.log")" -eq 1 ] || fail "not exactly one progress line after the interruption"

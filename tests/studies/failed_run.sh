@@ -1,10 +1,7 @@
 #!/usr/bin/env bash
 # A run that fails is reported with the tail of its log and does not stop the other runs; the
 # runner exits 1. usage: failed_run.sh SOURCE_DIR BUILD_DIR WORK_DIR
-set -uo pipefail
-src=$1 build=$2 work=$3
-fail() { echo "FAIL: $*"; exit 1; }
-rm -rf "$work" && mkdir -p "$work"
+source "$(dirname "$0")/common.sh"
 cat > "$work/spec.json" <<JSON
 {"base": "$src/examples/sand-reference.opts",
  "options": {"-impact_resolution": 6, "-output_interval": 0, "-impact_t_star_end": 0.02},

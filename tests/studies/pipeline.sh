@@ -3,11 +3,7 @@
 # checkpoint and resumed (its impact.csv byte-identical to an uninterrupted run), finished runs
 # skipped, collect (CSV with units), fit (eq. 18 with the unvaried exponents dropped) and plot.
 # usage: pipeline.sh SOURCE_DIR BUILD_DIR WORK_DIR
-set -uo pipefail
-src=$1 build=$2 work=$3
-fail() { echo "FAIL: $*"; exit 1; }
-rm -rf "$work" && mkdir -p "$work" || fail "cannot create $work"
-study() { /usr/bin/python3 "$src/scripts/study" "$@"; }
+source "$(dirname "$0")/common.sh"
 spec=$work/pipeline.json
 cat > "$spec" <<JSON
 {"name": "pipeline", "base": "$src/examples/sand-reference.opts",
@@ -19,18 +15,8 @@ JSON
 out=$work/out
 
 # 1. start one run, stop the runner once the run's first checkpoint exists
-/usr/bin/python3 "$src/scripts/study" run "$spec" -o "$out" --build "$build" --only U0+20 --checkpoint-every 10 > "$work/run1.log" 2>&1 &
-pid=$!  # the runner itself (not a subshell), so that it gets the signal
-for i in $(seq 600); do
-  [ -f "$out/U0+20/checkpoint.h5" ] && break
-  kill -0 $pid 2>/dev/null || break
-  sleep 0.2
-done
-[ -f "$out/U0+20/checkpoint.h5" ] || { cat "$work/run1.log"; fail "no checkpoint of U0+20 appeared"; }
-kill -TERM $pid
-wait $pid
+run_until_checkpoint "$out/U0+20/checkpoint.h5" "$work/run1.log" "$spec" -o "$out" --build "$build" --only U0+20 --checkpoint-every 10
 rc=$?
-cat "$work/run1.log"
 [ $rc -ne 0 ] || fail "an interrupted study must exit non-zero (got 0)"
 grep -q "interrupted: U0+20" "$work/run1.log" || fail "the runner did not report U0+20 as interrupted"
 study status "$spec" -o "$out" > "$work/status.log"

@@ -2,6 +2,7 @@
 // in src/physics/terms/. Default composition (-sph_terms): volume, eos, walls,
 // pressure_viscous, surface_tension, gravity; the openings add theirs (boundary/openings.hpp).
 #pragma once
+#include "impactsph/operators/pair_loop.hpp"
 #include "impactsph/physics/momentum.hpp"
 #include "impactsph/physics/surface_tension.hpp"
 #include "impactsph/physics/term.hpp"
@@ -112,6 +113,7 @@ class ShiftingTerm : public Term {
   Real A_ = 2, R_ = 0.2, n_ = 4, speed_ = 0, w_dx_ = 1;
   PetscBool correct_ = PETSC_TRUE;
   std::vector<char> shifted_;  // per phase: its particles are shifted (-shifting_phases)
+  PairWork work_;              // kept across evaluations
 };
 
 }  // namespace impactsph

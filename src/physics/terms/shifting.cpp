@@ -70,9 +70,8 @@ PetscErrorCode ShiftingTerm::Apply(const TermEnv &env, Evaluation &e) {
   const QuinticKernel &kernel = *env.kernel;
   const std::vector<Real> &V = e.s.V, &us = e.s.u;
   e.drift.assign((size_t)n * dim, 0.0);
-  PairWork work;
   ForEachOwnedNeighbourhood<PairValues::kF, true>(
-      env.nb->Cells(), kernel, kernel.Support(), work,
+      env.nb->Cells(), kernel, kernel.Support(), work_,
       [&](PetscInt, PetscInt i) { return e.prescribed[i] != 0 || !shifted_[e.phase[i]]; },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
         Real gc[3] = {0, 0, 0}, gu[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
