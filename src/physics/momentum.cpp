@@ -37,14 +37,15 @@ IMPACTSPH_SIMD_CLONES void PairScale(PetscInt n, const PetscInt *__restrict B, c
 
 template <bool kPressure, bool kViscous, int kDim>
 PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Materials &materials, const SortedState &s,
-                   Real eta2, Real K, Real *force_owned) {
-  const Real *V = s.V.data(), *p = s.p.data(), *rho = s.rho.data(), *nu = s.nu.data(), *visc = s.visc.data();
+                   Real eta2, Real K, Real *force_owned, const Real *nu, const unsigned char *active) {
+  const Real *V = s.V.data(), *p = s.p.data(), *rho = s.rho.data(), *visc = s.visc.data();
   const Real *u = s.u.data();
   PetscLogDouble pairs = 0;
   PairWork work;
   std::vector<Real> sc;
   ForEachOwnedNeighbourhood<PairValues::kF, true>(
-      cells, kernel, kernel.Support(), work, [&](PetscInt a, PetscInt) { return materials.Get(s.phase[a]).IsWall(); },
+      cells, kernel, kernel.Support(), work,
+      [&](PetscInt a, PetscInt) { return materials.Get(s.phase[a]).IsWall() || (active && !active[a]); },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
         if (sc.size() < (size_t)nl.n) sc.resize(nl.n);
         const Real uaz = kDim == 3 ? u[kDim * a + 2] : 0.0;
@@ -64,21 +65,23 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
 
 template <bool kPressure, bool kViscous>
 PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Materials &materials, const SortedState &s,
-                   Real eta2, Real K, Real *force_owned) {
-  return kernel.Dim() == 3 ? Sum<kPressure, kViscous, 3>(cells, kernel, materials, s, eta2, K, force_owned)
-                           : Sum<kPressure, kViscous, 2>(cells, kernel, materials, s, eta2, K, force_owned);
+                   Real eta2, Real K, Real *force_owned, const Real *nu, const unsigned char *active) {
+  return kernel.Dim() == 3 ? Sum<kPressure, kViscous, 3>(cells, kernel, materials, s, eta2, K, force_owned, nu, active)
+                           : Sum<kPressure, kViscous, 2>(cells, kernel, materials, s, eta2, K, force_owned, nu, active);
 }
 
 }  // namespace
 
 PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, const QuinticKernel &kernel,
-                                 const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned) {
+                                 const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned,
+                                 const Real *nu, const unsigned char *active) {
   PetscFunctionBeginUser;
   PetscLogDouble pairs = 0;
+  if (!nu) nu = s.nu.data();
   switch (parts) {
-    case MomentumParts::kPressureViscous: pairs = Sum<true, true>(cells, kernel, materials, s, eta2, K, force_owned); break;
-    case MomentumParts::kPressure: pairs = Sum<true, false>(cells, kernel, materials, s, eta2, K, force_owned); break;
-    case MomentumParts::kViscous: pairs = Sum<false, true>(cells, kernel, materials, s, eta2, K, force_owned); break;
+    case MomentumParts::kPressureViscous: pairs = Sum<true, true>(cells, kernel, materials, s, eta2, K, force_owned, nu, active); break;
+    case MomentumParts::kPressure: pairs = Sum<true, false>(cells, kernel, materials, s, eta2, K, force_owned, nu, active); break;
+    case MomentumParts::kViscous: pairs = Sum<false, true>(cells, kernel, materials, s, eta2, K, force_owned, nu, active); break;
   }
   PetscCall(PetscLogFlops((parts == MomentumParts::kPressure ? 10.0 : 30.0) * pairs));
   PetscFunctionReturn(0);

@@ -48,6 +48,8 @@ PetscErrorCode RegisterBuiltinTerms() {
                                    [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous)); }));
   PetscCall(TermRegistry::Register("pressure", [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressure)); }));
   PetscCall(TermRegistry::Register("viscosity", [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kViscous)); }));
+  PetscCall(TermRegistry::Register("pressure_viscous_explicit",
+                                   [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous, true)); }));
   PetscCall(TermRegistry::Register("surface_tension", [] { return std::unique_ptr<Term>(new SurfaceTensionTerm); }));
   PetscCall(TermRegistry::Register("gravity", [] { return std::unique_ptr<Term>(new GravityTerm); }));
   PetscCall(TermRegistry::Register("shifting", [] { return std::unique_ptr<Term>(new ShiftingTerm); }));

@@ -203,18 +203,19 @@ PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, Jacob
 }
 
 PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const std::vector<Real> &shepard, int width,
-                                  JacobianRows &rows) {
+                                  JacobianRows &rows, const Real *nu, const unsigned char *active) {
   PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
   const SortedState &s = e.s;
   const int dim = env.kernel->Dim();
   const Real eta = mat.EtaOverH() * env.kernel->H(), eta2 = eta * eta;
-  const Real *V = s.V.data(), *rho = s.rho.data(), *nu = s.nu.data(), *visc = s.visc.data();
+  const Real *V = s.V.data(), *rho = s.rho.data(), *visc = s.visc.data();
+  if (!nu) nu = s.nu.data();
   PetscErrorCode ierr = 0;
   PairWork work;
   ForEachOwnedNeighbourhood<PairValues::kF, true>(
       env.nb->Cells(), *env.kernel, env.kernel->Support(), work,
-      [&](PetscInt a, PetscInt i) { return mat.Get((int)s.phase[a]).IsWall() || e.prescribed[i] || ierr; },
+      [&](PetscInt a, PetscInt i) { return mat.Get((int)s.phase[a]).IsWall() || e.prescribed[i] || (active && !active[a]) || ierr; },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
         const Real rhoa = rho[a], nua = nu[a];
         const PetscInt ka = rows.ColumnOfSlot(a);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "impactsph/boundary/walls.hpp"
@@ -51,13 +52,20 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
                                "Scheme", list, list, sizeof list, nullptr));
   PetscCall(PetscOptionsString("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
+  PetscCall(PetscOptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
+                             "Scheme", reuse_state_, &reuse_state_, nullptr));
   PetscOptionsEnd();
   // IMEX when the TS will be ARKIMEX (the integrator's TSSetFromOptions reads -ts_type later)
   char ts_type[64] = "";
   PetscBool has_type = PETSC_FALSE;
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
   imex_ = has_type && std::string(ts_type) == TSARKIMEX;
-  if (imex_) PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
+  bool some_explicit = false;
+  if (imex_) {
+    PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
+    std::vector<char> implicit;
+    PetscCall(ReadImplicitPhases(domain.Comm(), materials, &implicit, &some_explicit));
+  }
   units_.clear();
   std::vector<std::string> names = SplitList(list), more = SplitList(extra), expanded;
   names.insert(names.end(), more.begin(), more.end());
@@ -65,7 +73,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   for (const auto &name : names) {
     std::unique_ptr<Term> unit;
     PetscCall(TermRegistry::Create(domain.Comm(), name, &unit));
-    const std::vector<std::string> split = imex_ ? unit->ImexSplit() : std::vector<std::string>();
+    const std::vector<std::string> split = imex_ ? unit->ImexSplit(some_explicit) : std::vector<std::string>();
     if (split.empty()) {
       expanded.push_back(name);
       made.push_back(std::move(unit));
@@ -113,6 +121,7 @@ PetscErrorCode Scheme::Insert(std::unique_ptr<Term> unit) {
 
 PetscErrorCode Scheme::Rebuild(const Particles &particles) {
   PetscFunctionBeginUser;
+  positions_valid_ = false;  // new particles, order and halo
   PetscCall(nb_.Rebuild(particles, *domain_));
   const PetscInt n = nb_.NumOwned(), nt = nb_.NumTotal();
   PetscInt *phase;
@@ -197,17 +206,25 @@ bool Scheme::Runs(const Term &unit, EvalPart part) const {
 PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPart part) {
   PetscFunctionBeginUser;
   const int dim = e_.dim;
-  PetscCall(nb_.Update(x));
-  const CellList &cells = nb_.Cells();
   const PetscInt n = nb_.NumOwned(), nt = nb_.NumTotal();
+  // The positions of the last evaluation again (IMEX: the IFunction at the previous stage's
+  // value): the cell list and the position-only state units keep their results.
+  const size_t nx = (size_t)n * dim;
+  const bool same_x = reuse_state_ && positions_valid_ && positions_.size() == nx && (nx == 0 || std::memcmp(x, positions_.data(), nx * sizeof(Real)) == 0);
+  if (!same_x) {
+    PetscCall(nb_.Update(x));
+    const CellList &cells = nb_.Cells();
+    e_.s.phase.resize(nt);
+    e_.s.m.resize(nt);
+    cells.Gather(e_.phase.data(), e_.s.phase.data());
+    cells.Gather(e_.m.data(), e_.s.m.data());
+    positions_.assign(x, x + nx);
+    positions_valid_ = true;
+  }
   e_.n = n;
   e_.n_total = nt;
   e_.x = x;
   e_.u_given = u;
-  e_.s.phase.resize(nt);
-  e_.s.m.resize(nt);
-  cells.Gather(e_.phase.data(), e_.s.phase.data());
-  cells.Gather(e_.m.data(), e_.s.m.data());
   e_.V.resize(n);
   e_.rho.resize(n);
   e_.p.resize(n);
@@ -227,6 +244,10 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   };
   for (auto &unit : units_) {
     if (!Runs(*unit, part)) continue;
+    if (same_x && unit->PositionsOnly()) {  // its owned output (e_.V, rho, p, nu) is that of these positions
+      skipped_units_++;
+      continue;
+    }
     if (unit->Group() == TermGroup::kAcceleration && !accelerations) to_accelerations();
     if (unit->ReadsNeighbours() & stale) {
       PetscCall(RefreshGhosts(stale));

@@ -84,6 +84,8 @@ string(REPEAT "p/" 2100 LONG_PATH)
 impactsph_app_case(run_dir_too_long 1 "PATH_MAX" "${IMPACT_OPTS} -run_dir ${CMAKE_CURRENT_BINARY_DIR}/${LONG_PATH}")
 impactsph_app_case(shifting_A_negative 1 "-shifting_A must be in [0, 20], got -1" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -sph_terms_add shifting -shifting_A -1")
 impactsph_app_case(shifting_phases_wall 1 "-shifting_phases: plate is not a fluid phase of -phases" "${IMPACT_OPTS} -sph_terms_add shifting -shifting_phases sand,plate -ts_max_steps 0")
+impactsph_app_case(imex_implicit_phases_wall 1 "-imex_implicit_phases: 'plate' is not a fluid phase (fluid phases: gas, sand)" "${IMPACT_OPTS} -ts_type arkimex -imex_implicit_phases sand,plate -ts_max_steps 0")
+impactsph_app_case(explicit_part_without_split 1 "unit pressure_viscous_explicit is the explicit part of the IMEX split" "${IMPACT_OPTS} -sph_terms volume,eos,walls,pressure_viscous_explicit -ts_max_steps 0")
 impactsph_app_case(checkpoint_keep_zero 1 "-checkpoint_keep must be in [1, 1000]" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_keep 0 -ts_max_steps 1")
 # A misspelt option is reported as unused before the first step (and the run goes on).
 add_test(NAME app_good_unused_option_warning

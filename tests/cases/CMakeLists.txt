@@ -40,6 +40,17 @@ endfunction()
 impactsph_verify_imex(poiseuille-2d 2 "-ts_adapt_type none -ts_dt 0.01")            # 50 steps, ~1 s CPU
 impactsph_verify_imex(couette-2d 1 "-ts_adapt_type none -ts_dt 5e-3")               # 100 steps, ~2 s
 impactsph_verify_imex(two-phase-poiseuille-2d 1 "-ts_adapt_type none -ts_dt 0.01")  # 35 steps, ~1 s
+# -imex_implicit_phases: only the upper phase's viscosity implicit, the lower's explicit (its
+# C2 h^2/nu bounds dt): the same tolerances (measured 1.754e-2 / 1.230e-2, as fully implicit).
+function(impactsph_verify_imex_split name np extra)
+  add_test(NAME verify_${name}_split_np${np}
+           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_VERIFY_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                   "-DOPTS=${CMAKE_SOURCE_DIR}/examples/verification/${name}.opts" "-DEXTRA=-ts_type arkimex ${extra}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_verify.cmake)
+  set_tests_properties(verify_${name}_split_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;imex"
+                       PASS_REGULAR_EXPRESSION "VERIFY" FAIL_REGULAR_EXPRESSION "VERIFY-RUN-FAILED")
+endfunction()
+impactsph_verify_imex_split(two-phase-poiseuille-2d 2 "-imex_implicit_phases upper")  # ~3 s
 # With the step of eq. (10) (no viscous bound under IMEX): these two are bound by the
 # acoustic step, where IMEX only adds cost (hydrostatic ~34 s of CPU on 1 rank, several times
 # the explicit run), so they are long tests: cmake -DIMPACTSPH_LONG_TESTS=ON registers them.
@@ -64,4 +75,12 @@ add_test(NAME imex_jacobian_check_np2
                  -options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts
                  -ts_type arkimex -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
 set_tests_properties(imex_jacobian_check_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
+                     PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS" FAIL_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* FAIL")
+# The same with -imex_implicit_phases upper: the Jacobian of the implicit part of the split
+# (upper phase's nu and the walls') against differences of that part (measured 5.5e-16).
+add_test(NAME imex_jacobian_check_split_np2
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
+                 -options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts
+                 -ts_type arkimex -imex_implicit_phases upper -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
+set_tests_properties(imex_jacobian_check_split_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
                      PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS" FAIL_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* FAIL")

@@ -19,6 +19,47 @@ add_test(NAME impact_sand_coarse_1_vs_2_ranks
                  ${CMAKE_CURRENT_BINARY_DIR}/np2/impact.csv)
 set_tests_properties(impact_sand_coarse_1_vs_2_ranks PROPERTIES FIXTURES_REQUIRED impact_coarse)
 
+# IMEX on the coarse impact, 12 steps before first contact: (i) an evaluation at the positions
+# of the last one keeps the cell list, volumes and EOS (-sph_reuse_state, the IFunction at the
+# previous stage's value): impact.csv byte-equal with it off, on 1 rank (full implicit
+# viscosity) and on 2 ranks (-imex_implicit_phases sand: only the sand's viscosity implicit).
+# (IMEX is not bitwise across rank counts: the Krylov dot products are MPI reductions.)
+# (ii) the split (the gas's viscous force explicit) agrees with the full implicit viscosity:
+# the droplet's lowest point within 1e-5 of its range (measured 1.1e-7), the raw normal force
+# within 1e-3 (measured 2.7e-4: in these first steps F_N is the gas's pressure and viscous
+# stress on the plate, where the two time discretisations differ; 5e-6 at D0/dx 10 after 30
+# steps). The split itself against exact answers: verify_two-phase-poiseuille-2d_split.
+set(IMPACT_IMEX_ARGS ${IMPACT_ARGS} -impact_t_star_end 0.5 -impact_gap 0.5 -ts_max_steps 12 -ts_type arkimex
+    -snes_type ksponly -ksp_rtol 1e-8 -output_interval 0)
+foreach(variant full_np1 full_np1_noreuse split_np2 split_np2_noreuse)
+  string(REGEX MATCH "np([12])" _np "${variant}")
+  set(np ${CMAKE_MATCH_1})
+  set(extra "")
+  if(variant MATCHES "split")
+    list(APPEND extra -imex_implicit_phases sand)
+  endif()
+  if(variant MATCHES "noreuse")
+    list(APPEND extra -sph_reuse_state 0)
+  endif()
+  add_test(NAME impact_imex_${variant}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/imex_${variant}.log
+                   "^fluid_particles_in_walls 0 " "^droplet_mass_balance 0 " --
+                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${IMPACTSPH_MPI_FLAGS}
+                   $<TARGET_FILE:impactsph-app> ${IMPACT_IMEX_ARGS} ${extra}
+                   -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/imex_${variant} -output_dir ${CMAKE_CURRENT_BINARY_DIR}/imex_${variant})
+  set_tests_properties(impact_imex_${variant} PROPERTIES PROCESSORS ${np} TIMEOUT 300 FIXTURES_SETUP impact_imex LABELS imex)
+endforeach()
+foreach(v full_np1 split_np2)
+  add_test(NAME impact_imex_reuse_state_bitwise_${v}
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/imex_${v}/impact.csv
+                   ${CMAKE_CURRENT_BINARY_DIR}/imex_${v}_noreuse/impact.csv)
+  set_tests_properties(impact_imex_reuse_state_bitwise_${v} PROPERTIES FIXTURES_REQUIRED impact_imex LABELS imex)
+endforeach()
+add_test(NAME impact_imex_split_vs_full
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_columns.py ${CMAKE_CURRENT_BINARY_DIR}/imex_full_np1/impact.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/imex_split_np2/impact.csv z_min:1e-5 F_N_star_raw:1e-3)
+set_tests_properties(impact_imex_split_vs_full PROPERTIES FIXTURES_REQUIRED impact_imex LABELS imex)
+
 # Issue 5: interrupted (stopped at step 50, last checkpoint at step 40) and restarted on 2
 # and on 1 rank equals the uninterrupted runs above: impact.csv and summary.json byte for
 # byte, and on 2 ranks the snapshot file (h5diff) and its XDMF.

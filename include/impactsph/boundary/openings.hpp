@@ -32,7 +32,7 @@ enum Zone : PetscInt { kInterior = 0, kInletBuffer = 1, kOutflowBuffer = 2 };
 class BufferState : public Term {
  public:
   const char *Name() const override { return "buffers"; }
-  TermGroup Group() const override { return TermGroup::kState; }
+  TermGroup Group() const override { return TermGroup::kState; }  // not PositionsOnly: sets e.prescribed every evaluation
   int Priority() const override { return 10; }
   unsigned Writes() const override { return kFieldRho | kFieldP | kFieldNu; }
   PetscErrorCode Rebuild(const TermEnv &env, const Particles &particles) override;

@@ -14,8 +14,12 @@ enum class MomentumParts { kPressureViscous, kPressure, kViscous };
 
 // force_owned (dim per owned particle, local order) += f_p and/or f_v [N/m^3] for fluid
 // particles; walls get nothing. eta2 = eta^2 [m^2], K the factor of eq. (5b).
+// nu: the kinematic viscosity per sorted slot that eq. (6) averages (nullptr: s.nu), a part of
+// it for an additive split of (5b) (IMEX with -imex_implicit_phases); active: per sorted
+// slot, 0 skips the row (nullptr: every fluid row).
 PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, const QuinticKernel &kernel,
-                                 const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned);
+                                 const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned,
+                                 const Real *nu = nullptr, const unsigned char *active = nullptr);
 inline PetscErrorCode AddPressureViscousForces(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
                                                const SortedState &s, Real eta2, Real K, Real *force_owned) {
   return AddMomentumForces(MomentumParts::kPressureViscous, cells, kernel, materials, s, eta2, K, force_owned);

@@ -79,11 +79,16 @@ class Term {
   virtual int Priority() const { return 0; }
   virtual unsigned Writes() const { return 0; }           // EvalField bits (owned part written)
   virtual unsigned ReadsNeighbours() const { return 0; }  // EvalField bits read at neighbour slots
+  // Its output is a function of the positions (and of what only a rebuild changes: masses,
+  // phases, zones): a state unit the scheme may skip when the positions equal those of the
+  // last evaluation (IMEX evaluates f_I at the last stage's positions).
+  virtual bool PositionsOnly() const { return false; }
   // May be integrated implicitly (IMEX): linear in the velocities at fixed positions.
   virtual bool ImplicitCapable() const { return false; }
   // Under IMEX a fused unit is replaced by these registered units (one of them implicit-
-  // capable); empty: the unit stays as it is.
-  virtual std::vector<std::string> ImexSplit() const { return {}; }
+  // capable); empty: the unit stays as it is. some_explicit: -imex_implicit_phases leaves
+  // some fluid phases explicit.
+  virtual std::vector<std::string> ImexSplit(bool some_explicit) const { return {}; }
   // An implicit-capable unit: adds d(force density)/du of the owned particles at the state
   // of the last evaluation e (fixed positions, V, rho, nu) to rows. Collective.
   virtual PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) { return 0; }

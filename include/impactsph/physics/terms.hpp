@@ -17,6 +17,7 @@ class VolumeTerm : public Term {
  public:
   const char *Name() const override { return "volume"; }
   TermGroup Group() const override { return TermGroup::kState; }
+  bool PositionsOnly() const override { return true; }
   unsigned Writes() const override { return kFieldV | kFieldRho; }
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
 };
@@ -27,6 +28,7 @@ class EquationOfStateTerm : public Term {
  public:
   const char *Name() const override { return "eos"; }
   TermGroup Group() const override { return TermGroup::kState; }
+  bool PositionsOnly() const override { return true; }
   int Priority() const override { return 1; }
   unsigned Writes() const override { return kFieldP | kFieldNu; }
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
@@ -37,15 +39,22 @@ class EquationOfStateTerm : public Term {
 // "pressure_viscous" (5a + 5b in one pair loop, the default), "pressure" (5a) and
 // "viscosity" (5b with eq. 6; linear in u: implicit-capable). Options -viscosity_K_mode,
 // -viscosity_K. The viscous ones bound dt by C2 h^2 / nu.
+// IMEX with -imex_implicit_phases (a strict subset of the fluid phases): eq. (6) is linear in
+// the nu of the pair, so (5b) splits exactly by splitting nu per particle into an implicit
+// part (the listed phases, and the no-slip walls' extrapolated nu) and an explicit part (the
+// other phases): "viscosity" sums the implicit part, "pressure_viscous_explicit" (5a + the
+// explicit part in one loop) the rest; only the explicit phases bound dt by C2 h^2 / nu.
 class MomentumTerm : public Term {
  public:
-  explicit MomentumTerm(MomentumParts parts) : parts_(parts) {}
+  explicit MomentumTerm(MomentumParts parts, bool explicit_part = false) : parts_(parts), explicit_part_(explicit_part) {}
   const char *Name() const override;
   TermGroup Group() const override { return TermGroup::kForce; }
   unsigned ReadsNeighbours() const override;
   bool ImplicitCapable() const override { return parts_ == MomentumParts::kViscous; }
-  std::vector<std::string> ImexSplit() const override {
-    if (parts_ == MomentumParts::kPressureViscous) return {"pressure", "viscosity"};
+  std::vector<std::string> ImexSplit(bool some_explicit) const override {
+    if (parts_ == MomentumParts::kPressureViscous && !explicit_part_)
+      return some_explicit ? std::vector<std::string>{"pressure_viscous_explicit", "viscosity"}
+                           : std::vector<std::string>{"pressure", "viscosity"};
     return {};
   }
   PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) override;
@@ -56,11 +65,21 @@ class MomentumTerm : public Term {
   Real K() const { return K_; }  // K of eq. (5b) [-]
 
  private:
+  void SplitViscosity(const TermEnv &env, const Evaluation &e);
   MomentumParts parts_;
+  bool explicit_part_;    // the explicit part of the split (5b)
+  bool split_ = false;    // -imex_implicit_phases leaves some fluid phases explicit
+  std::vector<char> implicit_phase_;  // per phase
+  std::vector<Real> nu_part_;         // this unit's part of nu per sorted slot
+  std::vector<unsigned char> active_;  // per sorted slot: the row has pairs with a nonzero part
   Real K_ = 8;
   std::vector<Real> shepard_;  // walls' Shepard weights of the Jacobian being assembled
   int shepard_width_ = 0;
 };
+
+// -imex_implicit_phases: per phase, whether its viscosity is implicit (default: every fluid
+// phase); *some_explicit when a fluid phase is left explicit. Errors name the option.
+PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std::vector<char> *implicit, bool *some_explicit);
 
 // "surface_tension": eq. (5c) (CSF; physics/surface_tension.hpp). Options
 // -surface_tension_curvature, -surface_tension_normal_threshold. Bounds dt by C3.

@@ -74,9 +74,11 @@ class JacobianRows {
 // -c_ab r r^T on to its prescribed velocity (x2) and +c_ab W_bf / sum W r r^T to each of its
 // fluid neighbours f. Slip walls take no part. shepard: per sorted slot of a no-slip wall,
 // the factor of u_wall (2; 1 without fluid in reach), then pairs (column, weight) (column -1:
-// padding). Collective.
+// padding). nu: the nu per sorted slot that eq. (6) averages (nullptr: e.s.nu; the implicit
+// part under -imex_implicit_phases); active: per sorted slot, 0 leaves the row to End (shift I).
+// Collective.
 PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const std::vector<Real> &shepard, int width,
-                                  JacobianRows &rows);
+                                  JacobianRows &rows, const Real *nu = nullptr, const unsigned char *active = nullptr);
 
 // The walls' Shepard weights W_wf / sum_f W_wf of every owned no-slip wall particle over its
 // fluid neighbours (those of ExtrapolateWalls), as pairs (column of rows, weight) per sorted

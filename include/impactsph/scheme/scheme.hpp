@@ -58,6 +58,8 @@ class Scheme {
   const std::vector<PetscInt> &PhaseOwned() const { return e_.phase; }  // first NumOwned() entries
   const SortedState &State() const { return e_.s; }
   const Evaluation &LastEvaluation() const { return e_; }
+  // Position-only state units skipped because the positions repeated (a count, for tests and logs).
+  long long SkippedUnits() const { return skipped_units_; }
   const std::vector<std::unique_ptr<Term>> &Units() const { return units_; }
   // The first unit of type T (nullptr if none), e.g. Find<MomentumTerm>().
   template <typename T>
@@ -87,6 +89,10 @@ class Scheme {
   std::vector<std::unique_ptr<Term>> units_;  // in run order (group, priority, order added)
   Evaluation e_;
   std::vector<Real> amag_, pack_, packed_sorted_;
+  std::vector<Real> positions_;  // owned positions of the last evaluation (local order)
+  bool positions_valid_ = false;
+  PetscBool reuse_state_ = PETSC_TRUE;
+  long long skipped_units_ = 0;
 };
 
 }  // namespace impactsph
