@@ -75,7 +75,13 @@ PetscErrorCode ImpactCase::AttachProcesses() {
   PetscCall(I.AddProcess(StepStage::kBeforeMigration, "openings", [this](Integrator &in) {
     return openings_.PreMigration(in.GetParticles(), sim_.materials, in.Time(), &in.Book());
   }));
+  PetscCall(I.AddProcess(StepStage::kBeforeMigration, "wall_watch", [this](Integrator &in) { return WatchWalls(in); }));
   I.AddCheckpointState("openings", [this](StateSection *s) { return openings_.Save(s); });
+  I.AddCheckpointState("wall_watch", [this](StateSection *st) {
+    st->reals.clear();
+    st->ints = {removed_in_walls_, penetrations_};
+    return PetscErrorCode(0);
+  });
   if (restarted_) {
     PetscCall(ReadRestartSections());
     PetscCall(openings_.Load(comm_, saved_openings_));

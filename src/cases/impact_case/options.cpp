@@ -9,6 +9,7 @@ const char *const kImpactShapeNames[] = {"sphere", "cube", "none", "ShapeKind", 
 
 namespace {
 const char *const kStageNames[] = {"run", "pack", "Stage", "STAGE_", nullptr};
+const char *const kWallPenetrationNames[] = {"stop", "remove", "warn", "WallPenetration", "WALL_PENETRATION_", nullptr};
 }  // namespace
 
 PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
@@ -40,6 +41,10 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCall(PetscOptionsReal("-pack_flush_time", "Packing: flush duration in D0/U0 [-]", "impact", P->pack_flush_t, &P->pack_flush_t, nullptr));
   PetscCall(PetscOptionsReal("-pack_relax_time", "Packing: relaxation with the inlet closed, in D0/U0 [-]", "impact", P->pack_relax_t, &P->pack_relax_t, nullptr));
   PetscCall(PetscOptionsString("-pack_output", "Packing: file of the packed gas state (HDF5)", "impact", P->pack_out, P->pack_out, sizeof P->pack_out, nullptr));
+  PetscCall(PetscOptionsEnum("-wall_penetration",
+                             "A fluid particle past a wall's first particle layer (dx/2 below its surface), checked every step: stop the run, "
+                             "remove the particle (counted in the mass balance and reported), or warn",
+                             "impact", kWallPenetrationNames, P->wall_penetration, &P->wall_penetration, nullptr));
   PetscCall(PetscOptionsString("-packed_state", "Start from this packed gas state (from -impact_stage pack) instead of a lattice", "impact",
                                P->packed, P->packed, sizeof P->packed, nullptr));
   PetscOptionsEnd();

@@ -177,6 +177,10 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   PetscCall(diag_->Report(&results, "fluid_particles_in_walls", "%.0f", (double)end.in_walls, "-", "particles"));
   PetscCall(diag_->Report(&results, "deepest_wall_penetration", "%.3e", (double)end.depth, "m (past the nominal wall surface)", "m"));
   PetscCall(diag_->Report(&results, "fluid_particles_past_first_wall_layer", "%.0f", (double)end.past_layer, "- (deeper than dx/2)", "particles"));
+  PetscCall(diag_->Report(&results, "fluid_particles_removed_in_walls", "%.0f", (double)removed_in_walls_,
+                          "- (-impact_wall_penetration remove: past a wall's first layer during the run)", "particles"));
+  PetscCall(diag_->Report(&results, "wall_penetration_warnings", "%.0f", (double)penetrations_,
+                          "- (-impact_wall_penetration warn: particle-steps past a wall's first layer)", "particles"));
   if (packing) {
     PetscCall(ReportDisorder("packed"));
     PetscCall(WriteCheckpoint(P_.pack_out, sim_.integrator, StateKind::PackedState));

@@ -165,6 +165,14 @@ PetscErrorCode ImpactCase::ReadRestartSections() {
   t_half_ = half.reals[0];
   entered_half_ = half.ints[0];
   outflow_half_ = half.ints[1];
+  StateSection watch;  // absent in checkpoints written before the wall watch: nothing removed
+  PetscBool f5;
+  PetscCall(ReadCheckpointState(comm_, file, "wall_watch", &watch, &f5));
+  if (f5) {
+    PetscCheck(watch.ints.size() == 2, comm_, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: no valid /state/wall_watch", file);
+    removed_in_walls_ = watch.ints[0];
+    penetrations_ = watch.ints[1];
+  }
   PetscFunctionReturn(0);
 }
 

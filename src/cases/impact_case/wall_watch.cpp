@@ -1,0 +1,103 @@
+// Wall penetration watch (-impact_wall_penetration): every step, before migration, the fluid
+// particles past a wall's first particle layer, i.e. deeper than dx/2 below the plate's
+// surface (z = 0) or the top wall's discrete surface (the end-state measure of report.cpp,
+// checked as the run goes). Found at D0/dx = 20 from the lattice: a gas particle trapped
+// between the droplet and the plate is driven through the plate's layers at t* ~ 0.15 and
+// leaves the domain 30 steps later. stop (default): the run ends with the particles named;
+// remove: they leave the run, counted per phase in the mass balance and reported;
+// warn: a message per step, the run goes on.
+#include <cmath>
+
+#include "impact_case.hpp"
+
+namespace impactsph {
+
+PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
+  PetscFunctionBeginUser;
+  Particles &particles = in.GetParticles();
+  const ImpactGeometry &g = P_.g;
+  const Real top = g.TopSurface();
+  PetscInt n;
+  PetscCall(particles.LocalSize(&n));
+  std::vector<PetscInt> deep;
+  std::vector<Real> depth;
+  {
+    FieldView<Real> x;
+    FieldView<PetscInt> phase;
+    PetscCall(x.Get(particles, field::kPosition));
+    PetscCall(phase.Get(particles, field::kPhase));
+    for (PetscInt i = 0; i < n; ++i) {
+      if (sim_.materials.Get((int)phase[i]).IsWall()) continue;
+      const Real *xi = x.Data() + 3 * i;
+      const Role role = g.Classify(xi);
+      const bool in_top = role == Role::TopWall && xi[2] >= top;
+      if (role != Role::Plate && !in_top) continue;
+      const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - top, std::hypot(xi[0], xi[1]) - g.Rin());
+      if (d > 0.5 * g.dx) {
+        deep.push_back(i);
+        depth.push_back(d);
+      }
+    }
+  }
+  long long local = (long long)deep.size(), global = 0;
+  PetscCallMPI(MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, comm_));
+  if (!global) PetscFunctionReturn(0);
+  const char *const actions[] = {"stop", "remove", "warn"};
+  const int action = (int)P_.wall_penetration;
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  {
+    FieldView<Real> x, u;
+    FieldView<PetscInt> phase;
+    FieldView<GlobalId> id;
+    PetscCall(x.Get(particles, field::kPosition));
+    PetscCall(u.Get(particles, field::kVelocity));
+    PetscCall(phase.Get(particles, field::kPhase));
+    PetscCall(id.Get(particles, field::kId));
+    for (size_t k = 0; k < deep.size() && k < 5; ++k) {
+      const PetscInt i = deep[k];
+      const Real *xi = x.Data() + 3 * i, *ui = u.Data() + 3 * i;
+      PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                            "[%d] impactsph: wall penetration at step %d, t = %.9e s: %s particle id %lld at (%g, %g, %g) m, %.3f dx "
+                            "past the wall surface, u = (%g, %g, %g) m/s (-impact_wall_penetration %s)\n",
+                            (int)rank, (int)in.StepNumber(), (double)in.Time(), sim_.materials.Get((int)phase[i]).name.c_str(),
+                            (long long)id[i], (double)xi[0], (double)xi[1], (double)xi[2], (double)(depth[k] / g.dx), (double)ui[0],
+                            (double)ui[1], (double)ui[2], actions[action]));
+    }
+  }
+  std::fflush(stdout);
+  PetscCallMPI(MPI_Barrier(comm_));
+  PetscCheck(action != 0, comm_, PETSC_ERR_NOT_CONVERGED,
+             "wall penetration at step %d, t = %g s: %lld fluid particle(s) past a wall's first particle layer (see above); "
+             "-impact_wall_penetration remove or warn lets the run go on",
+             (int)in.StepNumber(), (double)in.Time(), global);
+  if (action == 2) {
+    penetrations_ += global;
+    PetscFunctionReturn(0);
+  }
+  // remove: from the back (DMSwarm moves the last point into the freed slot), counted per phase
+  const int np = sim_.materials.NumPhases();
+  std::vector<long long> per_phase(np, 0), gper(np, 0);
+  Real mass = 0, gmass = 0;
+  {
+    FieldView<PetscInt> phase;
+    FieldView<Real> m;
+    PetscCall(phase.Get(particles, field::kPhase));
+    PetscCall(m.Get(particles, field::kMass));
+    for (PetscInt i : deep) {
+      per_phase[phase[i]]++;
+      mass += m[i];
+    }
+  }
+  for (auto it = deep.rbegin(); it != deep.rend(); ++it) PetscCall(DMSwarmRemovePointAtIndex(particles.Swarm(), *it));
+  PetscCallMPI(MPI_Allreduce(per_phase.data(), gper.data(), np, MPI_LONG_LONG, MPI_SUM, comm_));
+  PetscCallMPI(MPI_Allreduce(&mass, &gmass, 1, MPIU_REAL, MPI_SUM, comm_));
+  MassBookkeeping &book = in.Book();
+  book.removed_count += global;
+  book.removed_mass += gmass;
+  for (int k = 0; k < np; ++k) book.Count(book.removed_per_phase, k, gper[k]);
+  removed_in_walls_ += global;
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph
