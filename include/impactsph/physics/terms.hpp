@@ -41,9 +41,9 @@ class EquationOfStateTerm : public Term {
 // -viscosity_K. The viscous ones bound dt by C2 h^2 / nu.
 // IMEX with -imex_implicit_phases (a strict subset of the fluid phases): eq. (6) is linear in
 // the nu of the pair, so (5b) splits exactly by splitting nu per particle into an implicit
-// part (the listed phases, and the no-slip walls' extrapolated nu) and an explicit part (the
-// other phases): "viscosity" sums the implicit part, "pressure_viscous_explicit" (5a + the
-// explicit part in one loop) the rest; only the explicit phases bound dt by C2 h^2 / nu.
+// part (the listed phases; of a no-slip wall's extrapolated nu, the listed phases' share) and
+// an explicit part (the rest): "viscosity" sums the implicit part, "pressure_viscous_explicit"
+// (5a + the explicit part in one loop) the rest; only the explicit phases bound dt by C2 h^2/nu.
 class MomentumTerm : public Term {
  public:
   explicit MomentumTerm(MomentumParts parts, bool explicit_part = false) : parts_(parts), explicit_part_(explicit_part) {}
@@ -65,12 +65,13 @@ class MomentumTerm : public Term {
   Real K() const { return K_; }  // K of eq. (5b) [-]
 
  private:
-  void SplitViscosity(const TermEnv &env, const Evaluation &e);
+  PetscErrorCode SplitViscosity(const TermEnv &env, const Evaluation &e);
   MomentumParts parts_;
   bool explicit_part_;    // the explicit part of the split (5b)
   bool split_ = false;    // -imex_implicit_phases leaves some fluid phases explicit
   std::vector<char> implicit_phase_;  // per phase
   std::vector<Real> nu_part_;         // this unit's part of nu per sorted slot
+  std::vector<Real> wall_nu_owned_, wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
   std::vector<unsigned char> active_;  // per sorted slot: the row has pairs with a nonzero part
   Real K_ = 8;
   std::vector<Real> shepard_;  // walls' Shepard weights of the Jacobian being assembled

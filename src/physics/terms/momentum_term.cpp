@@ -1,4 +1,7 @@
 // eqs. (5a), (5b), (6) as scheme units; the viscous bound of eq. (10).
+#include <algorithm>
+#include <cmath>
+
 #include "impactsph/physics/terms.hpp"
 #include "impactsph/physics/viscosity.hpp"
 #include "impactsph/physics/viscous_operator.hpp"
@@ -52,7 +55,7 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
   }
   const Real eta = mat.EtaOverH() * env.kernel->H();
   if (split_) {
-    SplitViscosity(env, e);
+    PetscCall(SplitViscosity(env, e));
     PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data(), nu_part_.data(),
                                 explicit_part_ ? nullptr : active_.data()));
   } else {
@@ -61,19 +64,50 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
   PetscFunctionReturn(0);
 }
 
-// The implicit part of nu: the listed phases' and the no-slip walls' (whose nu is extrapolated
-// from the fluid they touch); the explicit part: the other phases'. The two add up to nu.
-void MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation &e) {
+// The implicit part of nu: the listed phases'; the explicit part: the other phases'. A no-slip
+// wall's nu is the Shepard mean of its fluid neighbours' (ExtrapolateWalls): it splits the
+// same way, into the mean over the implicit-phase neighbours and the rest (same weights,
+// same divisor), so that the gas next to the plate far from the droplet has no implicit part.
+// The two parts add up to nu. Collective (the walls' parts go to their ghost copies).
+PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation &e) {
+  PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
+  const CellList &cells = env.nb->Cells();
+  // the walls' implicit part, owned walls in local order
+  wall_nu_owned_.assign(e.n, 0.0);
+  const auto &order = cells.Order();
+  for (PetscInt a : cells.OwnedSlots()) {
+    const Phase &pa = mat.Get((int)e.s.phase[a]);
+    if (pa.wall != WallKind::NoSlip) continue;
+    PetscInt m = 0;
+    const PetscInt *list = cells.KeptSlots(a, env.kernel->Support(), &m);
+    PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "SplitViscosity: no neighbour lists at the kernel support");
+    Real sw = 0, snu = 0;
+    const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
+    for (PetscInt j = 0; j < m; ++j) {
+      const PetscInt b = list[j];
+      const int pb = (int)e.s.phase[b];
+      if (mat.Get(pb).IsWall()) continue;
+      const Real dx = X[a] - X[b], dy = Y[a] - Y[b], dz = Z[a] - Z[b];
+      const Real w = env.kernel->W(std::sqrt(dx * dx + dy * dy + dz * dz));
+      sw += w;
+      if (implicit_phase_[pb]) snu += w * e.s.nu[b];
+    }
+    wall_nu_owned_[order[a]] = sw > 0 ? snu / sw : 0.0;
+  }
+  PetscCall(env.nb->GhostedSorted(wall_nu_owned_.data(), wall_nu_sorted_));
   nu_part_.resize(e.n_total);
   for (PetscInt k = 0; k < e.n_total; ++k) {
     const int ph = (int)e.s.phase[k];
-    const bool implicit = mat.Get(ph).IsWall() || implicit_phase_[ph];
-    nu_part_[k] = implicit != explicit_part_ ? e.s.nu[k] : 0.0;
+    const Phase &p = mat.Get(ph);
+    Real implicit_nu;
+    if (p.wall == WallKind::NoSlip) implicit_nu = std::min(wall_nu_sorted_[k], e.s.nu[k]);
+    else if (p.IsWall()) implicit_nu = 0;  // slip walls take no part in (5b)
+    else implicit_nu = implicit_phase_[ph] ? e.s.nu[k] : 0.0;
+    nu_part_[k] = explicit_part_ ? e.s.nu[k] - implicit_nu : implicit_nu;
   }
-  if (explicit_part_) return;
+  if (explicit_part_) PetscFunctionReturn(0);
   // rows with an implicit pair: their own part or a neighbour's is nonzero
-  const CellList &cells = env.nb->Cells();
   active_.assign(e.n_total, 0);
   for (PetscInt a : cells.OwnedSlots()) {
     PetscInt m = 0;
@@ -82,6 +116,7 @@ void MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation &e) {
     for (PetscInt j = 0; j < m && !any; ++j) any = nu_part_[list[j]] != 0;
     active_[a] = any;
   }
+  PetscFunctionReturn(0);
 }
 
 // d f_v / du (physics/viscous_operator.hpp); the walls' weights once per assembly (count pass).
@@ -90,7 +125,7 @@ PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e
   if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
   if (rows.GetPass() == JacobianRows::Pass::kCount) PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_));
   if (split_) {
-    SplitViscosity(env, e);
+    PetscCall(SplitViscosity(env, e));
     PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows, nu_part_.data(), active_.data()));
   } else {
     PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows));
