@@ -25,8 +25,8 @@ set_tests_properties(impact_sand_coarse_1_vs_2_ranks PROPERTIES FIXTURES_REQUIRE
 # viscosity) and on 2 ranks (-imex_implicit_phases sand: only the sand's viscosity implicit).
 # (IMEX is not bitwise across rank counts: the Krylov dot products are MPI reductions.)
 # (ii) the split (the gas's viscous force explicit) agrees with the full implicit viscosity:
-# the droplet's lowest point within 1e-5 of its range (measured 1.1e-7), the raw normal force
-# within 1e-3 (measured 2.7e-4: in these first steps F_N is the gas's pressure and viscous
+# the droplet's lowest point within 1e-5 of its range (measured 1.5e-7), the raw normal force
+# within 1e-3 (measured 3.1e-4: in these first steps F_N is the gas's pressure and viscous
 # stress on the plate, where the two time discretisations differ; 5e-6 at D0/dx 10 after 30
 # steps). The split itself against exact answers: verify_two-phase-poiseuille-2d_split.
 set(IMPACT_IMEX_ARGS ${IMPACT_ARGS} -impact_t_star_end 0.5 -impact_gap 0.5 -ts_max_steps 12 -ts_type arkimex
