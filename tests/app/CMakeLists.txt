@@ -86,10 +86,11 @@ impactsph_app_case(shifting_A_negative 1 "-shifting_A must be in [0, 20], got -1
 impactsph_app_case(shifting_phases_wall 1 "-shifting_phases: plate is not a fluid phase of -phases" "${IMPACT_OPTS} -sph_terms_add shifting -shifting_phases sand,plate -ts_max_steps 0")
 impactsph_app_case(imex_implicit_phases_wall 1 "-imex_implicit_phases: 'plate' is not a fluid phase (fluid phases: gas, sand)" "${IMPACT_OPTS} -ts_type arkimex -imex_implicit_phases sand,plate -ts_max_steps 0")
 impactsph_app_case(explicit_part_without_split 1 "unit pressure_viscous_explicit is the explicit part of the IMEX split" "${IMPACT_OPTS} -sph_terms volume,eos,walls,pressure_viscous_explicit -ts_max_steps 0")
-# At U0 = 1500 m/s (D0/dx = 6) a gas particle trapped under the droplet is driven through the
-# plate's first layer at step 11 (the failure seen at D0/dx = 20 at U0 = 250 m/s, t* 0.15):
-# the default -impact_wall_penetration stop ends the run naming the particle.
-impactsph_app_case(wall_penetration_stop 1 "wall penetration at step 11" "-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500 -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_stop")
+# At U0 = 1500 m/s (D0/dx = 6) a gas particle trapped under the droplet is driven 0.56 dx into
+# the plate at step 11 (0.77 dx at the end; the failure seen at D0/dx = 20 at U0 = 250 m/s):
+# -impact_wall_penetration stop with the depth at 0.5 dx ends the run naming the particle.
+impactsph_app_case(wall_penetration_stop 1 "wall penetration at step 11" "-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500 -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -impact_wall_penetration stop -impact_wall_penetration_depth 0.5 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_stop")
+impactsph_app_case(wall_penetration_depth_zero 1 "-impact_wall_penetration_depth must be > 0 and <= 10 dx, got 0" "${IMPACT_OPTS} -impact_wall_penetration_depth 0 -ts_max_steps 0")
 impactsph_app_case(checkpoint_keep_zero 1 "-checkpoint_keep must be in [1, 1000]" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_keep 0 -ts_max_steps 1")
 # A misspelt option is reported as unused before the first step (and the run goes on).
 add_test(NAME app_good_unused_option_warning

@@ -60,8 +60,9 @@ add_test(NAME impact_imex_split_vs_full
                  ${CMAKE_CURRENT_BINARY_DIR}/imex_split_np2/impact.csv z_min:1e-5 F_N_star_raw:1e-3)
 set_tests_properties(impact_imex_split_vs_full PROPERTIES FIXTURES_REQUIRED impact_imex LABELS imex)
 
-# -impact_wall_penetration remove (the case of app_bad_wall_penetration_stop, on 2 ranks): the
-# particle leaves the run, counted; the mass balance stays exact, none is left past a first layer.
+# -impact_wall_penetration remove (the case of app_bad_wall_penetration_stop, depth 0.5 dx, on 2
+# ranks): the particle leaves the run, counted; the mass balance stays exact, none is left past
+# the first layer.
 add_test(NAME impact_wall_penetration_remove_np2
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/penetration_remove.log
                  "^fluid_particles_removed_in_walls [1-9]" "^fluid_particles_past_first_wall_layer 0 " "^gas_mass_balance 0 "
@@ -69,7 +70,7 @@ add_test(NAME impact_wall_penetration_remove_np2
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
                  -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500
                  -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -impact_wall_penetration remove
-                 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_remove)
+                 -impact_wall_penetration_depth 0.5 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_remove)
 set_tests_properties(impact_wall_penetration_remove_np2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
 
 # Issue 5: interrupted (stopped at step 50, last checkpoint at step 40) and restarted on 2

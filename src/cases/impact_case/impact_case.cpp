@@ -78,7 +78,7 @@ PetscErrorCode ImpactCase::AttachProcesses() {
   PetscCall(I.AddProcess(StepStage::kBeforeMigration, "wall_watch", [this](Integrator &in) { return WatchWalls(in); }));
   I.AddCheckpointState("openings", [this](StateSection *s) { return openings_.Save(s); });
   I.AddCheckpointState("wall_watch", [this](StateSection *st) {
-    st->reals.clear();
+    st->reals = {deepest_in_walls_};
     st->ints = {removed_in_walls_, penetrations_};
     return PetscErrorCode(0);
   });

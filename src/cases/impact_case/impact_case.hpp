@@ -29,7 +29,8 @@ struct ImpactParams {
   ImpactGeometry g;
   // Packing procedure of Section 2.3
   PetscEnum stage = (PetscEnum)0;
-  PetscEnum wall_penetration = (PetscEnum)0;  // stop, remove, warn (kWallPenetrationNames)
+  PetscEnum wall_penetration = (PetscEnum)2;  // stop, remove, warn (kWallPenetrationNames)
+  Real wall_penetration_depth = 1.0;           // [dx] below a wall surface
   Real pack_flush_ratio = 1.0, pack_flush_t = 2.0, pack_relax_t = 1.0;  // U_flush / U0, durations in D0/U0
   char packed[PETSC_MAX_PATH_LEN] = "";
   char pack_out[PETSC_MAX_PATH_LEN] = "packed.h5";
@@ -89,7 +90,8 @@ class ImpactCase {
   // Fluxes over the second half of the run: net gas counts through z_in and r = D_w/2.
   Real t_half_ = NAN;
   long long entered_half_ = 0, outflow_half_ = 0;
-  long long removed_in_walls_ = 0, penetrations_ = 0;  // fluid particles past a wall's first layer (wall_watch.cpp)
+  long long removed_in_walls_ = 0, penetrations_ = 0;  // fluid particles deeper than the watch's depth (wall_watch.cpp)
+  Real deepest_in_walls_ = 0;                           // [m] the deepest fluid excursion into a wall so far
 };
 
 // Records the geometry options for checkpoints and packed states (identity.cpp): the domain

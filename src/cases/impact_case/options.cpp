@@ -42,9 +42,12 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCall(PetscOptionsReal("-pack_relax_time", "Packing: relaxation with the inlet closed, in D0/U0 [-]", "impact", P->pack_relax_t, &P->pack_relax_t, nullptr));
   PetscCall(PetscOptionsString("-pack_output", "Packing: file of the packed gas state (HDF5)", "impact", P->pack_out, P->pack_out, sizeof P->pack_out, nullptr));
   PetscCall(PetscOptionsEnum("-wall_penetration",
-                             "A fluid particle past a wall's first particle layer (dx/2 below its surface), checked every step: stop the run, "
-                             "remove the particle (counted in the mass balance and reported), or warn",
+                             "A fluid particle deeper in a wall than -impact_wall_penetration_depth, checked every step: warn (counted), "
+                             "remove it (counted in the mass balance and reported) or stop the run",
                              "impact", kWallPenetrationNames, P->wall_penetration, &P->wall_penetration, nullptr));
+  PetscCall(PetscOptionsReal("-wall_penetration_depth",
+                             "Depth below a wall's surface, in dx, that -impact_wall_penetration acts on (the wall's particle layers sit at 0.5, 1.5, ... dx) [-]",
+                             "impact", P->wall_penetration_depth, &P->wall_penetration_depth, nullptr));
   PetscCall(PetscOptionsString("-packed_state", "Start from this packed gas state (from -impact_stage pack) instead of a lattice", "impact",
                                P->packed, P->packed, sizeof P->packed, nullptr));
   PetscOptionsEnd();
@@ -58,6 +61,8 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCheck(P->theta_deg >= 0 && P->theta_deg < 90, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_theta must be in [0, 90) deg, got %g", (double)P->theta_deg);
   PetscCheck(P->resolution >= 4 && P->resolution <= 400, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_resolution must be in [4, 400], got %g", (double)P->resolution);
   PetscCheck(P->t_star_end > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_t_star_end must be > 0, got %g", (double)P->t_star_end);
+  PetscCheck(P->wall_penetration_depth > 0 && P->wall_penetration_depth <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-impact_wall_penetration_depth must be > 0 and <= 10 dx, got %g", (double)P->wall_penetration_depth);
   PetscCheck(P->gap_over_dx >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_gap must be >= 0, got %g", (double)P->gap_over_dx);
   PetscCheck(P->inlet_ratio >= 0 && P->inlet_ratio <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_inlet_ratio must be in [0, 1], got %g", (double)P->inlet_ratio);
   PetscCheck(P->g.D_in > 0 && P->g.D_w > P->g.D_in && P->g.H_in > 0 && P->g.H_out > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,

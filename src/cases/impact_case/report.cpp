@@ -177,10 +177,12 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   PetscCall(diag_->Report(&results, "fluid_particles_in_walls", "%.0f", (double)end.in_walls, "-", "particles"));
   PetscCall(diag_->Report(&results, "deepest_wall_penetration", "%.3e", (double)end.depth, "m (past the nominal wall surface)", "m"));
   PetscCall(diag_->Report(&results, "fluid_particles_past_first_wall_layer", "%.0f", (double)end.past_layer, "- (deeper than dx/2)", "particles"));
+  PetscCall(diag_->Report(&results, "deepest_wall_penetration_run", "%.3e", (double)deepest_in_walls_,
+                          "m (the deepest fluid excursion into a wall at any step)", "m"));
+  PetscCall(diag_->Report(&results, "wall_penetration_events", "%.0f", (double)penetrations_,
+                          "- (particle-steps deeper than -impact_wall_penetration_depth)", "particles"));
   PetscCall(diag_->Report(&results, "fluid_particles_removed_in_walls", "%.0f", (double)removed_in_walls_,
-                          "- (-impact_wall_penetration remove: past a wall's first layer during the run)", "particles"));
-  PetscCall(diag_->Report(&results, "wall_penetration_warnings", "%.0f", (double)penetrations_,
-                          "- (-impact_wall_penetration warn: particle-steps past a wall's first layer)", "particles"));
+                          "- (-impact_wall_penetration remove)", "particles"));
   if (packing) {
     PetscCall(ReportDisorder("packed"));
     PetscCall(WriteCheckpoint(P_.pack_out, sim_.integrator, StateKind::PackedState));

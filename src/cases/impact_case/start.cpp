@@ -169,9 +169,10 @@ PetscErrorCode ImpactCase::ReadRestartSections() {
   PetscBool f5;
   PetscCall(ReadCheckpointState(comm_, file, "wall_watch", &watch, &f5));
   if (f5) {
-    PetscCheck(watch.ints.size() == 2, comm_, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: no valid /state/wall_watch", file);
+    PetscCheck(watch.ints.size() == 2 && watch.reals.size() == 1, comm_, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: no valid /state/wall_watch", file);
     removed_in_walls_ = watch.ints[0];
     penetrations_ = watch.ints[1];
+    deepest_in_walls_ = watch.reals[0];
   }
   PetscFunctionReturn(0);
 }

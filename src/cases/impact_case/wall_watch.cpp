@@ -1,11 +1,12 @@
 // Wall penetration watch (-impact_wall_penetration): every step, before migration, the fluid
-// particles past a wall's first particle layer, i.e. deeper than dx/2 below the plate's
-// surface (z = 0) or the top wall's discrete surface (the end-state measure of report.cpp,
-// checked as the run goes). Found at D0/dx = 20 from the lattice: a gas particle trapped
-// between the droplet and the plate is driven through the plate's layers at t* ~ 0.15 and
-// leaves the domain 30 steps later. stop (default): the run ends with the particles named;
-// remove: they leave the run, counted per phase in the mass balance and reported;
-// warn: a message per step, the run goes on.
+// particles deeper than -impact_wall_penetration_depth (default 1 dx: halfway between the
+// wall's first and second particle layers) below the plate's surface (z = 0) or the top
+// wall's discrete surface, and the deepest excursion of the run (any depth). Found at
+// D0/dx = 20 from the lattice: a gas particle trapped between the droplet and the plate is
+// driven through the plate's layers at t* ~ 0.15 (1.3 dx deep at step 300) and leaves the
+// domain 30 steps later; at D0/dx = 10 gas particles dip to 0.52 dx and come back out.
+// warn (default): a message (the first ten), counted; remove: they leave the run, counted
+// per phase in the mass balance and reported; stop: the run ends with the particles named.
 #include <cmath>
 
 #include "impact_case.hpp"
@@ -21,6 +22,8 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
   PetscCall(particles.LocalSize(&n));
   std::vector<PetscInt> deep;
   std::vector<Real> depth;
+  const Real limit = P_.wall_penetration_depth * g.dx;
+  Real deepest = 0;
   {
     FieldView<Real> x;
     FieldView<PetscInt> phase;
@@ -33,7 +36,8 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
       const bool in_top = role == Role::TopWall && xi[2] >= top;
       if (role != Role::Plate && !in_top) continue;
       const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - top, std::hypot(xi[0], xi[1]) - g.Rin());
-      if (d > 0.5 * g.dx) {
+      deepest = std::max(deepest, d);
+      if (d > limit) {
         deep.push_back(i);
         depth.push_back(d);
       }
@@ -41,9 +45,14 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
   }
   long long local = (long long)deep.size(), global = 0;
   PetscCallMPI(MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, comm_));
+  Real gdeepest = 0;
+  PetscCallMPI(MPI_Allreduce(&deepest, &gdeepest, 1, MPIU_REAL, MPI_MAX, comm_));
+  deepest_in_walls_ = std::max(deepest_in_walls_, gdeepest);
   if (!global) PetscFunctionReturn(0);
   const char *const actions[] = {"stop", "remove", "warn"};
   const int action = (int)P_.wall_penetration;
+  const bool quiet = action == 2 && penetrations_ >= 10;  // warn: the first ten, then counted
+  penetrations_ += global;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
   {
@@ -54,27 +63,27 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
     PetscCall(u.Get(particles, field::kVelocity));
     PetscCall(phase.Get(particles, field::kPhase));
     PetscCall(id.Get(particles, field::kId));
-    for (size_t k = 0; k < deep.size() && k < 5; ++k) {
+    for (size_t k = 0; k < deep.size() && k < 5 && !quiet; ++k) {
       const PetscInt i = deep[k];
       const Real *xi = x.Data() + 3 * i, *ui = u.Data() + 3 * i;
       PetscCall(PetscPrintf(PETSC_COMM_SELF,
                             "[%d] impactsph: wall penetration at step %d, t = %.9e s: %s particle id %lld at (%g, %g, %g) m, %.3f dx "
-                            "past the wall surface, u = (%g, %g, %g) m/s (-impact_wall_penetration %s)\n",
+                            "past the wall surface, u = (%g, %g, %g) m/s (-impact_wall_penetration %s%s)\n",
                             (int)rank, (int)in.StepNumber(), (double)in.Time(), sim_.materials.Get((int)phase[i]).name.c_str(),
                             (long long)id[i], (double)xi[0], (double)xi[1], (double)xi[2], (double)(depth[k] / g.dx), (double)ui[0],
-                            (double)ui[1], (double)ui[2], actions[action]));
+                            (double)ui[1], (double)ui[2], actions[action],
+                            action == 2 && penetrations_ >= 10 ? "; further ones only counted" : ""));
     }
   }
-  std::fflush(stdout);
-  PetscCallMPI(MPI_Barrier(comm_));
-  PetscCheck(action != 0, comm_, PETSC_ERR_NOT_CONVERGED,
-             "wall penetration at step %d, t = %g s: %lld fluid particle(s) past a wall's first particle layer (see above); "
-             "-impact_wall_penetration remove or warn lets the run go on",
-             (int)in.StepNumber(), (double)in.Time(), global);
-  if (action == 2) {
-    penetrations_ += global;
-    PetscFunctionReturn(0);
+  if (!quiet) {
+    std::fflush(stdout);
+    PetscCallMPI(MPI_Barrier(comm_));
   }
+  PetscCheck(action != 0, comm_, PETSC_ERR_NOT_CONVERGED,
+             "wall penetration at step %d, t = %g s: %lld fluid particle(s) deeper than %g dx in a wall (see above; "
+             "-impact_wall_penetration_depth); -impact_wall_penetration remove or warn lets the run go on",
+             (int)in.StepNumber(), (double)in.Time(), global, (double)P_.wall_penetration_depth);
+  if (action == 2) PetscFunctionReturn(0);
   // remove: from the back (DMSwarm moves the last point into the freed slot), counted per phase
   const int np = sim_.materials.NumPhases();
   std::vector<long long> per_phase(np, 0), gper(np, 0);
