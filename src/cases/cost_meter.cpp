@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "impactsph/physics/terms.hpp"
 #include "impactsph/physics/timestep.hpp"
 
 namespace impactsph {
@@ -190,11 +191,16 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   const Real h = sim.scheme.Kernel().H(), U0 = sim.cfg.dx * r / t_unit_;
   Real dta = INFINITY, dtv = INFINITY, dts = INFINITY;
   const auto &phases = sim.materials.Phases();
+  std::vector<char> implicit(phases.size(), 0);  // IMEX: the implicit phases' viscosity leaves eq. (10)
+  if (sim.scheme.Imex()) {
+    bool some_explicit = false;
+    PetscCall(ReadImplicitPhases(comm, sim.materials, &implicit, &some_explicit));
+  }
   for (size_t i = 0; i < phases.size(); ++i) {
     const Phase &ph = phases[i];
     if (ph.IsWall()) continue;
     dta = std::min(dta, ConvectionStep(k, h, U0, ph.c));
-    if (ph.mu > 0) dtv = std::min(dtv, ViscousStep(k, h, ph.mu / ph.rho0));
+    if (ph.mu > 0 && !implicit[i]) dtv = std::min(dtv, ViscousStep(k, h, ph.mu / ph.rho0));
     const Real sigma = sim.materials.SigmaMax((int)i);
     if (sigma > 0) dts = std::min(dts, SurfaceTensionStep(k, h, ph.rho0, sigma));
   }
@@ -206,7 +212,7 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   const double q = project_to_ / r;
   const double N_p = N * q * q * q, steps_p = steps / span * dt_r / dt_p, evals_p = steps_p * evals / std::max(steps, 1.0);
   PetscCall(PetscPrintf(comm,
-                        "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5), s = r/%g; "
+                        "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5) (IMEX: dt_visc of the explicit phases only), s = r/%g; "
                         "steps/t* = steps_r/t* x dt_r/dt; core-h/t* = N x evaluations/t* / job_rhs_rate / 3600\n",
                         (double)project_to_, (double)project_to_, (double)project_to_));
   PetscCall(line("projected_resolution", project_to_, "D0/dx"));
