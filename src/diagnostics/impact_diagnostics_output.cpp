@@ -254,7 +254,8 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
   const Real Re = r.rho * r.U0 * r.D0 / r.mu, We = r.rho * r.U0 * r.U0 * r.D0 / r.sigma;
   const Real Oh = r.mu / std::sqrt(r.rho * r.sigma * r.D0);
   const ImpactSample *first = samples_.empty() ? nullptr : &samples_.front();
-  std::fprintf(fp, "{\n  \"code_version\": %s, \"ranks\": %d,\n", Quote(CodeVersion()).c_str(), ranks_);
+  std::fprintf(fp, "{\n  \"code_version\": %s, \"ranks\": %d, \"status\": %s,\n", Quote(CodeVersion()).c_str(), ranks_,
+               Quote(status_).c_str());
   // the unit of every dimensional entry ("-": dimensionless; "t*": U0 t / D0 from the impact)
   std::fprintf(fp, "  \"units\": {\"inputs.D0\": \"m\", \"inputs.U0\": \"m/s\", \"inputs.theta_i\": \"deg\", \"inputs.U_N0\": \"m/s\", "
                    "\"inputs.U_T0\": \"m/s\", \"inputs.tangent\": \"-\", \"inputs.rho\": \"kg/m^3\", \"inputs.mu\": \"Pa s\", "

@@ -8,7 +8,8 @@
 namespace impactsph {
 
 // (About 80 lines: one collective sequence — wrap, owner ranks, removal count, DMSwarmMigrate.)
-PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeeping *book, const RemovalRegion &remove) {
+PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeeping *book, const RemovalRegion &remove,
+                       bool *out_of_domain) {
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());
   PetscCall(PetscLogEventBegin(Events().migrate, 0, 0, 0, 0));
@@ -66,6 +67,7 @@ PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeepi
   PetscMPIInt any_bad = bad ? 1 : 0, gbad;
   PetscCallMPI(MPI_Allreduce(&any_bad, &gbad, 1, MPI_INT, MPI_MAX, particles.Comm()));
   if (gbad) {
+    if (out_of_domain) *out_of_domain = true;
     if (bad) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%d] impactsph: %s\n", rank, msg));
     SETERRQ(particles.Comm(), PETSC_ERR_FP, "migration stopped: a particle position is not finite or left a closed boundary (see above)");
   }

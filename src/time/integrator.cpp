@@ -552,6 +552,11 @@ PetscErrorCode Integrator::CheckBlowUp() {
   PetscCall(particles_->RestoreField(field::kId, &id));
   PetscCall(particles_->RestoreField(field::kVelocity, &us));
   PetscCall(particles_->RestoreField(field::kPosition, &xs));
+  if (gbad) {
+    char what[128];
+    PetscCall(PetscSNPrintf(what, sizeof what, "numerical blow-up at step %d, t = %.9e s", (int)StepNumber(), (double)Time()));
+    NoteCollectiveFailure(what);
+  }
   PetscCheck(!gbad, particles_->Comm(), PETSC_ERR_FP, "numerical blow-up at step %d, t = %g s (see the message above)",
              (int)StepNumber(), (double)Time());
   PetscFunctionReturn(0);
@@ -565,7 +570,15 @@ PetscErrorCode Integrator::PostStep() {
   PetscCall(scheme_->StoreFields(*particles_));  // V, rho, p of the last stage travel with the particles
   PetscCall(CheckBlowUp());
   PetscCall(RunStage(StepStage::kBeforeMigration));
-  PetscCall(Migrate(*particles_, *domain_, &book_, removal_));
+  bool out = false;
+  PetscErrorCode ierr = Migrate(*particles_, *domain_, &book_, removal_, &out);
+  if (ierr && out) {
+    char what[160];
+    PetscCall(PetscSNPrintf(what, sizeof what, "a particle position not finite or beyond a closed boundary at step %d, t = %.9e s",
+                            (int)StepNumber(), (double)Time()));
+    NoteCollectiveFailure(what);
+  }
+  PetscCall(ierr);
   PetscCall(scheme_->Rebuild(*particles_));
   PetscCall(NewSolution());
   PetscCall(RunStage(StepStage::kAfterMigration));

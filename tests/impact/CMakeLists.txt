@@ -73,6 +73,16 @@ add_test(NAME impact_wall_penetration_remove_np2
                  -impact_wall_penetration_depth 0.5 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_remove)
 set_tests_properties(impact_wall_penetration_remove_np2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
 
+# A run that stops on a failure all ranks see (here the wall watch's stop, on 2 ranks) still
+# writes its time series up to the stop and a summary.json that says it stopped (11 samples).
+add_test(NAME impact_stopped_run_keeps_results_np2
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stopped_run_check.sh ${CMAKE_CURRENT_BINARY_DIR}/stopped_run 11 --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
+                 -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500
+                 -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -impact_wall_penetration stop
+                 -impact_wall_penetration_depth 0.5)
+set_tests_properties(impact_stopped_run_keeps_results_np2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
+
 # Issue 5: interrupted (stopped at step 50, last checkpoint at step 40) and restarted on 2
 # and on 1 rank equals the uninterrupted runs above: impact.csv and summary.json byte for
 # byte, and on 2 ranks the snapshot file (h5diff) and its XDMF.

@@ -150,6 +150,9 @@ class ImpactDiagnostics {
   // After Finish: rewrites summary.json with the run's results (block "run", each with its
   // unit) next to the diagnostics. Nothing under -help. Collective.
   PetscErrorCode WriteRunResults(const std::vector<RunResult> &results);
+  // summary.json's "status" (default "complete"; a run that stopped early says why, and its
+  // impact.csv and characteristic values cover the steps up to the stop).
+  void SetStatus(const std::string &status) { status_ = status; }
   // Prints "<name> <value printed with fmt> <rest>" (rest: the unit and any comment) and
   // records the result with its unit for WriteRunResults. Collective.
   PetscErrorCode Report(std::vector<RunResult> *results, const char *name, const char *fmt, double value, const char *rest,
@@ -198,6 +201,7 @@ class ImpactDiagnostics {
   ImpactSeries series_;
   ImpactSummary summary_;
   bool finished_ = false;
+  std::string status_ = "complete";  // summary.json "status"
 };
 
 }  // namespace impactsph

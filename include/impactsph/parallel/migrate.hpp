@@ -24,9 +24,9 @@ struct MassBookkeeping {
 using RemovalRegion = std::function<bool(const Real *x)>;
 
 // Collective. A non-finite position, or one beyond a closed boundary, is an error that
-// names the particle id and its position.
+// names the particle id and its position (every rank returns it; *out_of_domain is then set).
 PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeeping *book,
-                       const RemovalRegion &remove = nullptr);
+                       const RemovalRegion &remove = nullptr, bool *out_of_domain = nullptr);
 
 // Global sum of the mass field [kg] (floating-point sum: exact only up to summation order;
 // exact bookkeeping uses particle counts per phase, each phase having one particle mass).

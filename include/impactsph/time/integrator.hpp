@@ -48,6 +48,10 @@ class Integrator {
   Scheme &GetScheme() { return *scheme_; }
   const Domain &GetDomain() const { return *domain_; }
   MassBookkeeping &Book() { return book_; }
+  // A failure every rank stopped on together (blow-up, a particle out of the domain, a case's
+  // own stop): noted before the collective error, so that the case can still write what it has.
+  void NoteCollectiveFailure(const std::string &what) { failure_ = what; }
+  const std::string &CollectiveFailure() const { return failure_; }
   PetscInt StepNumber() const;
   Real Time() const;
   const TimeStepLimit &LastLimit() const { return last_limit_; }
@@ -95,6 +99,7 @@ class Integrator {
   Real jacobian_shift_ = 0;
   PetscErrorCode VecToSwarm(Vec X);
   PetscErrorCode CheckBlowUp();
+  std::string failure_;
   Particles *particles_ = nullptr;
   const Domain *domain_ = nullptr;
   Scheme *scheme_ = nullptr;

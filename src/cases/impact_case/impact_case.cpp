@@ -47,7 +47,15 @@ PetscErrorCode ImpactCase::Run() {
   PetscCall(CheckUnusedOptions(comm_));  // every option of the run has been read: report the others before the first step
   const double wall0 = MPI_Wtime();
   const Real t_start = sim_.integrator.Time();
-  PetscCall(sim_.integrator.Solve());
+  const PetscErrorCode failed = sim_.integrator.Solve();
+  if (failed && !sim_.integrator.CollectiveFailure().empty()) {
+    // every rank stopped together: the time series so far is still written (no lost result)
+    diag_->SetStatus("stopped: " + sim_.integrator.CollectiveFailure() + "; impact.csv and the values cover the steps before");
+    PetscCall(PetscPrintf(comm_, "# impact: the run stopped (%s); writing the time series up to the stop\n",
+                          sim_.integrator.CollectiveFailure().c_str()));
+    PetscCall(diag_->Finish());
+  }
+  PetscCall(failed);
   const double wall = MPI_Wtime() - wall0;
   PetscCall(cost_.Stop(sim_));
   PetscCall(diag_->Finish());

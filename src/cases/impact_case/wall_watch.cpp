@@ -79,6 +79,12 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
     std::fflush(stdout);
     PetscCallMPI(MPI_Barrier(comm_));
   }
+  if (action == 0) {
+    char what[160];
+    PetscCall(PetscSNPrintf(what, sizeof what, "%lld fluid particle(s) deeper than %g dx in a wall at step %d, t = %.9e s", global,
+                            (double)P_.wall_penetration_depth, (int)in.StepNumber(), (double)in.Time()));
+    in.NoteCollectiveFailure(what);
+  }
   PetscCheck(action != 0, comm_, PETSC_ERR_NOT_CONVERGED,
              "wall penetration at step %d, t = %g s: %lld fluid particle(s) deeper than %g dx in a wall (see above; "
              "-impact_wall_penetration_depth); -impact_wall_penetration remove or warn lets the run go on",
