@@ -30,11 +30,15 @@ impactsph_verify(taylor-green-2d-shifting 1 2)  # ~6 s, particle shifting: decay
 # Couette at dt = 5e-3 s (2 h^2/nu, 16x). At these steps the explicit rk 3 blows up
 # (blowup_fixed_dt_np2 in tests/time, couette_explicit_blowup_np1 below). Same tolerances.
 function(impactsph_verify_imex name np extra)
-  add_test(NAME verify_${name}_imex_np${np}
+  set(tag imex)
+  if(ARGC GREATER 3)
+    set(tag ${ARGV3})  # another test name for another IMEX variant of the case
+  endif()
+  add_test(NAME verify_${name}_${tag}_np${np}
            COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_VERIFY_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
                    "-DOPTS=${CMAKE_SOURCE_DIR}/examples/verification/${name}.opts" "-DEXTRA=-ts_type arkimex ${extra}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_verify.cmake)
-  set_tests_properties(verify_${name}_imex_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;imex"
+  set_tests_properties(verify_${name}_${tag}_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;imex"
                        PASS_REGULAR_EXPRESSION "VERIFY" FAIL_REGULAR_EXPRESSION "VERIFY-RUN-FAILED")
 endfunction()
 impactsph_verify_imex(poiseuille-2d 2 "-ts_adapt_type none -ts_dt 0.01")            # 50 steps, ~1 s CPU
@@ -42,15 +46,7 @@ impactsph_verify_imex(couette-2d 1 "-ts_adapt_type none -ts_dt 5e-3")           
 impactsph_verify_imex(two-phase-poiseuille-2d 1 "-ts_adapt_type none -ts_dt 0.01")  # 35 steps, ~1 s
 # -imex_implicit_phases: only the upper phase's viscosity implicit, the lower's explicit (its
 # C2 h^2/nu bounds dt): the same tolerances (measured 1.754e-2 / 1.230e-2, as fully implicit).
-function(impactsph_verify_imex_split name np extra)
-  add_test(NAME verify_${name}_split_np${np}
-           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_VERIFY_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
-                   "-DOPTS=${CMAKE_SOURCE_DIR}/examples/verification/${name}.opts" "-DEXTRA=-ts_type arkimex ${extra}"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_verify.cmake)
-  set_tests_properties(verify_${name}_split_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;imex"
-                       PASS_REGULAR_EXPRESSION "VERIFY" FAIL_REGULAR_EXPRESSION "VERIFY-RUN-FAILED")
-endfunction()
-impactsph_verify_imex_split(two-phase-poiseuille-2d 2 "-imex_implicit_phases upper")  # ~3 s
+impactsph_verify_imex(two-phase-poiseuille-2d 2 "-imex_implicit_phases upper" split)  # ~3 s
 # With the step of eq. (10) (no viscous bound under IMEX): these two are bound by the
 # acoustic step, where IMEX only adds cost (hydrostatic ~34 s of CPU on 1 rank, several times
 # the explicit run), so they are long tests: cmake -DIMPACTSPH_LONG_TESTS=ON registers them.
