@@ -61,6 +61,7 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   PetscCall(Migrate(P, dom, nullptr));
   Scheme scheme;
   PetscCall(scheme.Setup(cfg, dom, mat));
+  scheme.SetReuseState(false);  // every repeat at the same positions: time the units, not their skip
   PetscCall(scheme.Rebuild(P));
   PetscInt nloc;
   PetscCall(P.LocalSize(&nloc));

@@ -60,6 +60,9 @@ class Scheme {
   const Evaluation &LastEvaluation() const { return e_; }
   // Position-only state units skipped because the positions repeated (a count, for tests and logs).
   long long SkippedUnits() const { return skipped_units_; }
+  // -sph_reuse_state from code: a benchmark that evaluates the same positions again must
+  // switch it off, or it times the skip instead of the units.
+  void SetReuseState(bool reuse) { reuse_state_ = reuse ? PETSC_TRUE : PETSC_FALSE; }
   const std::vector<std::unique_ptr<Term>> &Units() const { return units_; }
   // The first unit of type T (nullptr if none), e.g. Find<MomentumTerm>().
   template <typename T>
