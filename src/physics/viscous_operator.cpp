@@ -152,17 +152,26 @@ PetscErrorCode JacobianRows::End() {
 }
 
 PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows, std::vector<Real> *shepard,
-                                  int *width) {
+                                  int *width, const Real *needed) {
   PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
   const CellList &cells = env.nb->Cells();
   const SortedState &s = e.s;
   std::vector<Real> is_fluid(mat.NumPhases());
   for (int k = 0; k < mat.NumPhases(); ++k) is_fluid[k] = mat.Get(k).IsWall() ? 0.0 : 1.0;
-  auto skip = [&](PetscInt a, PetscInt) { return mat.Get((int)s.phase[a]).wall != WallKind::NoSlip; };
+  std::vector<char> factor_only(e.n, 0);
+  auto skip = [&](PetscInt a, PetscInt i) {
+    if (mat.Get((int)s.phase[a]).wall != WallKind::NoSlip) return true;
+    if (needed && needed[a] == 0) {  // no implicit pair reaches this wall: no chain, u_w's factor only
+      factor_only[i] = 1;
+      return true;
+    }
+    return false;
+  };
   // The fluid neighbours of each owned no-slip wall particle (those of ExtrapolateWalls)
   std::vector<std::vector<std::pair<PetscInt, Real>>> lists(e.n);
   std::vector<Real> factor(e.n, 0.0);
+
   PairWork work;
   ForEachOwnedNeighbourhood<PairValues::kW, false>(cells, *env.kernel, env.kernel->Support(), work, skip,
                                                    [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *W) {
@@ -178,6 +187,8 @@ PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, Jacob
                                                        factor[i] = 1;  // no fluid in reach: u_w = u_wall
                                                      }
                                                    });
+  for (PetscInt i = 0; i < e.n; ++i)
+    if (factor_only[i]) factor[i] = 2;  // never read (its pairs carry no implicit part): any finite value
   int m = 0, gm = 0;
   for (const auto &l : lists) m = std::max(m, (int)l.size());
   PetscCallMPI(MPI_Allreduce(&m, &gm, 1, MPI_INT, MPI_MAX, env.comm));

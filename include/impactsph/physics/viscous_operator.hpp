@@ -83,7 +83,9 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
 // The walls' Shepard weights W_wf / sum_f W_wf of every owned no-slip wall particle over its
 // fluid neighbours (those of ExtrapolateWalls), as pairs (column of rows, weight) per sorted
 // slot, ghosts included (sent by global index); width = 1 + 2 x the global maximum count. Collective.
+// needed (per sorted slot, nullptr: every wall): walls with needed == 0 get no list (the IMEX
+// split: no implicit pair reaches them).
 PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows,
-                                  std::vector<Real> *shepard, int *width);
+                                  std::vector<Real> *shepard, int *width, const Real *needed = nullptr);
 
 }  // namespace impactsph

@@ -82,6 +82,9 @@ PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation
     PetscInt m = 0;
     const PetscInt *list = cells.KeptSlots(a, env.kernel->Support(), &m);
     PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "SplitViscosity: no neighbour lists at the kernel support");
+    bool any = false;  // most wall particles touch no implicit-phase fluid: their share is 0
+    for (PetscInt j = 0; j < m && !any; ++j) any = implicit_phase_[e.s.phase[list[j]]] && !mat.Get((int)e.s.phase[list[j]]).IsWall();
+    if (!any) continue;
     Real sw = 0, snu = 0;
     const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
     for (PetscInt j = 0; j < m; ++j) {
@@ -123,11 +126,13 @@ PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation
 PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) {
   PetscFunctionBeginUser;
   if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
-  if (rows.GetPass() == JacobianRows::Pass::kCount) PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_));
   if (split_) {
-    PetscCall(SplitViscosity(env, e));
+    PetscCall(SplitViscosity(env, e));  // walls with an implicit share: the only ones whose chain the rows use
+    if (rows.GetPass() == JacobianRows::Pass::kCount)
+      PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_, wall_nu_sorted_.data()));
     PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows, nu_part_.data(), active_.data()));
   } else {
+    if (rows.GetPass() == JacobianRows::Pass::kCount) PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_));
     PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows));
   }
   PetscFunctionReturn(0);
