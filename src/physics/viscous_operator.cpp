@@ -24,6 +24,10 @@ void JacobianRows::Begin(Pass pass, int dim, PetscInt n, PetscInt first_gid, con
   if (pass == Pass::kCount) {
     dnnz_.assign(2 * n, 0);
     onnz_.assign(2 * n, 0);
+    kept_row_.clear();
+    kept_start_.assign(1, 0);
+    kept_cols_.clear();
+    kept_vals_.clear();
   }
   // accumulator columns: one per distinct global index among the slots (a periodic image
   // and its particle share one), built in the count pass and kept (with the columns added
@@ -108,46 +112,56 @@ PetscErrorCode JacobianRows::WriteRow(PetscInt i) {
       if (c >= first_ && c < first_ + n_) dnnz_[2 * i + 1]++;
       else onnz_[2 * i + 1]++;
     }
+    kept_row_.push_back(i);
+    kept_cols_.insert(kept_cols_.end(), ucols_.begin(), ucols_.end());
+    kept_vals_.insert(kept_vals_.end(), uvals_.begin(), uvals_.end());
+    kept_start_.push_back((PetscInt)kept_cols_.size());
     PetscFunctionReturn(0);
   }
+  PetscCall(InsertRow(i, ucols_.data(), nc, uvals_.data()));
+  PetscFunctionReturn(0);
+}
+
+// The u row of particle i: nc particle columns (global indices) with dim x dim blocks.
+PetscErrorCode JacobianRows::InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals) {
+  PetscFunctionBeginUser;
   // MatSetValuesBlocked, row oriented: value (p, k, q) at p * nc * dim + k * dim + q
   const int bs = dim_;
   rowvals_.resize((size_t)bs * nc * bs);
   for (PetscInt k = 0; k < nc; ++k)
     for (int p = 0; p < bs; ++p)
-      for (int q = 0; q < bs; ++q) rowvals_[(size_t)p * nc * bs + k * bs + q] = uvals_[(size_t)k * bs * bs + p * bs + q];
-  for (PetscInt &c : ucols_) c = 2 * c + 1;  // the u block of particle c
+      for (int q = 0; q < bs; ++q) rowvals_[(size_t)p * nc * bs + k * bs + q] = vals[(size_t)k * bs * bs + p * bs + q];
+  bcols_.resize(nc);
+  for (PetscInt k = 0; k < nc; ++k) bcols_[k] = 2 * cols[k] + 1;  // the u block of particle cols[k]
   const PetscInt brow = 2 * (first_ + i) + 1;
-  PetscCall(MatSetValuesBlocked(J_, 1, &brow, nc, ucols_.data(), rowvals_.data(), INSERT_VALUES));
+  PetscCall(MatSetValuesBlocked(J_, 1, &brow, nc, bcols_.data(), rowvals_.data(), INSERT_VALUES));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode JacobianRows::End() {
   PetscFunctionBeginUser;
   const int bs = dim_;
-  for (PetscInt i = 0; i < n_; ++i) {
-    if (!written_[i]) {  // no implicit term (walls, buffers): shift I
-      ucols_.assign(1, first_ + i);
-      uvals_.assign((size_t)bs * bs, 0.0);
-      for (int d = 0; d < bs; ++d) uvals_[d * bs + d] = shift_;
-      PetscCall(WriteRow(i));
-    }
-    if (pass_ == Pass::kCount) {
-      dnnz_[2 * i] = 1;  // x rows: f_I has no x part
-    } else {
-      const PetscInt b = 2 * (first_ + i);
-      std::vector<Real> blk((size_t)bs * bs, 0.0);
-      for (int d = 0; d < bs; ++d) blk[d * bs + d] = shift_;
-      PetscCall(MatSetValuesBlocked(J_, 1, &b, 1, &b, blk.data(), INSERT_VALUES));
-    }
-  }
+  std::vector<Real> blk((size_t)bs * bs, 0.0);  // shift I
+  for (int d = 0; d < bs; ++d) blk[d * bs + d] = shift_;
   if (pass_ == Pass::kCount) {
+    for (PetscInt i = 0; i < n_; ++i) {
+      if (!written_[i]) dnnz_[2 * i + 1] = 1;  // no implicit term (walls, buffers): shift I
+      dnnz_[2 * i] = 1;                        // x rows: f_I has no x part
+    }
     PetscCall(MatXAIJSetPreallocation(J_, bs, dnnz_.data(), onnz_.data(), nullptr, nullptr));
     PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
-  } else {
-    PetscCall(MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY));
+    for (size_t r = 0; r < kept_row_.size(); ++r) {  // the rows the units wrote, kept by the count
+      const PetscInt b = kept_start_[r], nc = kept_start_[r + 1] - b;
+      PetscCall(InsertRow(kept_row_[r], kept_cols_.data() + b, nc, kept_vals_.data() + (size_t)b * bs * bs));
+    }
   }
+  for (PetscInt i = 0; i < n_; ++i) {
+    const PetscInt self = first_ + i, xb = 2 * self;
+    if (!written_[i]) PetscCall(InsertRow(i, &self, 1, blk.data()));
+    PetscCall(MatSetValuesBlocked(J_, 1, &xb, 1, &xb, blk.data(), INSERT_VALUES));
+  }
+  PetscCall(MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 

@@ -294,12 +294,11 @@ PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {
   PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
   gid_sorted_.resize(e_.n_total);
   nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
-  for (auto pass : {JacobianRows::Pass::kCount, JacobianRows::Pass::kInsert}) {
-    rows_.Begin(pass, e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J);
-    for (auto &unit : units_)
-      if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
-    PetscCall(rows_.End());
-  }
+  // one pass over the physics: the count keeps the rows and End inserts them after the preallocation
+  rows_.Begin(JacobianRows::Pass::kCount, e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J);
+  for (auto &unit : units_)
+    if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
+  PetscCall(rows_.End());
   PetscCall(PetscLogEventEnd(jacobian_event_, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -15,8 +15,9 @@
 
 namespace impactsph {
 
-// Rows of J for the owned particles in two passes over the same loops: kCount (distinct
-// block columns per row, for the preallocation), then kInsert. Row order does not matter;
+// Rows of J for the owned particles: kCount runs the loops once, counts the distinct block
+// columns per row for the preallocation and keeps the rows, which End inserts (no second
+// pass over the physics); kInsert (a second pass over the same loops) is still accepted. Row order does not matter;
 // within a row, contributions to one column are summed in the order given (the neighbour
 // order of pair_loop.hpp), so J is the same on any number of ranks.
 class JacobianRows {
@@ -66,6 +67,11 @@ class JacobianRows {
   std::vector<Real> acc_, uvals_, rowvals_;  // acc_: dim x dim per column, zero outside the row being built
   std::vector<std::pair<PetscInt, PetscInt>> gid_col_;  // sorted (global index, slot)
   std::map<PetscInt, PetscInt> extra_col_;               // global index -> column, beyond the slots
+  // kCount keeps the rows it counts (particle, global block columns, values) so that End can
+  // insert them after the preallocation without a second pass over the physics
+  std::vector<PetscInt> kept_row_, kept_start_, kept_cols_, bcols_;
+  std::vector<Real> kept_vals_;
+  PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);
 };
 
 // d(viscous force density, eq. 5b with eq. 6)/du for the owned fluid particles: for a pair
