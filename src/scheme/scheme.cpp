@@ -210,7 +210,12 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   // The positions of the last evaluation again (IMEX: the IFunction at the previous stage's
   // value): the cell list and the position-only state units keep their results.
   const size_t nx = (size_t)n * dim;
-  const bool same_x = reuse_state_ && positions_valid_ && positions_.size() == nx && (nx == 0 || std::memcmp(x, positions_.data(), nx * sizeof(Real)) == 0);
+  // A decision of all ranks: the neighbour update is collective (a rank whose particles did
+  // not move, e.g. only walls and fluid at rest, must not skip it alone).
+  int same_local = reuse_state_ && positions_valid_ && positions_.size() == nx && (nx == 0 || std::memcmp(x, positions_.data(), nx * sizeof(Real)) == 0);
+  int same_all = same_local;
+  if (reuse_state_) PetscCallMPI(MPI_Allreduce(&same_local, &same_all, 1, MPI_INT, MPI_MIN, domain_->Comm()));
+  const bool same_x = same_all != 0;
   if (!same_x) {
     PetscCall(nb_.Update(x));
     const CellList &cells = nb_.Cells();
