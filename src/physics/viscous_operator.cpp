@@ -8,9 +8,8 @@
 
 namespace impactsph {
 
-void JacobianRows::Begin(Pass pass, int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
+void JacobianRows::Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
                          const unsigned char *prescribed, Real shift, Mat J) {
-  pass_ = pass;
   dim_ = dim;
   n_ = n;
   first_ = first_gid;
@@ -21,18 +20,14 @@ void JacobianRows::Begin(Pass pass, int dim, PetscInt n, PetscInt first_gid, con
   J_ = J;
   row_ = -1;
   written_.assign(n, 0);
-  if (pass == Pass::kCount) {
-    dnnz_.assign(2 * n, 0);
-    onnz_.assign(2 * n, 0);
-    kept_row_.clear();
-    kept_start_.assign(1, 0);
-    kept_cols_.clear();
-    kept_vals_.clear();
-  }
+  dnnz_.assign(2 * n, 0);
+  onnz_.assign(2 * n, 0);
+  kept_row_.clear();
+  kept_start_.assign(1, 0);
+  kept_cols_.clear();
+  kept_vals_.clear();
   // accumulator columns: one per distinct global index among the slots (a periodic image
-  // and its particle share one), built in the count pass and kept (with the columns added
-  // beyond the slots) for the insert pass
-  if (pass == Pass::kInsert) return;
+  // and its particle share one), and columns added beyond the slots as they appear
   const PetscInt nt = (PetscInt)gid->size();
   gid_col_.resize(nt);
   for (PetscInt k = 0; k < nt; ++k) gid_col_[k] = {(*gid)[k], k};
@@ -98,27 +93,23 @@ PetscErrorCode JacobianRows::EndRow() {
       for (int d = 0; d < dim_; ++d) blk[d * dim_ + d] += shift_;
   }
   written_[i] = 1;
-  PetscCall(WriteRow(i));
+  PetscCall(KeepRow(i));
   row_ = -1;
   PetscFunctionReturn(0);
 }
 
 // The u row of particle i from ucols_ / uvals_ (particle columns, dim x dim blocks).
-PetscErrorCode JacobianRows::WriteRow(PetscInt i) {
+// Counts the row's block columns for the preallocation and keeps it for End.
+PetscErrorCode JacobianRows::KeepRow(PetscInt i) {
   PetscFunctionBeginUser;
-  const PetscInt nc = (PetscInt)ucols_.size();
-  if (pass_ == Pass::kCount) {
-    for (PetscInt c : ucols_) {
-      if (c >= first_ && c < first_ + n_) dnnz_[2 * i + 1]++;
-      else onnz_[2 * i + 1]++;
-    }
-    kept_row_.push_back(i);
-    kept_cols_.insert(kept_cols_.end(), ucols_.begin(), ucols_.end());
-    kept_vals_.insert(kept_vals_.end(), uvals_.begin(), uvals_.end());
-    kept_start_.push_back((PetscInt)kept_cols_.size());
-    PetscFunctionReturn(0);
+  for (PetscInt c : ucols_) {
+    if (c >= first_ && c < first_ + n_) dnnz_[2 * i + 1]++;
+    else onnz_[2 * i + 1]++;
   }
-  PetscCall(InsertRow(i, ucols_.data(), nc, uvals_.data()));
+  kept_row_.push_back(i);
+  kept_cols_.insert(kept_cols_.end(), ucols_.begin(), ucols_.end());
+  kept_vals_.insert(kept_vals_.end(), uvals_.begin(), uvals_.end());
+  kept_start_.push_back((PetscInt)kept_cols_.size());
   PetscFunctionReturn(0);
 }
 
@@ -143,17 +134,15 @@ PetscErrorCode JacobianRows::End() {
   const int bs = dim_;
   std::vector<Real> blk((size_t)bs * bs, 0.0);  // shift I
   for (int d = 0; d < bs; ++d) blk[d * bs + d] = shift_;
-  if (pass_ == Pass::kCount) {
-    for (PetscInt i = 0; i < n_; ++i) {
-      if (!written_[i]) dnnz_[2 * i + 1] = 1;  // no implicit term (walls, buffers): shift I
-      dnnz_[2 * i] = 1;                        // x rows: f_I has no x part
-    }
-    PetscCall(MatXAIJSetPreallocation(J_, bs, dnnz_.data(), onnz_.data(), nullptr, nullptr));
-    PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
-    for (size_t r = 0; r < kept_row_.size(); ++r) {  // the rows the units wrote, kept by the count
-      const PetscInt b = kept_start_[r], nc = kept_start_[r + 1] - b;
-      PetscCall(InsertRow(kept_row_[r], kept_cols_.data() + b, nc, kept_vals_.data() + (size_t)b * bs * bs));
-    }
+  for (PetscInt i = 0; i < n_; ++i) {
+    if (!written_[i]) dnnz_[2 * i + 1] = 1;  // no implicit term (walls, buffers): shift I
+    dnnz_[2 * i] = 1;                        // x rows: f_I has no x part
+  }
+  PetscCall(MatXAIJSetPreallocation(J_, bs, dnnz_.data(), onnz_.data(), nullptr, nullptr));
+  PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  for (size_t r = 0; r < kept_row_.size(); ++r) {
+    const PetscInt b = kept_start_[r], nc = kept_start_[r + 1] - b;
+    PetscCall(InsertRow(kept_row_[r], kept_cols_.data() + b, nc, kept_vals_.data() + (size_t)b * bs * bs));
   }
   for (PetscInt i = 0; i < n_; ++i) {
     const PetscInt self = first_ + i, xb = 2 * self;
@@ -173,15 +162,8 @@ PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, Jacob
   const SortedState &s = e.s;
   std::vector<Real> is_fluid(mat.NumPhases());
   for (int k = 0; k < mat.NumPhases(); ++k) is_fluid[k] = mat.Get(k).IsWall() ? 0.0 : 1.0;
-  std::vector<char> factor_only(e.n, 0);
-  auto skip = [&](PetscInt a, PetscInt i) {
-    if (mat.Get((int)s.phase[a]).wall != WallKind::NoSlip) return true;
-    if (needed && needed[a] == 0) {  // no implicit pair reaches this wall: no chain, u_w's factor only
-      factor_only[i] = 1;
-      return true;
-    }
-    return false;
-  };
+  // walls with needed == 0 carry no implicit pair: their entry is never read
+  auto skip = [&](PetscInt a, PetscInt) { return mat.Get((int)s.phase[a]).wall != WallKind::NoSlip || (needed && needed[a] == 0); };
   // The fluid neighbours of each owned no-slip wall particle (those of ExtrapolateWalls)
   std::vector<std::vector<std::pair<PetscInt, Real>>> lists(e.n);
   std::vector<Real> factor(e.n, 0.0);
@@ -201,8 +183,6 @@ PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, Jacob
                                                        factor[i] = 1;  // no fluid in reach: u_w = u_wall
                                                      }
                                                    });
-  for (PetscInt i = 0; i < e.n; ++i)
-    if (factor_only[i]) factor[i] = 2;  // never read (its pairs carry no implicit part): any finite value
   int m = 0, gm = 0;
   for (const auto &l : lists) m = std::max(m, (int)l.size());
   PetscCallMPI(MPI_Allreduce(&m, &gm, 1, MPI_INT, MPI_MAX, env.comm));

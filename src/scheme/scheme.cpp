@@ -249,10 +249,7 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   };
   for (auto &unit : units_) {
     if (!Runs(*unit, part)) continue;
-    if (same_x && unit->PositionsOnly()) {  // its owned output (e_.V, rho, p, nu) is that of these positions
-      skipped_units_++;
-      continue;
-    }
+    if (same_x && unit->PositionsOnly()) continue;  // its owned output (e_.V, rho, p, nu) is that of these positions
     if (unit->Group() == TermGroup::kAcceleration && !accelerations) to_accelerations();
     if (unit->ReadsNeighbours() & stale) {
       PetscCall(RefreshGhosts(stale));
@@ -299,8 +296,7 @@ PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {
   PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
   gid_sorted_.resize(e_.n_total);
   nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
-  // one pass over the physics: the count keeps the rows and End inserts them after the preallocation
-  rows_.Begin(JacobianRows::Pass::kCount, e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J);
+  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J);
   for (auto &unit : units_)
     if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
   PetscCall(rows_.End());

@@ -15,19 +15,16 @@
 
 namespace impactsph {
 
-// Rows of J for the owned particles: kCount runs the loops once, counts the distinct block
-// columns per row for the preallocation and keeps the rows, which End inserts (no second
-// pass over the physics); kInsert (a second pass over the same loops) is still accepted. Row order does not matter;
+// Rows of J for the owned particles in one pass over the loops: each row is counted (distinct
+// block columns, for the preallocation) and kept; End preallocates and inserts. Row order does not matter;
 // within a row, contributions to one column are summed in the order given (the neighbour
 // order of pair_loop.hpp), so J is the same on any number of ranks.
 class JacobianRows {
  public:
-  enum class Pass { kCount, kInsert };
   // gid: global particle index per sorted slot (owned + ghosts); rho, prescribed: owned.
-  void Begin(Pass pass, int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
+  void Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
              const unsigned char *prescribed, Real shift, Mat J);
   int Dim() const { return dim_; }
-  Pass GetPass() const { return pass_; }
   PetscInt GlobalIndex(PetscInt slot) const { return (*gid_)[slot]; }
   // Column index of this rank's accumulator: of a sorted slot; of a global particle index
   // (a new column if no slot here holds it: fluid beyond the halo seen through a ghost wall).
@@ -46,13 +43,12 @@ class JacobianRows {
       for (int q = 0; q < dim_; ++q) a[p * dim_ + q] += c * r[p] * r[q];
   }
   PetscErrorCode EndRow();
-  // Rows no unit wrote (walls, buffers, particles without implicit terms: shift I) and the x
-  // rows (shift I); kCount: the preallocation; kInsert: the assembly. Collective.
+  // The preallocation, the kept rows, the rows no unit wrote (walls, buffers, particles without
+  // implicit terms: shift I) and the x rows (shift I); the assembly. Collective.
   PetscErrorCode End();
 
  private:
-  PetscErrorCode WriteRow(PetscInt i);
-  Pass pass_ = Pass::kCount;
+  PetscErrorCode KeepRow(PetscInt i);
   int dim_ = 3;
   PetscInt n_ = 0, first_ = 0, row_ = -1;
   const std::vector<PetscInt> *gid_ = nullptr;
@@ -67,8 +63,7 @@ class JacobianRows {
   std::vector<Real> acc_, uvals_, rowvals_;  // acc_: dim x dim per column, zero outside the row being built
   std::vector<std::pair<PetscInt, PetscInt>> gid_col_;  // sorted (global index, slot)
   std::map<PetscInt, PetscInt> extra_col_;               // global index -> column, beyond the slots
-  // kCount keeps the rows it counts (particle, global block columns, values) so that End can
-  // insert them after the preallocation without a second pass over the physics
+  // the rows counted so far (particle, global particle columns, dim x dim blocks), inserted by End
   std::vector<PetscInt> kept_row_, kept_start_, kept_cols_, bcols_;
   std::vector<Real> kept_vals_;
   PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);

@@ -58,8 +58,6 @@ class Scheme {
   const std::vector<PetscInt> &PhaseOwned() const { return e_.phase; }  // first NumOwned() entries
   const SortedState &State() const { return e_.s; }
   const Evaluation &LastEvaluation() const { return e_; }
-  // Position-only state units skipped because the positions repeated (a count, for tests and logs).
-  long long SkippedUnits() const { return skipped_units_; }
   // -sph_reuse_state from code: a benchmark that evaluates the same positions again must
   // switch it off, or it times the skip instead of the units.
   void SetReuseState(bool reuse) { reuse_state_ = reuse ? PETSC_TRUE : PETSC_FALSE; }
@@ -95,7 +93,6 @@ class Scheme {
   std::vector<Real> positions_;  // owned positions of the last evaluation (local order)
   bool positions_valid_ = false;
   PetscBool reuse_state_ = PETSC_TRUE;
-  long long skipped_units_ = 0;
 };
 
 }  // namespace impactsph

@@ -83,7 +83,7 @@ PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation
     const PetscInt *list = cells.KeptSlots(a, env.kernel->Support(), &m);
     PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "SplitViscosity: no neighbour lists at the kernel support");
     bool any = false;  // most wall particles touch no implicit-phase fluid: their share is 0
-    for (PetscInt j = 0; j < m && !any; ++j) any = implicit_phase_[e.s.phase[list[j]]] && !mat.Get((int)e.s.phase[list[j]]).IsWall();
+    for (PetscInt j = 0; j < m && !any; ++j) any = implicit_phase_[e.s.phase[list[j]]];  // walls: never implicit phases
     if (!any) continue;
     Real sw = 0, snu = 0;
     const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
@@ -122,17 +122,16 @@ PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation
   PetscFunctionReturn(0);
 }
 
-// d f_v / du (physics/viscous_operator.hpp); the walls' weights once per assembly (count pass).
+// d f_v / du (physics/viscous_operator.hpp); the walls' weights once per assembly.
 PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) {
   PetscFunctionBeginUser;
   if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
   if (split_) {
     PetscCall(SplitViscosity(env, e));  // walls with an implicit share: the only ones whose chain the rows use
-    if (rows.GetPass() == JacobianRows::Pass::kCount)
-      PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_, wall_nu_sorted_.data()));
+    PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_, wall_nu_sorted_.data()));
     PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows, nu_part_.data(), active_.data()));
   } else {
-    if (rows.GetPass() == JacobianRows::Pass::kCount) PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_));
+    PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_));
     PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows));
   }
   PetscFunctionReturn(0);
@@ -171,7 +170,6 @@ PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std
     *some_explicit = false;
     PetscFunctionReturn(0);
   }
-  PetscErrorCode bad = 0;
   std::string unknown;
   for (PetscInt c = 0; c < count; ++c) {
     int found = -1;
@@ -181,8 +179,7 @@ PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std
     else if (found >= 0) (*implicit)[found] = 1;
     PetscCall(PetscFree(names[c]));
   }
-  bad = unknown.empty() ? 0 : 1;
-  PetscCheck(!bad, comm, PETSC_ERR_ARG_OUTOFRANGE, "-imex_implicit_phases: '%s' is not a fluid phase (fluid phases: %s)",
+  PetscCheck(unknown.empty(), comm, PETSC_ERR_ARG_OUTOFRANGE, "-imex_implicit_phases: '%s' is not a fluid phase (fluid phases: %s)",
              unknown.c_str(), fluids.c_str());
   PetscCheck(count > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-imex_implicit_phases: give at least one of the fluid phases %s", fluids.c_str());
   *some_explicit = false;
