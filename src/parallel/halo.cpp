@@ -150,6 +150,54 @@ PetscErrorCode Halo::Broadcast(const void *owned, void *ghost, MPI_Datatype base
   PetscFunctionReturn(0);
 }
 
+HaloSubset::~HaloSubset() {
+  if (sf) PetscSFDestroy(&sf);
+}
+
+PetscErrorCode Halo::Subset(const std::vector<unsigned char> &selected, HaloSubset *plan) {
+  PetscFunctionBeginUser;
+  PetscCheck(sf_, PETSC_COMM_SELF, PETSC_ERR_ORDER, "Halo::Subset before Halo::Build");
+  PetscCheck((PetscInt)selected.size() == n_owned_, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "Halo::Subset: %d flags for %d owned particles",
+             (int)selected.size(), (int)n_owned_);
+  const PetscInt nghost = NumGhosts();
+  plan->root_of_owned.assign(n_owned_, -1);
+  plan->num_roots = 0;
+  for (PetscInt i = 0; i < n_owned_; ++i)
+    if (selected[i]) plan->root_of_owned[i] = plan->num_roots++;
+  std::vector<PetscInt> root_of_ghost(nghost, -1);  // the root's index on its own rank
+  PetscCall(Broadcast(plan->root_of_owned.data(), root_of_ghost.data(), MPIU_INT, 1));
+  const PetscSFNode *remote;
+  PetscCall(PetscSFGetGraph(sf_, nullptr, nullptr, nullptr, &remote));
+  plan->leaf_of_ghost.assign(nghost, -1);
+  plan->num_leaves = 0;
+  for (PetscInt g = 0; g < nghost; ++g)
+    if (root_of_ghost[g] >= 0) plan->leaf_of_ghost[g] = plan->num_leaves++;
+  PetscSFNode *sub;
+  PetscCall(PetscMalloc1(plan->num_leaves, &sub));
+  for (PetscInt g = 0; g < nghost; ++g)
+    if (plan->leaf_of_ghost[g] >= 0) {
+      sub[plan->leaf_of_ghost[g]].rank = remote[g].rank;  // leaves contiguous: ghost g is leaf g of sf_
+      sub[plan->leaf_of_ghost[g]].index = root_of_ghost[g];
+    }
+  if (plan->sf) PetscCall(PetscSFDestroy(&plan->sf));
+  PetscCall(PetscSFCreate(comm_, &plan->sf));
+  PetscCall(PetscSFSetGraph(plan->sf, plan->num_roots, plan->num_leaves, nullptr, PETSC_COPY_VALUES, sub, PETSC_OWN_POINTER));
+  PetscCall(PetscSFSetUp(plan->sf));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Halo::Broadcast(const HaloSubset &plan, const Real *roots, Real *leaves, int bs) {
+  PetscFunctionBeginUser;
+  PetscCheck(plan.sf, PETSC_COMM_SELF, PETSC_ERR_ORDER, "Halo::Broadcast of a subset before Halo::Subset");
+  PetscCall(PetscLogEventBegin(Events().ghost_update, 0, 0, 0, 0));
+  MPI_Datatype unit;
+  PetscCall(Unit(MPIU_REAL, bs, &unit));
+  PetscCall(PetscSFBcastBegin(plan.sf, unit, roots, leaves, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(plan.sf, unit, roots, leaves, MPI_REPLACE));
+  PetscCall(PetscLogEventEnd(Events().ghost_update, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode Halo::BroadcastPositions(const Real *x_owned, Real *x_ghost) {
   PetscFunctionBeginUser;
   const int dim = domain_->Dim();

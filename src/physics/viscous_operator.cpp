@@ -154,61 +154,73 @@ PetscErrorCode JacobianRows::End() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows, std::vector<Real> *shepard,
-                                  int *width, const Real *needed) {
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows, WallChains *chains,
+                                  const unsigned char *reach) {
   PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
   const CellList &cells = env.nb->Cells();
   const SortedState &s = e.s;
   std::vector<Real> is_fluid(mat.NumPhases());
   for (int k = 0; k < mat.NumPhases(); ++k) is_fluid[k] = mat.Get(k).IsWall() ? 0.0 : 1.0;
-  // walls with needed == 0 carry no implicit pair: their entry is never read
-  auto skip = [&](PetscInt a, PetscInt) { return mat.Get((int)s.phase[a]).wall != WallKind::NoSlip || (needed && needed[a] == 0); };
-  // The fluid neighbours of each owned no-slip wall particle (those of ExtrapolateWalls)
-  std::vector<std::vector<std::pair<PetscInt, Real>>> lists(e.n);
-  std::vector<Real> factor(e.n, 0.0);
-
+  std::vector<unsigned char> selected(e.n, 0);
+  for (PetscInt i = 0; i < e.n; ++i) selected[i] = mat.Get((int)e.phase[i]).wall == WallKind::NoSlip && (!reach || reach[i]);
+  // The fluid neighbours of each selected owned wall (those of ExtrapolateWalls), in list order
+  std::vector<PetscInt> offset(e.n, 0), count(e.n, 0), gids;
+  std::vector<Real> weights, factor(e.n, 0.0);
   PairWork work;
-  ForEachOwnedNeighbourhood<PairValues::kW, false>(cells, *env.kernel, env.kernel->Support(), work, skip,
+  ForEachOwnedNeighbourhood<PairValues::kW, false>(cells, *env.kernel, env.kernel->Support(), work,
+                                                   [&](PetscInt, PetscInt i) { return !selected[i]; },
                                                    [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *W) {
                                                      Real sw = 0;
                                                      for (PetscInt j = 0; j < nl.n; ++j) sw += W[j] * is_fluid[s.phase[nl.b[j]]];
+                                                     offset[i] = (PetscInt)gids.size();
                                                      if (sw > 0) {
                                                        factor[i] = 2;  // u_w = 2 u_wall - sum_f W u_f / sum_f W
                                                        for (PetscInt j = 0; j < nl.n; ++j) {
                                                          const Real w = W[j] * is_fluid[s.phase[nl.b[j]]];
-                                                         if (w != 0) lists[i].push_back({rows.GlobalIndex(nl.b[j]), w / sw});
+                                                         if (w != 0) {
+                                                           gids.push_back(rows.GlobalIndex(nl.b[j]));
+                                                           weights.push_back(w / sw);
+                                                         }
                                                        }
                                                      } else {
                                                        factor[i] = 1;  // no fluid in reach: u_w = u_wall
                                                      }
+                                                     count[i] = (PetscInt)gids.size() - offset[i];
                                                    });
   int m = 0, gm = 0;
-  for (const auto &l : lists) m = std::max(m, (int)l.size());
+  for (PetscInt i = 0; i < e.n; ++i) m = std::max(m, (int)count[i]);
   PetscCallMPI(MPI_Allreduce(&m, &gm, 1, MPI_INT, MPI_MAX, env.comm));
   const int w = 1 + 2 * gm;  // factor, then (global index, weight) pairs
-  std::vector<Real> owned((size_t)e.n * w, 0.0);
+  PetscCall(env.nb->GetHalo().Subset(selected, &chains->plan));
+  const HaloSubset &plan = chains->plan;
+  chains->width = w;
+  chains->data.assign((size_t)(plan.num_roots + plan.num_leaves) * w, 0.0);
   for (PetscInt i = 0; i < e.n; ++i) {
-    Real *o = &owned[(size_t)i * w];
+    if (plan.root_of_owned[i] < 0) continue;
+    Real *o = &chains->data[(size_t)plan.root_of_owned[i] * w];
     o[0] = factor[i];
     for (int k = 0; k < gm; ++k) {
-      o[1 + 2 * k] = k < (int)lists[i].size() ? (Real)lists[i][k].first : -1.0;  // exact below 2^53
-      o[2 + 2 * k] = k < (int)lists[i].size() ? lists[i][k].second : 0.0;
+      o[1 + 2 * k] = k < count[i] ? (Real)gids[offset[i] + k] : -1.0;  // exact below 2^53
+      o[2 + 2 * k] = k < count[i] ? weights[offset[i] + k] : 0.0;
     }
   }
-  PetscCall(env.nb->GhostedSorted(owned.data(), *shepard, w));
-  for (PetscInt k = 0; k < e.n_total; ++k) {  // global index -> this rank's column
-    Real *o = &(*shepard)[(size_t)k * w];
-    for (int j = 0; j < gm && o[1 + 2 * j] >= 0; ++j) {
-      o[1 + 2 * j] = (Real)rows.ColumnOfGlobal((PetscInt)o[1 + 2 * j]);
-    }
+  PetscCall(env.nb->GetHalo().Broadcast(plan, chains->data.data(), chains->data.data() + (size_t)plan.num_roots * w, w));
+  const PetscInt n = e.n;
+  chains->row.assign(e.n_total, -1);
+  for (PetscInt k = 0; k < e.n_total; ++k) {
+    const PetscInt l = cells.Order()[k];
+    chains->row[k] = l < n ? plan.root_of_owned[l] : (plan.leaf_of_ghost[l - n] < 0 ? -1 : plan.num_roots + plan.leaf_of_ghost[l - n]);
   }
-  *width = w;
+  for (PetscInt r = 0; r < plan.num_roots + plan.num_leaves; ++r) {  // global index -> this rank's column
+    Real *o = &chains->data[(size_t)r * w];
+    for (int j = 0; j < gm && o[1 + 2 * j] >= 0; ++j) o[1 + 2 * j] = (Real)rows.ColumnOfGlobal((PetscInt)o[1 + 2 * j]);
+  }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const std::vector<Real> &shepard, int width,
-                                  JacobianRows &rows, const Real *nu, const unsigned char *active) {
+PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const WallChains &chains, JacobianRows &rows,
+                                  const Real *nu, const unsigned char *active) {
   PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
   const SortedState &s = e.s;
@@ -234,16 +246,22 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
           rows.AddOuter(ka, c, r);
           const Phase &pb = mat.Get((int)s.phase[b]);
           if (pb.wall == WallKind::NoSlip) {  // u_b = factor u_wall - sum_f w_bf u_f
-            const Real *sh = &shepard[(size_t)b * width];
+            const Real *sh = chains.Of(b);
+            if (!sh) {  // the walls an implicit pair reaches all have a chain
+              ierr = PETSC_ERR_PLIB;
+              return;
+            }
             rows.AddOuter(rows.ColumnOfSlot(b), -sh[0] * c, r);
             if (sh[0] == 2)
-              for (int k = 0; k < (width - 1) / 2 && sh[1 + 2 * k] >= 0; ++k) rows.AddOuter((PetscInt)sh[1 + 2 * k], c * sh[2 + 2 * k], r);
+              for (int k = 0; k < (chains.width - 1) / 2 && sh[1 + 2 * k] >= 0; ++k)
+                rows.AddOuter((PetscInt)sh[1 + 2 * k], c * sh[2 + 2 * k], r);
           } else {
             rows.AddOuter(rows.ColumnOfSlot(b), -c, r);
           }
         }
         ierr = rows.EndRow();
       });
+  PetscCheck(ierr != PETSC_ERR_PLIB, PETSC_COMM_SELF, PETSC_ERR_PLIB, "AddViscousJacobian: an implicit pair reaches a no-slip wall without a Shepard chain");
   PetscCall(ierr);
   PetscCall(PetscLogFlops(20.0 * dim * dim));
   PetscFunctionReturn(0);

@@ -67,6 +67,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
     PetscCall(ReadImplicitPhases(domain.Comm(), materials, &implicit, &some_explicit));
   }
   units_.clear();
+  implicit_reads_ = 0;
   std::vector<std::string> names = SplitList(list), more = SplitList(extra), expanded;
   names.insert(names.end(), more.begin(), more.end());
   std::vector<std::unique_ptr<Term>> made;
@@ -111,6 +112,7 @@ PetscErrorCode Scheme::Insert(std::unique_ptr<Term> unit) {
   PetscLogEvent ev;
   PetscCall(NamedEvent(unit->Name(), &ev));
   unit->SetEvent(ev);
+  if (imex_ && unit->ImplicitCapable()) implicit_reads_ |= unit->ReadsNeighbours();
   // stable: units of one group and priority keep the order in which they were added
   auto pos = std::upper_bound(units_.begin(), units_.end(), unit, [](const std::unique_ptr<Term> &a, const std::unique_ptr<Term> &b) {
     return std::make_pair((int)a->Group(), a->Priority()) < std::make_pair((int)b->Group(), b->Priority());
@@ -199,7 +201,10 @@ PetscErrorCode Scheme::RefreshGhosts(unsigned fields) {
 // stale fields are refreshed together. After the forces: du/dt = force / rho, then the
 // accelerations.
 bool Scheme::Runs(const Term &unit, EvalPart part) const {
-  if (unit.Group() == TermGroup::kState || unit.Group() == TermGroup::kBoundary || part == EvalPart::kAll) return true;
+  if (part == EvalPart::kAll || unit.Group() == TermGroup::kState) return true;
+  // f_I needs of the boundary units only the fields the implicit units read (the walls'
+  // mirrored velocities): an outflow that writes none of them is left out
+  if (unit.Group() == TermGroup::kBoundary) return part == EvalPart::kExplicit || (unit.Writes() & implicit_reads_) != 0;
   return (part == EvalPart::kImplicit) == unit.ImplicitCapable();
 }
 
@@ -225,7 +230,10 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
     cells.Gather(e_.m.data(), e_.s.m.data());
     positions_.assign(x, x + nx);
     positions_valid_ = true;
+    ++e_.positions_version;
   }
+  e_.part = part;
+  e_.same_positions = same_x;
   e_.n = n;
   e_.n_total = nt;
   e_.x = x;

@@ -18,6 +18,10 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
                                 const SortedState &s, const Real *wall_u_owned, Real *p_owned, Real *rho_owned,
                                 Real *nu_owned, Real *u_owned);
 
+// u_w of ExtrapolateWalls alone, for the owned no-slip walls with selected[i] (owned order).
+PetscErrorCode MirrorWallVelocities(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
+                                    const SortedState &s, const Real *wall_u_owned, const unsigned char *selected, Real *u_owned);
+
 // The unit "walls": the extrapolation above in every evaluation, when -phases has walls.
 // Runs after the openings (priority 10) so that buffer particles hold their values.
 class WallBoundary : public Term {

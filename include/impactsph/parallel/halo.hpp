@@ -11,6 +11,20 @@
 
 namespace impactsph {
 
+// The halo restricted to some owned particles (Halo::Subset): roots are the selected owned
+// particles in local order, leaves their ghost copies in ghost order. For fields too wide
+// to broadcast for every particle (the walls' Shepard chains of the IMEX Jacobian).
+struct HaloSubset {
+  HaloSubset() = default;
+  HaloSubset(const HaloSubset &) = delete;
+  HaloSubset &operator=(const HaloSubset &) = delete;
+  ~HaloSubset();
+  PetscInt num_roots = 0, num_leaves = 0;
+  std::vector<PetscInt> root_of_owned;  // per owned particle: its root, -1 if not selected
+  std::vector<PetscInt> leaf_of_ghost;  // per ghost: its leaf, -1 if its particle is not selected
+  PetscSF sf = nullptr;
+};
+
 class Halo {
  public:
   Halo() = default;
@@ -38,6 +52,10 @@ class Halo {
   PetscErrorCode Broadcast(const void *owned, void *ghost, MPI_Datatype base, int bs);
   template <typename T>
   PetscErrorCode Broadcast(const T *owned, T *ghost, int bs = 1);
+  // The plan of the selected owned particles (selected: one per owned particle). Collective.
+  PetscErrorCode Subset(const std::vector<unsigned char> &selected, HaloSubset *plan);
+  // leaves[l*bs .. l*bs+bs) = roots[root(l)*bs ..] over a plan of Subset. Collective.
+  PetscErrorCode Broadcast(const HaloSubset &plan, const Real *roots, Real *leaves, int bs);
   // Positions: broadcast then apply each ghost's periodic shift.
   PetscErrorCode BroadcastPositions(const Real *x_owned, Real *x_ghost);
 

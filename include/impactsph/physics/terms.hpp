@@ -6,6 +6,7 @@
 #include "impactsph/physics/momentum.hpp"
 #include "impactsph/physics/surface_tension.hpp"
 #include "impactsph/physics/term.hpp"
+#include "impactsph/physics/viscous_operator.hpp"
 
 namespace impactsph {
 
@@ -65,17 +66,16 @@ class MomentumTerm : public Term {
   Real K() const { return K_; }  // K of eq. (5b) [-]
 
  private:
-  PetscErrorCode SplitViscosity(const TermEnv &env, const Evaluation &e);
+  PetscErrorCode UpdateImexSplit(const TermEnv &env, Evaluation &e);
+  PetscErrorCode SplitViscosity(const TermEnv &env, Evaluation &e);
   MomentumParts parts_;
   bool explicit_part_;    // the explicit part of the split (5b)
   bool split_ = false;    // -imex_implicit_phases leaves some fluid phases explicit
   std::vector<char> implicit_phase_;  // per phase
   std::vector<Real> nu_part_;         // this unit's part of nu per sorted slot
   std::vector<Real> wall_nu_owned_, wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
-  std::vector<unsigned char> active_;  // per sorted slot: the row has pairs with a nonzero part
   Real K_ = 8;
-  std::vector<Real> shepard_;  // walls' Shepard weights of the Jacobian being assembled
-  int shepard_width_ = 0;
+  WallChains chains_;  // walls' Shepard chains of the Jacobian being assembled
 };
 
 // -imex_implicit_phases: per phase, whether its viscosity is implicit (default: every fluid

@@ -69,24 +69,31 @@ class JacobianRows {
   PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);
 };
 
+// The walls' Shepard chains of the Jacobian: for a no-slip wall particle b, the factor of its
+// prescribed velocity (2; 1 without fluid in reach), then pairs (column of rows, W_bf / sum_f
+// W_bf) over its fluid neighbours f (those of ExtrapolateWalls; column -1: padding).
+struct WallChains {
+  int width = 0;                // 1 + 2 x the global maximum count of fluid neighbours
+  std::vector<PetscInt> row;    // per sorted slot: its row in data, -1 without a chain
+  std::vector<Real> data;       // width values per row
+  HaloSubset plan;              // the walls with a chain and their ghost copies
+  const Real *Of(PetscInt slot) const { return row[slot] < 0 ? nullptr : &data[(size_t)row[slot] * width]; }
+};
+
 // d(viscous force density, eq. 5b with eq. 6)/du for the owned fluid particles: for a pair
 // (a, b), c_ab r r^T with c_ab = V_b F_ab K mu_ab / (r^2 + eta^2) on the columns a (+) and
 // b (-); a no-slip wall b (u_b = 2 u_wall - sum_f W_bf u_f / sum_f W_bf, Adami 2012) passes
 // -c_ab r r^T on to its prescribed velocity (x2) and +c_ab W_bf / sum W r r^T to each of its
-// fluid neighbours f. Slip walls take no part. shepard: per sorted slot of a no-slip wall,
-// the factor of u_wall (2; 1 without fluid in reach), then pairs (column, weight) (column -1:
-// padding). nu: the nu per sorted slot that eq. (6) averages (nullptr: e.s.nu; the implicit
-// part under -imex_implicit_phases); active: per sorted slot, 0 leaves the row to End (shift I).
-// Collective.
-PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const std::vector<Real> &shepard, int width,
-                                  JacobianRows &rows, const Real *nu = nullptr, const unsigned char *active = nullptr);
+// fluid neighbours f (chains). Slip walls take no part. nu: the nu per sorted slot that
+// eq. (6) averages (nullptr: e.s.nu; the implicit part under -imex_implicit_phases); active:
+// per sorted slot, 0 leaves the row to End (shift I). Collective.
+PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const WallChains &chains, JacobianRows &rows,
+                                  const Real *nu = nullptr, const unsigned char *active = nullptr);
 
-// The walls' Shepard weights W_wf / sum_f W_wf of every owned no-slip wall particle over its
-// fluid neighbours (those of ExtrapolateWalls), as pairs (column of rows, weight) per sorted
-// slot, ghosts included (sent by global index); width = 1 + 2 x the global maximum count. Collective.
-// needed (per sorted slot, nullptr: every wall): walls with needed == 0 get no list (the IMEX
-// split: no implicit pair reaches them).
-PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows,
-                                  std::vector<Real> *shepard, int *width, const Real *needed = nullptr);
+// The chains of the owned no-slip walls and of their ghost copies (sent by global index, only
+// for the walls that have one). reach (per owned particle, nullptr: every no-slip wall): the
+// walls an implicit pair can reach (the IMEX split); the others get none. Collective.
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows, WallChains *chains,
+                                  const unsigned char *reach = nullptr);
 
 }  // namespace impactsph

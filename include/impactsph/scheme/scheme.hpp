@@ -75,6 +75,7 @@ class Scheme {
   PetscErrorCode Insert(std::unique_ptr<Term> unit);
   bool setup_ = false;
   bool imex_ = false;
+  unsigned implicit_reads_ = 0;  // EvalField bits the implicit units read from neighbours
   PetscLogEvent jacobian_event_ = 0;
   std::vector<PetscInt> gid_local_, gid_sorted_;  // global particle index, local order / sorted slots
   PetscInt first_gid_ = 0;

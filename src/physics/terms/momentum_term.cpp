@@ -57,7 +57,7 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
   if (split_) {
     PetscCall(SplitViscosity(env, e));
     PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data(), nu_part_.data(),
-                                explicit_part_ ? nullptr : active_.data()));
+                                explicit_part_ ? nullptr : e.imex.active.data()));
   } else {
     PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data()));
   }
@@ -68,23 +68,29 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
 // wall's nu is the Shepard mean of its fluid neighbours' (ExtrapolateWalls): it splits the
 // same way, into the mean over the implicit-phase neighbours and the rest (same weights,
 // same divisor), so that the gas next to the plate far from the droplet has no implicit part.
-// The two parts add up to nu. Collective (the walls' parts go to their ghost copies).
-PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation &e) {
+// The two parts add up to nu. It depends on the positions only (nu = mu / rho): computed
+// once per positions_version into e.imex for both parts, the walls and the Jacobian.
+// Collective (the walls' parts go to their ghost copies).
+PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) {
   PetscFunctionBeginUser;
+  ImexSplitState &sp = e.imex;
+  if (sp.version == e.positions_version) PetscFunctionReturn(0);
   const Materials &mat = *env.materials;
   const CellList &cells = env.nb->Cells();
   // the walls' implicit part, owned walls in local order
   wall_nu_owned_.assign(e.n, 0.0);
+  sp.wall_reach.assign(e.n, 0);
   const auto &order = cells.Order();
   for (PetscInt a : cells.OwnedSlots()) {
     const Phase &pa = mat.Get((int)e.s.phase[a]);
     if (pa.wall != WallKind::NoSlip) continue;
     PetscInt m = 0;
     const PetscInt *list = cells.KeptSlots(a, env.kernel->Support(), &m);
-    PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "SplitViscosity: no neighbour lists at the kernel support");
+    PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexSplit: no neighbour lists at the kernel support");
     bool any = false;  // most wall particles touch no implicit-phase fluid: their share is 0
     for (PetscInt j = 0; j < m && !any; ++j) any = implicit_phase_[e.s.phase[list[j]]];  // walls: never implicit phases
     if (!any) continue;
+    sp.wall_reach[order[a]] = 1;
     Real sw = 0, snu = 0;
     const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
     for (PetscInt j = 0; j < m; ++j) {
@@ -99,40 +105,50 @@ PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation
     wall_nu_owned_[order[a]] = sw > 0 ? snu / sw : 0.0;
   }
   PetscCall(env.nb->GhostedSorted(wall_nu_owned_.data(), wall_nu_sorted_));
-  nu_part_.resize(e.n_total);
+  sp.implicit_nu.resize(e.n_total);
   for (PetscInt k = 0; k < e.n_total; ++k) {
     const int ph = (int)e.s.phase[k];
     const Phase &p = mat.Get(ph);
-    Real implicit_nu;
-    if (p.wall == WallKind::NoSlip) implicit_nu = std::min(wall_nu_sorted_[k], e.s.nu[k]);
-    else if (p.IsWall()) implicit_nu = 0;  // slip walls take no part in (5b)
-    else implicit_nu = implicit_phase_[ph] ? e.s.nu[k] : 0.0;
-    nu_part_[k] = explicit_part_ ? e.s.nu[k] - implicit_nu : implicit_nu;
+    if (p.wall == WallKind::NoSlip) sp.implicit_nu[k] = std::min(wall_nu_sorted_[k], e.s.nu[k]);
+    else if (p.IsWall()) sp.implicit_nu[k] = 0;  // slip walls take no part in (5b)
+    else sp.implicit_nu[k] = implicit_phase_[ph] ? e.s.nu[k] : 0.0;
   }
-  if (explicit_part_) PetscFunctionReturn(0);
   // rows with an implicit pair: their own part or a neighbour's is nonzero
-  active_.assign(e.n_total, 0);
+  sp.active.assign(e.n_total, 0);
   for (PetscInt a : cells.OwnedSlots()) {
     PetscInt m = 0;
     const PetscInt *list = cells.KeptSlots(a, env.kernel->Support(), &m);
-    bool any = nu_part_[a] != 0 || !list;
-    for (PetscInt j = 0; j < m && !any; ++j) any = nu_part_[list[j]] != 0;
-    active_[a] = any;
+    bool any = sp.implicit_nu[a] != 0 || !list;
+    for (PetscInt j = 0; j < m && !any; ++j) any = sp.implicit_nu[list[j]] != 0;
+    sp.active[a] = any;
   }
+  sp.version = e.positions_version;
   PetscFunctionReturn(0);
 }
 
-// d f_v / du (physics/viscous_operator.hpp); the walls' weights once per assembly.
+// This unit's part of nu per sorted slot (nu_part_).
+PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, Evaluation &e) {
+  PetscFunctionBeginUser;
+  PetscCall(UpdateImexSplit(env, e));
+  const std::vector<Real> &implicit_nu = e.imex.implicit_nu;
+  nu_part_.resize(e.n_total);
+  for (PetscInt k = 0; k < e.n_total; ++k) nu_part_[k] = explicit_part_ ? e.s.nu[k] - implicit_nu[k] : implicit_nu[k];
+  PetscFunctionReturn(0);
+}
+
+// d f_v / du (physics/viscous_operator.hpp); the walls' chains once per assembly.
 PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) {
   PetscFunctionBeginUser;
   if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
   if (split_) {
-    PetscCall(SplitViscosity(env, e));  // walls with an implicit share: the only ones whose chain the rows use
-    PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_, wall_nu_sorted_.data()));
-    PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows, nu_part_.data(), active_.data()));
+    // the split of the last evaluation's positions (its Apply made it)
+    PetscCheck(e.imex.version == e.positions_version, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+               "MomentumTerm::AddJacobian: the IMEX split is not that of the last evaluation");
+    PetscCall(WallShepardWeights(env, e, rows, &chains_, e.imex.wall_reach.data()));  // walls an implicit pair reaches
+    PetscCall(AddViscousJacobian(env, e, K_, chains_, rows, nu_part_.data(), e.imex.active.data()));
   } else {
-    PetscCall(WallShepardWeights(env, e, rows, &shepard_, &shepard_width_));
-    PetscCall(AddViscousJacobian(env, e, K_, shepard_, shepard_width_, rows));
+    PetscCall(WallShepardWeights(env, e, rows, &chains_));
+    PetscCall(AddViscousJacobian(env, e, K_, chains_, rows));
   }
   PetscFunctionReturn(0);
 }
