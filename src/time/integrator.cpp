@@ -243,6 +243,7 @@ PetscErrorCode Integrator::NewSolution() {
     PetscCall(MatSetSizes(J_, n * 2 * dim, n * 2 * dim, PETSC_DETERMINE, PETSC_DETERMINE));
     PetscCall(MatSetBlockSize(J_, dim));
     PetscCall(MatSetType(J_, MATAIJ));
+    PetscCall(MatSetFromOptions(J_));  // -mat_type baij: the dim x dim blocks as blocks
     PetscCall(MatXAIJSetPreallocation(J_, dim, nullptr, nullptr, nullptr, nullptr));
     PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobianTrampoline, this));
     x_implicit_.clear();

@@ -80,3 +80,10 @@ add_test(NAME imex_jacobian_check_split_np2
                  -ts_type arkimex -imex_implicit_phases upper -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
 set_tests_properties(imex_jacobian_check_split_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
                      PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS" FAIL_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* FAIL")
+# The same split Jacobian stored as dim x dim blocks (-mat_type baij, as examples/imex-split.opts).
+add_test(NAME imex_jacobian_check_split_baij_np2
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
+                 -options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts
+                 -ts_type arkimex -imex_implicit_phases upper -mat_type baij -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
+set_tests_properties(imex_jacobian_check_split_baij_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
+                     PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS" FAIL_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* FAIL")
