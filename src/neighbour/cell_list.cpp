@@ -235,6 +235,8 @@ void CellList::Neighbours(PetscInt a, Real radius, NeighbourList &nl) const {
   }
 }
 
+void CellList::ScanDistances(PetscInt a, Real radius, NeighbourList &nl) const { Scan<false>(a, radius, nl); }
+
 void CellList::NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const {
   if (radius == keep_radius_) {
     if (!kept_valid_) KeepLists();

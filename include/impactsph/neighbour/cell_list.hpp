@@ -60,6 +60,9 @@ class CellList {
   // The kept list of slot a (ascending slots, as Neighbours gives them) when lists at this
   // radius are kept, else nullptr; *n its length.
   const PetscInt *KeptSlots(PetscInt a, Real radius, PetscInt *n) const;
+  // The list of any slot (owned or ghost; a ghost's is cut at the local box) by a scan,
+  // without displacements: the bits of the kept lists where both exist.
+  void ScanDistances(PetscInt a, Real radius, NeighbourList &nl) const;
   // The same list (n, b, r2: same particles, order and bits) without the displacements
   // dx, dy, dz, which are left unspecified: for sums that need only |r_ab| (eq. 3, 1a).
   void NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const;

@@ -76,6 +76,7 @@ class MomentumTerm : public Term {
   std::vector<Real> wall_nu_owned_, wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
   Real K_ = 8;
   WallChains chains_;  // walls' Shepard chains of the Jacobian being assembled
+  NeighbourList ghost_list_;
 };
 
 // -imex_implicit_phases: per phase, whether its viscosity is implicit (default: every fluid

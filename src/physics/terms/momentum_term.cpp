@@ -77,22 +77,38 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
   if (sp.version == e.positions_version) PetscFunctionReturn(0);
   const Materials &mat = *env.materials;
   const CellList &cells = env.nb->Cells();
-  // the walls' implicit part, owned walls in local order
-  wall_nu_owned_.assign(e.n, 0.0);
-  sp.wall_reach.assign(e.n, 0);
+  const Real R = env.kernel->Support();
   const auto &order = cells.Order();
-  for (PetscInt a : cells.OwnedSlots()) {
-    const Phase &pa = mat.Get((int)e.s.phase[a]);
-    if (pa.wall != WallKind::NoSlip) continue;
+  const PetscInt n = e.n, nt = e.n_total;
+  // The neighbour relation is symmetric (r2 has the same bits both ways): what reaches the
+  // implicit phases is found from their lists, not by scanning every particle's. A ghost's
+  // list is scanned (only owned slots keep one).
+  auto list_of = [&](PetscInt k, PetscInt *m) -> const PetscInt * {
+    if (order[k] < n) return cells.KeptSlots(k, R, m);
+    cells.ScanDistances(k, R, ghost_list_);
+    *m = ghost_list_.n;
+    return ghost_list_.b.data();
+  };
+  // walls with implicit-phase fluid in reach (walls are never implicit phases)
+  sp.wall_reach.assign(n, 0);
+  for (PetscInt k = 0; k < nt; ++k) {
+    if (!implicit_phase_[e.s.phase[k]]) continue;
     PetscInt m = 0;
-    const PetscInt *list = cells.KeptSlots(a, env.kernel->Support(), &m);
+    const PetscInt *list = list_of(k, &m);
     PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexSplit: no neighbour lists at the kernel support");
-    bool any = false;  // most wall particles touch no implicit-phase fluid: their share is 0
-    for (PetscInt j = 0; j < m && !any; ++j) any = implicit_phase_[e.s.phase[list[j]]];  // walls: never implicit phases
-    if (!any) continue;
-    sp.wall_reach[order[a]] = 1;
+    for (PetscInt j = 0; j < m; ++j) {
+      const PetscInt b = list[j];
+      if (order[b] < n && mat.Get((int)e.s.phase[b]).wall == WallKind::NoSlip) sp.wall_reach[order[b]] = 1;
+    }
+  }
+  // their share of nu, owned walls in local order
+  wall_nu_owned_.assign(n, 0.0);
+  const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
+  for (PetscInt a : cells.OwnedSlots()) {
+    if (!sp.wall_reach[order[a]]) continue;
+    PetscInt m = 0;
+    const PetscInt *list = cells.KeptSlots(a, R, &m);
     Real sw = 0, snu = 0;
-    const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
     for (PetscInt j = 0; j < m; ++j) {
       const PetscInt b = list[j];
       const int pb = (int)e.s.phase[b];
@@ -105,22 +121,22 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
     wall_nu_owned_[order[a]] = sw > 0 ? snu / sw : 0.0;
   }
   PetscCall(env.nb->GhostedSorted(wall_nu_owned_.data(), wall_nu_sorted_));
-  sp.implicit_nu.resize(e.n_total);
-  for (PetscInt k = 0; k < e.n_total; ++k) {
+  sp.implicit_nu.resize(nt);
+  for (PetscInt k = 0; k < nt; ++k) {
     const int ph = (int)e.s.phase[k];
     const Phase &p = mat.Get(ph);
     if (p.wall == WallKind::NoSlip) sp.implicit_nu[k] = std::min(wall_nu_sorted_[k], e.s.nu[k]);
     else if (p.IsWall()) sp.implicit_nu[k] = 0;  // slip walls take no part in (5b)
     else sp.implicit_nu[k] = implicit_phase_[ph] ? e.s.nu[k] : 0.0;
   }
-  // rows with an implicit pair: their own part or a neighbour's is nonzero
-  sp.active.assign(e.n_total, 0);
-  for (PetscInt a : cells.OwnedSlots()) {
+  // rows with an implicit pair: their own part or a neighbour's is nonzero (self is in its list)
+  sp.active.assign(nt, 0);
+  for (PetscInt k = 0; k < nt; ++k) {
+    if (sp.implicit_nu[k] == 0) continue;
     PetscInt m = 0;
-    const PetscInt *list = cells.KeptSlots(a, env.kernel->Support(), &m);
-    bool any = sp.implicit_nu[a] != 0 || !list;
-    for (PetscInt j = 0; j < m && !any; ++j) any = sp.implicit_nu[list[j]] != 0;
-    sp.active[a] = any;
+    const PetscInt *list = list_of(k, &m);
+    for (PetscInt j = 0; j < m; ++j)
+      if (order[list[j]] < n) sp.active[list[j]] = 1;
   }
   sp.version = e.positions_version;
   PetscFunctionReturn(0);
