@@ -61,6 +61,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
   imex_ = has_type && std::string(ts_type) == TSARKIMEX;
   bool some_explicit = false;
+  env_.imex = imex_;
   if (imex_) {
     PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
     std::vector<char> implicit;

@@ -13,14 +13,11 @@ namespace impactsph {
 //   p_w = [sum_f p_f W_wf + g . sum_f rho_f (r_w - r_f) W_wf] / sum_f W_wf,
 //   rho_w, nu_w = W-weighted means of the fluid's, u_w = 2 u_wall - sum_f u_f W / sum_f W.
 // wall_u_owned: prescribed wall velocity per owned particle (dim). Outputs, owned local
-// order, written only for wall particles: p, rho, nu, u (dim).
+// order, written only for wall particles: p, rho, nu, u (dim). selected (per owned particle,
+// nullptr: all): only these walls.
 PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
                                 const SortedState &s, const Real *wall_u_owned, Real *p_owned, Real *rho_owned,
-                                Real *nu_owned, Real *u_owned);
-
-// u_w of ExtrapolateWalls alone, for the owned no-slip walls with selected[i] (owned order).
-PetscErrorCode MirrorWallVelocities(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
-                                    const SortedState &s, const Real *wall_u_owned, const unsigned char *selected, Real *u_owned);
+                                Real *nu_owned, Real *u_owned, const unsigned char *selected = nullptr);
 
 // The unit "walls": the extrapolation above in every evaluation, when -phases has walls.
 // Runs after the openings (priority 10) so that buffer particles hold their values.
@@ -31,14 +28,14 @@ class WallBoundary : public Term {
   int Priority() const override { return 10; }
   unsigned Writes() const override { return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u; }
   unsigned ReadsNeighbours() const override { return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u; }
-  PetscErrorCode SetFromOptions(const TermEnv &env) override {
-    active_ = env.materials->AnyWall();
-    return 0;
-  }
+  PetscErrorCode SetFromOptions(const TermEnv &env) override;
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
 
  private:
   bool active_ = false;  // -phases has walls
+  bool split_ = false;   // IMEX with -imex_implicit_phases leaving some fluid phases explicit
+  std::vector<char> implicit_phase_;
+  NeighbourList work_;
 };
 
 }  // namespace impactsph

@@ -39,9 +39,10 @@ enum class EvalPart { kAll, kExplicit, kImplicit };
 
 // The IMEX split of eq. (5b) by phase (-imex_implicit_phases) at one set of positions: shared
 // by the explicit and the implicit viscous unit, the walls and the Jacobian, computed once per
-// positions_version (physics/terms.hpp, UpdateImexSplit).
+// positions_version (physics/terms.hpp, UpdateImexReach and MomentumTerm).
 struct ImexSplitState {
   PetscInt version = -1;                  // positions_version it belongs to (-1: none)
+  PetscInt reach_version = -1;            // that of wall_reach (made first, by the walls)
   std::vector<Real> implicit_nu;          // per sorted slot: the implicit part of nu [m^2/s]
   std::vector<unsigned char> wall_reach;  // per owned particle: a no-slip wall with implicit-phase fluid in reach
   std::vector<unsigned char> active;      // per sorted slot (owned ones set): the row has a pair with an implicit part
@@ -79,6 +80,7 @@ struct TermEnv {
   const Materials *materials = nullptr;
   const QuinticKernel *kernel = nullptr;
   Neighbourhood *nb = nullptr;
+  bool imex = false;  // the run is IMEX (-ts_type arkimex): EvalPart::kImplicit evaluations occur
 };
 
 class Particles;

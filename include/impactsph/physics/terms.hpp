@@ -82,6 +82,10 @@ class MomentumTerm : public Term {
 // -imex_implicit_phases: per phase, whether its viscosity is implicit (default: every fluid
 // phase); *some_explicit when a fluid phase is left explicit. Errors name the option.
 PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std::vector<char> *implicit, bool *some_explicit);
+// e.imex.wall_reach at e.positions_version: the owned no-slip walls with fluid of an implicit
+// phase (implicit: per phase) in reach. Found from the implicit particles' own lists: the
+// neighbour relation is symmetric to the bit (r2 the same both ways); a ghost's list is scanned.
+PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vector<char> &implicit, NeighbourList &work);
 
 // "surface_tension": eq. (5c) (CSF; physics/surface_tension.hpp). Options
 // -surface_tension_curvature, -surface_tension_normal_threshold. Bounds dt by C3.

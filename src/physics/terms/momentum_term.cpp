@@ -71,6 +71,37 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
 // The two parts add up to nu. It depends on the positions only (nu = mu / rho): computed
 // once per positions_version into e.imex for both parts, the walls and the Jacobian.
 // Collective (the walls' parts go to their ghost copies).
+PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vector<char> &implicit, NeighbourList &work) {
+  PetscFunctionBeginUser;
+  ImexSplitState &sp = e.imex;
+  if (sp.reach_version == e.positions_version) PetscFunctionReturn(0);
+  const Materials &mat = *env.materials;
+  const CellList &cells = env.nb->Cells();
+  const Real R = env.kernel->Support();
+  const auto &order = cells.Order();
+  const PetscInt n = e.n, nt = e.n_total;
+  sp.wall_reach.assign(n, 0);
+  for (PetscInt k = 0; k < nt; ++k) {
+    if (!implicit[e.s.phase[k]]) continue;  // walls are never implicit phases
+    PetscInt m = 0;
+    const PetscInt *list;
+    if (order[k] < n) {
+      list = cells.KeptSlots(k, R, &m);
+      PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexReach: no neighbour lists at the kernel support");
+    } else {
+      cells.ScanDistances(k, R, work);
+      m = work.n;
+      list = work.b.data();
+    }
+    for (PetscInt j = 0; j < m; ++j) {
+      const PetscInt b = list[j];
+      if (order[b] < n && mat.Get((int)e.s.phase[b]).wall == WallKind::NoSlip) sp.wall_reach[order[b]] = 1;
+    }
+  }
+  sp.reach_version = e.positions_version;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) {
   PetscFunctionBeginUser;
   ImexSplitState &sp = e.imex;
@@ -80,27 +111,13 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
   const Real R = env.kernel->Support();
   const auto &order = cells.Order();
   const PetscInt n = e.n, nt = e.n_total;
-  // The neighbour relation is symmetric (r2 has the same bits both ways): what reaches the
-  // implicit phases is found from their lists, not by scanning every particle's. A ghost's
-  // list is scanned (only owned slots keep one).
+  PetscCall(UpdateImexReach(env, e, implicit_phase_, ghost_list_));
   auto list_of = [&](PetscInt k, PetscInt *m) -> const PetscInt * {
     if (order[k] < n) return cells.KeptSlots(k, R, m);
     cells.ScanDistances(k, R, ghost_list_);
     *m = ghost_list_.n;
     return ghost_list_.b.data();
   };
-  // walls with implicit-phase fluid in reach (walls are never implicit phases)
-  sp.wall_reach.assign(n, 0);
-  for (PetscInt k = 0; k < nt; ++k) {
-    if (!implicit_phase_[e.s.phase[k]]) continue;
-    PetscInt m = 0;
-    const PetscInt *list = list_of(k, &m);
-    PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexSplit: no neighbour lists at the kernel support");
-    for (PetscInt j = 0; j < m; ++j) {
-      const PetscInt b = list[j];
-      if (order[b] < n && mat.Get((int)e.s.phase[b]).wall == WallKind::NoSlip) sp.wall_reach[order[b]] = 1;
-    }
-  }
   // their share of nu, owned walls in local order
   wall_nu_owned_.assign(n, 0.0);
   const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
