@@ -64,13 +64,17 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
   PetscFunctionReturn(0);
 }
 
-// The implicit part of nu: the listed phases'; the explicit part: the other phases'. A no-slip
-// wall's nu is the Shepard mean of its fluid neighbours' (ExtrapolateWalls): it splits the
-// same way, into the mean over the implicit-phase neighbours and the rest (same weights,
-// same divisor), so that the gas next to the plate far from the droplet has no implicit part.
-// The two parts add up to nu. It depends on the positions only (nu = mu / rho): computed
-// once per positions_version into e.imex for both parts, the walls and the Jacobian.
-// Collective (the walls' parts go to their ghost copies).
+namespace {
+// The neighbour slots of slot k at the kernel support: an owned slot's kept list, a ghost's
+// scanned into work (same slots and order as a kept list would hold).
+const PetscInt *SlotNeighbours(const CellList &cells, Real R, PetscInt k, PetscInt n_owned, NeighbourList &work, PetscInt *m) {
+  if (cells.Order()[k] < n_owned) return cells.KeptSlots(k, R, m);
+  cells.ScanDistances(k, R, work);
+  *m = work.n;
+  return work.b.data();
+}
+}  // namespace
+
 PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vector<char> &implicit, NeighbourList &work) {
   PetscFunctionBeginUser;
   ImexSplitState &sp = e.imex;
@@ -84,15 +88,8 @@ PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vec
   for (PetscInt k = 0; k < nt; ++k) {
     if (!implicit[e.s.phase[k]]) continue;  // walls are never implicit phases
     PetscInt m = 0;
-    const PetscInt *list;
-    if (order[k] < n) {
-      list = cells.KeptSlots(k, R, &m);
-      PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexReach: no neighbour lists at the kernel support");
-    } else {
-      cells.ScanDistances(k, R, work);
-      m = work.n;
-      list = work.b.data();
-    }
+    const PetscInt *list = SlotNeighbours(cells, R, k, n, work, &m);
+    PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexReach: no neighbour lists at the kernel support");
     for (PetscInt j = 0; j < m; ++j) {
       const PetscInt b = list[j];
       if (order[b] < n && mat.Get((int)e.s.phase[b]).wall == WallKind::NoSlip) sp.wall_reach[order[b]] = 1;
@@ -102,6 +99,13 @@ PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vec
   PetscFunctionReturn(0);
 }
 
+// The implicit part of nu: the listed phases'; the explicit part: the other phases'. A no-slip
+// wall's nu is the Shepard mean of its fluid neighbours' (ExtrapolateWalls): it splits the
+// same way, into the mean over the implicit-phase neighbours and the rest (same weights,
+// same divisor), so that the gas next to the plate far from the droplet has no implicit part.
+// The two parts add up to nu. It depends on the positions only (nu = mu / rho): computed
+// once per positions_version into e.imex for both parts, the walls and the Jacobian.
+// Collective (the walls' parts go to their ghost copies).
 PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) {
   PetscFunctionBeginUser;
   ImexSplitState &sp = e.imex;
@@ -112,12 +116,6 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
   const auto &order = cells.Order();
   const PetscInt n = e.n, nt = e.n_total;
   PetscCall(UpdateImexReach(env, e, implicit_phase_, ghost_list_));
-  auto list_of = [&](PetscInt k, PetscInt *m) -> const PetscInt * {
-    if (order[k] < n) return cells.KeptSlots(k, R, m);
-    cells.ScanDistances(k, R, ghost_list_);
-    *m = ghost_list_.n;
-    return ghost_list_.b.data();
-  };
   // their share of nu, owned walls in local order
   wall_nu_owned_.assign(n, 0.0);
   const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
@@ -151,7 +149,7 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
   for (PetscInt k = 0; k < nt; ++k) {
     if (sp.implicit_nu[k] == 0) continue;
     PetscInt m = 0;
-    const PetscInt *list = list_of(k, &m);
+    const PetscInt *list = SlotNeighbours(cells, R, k, n, ghost_list_, &m);
     for (PetscInt j = 0; j < m; ++j)
       if (order[list[j]] < n) sp.active[list[j]] = 1;
   }
