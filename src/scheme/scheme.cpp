@@ -158,8 +158,7 @@ PetscErrorCode Scheme::Rebuild(const Particles &particles) {
   PetscFunctionReturn(0);
 }
 
-// The owned values of the given fields to their ghost copies and into sorted order, in one
-// broadcast (the packing order is irrelevant: values are copied, not combined).
+// The owned values of the given fields to their ghost copies and into sorted order.
 PetscErrorCode Scheme::RefreshGhosts(unsigned fields) {
   PetscFunctionBeginUser;
   const int dim = e_.dim;
@@ -174,24 +173,20 @@ PetscErrorCode Scheme::RefreshGhosts(unsigned fields) {
   if (fields & kFieldP) items.push_back({e_.p.data(), &e_.s.p, 1});
   if (fields & kFieldNu) items.push_back({e_.nu.data(), &e_.s.nu, 1});
   if (fields & kFieldU) items.push_back({e_.u.data(), &e_.s.u, dim});
+  // Each field straight from its owned array to the ghost tail (one broadcast each), then into
+  // sorted order: copies only, no packing pass.
   const PetscInt n = e_.n, nt = e_.n_total;
-  int width = 0;
-  for (const Item &it : items) width += it.bs;
-  pack_.resize((size_t)n * width);
-  for (PetscInt i = 0; i < n; ++i) {
-    int off = 0;
-    for (const Item &it : items) {
-      for (int c = 0; c < it.bs; ++c) pack_[(size_t)i * width + off + c] = it.owned[(size_t)i * it.bs + c];
-      off += it.bs;
-    }
-  }
-  PetscCall(nb_.GhostedSorted(pack_.data(), packed_sorted_, width));
-  for (const Item &it : items) it.sorted->resize((size_t)nt * it.bs);
-  for (PetscInt k = 0; k < nt; ++k) {
-    int off = 0;
-    for (const Item &it : items) {
-      for (int c = 0; c < it.bs; ++c) (*it.sorted)[(size_t)k * it.bs + c] = packed_sorted_[(size_t)k * width + off + c];
-      off += it.bs;
+  const std::vector<PetscInt> &order = nb_.Cells().Order();
+  for (const Item &it : items) {
+    ghost_values_.resize((size_t)(nt - n) * it.bs);
+    PetscCall(nb_.GetHalo().Broadcast(it.owned, ghost_values_.data(), it.bs));
+    it.sorted->resize((size_t)nt * it.bs);
+    Real *out = it.sorted->data();
+    const Real *ghost = ghost_values_.data();
+    for (PetscInt k = 0; k < nt; ++k) {
+      const PetscInt l = order[k];
+      const Real *src = l < n ? it.owned + (size_t)l * it.bs : ghost + (size_t)(l - n) * it.bs;
+      for (int c = 0; c < it.bs; ++c) out[(size_t)k * it.bs + c] = src[c];
     }
   }
   PetscFunctionReturn(0);

@@ -90,7 +90,7 @@ class Scheme {
   TermEnv env_;
   std::vector<std::unique_ptr<Term>> units_;  // in run order (group, priority, order added)
   Evaluation e_;
-  std::vector<Real> amag_, pack_, packed_sorted_;
+  std::vector<Real> amag_, ghost_values_;
   std::vector<Real> positions_;  // owned positions of the last evaluation (local order)
   bool positions_valid_ = false;
   PetscBool reuse_state_ = PETSC_TRUE;
