@@ -17,9 +17,25 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
   for (int i = 0; i < materials.NumPhases(); ++i) is_fluid[i] = materials.Get(i).IsWall() ? 0.0 : 1.0;
   std::vector<Real> w;
   PairWork work;
+  auto inert = [&](PetscInt i, const Phase &ph) {  // no fluid in reach
+    p_owned[i] = materials.BackgroundPressure();
+    rho_owned[i] = ph.rho0;
+    nu_owned[i] = 0;
+    for (int d = 0; d < dim; ++d) u_owned[dim * i + d] = wall_u_owned[dim * i + d];
+  };
   ForEachOwnedNeighbourhood<PairValues::kW, true>(
       cells, kernel, kernel.Support(), work,
-      [&](PetscInt a, PetscInt i) { return !materials.Get(s.phase[a]).IsWall() || (selected && !selected[i]); },
+      [&](PetscInt a, PetscInt i) {
+        if (!materials.Get(s.phase[a]).IsWall() || (selected && !selected[i])) return true;
+        // the walls deep in the plate have only walls in reach: no kernel values needed
+        PetscInt m = 0;
+        const PetscInt *list = cells.KeptSlots(a, kernel.Support(), &m);
+        if (!list) return false;
+        for (PetscInt j = 0; j < m; ++j)
+          if (is_fluid[s.phase[list[j]]] != 0) return false;
+        inert(i, materials.Get(s.phase[a]));
+        return true;
+      },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *wk) {
         const Phase &ph = materials.Get(s.phase[a]);
         if (w.size() < (size_t)nl.n) w.resize(nl.n);
@@ -43,11 +59,8 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
           nu_owned[i] = snu / sw;
           for (int d = 0; d < dim; ++d)
             u_owned[dim * i + d] = ph.wall == WallKind::NoSlip ? 2.0 * uw[d] - su[d] / sw : su[d] / sw;
-        } else {  // no fluid in reach: inert
-          p_owned[i] = materials.BackgroundPressure();
-          rho_owned[i] = ph.rho0;
-          nu_owned[i] = 0;
-          for (int d = 0; d < dim; ++d) u_owned[dim * i + d] = uw[d];
+        } else {  // fluid in the list but none with a weight
+          inert(i, ph);
         }
       });
   PetscFunctionReturn(0);
