@@ -69,12 +69,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
 PetscErrorCode WallBoundary::SetFromOptions(const TermEnv &env) {
   PetscFunctionBeginUser;
   active_ = env.materials->AnyWall();
-  split_ = false;
-  if (active_ && env.imex) {
-    bool some_explicit = false;
-    PetscCall(ReadImplicitPhases(env.comm, *env.materials, &implicit_phase_, &some_explicit));
-    split_ = some_explicit;
-  }
+  split_ = active_ && env.imex_split;
   PetscFunctionReturn(0);
 }
 
@@ -85,7 +80,7 @@ PetscErrorCode WallBoundary::Apply(const TermEnv &env, Evaluation &e) {
   if (e.part == EvalPart::kImplicit && split_) {
     // f_I of the IMEX split reads only the walls an implicit pair reaches (the others enter
     // it with a zero factor); the explicit part that follows extrapolates every wall
-    PetscCall(UpdateImexReach(env, e, implicit_phase_, work_));
+    PetscCall(UpdateImexReach(env, e, work_));
     selected = e.imex.wall_reach.data();
   }
   PetscCall(ExtrapolateWalls(env.nb->Cells(), *env.kernel, *env.materials, e.s, e.u_given, e.p.data(), e.rho.data(), e.nu.data(),

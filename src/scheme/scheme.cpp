@@ -45,7 +45,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   kernel_.Set(domain.Dim(), cfg.H());
   nb_.KeepListsAt(kernel_.Support());  // one neighbour scan per evaluation, shared by the units
   e_.dim = e_.s.dim = domain.Dim();
-  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_};
+  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
   char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(domain.Comm(), nullptr, "Scheme: the units of eq. (4)", "impactsph");
   PetscCall(PetscOptionsString("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
@@ -62,11 +62,12 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   imex_ = has_type && std::string(ts_type) == TSARKIMEX;
   bool some_explicit = false;
   env_.imex = imex_;
+  env_.implicit_phase.clear();
   if (imex_) {
     PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
-    std::vector<char> implicit;
-    PetscCall(ReadImplicitPhases(domain.Comm(), materials, &implicit, &some_explicit));
+    PetscCall(ReadImplicitPhases(domain.Comm(), materials, &env_.implicit_phase, &some_explicit));
   }
+  env_.imex_split = some_explicit;
   units_.clear();
   implicit_reads_ = 0;
   std::vector<std::string> names = SplitList(list), more = SplitList(extra), expanded;
@@ -229,7 +230,6 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
     ++e_.positions_version;
   }
   e_.part = part;
-  e_.same_positions = same_x;
   e_.n = n;
   e_.n_total = nt;
   e_.x = x;

@@ -34,7 +34,6 @@ class WallBoundary : public Term {
  private:
   bool active_ = false;  // -phases has walls
   bool split_ = false;   // IMEX with -imex_implicit_phases leaving some fluid phases explicit
-  std::vector<char> implicit_phase_;
   NeighbourList work_;
 };
 

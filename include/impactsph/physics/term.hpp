@@ -65,9 +65,6 @@ struct Evaluation {
   std::vector<Real> drift;       // owned dx/dt - u [m/s], dim each (particle shifting); empty: dx/dt = u
   SortedState s;                 // sorted slots
   EvalPart part = EvalPart::kAll;  // the part being evaluated
-  // The positions are those of the previous evaluation, whose position-only output (V, rho,
-  // p, nu of the fluid; the walls' rho, p, nu) the owned arrays still hold.
-  bool same_positions = false;
   PetscInt positions_version = 0;  // changes whenever the positions change (cache key)
   ImexSplitState imex;
 };
@@ -81,11 +78,14 @@ struct TermEnv {
   const QuinticKernel *kernel = nullptr;
   Neighbourhood *nb = nullptr;
   bool imex = false;  // the run is IMEX (-ts_type arkimex): EvalPart::kImplicit evaluations occur
+  // IMEX: per phase, whether its viscosity is implicit (-imex_implicit_phases, read once by the
+  // scheme); imex_split when some fluid phase is left explicit (the split of eq. 5b).
+  std::vector<char> implicit_phase;
+  bool imex_split = false;
 };
 
 class Particles;
 class JacobianRows;
-
 
 class Term {
  public:

@@ -71,7 +71,6 @@ class MomentumTerm : public Term {
   MomentumParts parts_;
   bool explicit_part_;    // the explicit part of the split (5b)
   bool split_ = false;    // -imex_implicit_phases leaves some fluid phases explicit
-  std::vector<char> implicit_phase_;  // per phase
   std::vector<Real> nu_part_;         // this unit's part of nu per sorted slot
   std::vector<Real> wall_nu_owned_, wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
   Real K_ = 8;
@@ -83,9 +82,9 @@ class MomentumTerm : public Term {
 // phase); *some_explicit when a fluid phase is left explicit. Errors name the option.
 PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std::vector<char> *implicit, bool *some_explicit);
 // e.imex.wall_reach at e.positions_version: the owned no-slip walls with fluid of an implicit
-// phase (implicit: per phase) in reach. Found from the implicit particles' own lists: the
+// phase (env.implicit_phase) in reach. Found from the implicit particles' own lists: the
 // neighbour relation is symmetric to the bit (r2 the same both ways); a ghost's list is scanned.
-PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vector<char> &implicit, NeighbourList &work);
+PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, NeighbourList &work);
 
 // "surface_tension": eq. (5c) (CSF; physics/surface_tension.hpp). Options
 // -surface_tension_curvature, -surface_tension_normal_threshold. Bounds dt by C3.

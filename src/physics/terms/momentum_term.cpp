@@ -33,9 +33,7 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
   PetscCall(PetscOptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, nullptr));
   PetscOptionsEnd();
   if (parts_ == MomentumParts::kViscous || explicit_part_) {
-    bool some_explicit = false;
-    PetscCall(ReadImplicitPhases(env.comm, *env.materials, &implicit_phase_, &some_explicit));
-    split_ = some_explicit;
+    split_ = env.imex_split;
     PetscCheck(split_ || !explicit_part_, env.comm, PETSC_ERR_ARG_WRONG,
                "unit pressure_viscous_explicit is the explicit part of the IMEX split of eq. (5b): it needs -ts_type arkimex with "
                "-imex_implicit_phases naming some, not all, of the fluid phases");
@@ -75,7 +73,7 @@ const PetscInt *SlotNeighbours(const CellList &cells, Real R, PetscInt k, PetscI
 }
 }  // namespace
 
-PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vector<char> &implicit, NeighbourList &work) {
+PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, NeighbourList &work) {
   PetscFunctionBeginUser;
   ImexSplitState &sp = e.imex;
   if (sp.reach_version == e.positions_version) PetscFunctionReturn(0);
@@ -86,7 +84,7 @@ PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, const std::vec
   const PetscInt n = e.n, nt = e.n_total;
   sp.wall_reach.assign(n, 0);
   for (PetscInt k = 0; k < nt; ++k) {
-    if (!implicit[e.s.phase[k]]) continue;  // walls are never implicit phases
+    if (!env.implicit_phase[e.s.phase[k]]) continue;  // walls are never implicit phases
     PetscInt m = 0;
     const PetscInt *list = SlotNeighbours(cells, R, k, n, work, &m);
     PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexReach: no neighbour lists at the kernel support");
@@ -115,7 +113,7 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
   const Real R = env.kernel->Support();
   const auto &order = cells.Order();
   const PetscInt n = e.n, nt = e.n_total;
-  PetscCall(UpdateImexReach(env, e, implicit_phase_, ghost_list_));
+  PetscCall(UpdateImexReach(env, e, ghost_list_));
   // their share of nu, owned walls in local order
   wall_nu_owned_.assign(n, 0.0);
   const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
@@ -131,7 +129,7 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
       const Real dx = X[a] - X[b], dy = Y[a] - Y[b], dz = Z[a] - Z[b];
       const Real w = env.kernel->W(std::sqrt(dx * dx + dy * dy + dz * dz));
       sw += w;
-      if (implicit_phase_[pb]) snu += w * e.s.nu[b];
+      if (env.implicit_phase[pb]) snu += w * e.s.nu[b];
     }
     wall_nu_owned_[order[a]] = sw > 0 ? snu / sw : 0.0;
   }
@@ -142,7 +140,7 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
     const Phase &p = mat.Get(ph);
     if (p.wall == WallKind::NoSlip) sp.implicit_nu[k] = std::min(wall_nu_sorted_[k], e.s.nu[k]);
     else if (p.IsWall()) sp.implicit_nu[k] = 0;  // slip walls take no part in (5b)
-    else sp.implicit_nu[k] = implicit_phase_[ph] ? e.s.nu[k] : 0.0;
+    else sp.implicit_nu[k] = env.implicit_phase[ph] ? e.s.nu[k] : 0.0;
   }
   // rows with an implicit pair: their own part or a neighbour's is nonzero (self is in its list)
   sp.active.assign(nt, 0);
@@ -191,7 +189,7 @@ void MomentumTerm::StepLimit(const TermEnv &env, const Evaluation &e, const Real
   const Real h = env.kernel->H();
   for (PetscInt i = 0; i < e.n; ++i) {
     const Phase &ph = mat.Get((int)e.phase[i]);
-    if (ph.IsWall() || (split_ && implicit_phase_[e.phase[i]])) continue;  // split: only the explicit phases bound dt
+    if (ph.IsWall() || (split_ && env.implicit_phase[e.phase[i]])) continue;  // split: only the explicit phases bound dt
     const Real nu = ph.mu / e.rho[i];
     if (nu > 0) lim->Min(ViscousStep(k, h, nu), kViscosity);
   }
