@@ -16,6 +16,7 @@ PetscErrorCode Simulation::Begin(MPI_Comm comm, const std::function<PetscErrorCo
   SetRunDiscretisation(cfg.dim, cfg.dx, cfg.h_over_dx, materials);  // recorded in checkpoints (io/run_identity.hpp)
   PetscCall(particles.Create(comm, cfg.dim));
   if (register_fields) PetscCall(register_fields(particles));
+  PetscCall(RegisterIntegratorFields(particles));
   PetscCall(particles.FinalizeFields());
   PetscFunctionReturn(0);
 }

@@ -140,6 +140,7 @@ const char *FieldUnits(const std::string &name, int dim) {
   if (name == field::kVolume) return dim == 2 ? "m^2" : "m^3";
   if (name == field::kDensity) return "kg/m^3";
   if (name == field::kPressure) return "Pa";
+  if (name == field::kStepRate) return "m/s (drift, dim), m/s^2 (acceleration, dim), - (valid)";
   return "-";
 }
 
@@ -285,6 +286,15 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
     long long rows, cols;
     PetscBool is_int;
     PetscCall(DatasetShape(viewer, group, f.name.c_str(), &rows, &cols, &is_int));
+    if (rows < 0 && f.optional) {  // e.g. the step rates of -ts_type kdk in a state written under rk
+      size_t tsize;
+      char *data;
+      PetscCall(PetscDataTypeGetSize(f.type, &tsize));
+      PetscCall(particles.GetField(f.name.c_str(), &data));
+      if (n) std::memset(data, 0, tsize * (size_t)n * f.bs);
+      PetscCall(particles.RestoreField(f.name.c_str(), &data));
+      continue;
+    }
     PetscCheck(rows >= 0, comm, PETSC_ERR_FILE_UNEXPECTED, "particle field %s is missing from %s in the HDF5 file", f.name.c_str(), group);
     PetscCheck(rows == N && cols == f.bs && (is_int == (f.type != PETSC_REAL)), comm, PETSC_ERR_FILE_UNEXPECTED,
                "dataset %s/%s is %lld x %lld (%s), the swarm field needs %d x %d (%s)", group, f.name.c_str(), rows, cols,

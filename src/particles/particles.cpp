@@ -27,14 +27,20 @@ PetscErrorCode Particles::Create(MPI_Comm comm, int dim) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Particles::RegisterField(const std::string &name, PetscDataType type, PetscInt bs) {
+PetscErrorCode Particles::RegisterField(const std::string &name, PetscDataType type, PetscInt bs, bool optional) {
   PetscFunctionBeginUser;
   PetscCheck(!finalized_, comm_, PETSC_ERR_ORDER, "field %s registered after FinalizeFields()", name.c_str());
   for (const auto &f : fields_)
     PetscCheck(f.name != name, comm_, PETSC_ERR_ARG_WRONG, "particle field %s registered twice", name.c_str());
   PetscCall(DMSwarmRegisterPetscDatatypeField(dm_, name.c_str(), bs, type));
-  fields_.push_back({name, type, bs});
+  fields_.push_back({name, type, bs, optional});
   PetscFunctionReturn(0);
+}
+
+bool Particles::HasField(const std::string &name) const {
+  for (const auto &f : fields_)
+    if (f.name == name) return true;
+  return false;
 }
 
 PetscErrorCode Particles::FinalizeFields() {

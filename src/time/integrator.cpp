@@ -110,6 +110,7 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   scheme_ = &scheme;
   MPI_Comm comm = particles.Comm();
   PetscCall(RegisterTSAdaptSPH());
+  PetscCall(RegisterTSKDK());
   Real cmax = 0;
   for (const auto &ph : scheme.GetMaterials().Phases()) cmax = std::max(cmax, ph.c);
   Real blowup_factor = 10;

@@ -24,6 +24,27 @@ impactsph_verify(hydrostatic-2d 1 2)            # ~2 s
 impactsph_verify(taylor-green-2d 1)             # ~4 s, decay rate reported only
 impactsph_verify(taylor-green-2d-shifting 1 2)  # ~6 s, particle shifting: decay rate asserted at 5%
 
+# Kick-drift-kick (-ts_type kdk: one evaluation per step, the half-step velocity in the
+# viscous and wall terms) with the step of eq. (10) and its default constants: the same
+# tolerances as rk 3. Measured (rk 3 beside): Poiseuille profile 1.211e-3 (1.207e-3), Couette
+# transient 2.07e-3 (1.44e-3), two-phase Poiseuille 1.754e-2 (1.754e-2), hydrostatic max
+# 9.29e-3 (9.30e-3), square droplet Laplace jump 1.72e-2 (1.70e-2), Taylor-Green with
+# shifting decay rate 3.6e-2 (1.3e-2).
+function(impactsph_verify_kdk name np)
+  add_test(NAME verify_${name}_kdk_np${np}
+           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_VERIFY_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                   "-DOPTS=${CMAKE_SOURCE_DIR}/examples/verification/${name}.opts" "-DEXTRA=-ts_type kdk"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_verify.cmake)
+  set_tests_properties(verify_${name}_kdk_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;time"
+                       PASS_REGULAR_EXPRESSION "VERIFY" FAIL_REGULAR_EXPRESSION "VERIFY-RUN-FAILED")
+endfunction()
+impactsph_verify_kdk(poiseuille-2d 2)
+impactsph_verify_kdk(couette-2d 1)
+impactsph_verify_kdk(two-phase-poiseuille-2d 1)
+impactsph_verify_kdk(hydrostatic-2d 2)
+impactsph_verify_kdk(square-droplet-2d 1)
+impactsph_verify_kdk(taylor-green-2d-shifting 2)
+
 # IMEX (-ts_type arkimex: eqs. 5b-6 implicit) at fixed steps far above the explicit viscous
 # limit C2 h^2/nu (h^2/nu = 2.5e-3 s; two-phase: 6.25e-4 s for nu2): Poiseuille and
 # two-phase Poiseuille at dt = 0.01 s (4 and 16 h^2/nu, 32x and 128x the C2 = 0.125 step),

@@ -19,6 +19,31 @@ add_test(NAME impact_sand_coarse_1_vs_2_ranks
                  ${CMAKE_CURRENT_BINARY_DIR}/np2/impact.csv)
 set_tests_properties(impact_sand_coarse_1_vs_2_ranks PROPERTIES FIXTURES_REQUIRED impact_coarse)
 
+# Kick-drift-kick (-ts_type kdk: one evaluation per step) on the same coarse impact: the same
+# checks, bitwise equal on 1 and 2 ranks, and interrupted at step 50 and restarted from the
+# step-40 checkpoint on 2 and on 1 rank equal to the uninterrupted runs byte for byte (the
+# step rates of the last evaluation travel in the checkpoint).
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/kdk)
+foreach(np 1 2)
+  add_test(NAME impact_sand_coarse_kdk_np${np}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/kdk/impact_np${np}.log
+                   "^time_of_impact [0-9]" "^fluid_particles_in_walls 0 " "^gas_mass_balance 0 " "^droplet_mass_balance 0 " --
+                   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${IMPACTSPH_MPI_FLAGS}
+                   $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -ts_type kdk -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/kdk/np${np}
+                   -output_dir ${CMAKE_CURRENT_BINARY_DIR}/kdk/np${np})
+  set_tests_properties(impact_sand_coarse_kdk_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 FIXTURES_SETUP impact_coarse_kdk LABELS time)
+endforeach()
+add_test(NAME impact_sand_coarse_kdk_1_vs_2_ranks
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/kdk/np1/impact.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/kdk/np2/impact.csv)
+set_tests_properties(impact_sand_coarse_kdk_1_vs_2_ranks PROPERTIES FIXTURES_REQUIRED impact_coarse_kdk LABELS time)
+add_test(NAME impact_restart_kdk
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.sh ${CMAKE_CURRENT_BINARY_DIR}/kdk/restart
+                 ${CMAKE_CURRENT_BINARY_DIR}/kdk/np1 ${CMAKE_CURRENT_BINARY_DIR}/kdk/np2 --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS} --
+                 $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -ts_type kdk)
+set_tests_properties(impact_restart_kdk PROPERTIES PROCESSORS 2 TIMEOUT 300 FIXTURES_REQUIRED impact_coarse_kdk LABELS time)
+
 # IMEX on the coarse impact, 12 steps before first contact: (i) an evaluation at the positions
 # of the last one keeps the cell list, volumes and EOS (-sph_reuse_state, the IFunction at the
 # previous stage's value): impact.csv byte-equal with it off, on 1 rank (full implicit

@@ -31,3 +31,13 @@ for np in 1 2; do
 done
 cmp "$work/impact1/impact.csv" "$work/impact2/impact.csv" || fail "impact.csv from the packed state differs between 1 and 2 ranks"
 echo "PASS: impacts from the packed state (written on 2 ranks) equal on 1 and 2 ranks ($(wc -l < "$work/impact1/impact.csv") lines)"
+# kick-drift-kick from the same packed state (written under rk 3, so without the step rates
+# of -ts_type kdk: they read as not valid and are evaluated at the start), 1 and 2 ranks
+for np in 1 2; do
+  run "$np" "$work/kdk$np.log" -impact_packed_state "$work/packed.h5" -impact_t_star_end 0.1 -ts_type kdk -diag_output_dir "$work/kdk$np"
+  for p in "^gas_mass_balance 0 " "^droplet_mass_balance 0 " "^fluid_particles_in_walls 0 "; do
+    grep -Eq "$p" "$work/kdk$np.log" || fail "kdk impact from the packed state on $np ranks: no line matching '$p'"
+  done
+done
+cmp "$work/kdk1/impact.csv" "$work/kdk2/impact.csv" || fail "kdk impact.csv from the packed state differs between 1 and 2 ranks"
+echo "PASS: kdk impacts from the packed state equal on 1 and 2 ranks ($(wc -l < "$work/kdk1/impact.csv") lines)"

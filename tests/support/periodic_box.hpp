@@ -76,6 +76,7 @@ inline PetscErrorCode SetupBox(MPI_Comm comm, const BoxProblem &b, Simulation *s
   sim->materials.SetPhases(b.phases, b.p_back, dim);
   if (b.sigma > 0) sim->materials.SetSurfaceTension(0, 1, b.sigma);
   PetscCall(sim->particles.Create(comm, dim));
+  PetscCall(impactsph::RegisterIntegratorFields(sim->particles));
   PetscCall(sim->particles.FinalizeFields());
   impactsph::LatticeSpec s;
   for (int d = 0; d < dim; ++d) {

@@ -19,6 +19,10 @@ constexpr const char *kDensity = "density";    // [kg/m^3]
 constexpr const char *kPressure = "pressure";  // [Pa]
 constexpr const char *kPhase = "phase";        // material index (PetscInt)
 constexpr const char *kId = "id";              // unique 64-bit id
+// Kick-drift-kick (-ts_type kdk) only: the rates of the step's last evaluation, carried to
+// the next step's first kick (time/integrator.hpp): [drift (dim) m/s, acceleration (dim)
+// m/s^2, valid (1 or 0)]. Optional: a file without it reads as zeros (not valid).
+constexpr const char *kStepRate = "step_rate";
 }  // namespace field
 
 // Pointers to every core field, checked out together (Particles::GetCoreFields).
@@ -32,6 +36,7 @@ struct FieldSpec {
   std::string name;
   PetscDataType type;
   PetscInt bs;
+  bool optional = false;  // a checkpoint or packed state without it reads as zeros
 };
 
 class Particles {
@@ -44,7 +49,9 @@ class Particles {
   // Creates the swarm and registers the core fields (not yet finalized).
   PetscErrorCode Create(MPI_Comm comm, int dim);
   // Extra per-particle field; bs components of type (PETSC_REAL, PETSC_INT, PETSC_INT64).
-  PetscErrorCode RegisterField(const std::string &name, PetscDataType type, PetscInt bs);
+  // optional: a file without the field reads as zeros (io/particle_h5.hpp).
+  PetscErrorCode RegisterField(const std::string &name, PetscDataType type, PetscInt bs, bool optional = false);
+  bool HasField(const std::string &name) const;
   PetscErrorCode FinalizeFields();
 
   DM Swarm() const { return dm_; }

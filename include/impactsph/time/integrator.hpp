@@ -11,6 +11,9 @@
 // force, eqs. 5b-6) in the IFunction F = Xdot - [0 ; a_I(X)] with the Jacobian assembled by
 // Scheme::AssembleImplicitJacobian (a new matrix after each migration), everything else in
 // the RHSFunction; their bound C2 h^2/nu leaves eq. (10).
+// Kick-drift-kick (-ts_type kdk, registered here; src/time/kick_drift_kick.cpp): one
+// evaluation per step instead of rk 3's three; the last evaluation's rates travel with the
+// particles (field step_rate, registered by RegisterIntegratorFields) to the next step.
 #pragma once
 #include <petscts.h>
 
@@ -125,5 +128,12 @@ class Integrator {
 
 // Registers the TSAdapt type "sph" (eq. 10); idempotent.
 PetscErrorCode RegisterTSAdaptSPH();
+
+// The TS type of kick-drift-kick leapfrog (-ts_type kdk); idempotent.
+constexpr const char *kTSKickDriftKick = "kdk";
+PetscErrorCode RegisterTSKDK();
+// The particle fields the time integration chosen by -ts_type needs (kdk: step_rate), to be
+// called before Particles::FinalizeFields. Collective.
+PetscErrorCode RegisterIntegratorFields(Particles &particles);
 
 }  // namespace impactsph
