@@ -59,7 +59,17 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   char ts_type[64] = "";
   PetscBool has_type = PETSC_FALSE;
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
-  imex_ = has_type && std::string(ts_type) == TSARKIMEX;
+  PetscBool kdk_implicit = PETSC_FALSE;
+  PetscOptionsBegin(domain.Comm(), nullptr, "Kick-drift-kick with implicit viscosity", "impactsph");
+  PetscCall(PetscOptionsBool("-ts_kdk_implicit_viscosity",
+                             "Under -ts_type kdk: the viscous force of the implicit phases (-imex_implicit_phases, default all) by backward Euler "
+                             "at the end of each step (one linear solve, -ksp_*, -pc_*, -mat_type); its bound C2 h^2/nu leaves eq. (10)",
+                             "Scheme", kdk_implicit, &kdk_implicit, nullptr));
+  PetscOptionsEnd();
+  const bool kdk = has_type && std::string(ts_type) == "kdk";
+  PetscCheck(!kdk_implicit || kdk, domain.Comm(), PETSC_ERR_ARG_WRONG, "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type %s)",
+             has_type ? ts_type : "rk, the default");
+  imex_ = (has_type && std::string(ts_type) == TSARKIMEX) || (kdk && kdk_implicit);
   bool some_explicit = false;
   env_.imex = imex_;
   env_.implicit_phase.clear();

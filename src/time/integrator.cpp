@@ -86,6 +86,7 @@ PetscErrorCode RegisterTSAdaptSPH() {
 }
 
 Integrator::~Integrator() {
+  if (ksp_) KSPDestroy(&ksp_);
   if (X_) VecDestroy(&X_);
   if (J_) MatDestroy(&J_);
   if (ts_) TSDestroy(&ts_);
@@ -152,7 +153,21 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
   PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
-  if (scheme.Imex()) {
+  char ts_type[64] = "";
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, nullptr));
+  const bool kdk = std::string(ts_type) == kTSKickDriftKick;
+  if (scheme.Imex() && kdk) {
+    // -ts_kdk_implicit_viscosity: (I/dt - A) du = a_I, one Krylov solve per step; the same
+    // defaults as the IMEX path's (-ksp_*, -pc_* override)
+    PetscCall(KSPCreate(comm, &ksp_));
+    PetscCall(KSPSetType(ksp_, KSPGMRES));
+    PC pc;
+    PetscCall(KSPGetPC(ksp_, &pc));
+    PetscCall(PCSetType(pc, PCJACOBI));
+    PetscCall(KSPSetTolerances(ksp_, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 200));
+    PetscCall(KSPSetFromOptions(ksp_));
+    PetscCall(NamedEvent("implicit_viscous_kick", &solve_event_));
+  } else if (scheme.Imex()) {
     // f_I is linear in u at fixed x but not in x: Newton (basic line search) converges in two
     // iterations (the first makes x exact, the x rows being shift I; the second removes the
     // residual of the moved positions) with the Jacobian of the first (lag 2: one assembly
@@ -192,8 +207,9 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   if (scheme.Imex()) {
     TSType type;
     PetscCall(TSGetType(ts_, &type));
-    PetscCheck(std::string(type) == TSARKIMEX, comm, PETSC_ERR_ARG_WRONG, "IMEX scheme but TS type %s (-ts_type arkimex)", type);
-    PetscCall(PetscPrintf(comm, "IMEX (TS arkimex): implicit units:"));
+    PetscCheck(std::string(type) == (kdk ? kTSKickDriftKick : TSARKIMEX), comm, PETSC_ERR_ARG_WRONG,
+               "IMEX scheme but TS type %s (-ts_type arkimex, or kdk with -ts_kdk_implicit_viscosity)", type);
+    PetscCall(PetscPrintf(comm, kdk ? "kick-drift-kick, backward Euler for the implicit units:" : "IMEX (TS arkimex): implicit units:"));
     for (const auto &u : scheme.Units())
       if (u->ImplicitCapable()) PetscCall(PetscPrintf(comm, " %s", u->Name()));
     PetscCall(PetscPrintf(comm, "; their bound (C2 h^2/nu) is not part of eq. (10)\n"));
@@ -248,6 +264,7 @@ PetscErrorCode Integrator::NewSolution() {
     PetscCall(MatXAIJSetPreallocation(J_, dim, nullptr, nullptr, nullptr, nullptr));
     PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobianTrampoline, this));
     x_implicit_.clear();
+    ksp_reset_ = true;
   }
   PetscFunctionReturn(0);
 }
@@ -342,6 +359,51 @@ PetscErrorCode Integrator::EvaluateImplicit(Vec X) {
   PetscCall(VecGetArrayRead(X, &a));
   x_implicit_.assign(a, a + nl);
   PetscCall(VecRestoreArrayRead(X, &a));
+  PetscFunctionReturn(0);
+}
+
+// Backward Euler for the implicit units at the positions of X: u <- u + du with
+// (I/dt - A) du = A u = a_I(X), A = d a_I/du (a_I is linear in u at fixed x). Solving for
+// the increment keeps the Krylov tolerance relative to the viscous force, not to u/dt.
+PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
+  PetscFunctionBeginUser;
+  PetscCheck(ksp_ && J_, particles_->Comm(), PETSC_ERR_ORDER, "ImplicitKick: no implicit units (-ts_kdk_implicit_viscosity)");
+  PetscCall(PetscLogEventBegin(solve_event_, 0, 0, 0, 0));
+  const int dim = domain_->Dim();
+  PetscCall(EvaluateImplicit(X));  // the scheme's state at X; dudt_ = a_I(X)
+  PetscCall(scheme_->AssembleImplicitJacobian(1.0 / dt, J_));
+  Vec B, D;
+  PetscCall(VecDuplicate(X, &B));
+  PetscCall(VecDuplicate(X, &D));
+  const PetscInt n = (PetscInt)(u_.size() / dim);
+  Real *b;
+  PetscCall(VecGetArray(B, &b));
+  for (PetscInt i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d) {
+      b[2 * dim * i + d] = 0;
+      b[2 * dim * i + dim + d] = dudt_[dim * i + d];
+    }
+  PetscCall(VecRestoreArray(B, &b));
+  if (ksp_reset_) PetscCall(KSPReset(ksp_));  // a new matrix (and maybe size) after each migration
+  ksp_reset_ = false;
+  PetscCall(KSPSetOperators(ksp_, J_, J_));
+  PetscCall(KSPSolve(ksp_, B, D));
+  KSPConvergedReason reason;
+  PetscCall(KSPGetConvergedReason(ksp_, &reason));
+  PetscCheck(reason > 0, particles_->Comm(), PETSC_ERR_NOT_CONVERGED,
+             "implicit viscous kick at step %d, t = %g s: the linear solve did not converge (KSP reason %s; -ksp_type, -pc_type, -ksp_max_it)",
+             (int)StepNumber(), (double)Time(), KSPConvergedReasons[reason]);
+  const Real *du;
+  Real *x;
+  PetscCall(VecGetArrayRead(D, &du));
+  PetscCall(VecGetArray(X, &x));
+  for (PetscInt i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d) x[2 * dim * i + dim + d] += du[2 * dim * i + dim + d];  // the x rows of D are zero
+  PetscCall(VecRestoreArray(X, &x));
+  PetscCall(VecRestoreArrayRead(D, &du));
+  PetscCall(VecDestroy(&D));
+  PetscCall(VecDestroy(&B));
+  PetscCall(PetscLogEventEnd(solve_event_, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 

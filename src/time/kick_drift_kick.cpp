@@ -13,6 +13,10 @@
 // Euler), so eq. (10) with C2 = 0.125 holds as under rk 3. (The predicted velocity
 // u_h + dt/2 a_n of SWIFT and GADGET is stable only to lambda dt = 1: tried, it blows up
 // Poiseuille and Couette at C2 = 0.125.)
+// -ts_kdk_implicit_viscosity: the implicit units (the viscosity of -imex_implicit_phases) leave
+// the kicks and act by backward Euler at the end of the step, at the new positions (a Lie
+// splitting: first order in their coupling, L-stable, one linear solve per step), and their
+// bound C2 h^2/nu leaves eq. (10).
 #include <petsc/private/tsimpl.h>
 
 #include <algorithm>
@@ -131,6 +135,7 @@ PetscErrorCode TSStep_KDK(TS ts) {
     PetscCall(VecRestoreArrayRead(k->Y, &y));
   }
   PetscCall(StoreRates(I, k->F));
+  if (I.GetScheme().Imex()) PetscCall(I.ImplicitKick(ts->vec_sol, dt));  // F holds the explicit part only
   PetscCall(TSPostStage(ts, t + dt, 0, &ts->vec_sol));
   // eq. (10) at the new velocities and the accelerations just evaluated (TSAdapt sph)
   PetscReal next = dt;

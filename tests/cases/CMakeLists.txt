@@ -45,6 +45,28 @@ impactsph_verify_kdk(hydrostatic-2d 2)
 impactsph_verify_kdk(square-droplet-2d 1)
 impactsph_verify_kdk(taylor-green-2d-shifting 2)
 
+# Kick-drift-kick with the viscosity implicit (-ts_kdk_implicit_viscosity: backward Euler at
+# the end of the step, first order in time for it) at fixed steps 10x and more above the
+# explicit viscous limit (C2 h^2/nu = 3.125e-4 s; two-phase 7.8e-5 s): Poiseuille and
+# two-phase Poiseuille at dt = 0.01 s (32x, 128x), Couette at 3.125e-3 s (10x: its transient
+# error is first order in dt, measured 7.9e-3 / 1.29e-2 / 1.55e-2 / 2.75e-2 at dt = 1.25, 2.5,
+# 3.125, 5 ms against the tolerance 2e-2); the split (only the upper phase implicit, eq. 10's
+# step), hydrostatic and the square droplet with the step of eq. (10). Same tolerances.
+function(impactsph_verify_kdk_implicit name np tag extra)
+  add_test(NAME verify_${name}_${tag}_np${np}
+           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_VERIFY_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                   "-DOPTS=${CMAKE_SOURCE_DIR}/examples/verification/${name}.opts"
+                   "-DEXTRA=-ts_type kdk -ts_kdk_implicit_viscosity ${extra}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_verify.cmake)
+  set_tests_properties(verify_${name}_${tag}_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;time;imex"
+                       PASS_REGULAR_EXPRESSION "VERIFY" FAIL_REGULAR_EXPRESSION "VERIFY-RUN-FAILED")
+endfunction()
+impactsph_verify_kdk_implicit(poiseuille-2d 2 kdk_implicit "-ts_adapt_type none -ts_dt 0.01")
+impactsph_verify_kdk_implicit(couette-2d 1 kdk_implicit "-ts_adapt_type none -ts_dt 3.125e-3")
+impactsph_verify_kdk_implicit(two-phase-poiseuille-2d 1 kdk_implicit "-ts_adapt_type none -ts_dt 0.01")
+impactsph_verify_kdk_implicit(two-phase-poiseuille-2d 2 kdk_split "-imex_implicit_phases upper")
+impactsph_verify_kdk_implicit(hydrostatic-2d 2 kdk_implicit "")
+impactsph_verify_kdk_implicit(square-droplet-2d 1 kdk_implicit "-droplet_report_every 0")
+
 # IMEX (-ts_type arkimex: eqs. 5b-6 implicit) at fixed steps far above the explicit viscous
 # limit C2 h^2/nu (h^2/nu = 2.5e-3 s; two-phase: 6.25e-4 s for nu2): Poiseuille and
 # two-phase Poiseuille at dt = 0.01 s (4 and 16 h^2/nu, 32x and 128x the C2 = 0.125 step),

@@ -64,8 +64,9 @@ PetscErrorCode KineticEnergy(const Particles &p, Real *E) {
 PetscErrorCode Run(const char *rk, const char *C1, Real *peak, Real *final_ratio, PetscInt *steps) {
   PetscFunctionBeginUser;
   const std::string spec(rk);
-  const bool imex = spec.rfind("arkimex:", 0) == 0, kdk = spec == "kdk";
+  const bool imex = spec.rfind("arkimex:", 0) == 0, kdk = spec.rfind("kdk", 0) == 0, kdk_implicit = spec == "kdk:implicit";
   if (kdk) PetscCall(PetscOptionsSetValue(nullptr, "-ts_type", "kdk"));
+  if (kdk_implicit) PetscCall(PetscOptionsSetValue(nullptr, "-ts_kdk_implicit_viscosity", "1"));
   if (imex) {
     PetscCall(PetscOptionsSetValue(nullptr, "-ts_type", "arkimex"));
     PetscCall(PetscOptionsSetValue(nullptr, "-ts_arkimex_type", spec.substr(8).c_str()));
@@ -78,7 +79,10 @@ PetscErrorCode Run(const char *rk, const char *C1, Real *peak, Real *final_ratio
   if (imex) {
     PetscCall(PetscOptionsClearValue(nullptr, "-ts_type"));
     PetscCall(PetscOptionsClearValue(nullptr, "-ts_arkimex_type"));
-  } else if (kdk) PetscCall(PetscOptionsClearValue(nullptr, "-ts_type"));
+  } else if (kdk) {
+    PetscCall(PetscOptionsClearValue(nullptr, "-ts_type"));
+    if (kdk_implicit) PetscCall(PetscOptionsClearValue(nullptr, "-ts_kdk_implicit_viscosity"));
+  }
   else if (rk[0]) PetscCall(PetscOptionsClearValue(nullptr, "-ts_rk_type"));
   if (C1[0]) PetscCall(PetscOptionsClearValue(nullptr, "-ts_sph_C1"));
   Real E0;
@@ -151,6 +155,14 @@ int main(int argc, char **argv) {
                           (double)fink));
     CheckClose("kdk at C1 = 0.5: peak kinetic energy within 0.25% of the reference (measured 0.05%)", peakk, peak4s, 0.0025 * peak4s);
     CheckClose("kdk at C1 = 0.5: final kinetic energy within 0.25% of the reference (measured 0.05%)", fink, fin4s, 0.0025 * fin4s);
+    // with -ts_kdk_implicit_viscosity (here mu = 0: the implicit kick must leave the
+    // acoustics exactly as they are)
+    Real peaki, fini;
+    PetscCall(Run("kdk:implicit", "", &peaki, &fini, &steps));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# kdk, implicit viscosity: %d steps, kinetic energy max %.4e, final %.4e\n", (int)steps,
+                          (double)peaki, (double)fini));
+    CheckClose("kdk with the implicit viscous kick (mu = 0): peak kinetic energy as without it (1e-9)", peaki, peakk, 1e-9 * peakk);
+    CheckClose("kdk with the implicit viscous kick (mu = 0): final kinetic energy as without it (1e-9)", fini, fink, 1e-9 * fink);
   }
   const int rc = impactsph_test::Verdict();
   PetscCall(PetscFinalize());

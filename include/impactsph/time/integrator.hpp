@@ -78,6 +78,9 @@ class Integrator {
   PetscErrorCode RHS(Vec X, Vec F);
   PetscErrorCode IFunction(Vec X, Vec Xdot, Vec F);
   PetscErrorCode IJacobian(Vec X, Real shift, Mat J, Mat P);
+  // -ts_kdk_implicit_viscosity: backward Euler for the implicit units at X's positions,
+  // u += du with (I/dt - A) du = a_I(X) (one Krylov solve). Collective.
+  PetscErrorCode ImplicitKick(Vec X, Real dt);
   PetscErrorCode PreStage();
   PetscErrorCode PostStage();
   // Checks the assembled d a_I/du against differences of a_I at fixed positions (a_I is
@@ -93,6 +96,8 @@ class Integrator {
   PetscErrorCode Unpack(Vec X);  // x_, u_ from the packed state
   PetscErrorCode EvaluateImplicit(Vec X);
   Mat J_ = nullptr;
+  KSP ksp_ = nullptr;  // -ts_kdk_implicit_viscosity
+  bool ksp_reset_ = true;  // J_ is a new matrix since ksp_'s last solve
   std::vector<Real> x_implicit_;  // the packed state of the last implicit evaluation
   PetscLogEvent solve_event_ = 0;
   PetscBool check_jacobian_ = PETSC_FALSE;
