@@ -264,7 +264,6 @@ PetscErrorCode Integrator::NewSolution() {
     PetscCall(MatXAIJSetPreallocation(J_, dim, nullptr, nullptr, nullptr, nullptr));
     PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobianTrampoline, this));
     x_implicit_.clear();
-    ksp_reset_ = true;
   }
   PetscFunctionReturn(0);
 }
@@ -364,7 +363,10 @@ PetscErrorCode Integrator::EvaluateImplicit(Vec X) {
 
 // Backward Euler for the implicit units at the positions of X: u <- u + du with
 // (I/dt - A) du = A u = a_I(X), A = d a_I/du (a_I is linear in u at fixed x). Solving for
-// the increment keeps the Krylov tolerance relative to the viscous force, not to u/dt.
+// the increment keeps the Krylov tolerance relative to the viscous force, not to u/dt. Rows
+// without implicit terms are (1/dt) I with a zero right-hand side, so their increment is
+// zero and their columns drop out: the solve is on the u rows of the implicit particles only
+// (a few percent of the system in the impact).
 PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   PetscFunctionBeginUser;
   PetscCheck(ksp_ && J_, particles_->Comm(), PETSC_ERR_ORDER, "ImplicitKick: no implicit units (-ts_kdk_implicit_viscosity)");
@@ -372,21 +374,30 @@ PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   const int dim = domain_->Dim();
   PetscCall(EvaluateImplicit(X));  // the scheme's state at X; dudt_ = a_I(X)
   PetscCall(scheme_->AssembleImplicitJacobian(1.0 / dt, J_));
-  Vec B, D;
-  PetscCall(VecDuplicate(X, &B));
-  PetscCall(VecDuplicate(X, &D));
+  const std::vector<unsigned char> &active = scheme_->ImplicitRows();
   const PetscInt n = (PetscInt)(u_.size() / dim);
+  PetscInt lo;
+  PetscCall(VecGetOwnershipRange(X, &lo, nullptr));
+  const PetscInt first = lo / (2 * dim);
+  std::vector<PetscInt> blocks, rows;
+  for (PetscInt i = 0; i < n; ++i)
+    if (active[i]) {
+      blocks.push_back(2 * (first + i) + 1);  // the u block of particle i
+      rows.push_back(i);
+    }
+  IS is;
+  Mat Jr;
+  PetscCall(ISCreateBlock(particles_->Comm(), dim, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &is));
+  PetscCall(MatCreateSubMatrix(J_, is, is, MAT_INITIAL_MATRIX, &Jr));
+  Vec B, D;
+  PetscCall(MatCreateVecs(Jr, &D, &B));
   Real *b;
   PetscCall(VecGetArray(B, &b));
-  for (PetscInt i = 0; i < n; ++i)
-    for (int d = 0; d < dim; ++d) {
-      b[2 * dim * i + d] = 0;
-      b[2 * dim * i + dim + d] = dudt_[dim * i + d];
-    }
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (int d = 0; d < dim; ++d) b[dim * r + d] = dudt_[dim * rows[r] + d];
   PetscCall(VecRestoreArray(B, &b));
-  if (ksp_reset_) PetscCall(KSPReset(ksp_));  // a new matrix (and maybe size) after each migration
-  ksp_reset_ = false;
-  PetscCall(KSPSetOperators(ksp_, J_, J_));
+  PetscCall(KSPReset(ksp_));  // the system changes size every step
+  PetscCall(KSPSetOperators(ksp_, Jr, Jr));
   PetscCall(KSPSolve(ksp_, B, D));
   KSPConvergedReason reason;
   PetscCall(KSPGetConvergedReason(ksp_, &reason));
@@ -397,12 +408,14 @@ PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   Real *x;
   PetscCall(VecGetArrayRead(D, &du));
   PetscCall(VecGetArray(X, &x));
-  for (PetscInt i = 0; i < n; ++i)
-    for (int d = 0; d < dim; ++d) x[2 * dim * i + dim + d] += du[2 * dim * i + dim + d];  // the x rows of D are zero
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (int d = 0; d < dim; ++d) x[2 * dim * rows[r] + dim + d] += du[dim * r + d];
   PetscCall(VecRestoreArray(X, &x));
   PetscCall(VecRestoreArrayRead(D, &du));
   PetscCall(VecDestroy(&D));
   PetscCall(VecDestroy(&B));
+  PetscCall(MatDestroy(&Jr));
+  PetscCall(ISDestroy(&is));
   PetscCall(PetscLogEventEnd(solve_event_, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

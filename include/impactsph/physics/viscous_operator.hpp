@@ -46,6 +46,8 @@ class JacobianRows {
   // The preallocation, the kept rows, the rows no unit wrote (walls, buffers, particles without
   // implicit terms: shift I) and the x rows (shift I); the assembly. Collective.
   PetscErrorCode End();
+  // Per owned particle: 1 when a unit wrote its u row (an implicit term), after End.
+  const std::vector<unsigned char> &Written() const { return written_; }
 
  private:
   PetscErrorCode KeepRow(PetscInt i);

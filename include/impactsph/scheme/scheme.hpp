@@ -37,6 +37,9 @@ class Scheme {
   // kImplicit evaluation, into J (MATAIJ, block size dim, 2 dim rows per owned particle in
   // local order; preallocated here). Collective.
   PetscErrorCode AssembleImplicitJacobian(Real shift, Mat J);
+  // After AssembleImplicitJacobian: per owned particle, 1 when its u row has implicit terms
+  // (the others are shift I with a zero right-hand side: their increment is zero).
+  const std::vector<unsigned char> &ImplicitRows() const { return rows_.Written(); }
   bool Imex() const { return imex_; }
   // Whether a unit runs in an evaluation of this part.
   bool Runs(const Term &unit, EvalPart part) const;

@@ -97,7 +97,6 @@ class Integrator {
   PetscErrorCode EvaluateImplicit(Vec X);
   Mat J_ = nullptr;
   KSP ksp_ = nullptr;  // -ts_kdk_implicit_viscosity
-  bool ksp_reset_ = true;  // J_ is a new matrix since ksp_'s last solve
   std::vector<Real> x_implicit_;  // the packed state of the last implicit evaluation
   PetscLogEvent solve_event_ = 0;
   PetscBool check_jacobian_ = PETSC_FALSE;
