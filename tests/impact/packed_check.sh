@@ -23,21 +23,20 @@ echo "PASS: cubic order of the neighbour directions: lattice $lattice -> packed 
 run 1 "$work/reload.log" -impact_packed_state "$work/packed.h5" -impact_shape none -ts_max_steps 0 -output_every 1 \
     -output_dir "$work/reload" -diag_output_dir "$work/reload"
 /usr/bin/python3 "$here/compare_packed.py" "$work/packed.h5" "$work/reload/particles.h5" || fail "the packed state did not reload bitwise"
-for np in 1 2; do
-  run "$np" "$work/impact$np.log" -impact_packed_state "$work/packed.h5" -impact_t_star_end 0.1 -diag_output_dir "$work/impact$np"
-  for p in "^gas_mass_balance 0 " "^droplet_mass_balance 0 " "^fluid_particles_in_walls 0 "; do
-    grep -Eq "$p" "$work/impact$np.log" || fail "impact from the packed state on $np ranks: no line matching '$p'"
+# impacts_from_packed <name> <options...>: the impact from the packed state on 1 and 2 ranks,
+# exact balances, the two time series byte for byte
+impacts_from_packed() {
+  local tag="$1"; shift
+  for np in 1 2; do
+    run "$np" "$work/$tag$np.log" -impact_packed_state "$work/packed.h5" -impact_t_star_end 0.1 -diag_output_dir "$work/$tag$np" "$@"
+    for p in "^gas_mass_balance 0 " "^droplet_mass_balance 0 " "^fluid_particles_in_walls 0 "; do
+      grep -Eq "$p" "$work/$tag$np.log" || fail "$tag from the packed state on $np ranks: no line matching '$p'"
+    done
   done
-done
-cmp "$work/impact1/impact.csv" "$work/impact2/impact.csv" || fail "impact.csv from the packed state differs between 1 and 2 ranks"
-echo "PASS: impacts from the packed state (written on 2 ranks) equal on 1 and 2 ranks ($(wc -l < "$work/impact1/impact.csv") lines)"
+  cmp "$work/${tag}1/impact.csv" "$work/${tag}2/impact.csv" || fail "$tag: impact.csv from the packed state differs between 1 and 2 ranks"
+  echo "PASS: $tag from the packed state (written on 2 ranks) equal on 1 and 2 ranks ($(wc -l < "$work/${tag}1/impact.csv") lines)"
+}
+impacts_from_packed impact
 # kick-drift-kick from the same packed state (written under rk 3, so without the step rates
-# of -ts_type kdk: they read as not valid and are evaluated at the start), 1 and 2 ranks
-for np in 1 2; do
-  run "$np" "$work/kdk$np.log" -impact_packed_state "$work/packed.h5" -impact_t_star_end 0.1 -ts_type kdk -diag_output_dir "$work/kdk$np"
-  for p in "^gas_mass_balance 0 " "^droplet_mass_balance 0 " "^fluid_particles_in_walls 0 "; do
-    grep -Eq "$p" "$work/kdk$np.log" || fail "kdk impact from the packed state on $np ranks: no line matching '$p'"
-  done
-done
-cmp "$work/kdk1/impact.csv" "$work/kdk2/impact.csv" || fail "kdk impact.csv from the packed state differs between 1 and 2 ranks"
-echo "PASS: kdk impacts from the packed state equal on 1 and 2 ranks ($(wc -l < "$work/kdk1/impact.csv") lines)"
+# of -ts_type kdk: they read as not valid and are evaluated at the start)
+impacts_from_packed kdk -ts_type kdk
