@@ -2,7 +2,8 @@
 // the two-phase box: the default scheme (rk 3) and adapt ("sph"), the initial step against
 // an independent evaluation of eq. (10), -ts_max_time honoured exactly, other TS schemes
 // (rk 4, ssp) running to the same state, and second order in time of rk 2b at fixed dt
-// (-ts_adapt_type none -ts_dt) against a 16x finer reference (and fourth order of rk 4).
+// (-ts_adapt_type none -ts_dt) against a 16x finer reference (and fourth order of rk 4);
+// kick-drift-kick (-ts_type kdk): second order without viscosity, first order with it.
 #include <petscts.h>
 
 #include <cmath>
@@ -194,15 +195,17 @@ PetscErrorCode TestMaxTimeAndSchemes() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode TestOrder(const char *rk_type, int order_expected, double min_order) {
+PetscErrorCode TestOrder(const char *rk_type, int order_expected, double min_order, Real mu = -1, std::vector<int> N = {16, 32, 64}) {
   PetscFunctionBeginUser;
-  const impactsph_test::BoxProblem tg = TaylorGreen(16);
+  impactsph_test::BoxProblem tg = TaylorGreen(16);
+  if (mu >= 0) tg.phases[0].mu = mu;
+  const bool kdk = std::string(rk_type) == "kdk";
   const Real T = 0.04;
-  const std::vector<int> N = {16, 32, 64};
-  const int Nref = 1024;
+  const int Nref = 16 * N.back();
   auto opts = [&](int steps, const char *type) {
     char dt[32];
     std::snprintf(dt, sizeof dt, "%.17g", (double)(T / steps));
+    if (kdk) return Options{{"-ts_type", "kdk"}, {"-ts_adapt_type", "none"}, {"-ts_dt", dt}, {"-ts_max_time", "0.04"}};
     return Options{{"-ts_type", "rk"}, {"-ts_rk_type", type}, {"-ts_adapt_type", "none"}, {"-ts_dt", dt}, {"-ts_max_time", "0.04"}};
   };
   Result ref;  // same scheme, 16x finer than the finest N
@@ -249,6 +252,10 @@ int main(int argc, char **argv) {
   PetscCall(TestMaxTimeAndSchemes());
   PetscCall(TestOrder("2b", 2, 1.8));
   PetscCall(TestOrder("4", 4, 3.6));  // control: the study tells the orders apart
+  PetscCall(TestOrder("kdk", 2, 1.8, 0.0));  // kick-drift-kick: the leapfrog, second order without viscosity
+  // with it the half-step velocity makes the viscous term first order: 1.57, 1.30 from N = 16
+  // to 64 (measured), the second-order pressure part fading; from N = 32 to 128 below 1.5
+  PetscCall(TestOrder("kdk", 1, 0.9, -1, {32, 64, 128}));
   const int rc = impactsph_test::Verdict();
   PetscCall(PetscFinalize());
   return rc;
