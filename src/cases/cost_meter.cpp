@@ -212,7 +212,7 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   const double q = project_to_ / r;
   const double N_p = N * q * q * q, steps_p = steps / span * dt_r / dt_p, evals_p = steps_p * evals / std::max(steps, 1.0);
   PetscCall(PetscPrintf(comm,
-                        "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5) (IMEX: dt_visc of the explicit phases only), s = r/%g; "
+                        "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5) (implicit viscosity, IMEX or kdk: dt_visc of the explicit phases only), s = r/%g; "
                         "steps/t* = steps_r/t* x dt_r/dt; core-h/t* = N x evaluations/t* / job_rhs_rate / 3600\n",
                         (double)project_to_, (double)project_to_, (double)project_to_));
   PetscCall(line("projected_resolution", project_to_, "D0/dx"));
