@@ -85,6 +85,10 @@ impactsph_app_case(run_dir_too_long 1 "PATH_MAX" "${IMPACT_OPTS} -run_dir ${CMAK
 impactsph_app_case(shifting_A_negative 1 "-shifting_A must be in [0, 20], got -1" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -sph_terms_add shifting -shifting_A -1")
 impactsph_app_case(shifting_phases_wall 1 "-shifting_phases: plate is not a fluid phase of -phases" "${IMPACT_OPTS} -sph_terms_add shifting -shifting_phases sand,plate -ts_max_steps 0")
 impactsph_app_case(imex_implicit_phases_wall 1 "-imex_implicit_phases: 'plate' is not a fluid phase (fluid phases: gas, sand)" "${IMPACT_OPTS} -ts_type arkimex -imex_implicit_phases sand,plate -ts_max_steps 0")
+# Kick-drift-kick: its implicit viscosity without -ts_type kdk; an unknown TS type names the option.
+impactsph_app_case(kdk_implicit_without_kdk 1 "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type rk, the default)" "${IMPACT_OPTS} -ts_kdk_implicit_viscosity -ts_max_steps 0")
+impactsph_app_case(kdk_implicit_with_arkimex 1 "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type arkimex)" "${IMPACT_OPTS} -ts_type arkimex -ts_kdk_implicit_viscosity -ts_max_steps 0")
+impactsph_app_case(ts_type_unknown 1 "Unknown TS type: kdkk" "${IMPACT_OPTS} -ts_type kdkk -ts_max_steps 0")
 impactsph_app_case(explicit_part_without_split 1 "unit pressure_viscous_explicit is the explicit part of the IMEX split" "${IMPACT_OPTS} -sph_terms volume,eos,walls,pressure_viscous_explicit -ts_max_steps 0")
 # At U0 = 1500 m/s (D0/dx = 6) a gas particle trapped under the droplet is driven 0.56 dx into
 # the plate at step 11 (0.77 dx at the end; the failure seen at D0/dx = 20 at U0 = 250 m/s):
