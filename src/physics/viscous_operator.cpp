@@ -9,8 +9,9 @@
 namespace impactsph {
 
 void JacobianRows::Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
-                         const unsigned char *prescribed, Real shift, Mat J) {
+                         const unsigned char *prescribed, Real shift, Mat J, bool written_only) {
   dim_ = dim;
+  written_only_ = written_only;
   n_ = n;
   first_ = first_gid;
   gid_ = gid;
@@ -134,17 +135,18 @@ PetscErrorCode JacobianRows::End() {
   const int bs = dim_;
   std::vector<Real> blk((size_t)bs * bs, 0.0);  // shift I
   for (int d = 0; d < bs; ++d) blk[d * bs + d] = shift_;
-  for (PetscInt i = 0; i < n_; ++i) {
-    if (!written_[i]) dnnz_[2 * i + 1] = 1;  // no implicit term (walls, buffers): shift I
-    dnnz_[2 * i] = 1;                        // x rows: f_I has no x part
-  }
+  if (!written_only_)
+    for (PetscInt i = 0; i < n_; ++i) {
+      if (!written_[i]) dnnz_[2 * i + 1] = 1;  // no implicit term (walls, buffers): shift I
+      dnnz_[2 * i] = 1;                        // x rows: f_I has no x part
+    }
   PetscCall(MatXAIJSetPreallocation(J_, bs, dnnz_.data(), onnz_.data(), nullptr, nullptr));
   PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   for (size_t r = 0; r < kept_row_.size(); ++r) {
     const PetscInt b = kept_start_[r], nc = kept_start_[r + 1] - b;
     PetscCall(InsertRow(kept_row_[r], kept_cols_.data() + b, nc, kept_vals_.data() + (size_t)b * bs * bs));
   }
-  for (PetscInt i = 0; i < n_; ++i) {
+  for (PetscInt i = 0; i < n_ && !written_only_; ++i) {
     const PetscInt self = first_ + i, xb = 2 * self;
     if (!written_[i]) PetscCall(InsertRow(i, &self, 1, blk.data()));
     PetscCall(MatSetValuesBlocked(J_, 1, &xb, 1, &xb, blk.data(), INSERT_VALUES));

@@ -304,13 +304,13 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {
+PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J, bool implicit_rows_only) {
   PetscFunctionBeginUser;
   PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE, "AssembleImplicitJacobian: the scheme is not in IMEX mode (-ts_type arkimex)");
   PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
   gid_sorted_.resize(e_.n_total);
   nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
-  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J);
+  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J, implicit_rows_only);
   for (auto &unit : units_)
     if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
   PetscCall(rows_.End());

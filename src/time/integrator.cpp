@@ -373,7 +373,7 @@ PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   PetscCall(PetscLogEventBegin(solve_event_, 0, 0, 0, 0));
   const int dim = domain_->Dim();
   PetscCall(EvaluateImplicit(X));  // the scheme's state at X; dudt_ = a_I(X)
-  PetscCall(scheme_->AssembleImplicitJacobian(1.0 / dt, J_));
+  PetscCall(scheme_->AssembleImplicitJacobian(1.0 / dt, J_, true));  // the implicit rows only
   const std::vector<unsigned char> &active = scheme_->ImplicitRows();
   const PetscInt n = (PetscInt)(u_.size() / dim);
   PetscInt lo;

@@ -22,8 +22,9 @@ namespace impactsph {
 class JacobianRows {
  public:
   // gid: global particle index per sorted slot (owned + ghosts); rho, prescribed: owned.
+  // written_only: End leaves the x rows and the rows no unit wrote empty (not shift I).
   void Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
-             const unsigned char *prescribed, Real shift, Mat J);
+             const unsigned char *prescribed, Real shift, Mat J, bool written_only = false);
   int Dim() const { return dim_; }
   PetscInt GlobalIndex(PetscInt slot) const { return (*gid_)[slot]; }
   // Column index of this rank's accumulator: of a sorted slot; of a global particle index
@@ -57,6 +58,7 @@ class JacobianRows {
   const Real *rho_ = nullptr;
   const unsigned char *prescribed_ = nullptr;
   Real shift_ = 0;
+  bool written_only_ = false;
   Mat J_ = nullptr;
   std::vector<unsigned char> written_;
   std::vector<PetscInt> dnnz_, onnz_;  // per block row: 2 per particle

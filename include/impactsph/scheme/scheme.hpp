@@ -36,7 +36,9 @@ class Scheme {
   // IMEX: J = shift I - d[0 ; du/dt of the implicit units]/dX at the state of the last
   // kImplicit evaluation, into J (MATAIJ, block size dim, 2 dim rows per owned particle in
   // local order; preallocated here). Collective.
-  PetscErrorCode AssembleImplicitJacobian(Real shift, Mat J);
+  // implicit_rows_only: only the u rows with implicit terms (the others stay empty), for a
+  // solve on those rows alone (kdk's implicit kick).
+  PetscErrorCode AssembleImplicitJacobian(Real shift, Mat J, bool implicit_rows_only = false);
   // After AssembleImplicitJacobian: per owned particle, 1 when its u row has implicit terms
   // (the others are shift I with a zero right-hand side: their increment is zero).
   const std::vector<unsigned char> &ImplicitRows() const { return rows_.Written(); }
