@@ -153,9 +153,8 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
   PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
-  char ts_type[64] = "";
-  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, nullptr));
-  const bool kdk = std::string(ts_type) == kTSKickDriftKick;
+  bool kdk = false;
+  PetscCall(KickDriftKickSelected(&kdk));
   if (scheme.Imex() && kdk) {
     // -ts_kdk_implicit_viscosity: (I/dt - A) du = a_I, one Krylov solve per step; the same
     // defaults as the IMEX path's (-ksp_*, -pc_* override)

@@ -211,13 +211,20 @@ PetscErrorCode RegisterTSKDK() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode RegisterIntegratorFields(Particles &particles) {
+PetscErrorCode KickDriftKickSelected(bool *selected) {
   PetscFunctionBeginUser;
   char type[64] = "";
   PetscBool set = PETSC_FALSE;
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", type, sizeof type, &set));
-  if (set && std::string(type) == kTSKickDriftKick)
-    PetscCall(particles.RegisterField(field::kStepRate, PETSC_REAL, 2 * particles.Dim() + 1, true));
+  *selected = set && std::string(type) == kTSKickDriftKick;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RegisterIntegratorFields(Particles &particles) {
+  PetscFunctionBeginUser;
+  bool kdk = false;
+  PetscCall(KickDriftKickSelected(&kdk));
+  if (kdk) PetscCall(particles.RegisterField(field::kStepRate, PETSC_REAL, 2 * particles.Dim() + 1, true));
   PetscFunctionReturn(0);
 }
 

@@ -136,6 +136,8 @@ PetscErrorCode RegisterTSAdaptSPH();
 // The TS type of kick-drift-kick leapfrog (-ts_type kdk); idempotent.
 constexpr const char *kTSKickDriftKick = "kdk";
 PetscErrorCode RegisterTSKDK();
+// Whether -ts_type selects kdk (read before the TS exists: fields, solver set-up).
+PetscErrorCode KickDriftKickSelected(bool *selected);
 // The particle fields the time integration chosen by -ts_type needs (kdk: step_rate), to be
 // called before Particles::FinalizeFields. Collective.
 PetscErrorCode RegisterIntegratorFields(Particles &particles);
