@@ -6,7 +6,7 @@ Times are measured from the time of impact and the curves start there (--from-st
 shows the approach too).
 
 usage: /usr/bin/python3 scripts/plot_impact.py -o out.png run1/impact.csv run2/impact.csv \
-           [--labels A B] [--method1] [--method3] [--raw] [--from-start]
+           [--labels A B] [--method1] [--method3] [--method4] [--raw] [--from-start]
 """
 import argparse
 import csv
@@ -42,6 +42,7 @@ def main(argv):
     ap.add_argument("--labels", nargs="+", help="legend entries (default: the run directories)")
     ap.add_argument("--method1", action="store_true", help="also D* by Method 1 (dashed)")
     ap.add_argument("--method3", action="store_true", help="also D* and p_N* by Method 3, the hat-weighted contact layer (dotted)")
+    ap.add_argument("--method4", action="store_true", help="also D* and p_N* by Method 4, the section extrapolated to the wall (dash-dot)")
     ap.add_argument("--raw", action="store_true", help="also the raw (unsmoothed) F_N*, p_N*, tau* (thin)")
     ap.add_argument("--from-start", action="store_true", help="show the samples before the impact")
     args = ap.parse_args(argv)
@@ -68,6 +69,9 @@ def main(argv):
             m3 = {"D_star": "D_star3", "p_N_star": "p_N3_star"}.get(name)
             if args.method3 and m3 in r:
                 a.plot(ts[keep], r[m3][keep], color=c, ls=":", lw=1.5)
+            m4 = {"D_star": "D_star4", "p_N_star": "p_N4_star"}.get(name)
+            if args.method4 and m4 in r:
+                a.plot(ts[keep], r[m4][keep], color=c, ls="-.", lw=1.2)
             if args.raw and name != "D_star":
                 a.plot(ts[keep], r[name + "_raw"][keep], color=c, lw=0.5, alpha=0.5)
             a.set_ylabel(ylab)

@@ -130,18 +130,19 @@ PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator, const StateSect
 
 namespace {
 // Checkpoint layout of one sample: its reals, then its integers, in this order.
-constexpr size_t kSampleReals = 22, kSampleInts = 5, kHeadReals = 2, kHeadInts = 3;
+constexpr size_t kSampleReals = 25, kSampleInts = 5, kHeadReals = 2, kHeadInts = 3;
+constexpr size_t kSampleRealsV1 = 22;  // checkpoints written before Method 4: its values read as NaN
 
 void PackSample(const ImpactSample &s, std::vector<Real> *r, std::vector<long long> *n) {
   const Real v[kSampleReals] = {s.t,      s.mass,   s.x_cm[0], s.x_cm[1],   s.x_cm[2], s.u_cm[0],         s.u_cm[1],
                                 s.u_cm[2], s.q_N,   s.q_T,     s.z_min,     s.V_c,     s.S_c,             s.D_star,
-                                s.D_star_m1, s.contact_xy[0], s.contact_xy[1], s.slip, s.omega_roll, s.V_c3, s.S_c3, s.D_star3};
+                                s.D_star_m1, s.contact_xy[0], s.contact_xy[1], s.slip, s.omega_roll, s.V_c3, s.S_c3, s.D_star3, s.V_c4, s.S_c4, s.D_star4};
   r->insert(r->end(), v, v + kSampleReals);
   const long long c[kSampleInts] = {s.step, s.droplet, s.contact, s.below_wall, s.sectors};
   n->insert(n->end(), c, c + kSampleInts);
 }
 
-ImpactSample UnpackSample(const Real *v, const long long *c) {
+ImpactSample UnpackSample(const Real *v, const long long *c, size_t nreals) {
   ImpactSample s;
   s.t = v[0];
   s.mass = v[1];
@@ -163,6 +164,9 @@ ImpactSample UnpackSample(const Real *v, const long long *c) {
   s.V_c3 = v[19];
   s.S_c3 = v[20];
   s.D_star3 = v[21];
+  s.V_c4 = nreals > 22 ? v[22] : NAN;
+  s.S_c4 = nreals > 23 ? v[23] : NAN;
+  s.D_star4 = nreals > 24 ? v[24] : NAN;
   s.step = (PetscInt)c[0];
   s.droplet = (PetscInt)c[1];
   s.contact = (PetscInt)c[2];
@@ -183,9 +187,11 @@ PetscErrorCode ImpactDiagnostics::Save(StateSection *st) const {
 PetscErrorCode ImpactDiagnostics::Load(const StateSection &st) {
   PetscFunctionBeginUser;
   const size_t ns = st.ints.size() >= kHeadInts ? (st.ints.size() - kHeadInts) / kSampleInts : 0;
-  PetscCheck(st.reals.size() == kHeadReals + ns * kSampleReals && st.ints.size() == kHeadInts + ns * kSampleInts, comm_,
-             PETSC_ERR_FILE_UNEXPECTED, "checkpoint section impact_diagnostics: %d reals and %d integers do not make whole samples",
-             (int)st.reals.size(), (int)st.ints.size());
+  const bool ints_whole = st.ints.size() == kHeadInts + ns * kSampleInts;
+  const size_t per = st.reals.size() == kHeadReals + ns * kSampleRealsV1 ? kSampleRealsV1 : kSampleReals;
+  PetscCheck(ints_whole && st.reals.size() == kHeadReals + ns * per, comm_, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint section impact_diagnostics: %d reals and %d integers do not make whole samples", (int)st.reals.size(),
+             (int)st.ints.size());
   impact_xy_[0] = st.reals[0];
   impact_xy_[1] = st.reals[1];
   impact_index_ = (long)st.ints[0];
@@ -193,7 +199,7 @@ PetscErrorCode ImpactDiagnostics::Load(const StateSection &st) {
   total_particles_ = (PetscInt)st.ints[2];
   samples_.clear();
   for (size_t k = 0; k < ns; ++k)
-    samples_.push_back(UnpackSample(&st.reals[kHeadReals + k * kSampleReals], &st.ints[kHeadInts + k * kSampleInts]));
+    samples_.push_back(UnpackSample(&st.reals[kHeadReals + k * per], &st.ints[kHeadInts + k * kSampleInts], per));
   PetscFunctionReturn(0);
 }
 
@@ -209,7 +215,8 @@ enum Slot {
   kVcR = 17,      // sum V x, V y (2)            [dx^4]
   kTrig = 19,     // sum x, y of particles within impact_distance (2) [dx]
   kVc3 = 21,      // sum V w of Method 3 (hat-weighted layer) [dx^3]
-  kNumSlots = 22
+  kVc4 = 22,      // sum V w(s - 1) of Method 4 (the hat one layer higher) [dx^3]
+  kNumSlots = 23
 };
 enum Count { kNDrop = 0, kNContact, kNBelow, kNTrig, kNumCounts };
 
@@ -274,6 +281,7 @@ void AccumulateDroplet(PetscInt n, const Real *x, const Real *u, const Real *m, 
     }
     const Real sh = r[2] / dz;  // Method 3: the hat 1 - |s - 1| on s = z / dz in [0, 2], of unit area in s
     if (sh > 0 && sh < 2) S.Add(kVc3, V[i] * (1 - std::fabs(sh - 1)), dx3);
+    if (sh > 1 && sh < 3) S.Add(kVc4, V[i] * (1 - std::fabs(sh - 2)), dx3);  // Method 4's second section
     if (r[2] >= 0 && r[2] < dz) {  // contact layer of Method 2
       ++cnt[kNContact];
       S.Add(kVc, V[i], dx3);
@@ -409,6 +417,9 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   s.V_c3 = S.Value(kVc3, dx3);
   s.S_c3 = s.V_c3 / dz;                                  // Method 3
   s.D_star3 = 2.0 / ref_.D0 * std::sqrt(s.S_c3 / M_PI);
+  s.V_c4 = S.Value(kVc4, dx3);
+  s.S_c4 = std::max<Real>(2 * s.S_c3 - s.V_c4 / dz, 0.0);  // Method 4: extrapolated to the wall plane
+  s.D_star4 = 2.0 / ref_.D0 * std::sqrt(s.S_c4 / M_PI);
   if (s.V_c > 0) {
     s.contact_xy[0] = S.Value(kVcR, dx4) / s.V_c;
     s.contact_xy[1] = S.Value(kVcR + 1, dx4) / s.V_c;

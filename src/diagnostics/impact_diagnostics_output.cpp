@@ -139,6 +139,8 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     // Method 3: a contact area of at least min_contact particles' worth (min_contact dx^2)
     const bool ok3 = samples_[k].S_c3 >= min_contact_ * ref_.dx * ref_.dx;
     S.p_N3.push_back(ok3 ? D0 * D0 / samples_[k].S_c3 * S.F_N[k] : 0);
+    const bool ok4 = samples_[k].S_c4 >= min_contact_ * ref_.dx * ref_.dx;  // false for NaN (a sample from before Method 4)
+    S.p_N4.push_back(ok4 ? D0 * D0 / samples_[k].S_c4 * S.F_N[k] : 0);
   }
   // roll angle: trapezoid of omega_roll over t
   S.roll_angle.assign(n, 0);
@@ -180,6 +182,10 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     for (size_t k = 0; k < n; ++k) D[k] = samples_[k].D_star3;
     R.T95_3_found = TimeToFractionOfFinal(S.t_star_impact, D, 0, 0.95, &R.T95_D3);
     R.p_N3 = AnalysePulse(S.t_star_impact, S.p_N3, 0);
+    R.D_star4_end = samples_.back().D_star4;
+    for (size_t k = 0; k < n; ++k) D[k] = samples_[k].D_star4;
+    R.T95_4_found = TimeToFractionOfFinal(S.t_star_impact, D, 0, 0.95, &R.T95_D4);
+    R.p_N4 = AnalysePulse(S.t_star_impact, S.p_N4, 0);
     if (UT0 > 0) R.tau = AnalysePulse(S.t_star_impact, S.p_T, 0);
     R.slip_end_over_D0 = samples_.back().slip / D0;
     R.L_star_end = S.L_star.back();
@@ -199,7 +205,8 @@ bool ImpactDiagnostics::WriteCSV(std::string *error) const {
                "below_wall_particles[-],z_min[m],V_c[m^3],S_c[m^2],D_star[-],D_star_m1[-],sectors_filled[-],q_N_star[-],q_T_star[-],"
                "F_N_star_raw[-],F_N_star[-],F_T_star_raw[-],F_T_star[-],p_N_star_raw[-],p_N_star[-],p_T_star_raw[-],tau_star[-],"
                "slip[m],L_star[-],x_cm[m],y_cm[m],z_cm[m],u_cm_x[m/s],u_cm_y[m/s],u_cm_z[m/s],contact_x[m],contact_y[m],"
-               "omega_roll[rad/s],roll_angle[deg],V_c3[m^3],S_c3[m^2],D_star3[-],p_N3_star[-]\n");
+               "omega_roll[rad/s],roll_angle[deg],V_c3[m^3],S_c3[m^2],D_star3[-],p_N3_star[-],"
+               "V_c4[m^3],S_c4[m^2],D_star4[-],p_N4_star[-]\n");
   const ImpactSeries &S = series_;
   for (size_t k = 0; k < samples_.size(); ++k) {
     const ImpactSample &s = samples_[k];
@@ -237,7 +244,11 @@ bool ImpactDiagnostics::WriteCSV(std::string *error) const {
     Put(fp, s.V_c3);
     Put(fp, s.S_c3);
     Put(fp, s.D_star3);
-    Put(fp, S.p_N3[k], true);
+    Put(fp, S.p_N3[k]);
+    Put(fp, s.V_c4);
+    Put(fp, s.S_c4);
+    Put(fp, s.D_star4);
+    Put(fp, S.p_N4[k], true);
   }
   return std::fclose(fp) == 0;
 }
@@ -266,7 +277,8 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
                    "\"settings.contact_layer_dx\": \"dx\", \"settings.sectors\": \"-\", \"settings.pressure_min_contact\": \"-\", "
                    "\"settings.tip_prominence\": \"-\", \"samples\": \"-\", \"t_last\": \"s\", \"characteristic.t_impact\": \"s\", "
                    "\"characteristic.impact_point\": \"m\", \"characteristic.D_star_end\": \"-\", \"characteristic.D_star_m1_end\": \"-\", "
-                   "\"characteristic.T95_D\": \"t*\", \"characteristic.D_star3_end\": \"-\", \"characteristic.T95_D3\": \"t*\", \"characteristic.*.max\": \"-\", \"characteristic.*.T_max\": \"t*\", "
+                   "\"characteristic.T95_D\": \"t*\", \"characteristic.D_star3_end\": \"-\", \"characteristic.T95_D3\": \"t*\", "
+                   "\"characteristic.D_star4_end\": \"-\", \"characteristic.T95_D4\": \"t*\", \"characteristic.*.max\": \"-\", \"characteristic.*.T_max\": \"t*\", "
                    "\"characteristic.*.T_5\": \"t*\", \"characteristic.*.mean\": \"-\", \"characteristic.L_star_end\": \"-\", "
                    "\"characteristic.slip_end_over_D0\": \"-\", \"characteristic.roll_angle_end_deg\": \"deg\", \"characteristic.tips\": \"-\", "
                    "\"characteristic.q_*\": \"-\", \"characteristic.impulse_*\": \"-\", \"table4_correlation.T_*\": \"t*\", "
@@ -300,6 +312,8 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
   PulseJSON(fp, "tau", R.tau, false);
   std::fprintf(fp, "    \"D_star3_end\": %s, \"T95_D3\": %s,\n", Num(R.D_star3_end).c_str(), Num(R.T95_3_found ? R.T95_D3 : NAN).c_str());
   PulseJSON(fp, "p_N3", R.p_N3, false);
+  std::fprintf(fp, "    \"D_star4_end\": %s, \"T95_D4\": %s,\n", Num(R.D_star4_end).c_str(), Num(R.T95_4_found ? R.T95_D4 : NAN).c_str());
+  PulseJSON(fp, "p_N4", R.p_N4, false);
   std::fprintf(fp, "    \"L_star_end\": %s, \"slip_end_over_D0\": %s, \"roll_angle_end_deg\": %s, \"tips\": %d,\n",
                Num(R.L_star_end).c_str(), Num(R.slip_end_over_D0).c_str(), Num(R.roll_angle_end).c_str(), R.tips);
   std::fprintf(fp, "    \"q_N_start\": %s, \"q_N_end\": %s, \"impulse_N\": %s, \"impulse_N_raw\": %s,\n", Num(R.q_N_start).c_str(),
@@ -385,6 +399,11 @@ PetscErrorCode ImpactDiagnostics::Print() const {
   PetscCall(line("p_N3_star_max", R.p_N3.found ? R.p_N3.peak : NAN, "- (Method 3)"));
   PetscCall(line("T_max_p_N3", R.p_N3.found ? R.p_N3.t_peak : NAN, "- (Method 3)"));
   PetscCall(line("p_N3_star_mean", R.p_N3.decayed ? R.p_N3.mean : NAN, "- (Method 3)"));
+  PetscCall(line("D_star4_end", R.D_star4_end, "- (Method 4)"));
+  PetscCall(line("T95_D_star4", R.T95_4_found ? R.T95_D4 : NAN, "- (Method 4)"));
+  PetscCall(line("p_N4_star_max", R.p_N4.found ? R.p_N4.peak : NAN, "- (Method 4)"));
+  PetscCall(line("T_max_p_N4", R.p_N4.found ? R.p_N4.t_peak : NAN, "- (Method 4)"));
+  PetscCall(line("p_N4_star_mean", R.p_N4.decayed ? R.p_N4.mean : NAN, "- (Method 4)"));
   PetscCall(line("tau_star_max", R.tau.found ? R.tau.peak : NAN, "-"));
   PetscCall(line("T_max_tau", R.tau.found ? R.tau.t_peak : NAN, "-"));
   PetscCall(line("L_star_end", R.L_star_end, "-"));

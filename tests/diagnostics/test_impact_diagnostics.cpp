@@ -179,9 +179,9 @@ bool SameBits(const ImpactSample &a, const ImpactSample &b) {
   auto same = [](Real x, Real y) { return std::memcmp(&x, &y, sizeof x) == 0; };
   bool ok = a.droplet == b.droplet && a.contact == b.contact && a.below_wall == b.below_wall && a.sectors == b.sectors;
   const Real va[] = {a.mass, a.q_N, a.q_T, a.z_min, a.V_c, a.S_c, a.D_star, a.D_star_m1, a.contact_xy[0], a.contact_xy[1], a.slip,
-                     a.omega_roll, a.x_cm[0], a.x_cm[1], a.x_cm[2], a.u_cm[0], a.u_cm[1], a.u_cm[2], a.V_c3, a.S_c3, a.D_star3};
+                     a.omega_roll, a.x_cm[0], a.x_cm[1], a.x_cm[2], a.u_cm[0], a.u_cm[1], a.u_cm[2], a.V_c3, a.S_c3, a.D_star3, a.V_c4, a.S_c4, a.D_star4};
   const Real vb[] = {b.mass, b.q_N, b.q_T, b.z_min, b.V_c, b.S_c, b.D_star, b.D_star_m1, b.contact_xy[0], b.contact_xy[1], b.slip,
-                     b.omega_roll, b.x_cm[0], b.x_cm[1], b.x_cm[2], b.u_cm[0], b.u_cm[1], b.u_cm[2], b.V_c3, b.S_c3, b.D_star3};
+                     b.omega_roll, b.x_cm[0], b.x_cm[1], b.x_cm[2], b.u_cm[0], b.u_cm[1], b.u_cm[2], b.V_c3, b.S_c3, b.D_star3, b.V_c4, b.S_c4, b.D_star4};
   for (size_t k = 0; k < sizeof va / sizeof va[0]; ++k) ok = ok && same(va[k], vb[k]);
   return ok;
 }
@@ -263,6 +263,10 @@ PetscErrorCode TestDisc() {
   CheckClose("disc V_c = pi R^2 dz [m^3]", s.V_c / (M_PI * R * R * dx), 1.0, 1e-13);
   // Method 3: the disc at dz/2 and the 8 x 8 block's first layer at 3 dz/2 weigh 1/2 each.
   CheckClose("disc S_c3 = (pi R^2 + 64 dx^2) / 2 [m^2]", s.S_c3 / (0.5 * (M_PI * R * R + 64 * dx * dx)), 1.0, 1e-13);
+  // Method 4: the section at 2 dz is the block's (its layers at 3/2 and 5/2 dz weigh 1/2 each),
+  // so 2 S_c3 - S(2 dz) is the disc alone: the area on the wall plane.
+  CheckClose("disc S_c4 = 2 S_c3 - 64 dx^2 = pi R^2 [m^2]", s.S_c4 / (M_PI * R * R), 1.0, 1e-12);
+  CheckClose("disc D* Method 4 = 2R/D0", s.D_star4, 2 * R / D0, 1e-12);
   CheckClose("disc contact particles", s.contact, (double)ncontact, 0);
   CheckClose("disc below-wall particles", s.below_wall, 1, 0);
   CheckClose("disc z_min = -0.2 dx [m]", s.z_min / dx, -0.2, 1e-12);
@@ -297,10 +301,11 @@ PetscErrorCode TestDisc() {
 // A lattice sphere (spacing D0/N, fixed relative to its centre) moving down through the plate
 // plane at constant speed, truncated there (particles below z_wall removed). Exact contact
 // diameter: D*(t*) = 2 sqrt(t* - t*^2), t* = penetration / D0; Method 3 measures the section
-// dz above the plane, 2 sqrt((t* + e)(1 - t* - e)), e = dz / D0. Over t* in [0.15, 0.85]:
-// the largest errors, and the largest change |dD*| between consecutive samples dt* apart.
+// dz above the plane, 2 sqrt((t* + e)(1 - t* - e)), e = dz / D0; Method 4 extrapolates to the
+// plane. Over t* in [0.15, 0.85]: the largest errors, and the largest change |dD*| between
+// consecutive samples dt* apart.
 struct TruncatedSphereResult {
-  Real err2 = 0, err3 = 0, err3_section = 0, jump2 = 0, jump3 = 0;
+  Real err2 = 0, err3 = 0, err3_section = 0, err4 = 0, jump2 = 0, jump3 = 0, jump4 = 0;
 };
 
 PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
@@ -318,7 +323,7 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
         const Real p[3] = {(i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h};
         if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < 0.25 * D0 * D0) rel.push_back({p[0], p[1], p[2]});
       }
-  Real prev2 = NAN, prev3 = NAN;
+  Real prev2 = NAN, prev3 = NAN, prev4 = NAN;
   const int nsteps = (int)std::lround(0.7 / dts);
   for (int step = 0; step <= nsteps; ++step) {
     const Real ts = 0.15 + step * dts, zc = zw + 0.5 * D0 - ts * D0;
@@ -340,19 +345,46 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
     res->err2 = std::max(res->err2, std::fabs(s.D_star - exact));
     res->err3 = std::max(res->err3, std::fabs(s.D_star3 - exact));
     res->err3_section = std::max(res->err3_section, std::fabs(s.D_star3 - section));
+    res->err4 = std::max(res->err4, std::fabs(s.D_star4 - exact));
     if (step > 0) {
       res->jump2 = std::max(res->jump2, std::fabs(s.D_star - prev2));
       res->jump3 = std::max(res->jump3, std::fabs(s.D_star3 - prev3));
+      res->jump4 = std::max(res->jump4, std::fabs(s.D_star4 - prev4));
     }
     prev2 = s.D_star;
     prev3 = s.D_star3;
+    prev4 = s.D_star4;
   }
   CheckTrue(("truncated sphere D0/dx " + std::to_string(N) + ": samples bitwise equal on both distributions").c_str(), pr.bitwise);
+  if (N == 10) {  // a checkpoint written before Method 4 (22 reals per sample) still loads: Method 4 reads NaN
+    StateSection st, old;
+    PetscCall(pr.d0.Save(&st));
+    const size_t ns = pr.d0.Samples().size();
+    old.ints = st.ints;
+    old.reals.assign(st.reals.begin(), st.reals.begin() + 2);
+    for (size_t k = 0; k < ns; ++k) old.reals.insert(old.reals.end(), st.reals.begin() + 2 + 25 * k, st.reals.begin() + 2 + 25 * k + 22);
+    ImpactDiagnostics back(pr.d0.Reference()), back_old(pr.d0.Reference());
+    PetscCall(back.Load(st));
+    PetscCall(back_old.Load(old));
+    bool same = back.Samples().size() == ns && back_old.Samples().size() == ns, nan4 = same;
+    for (size_t k = 0; same && k < ns; ++k) {
+      same = SameBits(back.Samples()[k], pr.d0.Samples()[k]);
+      ImpactSample a = back_old.Samples()[k];
+      nan4 = nan4 && std::isnan(a.V_c4) && std::isnan(a.S_c4) && std::isnan(a.D_star4);
+      a.V_c4 = pr.d0.Samples()[k].V_c4;
+      a.S_c4 = pr.d0.Samples()[k].S_c4;
+      a.D_star4 = pr.d0.Samples()[k].D_star4;
+      same = same && SameBits(a, pr.d0.Samples()[k]);
+    }
+    CheckTrue("checkpoint section saved and loaded: samples bitwise equal; the pre-Method-4 layout loads with Method 4 as NaN", same && nan4);
+  }
   PetscFunctionReturn(0);
 }
 
 // Method 3 converges with dx and changes continuously (its largest step between samples halves
 // with the sample spacing); Method 2 staircases (its largest step stays one layer's jump).
+// Method 4 (Method 3's sections dz and 2 dz extrapolated to the plane) converges too, with
+// errors about 3x below Method 3's (a lattice-sum estimate gives 0.091, 0.034, 0.017).
 PetscErrorCode TestContactConvergence() {
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- truncated sphere through the plate: D*(t*) = 2 sqrt(t* - t*^2), Methods 2 and 3\n"));
@@ -361,13 +393,25 @@ PetscErrorCode TestContactConvergence() {
   for (int k = 0; k < 3; ++k) {  // the halved sampling at D0/dx 10 and 20 only (the cost of 40)
     PetscCall(TruncatedSphere(Ns[k], 1.0 / (4 * Ns[k]), &R[k]));
     if (k < 2) PetscCall(TruncatedSphere(Ns[k], 1.0 / (8 * Ns[k]), &Rh[k]));
-    else Rh[k].jump2 = Rh[k].jump3 = NAN;
+    else Rh[k].jump2 = Rh[k].jump3 = Rh[k].jump4 = NAN;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                          "# D0/dx %d: max|D* - exact| Method 2 %.4f, Method 3 %.4f (vs its section dz above: %.4f); largest step "
-                          "between samples dt* = 1/(4 N) and 1/(8 N): Method 2 %.4f, %.4f; Method 3 %.4f, %.4f\n",
-                          Ns[k], (double)R[k].err2, (double)R[k].err3, (double)R[k].err3_section, (double)R[k].jump2,
-                          (double)Rh[k].jump2, (double)R[k].jump3, (double)Rh[k].jump3));
+                          "# D0/dx %d: max|D* - exact| Method 2 %.4f, Method 3 %.4f (vs its section dz above: %.4f), Method 4 %.4f; "
+                          "largest step between samples dt* = 1/(4 N) and 1/(8 N): Method 2 %.4f, %.4f; Method 3 %.4f, %.4f; "
+                          "Method 4 %.4f, %.4f\n",
+                          Ns[k], (double)R[k].err2, (double)R[k].err3, (double)R[k].err3_section, (double)R[k].err4,
+                          (double)R[k].jump2, (double)Rh[k].jump2, (double)R[k].jump3, (double)Rh[k].jump3, (double)R[k].jump4,
+                          (double)Rh[k].jump4));
   }
+  const Real order4 = std::log2(R[0].err4 / R[2].err4) / 2;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# Method 4 observed order 10 -> 40: %.2f\n", (double)order4));
+  CheckTrue("Method 4 error against the plane falls with dx: 10 > 20 > 40", R[0].err4 > R[1].err4 && R[1].err4 > R[2].err4);
+  CheckTrue("Method 4 converges at first order or better (observed order 10 -> 40 >= 1)", order4 >= 1.0);
+  for (int k = 0; k < 3; ++k)
+    CheckTrue(("Method 4 at most half Method 3's error (D0/dx " + std::to_string(Ns[k]) + ")").c_str(), R[k].err4 < 0.5 * R[k].err3);
+  CheckTrue("Method 4 at D0/dx 40 within 0.02 of the exact contact diameter", R[2].err4 < 0.02);
+  for (int k = 0; k < 2; ++k)
+    CheckTrue(("Method 4 is continuous: halving dt* at least 1.7x smaller largest step (D0/dx " + std::to_string(Ns[k]) + ")").c_str(),
+              R[k].jump4 > 1.7 * Rh[k].jump4);
   const Real order3 = std::log2(R[1].err3 / R[2].err3), order3s = std::log2(R[1].err3_section / R[2].err3_section);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# Method 3 observed order 20 -> 40: %.2f against the plane, %.2f against its section\n",
                         (double)order3, (double)order3s));

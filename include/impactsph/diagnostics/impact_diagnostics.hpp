@@ -81,6 +81,13 @@ struct ImpactSample {
   // either side (a single layer at dz/2 counts half).
   Real V_c3 = 0, S_c3 = 0;           // [m^3], S_c3 = V_c3 / dz [m^2]
   Real D_star3 = 0;                  // eq. (11) with S_c3 [-]
+  // Method 4 (not in the paper): the cross-section at the wall plane itself, extrapolated
+  // linearly from the hat-weighted sections dz and 2 dz above it: S_c4 = 2 S_c3 - S(2 dz),
+  // S(2 dz) = V_c4 / dz with V_c4 = sum V w(s - 1) (the hat on [1, 3]); clipped at 0. Where the
+  // cross-section varies smoothly with height (the truncated sphere: exactly quadratic) the
+  // extrapolation removes Method 3's O(dz) offset of the measuring height.
+  Real V_c4 = 0, S_c4 = 0;           // [m^3], [m^2]
+  Real D_star4 = 0;                  // eq. (11) with S_c4 [-]
   PetscInt sectors = 0;              // filled sectors of Method 1
   Real contact_xy[2] = {NAN, NAN};   // volume centroid of the contact layer [m]
   Real slip = 0;                     // L: in-plane distance impact point -> contact centroid [m]
@@ -94,6 +101,7 @@ struct ImpactSeries {
   std::vector<Real> F_N_raw, F_T_raw, F_N, F_T;       // eq. (13)/(16), raw and smoothed [-]
   std::vector<Real> p_N_raw, p_T_raw, p_N, p_T;       // eq. (17), p_T* = tau* [-]
   std::vector<Real> p_N3;                             // eq. (17) with S_c3 of Method 3 [-]
+  std::vector<Real> p_N4;                             // eq. (17) with S_c4 of Method 4 [-]
   std::vector<Real> L_star;                           // eq. (19) [-]
   std::vector<Real> roll_angle;                       // int omega_roll dt [deg]
 };
@@ -111,6 +119,10 @@ struct ImpactSummary {
   bool T95_3_found = false;
   Real T95_D3 = NAN;
   PulseValues p_N3;                    // eq. (17) with S_c3
+  Real D_star4_end = NAN;              // Method 4
+  bool T95_4_found = false;
+  Real T95_D4 = NAN;
+  PulseValues p_N4;                    // eq. (17) with S_c4
   Real L_star_end = NAN, slip_end_over_D0 = NAN;
   Real roll_angle_end = 0;             // [deg]
   int tips = 0;                        // dips of D* deeper than -diag_tip_prominence
