@@ -379,8 +379,9 @@ int Spread(const Args &a) {
   if (it == a.opt.end() || it->second.empty()) Die("-series NAME=impact.csv ... is required");
   FILE *md = Open(out, "spread.md"), *pc = Open(out, "spread.csv");
   std::fprintf(md, "# D* = C (t*)^a over %g <= t* <= %g after the impact (Section 3.1: a close to 0.5)\n\n"
-                   "D* of Method 2 (eq. 12, whole contact particles) and, where the series has it, of Method 3 (the\n"
-                   "kernel-weighted contact measure that converges with dx). Standard errors from the residuals of the\n"
+                   "D* of Method 2 (eq. 12, whole contact particles) and, where the series has them, of Method 3 (the\n"
+                   "hat-weighted contact layer) and Method 4 (its sections at dz and 2 dz extrapolated to the wall plane),\n"
+                   "which converge with dx. Standard errors from the residuals of the\n"
                    "samples, which are correlated in time: read them as lower bounds.\n\n"
                    "| run | D0/dx | method | C | a | samples | R^2 | D*(t* = %g) | t* reached |\n|---|---|---|---|---|---|---|---|---|\n",
                tmin, tmax, tmax);
@@ -406,7 +407,7 @@ int Spread(const Args &a) {
     }
     const int ct = Need(t, "t_star_impact", path);
     Need(t, "D_star", path);
-    for (const auto &m : {std::make_pair(2, "D_star"), std::make_pair(3, "D_star3")}) {
+    for (const auto &m : {std::make_pair(2, "D_star"), std::make_pair(3, "D_star3"), std::make_pair(4, "D_star4")}) {
       const int cd = t.Column(m.second);
       if (cd < 0) continue;
       std::vector<double> T, D;
@@ -444,7 +445,7 @@ int Spread(const Args &a) {
 }
 
 // ---------------------------------------------------------------- resolution study
-// The characteristic values of Section 4.2 (Methods 1-2 and the Method 3 contact measure) and
+// The characteristic values of Section 4.2 (Methods 1-2 and the Method 3 and 4 contact measures) and
 // the eq. (18) column with Table 4 beside which each is reported.
 struct ConvergenceQuantity {
   const char *column, *label, *paper;
@@ -457,7 +458,10 @@ const ConvergenceQuantity kConvergenceQuantities[] = {
     {"p_N_T_max", "T_max,p_N", "table4_T_max_p_N"},      {"p_N_T_5", "T_5%,p_N", "table4_T_5_p_N"},
     {"D_star3_end", "D*_end (Method 3)", "table4_D_star_end"}, {"T95_D3", "T_95%,D* (Method 3)", "table4_T95_D"},
     {"p_N3_mean", "p_N*,mean (Method 3)", "table4_p_N_mean"},  {"p_N3_max", "p_N*,max (Method 3)", "table4_p_N_max"},
-    {"p_N3_T_max", "T_max,p_N (Method 3)", "table4_T_max_p_N"}};
+    {"p_N3_T_max", "T_max,p_N (Method 3)", "table4_T_max_p_N"},
+    {"D_star4_end", "D*_end (Method 4)", "table4_D_star_end"}, {"T95_D4", "T_95%,D* (Method 4)", "table4_T95_D"},
+    {"p_N4_mean", "p_N*,mean (Method 4)", "table4_p_N_mean"},  {"p_N4_max", "p_N*,max (Method 4)", "table4_p_N_max"},
+    {"p_N4_T_max", "T_max,p_N (Method 4)", "table4_T_max_p_N"}};
 
 // ---------------------------------------------------------------- shapes table
 // Every characteristic value per run (values.md): with -reference RUN the change of each run

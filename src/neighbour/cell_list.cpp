@@ -7,6 +7,11 @@
 #include "impactsph/core/log.hpp"
 #include "impactsph/core/simd.hpp"
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(IMPACTSPH_NO_CLONES)
+#include <immintrin.h>
+#define IMPACTSPH_AVX512_ROWS 1
+#endif
+
 namespace impactsph {
 
 PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt n_total, const Real *x,
@@ -95,6 +100,47 @@ inline void RowDistances(Real xa, Real ya, Real za, const Real *__restrict X, co
   }
 }
 
+#ifdef IMPACTSPH_AVX512_ROWS
+// The row pass with AVX-512: eight candidates per iteration, r2 as in RowDistances (the same
+// IEEE operations in the same order, so the same bits), the accepted (slot, r2) compressed in
+// registers and stored whole: up to 8 entries past the returned count are overwritten (the
+// caller reserves them). Same list, order and values as the scalar compaction.
+__attribute__((target("avx512f,avx512vl"))) PetscInt RowAcceptAVX512(Real xa, Real ya, Real za, const Real *__restrict X,
+                                                                   const Real *__restrict Y, const Real *__restrict Z,
+                                                                   PetscInt begin, PetscInt len, Real R2, PetscInt *__restrict B,
+                                                                   Real *__restrict RR) {
+  static_assert(sizeof(PetscInt) == 4 || sizeof(PetscInt) == 8, "PetscInt of 32 or 64 bits");
+  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za), vR2 = _mm512_set1_pd(R2);
+  PetscInt m = 0;
+  for (PetscInt k = 0; k < len; k += 8) {
+    const PetscInt left = len - k;
+    const __mmask8 lanes = left >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << left) - 1u);
+    const __m512d dx = _mm512_sub_pd(vxa, _mm512_maskz_loadu_pd(lanes, X + k));
+    const __m512d dy = _mm512_sub_pd(vya, _mm512_maskz_loadu_pd(lanes, Y + k));
+    const __m512d dz = _mm512_sub_pd(vza, _mm512_maskz_loadu_pd(lanes, Z + k));
+    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, vR2, _CMP_LT_OQ);
+    _mm512_storeu_pd(RR + m, _mm512_maskz_compress_pd(keep, r2));
+    if (sizeof(PetscInt) == 4) {
+      const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32((int)(begin + k)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+      _mm256_storeu_si256((__m256i *)(void *)(B + m), _mm256_maskz_compress_epi32(keep, slot));
+    } else {
+      const __m512i slot = _mm512_add_epi64(_mm512_set1_epi64((long long)(begin + k)), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7));
+      _mm512_storeu_si512((void *)(B + m), _mm512_maskz_compress_epi64(keep, slot));
+    }
+    m += __builtin_popcount((unsigned)keep);
+  }
+  return m;
+}
+
+bool g_wide_rows = true;
+
+bool HaveAVX512Rows() {
+  static const bool have = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  return have && g_wide_rows;
+}
+#endif
+
 }  // namespace
 
 template <bool kDisplacements>
@@ -121,11 +167,19 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
   int nr = 0;
   PetscInt ncand = 0;
   auto flush = [&]() {
-    nl.Reserve((size_t)(n + ncand));
+    nl.Reserve((size_t)(n + ncand + 8));  // 8: the whole-vector stores of the AVX-512 row pass
     PetscInt *B = nl.b.data();
     Real *RR = nl.r2.data();
     const PetscInt first = n;
     (void)first;
+#ifdef IMPACTSPH_AVX512_ROWS
+    if (HaveAVX512Rows()) {
+      for (int r = 0; r < nr; ++r) {
+        const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
+        n += RowAcceptAVX512(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n, RR + n);
+      }
+    } else
+#endif
     for (int r = 0; r < nr; ++r) {
       const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
       Real *cand = RR + n;  // candidates' r2 at [n, n + len); compacted in place (write index <= read index)
@@ -233,6 +287,16 @@ void CellList::Neighbours(PetscInt a, Real radius, NeighbourList &nl) const {
   } else {
     Scan<true>(a, radius, nl);
   }
+}
+
+bool CellList::UseWideRows(bool on) {
+#ifdef IMPACTSPH_AVX512_ROWS
+  g_wide_rows = on;
+  return HaveAVX512Rows();
+#else
+  (void)on;
+  return false;
+#endif
 }
 
 void CellList::ScanDistances(PetscInt a, Real radius, NeighbourList &nl) const { Scan<false>(a, radius, nl); }

@@ -99,12 +99,27 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   for (PetscInt k = 0; k < ntot && gather_ok; ++k)
     gather_ok = gathered[2 * k] == (Real)order[k] && gathered[2 * k + 1] == -(Real)lid[order[k]];
 
-  // Neighbour lists: order, self term, exact displacements, radius.
-  long long bad_order = 0, bad_self = 0, bad_values = 0, bad_radius = 0, pairs = 0;
-  NeighbourList nl;
+  // Neighbour lists: order, self term, exact displacements, radius, and every slot within the
+  // radius listed (against all slots), by the scan's row pass in both forms (AVX-512 where the
+  // CPU has it, and the portable one) and from the kept lists.
+  long long bad_order = 0, bad_self = 0, bad_values = 0, bad_radius = 0, bad_set = 0, bad_forms = 0, pairs = 0;
+  NeighbourList nl, nl_portable;
+  const Real *X = cl.X(0), *Y = cl.X(1), *Z = cl.X(2);
   for (const Real radius : {R, 0.4 * R}) {
     for (PetscInt a : cl.OwnedSlots()) {
+      CellList::UseWideRows(false);
+      cl.ScanDistances(a, radius, nl_portable);
+      CellList::UseWideRows(true);
       cl.Neighbours(a, radius, nl);
+      std::vector<PetscInt> all;
+      for (PetscInt b = 0; b < ntot; ++b) {
+        const Real ddx = X[a] - X[b], ddy = Y[a] - Y[b], ddz = Z[a] - Z[b];
+        if (ddx * ddx + ddy * ddy + ddz * ddz < radius * radius) all.push_back(b);
+      }
+      if (std::vector<PetscInt>(nl.b.begin(), nl.b.begin() + nl.n) != all) ++bad_set;
+      bool same = nl_portable.n == nl.n;
+      for (PetscInt j = 0; j < nl.n && same; ++j) same = nl_portable.b[j] == nl.b[j] && nl_portable.r2[j] == nl.r2[j];
+      if (!same) ++bad_forms;
       pairs += nl.n;
       int self = 0;
       for (PetscInt j = 0; j < nl.n; ++j) {
@@ -121,8 +136,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   }
   int flags[4] = {slots_ok ? 0 : 1, coords ? 0 : 1, sorted ? 0 : 1, gather_ok ? 0 : 1}, gflags[4];
   PetscCallMPI(MPI_Allreduce(flags, gflags, 4, MPI_INT, MPI_MAX, comm));
-  long long loc[5] = {bad_order, bad_self, bad_values, bad_radius, pairs}, glob[5];
-  PetscCallMPI(MPI_Allreduce(loc, glob, 5, MPI_LONG_LONG, MPI_SUM, comm));
+  long long loc[7] = {bad_order, bad_self, bad_values, bad_radius, pairs, bad_set, bad_forms}, glob[7];
+  PetscCallMPI(MPI_Allreduce(loc, glob, 7, MPI_LONG_LONG, MPI_SUM, comm));
   char what[200];
   PetscCall(PetscPrintf(comm, "# %dD, %d cells per R: %lld neighbour pairs checked\n", dim, cells_per_radius, glob[4]));
   std::snprintf(what, sizeof what, "%dD cpr %d: Order() a permutation, OwnedSlots() = slots of owned particles, ascending",
@@ -143,6 +158,11 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   CheckClose(what, (double)glob[2], 0, 0);
   std::snprintf(what, sizeof what, "%dD cpr %d: entries with r2 >= radius^2", dim, cells_per_radius);
   CheckClose(what, (double)glob[3], 0, 0);
+  std::snprintf(what, sizeof what, "%dD cpr %d: lists that are not all slots within the radius, ascending", dim, cells_per_radius);
+  CheckClose(what, (double)glob[5], 0, 0);
+  std::snprintf(what, sizeof what, "%dD cpr %d: lists where the AVX-512 and the portable row pass differ (slots, r2 bits)", dim,
+                cells_per_radius);
+  CheckClose(what, (double)glob[6], 0, 0);
   PetscFunctionReturn(0);
 }
 
@@ -150,6 +170,7 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
 
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# scan row pass: %s\n", CellList::UseWideRows(true) ? "AVX-512 and portable" : "portable only"));
   for (int dim = 2; dim <= 3; ++dim)
     for (int cpr : {1, 2, 4}) PetscCall(Run(dim, cpr));
   const int verdict = impactsph_test::Verdict();
