@@ -304,11 +304,15 @@ PetscErrorCode TestDisc() {
 // dz above the plane, 2 sqrt((t* + e)(1 - t* - e)), e = dz / D0; Method 4 extrapolates to the
 // plane. Over t* in [0.15, 0.85]: the largest errors, and the largest change |dD*| between
 // consecutive samples dt* apart.
+// With decel > 0 the sphere decelerates uniformly, F* = decel (eq. 16), penetration
+// d* = t* - decel t*^2 / 2 (t* = U0 t / D0 from contact), and the pressure of eq. (17) is
+// known: p* = F* D0^2 / S_c = decel / (pi (d* - d*^2)); perr* are its largest relative errors.
 struct TruncatedSphereResult {
   Real err2 = 0, err3 = 0, err3_section = 0, err4 = 0, jump2 = 0, jump3 = 0, jump4 = 0;
+  Real perr2 = 0, perr3 = 0, perr4 = 0;
 };
 
-PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
+PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res, Real decel = 0) {
   PetscFunctionBeginUser;
   const Real h = D0 / N, U0 = 2.0, e = h / D0;
   ImpactReference r = Reference(0, U0);
@@ -325,8 +329,13 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
       }
   Real prev2 = NAN, prev3 = NAN, prev4 = NAN;
   const int nsteps = (int)std::lround(0.7 / dts);
+  std::vector<Real> pen;  // d* per sample
+  PetscCall(PetscOptionsSetValue(nullptr, "-diag_smooth_window", "0.02"));  // the derivative of a linear q* is exact under it
   for (int step = 0; step <= nsteps; ++step) {
+    // d* from 0.15 to 0.85 in steps dts; under deceleration the time t* of that penetration
     const Real ts = 0.15 + step * dts, zc = zw + 0.5 * D0 - ts * D0;
+    const Real tt = decel > 0 ? (1 - std::sqrt(1 - 2 * decel * ts)) / decel : ts;
+    pen.push_back(ts);
     std::vector<Part> all;
     for (const auto &q : rel) {
       if (zc + q[2] < zw) continue;  // truncated at the plate plane
@@ -334,12 +343,12 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
       p.x[0] = q[0];
       p.x[1] = q[1];
       p.x[2] = zc + q[2];
-      p.u[2] = -U0;
+      p.u[2] = -U0 * (1 - decel * tt);
       p.m = rho * h * h * h;
       p.V = h * h * h;
       all.push_back(p);
     }
-    PetscCall(pr.Sample(all, ts * D0 / U0, step));
+    PetscCall(pr.Sample(all, tt * D0 / U0, step));
     const ImpactSample &s = pr.d0.Samples().back();
     const Real exact = 2 * std::sqrt(ts - ts * ts), section = 2 * std::sqrt((ts + e) * (1 - ts - e));
     res->err2 = std::max(res->err2, std::fabs(s.D_star - exact));
@@ -356,7 +365,19 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res) {
     prev4 = s.D_star4;
   }
   CheckTrue(("truncated sphere D0/dx " + std::to_string(N) + ": samples bitwise equal on both distributions").c_str(), pr.bitwise);
-  if (N == 10) {  // a checkpoint written before Method 4 (22 reals per sample) still loads: Method 4 reads NaN
+  if (decel > 0) {  // eq. (17) against the exact section, away from the ends of the record (the smoothing window)
+    PetscCall(pr.d0.Finish());
+    const ImpactSeries &S = pr.d0.Series();
+    for (size_t k = 0; k < pen.size(); ++k) {
+      if (pen[k] < 0.2 || pen[k] > 0.8) continue;
+      const Real exact = decel / (M_PI * (pen[k] - pen[k] * pen[k]));
+      res->perr2 = std::max(res->perr2, std::fabs(S.p_N[k] / exact - 1));
+      res->perr3 = std::max(res->perr3, std::fabs(S.p_N3[k] / exact - 1));
+      res->perr4 = std::max(res->perr4, std::fabs(S.p_N4[k] / exact - 1));
+    }
+  }
+  PetscCall(PetscOptionsClearValue(nullptr, "-diag_smooth_window"));
+  if (N == 10 && decel == 0) {  // a checkpoint written before Method 4 (22 reals per sample) still loads: Method 4 reads NaN
     StateSection st, old;
     PetscCall(pr.d0.Save(&st));
     const size_t ns = pr.d0.Samples().size();
@@ -402,6 +423,16 @@ PetscErrorCode TestContactConvergence() {
                           (double)R[k].jump2, (double)Rh[k].jump2, (double)R[k].jump3, (double)Rh[k].jump3, (double)R[k].jump4,
                           (double)Rh[k].jump4));
   }
+  // eq. (17) under a uniform deceleration F* = 0.5 (the sphere keeps moving: d* reaches 0.85 at t* 1.09)
+  TruncatedSphereResult P[3];
+  for (int k = 0; k < 3; ++k) {
+    PetscCall(TruncatedSphere(Ns[k], 1.0 / (4 * Ns[k]), &P[k], 0.5));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# D0/dx %d, F* = 0.5: max |p_N*/exact - 1| over d* in [0.2, 0.8]: Method 2 %.4f, Method 3 %.4f, Method 4 %.4f\n",
+                          Ns[k], (double)P[k].perr2, (double)P[k].perr3, (double)P[k].perr4));
+  }
+  CheckTrue("p_N* of Method 4 (eq. 17): relative error falls with dx: 10 > 20 > 40", P[0].perr4 > P[1].perr4 && P[1].perr4 > P[2].perr4);
+  CheckTrue("p_N* of Method 4 at D0/dx 40 within 5% of F* D0^2 / S_c", P[2].perr4 < 0.05);
+  CheckTrue("p_N* of Method 4 at least 2x closer than Method 3's at D0/dx 20 and 40", P[1].perr4 < 0.5 * P[1].perr3 && P[2].perr4 < 0.5 * P[2].perr3);
   const Real order4 = std::log2(R[0].err4 / R[2].err4) / 2;
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# Method 4 observed order 10 -> 40: %.2f\n", (double)order4));
   CheckTrue("Method 4 error against the plane falls with dx: 10 > 20 > 40", R[0].err4 > R[1].err4 && R[1].err4 > R[2].err4);
