@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Runs scripts/plot_impact.py on CSV series written by test_impact_diagnostics and checks
-the PNG: it exists, has the 3 x 2 panel size, and is not blank (enough non-white pixels,
+"""Runs scripts/plot_impact.py (or scripts/plot_contact.py) on CSV series written by
+test_impact_diagnostics and checks the PNG: it exists, is wider than high (the panels of an
+oblique run; the contact plot's two panels), and is not blank (enough non-white pixels,
 several distinct colours: curves of more than one run)."""
 import os
 import subprocess
@@ -15,8 +16,11 @@ import numpy as np  # noqa: E402
 script, out, *csvs = sys.argv[1:]
 if os.path.exists(out):
     os.remove(out)
-subprocess.run([sys.executable, script, "-o", out, *csvs, "--labels", *[f"run{i}" for i in range(len(csvs))],
-                "--method1", "--raw"], check=True)
+if os.path.basename(script) == "plot_contact.py":
+    subprocess.run([sys.executable, script, "-o", out, *[f"run{i}={c}" for i, c in enumerate(csvs)]], check=True)
+else:
+    subprocess.run([sys.executable, script, "-o", out, *csvs, "--labels", *[f"run{i}" for i in range(len(csvs))],
+                    "--method1", "--method4", "--raw"], check=True)
 ok = True
 
 
@@ -29,7 +33,7 @@ def check(what, cond, detail=""):
 check("PNG written", os.path.isfile(out))
 img = mpimg.imread(out)
 h, w = img.shape[:2]
-check("two panel columns (oblique run present): width > height", w > h, f"{w} x {h}")
+check("two panel columns: width > height", w > h, f"{w} x {h}")
 rgb = img[..., :3]
 nonwhite = float(np.mean(rgb.min(axis=2) < 0.95))
 check("non-white pixel fraction > 2%", nonwhite > 0.02, f"{nonwhite:.3f}")
