@@ -69,6 +69,30 @@ void PulseJSON(FILE *fp, const char *name, const PulseValues &v, bool last) {
                Num(v.decayed ? v.t_5 : NAN).c_str(), Num(v.decayed ? v.mean : NAN).c_str(), last ? "" : ",");
 }
 
+// eq. (17) with a contact area S [m^2] of Method 3 or 4: counted from min_contact dx^2 on
+// (false for NaN, a sample from before Method 4).
+Real ContactPressure(Real S, Real F, Real D0, Real min_area) { return S >= min_area ? D0 * D0 / S * F : 0; }
+
+// D*_end, T_95% and the pulse of eq. (17) of a contact measure: D(sample) its D*, p its pressures.
+template <typename DStar>
+ContactMeasureSummary SummariseContact(const std::vector<ImpactSample> &samples, const std::vector<Real> &t_star_impact, DStar D,
+                                       const std::vector<Real> &p) {
+  ContactMeasureSummary m;
+  std::vector<Real> d(samples.size());
+  for (size_t k = 0; k < samples.size(); ++k) d[k] = D(samples[k]);
+  m.D_star_end = d.back();
+  m.T95_found = TimeToFractionOfFinal(t_star_impact, d, 0, 0.95, &m.T95_D);
+  m.p_N = AnalysePulse(t_star_impact, p, 0);
+  return m;
+}
+
+// "D_star<k>_end", "T95_D<k>" and the pulse "p_N<k>" of summary.json.
+void ContactJSON(FILE *fp, int method, const ContactMeasureSummary &m) {
+  std::fprintf(fp, "    \"D_star%d_end\": %s, \"T95_D%d\": %s,\n", method, Num(m.D_star_end).c_str(), method,
+               Num(m.T95_found ? m.T95_D : NAN).c_str());
+  PulseJSON(fp, ("p_N" + std::to_string(method)).c_str(), m.p_N, false);
+}
+
 }  // namespace
 
 std::string ImpactDiagnostics::OutputPath(const std::string &name) const {
@@ -136,11 +160,10 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     S.p_N.push_back(f * S.F_N[k]);
     S.p_T_raw.push_back(UT0 > 0 ? f * S.F_T_raw[k] : NAN);
     S.p_T.push_back(UT0 > 0 ? f * S.F_T[k] : NAN);
-    // Method 3: a contact area of at least min_contact particles' worth (min_contact dx^2)
-    const bool ok3 = samples_[k].S_c3 >= min_contact_ * ref_.dx * ref_.dx;
-    S.p_N3.push_back(ok3 ? D0 * D0 / samples_[k].S_c3 * S.F_N[k] : 0);
-    const bool ok4 = samples_[k].S_c4 >= min_contact_ * ref_.dx * ref_.dx;  // false for NaN (a sample from before Method 4)
-    S.p_N4.push_back(ok4 ? D0 * D0 / samples_[k].S_c4 * S.F_N[k] : 0);
+    // Methods 3 and 4: a contact area of at least min_contact particles' worth (min_contact dx^2)
+    const Real min_area = min_contact_ * ref_.dx * ref_.dx;
+    S.p_N3.push_back(ContactPressure(samples_[k].S_c3, S.F_N[k], D0, min_area));
+    S.p_N4.push_back(ContactPressure(samples_[k].S_c4, S.F_N[k], D0, min_area));
   }
   // roll angle: trapezoid of omega_roll over t
   S.roll_angle.assign(n, 0);
@@ -178,14 +201,8 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     R.T95_found = TimeToFractionOfFinal(S.t_star_impact, D, 0, 0.95, &R.T95_D);
     R.F_N = AnalysePulse(S.t_star_impact, S.F_N, 0);
     R.p_N = AnalysePulse(S.t_star_impact, S.p_N, 0);
-    R.D_star3_end = samples_.back().D_star3;
-    for (size_t k = 0; k < n; ++k) D[k] = samples_[k].D_star3;
-    R.T95_3_found = TimeToFractionOfFinal(S.t_star_impact, D, 0, 0.95, &R.T95_D3);
-    R.p_N3 = AnalysePulse(S.t_star_impact, S.p_N3, 0);
-    R.D_star4_end = samples_.back().D_star4;
-    for (size_t k = 0; k < n; ++k) D[k] = samples_[k].D_star4;
-    R.T95_4_found = TimeToFractionOfFinal(S.t_star_impact, D, 0, 0.95, &R.T95_D4);
-    R.p_N4 = AnalysePulse(S.t_star_impact, S.p_N4, 0);
+    R.m3 = SummariseContact(samples_, S.t_star_impact, [](const ImpactSample &q) { return q.D_star3; }, S.p_N3);
+    R.m4 = SummariseContact(samples_, S.t_star_impact, [](const ImpactSample &q) { return q.D_star4; }, S.p_N4);
     if (UT0 > 0) R.tau = AnalysePulse(S.t_star_impact, S.p_T, 0);
     R.slip_end_over_D0 = samples_.back().slip / D0;
     R.L_star_end = S.L_star.back();
@@ -310,10 +327,8 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
   PulseJSON(fp, "F_N", R.F_N, false);
   PulseJSON(fp, "p_N", R.p_N, false);
   PulseJSON(fp, "tau", R.tau, false);
-  std::fprintf(fp, "    \"D_star3_end\": %s, \"T95_D3\": %s,\n", Num(R.D_star3_end).c_str(), Num(R.T95_3_found ? R.T95_D3 : NAN).c_str());
-  PulseJSON(fp, "p_N3", R.p_N3, false);
-  std::fprintf(fp, "    \"D_star4_end\": %s, \"T95_D4\": %s,\n", Num(R.D_star4_end).c_str(), Num(R.T95_4_found ? R.T95_D4 : NAN).c_str());
-  PulseJSON(fp, "p_N4", R.p_N4, false);
+  ContactJSON(fp, 3, R.m3);
+  ContactJSON(fp, 4, R.m4);
   std::fprintf(fp, "    \"L_star_end\": %s, \"slip_end_over_D0\": %s, \"roll_angle_end_deg\": %s, \"tips\": %d,\n",
                Num(R.L_star_end).c_str(), Num(R.slip_end_over_D0).c_str(), Num(R.roll_angle_end).c_str(), R.tips);
   std::fprintf(fp, "    \"q_N_start\": %s, \"q_N_end\": %s, \"impulse_N\": %s, \"impulse_N_raw\": %s,\n", Num(R.q_N_start).c_str(),
@@ -394,16 +409,16 @@ PetscErrorCode ImpactDiagnostics::Print() const {
   PetscCall(line("T_max_p_N", R.p_N.found ? R.p_N.t_peak : NAN, "-"));
   PetscCall(line("T_5_p_N", R.p_N.decayed ? R.p_N.t_5 : NAN, "-"));
   PetscCall(line("p_N_star_mean", R.p_N.decayed ? R.p_N.mean : NAN, "-"));
-  PetscCall(line("D_star3_end", R.D_star3_end, "- (Method 3)"));
-  PetscCall(line("T95_D_star3", R.T95_3_found ? R.T95_D3 : NAN, "- (Method 3)"));
-  PetscCall(line("p_N3_star_max", R.p_N3.found ? R.p_N3.peak : NAN, "- (Method 3)"));
-  PetscCall(line("T_max_p_N3", R.p_N3.found ? R.p_N3.t_peak : NAN, "- (Method 3)"));
-  PetscCall(line("p_N3_star_mean", R.p_N3.decayed ? R.p_N3.mean : NAN, "- (Method 3)"));
-  PetscCall(line("D_star4_end", R.D_star4_end, "- (Method 4)"));
-  PetscCall(line("T95_D_star4", R.T95_4_found ? R.T95_D4 : NAN, "- (Method 4)"));
-  PetscCall(line("p_N4_star_max", R.p_N4.found ? R.p_N4.peak : NAN, "- (Method 4)"));
-  PetscCall(line("T_max_p_N4", R.p_N4.found ? R.p_N4.t_peak : NAN, "- (Method 4)"));
-  PetscCall(line("p_N4_star_mean", R.p_N4.decayed ? R.p_N4.mean : NAN, "- (Method 4)"));
+  for (const auto &cm : {std::make_pair(3, &R.m3), std::make_pair(4, &R.m4)}) {
+    const int k = cm.first;
+    const ContactMeasureSummary &m = *cm.second;
+    const std::string unit = "- (Method " + std::to_string(k) + ")", K = std::to_string(k);
+    PetscCall(line(("D_star" + K + "_end").c_str(), m.D_star_end, unit.c_str()));
+    PetscCall(line(("T95_D_star" + K).c_str(), m.T95_found ? m.T95_D : NAN, unit.c_str()));
+    PetscCall(line(("p_N" + K + "_star_max").c_str(), m.p_N.found ? m.p_N.peak : NAN, unit.c_str()));
+    PetscCall(line(("T_max_p_N" + K).c_str(), m.p_N.found ? m.p_N.t_peak : NAN, unit.c_str()));
+    PetscCall(line(("p_N" + K + "_star_mean").c_str(), m.p_N.decayed ? m.p_N.mean : NAN, unit.c_str()));
+  }
   PetscCall(line("tau_star_max", R.tau.found ? R.tau.peak : NAN, "-"));
   PetscCall(line("T_max_tau", R.tau.found ? R.tau.t_peak : NAN, "-"));
   PetscCall(line("L_star_end", R.L_star_end, "-"));

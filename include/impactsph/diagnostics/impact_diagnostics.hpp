@@ -106,6 +106,15 @@ struct ImpactSeries {
   std::vector<Real> roll_angle;                       // int omega_roll dt [deg]
 };
 
+// The characteristic values of a contact measure beside the paper's (Methods 3 and 4): its
+// final D*, T_95% of D* and eq. (17) with its contact area.
+struct ContactMeasureSummary {
+  Real D_star_end = NAN;
+  bool T95_found = false;
+  Real T95_D = NAN;
+  PulseValues p_N;
+};
+
 // Characteristic values (Section 4.2; times in t* from the impact).
 struct ImpactSummary {
   bool impacted = false;
@@ -115,14 +124,7 @@ struct ImpactSummary {
   bool T95_found = false;
   Real T95_D = NAN;
   PulseValues F_N, p_N, tau;           // peak, T_max, T_5%, mean
-  Real D_star3_end = NAN;              // Method 3
-  bool T95_3_found = false;
-  Real T95_D3 = NAN;
-  PulseValues p_N3;                    // eq. (17) with S_c3
-  Real D_star4_end = NAN;              // Method 4
-  bool T95_4_found = false;
-  Real T95_D4 = NAN;
-  PulseValues p_N4;                    // eq. (17) with S_c4
+  ContactMeasureSummary m3, m4;        // Methods 3 and 4
   Real L_star_end = NAN, slip_end_over_D0 = NAN;
   Real roll_angle_end = 0;             // [deg]
   int tips = 0;                        // dips of D* deeper than -diag_tip_prominence
