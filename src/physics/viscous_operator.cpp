@@ -21,47 +21,32 @@ void JacobianRows::Begin(int dim, PetscInt n, PetscInt first_gid, const std::vec
   J_ = J;
   row_ = -1;
   written_.assign(n, 0);
-  dnnz_.assign(2 * n, 0);
-  onnz_.assign(2 * n, 0);
   kept_row_.clear();
   kept_start_.assign(1, 0);
-  kept_cols_.clear();
-  kept_vals_.clear();
-  // accumulator columns: one per distinct global index among the slots (a periodic image
-  // and its particle share one), and columns added beyond the slots as they appear
-  const PetscInt nt = (PetscInt)gid->size();
-  gid_col_.resize(nt);
-  for (PetscInt k = 0; k < nt; ++k) gid_col_[k] = {(*gid)[k], k};
-  std::sort(gid_col_.begin(), gid_col_.end());
-  slot_col_.assign(nt, -1);
+  kept_used_ = 0;  // kept_cols_ / kept_vals_ keep their storage between assemblies
+  slot_col_.assign(gid->size(), -1);  // columns are made on first use (ColumnOfSlot)
   col_gid_.clear();
-  for (PetscInt k = 0; k < nt; ++k) {
-    if (k == 0 || gid_col_[k].first != gid_col_[k - 1].first) col_gid_.push_back(gid_col_[k].first);
-    slot_col_[gid_col_[k].second] = (PetscInt)col_gid_.size() - 1;
-  }
-  extra_col_.clear();
-  acc_.assign(col_gid_.size() * dim * dim, 0.0);
-  touched_flag_.assign(col_gid_.size(), 0);
+  col_of_gid_.clear();
+  acc_.clear();
+  touched_flag_.clear();
   touched_.clear();
 }
 
 PetscInt JacobianRows::ColumnOfGlobal(PetscInt gid) {
-  auto it = std::lower_bound(gid_col_.begin(), gid_col_.end(), std::make_pair(gid, (PetscInt)-1));
-  if (it != gid_col_.end() && it->first == gid) return slot_col_[it->second];
-  auto ex = extra_col_.find(gid);
-  if (ex != extra_col_.end()) return ex->second;
-  const PetscInt k = (PetscInt)col_gid_.size();
-  col_gid_.push_back(gid);
-  acc_.resize(col_gid_.size() * dim_ * dim_, 0.0);
-  touched_flag_.resize(col_gid_.size(), 0);
-  extra_col_[gid] = k;
-  return k;
+  const auto made = col_of_gid_.try_emplace(gid, (PetscInt)col_gid_.size());
+  if (made.second) {
+    col_gid_.push_back(gid);
+    acc_.resize(col_gid_.size() * dim_ * dim_, 0.0);
+    touched_flag_.push_back(0);
+  }
+  return made.first->second;
 }
 
 void JacobianRows::BeginRow(PetscInt i) { row_ = i; }
 
 // Columns in ascending global index, each column's contributions summed in the order given
-// (from zero); J = shift I - (1/rho_a) d(force density)/du.
+// (from zero); J = shift I - (1/rho_a) d(force density)/du. The row is kept for End or
+// EndReduced.
 PetscErrorCode JacobianRows::EndRow() {
   PetscFunctionBeginUser;
   const PetscInt i = row_, self = first_ + i;
@@ -72,45 +57,34 @@ PetscErrorCode JacobianRows::EndRow() {
     touched_flag_[kself] = 1;
     touched_.push_back(kself);
   }
-  std::sort(touched_.begin(), touched_.end(), [&](PetscInt a, PetscInt b) { return col_gid_[a] < col_gid_[b]; });
-  ucols_.resize(touched_.size());
-  uvals_.resize(touched_.size() * bs2);
-  for (size_t t = 0; t < touched_.size(); ++t) {
-    const PetscInt k = touched_[t];
-    ucols_[t] = col_gid_[k];
-    Real *a = &acc_[(size_t)k * bs2];
+  const size_t nc = touched_.size();
+  order_.resize(nc);
+  for (size_t t = 0; t < nc; ++t) order_[t] = {col_gid_[touched_[t]], touched_[t]};
+  std::sort(order_.begin(), order_.end());  // global indices are distinct
+  touched_.clear();
+  const size_t base = kept_used_;
+  kept_used_ += nc;
+  if (kept_cols_.size() < kept_used_) {
+    kept_cols_.resize(std::max(kept_used_, 2 * kept_cols_.size()));
+    kept_vals_.resize(kept_cols_.size() * bs2);
+  }
+  const Real s = -1.0 / rho_[i];
+  for (size_t t = 0; t < nc; ++t) {
+    const PetscInt k = order_[t].second;
+    kept_cols_[base + t] = order_[t].first;
+    Real *a = &acc_[(size_t)k * bs2], *blk = &kept_vals_[(base + t) * bs2];
     for (int c = 0; c < bs2; ++c) {
-      uvals_[t * bs2 + c] = a[c];
+      blk[c] = a[c] * s;
       a[c] = 0;
     }
+    if (order_[t].first == self)
+      for (int d = 0; d < dim_; ++d) blk[d * dim_ + d] += shift_;
     touched_flag_[k] = 0;
   }
-  touched_.clear();
-  const Real s = -1.0 / rho_[i];
-  for (size_t k = 0; k < ucols_.size(); ++k) {
-    Real *blk = &uvals_[k * bs2];
-    for (int c = 0; c < bs2; ++c) blk[c] *= s;
-    if (ucols_[k] == self)
-      for (int d = 0; d < dim_; ++d) blk[d * dim_ + d] += shift_;
-  }
-  written_[i] = 1;
-  PetscCall(KeepRow(i));
-  row_ = -1;
-  PetscFunctionReturn(0);
-}
-
-// The u row of particle i from ucols_ / uvals_ (particle columns, dim x dim blocks).
-// Counts the row's block columns for the preallocation and keeps it for End.
-PetscErrorCode JacobianRows::KeepRow(PetscInt i) {
-  PetscFunctionBeginUser;
-  for (PetscInt c : ucols_) {
-    if (c >= first_ && c < first_ + n_) dnnz_[2 * i + 1]++;
-    else onnz_[2 * i + 1]++;
-  }
   kept_row_.push_back(i);
-  kept_cols_.insert(kept_cols_.end(), ucols_.begin(), ucols_.end());
-  kept_vals_.insert(kept_vals_.end(), uvals_.begin(), uvals_.end());
-  kept_start_.push_back((PetscInt)kept_cols_.size());
+  kept_start_.push_back((PetscInt)kept_used_);
+  written_[i] = 1;
+  row_ = -1;
   PetscFunctionReturn(0);
 }
 
@@ -135,6 +109,13 @@ PetscErrorCode JacobianRows::End() {
   const int bs = dim_;
   std::vector<Real> blk((size_t)bs * bs, 0.0);  // shift I
   for (int d = 0; d < bs; ++d) blk[d * bs + d] = shift_;
+  dnnz_.assign(2 * n_, 0);
+  onnz_.assign(2 * n_, 0);
+  for (size_t r = 0; r < kept_row_.size(); ++r)
+    for (PetscInt k = kept_start_[r]; k < kept_start_[r + 1]; ++k) {
+      const PetscInt c = kept_cols_[k];
+      (c >= first_ && c < first_ + n_ ? dnnz_ : onnz_)[2 * kept_row_[r] + 1]++;
+    }
   if (!written_only_)
     for (PetscInt i = 0; i < n_; ++i) {
       if (!written_[i]) dnnz_[2 * i + 1] = 1;  // no implicit term (walls, buffers): shift I
@@ -153,6 +134,87 @@ PetscErrorCode JacobianRows::End() {
   }
   PetscCall(MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
+  PetscFunctionBeginUser;
+  PetscCheck(written_only_, comm, PETSC_ERR_ORDER, "JacobianRows::EndReduced: Begin without written_only");
+  const int bs = dim_, bs2 = dim_ * dim_;
+  // the reduced index of each owned particle with a written row (-1: none)
+  PetscInt m = 0, r0 = 0;
+  red_of_local_.assign(n_, -1);
+  for (PetscInt i = 0; i < n_; ++i)
+    if (written_[i]) red_of_local_[i] = m++;
+  PetscCallMPI(MPI_Exscan(&m, &r0, 1, MPIU_INT, MPI_SUM, comm));
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) r0 = 0;  // MPI_Exscan leaves rank 0's result undefined
+  for (PetscInt i = 0; i < n_; ++i)
+    if (red_of_local_[i] >= 0) red_of_local_[i] += r0;
+  // ... and of the other ranks' particles among the columns, from their owners
+  remote_gid_.clear();
+  for (size_t k = 0; k < kept_used_; ++k)
+    if (kept_cols_[k] < first_ || kept_cols_[k] >= first_ + n_) remote_gid_.push_back(kept_cols_[k]);
+  std::sort(remote_gid_.begin(), remote_gid_.end());
+  remote_gid_.erase(std::unique(remote_gid_.begin(), remote_gid_.end()), remote_gid_.end());
+  remote_red_.assign(remote_gid_.size(), -1);
+  {
+    PetscLayout layout;
+    PetscSF sf;
+    PetscCall(PetscLayoutCreateFromSizes(comm, n_, PETSC_DECIDE, 1, &layout));
+    PetscCall(PetscSFCreate(comm, &sf));
+    PetscCall(PetscSFSetGraphLayout(sf, layout, (PetscInt)remote_gid_.size(), nullptr, PETSC_OWN_POINTER, remote_gid_.data()));
+    PetscCall(PetscSFBcastBegin(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
+    PetscCall(PetscSFBcastEnd(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
+    PetscCall(PetscSFDestroy(&sf));
+    PetscCall(PetscLayoutDestroy(&layout));
+  }
+  auto reduced = [&](PetscInt c) -> PetscInt {
+    if (c >= first_ && c < first_ + n_) return red_of_local_[c - first_];
+    return remote_red_[std::lower_bound(remote_gid_.begin(), remote_gid_.end(), c) - remote_gid_.begin()];
+  };
+  // kept columns -> reduced columns (in place; dropped: -1); rows counted for the preallocation
+  std::vector<PetscInt> dnnz(m, 0), onnz(m, 0);
+  for (size_t r = 0; r < kept_row_.size(); ++r) {
+    const PetscInt row = red_of_local_[kept_row_[r]] - r0;
+    for (PetscInt k = kept_start_[r]; k < kept_start_[r + 1]; ++k) {
+      const PetscInt rc = reduced(kept_cols_[k]);
+      kept_cols_[k] = rc;
+      if (rc < 0) continue;
+      if (rc >= r0 && rc < r0 + m) dnnz[row]++;
+      else onnz[row]++;
+    }
+  }
+  PetscCall(MatCreate(comm, Jr));
+  PetscCall(MatSetSizes(*Jr, m * bs, m * bs, PETSC_DETERMINE, PETSC_DETERMINE));
+  PetscCall(MatSetBlockSize(*Jr, bs));
+  PetscCall(MatSetType(*Jr, MATAIJ));
+  PetscCall(MatSetFromOptions(*Jr));  // -mat_type baij: the dim x dim blocks as blocks
+  PetscCall(MatXAIJSetPreallocation(*Jr, bs, dnnz.data(), onnz.data(), nullptr, nullptr));
+  PetscCall(MatSetOption(*Jr, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCall(MatSetOption(*Jr, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));  // every row is this rank's
+  for (size_t r = 0; r < kept_row_.size(); ++r) {
+    const PetscInt b = kept_start_[r], e = kept_start_[r + 1];
+    PetscInt nc = 0;
+    bcols_.resize(e - b);
+    for (PetscInt k = b; k < e; ++k)
+      if (kept_cols_[k] >= 0) bcols_[nc++] = kept_cols_[k];
+    // MatSetValuesBlocked, row oriented: value (p, k, q) at p * nc * dim + k * dim + q
+    rowvals_.resize((size_t)bs * nc * bs);
+    PetscInt t = 0;
+    for (PetscInt k = b; k < e; ++k) {
+      if (kept_cols_[k] < 0) continue;
+      const Real *v = &kept_vals_[(size_t)k * bs2];
+      for (int p = 0; p < bs; ++p)
+        for (int q = 0; q < bs; ++q) rowvals_[(size_t)p * nc * bs + t * bs + q] = v[p * bs + q];
+      ++t;
+    }
+    const PetscInt brow = red_of_local_[kept_row_[r]];
+    PetscCall(MatSetValuesBlocked(*Jr, 1, &brow, nc, bcols_.data(), rowvals_.data(), INSERT_VALUES));
+  }
+  PetscCall(MatAssemblyBegin(*Jr, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(*Jr, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 

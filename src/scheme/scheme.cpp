@@ -304,17 +304,34 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J, bool implicit_rows_only) {
+PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {
   PetscFunctionBeginUser;
   PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE, "AssembleImplicitJacobian: the scheme is not in IMEX mode (-ts_type arkimex)");
   PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
-  gid_sorted_.resize(e_.n_total);
-  nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
-  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J, implicit_rows_only);
-  for (auto &unit : units_)
-    if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
+  PetscCall(ImplicitRowsOf(shift, J, false));
   PetscCall(rows_.End());
   PetscCall(PetscLogEventEnd(jacobian_event_, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::AssembleImplicitSystem(Real shift, Mat *Jr) {
+  PetscFunctionBeginUser;
+  PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE, "AssembleImplicitSystem: the scheme has no implicit units (-ts_kdk_implicit_viscosity)");
+  PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
+  PetscCall(ImplicitRowsOf(shift, nullptr, true));
+  PetscCall(rows_.EndReduced(domain_->Comm(), Jr));
+  PetscCall(PetscLogEventEnd(jacobian_event_, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+// The implicit units' rows, kept by rows_ for End or EndReduced.
+PetscErrorCode Scheme::ImplicitRowsOf(Real shift, Mat J, bool written_only) {
+  PetscFunctionBeginUser;
+  gid_sorted_.resize(e_.n_total);
+  nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
+  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J, written_only);
+  for (auto &unit : units_)
+    if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
   PetscFunctionReturn(0);
 }
 

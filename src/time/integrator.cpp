@@ -368,26 +368,17 @@ PetscErrorCode Integrator::EvaluateImplicit(Vec X) {
 // (a few percent of the system in the impact).
 PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   PetscFunctionBeginUser;
-  PetscCheck(ksp_ && J_, particles_->Comm(), PETSC_ERR_ORDER, "ImplicitKick: no implicit units (-ts_kdk_implicit_viscosity)");
+  PetscCheck(ksp_, particles_->Comm(), PETSC_ERR_ORDER, "ImplicitKick: no implicit units (-ts_kdk_implicit_viscosity)");
   PetscCall(PetscLogEventBegin(solve_event_, 0, 0, 0, 0));
   const int dim = domain_->Dim();
   PetscCall(EvaluateImplicit(X));  // the scheme's state at X; dudt_ = a_I(X)
-  PetscCall(scheme_->AssembleImplicitJacobian(1.0 / dt, J_, true));  // the implicit rows only
+  Mat Jr;  // the u rows and columns of the implicit particles, in local order
+  PetscCall(scheme_->AssembleImplicitSystem(1.0 / dt, &Jr));
   const std::vector<unsigned char> &active = scheme_->ImplicitRows();
   const PetscInt n = (PetscInt)(u_.size() / dim);
-  PetscInt lo;
-  PetscCall(VecGetOwnershipRange(X, &lo, nullptr));
-  const PetscInt first = lo / (2 * dim);
-  std::vector<PetscInt> blocks, rows;
+  std::vector<PetscInt> rows;
   for (PetscInt i = 0; i < n; ++i)
-    if (active[i]) {
-      blocks.push_back(2 * (first + i) + 1);  // the u block of particle i
-      rows.push_back(i);
-    }
-  IS is;
-  Mat Jr;
-  PetscCall(ISCreateBlock(particles_->Comm(), dim, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &is));
-  PetscCall(MatCreateSubMatrix(J_, is, is, MAT_INITIAL_MATRIX, &Jr));
+    if (active[i]) rows.push_back(i);
   Vec B, D;
   PetscCall(MatCreateVecs(Jr, &D, &B));
   Real *b;
@@ -414,7 +405,6 @@ PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   PetscCall(VecDestroy(&D));
   PetscCall(VecDestroy(&B));
   PetscCall(MatDestroy(&Jr));
-  PetscCall(ISDestroy(&is));
   PetscCall(PetscLogEventEnd(solve_event_, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -7,7 +7,7 @@
 #pragma once
 #include <petscmat.h>
 
-#include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -28,8 +28,14 @@ class JacobianRows {
   int Dim() const { return dim_; }
   PetscInt GlobalIndex(PetscInt slot) const { return (*gid_)[slot]; }
   // Column index of this rank's accumulator: of a sorted slot; of a global particle index
-  // (a new column if no slot here holds it: fluid beyond the halo seen through a ghost wall).
-  PetscInt ColumnOfSlot(PetscInt slot) const { return slot_col_[slot]; }
+  // (also fluid beyond the halo seen through a ghost wall). One column per distinct global
+  // index (a periodic image and its particle share one), made on first use: an assembly
+  // touches the implicit particles' neighbourhoods, not every slot.
+  PetscInt ColumnOfSlot(PetscInt slot) {
+    PetscInt &c = slot_col_[slot];
+    if (c < 0) c = ColumnOfGlobal((*gid_)[slot]);
+    return c;
+  }
   PetscInt ColumnOfGlobal(PetscInt gid);
   // Row of the owned particle i (local order): BeginRow, Add..., EndRow. A row is written once.
   void BeginRow(PetscInt i);
@@ -47,11 +53,16 @@ class JacobianRows {
   // The preallocation, the kept rows, the rows no unit wrote (walls, buffers, particles without
   // implicit terms: shift I) and the x rows (shift I); the assembly. Collective.
   PetscErrorCode End();
+  // Instead of End (after Begin with written_only): the u rows of the written particles as a
+  // system of their own, rows and columns the written particles (numbered in rank, then local
+  // order, as an IS of their u blocks would); columns of particles without a written row drop
+  // out (their increment is zero). The same values as MatCreateSubMatrix of End's matrix, without
+  // the full-size matrix. *Jr: a new matrix (MATAIJ, then -mat_type). Collective.
+  PetscErrorCode EndReduced(MPI_Comm comm, Mat *Jr);
   // Per owned particle: 1 when a unit wrote its u row (an implicit term), after End.
   const std::vector<unsigned char> &Written() const { return written_; }
 
  private:
-  PetscErrorCode KeepRow(PetscInt i);
   int dim_ = 3;
   PetscInt n_ = 0, first_ = 0, row_ = -1;
   const std::vector<PetscInt> *gid_ = nullptr;
@@ -62,14 +73,15 @@ class JacobianRows {
   Mat J_ = nullptr;
   std::vector<unsigned char> written_;
   std::vector<PetscInt> dnnz_, onnz_;  // per block row: 2 per particle
-  std::vector<PetscInt> slot_col_, col_gid_, touched_, ucols_;  // column k: its global index col_gid_[k]
+  std::vector<PetscInt> slot_col_, col_gid_, touched_;  // column k: its global index col_gid_[k]
   std::vector<unsigned char> touched_flag_;
-  std::vector<Real> acc_, uvals_, rowvals_;  // acc_: dim x dim per column, zero outside the row being built
-  std::vector<std::pair<PetscInt, PetscInt>> gid_col_;  // sorted (global index, slot)
-  std::map<PetscInt, PetscInt> extra_col_;               // global index -> column, beyond the slots
+  std::vector<Real> acc_, rowvals_;  // acc_: dim x dim per column, zero outside the row being built
+  std::unordered_map<PetscInt, PetscInt> col_of_gid_;  // global index -> column
   // the rows counted so far (particle, global particle columns, dim x dim blocks), inserted by End
-  std::vector<PetscInt> kept_row_, kept_start_, kept_cols_, bcols_;
+  std::vector<PetscInt> kept_row_, kept_start_, kept_cols_, bcols_, remote_gid_, remote_red_, red_of_local_;
   std::vector<Real> kept_vals_;
+  size_t kept_used_ = 0;                                 // blocks in kept_cols_ / kept_vals_ in use
+  std::vector<std::pair<PetscInt, PetscInt>> order_;    // (global index, column) of the row being ended
   PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);
 };
 

@@ -36,10 +36,12 @@ class Scheme {
   // IMEX: J = shift I - d[0 ; du/dt of the implicit units]/dX at the state of the last
   // kImplicit evaluation, into J (MATAIJ, block size dim, 2 dim rows per owned particle in
   // local order; preallocated here). Collective.
-  // implicit_rows_only: only the u rows with implicit terms (the others stay empty), for a
-  // solve on those rows alone (kdk's implicit kick).
-  PetscErrorCode AssembleImplicitJacobian(Real shift, Mat J, bool implicit_rows_only = false);
-  // After AssembleImplicitJacobian: per owned particle, 1 when its u row has implicit terms
+  PetscErrorCode AssembleImplicitJacobian(Real shift, Mat J);
+  // The u rows with implicit terms alone, as a new matrix whose rows and columns are those
+  // particles in rank and local order (kdk's implicit kick: the other rows are shift I with a
+  // zero right-hand side). Collective.
+  PetscErrorCode AssembleImplicitSystem(Real shift, Mat *Jr);
+  // After either assembly: per owned particle, 1 when its u row has implicit terms
   // (the others are shift I with a zero right-hand side: their increment is zero).
   const std::vector<unsigned char> &ImplicitRows() const { return rows_.Written(); }
   bool Imex() const { return imex_; }
@@ -78,6 +80,7 @@ class Scheme {
  private:
   PetscErrorCode RefreshGhosts(unsigned fields);
   PetscErrorCode Insert(std::unique_ptr<Term> unit);
+  PetscErrorCode ImplicitRowsOf(Real shift, Mat J, bool written_only);
   bool setup_ = false;
   bool imex_ = false;
   unsigned implicit_reads_ = 0;  // EvalField bits the implicit units read from neighbours
