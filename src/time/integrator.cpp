@@ -219,6 +219,11 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
       PetscCall(PetscPrintf(comm, "IMEX Jacobian check: max|J v - (a_I(u + v) - a_I(u))| / max|a_I(u + v) - a_I(u)| = %.3e tolerance=%.1e %s\n",
                             (double)err, (double)tol, err <= tol ? "PASS" : "FAIL"));
       PetscCheck(err <= tol, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the assembled Jacobian differs from the differences by %g", (double)err);
+      PetscBool same;
+      PetscCall(CheckImplicitSystem(&same));
+      PetscCall(PetscPrintf(comm, "IMEX kick system check: the implicit rows' system (kdk's implicit kick) equal to the submatrix of J, entry for entry: %s\n",
+                            same ? "PASS" : "FAIL"));
+      PetscCheck(same, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the implicit rows' system differs from the submatrix of the Jacobian");
     }
   }
   if (monitor_every_ > 0) PetscCall(TSMonitorSet(ts_, MonitorTrampoline, this, nullptr));
@@ -508,6 +513,35 @@ PetscErrorCode Integrator::CheckImplicitJacobian(Real *rel_error) {
   PetscCall(VecDestroy(&JV));
   PetscCall(VecDestroy(&V));
   PetscCall(VecDestroy(&Y));
+  PetscFunctionReturn(0);
+}
+
+// The system kdk's implicit kick solves, assembled on its own (Scheme::AssembleImplicitSystem),
+// against MatCreateSubMatrix of the full Jacobian on the u blocks of the implicit rows: same
+// structure and the same bits (MatEqual), so the kick is the solve on those rows of J.
+PetscErrorCode Integrator::CheckImplicitSystem(PetscBool *same) {
+  PetscFunctionBeginUser;
+  const int dim = domain_->Dim();
+  const Real shift = 1.0 / 3.0;  // any shift: it enters the diagonal blocks
+  Vec X;
+  PetscCall(TSGetSolution(ts_, &X));
+  PetscCall(EvaluateImplicit(X));
+  Mat Jr, sub;
+  PetscCall(scheme_->AssembleImplicitSystem(shift, &Jr));
+  const std::vector<unsigned char> active = scheme_->ImplicitRows();
+  PetscCall(scheme_->AssembleImplicitJacobian(shift, J_));
+  PetscInt lo;
+  PetscCall(VecGetOwnershipRange(X, &lo, nullptr));
+  std::vector<PetscInt> blocks;
+  for (size_t i = 0; i < active.size(); ++i)
+    if (active[i]) blocks.push_back(2 * (lo / (2 * dim) + (PetscInt)i) + 1);  // the u block of particle i
+  IS is;
+  PetscCall(ISCreateBlock(particles_->Comm(), dim, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &is));
+  PetscCall(MatCreateSubMatrix(J_, is, is, MAT_INITIAL_MATRIX, &sub));
+  PetscCall(MatEqual(sub, Jr, same));
+  PetscCall(ISDestroy(&is));
+  PetscCall(MatDestroy(&sub));
+  PetscCall(MatDestroy(&Jr));
   PetscFunctionReturn(0);
 }
 

@@ -87,6 +87,7 @@ class Integrator {
   // linear in u: exact up to round-off) for a velocity perturbation of every particle;
   // returns max |J v - FD| / max |FD| over the u rows of particles with implicit terms. Collective.
   PetscErrorCode CheckImplicitJacobian(Real *rel_error);
+  PetscErrorCode CheckImplicitSystem(PetscBool *same);
   PetscErrorCode PostStep();
   PetscErrorCode ChooseStep(Real h, Real *next_h);
   PetscErrorCode Monitor(PetscInt step, Real t);
