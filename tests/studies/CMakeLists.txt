@@ -37,3 +37,7 @@ set_tests_properties(studies_failed_run PROPERTIES TIMEOUT 120)
 add_test(NAME studies_deps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                                    ${CMAKE_CURRENT_BINARY_DIR}/deps)
 set_tests_properties(studies_deps PROPERTIES TIMEOUT 180 PROCESSORS 2 LABELS studies)
+
+# every shipped spec (examples/studies/*.json) passes `study check` against this build
+add_test(NAME studies_shipped_specs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_specs.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(studies_shipped_specs PROPERTIES TIMEOUT 180 LABELS studies)
