@@ -307,9 +307,9 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
           const Real c = V[b] * F[j] * K * mu_ab / (nl.r2[j] + eta2);                   // eq. (5b)
           if (c == 0) continue;
           const Real r[3] = {nl.dx[j], nl.dy[j], nl.dz[j]};
-          rows.AddOuter(ka, c, r);
           const Phase &pb = mat.Get((int)s.phase[b]);
           if (pb.wall == WallKind::NoSlip) {  // u_b = factor u_wall - sum_f w_bf u_f
+            rows.AddOuter(ka, c, r);
             const Real *sh = chains.Of(b);
             if (!sh) {  // the walls an implicit pair reaches all have a chain
               ierr = PETSC_ERR_PLIB;
@@ -320,7 +320,7 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
               for (int k = 0; k < (chains.width - 1) / 2 && sh[1 + 2 * k] >= 0; ++k)
                 rows.AddOuter((PetscInt)sh[1 + 2 * k], c * sh[2 + 2 * k], r);
           } else {
-            rows.AddOuter(rows.ColumnOfSlot(b), -c, r);
+            rows.AddOuterPair(ka, rows.ColumnOfSlot(b), c, r);
           }
         }
         ierr = rows.EndRow();

@@ -41,13 +41,34 @@ class JacobianRows {
   void BeginRow(PetscInt i);
   // d(force density of the row's particle) / d(u of column k's particle) += c r r^T (r: dim values).
   void AddOuter(PetscInt k, Real c, const Real *r) {
-    if (!touched_flag_[k]) {
-      touched_flag_[k] = 1;
-      touched_.push_back(k);
-    }
+    Touch(k);
     Real *a = &acc_[(size_t)k * dim_ * dim_];
     for (int p = 0; p < dim_; ++p)
       for (int q = 0; q < dim_; ++q) a[p * dim_ + q] += c * r[p] * r[q];
+  }
+  // The pair (a, b) in one pass: += c r r^T on column ka, -= on column kb; the same bits as
+  // AddOuter(ka, c, r) then AddOuter(kb, -c, r) (((-c) r_p) r_q is exactly -((c r_p) r_q)).
+  void AddOuterPair(PetscInt ka, PetscInt kb, Real c, const Real *r) {
+    Touch(ka);
+    Touch(kb);
+    Real *a = &acc_[(size_t)ka * dim_ * dim_], *b = &acc_[(size_t)kb * dim_ * dim_];
+    if (dim_ == 3) {
+      for (int p = 0; p < 3; ++p) {
+        const Real cr = c * r[p];
+        for (int q = 0; q < 3; ++q) {
+          const Real t = cr * r[q];
+          a[p * 3 + q] += t;
+          b[p * 3 + q] -= t;
+        }
+      }
+    } else {
+      for (int p = 0; p < dim_; ++p)
+        for (int q = 0; q < dim_; ++q) {
+          const Real t = c * r[p] * r[q];
+          a[p * dim_ + q] += t;
+          b[p * dim_ + q] -= t;
+        }
+    }
   }
   PetscErrorCode EndRow();
   // The preallocation, the kept rows, the rows no unit wrote (walls, buffers, particles without
@@ -63,6 +84,12 @@ class JacobianRows {
   const std::vector<unsigned char> &Written() const { return written_; }
 
  private:
+  void Touch(PetscInt k) {
+    if (!touched_flag_[k]) {
+      touched_flag_[k] = 1;
+      touched_.push_back(k);
+    }
+  }
   int dim_ = 3;
   PetscInt n_ = 0, first_ = 0, row_ = -1;
   const std::vector<PetscInt> *gid_ = nullptr;
