@@ -88,8 +88,8 @@ PetscErrorCode JacobianRows::EndRow() {
   PetscFunctionReturn(0);
 }
 
-// The u row of particle i: nc particle columns (global indices) with dim x dim blocks.
-PetscErrorCode JacobianRows::InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals) {
+// Block row brow of M: nc block columns with dim x dim blocks (block k at vals + k dim^2).
+PetscErrorCode JacobianRows::SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc, const Real *vals) {
   PetscFunctionBeginUser;
   // MatSetValuesBlocked, row oriented: value (p, k, q) at p * nc * dim + k * dim + q
   const int bs = dim_;
@@ -97,10 +97,16 @@ PetscErrorCode JacobianRows::InsertRow(PetscInt i, const PetscInt *cols, PetscIn
   for (PetscInt k = 0; k < nc; ++k)
     for (int p = 0; p < bs; ++p)
       for (int q = 0; q < bs; ++q) rowvals_[(size_t)p * nc * bs + k * bs + q] = vals[(size_t)k * bs * bs + p * bs + q];
+  PetscCall(MatSetValuesBlocked(M, 1, &brow, nc, bcols, rowvals_.data(), INSERT_VALUES));
+  PetscFunctionReturn(0);
+}
+
+// The u row of particle i: nc particle columns (global indices) with dim x dim blocks.
+PetscErrorCode JacobianRows::InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals) {
+  PetscFunctionBeginUser;
   bcols_.resize(nc);
   for (PetscInt k = 0; k < nc; ++k) bcols_[k] = 2 * cols[k] + 1;  // the u block of particle cols[k]
-  const PetscInt brow = 2 * (first_ + i) + 1;
-  PetscCall(MatSetValuesBlocked(J_, 1, &brow, nc, bcols_.data(), rowvals_.data(), INSERT_VALUES));
+  PetscCall(SetBlockRow(J_, 2 * (first_ + i) + 1, bcols_.data(), nc, vals));
   PetscFunctionReturn(0);
 }
 
@@ -194,24 +200,18 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   PetscCall(MatXAIJSetPreallocation(*Jr, bs, dnnz.data(), onnz.data(), nullptr, nullptr));
   PetscCall(MatSetOption(*Jr, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   PetscCall(MatSetOption(*Jr, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));  // every row is this rank's
-  for (size_t r = 0; r < kept_row_.size(); ++r) {
+  for (size_t r = 0; r < kept_row_.size(); ++r) {  // each row without its dropped columns
     const PetscInt b = kept_start_[r], e = kept_start_[r + 1];
     PetscInt nc = 0;
-    bcols_.resize(e - b);
-    for (PetscInt k = b; k < e; ++k)
-      if (kept_cols_[k] >= 0) bcols_[nc++] = kept_cols_[k];
-    // MatSetValuesBlocked, row oriented: value (p, k, q) at p * nc * dim + k * dim + q
-    rowvals_.resize((size_t)bs * nc * bs);
-    PetscInt t = 0;
     for (PetscInt k = b; k < e; ++k) {
       if (kept_cols_[k] < 0) continue;
-      const Real *v = &kept_vals_[(size_t)k * bs2];
-      for (int p = 0; p < bs; ++p)
-        for (int q = 0; q < bs; ++q) rowvals_[(size_t)p * nc * bs + t * bs + q] = v[p * bs + q];
-      ++t;
+      if (b + nc != k) {
+        kept_cols_[b + nc] = kept_cols_[k];
+        std::copy_n(&kept_vals_[(size_t)k * bs2], bs2, &kept_vals_[(size_t)(b + nc) * bs2]);
+      }
+      ++nc;
     }
-    const PetscInt brow = red_of_local_[kept_row_[r]];
-    PetscCall(MatSetValuesBlocked(*Jr, 1, &brow, nc, bcols_.data(), rowvals_.data(), INSERT_VALUES));
+    PetscCall(SetBlockRow(*Jr, red_of_local_[kept_row_[r]], &kept_cols_[b], nc, &kept_vals_[(size_t)b * bs2]));
   }
   PetscCall(MatAssemblyBegin(*Jr, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(*Jr, MAT_FINAL_ASSEMBLY));

@@ -52,22 +52,13 @@ class JacobianRows {
     Touch(ka);
     Touch(kb);
     Real *a = &acc_[(size_t)ka * dim_ * dim_], *b = &acc_[(size_t)kb * dim_ * dim_];
-    if (dim_ == 3) {
-      for (int p = 0; p < 3; ++p) {
-        const Real cr = c * r[p];
-        for (int q = 0; q < 3; ++q) {
-          const Real t = cr * r[q];
-          a[p * 3 + q] += t;
-          b[p * 3 + q] -= t;
-        }
+    for (int p = 0; p < dim_; ++p) {
+      const Real cr = c * r[p];
+      for (int q = 0; q < dim_; ++q) {
+        const Real t = cr * r[q];
+        a[p * dim_ + q] += t;
+        b[p * dim_ + q] -= t;
       }
-    } else {
-      for (int p = 0; p < dim_; ++p)
-        for (int q = 0; q < dim_; ++q) {
-          const Real t = c * r[p] * r[q];
-          a[p * dim_ + q] += t;
-          b[p * dim_ + q] -= t;
-        }
     }
   }
   PetscErrorCode EndRow();
@@ -110,6 +101,7 @@ class JacobianRows {
   size_t kept_used_ = 0;                                 // blocks in kept_cols_ / kept_vals_ in use
   std::vector<std::pair<PetscInt, PetscInt>> order_;    // (global index, column) of the row being ended
   PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);
+  PetscErrorCode SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc, const Real *vals);
 };
 
 // The walls' Shepard chains of the Jacobian: for a no-slip wall particle b, the factor of its
