@@ -37,6 +37,10 @@ grep -q "U0+20: continuing from checkpoint" "$work/run2.log" || fail "U0+20 did 
 grep -q "# restart: continuing at step" "$out/U0+20/log.txt" || fail "the application did not restart U0+20"
 grep -q "reference: starting" "$work/run2.log" || fail "reference did not start"
 grep -q "progress: 3/3 done" "$work/run2.log" || fail "no final progress line 3/3"
+# two runs at once must not share a core: Open MPI binds each job's ranks to the first cores
+if mpiexec --version 2>&1 | grep -q "Open MPI"; then
+  grep -q -- "--bind-to none" "$out/reference/run.json" || fail "runs launched without --bind-to none (Open MPI binds every job to core 0)"
+fi
 
 # 3. again: every run finished with the same options, nothing runs
 study run "$spec" -o "$out" --build "$build" -n 1 -j 2 > "$work/run3.log" 2>&1 || fail "third study run failed"
