@@ -68,7 +68,7 @@ PetscErrorCode CostMeter::Sample(Simulation &sim) {
     for (const auto &u : sim.scheme.Units()) event_names_.push_back(std::string("SPH_") + u->Name());
     for (const char *p : {"SPH_openings", "SPH_impact_diagnostics", "SPH_snapshots", "SPH_checkpoint"}) event_names_.push_back(p);
     // the implicit paths: kdk's kick (its Jacobian and Krylov solve inside), IMEX's stages
-    for (const char *p : {"SPH_implicit_viscous_kick", "SPH_implicit_stage", "SPH_implicit_jacobian", "KSPSolve"}) event_names_.push_back(p);
+    for (const char *p : {"SPH_implicit_viscous_kick", "SPH_implicit_stage", "SPH_implicit_jacobian", "SPH_implicit_matrix", "KSPSolve"}) event_names_.push_back(p);
     events_.clear();
     std::vector<std::string> found;
     for (const auto &name : event_names_) {

@@ -75,6 +75,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   env_.implicit_phase.clear();
   if (imex_) {
     PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
+    PetscCall(NamedEvent("implicit_matrix", &matrix_event_));  // of the Jacobian: numbering, preallocation, insertion
     PetscCall(ReadImplicitPhases(domain.Comm(), materials, &env_.implicit_phase, &some_explicit));
   }
   env_.imex_split = some_explicit;
@@ -319,7 +320,9 @@ PetscErrorCode Scheme::AssembleImplicitSystem(Real shift, Mat *Jr) {
   PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE, "AssembleImplicitSystem: the scheme has no implicit units (-ts_kdk_implicit_viscosity)");
   PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
   PetscCall(ImplicitRowsOf(shift, nullptr, true));
+  PetscCall(PetscLogEventBegin(matrix_event_, 0, 0, 0, 0));
   PetscCall(rows_.EndReduced(domain_->Comm(), Jr));
+  PetscCall(PetscLogEventEnd(matrix_event_, 0, 0, 0, 0));
   PetscCall(PetscLogEventEnd(jacobian_event_, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -84,7 +84,7 @@ class Scheme {
   bool setup_ = false;
   bool imex_ = false;
   unsigned implicit_reads_ = 0;  // EvalField bits the implicit units read from neighbours
-  PetscLogEvent jacobian_event_ = 0;
+  PetscLogEvent jacobian_event_ = 0, matrix_event_ = 0;
   std::vector<PetscInt> gid_local_, gid_sorted_;  // global particle index, local order / sorted slots
   PetscInt first_gid_ = 0;
   JacobianRows rows_;
