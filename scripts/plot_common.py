@@ -22,3 +22,22 @@ def pyplot(tool):
     except ImportError:
         print("%s: matplotlib is not available" % tool, file=sys.stderr)
         return None
+
+
+def read_series(source, tool):
+    """Rows (dicts keyed by the CSV header) of a run's time series: an impact.csv, or
+    SERIES.csv::RUN, the rows of run RUN in a study's series.csv (`study collect`)."""
+    import csv
+    path, run = source.split("::", 1) if "::" in source else (source, None)
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        sys.exit("%s: cannot read %s: %s" % (tool, path, e.strerror))
+    if run is not None:
+        if rows and "run[-]" not in rows[0]:
+            sys.exit("%s: %s has no run[-] column (not a study's series.csv)" % (tool, path))
+        rows = [r for r in rows if r["run[-]"] == run]
+        if not rows:
+            sys.exit("%s: %s has no rows of run %s" % (tool, path, run))
+    return rows

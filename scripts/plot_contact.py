@@ -3,13 +3,17 @@
 truncated-sphere curve 2 sqrt(t* - t*^2) of Section 3.1, and the contact pressure of eq. (17)
 with either area on log axes beside C (t*)^-1/2 (examples/studies/results/contact/).
 
-usage: /usr/bin/python3 scripts/plot_contact.py -o out.png [--t-max 0.4] [--C 3.7] LABEL=impact.csv ...
+usage: /usr/bin/python3 scripts/plot_contact.py -o out.png [--t-max 0.4] [--C 3.7] LABEL=SOURCE ...
+SOURCE: a run's impact.csv, or SERIES.csv::RUN (run RUN of a study's series.csv).
 """
 import argparse
-import csv
 import sys
 
-import matplotlib
+import os
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_common import read_series  # noqa: E402
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -21,7 +25,7 @@ def main():
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--t-max", type=float, default=0.4, help="last t* after the impact shown [-]")
     ap.add_argument("--C", type=float, default=3.7, help="prefactor of the C (t*)^-1/2 guide [-]")
-    ap.add_argument("runs", nargs="+", help="LABEL=impact.csv")
+    ap.add_argument("runs", nargs="+", help="LABEL=impact.csv or LABEL=series.csv::RUN")
     a = ap.parse_args()
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     t = np.linspace(0, a.t_max, 400)
@@ -29,10 +33,9 @@ def main():
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, spec in enumerate(a.runs):
         if "=" not in spec:
-            sys.exit("plot_contact.py: runs are LABEL=impact.csv, got " + spec)
+            sys.exit("plot_contact.py: runs are LABEL=impact.csv or LABEL=series.csv::RUN, got " + spec)
         lab, path = spec.split("=", 1)
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
+        rows = read_series(path, "plot_contact.py")
         if not rows or "D_star4[-]" not in rows[0]:
             sys.exit(f"plot_contact.py: {path} has no Method 4 columns (D_star4, p_N4_star)")
         col = lambda n: np.array([float(r[n]) for r in rows])

@@ -33,6 +33,12 @@ expect runner_option "-checkpoint_file is set by the runner" \
   "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"options\": {\"-checkpoint_file\": \"x.h5\"}}]}"
 expect unknown_key "run 'a' has unknown key(s) option" \
   "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"option\": {}}]}"
+expect series_step "\"series\": step must be a number in (0, ...]" \
+  "{\"base\": \"$base\", \"series\": {\"columns\": [\"D_star\"], \"step\": 0}, \"runs\": [{\"name\": \"a\"}]}"
+expect series_span "t_star_impact must be [first, last] with first < last" \
+  "{\"base\": \"$base\", \"series\": {\"columns\": [\"D_star\"], \"t_star_impact\": [0.3, 0.1]}, \"runs\": [{\"name\": \"a\"}]}"
+expect series_columns "columns must be a non-empty list of impact.csv column names" \
+  "{\"base\": \"$base\", \"series\": {\"columns\": [\"D_star[-]\"]}, \"runs\": [{\"name\": \"a\"}]}" run
 expect no_runs "\"runs\" must be a non-empty list" "{\"base\": \"$base\", \"runs\": []}"
 # "after" (dependencies between runs) and {run:NAME} (another run's folder in an option value)
 expect after_unknown "run 'b': \"after\" names 'pakc', not a run of this spec; similar: pack" \

@@ -10,6 +10,7 @@ cat > "$spec" <<JSON
  "options": {"-impact_resolution": 6, "-impact_t_star_end": 0.3, "-output_interval": 0, "-diag_monitor": 5},
  "runs": [{"name": "reference"}, {"name": "U0-20", "options": {"-impact_U0": 200}},
           {"name": "U0+20", "options": {"-impact_U0": 300}}],
+ "series": {"columns": ["D_star", "F_N_star"], "t_star_impact": [0, 0.25], "step": 0.01},
  "fit": {"kind": "eq18"}}
 JSON
 out=$work/out
@@ -59,6 +60,24 @@ csv=$out/collected.csv
 head -1 "$csv" | grep -q "U0\[m/s\]" || fail "no U0[m/s] column"
 head -1 "$csv" | grep -q "mu\[Pa s\]" || fail "no mu[Pa s] column"
 head -1 "$csv" | grep -q "D_star_end\[-\]" || fail "no D_star_end[-] column"
+# the series: per run, the first impact.csv sample at or after each t* of the grid, read back here
+series=$out/series.csv
+[ -s "$series" ] || fail "collect wrote no series.csv for the spec's \"series\""
+/usr/bin/python3 - "$series" "$out" <<'PY' || fail "series.csv does not match the runs' impact.csv"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert list(rows[0])[:6] == ["run[-]", "group[-]", "resolution[-]", "t_star_impact[-]", "D_star[-]", "F_N_star[-]"], list(rows[0])
+for run in ("reference", "U0-20", "U0+20"):
+    mine = [r for r in rows if r["run[-]"] == run]
+    src = [r for r in csv.DictReader(open("%s/%s/impact.csv" % (sys.argv[2], run))) if float(r["t_star_impact[-]"]) >= 0]
+    last = float(src[-1]["t_star_impact[-]"])
+    times = [k * 0.01 for k in range(26) if k * 0.01 <= last + 1e-12]
+    assert len(mine) == len(times) and len(times) > 5, (run, len(mine), len(times))
+    for r, t in zip(mine, times):
+        first = next(x for x in src if float(x["t_star_impact[-]"]) >= t - 1e-12)
+        assert abs(float(r["t_star_impact[-]"]) - t) < 1e-9 and r["D_star[-]"] == first["D_star[-]"] and r["F_N_star[-]"] == first["F_N_star[-]"], (run, t)
+    print("series %s: %d times, last t* %.3f" % (run, len(mine), last))
+PY
 
 # 6. fit and plot
 study fit "$spec" -o "$out" --build "$build" > "$work/fit.log" 2>&1
