@@ -133,10 +133,65 @@ __attribute__((target("avx512f,avx512vl"))) PetscInt RowAcceptAVX512(Real xa, Re
   return m;
 }
 
+// The same row pass with AVX2 (no compress instruction): four candidates per iteration, the
+// accepted lanes moved to the front by a permutation looked up from the 4-bit keep mask and
+// stored whole (up to 4 entries past the returned count overwritten). Same list, order, bits.
+struct Avx2Compress {
+  alignas(32) int pd[16][8];     // _mm256_permutevar8x32_ps indices: kept double lanes first
+  alignas(16) int epi32[16][4];  // _mm_permutevar_ps indices: kept 32-bit lanes first
+  Avx2Compress() {
+    for (int mask = 0; mask < 16; ++mask) {
+      for (int l = 0; l < 8; ++l) pd[mask][l] = 0;
+      for (int l = 0; l < 4; ++l) epi32[mask][l] = 0;
+      int p = 0;
+      for (int l = 0; l < 4; ++l)
+        if (mask >> l & 1) {
+          pd[mask][2 * p] = 2 * l;
+          pd[mask][2 * p + 1] = 2 * l + 1;
+          epi32[mask][p] = l;
+          ++p;
+        }
+    }
+  }
+};
+const Avx2Compress g_avx2_compress;
+
+__attribute__((target("avx2"))) PetscInt RowAcceptAVX2(Real xa, Real ya, Real za, const Real *__restrict X, const Real *__restrict Y,
+                                                      const Real *__restrict Z, PetscInt begin, PetscInt len, Real R2,
+                                                      PetscInt *__restrict B, Real *__restrict RR) {
+  const __m256d vxa = _mm256_set1_pd(xa), vya = _mm256_set1_pd(ya), vza = _mm256_set1_pd(za), vR2 = _mm256_set1_pd(R2);
+  const __m256i lane = _mm256_setr_epi64x(0, 1, 2, 3);
+  PetscInt m = 0;
+  for (PetscInt k = 0; k < len; k += 4) {
+    const __m256i in = _mm256_cmpgt_epi64(_mm256_set1_epi64x((long long)(len - k)), lane);  // lanes < len - k
+    const __m256d dx = _mm256_sub_pd(vxa, _mm256_maskload_pd(X + k, in));
+    const __m256d dy = _mm256_sub_pd(vya, _mm256_maskload_pd(Y + k, in));
+    const __m256d dz = _mm256_sub_pd(vza, _mm256_maskload_pd(Z + k, in));
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+    const int keep = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(r2, vR2, _CMP_LT_OQ), _mm256_castsi256_pd(in)));
+    const __m256i perm = _mm256_load_si256((const __m256i *)(const void *)g_avx2_compress.pd[keep]);
+    _mm256_storeu_pd(RR + m, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm)));
+    if (sizeof(PetscInt) == 4) {
+      const __m128i slot = _mm_add_epi32(_mm_set1_epi32((int)(begin + k)), _mm_setr_epi32(0, 1, 2, 3));
+      const __m128i ctrl = _mm_load_si128((const __m128i *)(const void *)g_avx2_compress.epi32[keep]);
+      _mm_storeu_si128((__m128i *)(void *)(B + m), _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(slot), ctrl)));
+    } else {
+      const __m256i slot = _mm256_add_epi64(_mm256_set1_epi64x((long long)(begin + k)), lane);
+      _mm256_storeu_si256((__m256i *)(void *)(B + m), _mm256_permutevar8x32_epi32(slot, perm));
+    }
+    m += __builtin_popcount((unsigned)keep);
+  }
+  return m;
+}
+
 bool g_wide_rows = true;
 
 bool HaveAVX512Rows() {
   static const bool have = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  return have && g_wide_rows;
+}
+bool HaveAVX2Rows() {
+  static const bool have = __builtin_cpu_supports("avx2");
   return have && g_wide_rows;
 }
 #endif
@@ -167,7 +222,7 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
   int nr = 0;
   PetscInt ncand = 0;
   auto flush = [&]() {
-    nl.Reserve((size_t)(n + ncand + 8));  // 8: the whole-vector stores of the AVX-512 row pass
+    nl.Reserve((size_t)(n + ncand + 8));  // 8: the whole-vector stores of the AVX-512 / AVX2 row passes
     PetscInt *B = nl.b.data();
     Real *RR = nl.r2.data();
     const PetscInt first = n;
@@ -177,6 +232,11 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
       for (int r = 0; r < nr; ++r) {
         const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
         n += RowAcceptAVX512(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n, RR + n);
+      }
+    } else if (HaveAVX2Rows()) {
+      for (int r = 0; r < nr; ++r) {
+        const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
+        n += RowAcceptAVX2(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n, RR + n);
       }
     } else
 #endif
@@ -292,7 +352,7 @@ void CellList::Neighbours(PetscInt a, Real radius, NeighbourList &nl) const {
 bool CellList::UseWideRows(bool on) {
 #ifdef IMPACTSPH_AVX512_ROWS
   g_wide_rows = on;
-  return HaveAVX512Rows();
+  return HaveAVX512Rows() || HaveAVX2Rows();
 #else
   (void)on;
   return false;

@@ -170,7 +170,7 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
 
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# scan row pass: %s\n", CellList::UseWideRows(true) ? "AVX-512 and portable" : "portable only"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# scan row pass: %s\n", CellList::UseWideRows(true) ? "wide (AVX-512 or AVX2) and portable" : "portable only"));
   for (int dim = 2; dim <= 3; ++dim)
     for (int cpr : {1, 2, 4}) PetscCall(Run(dim, cpr));
   const int verdict = impactsph_test::Verdict();

@@ -66,8 +66,8 @@ class CellList {
   // The same list (n, b, r2: same particles, order and bits) without the displacements
   // dx, dy, dz, which are left unspecified: for sums that need only |r_ab| (eq. 3, 1a).
   void NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const;
-  // The scan's row pass: AVX-512 where the CPU has it (the default), or the portable pass
-  // (same lists and bits). Returns whether the AVX-512 pass is in use. For tests.
+  // The scan's row pass: AVX-512 or else AVX2 where the CPU has it (the default), or the
+  // portable pass (same lists and bits). Returns whether a wide pass is in use. For tests.
   static bool UseWideRows(bool on);
 
  private:
