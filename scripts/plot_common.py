@@ -41,3 +41,15 @@ def read_series(source, tool):
         if not rows:
             sys.exit("%s: %s has no rows of run %s" % (tool, path, run))
     return rows
+
+
+def finish_grid(fig, axes, used, title, output, dpi):
+    """A grid of panels (axes from plt.subplots(..., squeeze=False)): the panels past the first
+    `used` blanked, the title set, the figure written."""
+    ncol = len(axes[0])
+    for k in range(used, len(axes) * ncol):
+        axes[k // ncol][k % ncol].axis("off")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(output, dpi=dpi)

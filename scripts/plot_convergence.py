@@ -68,12 +68,7 @@ def main():
         ax.tick_params(labelsize=7)
         if k == 0:
             ax.legend(fontsize=6)
-    for k in range(len(quantities), nrow * ncol):
-        axes[k // ncol][k % ncol].axis("off")
-    if a.title:
-        fig.suptitle(a.title)
-    fig.tight_layout()
-    fig.savefig(a.output, dpi=110)
+    plot_common.finish_grid(fig, axes, len(quantities), a.title, a.output, 110)
     return 0
 
 

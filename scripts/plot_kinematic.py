@@ -14,7 +14,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import pyplot, read_series  # noqa: E402
+from plot_common import finish_grid, pyplot, read_series  # noqa: E402
 
 COLUMN = {"2": "D_star[-]", "3": "D_star3[-]", "4": "D_star4[-]"}
 STYLE = {"2": dict(lw=0.9, alpha=0.7), "3": dict(ls="--", lw=1.2), "4": dict(ls="-", lw=1.8)}
@@ -86,12 +86,7 @@ def main():
         ax.set_ylabel("D* [-]")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=6.5, loc="lower right")
-    for k in range(len(groups), nrow * ncol):
-        axes[k // ncol][k % ncol].axis("off")
-    if a.title:
-        fig.suptitle(a.title)
-    fig.tight_layout()
-    fig.savefig(a.output, dpi=90)
+    finish_grid(fig, axes, len(groups), a.title, a.output, 90)
     print("wrote %s (%d runs, %d cases)" % (a.output, len(runs), len(groups)))
     return 0
 

@@ -10,7 +10,7 @@ cat > "$spec" <<JSON
  "options": {"-impact_resolution": 6, "-impact_t_star_end": 0.3, "-output_interval": 0, "-diag_monitor": 5},
  "runs": [{"name": "reference"}, {"name": "U0-20", "options": {"-impact_U0": 200}},
           {"name": "U0+20", "options": {"-impact_U0": 300}}],
- "series": {"columns": ["D_star", "F_N_star"], "t_star_impact": [0, 0.25], "step": 0.01},
+ "series": {"columns": ["D_star", "F_N_star", "D_star4", "p_N_star", "p_N4_star"], "t_star_impact": [0, 0.25], "step": 0.01},
  "fit": {"kind": "eq18"}}
 JSON
 out=$work/out
@@ -78,6 +78,12 @@ for run in ("reference", "U0-20", "U0+20"):
         assert abs(float(r["t_star_impact[-]"]) - t) < 1e-9 and r["D_star[-]"] == first["D_star[-]"] and r["F_N_star[-]"] == first["F_N_star[-]"], (run, t)
     print("series %s: %d times, last t* %.3f" % (run, len(mine), last))
 PY
+# the plots read the series without the run folders
+for tool in "plot_kinematic.py $series --methods 2,4 -o $work/kinematic.png" \
+            "plot_contact.py -o $work/contact.png ref=$series::reference U0-20=$series::U0-20"; do
+  /usr/bin/python3 $src/scripts/$tool > "$work/plot.log" 2>&1 || { cat "$work/plot.log"; fail "scripts/$tool failed"; }
+done
+[ -s "$work/kinematic.png" ] && [ -s "$work/contact.png" ] || fail "no kinematic.png / contact.png from series.csv"
 
 # 6. fit and plot
 study fit "$spec" -o "$out" --build "$build" > "$work/fit.log" 2>&1
