@@ -85,7 +85,7 @@ def main():
         ax.set_xlabel("t* after impact [-]")
         ax.set_ylabel("D* [-]")
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=6.5, loc="lower right")
+        ax.legend(fontsize=6.5, loc="upper left")
     finish_grid(fig, axes, len(groups), a.title, a.output, 90)
     print("wrote %s (%d runs, %d cases)" % (a.output, len(runs), len(groups)))
     return 0
