@@ -482,13 +482,15 @@ PetscErrorCode ImpactDiagnostics::Monitor(const Particles &particles) {
     const double rem = std::max(0.0, (double)(ref_.t_end - s.t)) * rate;
     std::snprintf(left, sizeof left, "%.0f s", rem);
   }
+  char F_raw[32] = "-";  // a packing run has no droplet: no momentum, no force
+  if (std::isfinite((double)F)) std::snprintf(F_raw, sizeof F_raw, "%.3f", (double)F);
   char ts_imp[32] = "-";
   if (impact_index_ >= 0) std::snprintf(ts_imp, sizeof ts_imp, "%.4f", (double)(ref_.U0 * (s.t - samples_[impact_index_].t) / ref_.D0));
   PetscCall(PetscPrintf(comm_,
-                        "impact step %d t=%.6e s t*=%.4f t*_imp=%s dt=%.3e s D*=%.4f F_N*raw=%.3f droplet=%d contact=%d particles=%d "
+                        "impact step %d t=%.6e s t*=%.4f t*_imp=%s dt=%.3e s D*=%.4f F_N*raw=%s droplet=%d contact=%d particles=%d "
                         "left=%s\n",
                         (int)s.step, (double)s.t, (double)(ref_.U0 * s.t / ref_.D0), ts_imp, (double)dt, (double)s.D_star,
-                        (double)F, (int)s.droplet, (int)s.contact, (int)N, left));
+                        F_raw, (int)s.droplet, (int)s.contact, (int)N, left));
   PetscFunctionReturn(0);
 }
 
