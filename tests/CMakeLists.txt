@@ -1,7 +1,9 @@
 # Tests mirror src/: tests/<concern>/test_*.cpp. Each test is an MPI program that
 # asserts its own errors against tolerances and exits non-zero on failure.
 execute_process(COMMAND id -u OUTPUT_VARIABLE IMPACTSPH_UID OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(IMPACTSPH_MPI_FLAGS --oversubscribe)
+# Open MPI binds every 1-rank job to core 0: two tests at once (ctest -j) would share one
+# core while the other idles, so the tests run unbound.
+set(IMPACTSPH_MPI_FLAGS --oversubscribe --bind-to none)
 if(IMPACTSPH_UID STREQUAL "0")
   list(APPEND IMPACTSPH_MPI_FLAGS --allow-run-as-root)
 endif()
