@@ -22,7 +22,7 @@ static PetscErrorCode CheckAppOptions(MPI_Comm comm) {
   PetscBool set;
   PetscReal t_max = 0;
   PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-ts_max_time", &t_max, &set));
-  PetscCheck(!set || t_max > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time must be > 0 s (the end of the run), got %g", (double)t_max);
+  PetscCheck(!set || impactsph::IsFinitePositive(t_max), comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time must be finite and > 0 s (the end of the run), got %g", (double)t_max);
   for (const char *vtk : {"-ts_monitor_solution_vtk", "-ts_monitor_solution_vtk_interval"}) {
     PetscCall(PetscOptionsHasName(nullptr, nullptr, vtk, &set));
     PetscCheck(!set, comm, PETSC_ERR_SUP,

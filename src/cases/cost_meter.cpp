@@ -24,16 +24,20 @@ const char *const kBindingNames[] = {"convection", "viscosity", "surface_tension
 
 PetscErrorCode CostMeter::SetFromOptions(MPI_Comm comm, Real default_from_t_star) {
   PetscFunctionBeginUser;
-  PetscBool on = PETSC_FALSE;
+  PetscBool on = PETSC_FALSE, from_set = PETSC_FALSE;
   from_t_star_ = default_from_t_star;
   PetscOptionsBegin(comm, nullptr, "Cost of the run (benchmark of the impact)", "impactsph");
   PetscCall(PetscOptionsBool("-cost_report", "Print the cost of the window (cost_* lines): steps, evaluations, core-seconds per t*, "
                              "event split, ghosts, projection", "CostMeter", on, &on, nullptr));
   PetscCall(PetscOptionsReal("-cost_from_t_star", "Start of the measured window in t* = U0 t / D0 [-] (default: first contact)",
-                             "CostMeter", from_t_star_, &from_t_star_, nullptr));
+                             "CostMeter", from_t_star_, &from_t_star_, &from_set));
   PetscCall(PetscOptionsReal("-cost_project_resolution", "Resolution D0/dx of the projected cost [-]", "CostMeter", project_to_,
                              &project_to_, nullptr));
   PetscOptionsEnd();
+  PetscCheck(!from_set || IsFiniteNonNegative(from_t_star_), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-cost_from_t_star must be finite and >= 0, got %g", (double)from_t_star_);
+  PetscCheck(IsFinitePositive(project_to_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-cost_project_resolution must be finite and > 0 (D0/dx), got %g",
+             (double)project_to_);
   enabled_ = on;
   if (enabled_) PetscCall(PetscLogDefaultBegin());  // the event split needs logging (as -log_view)
   PetscFunctionReturn(0);

@@ -81,17 +81,18 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_monitor must be >= 0, got %d", (int)monitor_every_);
   PetscCheck(smooth_window_ >= 0 && std::isfinite(smooth_window_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_smooth_window must be >= 0 (t*), got %g", (double)smooth_window_);
-  PetscCheck(impact_distance_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_impact_distance must be > 0 (dx), got %g",
+  PetscCheck(IsFinitePositive(impact_distance_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_impact_distance must be finite and > 0 (dx), got %g",
              (double)impact_distance_);
-  PetscCheck(contact_layer_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_contact_layer must be > 0 (dx), got %g", (double)contact_layer_);
+  PetscCheck(IsFinitePositive(contact_layer_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_contact_layer must be finite and > 0 (dx), got %g", (double)contact_layer_);
   PetscCheck(sectors_ >= 1 && sectors_ <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_sectors must be in [1, 100000], got %d",
              (int)sectors_);
   PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
   PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ, "-diag_axisymmetric_pressure_times takes at most 64 times");
   PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG, "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
-  PetscCheck(tip_prominence_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_tip_prominence must be > 0, got %g", (double)tip_prominence_);
-  PetscCheck(map_dr_ > 0 && map_dz_ > 0 && map_rmax_ > 0 && map_zmax_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-diag_axisymmetric_dr, _dz, _rmax, _zmax must be > 0");
+  PetscCheck(IsFinitePositive(tip_prominence_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_tip_prominence must be finite and > 0, got %g", (double)tip_prominence_);
+  PetscCheck(IsFinitePositive(map_dr_) && IsFinitePositive(map_dz_) && IsFinitePositive(map_rmax_) && IsFinitePositive(map_zmax_), comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-diag_axisymmetric_dr, _dz (dx), _rmax, _zmax (D0) must be finite and > 0, got %g, %g, %g, %g",
+             (double)map_dr_, (double)map_dz_, (double)map_rmax_, (double)map_zmax_);
   if (point_set) {
     ref_.has_impact_point = true;
     ref_.impact_point[0] = point[0];

@@ -68,8 +68,8 @@ impactsph_app_case(phases_duplicate 1 "-phases names the phase gas twice" "${IMP
 impactsph_app_case(cube_angles_count 1 "-impact_cube_angles takes 2 values (about x, then y [deg]), got 4" "${IMPACT_OPTS} -impact_shape cube -impact_cube_angles 45,0,10,20 -ts_max_steps 0")
 impactsph_app_case(plate_smaller_than_droplet 1 "-impact_D_w" "${IMPACT_OPTS} -impact_D_w 20e-6 -impact_D_in 10e-6 -ts_max_steps 0")
 impactsph_app_case(droplet_wider_than_tube 1 "-impact_D_in" "${IMPACT_OPTS} -impact_H_out 10e-6 -impact_H_in 60e-6 -impact_D_in 20e-6 -ts_max_steps 0")
-impactsph_app_case(ts_max_time_negative 1 "-ts_max_time must be > 0" "${IMPACT_OPTS} -ts_max_time -1")
-impactsph_app_case(ts_max_time_zero 1 "-ts_max_time must be > 0" "${IMPACT_OPTS} -ts_max_time 0")
+impactsph_app_case(ts_max_time_negative 1 "-ts_max_time must be finite and > 0" "${IMPACT_OPTS} -ts_max_time -1")
+impactsph_app_case(ts_max_time_zero 1 "-ts_max_time must be finite and > 0" "${IMPACT_OPTS} -ts_max_time 0")
 impactsph_app_case(ts_monitor_solution_vtk 1 "-ts_monitor_solution_vtk is not supported" "${IMPACT_OPTS} -ts_monitor_solution_vtk out-%03d.vts -ts_max_steps 0")
 impactsph_app_case(unused_option_strict 1 "-impact_U00 250" "${IMPACT_OPTS} -impact_U00 250 -unused_options error -ts_max_steps 1")
 impactsph_app_case(restart_verification_case 1 "-restart: this case does not continue from checkpoints" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -restart checkpoint.h5")
@@ -95,6 +95,16 @@ impactsph_app_case(explicit_part_without_split 1 "unit pressure_viscous_explicit
 # -impact_wall_penetration stop with the depth at 0.5 dx ends the run naming the particle.
 impactsph_app_case(wall_penetration_stop 1 "wall penetration at step 11" "-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500 -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -impact_wall_penetration stop -impact_wall_penetration_depth 0.5 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_stop")
 impactsph_app_case(wall_penetration_depth_zero 1 "-impact_wall_penetration_depth must be > 0 and <= 10 dx, got 0" "${IMPACT_OPTS} -impact_wall_penetration_depth 0 -ts_max_steps 0")
+# inf passes a bare x > 0: before the finite checks, -impact_U0 inf ran zero steps with t* nan and
+# exit 0, a packing with -impact_pack_relax_time inf never ended, -viscosity_K nan or -1 was ignored.
+impactsph_app_case(U0_inf 1 "-impact_U0 must be finite and > 0 m/s, got inf" "${IMPACT_OPTS} -impact_U0 inf -ts_max_steps 0")
+impactsph_app_case(t_star_end_inf 1 "-impact_t_star_end must be finite and > 0, got inf" "${IMPACT_OPTS} -impact_t_star_end inf -ts_max_steps 0")
+impactsph_app_case(pack_relax_time_inf 1 "-impact_pack_relax_time must be finite and >= 0, got 1., 2., inf" "${IMPACT_OPTS} -impact_stage pack -impact_pack_relax_time inf -ts_max_steps 0")
+impactsph_app_case(viscosity_K_nan 1 "-viscosity_K must be finite and > 0, got nan" "${IMPACT_OPTS} -viscosity_K nan -ts_max_steps 0")
+impactsph_app_case(viscosity_K_negative 1 "-viscosity_K must be finite and > 0, got -1" "${IMPACT_OPTS} -viscosity_K -1 -ts_max_steps 0")
+impactsph_app_case(blowup_speed_inf 1 "-blowup_speed_over_c must be finite and > 0, got inf" "${IMPACT_OPTS} -blowup_speed_over_c inf -ts_max_steps 0")
+impactsph_app_case(cost_from_t_star_nan 1 "-cost_from_t_star must be finite and >= 0, got nan" "${IMPACT_OPTS} -cost_report -cost_from_t_star nan -ts_max_steps 0")
+impactsph_app_case(ts_max_time_inf 1 "-ts_max_time must be finite and > 0 s" "${IMPACT_OPTS} -ts_max_time inf")
 impactsph_app_case(checkpoint_keep_zero 1 "-checkpoint_keep must be in [1, 1000]" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_keep 0 -ts_max_steps 1")
 # A misspelt option is reported as unused before the first step (and the run goes on).
 add_test(NAME app_good_unused_option_warning

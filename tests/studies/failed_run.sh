@@ -12,7 +12,7 @@ rc=$?
 cat "$work/run.log"
 [ $rc -eq 1 ] || fail "exit code $rc, expected 1"
 grep -q "bad: FAILED (see .*bad/log.txt), last lines of its log:" "$work/run.log" || fail "no failure report for bad"
-grep -q "impact_t_star_end must be > 0, got -1" "$work/run.log" || fail "the log tail does not show the application's error"
+grep -q "impact_t_star_end must be finite and > 0, got -1" "$work/run.log" || fail "the log tail does not show the application's error"
 grep -q "good: done" "$work/run.log" || fail "the good run did not run after the failed one"
 grep -q "progress: 1/2 done, 1 failed" "$work/run.log" || fail "no progress line 1/2 done, 1 failed"
 /usr/bin/python3 "$src/scripts/study" status "$work/spec.json" -o "$work/out" > "$work/status.log" || fail "status failed"

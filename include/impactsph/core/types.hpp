@@ -2,6 +2,7 @@
 #pragma once
 #include <petscsys.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,10 @@ inline int ShiftComponent(int code, int axis) {
   for (int d = 0; d < axis; ++d) code /= 3;
   return code % 3 - 1;
 }
+
+// Range checks of options: nan and +-inf fail both (a bare x > 0 lets inf through).
+inline bool IsFinitePositive(Real x) { return std::isfinite(x) && x > 0; }
+inline bool IsFiniteNonNegative(Real x) { return std::isfinite(x) && x >= 0; }
 
 // State of a module that a checkpoint carries besides the particles (the openings, the
 // diagnostics' sampled history): small arrays, the same on every rank.

@@ -54,19 +54,21 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCheck(!angles_set || na == 2, comm, PETSC_ERR_ARG_SIZ, "-impact_cube_angles takes 2 values (about x, then y [deg]), got %d", (int)na);
   P->angles[0] = angles[0];
   P->angles[1] = angles[1];
-  PetscCheck(P->pack_flush_ratio >= 0 && P->pack_flush_t >= 0 && P->pack_relax_t >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-impact_pack_flush_ratio, -impact_pack_flush_time and -impact_pack_relax_time must be >= 0");
-  PetscCheck(P->D0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_D0 must be > 0 m, got %g", (double)P->D0);
-  PetscCheck(P->U0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_U0 must be > 0 m/s, got %g", (double)P->U0);
+  PetscCheck(IsFiniteNonNegative(P->pack_flush_ratio) && IsFiniteNonNegative(P->pack_flush_t) && IsFiniteNonNegative(P->pack_relax_t), comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-impact_pack_flush_ratio, -impact_pack_flush_time and -impact_pack_relax_time must be finite and >= 0, got %g, %g, %g",
+             (double)P->pack_flush_ratio, (double)P->pack_flush_t, (double)P->pack_relax_t);
+  PetscCheck(IsFinitePositive(P->D0), comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_D0 must be finite and > 0 m, got %g", (double)P->D0);
+  PetscCheck(IsFinitePositive(P->U0), comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_U0 must be finite and > 0 m/s, got %g", (double)P->U0);
   PetscCheck(P->theta_deg >= 0 && P->theta_deg < 90, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_theta must be in [0, 90) deg, got %g", (double)P->theta_deg);
   PetscCheck(P->resolution >= 4 && P->resolution <= 400, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_resolution must be in [4, 400], got %g", (double)P->resolution);
-  PetscCheck(P->t_star_end > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_t_star_end must be > 0, got %g", (double)P->t_star_end);
+  PetscCheck(IsFinitePositive(P->t_star_end), comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_t_star_end must be finite and > 0, got %g", (double)P->t_star_end);
   PetscCheck(P->wall_penetration_depth > 0 && P->wall_penetration_depth <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-impact_wall_penetration_depth must be > 0 and <= 10 dx, got %g", (double)P->wall_penetration_depth);
-  PetscCheck(P->gap_over_dx >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_gap must be >= 0, got %g", (double)P->gap_over_dx);
+  PetscCheck(IsFiniteNonNegative(P->gap_over_dx), comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_gap must be finite and >= 0 (dx), got %g", (double)P->gap_over_dx);
   PetscCheck(P->inlet_ratio >= 0 && P->inlet_ratio <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_inlet_ratio must be in [0, 1], got %g", (double)P->inlet_ratio);
-  PetscCheck(P->g.D_in > 0 && P->g.D_w > P->g.D_in && P->g.H_in > 0 && P->g.H_out > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "need -impact_D_w > -impact_D_in > 0 and -impact_H_in, -impact_H_out > 0 (got %g, %g, %g, %g m)", (double)P->g.D_w,
+  PetscCheck(IsFinitePositive(P->g.D_in) && std::isfinite(P->g.D_w) && P->g.D_w > P->g.D_in && IsFinitePositive(P->g.H_in) &&
+                 IsFinitePositive(P->g.H_out), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "need finite -impact_D_w > -impact_D_in > 0 and -impact_H_in, -impact_H_out > 0 (got %g, %g, %g, %g m)", (double)P->g.D_w,
              (double)P->g.D_in, (double)P->g.H_in, (double)P->g.H_out);
   PetscFunctionReturn(0);
 }

@@ -59,7 +59,7 @@ PetscErrorCode RunCouette2D(MPI_Comm comm) {
   PetscCall(PetscOptionsReal("-verify_transient_tolerance", "Tolerance on max|u - u_exact| / V at the transient check [-]", "couette",
                              tol_transient, &tol_transient, nullptr));
   PetscOptionsEnd();
-  PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be > 0 m, got %g", (double)L);
+  PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
   PetscCheck(V != 0 && std::isfinite(V), comm, PETSC_ERR_ARG_OUTOFRANGE, "-couette_velocity must be finite and != 0 m/s, got %g", (double)V);
   PetscCheck(t_transient >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_transient_time must be >= 0 s, got %g", (double)t_transient);
   PetscInt fluid, wall;

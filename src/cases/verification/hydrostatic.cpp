@@ -88,8 +88,8 @@ PetscErrorCode Hydrostatic::ReadOptions() {
   PetscCall(PetscOptionsReal("-verify_mean_tolerance", "Tolerance on |mean(p - p_exact)| / (rho0 g H) below the surface layer [-]",
                              "hydrostatic", tol_mean, &tol_mean, nullptr));
   PetscOptionsEnd();
-  PetscCheck(W > 0 && H > 0 && headroom >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-tank_width and -column_height must be > 0 m and -tank_headroom >= 0 m, got %g, %g, %g", (double)W, (double)H, (double)headroom);
+  PetscCheck(IsFinitePositive(W) && IsFinitePositive(H) && IsFiniteNonNegative(headroom), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-tank_width and -column_height must be finite and > 0 m and -tank_headroom finite and >= 0 m, got %g, %g, %g", (double)W, (double)H, (double)headroom);
   PetscCheck(T >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-gravity_ramp_time must be >= 0 s, got %g", (double)T);
   PetscFunctionReturn(0);
 }

@@ -32,7 +32,7 @@ PetscErrorCode RunPoiseuille2D(MPI_Comm comm) {
   PetscCall(PetscOptionsInt("-channel_columns", "Periodic length along x in particles [-]", "poiseuille", columns, &columns, nullptr));
   PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / u_max [-]", "poiseuille", tol, &tol, nullptr));
   PetscOptionsEnd();
-  PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be > 0 m, got %g", (double)L);
+  PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
   PetscInt fluid, wall;
   PetscCall(sim.BeginCase(comm, "poiseuille-2d", 2, L / 20, {{"fluid", &fluid}, {"wall", &wall}}));
   const Real dx = sim.cfg.dx;

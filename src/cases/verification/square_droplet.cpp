@@ -90,7 +90,7 @@ PetscErrorCode ReadSquareOptions(MPI_Comm comm, const char *name, SquareOptions 
                             &o->report_every, nullptr));
   PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on |dp - dp_Laplace| / dp_Laplace [-]", name, o->tol, &o->tol, nullptr));
   PetscOptionsEnd();
-  PetscCheck(o->L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-box_length must be > 0 m, got %g", (double)o->L);
+  PetscCheck(IsFinitePositive(o->L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-box_length must be finite and > 0 m, got %g", (double)o->L);
   PetscCheck(o->a > 0 && o->a < o->L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_side must be in (0, -box_length), got %g", (double)o->a);
   PetscCheck(o->margin_over_h >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_margin_over_h must be >= 0, got %g", (double)o->margin_over_h);
   PetscCheck(o->settle_fraction > 0 && o->settle_fraction <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,

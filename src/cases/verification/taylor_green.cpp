@@ -100,7 +100,7 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   PetscCall(PetscOptionsBool("-verify_assert", "Assert the targets (-verify_tolerance, -verify_vmax_tolerance) instead of reporting them",
                              "taylor-green", assert_targets, &assert_targets, nullptr));
   PetscOptionsEnd();
-  PetscCheck(L > 0 && U > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_length and -tg_velocity must be > 0, got %g m, %g m/s", (double)L, (double)U);
+  PetscCheck(IsFinitePositive(L) && IsFinitePositive(U), comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_length and -tg_velocity must be finite and > 0, got %g m, %g m/s", (double)L, (double)U);
   PetscCheck(t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start must be >= 0 s, got %g", (double)t_fit);
   PetscInt fluid;
   PetscCall(sim.BeginCase(comm, "taylor-green-2d", 2, L / 50, {{"fluid", &fluid}}));

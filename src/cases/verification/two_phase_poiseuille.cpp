@@ -50,7 +50,7 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
   PetscCall(PetscOptionsBool("-verify_print_profile", "Print y, u, u_exact of every fluid particle at t_end (rank order)",
                              "two-phase-poiseuille", print_profile, &print_profile, nullptr));
   PetscOptionsEnd();
-  PetscCheck(L > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be > 0 m, got %g", (double)L);
+  PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
   if (a < 0) a = L / 2;
   PetscCheck(a > 0 && a < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-interface_height must be in (0, %g) m, got %g", (double)L, (double)a);
   PetscInt lower, upper, wall;

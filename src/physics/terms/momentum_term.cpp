@@ -27,10 +27,11 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
   const char *const modes[] = {"lattice", "continuum", "ViscosityK", "", nullptr};
   PetscEnum mode = (PetscEnum)0;
   Real K = -1;
+  PetscBool K_set = PETSC_FALSE;
   PetscOptionsBegin(env.comm, nullptr, "Viscous term (5b)", "impactsph");
   PetscCall(PetscOptionsEnum("-viscosity_K_mode", "K of eq. (5b): lattice (exact shear on the initial lattice) or continuum (2(d+2))",
                              "MomentumTerm", modes, mode, &mode, nullptr));
-  PetscCall(PetscOptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, nullptr));
+  PetscCall(PetscOptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, &K_set));
   PetscOptionsEnd();
   if (parts_ == MomentumParts::kViscous || explicit_part_) {
     split_ = env.imex_split;
@@ -40,7 +41,10 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
   }
   const int dim = env.domain->Dim();
   K_ = mode == 0 ? ClearyFactorLattice(dim, env.cfg->h_over_dx, env.materials->EtaOverH()) : ClearyFactorContinuum(dim);
-  if (K > 0) K_ = K;
+  if (K_set) {
+    PetscCheck(IsFinitePositive(K), env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-viscosity_K must be finite and > 0, got %g", (double)K);
+    K_ = K;
+  }
   PetscFunctionReturn(0);
 }
 
