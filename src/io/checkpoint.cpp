@@ -295,9 +295,16 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscBool exists = PETSC_FALSE;
-  if (rank == 0) PetscCall(PetscTestFile(path, 'r', &exists));
+  int is_hdf5 = 0;  // checked before opening: HDF5's own message names neither the option nor the file
+  if (rank == 0) {
+    PetscCall(PetscTestFile(path, 'r', &exists));
+    if (exists) is_hdf5 = H5Fis_hdf5(path) > 0;
+  }
   PetscCallMPI(MPI_Bcast(&exists, 1, MPIU_BOOL, 0, comm));
+  PetscCallMPI(MPI_Bcast(&is_hdf5, 1, MPI_INT, 0, comm));
   PetscCheck(exists, comm, PETSC_ERR_FILE_OPEN, "%s: cannot read the file %s", option, path);
+  PetscCheck(is_hdf5, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is not an HDF5 file (an impactsph checkpoint or packed state is)", option,
+             path);
   const IOEvents *ev;
   PetscCall(GetIOEvents(&ev));
   PetscCall(PetscLogEventBegin(ev->restart, 0, 0, 0, 0));

@@ -105,6 +105,9 @@ impactsph_app_case(viscosity_K_negative 1 "-viscosity_K must be finite and > 0, 
 impactsph_app_case(blowup_speed_inf 1 "-blowup_speed_over_c must be finite and > 0, got inf" "${IMPACT_OPTS} -blowup_speed_over_c inf -ts_max_steps 0")
 impactsph_app_case(cost_from_t_star_nan 1 "-cost_from_t_star must be finite and >= 0, got nan" "${IMPACT_OPTS} -cost_report -cost_from_t_star nan -ts_max_steps 0")
 impactsph_app_case(ts_max_time_inf 1 "-ts_max_time must be finite and > 0 s" "${IMPACT_OPTS} -ts_max_time inf")
+# A file that is not HDF5 (here an options file) given as a state: HDF5's own error named neither.
+impactsph_app_case(restart_not_hdf5 1 "-restart ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts is not an HDF5 file" "${IMPACT_OPTS} -restart ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts")
+impactsph_app_case(packed_state_not_hdf5 1 "is not an HDF5 file" "${IMPACT_OPTS} -impact_packed_state ${CMAKE_SOURCE_DIR}/README.md -ts_max_steps 0")
 impactsph_app_case(checkpoint_keep_zero 1 "-checkpoint_keep must be in [1, 1000]" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_keep 0 -ts_max_steps 1")
 # A misspelt option is reported as unused before the first step (and the run goes on).
 add_test(NAME app_good_unused_option_warning
