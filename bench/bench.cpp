@@ -16,6 +16,7 @@
 #include "impactsph/cases/lattice.hpp"
 #include "impactsph/core/config.hpp"
 #include "impactsph/core/log.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/kernel/quintic.hpp"
 #include "impactsph/neighbour/neighbourhood.hpp"
 #include "impactsph/operators/sums.hpp"
@@ -62,9 +63,9 @@ PetscErrorCode ReadOptions(MPI_Comm comm, BenchOptions *o) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "impactsph-bench options", "impactsph-bench");
   PetscCall(PetscOptionsBoundedInt("-bench_n", "Lattice points per axis", "bench", o->n, &o->n, nullptr, 4));
-  PetscCall(PetscOptionsReal("-bench_dx", "Lattice spacing dx [m]", "bench", o->dx, &o->dx, nullptr));
-  PetscCall(PetscOptionsReal("-bench_h_over_dx", "Smoothing length h over dx [-]", "bench", o->h_over_dx, &o->h_over_dx, nullptr));
-  PetscCall(PetscOptionsReal("-bench_skin_over_h", "Halo skin in units of h [-]", "bench", o->skin_over_h, &o->skin_over_h, nullptr));
+  PetscCall(OptionsReal("-bench_dx", "Lattice spacing dx [m]", "bench", o->dx, &o->dx, nullptr));
+  PetscCall(OptionsReal("-bench_h_over_dx", "Smoothing length h over dx [-]", "bench", o->h_over_dx, &o->h_over_dx, nullptr));
+  PetscCall(OptionsReal("-bench_skin_over_h", "Halo skin in units of h [-]", "bench", o->skin_over_h, &o->skin_over_h, nullptr));
   PetscCall(PetscOptionsBoundedInt("-bench_repeats", "Timed repetitions of each figure", "bench", o->repeats, &o->repeats, nullptr, 1));
   PetscCall(PetscOptionsBoundedInt("-bench_warmup", "Untimed repetitions before the timed ones", "bench", o->warmup, &o->warmup, nullptr, 0));
   PetscCall(PetscOptionsBool("-bench_checksum", "Print bitwise checksums of volumes and forces", "bench", o->checksum, &o->checksum, nullptr));

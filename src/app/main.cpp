@@ -2,10 +2,15 @@
 // Every parameter is a PETSc option; run with -help for the list.
 #include <petscsys.h>
 
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/core/log.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/run_dir.hpp"
 #include "impactsph/io/run_identity.hpp"
 
@@ -21,6 +26,10 @@ static PetscErrorCode CheckAppOptions(MPI_Comm comm) {
   PetscFunctionBeginUser;
   PetscBool set;
   PetscReal t_max = 0;
+  // PETSc's TS reads these without a word on a missing value or a wrapped integer.
+  PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, "-ts_max_time", impactsph::OptionKind::kReal));
+  PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, "-ts_max_steps", impactsph::OptionKind::kInt));
+  PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, "-ts_dt", impactsph::OptionKind::kReal));
   PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-ts_max_time", &t_max, &set));
   PetscCheck(!set || impactsph::IsFinitePositive(t_max), comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time must be finite and > 0 s (the end of the run), got %g", (double)t_max);
   for (const char *vtk : {"-ts_monitor_solution_vtk", "-ts_monitor_solution_vtk_interval"}) {
@@ -32,7 +41,43 @@ static PetscErrorCode CheckAppOptions(MPI_Comm comm) {
   PetscFunctionReturn(0);
 }
 
+// PETSc follows -options_file inside options files without a depth limit: a file that
+// includes itself (or a cycle of files) overflows the stack before any message. Followed here
+// first, before PetscInitialize; a missing file is left to PETSc's own error.
+static bool OptionsFileCycle(const std::string &file, std::vector<std::string> &chain, std::string *why) {
+  for (const auto &f : chain)
+    if (f == file) {
+      *why = "-options_file " + file + " includes itself (through " + std::to_string(chain.size()) + " file(s))";
+      return true;
+    }
+  if (chain.size() >= 32) {
+    *why = "-options_file nested more than 32 deep at " + file;
+    return true;
+  }
+  std::ifstream in(file);
+  if (!in) return false;
+  chain.push_back(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::string w, next;
+    while (words >> w)
+      if (w == "-options_file" && words >> next && OptionsFileCycle(next, chain, why)) return true;
+  }
+  chain.pop_back();
+  return false;
+}
+
 int main(int argc, char **argv) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "-options_file") {
+      std::vector<std::string> chain;
+      std::string why;
+      if (OptionsFileCycle(argv[i + 1], chain, &why)) {
+        std::fprintf(stderr, "impactsph: %s\n", why.c_str());
+        return 1;
+      }
+    }
   PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
   PetscCall(impactsph::RegisterLogEvents());
   const auto &cases = impactsph::Cases();
@@ -43,7 +88,7 @@ int main(int argc, char **argv) {
   }
   char name[64] = "operator-demo";
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "impactsph", "impactsph");
-  PetscCall(PetscOptionsString("-case", help_text.c_str(), "impactsph", name, name, sizeof name, nullptr));
+  PetscCall(OptionsString("-case", help_text.c_str(), "impactsph", name, name, sizeof name, nullptr));
   PetscOptionsEnd();
   const impactsph::CaseEntry *which = nullptr;
   for (const auto &c : cases)

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "impactsph/boundary/openings.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/operators/pair_loop.hpp"
 
 namespace impactsph {
@@ -38,7 +39,7 @@ PetscErrorCode BufferState::Apply(const TermEnv &env, Evaluation &e) {
 PetscErrorCode OutflowBuffer::SetFromOptions(const TermEnv &env) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(env.comm, nullptr, "Outflow buffer", "impactsph");
-  PetscCall(PetscOptionsReal("-outflow_impedance",
+  PetscCall(OptionsReal("-outflow_impedance",
                              "Outflow buffer pressure p_back + Z rho0 c u_n: Z in units of rho0 c [-] (1: non-reflecting for "
                              "normal plane waves; 0: p = p_back, which reflects them)",
                              "OutflowBuffer", impedance_, &impedance_, nullptr));

@@ -14,6 +14,8 @@ PetscErrorCode Channel::Setup(MPI_Comm comm, Simulation &sim, Real width, PetscI
   nlayer = std::ceil(sim.cfg.Radius() / dx);
   PetscCheck(columns * dx >= sim.cfg.Radius() + sim.cfg.Skin(), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-channel_columns %d too small: the periodic length must be >= 3h + skin", (int)columns);
+  PetscCheck(columns <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_columns must be at most 100000 (a periodic channel needs a few), got %d",
+             (int)columns);
   const Real lo[2] = {0, -nlayer * dx}, hi[2] = {columns * dx, L + nlayer * dx};
   const BoundaryKind bc[2] = {BoundaryKind::Periodic, BoundaryKind::Closed};
   PetscCall(sim.domain.Setup(comm, 2, lo, hi, bc, sim.cfg.Radius(), sim.cfg.Skin()));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/physics/terms.hpp"
 #include "impactsph/physics/timestep.hpp"
 
@@ -29,9 +30,9 @@ PetscErrorCode CostMeter::SetFromOptions(MPI_Comm comm, Real default_from_t_star
   PetscOptionsBegin(comm, nullptr, "Cost of the run (benchmark of the impact)", "impactsph");
   PetscCall(PetscOptionsBool("-cost_report", "Print the cost of the window (cost_* lines): steps, evaluations, core-seconds per t*, "
                              "event split, ghosts, projection", "CostMeter", on, &on, nullptr));
-  PetscCall(PetscOptionsReal("-cost_from_t_star", "Start of the measured window in t* = U0 t / D0 [-] (default: first contact)",
+  PetscCall(OptionsReal("-cost_from_t_star", "Start of the measured window in t* = U0 t / D0 [-] (default: first contact)",
                              "CostMeter", from_t_star_, &from_t_star_, &from_set));
-  PetscCall(PetscOptionsReal("-cost_project_resolution", "Resolution D0/dx of the projected cost [-]", "CostMeter", project_to_,
+  PetscCall(OptionsReal("-cost_project_resolution", "Resolution D0/dx of the projected cost [-]", "CostMeter", project_to_,
                              &project_to_, nullptr));
   PetscOptionsEnd();
   PetscCheck(!from_set || IsFiniteNonNegative(from_t_star_), comm, PETSC_ERR_ARG_OUTOFRANGE,

@@ -1,7 +1,8 @@
 #include "impactsph/cases/setup.hpp"
 
-#include "impactsph/io/snapshot.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/run_identity.hpp"
+#include "impactsph/io/snapshot.hpp"
 
 namespace impactsph {
 
@@ -52,7 +53,7 @@ PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted) {
   char file[PETSC_MAX_PATH_LEN] = "";
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Restart", "impactsph");
-  PetscCall(PetscOptionsString("-restart", "Continue the run from this checkpoint file (written by -checkpoint_every or "
+  PetscCall(OptionsString("-restart", "Continue the run from this checkpoint file (written by -checkpoint_every or "
                                "-checkpoint_final), on any number of ranks; latest: the newest valid one of -checkpoint_file", "RestartIfRequested", file, file, sizeof file, &set));
   PetscOptionsEnd();
   sim.restart_read = true;

@@ -4,6 +4,12 @@
 
 namespace impactsph {
 
+PetscErrorCode CheckTolerance(MPI_Comm comm, const char *option, Real tolerance) {
+  PetscFunctionBeginUser;
+  PetscCheck(IsFinitePositive(tolerance), comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be finite and > 0 [-], got %g", option, (double)tolerance);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode VerifyReport::Check(const char *quantity, Real measured, Real expected, Real tolerance, Real scale) {
   PetscFunctionBeginUser;
   const Real s = scale > 0 ? scale : std::fabs(expected);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/diagnostics/exact_sum.hpp"
 #include "impactsph/io/paths.hpp"
 #include "impactsph/time/integrator.hpp"
@@ -46,29 +47,29 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscBool point_set = PETSC_FALSE;
   std::vector<Real> times(ntimes);
   PetscOptionsBegin(comm, "diag_", "Impact diagnostics (Sections 3.2, 4.1-4.4)", "impactsph");
-  PetscCall(PetscOptionsString("-output_dir", "Directory of the time series, summary.json and pressure maps", "impact",
+  PetscCall(OptionsString("-output_dir", "Directory of the time series, summary.json and pressure maps", "impact",
                                dir, dir, sizeof dir, nullptr));
-  PetscCall(PetscOptionsString("-csv", "Time series file name inside -diag_output_dir", "impact", csv, csv, sizeof csv, nullptr));
-  PetscCall(PetscOptionsInt("-monitor", "Progress line every N samples (0: none) [-]", "impact", monitor_every_, &monitor_every_, nullptr));
-  PetscCall(PetscOptionsReal("-smooth_window", "Half-width W of the least-squares slope window for F* and p*, in t* (0: raw) [-]",
+  PetscCall(OptionsString("-csv", "Time series file name inside -diag_output_dir", "impact", csv, csv, sizeof csv, nullptr));
+  PetscCall(OptionsInt("-monitor", "Progress line every N samples (0: none) [-]", "impact", monitor_every_, &monitor_every_, nullptr));
+  PetscCall(OptionsReal("-smooth_window", "Half-width W of the least-squares slope window for F* and p*, in t* (0: raw) [-]",
                              "impact", smooth_window_, &smooth_window_, nullptr));
-  PetscCall(PetscOptionsReal("-impact_distance", "Time of impact: first droplet particle closer than this to the wall, in dx [-]",
+  PetscCall(OptionsReal("-impact_distance", "Time of impact: first droplet particle closer than this to the wall, in dx [-]",
                              "impact", impact_distance_, &impact_distance_, nullptr));
-  PetscCall(PetscOptionsReal("-contact_layer", "Contact layer thickness dz of Method 2, in dx [-]", "impact", contact_layer_,
+  PetscCall(OptionsReal("-contact_layer", "Contact layer thickness dz of Method 2, in dx [-]", "impact", contact_layer_,
                              &contact_layer_, nullptr));
-  PetscCall(PetscOptionsInt("-sectors", "Azimuthal sectors of Method 1 [-]", "impact", sectors_, &sectors_, nullptr));
-  PetscCall(PetscOptionsInt("-pressure_min_contact", "p* only when the contact layer holds at least this many particles [-]",
+  PetscCall(OptionsInt("-sectors", "Azimuthal sectors of Method 1 [-]", "impact", sectors_, &sectors_, nullptr));
+  PetscCall(OptionsInt("-pressure_min_contact", "p* only when the contact layer holds at least this many particles [-]",
                             "impact", min_contact_, &min_contact_, nullptr));
-  PetscCall(PetscOptionsRealArray("-impact_point", "Impact point x,y [m] (default: centroid of the first particles in contact)",
+  PetscCall(OptionsRealArray("-impact_point", "Impact point x,y [m] (default: centroid of the first particles in contact)",
                                   "impact", point, &npoint, &point_set));
-  PetscCall(PetscOptionsReal("-tip_prominence", "Depth of a dip of D* counted as a tip of a rolling cube [-]", "impact",
+  PetscCall(OptionsReal("-tip_prominence", "Depth of a dip of D* counted as a tip of a rolling cube [-]", "impact",
                              tip_prominence_, &tip_prominence_, nullptr));
-  PetscCall(PetscOptionsRealArray("-axisymmetric_pressure_times", "t* after the impact at which to write the (r, z) mean pressure [-]",
+  PetscCall(OptionsRealArray("-axisymmetric_pressure_times", "t* after the impact at which to write the (r, z) mean pressure [-]",
                                   "impact", times.data(), &ntimes, nullptr));
-  PetscCall(PetscOptionsReal("-axisymmetric_dr", "Radial bin of the pressure map, in dx [-]", "impact", map_dr_, &map_dr_, nullptr));
-  PetscCall(PetscOptionsReal("-axisymmetric_dz", "Axial bin of the pressure map, in dx [-]", "impact", map_dz_, &map_dz_, nullptr));
-  PetscCall(PetscOptionsReal("-axisymmetric_rmax", "Radial extent of the pressure map, in D0 [-]", "impact", map_rmax_, &map_rmax_, nullptr));
-  PetscCall(PetscOptionsReal("-axisymmetric_zmax", "Height of the pressure map above the wall, in D0 [-]", "impact", map_zmax_,
+  PetscCall(OptionsReal("-axisymmetric_dr", "Radial bin of the pressure map, in dx [-]", "impact", map_dr_, &map_dr_, nullptr));
+  PetscCall(OptionsReal("-axisymmetric_dz", "Axial bin of the pressure map, in dx [-]", "impact", map_dz_, &map_dz_, nullptr));
+  PetscCall(OptionsReal("-axisymmetric_rmax", "Radial extent of the pressure map, in D0 [-]", "impact", map_rmax_, &map_rmax_, nullptr));
+  PetscCall(OptionsReal("-axisymmetric_zmax", "Height of the pressure map above the wall, in D0 [-]", "impact", map_zmax_,
                              &map_zmax_, nullptr));
   PetscOptionsEnd();
   output_dir_ = dir;
@@ -88,6 +89,9 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
              (int)sectors_);
   PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
   PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ, "-diag_axisymmetric_pressure_times takes at most 64 times");
+  for (PetscInt k = 0; k < ntimes; ++k)
+    PetscCheck(times[k] >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_axisymmetric_pressure_times must be >= 0 (t* after the impact), got %g",
+               (double)times[k]);
   PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG, "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
   PetscCheck(IsFinitePositive(tip_prominence_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_tip_prominence must be finite and > 0, got %g", (double)tip_prominence_);
   PetscCheck(IsFinitePositive(map_dr_) && IsFinitePositive(map_dz_) && IsFinitePositive(map_rmax_) && IsFinitePositive(map_zmax_), comm,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "impactsph/core/options.hpp"
+
 namespace impactsph {
 
 const char *const kBoundaryKindNames[] = {"periodic", "closed", "open", "BoundaryKind", "BOUNDARY_", nullptr};
@@ -21,10 +23,10 @@ PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_r
   PetscInt cells_per_radius = 2;
   PetscOptionsBegin(comm, nullptr, "Domain (box) options", "impactsph");
   n = 8;
-  PetscCall(PetscOptionsRealArray("-domain_lower", "Lower corner of the box [m]", "Domain", lower, &n, &set_lo));
+  PetscCall(OptionsRealArray("-domain_lower", "Lower corner of the box [m]", "Domain", lower, &n, &set_lo));
   if (set_lo) PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_lower needs %d values (one per axis), got %d", dim, (int)n);
   n = 8;
-  PetscCall(PetscOptionsRealArray("-domain_upper", "Upper corner of the box [m]", "Domain", upper, &n, &set_hi));
+  PetscCall(OptionsRealArray("-domain_upper", "Upper corner of the box [m]", "Domain", upper, &n, &set_hi));
   if (set_hi) PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_upper needs %d values (one per axis), got %d", dim, (int)n);
   nb = 8;
   PetscBool set_bc = PETSC_FALSE;
@@ -32,7 +34,7 @@ PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_r
                                   (PetscEnum *)bc, &nb, &set_bc));
   if (set_bc) PetscCheck(nb == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_bc needs %d values (periodic|closed|open per axis), got %d", dim, (int)nb);
   // Range checked in CheckAndBuild: PetscOptionsBoundedInt's message does not name the option.
-  PetscCall(PetscOptionsInt("-neighbour_cells_per_radius", "Cells of the neighbour grid per interaction radius [1, 8]",
+  PetscCall(OptionsInt("-neighbour_cells_per_radius", "Cells of the neighbour grid per interaction radius [1, 8]",
                             "Domain", cells_per_radius, &cells_per_radius, nullptr));
   PetscOptionsEnd();
   BoundaryKind kinds[3];

@@ -13,6 +13,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/core/version.hpp"
 #include "impactsph/io/particle_h5.hpp"
 #include "impactsph/io/paths.hpp"
@@ -152,7 +153,7 @@ PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, con
   for (const auto &fg : file_geometry)
     for (const auto &rg : run.geometry)
       PetscCheck(rg.option != fg.option || SameReal(rg.value, fg.value), comm, PETSC_ERR_ARG_WRONG,
-                 "%s %s was written with %s %g; this run has %s %g (the geometry must be the same)", option, path, fg.option.c_str(),
+                 "%s %s was written with %s %g; this run has %s %g (a restart continues the same geometry and physics)", option, path, fg.option.c_str(),
                  (double)fg.value, rg.option.c_str(), (double)rg.value);
   PetscCheck(run.dx <= 0 || SameReal(dx, run.dx), comm, PETSC_ERR_ARG_WRONG,
              "%s %s has the particle spacing dx = %g m; this run has dx = %g m (another resolution: -impact_resolution or -dx)", option,
@@ -295,16 +296,28 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscBool exists = PETSC_FALSE;
-  int is_hdf5 = 0;  // checked before opening: HDF5's own message names neither the option nor the file
+  int is_hdf5[2] = {0, 0};  // HDF5 signature, opens: checked first, HDF5's own message names neither the option nor the file
   if (rank == 0) {
     PetscCall(PetscTestFile(path, 'r', &exists));
-    if (exists) is_hdf5 = H5Fis_hdf5(path) > 0;
+    if (exists) is_hdf5[0] = H5Fis_hdf5(path) > 0;
+    if (is_hdf5[0]) {  // a truncated or damaged file has the signature but does not open
+      H5E_auto2_t func;
+      void *data;
+      H5Eget_auto2(H5E_DEFAULT, &func, &data);
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      const hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+      H5Eset_auto2(H5E_DEFAULT, func, data);
+      is_hdf5[1] = f >= 0;
+      if (f >= 0) H5Fclose(f);
+    }
   }
   PetscCallMPI(MPI_Bcast(&exists, 1, MPIU_BOOL, 0, comm));
-  PetscCallMPI(MPI_Bcast(&is_hdf5, 1, MPI_INT, 0, comm));
+  PetscCallMPI(MPI_Bcast(is_hdf5, 2, MPI_INT, 0, comm));
   PetscCheck(exists, comm, PETSC_ERR_FILE_OPEN, "%s: cannot read the file %s", option, path);
-  PetscCheck(is_hdf5, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is not an HDF5 file (an impactsph checkpoint or packed state is)", option,
+  PetscCheck(is_hdf5[0], comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is not an HDF5 file (an impactsph checkpoint or packed state is)", option,
              path);
+  PetscCheck(is_hdf5[1], comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is a damaged HDF5 file (truncated or overwritten): HDF5 cannot open it",
+             option, path);
   const IOEvents *ev;
   PetscCall(GetIOEvents(&ev));
   PetscCall(PetscLogEventBegin(ev->restart, 0, 0, 0, 0));
@@ -525,6 +538,7 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
 PetscErrorCode CheckpointFileOption(std::string *file) {
   PetscFunctionBeginUser;
   char buf[PETSC_MAX_PATH_LEN] = "checkpoint.h5";
+  PetscCall(CheckOptionValue(PETSC_COMM_WORLD, nullptr, nullptr, "-checkpoint_file", OptionKind::kString));
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-checkpoint_file", buf, sizeof buf, nullptr));
   *file = buf;
   PetscFunctionReturn(0);
@@ -537,13 +551,13 @@ PetscErrorCode AttachCheckpoints(Integrator &integrator) {
   char file[PETSC_MAX_PATH_LEN] = "checkpoint.h5";
   PetscBool fin = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Checkpoint / restart", "impactsph");
-  PetscCall(PetscOptionsInt("-checkpoint_every", "Steps between checkpoints [-] (0: never)", "AttachCheckpoints", every, &every, nullptr));
-  PetscCall(PetscOptionsString("-checkpoint_file", "Checkpoint file (HDF5); continue with -restart <file> or -restart latest",
+  PetscCall(OptionsInt("-checkpoint_every", "Steps between checkpoints [-] (0: never)", "AttachCheckpoints", every, &every, nullptr));
+  PetscCall(OptionsString("-checkpoint_file", "Checkpoint file (HDF5); continue with -restart <file> or -restart latest",
                                "AttachCheckpoints", file, file, sizeof file, nullptr));
-  PetscCall(PetscOptionsInt("-checkpoint_keep", "Checkpoints kept [-]: the newest is <file>, older ones <file>.1, <file>.2, ...",
+  PetscCall(OptionsInt("-checkpoint_keep", "Checkpoints kept [-]: the newest is <file>, older ones <file>.1, <file>.2, ...",
                             "AttachCheckpoints", keep, &keep, nullptr));
   PetscCall(PetscOptionsBool("-checkpoint_final", "Also write a checkpoint after the last step", "AttachCheckpoints", fin, &fin, nullptr));
-  PetscCall(PetscOptionsInt("-checkpoint_kill_at_step", "Testing only: kill rank 0 (SIGKILL) in the middle of the checkpoint write of this step [-]",
+  PetscCall(OptionsInt("-checkpoint_kill_at_step", "Testing only: kill rank 0 (SIGKILL) in the middle of the checkpoint write of this step [-]",
                             "AttachCheckpoints", kill, &kill, nullptr));
   PetscOptionsEnd();
   PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_every must be >= 0 steps, got %d", (int)every);
@@ -553,7 +567,7 @@ PetscErrorCode AttachCheckpoints(Integrator &integrator) {
   if ((every == 0 && !fin) || ListingOnly()) PetscFunctionReturn(0);  // -help writes nothing
   const std::string path = file;
   PetscCall(CheckPathLength(comm, "-checkpoint_file", path + "." + std::to_string((long long)keep)));
-  PetscCall(PrepareOutputDir(comm, "-checkpoint_file", DirName(path)));
+  PetscCall(PrepareOutputFile(comm, "-checkpoint_file", path));
   PetscCall(integrator.AddProcess(StepStage::kOutput, "checkpoint", [every, fin, path, keep](Integrator &I) -> PetscErrorCode {
     PetscFunctionBeginUser;
     bool last;

@@ -100,6 +100,22 @@ PetscErrorCode PrepareOutputDir(MPI_Comm comm, const char *option, const std::st
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode PrepareOutputFile(MPI_Comm comm, const char *option, const std::string &path) {
+  PetscFunctionBeginUser;
+  PetscCall(CheckPathLength(comm, option, path));
+  PetscCheck(path.back() != '/', comm, PETSC_ERR_ARG_WRONG, "%s %s names a directory, not a file", option, path.c_str());
+  if (ListingOnly()) PetscFunctionReturn(0);
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  int is_dir = 0;
+  struct stat st;
+  if (rank == 0) is_dir = stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+  PetscCallMPI(MPI_Bcast(&is_dir, 1, MPI_INT, 0, comm));
+  PetscCheck(!is_dir, comm, PETSC_ERR_ARG_WRONG, "%s %s is a directory, not a file", option, path.c_str());
+  PetscCall(PrepareOutputDir(comm, option, DirName(path)));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mode, PetscViewer *viewer) {
   PetscFunctionBeginUser;
   if (path.size() < kDirectOpen) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
 
 namespace impactsph {
@@ -34,7 +35,7 @@ PetscErrorCode SetupRunDirectory(MPI_Comm comm) {
   char dir[PETSC_MAX_PATH_LEN] = "";
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Run directory", "impactsph");
-  PetscCall(PetscOptionsString("-run_dir", "Directory of every output of the run (snapshots, impact.csv, summary.json, checkpoints, "
+  PetscCall(OptionsString("-run_dir", "Directory of every output of the run (snapshots, impact.csv, summary.json, checkpoints, "
                                "blow-up dumps; created); -restart latest resumes from its newest checkpoint",
                                "SetupRunDirectory", dir, dir, sizeof dir, &set));
   PetscOptionsEnd();
@@ -71,7 +72,7 @@ PetscErrorCode CheckUnusedOptions(MPI_Comm comm) {
   const char *const modes[] = {"warn", "error", "ignore", "UnusedOptions", "UNUSED_", nullptr};
   PetscEnum mode = (PetscEnum)0;
   PetscOptionsBegin(comm, nullptr, "Unused options", "impactsph");
-  PetscCall(PetscOptionsEnum("-unused_options", "Options given but never read (e.g. misspelt): warn, error (stop before the first step) "
+  PetscCall(OptionsEnum("-unused_options", "Options given but never read (e.g. misspelt): warn, error (stop before the first step) "
                              "or ignore", "CheckUnusedOptions", modes, mode, &mode, nullptr));
   PetscOptionsEnd();
   if (mode == (PetscEnum)2) PetscFunctionReturn(0);

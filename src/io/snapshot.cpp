@@ -9,6 +9,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/particle_h5.hpp"
 #include "impactsph/io/paths.hpp"
 
@@ -202,14 +203,14 @@ PetscErrorCode SnapshotOptions::SetFromOptions(MPI_Comm comm, const Particles &p
   const std::string fields_help = "Comma-separated fields to write (position and id always), from: " + all;
   PetscBool fin = final ? PETSC_TRUE : PETSC_FALSE, fields_set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Particle snapshots (HDF5 + XDMF)", "impactsph");
-  PetscCall(PetscOptionsReal("-output_interval", "Simulated time between particle snapshots [s] (0: off)", "AttachSnapshots", interval,
+  PetscCall(OptionsReal("-output_interval", "Simulated time between particle snapshots [s] (0: off)", "AttachSnapshots", interval,
                              &interval, nullptr));
-  PetscCall(PetscOptionsInt("-output_every", "Steps between particle snapshots [-] (0: off)", "AttachSnapshots", every, &every, nullptr));
-  PetscCall(PetscOptionsString("-output_dir", "Directory of the snapshot files (created if missing)", "AttachSnapshots", dirbuf, dirbuf,
+  PetscCall(OptionsInt("-output_every", "Steps between particle snapshots [-] (0: off)", "AttachSnapshots", every, &every, nullptr));
+  PetscCall(OptionsString("-output_dir", "Directory of the snapshot files (created if missing)", "AttachSnapshots", dirbuf, dirbuf,
                                sizeof dirbuf, nullptr));
-  PetscCall(PetscOptionsString("-output_basename", "Snapshot file name without extension: <dir>/<basename>.h5 and .xmf",
+  PetscCall(OptionsString("-output_basename", "Snapshot file name without extension: <dir>/<basename>.h5 and .xmf",
                                "AttachSnapshots", basebuf, basebuf, sizeof basebuf, nullptr));
-  PetscCall(PetscOptionsString("-output_fields", fields_help.c_str(), "AttachSnapshots", fieldbuf, fieldbuf, sizeof fieldbuf, &fields_set));
+  PetscCall(OptionsString("-output_fields", fields_help.c_str(), "AttachSnapshots", fieldbuf, fieldbuf, sizeof fieldbuf, &fields_set));
   PetscCall(PetscOptionsBool("-output_final", "Also write a snapshot of the last step", "AttachSnapshots", fin, &fin, nullptr));
   PetscOptionsEnd();
   PetscCheck(std::isfinite(interval) && interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_interval must be >= 0 s, got %g",

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "impactsph/core/options.hpp"
+
 namespace impactsph {
 
 namespace {
@@ -19,16 +21,18 @@ PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
   PetscBool gset = PETSC_FALSE;
   Real p_back = p_back_, eta = eta_over_h_;
   PetscOptionsBegin(comm, nullptr, "Materials", "impactsph");
-  PetscCall(PetscOptionsStringArray("-phases", "Comma-separated phase names (each configured by -<name>_rho0 etc.)",
+  PetscCall(OptionsStringArray("-phases", "Comma-separated phase names (each configured by -<name>_rho0 etc.)",
                                     "Materials", names, &nphase, &set));
-  PetscCall(PetscOptionsReal("-p_back", "Background pressure p_back of eq. (7) [Pa]", "Materials", p_back, &p_back, nullptr));
-  PetscCall(PetscOptionsRealArray("-gravity", "Gravity vector g of eq. (5d) [m/s^2]", "Materials", g, &ng, &gset));
-  PetscCall(PetscOptionsReal("-viscosity_eta_over_h", "eta / h in the viscous term (5b) [-]", "Materials", eta, &eta, nullptr));
+  PetscCall(OptionsReal("-p_back", "Background pressure p_back of eq. (7) [Pa]", "Materials", p_back, &p_back, nullptr));
+  PetscCall(OptionsRealArray("-gravity", "Gravity vector g of eq. (5d) [m/s^2]", "Materials", g, &ng, &gset));
+  PetscCall(OptionsReal("-viscosity_eta_over_h", "eta / h in the viscous term (5b) [-]", "Materials", eta, &eta, nullptr));
   PetscOptionsEnd();
   PetscCheck(set && nphase >= 1, comm, PETSC_ERR_ARG_WRONG, "-phases must name at least one phase, e.g. -phases gas,liquid,wall");
   PetscCheck(std::isfinite(p_back) && p_back >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-p_back must be >= 0 Pa, got %g", (double)p_back);
   PetscCheck(std::isfinite(eta) && eta > 0 && eta <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-viscosity_eta_over_h must be in (0, 1], got %g", (double)eta);
   if (gset) PetscCheck(ng == dim, comm, PETSC_ERR_ARG_SIZ, "-gravity needs %d components, got %d", dim, (int)ng);
+  for (int d = 0; d < dim; ++d)
+    PetscCheck(std::isfinite(g[d]), comm, PETSC_ERR_ARG_OUTOFRANGE, "-gravity components must be finite [m/s^2], got %g as component %d", (double)g[d], d + 1);
   p_back_ = p_back;
   eta_over_h_ = eta;
   for (int d = 0; d < 3; ++d) gravity_[d] = d < dim ? g[d] : 0;
@@ -40,11 +44,11 @@ PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
     const std::string pre = ph.name + "_";
     PetscInt wall = 0;
     PetscOptionsBegin(comm, pre.c_str(), ("Phase " + ph.name).c_str(), "impactsph");
-    PetscCall(PetscOptionsReal("-rho0", "Reference density rho0 of eq. (7) [kg/m^3]", "Materials", ph.rho0, &ph.rho0, nullptr));
-    PetscCall(PetscOptionsReal("-mu", "Dynamic viscosity mu [Pa s]", "Materials", ph.mu, &ph.mu, nullptr));
-    PetscCall(PetscOptionsReal("-c", "Artificial speed of sound c of eq. (7) [m/s]", "Materials", ph.c, &ph.c, nullptr));
-    PetscCall(PetscOptionsReal("-gamma", "Polytropic ratio gamma of eq. (7) [-]", "Materials", ph.gamma, &ph.gamma, nullptr));
-    PetscCall(PetscOptionsEList("-wall", "Wall kind: none (fluid), noslip or slip wall particles", "Materials", kWallKindNames, 3,
+    PetscCall(OptionsReal("-rho0", "Reference density rho0 of eq. (7) [kg/m^3]", "Materials", ph.rho0, &ph.rho0, nullptr));
+    PetscCall(OptionsReal("-mu", "Dynamic viscosity mu [Pa s]", "Materials", ph.mu, &ph.mu, nullptr));
+    PetscCall(OptionsReal("-c", "Artificial speed of sound c of eq. (7) [m/s]", "Materials", ph.c, &ph.c, nullptr));
+    PetscCall(OptionsReal("-gamma", "Polytropic ratio gamma of eq. (7) [-]", "Materials", ph.gamma, &ph.gamma, nullptr));
+    PetscCall(OptionsEList("-wall", "Wall kind: none (fluid), noslip or slip wall particles", "Materials", kWallKindNames, 3,
                                 kWallKindNames[0], &wall, nullptr));
     PetscOptionsEnd();
     ph.wall = static_cast<WallKind>(wall);
@@ -60,10 +64,10 @@ PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
       const std::string opt = "-sigma_" + phases_[a].name + "_" + phases_[b].name;
       Real s = 0;
       PetscBool sset = PETSC_FALSE;
-      PetscCall(PetscOptionsReal(opt.c_str(), "Surface tension coefficient of the phase pair [N/m]", "Materials", s, &s, &sset));
+      PetscCall(OptionsReal(opt.c_str(), "Surface tension coefficient of the phase pair [N/m]", "Materials", s, &s, &sset));
       if (!sset) {  // either order is accepted
         const std::string opt2 = "-sigma_" + phases_[b].name + "_" + phases_[a].name;
-        PetscCall(PetscOptionsReal(opt2.c_str(), "Surface tension coefficient of the phase pair [N/m]", "Materials", s, &s, &sset));
+        PetscCall(OptionsReal(opt2.c_str(), "Surface tension coefficient of the phase pair [N/m]", "Materials", s, &s, &sset));
       }
       PetscCheck(std::isfinite(s) && s >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be >= 0 N/m, got %g", opt.c_str(), (double)s);
       SetSurfaceTension((int)a, (int)b, s);

@@ -10,6 +10,8 @@
 
 #include <petscts.h>
 
+#include "impactsph/core/options.hpp"
+
 namespace impactsph {
 
 namespace {
@@ -48,9 +50,9 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
   char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(domain.Comm(), nullptr, "Scheme: the units of eq. (4)", "impactsph");
-  PetscCall(PetscOptionsString("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
+  PetscCall(OptionsString("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
                                "Scheme", list, list, sizeof list, nullptr));
-  PetscCall(PetscOptionsString("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
+  PetscCall(OptionsString("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
   PetscCall(PetscOptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
                              "Scheme", reuse_state_, &reuse_state_, nullptr));
@@ -83,6 +85,8 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   implicit_reads_ = 0;
   std::vector<std::string> names = SplitList(list), more = SplitList(extra), expanded;
   names.insert(names.end(), more.begin(), more.end());
+  PetscCheck(!names.empty(), domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add name no unit (default: %s)",
+             "volume,eos,walls,pressure_viscous,surface_tension,gravity");
   std::vector<std::unique_ptr<Term>> made;
   for (const auto &name : names) {
     std::unique_ptr<Term> unit;
@@ -108,6 +112,20 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   }
   for (auto &unit : pending_) PetscCall(Insert(std::move(unit)));
   pending_.clear();
+  // A unit that reads a field of its neighbours needs a state unit that computes it (eq. 3:
+  // volume gives V and rho; eq. 7: eos gives p and nu); otherwise it would read stale memory.
+  unsigned state_writes = 0;
+  for (const auto &u : units_)
+    if (u->Group() == TermGroup::kState) state_writes |= u->Writes();
+  for (const auto &u : units_) {
+    const unsigned missing = u->ReadsNeighbours() & (kFieldV | kFieldRho | kFieldP | kFieldNu) & ~state_writes;
+    std::string fields;
+    for (const auto &f : {std::make_pair(kFieldV, "V"), std::make_pair(kFieldRho, "rho"), std::make_pair(kFieldP, "p"), std::make_pair(kFieldNu, "nu")})
+      if (missing & f.first) fields += std::string(fields.empty() ? "" : ", ") + f.second;
+    PetscCheck(!missing, domain.Comm(), PETSC_ERR_ARG_WRONG,
+               "-sph_terms: unit '%s' reads %s of its neighbours, which no unit of the list computes (volume: V and rho, eq. 3; eos: p and nu, eq. 7)",
+               u->Name(), fields.c_str());
+  }
   setup_ = true;
   PetscFunctionReturn(0);
 }

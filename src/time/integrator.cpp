@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "impactsph/core/log.hpp"
+#include "impactsph/core/options.hpp"
 
 namespace impactsph {
 
@@ -117,14 +118,14 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   Real blowup_factor = 10;
   char prefix[PETSC_MAX_PATH_LEN] = "blowup";
   PetscOptionsBegin(comm, nullptr, "Time integration", "impactsph");
-  PetscCall(PetscOptionsReal("-ts_sph_C1", "C1 of eq. (10), convection [-]", "Integrator", constants_.C[0], &constants_.C[0], nullptr));
-  PetscCall(PetscOptionsReal("-ts_sph_C2", "C2 of eq. (10), viscosity [-]", "Integrator", constants_.C[1], &constants_.C[1], nullptr));
-  PetscCall(PetscOptionsReal("-ts_sph_C3", "C3 of eq. (10), surface tension [-]", "Integrator", constants_.C[2], &constants_.C[2], nullptr));
-  PetscCall(PetscOptionsReal("-ts_sph_C4", "C4 of eq. (10), acceleration [-]", "Integrator", constants_.C[3], &constants_.C[3], nullptr));
-  PetscCall(PetscOptionsReal("-blowup_speed_over_c", "Stop when any |u| exceeds this times the largest speed of sound [-]",
+  PetscCall(OptionsReal("-ts_sph_C1", "C1 of eq. (10), convection [-]", "Integrator", constants_.C[0], &constants_.C[0], nullptr));
+  PetscCall(OptionsReal("-ts_sph_C2", "C2 of eq. (10), viscosity [-]", "Integrator", constants_.C[1], &constants_.C[1], nullptr));
+  PetscCall(OptionsReal("-ts_sph_C3", "C3 of eq. (10), surface tension [-]", "Integrator", constants_.C[2], &constants_.C[2], nullptr));
+  PetscCall(OptionsReal("-ts_sph_C4", "C4 of eq. (10), acceleration [-]", "Integrator", constants_.C[3], &constants_.C[3], nullptr));
+  PetscCall(OptionsReal("-blowup_speed_over_c", "Stop when any |u| exceeds this times the largest speed of sound [-]",
                              "Integrator", blowup_factor, &blowup_factor, nullptr));
-  PetscCall(PetscOptionsInt("-sph_monitor", "Print a monitor line every N steps (0: never)", "Integrator", monitor_every_, &monitor_every_, nullptr));
-  PetscCall(PetscOptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up", "Integrator", prefix, prefix, sizeof prefix, nullptr));
+  PetscCall(OptionsInt("-sph_monitor", "Print a monitor line every N steps [-] (0: never)", "Integrator", monitor_every_, &monitor_every_, nullptr));
+  PetscCall(OptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up", "Integrator", prefix, prefix, sizeof prefix, nullptr));
   if (scheme.Imex()) {
     PetscCall(PetscOptionsBool("-imex_check_jacobian", "IMEX: check the assembled viscous Jacobian against differences at start (error above 1e-9)",
                                "Integrator", check_jacobian_, &check_jacobian_, nullptr));
@@ -562,6 +563,12 @@ PetscErrorCode Integrator::ChooseStep(Real h, Real *next_h) {
   // |a| and rho of the last stage evaluation, velocities of the new state.
   PetscCall(scheme_->StableTimeStep(u_.data(), constants_, &last_limit_));
   *next_h = last_limit_.dt;
+  // A step that cannot advance the time (0, not finite, or below the time's last bit) would
+  // repeat the same instant for ever.
+  const Real t = Time(), dt = last_limit_.dt;
+  PetscCheck(std::isfinite(dt) && dt > 0 && t + dt > t, domain_->Comm(), PETSC_ERR_FP,
+             "numerical blow-up at step %d, t = %.9e s: the time step of eq. (10) is %g s (bound by %s), which cannot advance the time",
+             (int)StepNumber(), (double)t, (double)dt, last_limit_.binding >= 0 ? kTermNames[last_limit_.binding] : "no term");
   PetscFunctionReturn(0);
 }
 

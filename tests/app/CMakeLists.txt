@@ -167,3 +167,38 @@ add_test(NAME app_good_verification_help
                  "-DARGS=-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -help -ts_max_steps 0"
                  "-DSUCCEED=-ts_max_time" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
 set_tests_properties(app_good_verification_help PROPERTIES TIMEOUT 90 LABELS app)
+
+# Values PETSc would take without a word (core/options.hpp): an option without its value
+# (PETSc keeps the default), a word for a number, an integer beyond PetscInt (PETSc wraps it).
+impactsph_app_case(value_missing 1 "-impact_resolution needs a value" "${IMPACT_OPTS} -ts_max_steps 0 -impact_resolution")
+impactsph_app_case(value_missing_np2 2 "-impact_resolution needs a value" "${IMPACT_OPTS} -ts_max_steps 0 -impact_resolution")
+impactsph_app_case(value_not_a_number 1 "-impact_U0 needs a number, got 'fast'" "${IMPACT_OPTS} -impact_U0 fast -ts_max_steps 0")
+impactsph_app_case(value_not_an_integer 1 "-dim needs an integer, got 'abc'" "-dim abc")
+impactsph_app_case(integer_beyond_range 1 "-checkpoint_every 4294967297 is beyond the integers" "${IMPACT_OPTS} -checkpoint_every 4294967297 -ts_max_steps 1")
+impactsph_app_case(ts_max_steps_beyond_range 1 "-ts_max_steps 4294967297 is beyond the integers" "${IMPACT_OPTS} -ts_max_steps 4294967297")
+impactsph_app_case(restart_without_file 1 "-restart needs a value" "${IMPACT_OPTS} -restart")
+impactsph_app_case(array_not_finite 1 "-impact_cube_angles needs finite values" "${IMPACT_OPTS} -impact_shape cube -impact_cube_angles nan,0 -ts_max_steps 0")
+impactsph_app_case(gravity_not_finite 1 "-gravity needs finite values" "${IMPACT_OPTS} -gravity 0,0,nan -ts_max_steps 0")
+# A step too small to advance the time (here from a finite, absurd gravity) is a blow-up, not
+# an endless loop or a diagnostics error.
+impactsph_app_case(time_step_underflow 1 "which cannot advance the time" "${IMPACT_OPTS} -gravity 0,0,-1e300 -ts_max_steps 2")
+# The scheme's units: an empty list, a force without the state units it reads.
+impactsph_app_case(sph_terms_empty 1 "name no unit" "${IMPACT_OPTS} -sph_terms , -ts_max_steps 1")
+impactsph_app_case(sph_terms_without_state 1 "which no unit of the list computes" "${IMPACT_OPTS} -sph_terms pressure_viscous,walls -ts_max_steps 1")
+impactsph_app_case(droplet_phase_wall 1 "-impact_droplet_phase plate must name a fluid phase other than the gas" "${IMPACT_OPTS} -impact_droplet_phase plate -ts_max_steps 0")
+# Output files checked before the first step (the packed state is written only at the end).
+impactsph_app_case(pack_output_uncreatable 1 "-impact_pack_output: cannot create the directory" "${IMPACT_OPTS} -impact_stage pack -impact_pack_output ${NOT_DIR}/p.h5 -ts_max_steps 1")
+impactsph_app_case(checkpoint_file_directory 1 "is a directory, not a file" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_file ${CMAKE_CURRENT_BINARY_DIR} -ts_max_steps 1")
+# Verification cases: a tolerance that passes anything, sizes outside their range.
+impactsph_app_case(verify_tolerance_inf 1 "-verify_tolerance must be finite and > 0" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -verify_tolerance inf")
+impactsph_app_case(channel_columns_huge 1 "-channel_columns must be at most 100000" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -channel_columns 100000000")
+impactsph_app_case(wall_layers_negative 1 "-wall_layers must be in [0, 1000]" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/hydrostatic-2d.opts -wall_layers -2")
+# A restart that changes the physics, a damaged state file.
+impactsph_state_case(restart_other_U0 1 "was written with -impact_U0 250" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_U0 300")
+impactsph_state_case(restart_truncated 1 "is a damaged HDF5 file" "${IMPACT_OPTS} -restart ${STATE_DIR}/truncated.h5")
+# An options file that includes itself (PETSc recursed until the stack overflowed).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/self.opts "-options_file ${CMAKE_CURRENT_BINARY_DIR}/self.opts\n")
+add_test(NAME app_bad_options_file_cycle
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>" "-DARGS=-options_file ${CMAKE_CURRENT_BINARY_DIR}/self.opts"
+                 "-DEXPECT_PLAIN=includes itself" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+set_tests_properties(app_bad_options_file_cycle PROPERTIES TIMEOUT 90 LABELS app)

@@ -4,6 +4,7 @@
 #   -DEXPECT=<text>   bad options: the run must exit non-zero and the PETSc error message
 #                     (its "PETSC ERROR:" lines before "Petsc Release Version", i.e. not
 #                     the echo of the option table that follows) must contain <text>
+#   -DEXPECT_PLAIN=<text>  as EXPECT, for an error printed before PETSc starts
 #   -DSUCCEED=<text>  good options: the run must exit 0 and print <text>
 #   -DOUTPUT=<text>   (optional) the whole output (stdout and stderr) must contain <text>
 #   -DFORBID=<text>   (optional) the whole output must not contain <text>
@@ -40,6 +41,15 @@ endif()
 
 if(rc STREQUAL "0" OR rc MATCHES "timeout")
   message(FATAL_ERROR "expected a non-zero exit for '${ARGS}', got '${rc}':\n${all}")
+endif()
+# -DEXPECT_PLAIN=<text>: an error reported before PETSc starts (no PETSC ERROR lines).
+if(DEFINED EXPECT_PLAIN)
+  string(FIND "${all}" "${EXPECT_PLAIN}" at)
+  if(at LESS 0 OR all MATCHES "Caught signal|Segmentation")
+    message(FATAL_ERROR "the output does not name '${EXPECT_PLAIN}' (or the program crashed):\n${all}")
+  endif()
+  message(STATUS "PASS: exit status ${rc}, output names '${EXPECT_PLAIN}'")
+  return()
 endif()
 # The error message proper: PETSC ERROR lines up to the version banner (';' would split
 # the CMake list, so it is shown as ',').

@@ -56,4 +56,21 @@ expect ref_unknown "run 'b': option -impact_packed_state refers to {run:x}, not 
   "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\", \"after\": [\"a\"], \"options\": {\"-impact_packed_state\": \"{run:x}/p.h5\"}}]}"
 expect ref_malformed "run 'b': option -impact_packed_state: malformed placeholder in '{run:a/p.h5' (write {run:NAME})" \
   "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}, {\"name\": \"b\", \"after\": [\"a\"], \"options\": {\"-impact_packed_state\": \"{run:a/p.h5\"}}]}"
+# option values: one value per option, numbers or strings in a list
+expect value_list_null "a list holds numbers or strings only" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"options\": {\"-impact_cube_angles\": [null, 1]}}]}"
+expect value_white_space "empty or with white space (one option, one value)" \
+  "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"options\": {\"-impact_resolution\": \"4 -impact_D0 30e-6\"}}]}"
+# an output root that cannot be a folder, a collect from a root that does not exist
+printf '%s\n' "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}]}" > "$work/root.json"
+for sub in "run $src/README.md/out:cannot create the output folder" "collect $work/no-such-root:no such output folder"; do
+  cmd=${sub%%:*}; frag=${sub#*:}
+  /usr/bin/python3 "$src/scripts/study" ${cmd% *} "$work/root.json" -o "${cmd#* }" --build "$build" > "$work/root.log" 2>&1
+  rc=$?
+  if [ $rc -ne 2 ] || ! grep -qF -- "$frag" "$work/root.log" || grep -q Traceback "$work/root.log"; then
+    echo "FAIL root ${cmd% *}: exit $rc (expected 2), output:"; cat "$work/root.log"; exit 1
+  fi
+  echo "ok root ${cmd% *}: $(cat "$work/root.log")"
+  n=$((n + 1))
+done
 echo "bad specs: $n rejected as expected"

@@ -7,6 +7,10 @@
 
 namespace impactsph {
 
+// Every tolerance option of a case finite and > 0 (an infinite one would pass anything),
+// checked before the run. Collective.
+PetscErrorCode CheckTolerance(MPI_Comm comm, const char *option, Real tolerance);
+
 class VerifyReport {
  public:
   VerifyReport(MPI_Comm comm, std::string case_name) : comm_(comm), case_(std::move(case_name)) {}

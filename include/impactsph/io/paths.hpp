@@ -37,6 +37,10 @@ PetscErrorCode CheckPathLength(MPI_Comm comm, const char *option, const std::str
 // Collective.
 PetscErrorCode PrepareOutputDir(MPI_Comm comm, const char *option, const std::string &dir);
 
+// An output file's path: not a directory (nor ending in '/'), its directory prepared as by
+// PrepareOutputDir. Collective.
+PetscErrorCode PrepareOutputFile(MPI_Comm comm, const char *option, const std::string &path);
+
 // PetscViewerHDF5Open for a path of any length (see above). Collective.
 PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mode, PetscViewer *viewer);
 

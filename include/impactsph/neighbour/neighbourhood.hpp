@@ -51,6 +51,7 @@ class Neighbourhood {
  private:
   template <typename T>
   std::vector<T> &Scratch();
+  PetscErrorCode CheckFinite(const Real *x_owned) const;
   const Domain *domain_ = nullptr;
   PetscInt n_owned_ = 0;
   Halo halo_;

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "impactsph/core/options.hpp"
+
 namespace impactsph {
 
 const char *const kImpactShapeNames[] = {"sphere", "cube", "none", "ShapeKind", "SHAPE_", nullptr};
@@ -18,37 +20,37 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   Real angles[8] = {P->angles[0], P->angles[1]};
   PetscBool angles_set = PETSC_FALSE;
   PetscOptionsBegin(comm, "impact_", "Droplet impact (Sections 2.2-2.3, 4)", "impactsph");
-  PetscCall(PetscOptionsReal("-D0", "Droplet diameter D0 (cube: of the sphere of equal volume) [m]", "impact", P->D0, &P->D0, nullptr));
-  PetscCall(PetscOptionsReal("-U0", "Impact velocity magnitude U0 [m/s]", "impact", P->U0, &P->U0, nullptr));
-  PetscCall(PetscOptionsReal("-theta", "Impact angle theta_i from the wall normal [deg]", "impact", P->theta_deg, &P->theta_deg, nullptr));
-  PetscCall(PetscOptionsReal("-resolution", "Particles per droplet diameter D0/dx [-]", "impact", P->resolution, &P->resolution, nullptr));
-  PetscCall(PetscOptionsEnum("-shape", "Droplet shape", "impact", kImpactShapeNames, P->shape, &P->shape, nullptr));
-  PetscCall(PetscOptionsRealArray("-cube_angles", "Cube rotation about x, then y [deg]: 0,0 face; 45,0 edge; 45,45 corner", "impact",
+  PetscCall(OptionsReal("-D0", "Droplet diameter D0 (cube: of the sphere of equal volume) [m]", "impact", P->D0, &P->D0, nullptr));
+  PetscCall(OptionsReal("-U0", "Impact velocity magnitude U0 [m/s]", "impact", P->U0, &P->U0, nullptr));
+  PetscCall(OptionsReal("-theta", "Impact angle theta_i from the wall normal [deg]", "impact", P->theta_deg, &P->theta_deg, nullptr));
+  PetscCall(OptionsReal("-resolution", "Particles per droplet diameter D0/dx [-]", "impact", P->resolution, &P->resolution, nullptr));
+  PetscCall(OptionsEnum("-shape", "Droplet shape", "impact", kImpactShapeNames, P->shape, &P->shape, nullptr));
+  PetscCall(OptionsRealArray("-cube_angles", "Cube rotation about x, then y [deg]: 0,0 face; 45,0 edge; 45,45 corner", "impact",
                                   angles, &na, &angles_set));
-  PetscCall(PetscOptionsEnum("-lattice", "Initial arrangement (Section 2.3)", "impact", kLatticeKindNames, P->lattice, &P->lattice, nullptr));
-  PetscCall(PetscOptionsReal("-gap", "Initial gap between the droplet's lowest point and the plate, in dx [-]", "impact", P->gap_over_dx, &P->gap_over_dx, nullptr));
-  PetscCall(PetscOptionsReal("-t_star_end", "End of the run in t* = U0 t / D0 [-]", "impact", P->t_star_end, &P->t_star_end, nullptr));
-  PetscCall(PetscOptionsReal("-inlet_ratio", "Inlet air speed along the tube / U0 [-] (paper: 0.1)", "impact", P->inlet_ratio, &P->inlet_ratio, nullptr));
-  PetscCall(PetscOptionsReal("-D_in", "Inlet tube diameter D_in [m] (Table 1)", "impact", P->g.D_in, &P->g.D_in, nullptr));
-  PetscCall(PetscOptionsReal("-D_w", "Plate diameter D_w [m] (Table 1)", "impact", P->g.D_w, &P->g.D_w, nullptr));
-  PetscCall(PetscOptionsReal("-H_in", "Inlet tube length H_in [m] (Table 1)", "impact", P->g.H_in, &P->g.H_in, nullptr));
-  PetscCall(PetscOptionsReal("-H_out", "Air layer thickness H_out [m] (Table 1)", "impact", P->g.H_out, &P->g.H_out, nullptr));
-  PetscCall(PetscOptionsString("-droplet_phase", "Name of the droplet's phase in -phases", "impact", P->droplet_phase, P->droplet_phase,
+  PetscCall(OptionsEnum("-lattice", "Initial arrangement (Section 2.3)", "impact", kLatticeKindNames, P->lattice, &P->lattice, nullptr));
+  PetscCall(OptionsReal("-gap", "Initial gap between the droplet's lowest point and the plate, in dx [-]", "impact", P->gap_over_dx, &P->gap_over_dx, nullptr));
+  PetscCall(OptionsReal("-t_star_end", "End of the run in t* = U0 t / D0 [-]", "impact", P->t_star_end, &P->t_star_end, nullptr));
+  PetscCall(OptionsReal("-inlet_ratio", "Inlet air speed along the tube / U0 [-] (paper: 0.1)", "impact", P->inlet_ratio, &P->inlet_ratio, nullptr));
+  PetscCall(OptionsReal("-D_in", "Inlet tube diameter D_in [m] (Table 1)", "impact", P->g.D_in, &P->g.D_in, nullptr));
+  PetscCall(OptionsReal("-D_w", "Plate diameter D_w [m] (Table 1)", "impact", P->g.D_w, &P->g.D_w, nullptr));
+  PetscCall(OptionsReal("-H_in", "Inlet tube length H_in [m] (Table 1)", "impact", P->g.H_in, &P->g.H_in, nullptr));
+  PetscCall(OptionsReal("-H_out", "Air layer thickness H_out [m] (Table 1)", "impact", P->g.H_out, &P->g.H_out, nullptr));
+  PetscCall(OptionsString("-droplet_phase", "Name of the droplet's phase in -phases", "impact", P->droplet_phase, P->droplet_phase,
                                sizeof P->droplet_phase, nullptr));
-  PetscCall(PetscOptionsEnum("-stage", "run: the impact; pack: the packing procedure of Section 2.3 (gas only)", "impact", kStageNames,
+  PetscCall(OptionsEnum("-stage", "run: the impact; pack: the packing procedure of Section 2.3 (gas only)", "impact", kStageNames,
                              P->stage, &P->stage, nullptr));
-  PetscCall(PetscOptionsReal("-pack_flush_ratio", "Packing: flush speed at the inlet / U0 [-]", "impact", P->pack_flush_ratio, &P->pack_flush_ratio, nullptr));
-  PetscCall(PetscOptionsReal("-pack_flush_time", "Packing: flush duration in D0/U0 [-]", "impact", P->pack_flush_t, &P->pack_flush_t, nullptr));
-  PetscCall(PetscOptionsReal("-pack_relax_time", "Packing: relaxation with the inlet closed, in D0/U0 [-]", "impact", P->pack_relax_t, &P->pack_relax_t, nullptr));
-  PetscCall(PetscOptionsString("-pack_output", "Packing: file of the packed gas state (HDF5)", "impact", P->pack_out, P->pack_out, sizeof P->pack_out, nullptr));
-  PetscCall(PetscOptionsEnum("-wall_penetration",
+  PetscCall(OptionsReal("-pack_flush_ratio", "Packing: flush speed at the inlet / U0 [-]", "impact", P->pack_flush_ratio, &P->pack_flush_ratio, nullptr));
+  PetscCall(OptionsReal("-pack_flush_time", "Packing: flush duration in D0/U0 [-]", "impact", P->pack_flush_t, &P->pack_flush_t, nullptr));
+  PetscCall(OptionsReal("-pack_relax_time", "Packing: relaxation with the inlet closed, in D0/U0 [-]", "impact", P->pack_relax_t, &P->pack_relax_t, nullptr));
+  PetscCall(OptionsString("-pack_output", "Packing: file of the packed gas state (HDF5)", "impact", P->pack_out, P->pack_out, sizeof P->pack_out, nullptr));
+  PetscCall(OptionsEnum("-wall_penetration",
                              "A fluid particle deeper in a wall than -impact_wall_penetration_depth, checked every step: warn (counted), "
                              "remove it (counted in the mass balance and reported) or stop the run",
                              "impact", kWallPenetrationNames, P->wall_penetration, &P->wall_penetration, nullptr));
-  PetscCall(PetscOptionsReal("-wall_penetration_depth",
+  PetscCall(OptionsReal("-wall_penetration_depth",
                              "Depth below a wall's surface, in dx, that -impact_wall_penetration acts on (the wall's particle layers sit at 0.5, 1.5, ... dx) [-]",
                              "impact", P->wall_penetration_depth, &P->wall_penetration_depth, nullptr));
-  PetscCall(PetscOptionsString("-packed_state", "Start from this packed gas state (from -impact_stage pack) instead of a lattice", "impact",
+  PetscCall(OptionsString("-packed_state", "Start from this packed gas state (from -impact_stage pack) instead of a lattice", "impact",
                                P->packed, P->packed, sizeof P->packed, nullptr));
   PetscOptionsEnd();
   PetscCheck(!angles_set || na == 2, comm, PETSC_ERR_ARG_SIZ, "-impact_cube_angles takes 2 values (about x, then y [deg]), got %d", (int)na);

@@ -5,6 +5,7 @@
 #include "impact_case.hpp"
 #include "impactsph/impact_setup/run_checks.hpp"
 #include "impactsph/io/checkpoint.hpp"
+#include "impactsph/io/paths.hpp"
 
 namespace impactsph {
 
@@ -23,11 +24,16 @@ PetscErrorCode ImpactCase::ReadOptions() {
   dx_ = P_.D0 / P_.resolution;
   PetscCheck(std::fabs(sim_.cfg.dx - dx_) <= 1e-12 * dx_, comm_, PETSC_ERR_ARG_WRONG, "set the resolution with -impact_resolution (D0/dx), not -dx");
   PetscCall(RequirePhase(comm_, sim_.materials, "gas", &gas_));
-  PetscCall(RequirePhase(comm_, sim_.materials, P_.droplet_phase, &drop_));
+  drop_ = sim_.materials.Find(P_.droplet_phase);
+  PetscCheck(drop_ >= 0, comm_, PETSC_ERR_ARG_WRONG, "-impact_droplet_phase %s is not one of -phases", P_.droplet_phase);
+  PetscCheck(drop_ != gas_ && !sim_.materials.Get((int)drop_).IsWall(), comm_, PETSC_ERR_ARG_WRONG,
+             "-impact_droplet_phase %s must name a fluid phase other than the gas", P_.droplet_phase);
   PetscCall(RequirePhase(comm_, sim_.materials, "plate", &plate_));
   PetscCall(RequirePhase(comm_, sim_.materials, "top", &top_));
   PetscCheck(sim_.materials.Get((int)plate_).wall == WallKind::NoSlip, comm_, PETSC_ERR_ARG_WRONG, "-plate_wall must be noslip");
   PetscCheck(sim_.materials.Get((int)top_).wall == WallKind::Slip, comm_, PETSC_ERR_ARG_WRONG, "-top_wall must be slip");
+  // the packed state is written once, at the end: its path is checked before the first step
+  if (P_.Packing()) PetscCall(PrepareOutputFile(comm_, "-impact_pack_output", P_.pack_out));
   PetscFunctionReturn(0);
 }
 
@@ -56,6 +62,15 @@ PetscErrorCode ImpactCase::BuildGeometry() {
              (double)top_of_drop, (double)(top_of_drop + dx_));
   if (has_droplet) PetscCall(CheckDropletFits(comm_, g, shape_, P_.D0));
   RecordImpactGeometry(g, P_.D0, P_.resolution, (int)P_.shape, P_.angles, P_.theta_deg, P_.gap_over_dx, (int)P_.lattice);  // for checkpoints
+  // and the physics a restart must continue with (a packed state, gas only, is reused across them)
+  AddGeometryOption("-impact_U0", P_.U0, false);
+  AddGeometryOption("-impact_inlet_ratio", P_.inlet_ratio, false);
+  const Materials &mat = sim_.materials;
+  AddGeometryOption("-p_back", mat.BackgroundPressure(), false);
+  for (int d = 0; d < 3; ++d) AddGeometryOption("-gravity[" + std::to_string(d) + "]", mat.Gravity()[d], false);
+  for (int a = 0; a < mat.NumPhases(); ++a)
+    for (int b = a + 1; b < mat.NumPhases(); ++b)
+      AddGeometryOption("-sigma_" + mat.Get(a).name + "_" + mat.Get(b).name, mat.Sigma(a, b), false);
   Real lo[3], hi[3];
   g.Box(lo, hi);
   const BoundaryKind bc[3] = {BoundaryKind::Closed, BoundaryKind::Closed, BoundaryKind::Closed};

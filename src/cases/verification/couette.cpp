@@ -10,6 +10,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
 
 namespace impactsph {
@@ -50,15 +51,17 @@ PetscErrorCode RunCouette2D(MPI_Comm comm) {
   Real L = 1e-3, V = 1e-3, tol = 0.02, tol_transient = 0.02, t_transient = 0.025;
   PetscInt columns = 8;
   PetscOptionsBegin(comm, nullptr, "Couette flow", "impactsph");
-  PetscCall(PetscOptionsReal("-channel_width", "Distance L between the plates [m]", "couette", L, &L, nullptr));
-  PetscCall(PetscOptionsInt("-channel_columns", "Periodic length along x in particles [-]", "couette", columns, &columns, nullptr));
-  PetscCall(PetscOptionsReal("-couette_velocity", "Velocity V of the top plate along x [m/s]", "couette", V, &V, nullptr));
-  PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / V at the final time [-]", "couette", tol, &tol, nullptr));
-  PetscCall(PetscOptionsReal("-verify_transient_time", "Time of the transient profile check (0: none) [s]", "couette", t_transient,
+  PetscCall(OptionsReal("-channel_width", "Distance L between the plates [m]", "couette", L, &L, nullptr));
+  PetscCall(OptionsInt("-channel_columns", "Periodic length along x in particles [-]", "couette", columns, &columns, nullptr));
+  PetscCall(OptionsReal("-couette_velocity", "Velocity V of the top plate along x [m/s]", "couette", V, &V, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / V at the final time [-]", "couette", tol, &tol, nullptr));
+  PetscCall(OptionsReal("-verify_transient_time", "Time of the transient profile check (0: none) [s]", "couette", t_transient,
                              &t_transient, nullptr));
-  PetscCall(PetscOptionsReal("-verify_transient_tolerance", "Tolerance on max|u - u_exact| / V at the transient check [-]", "couette",
+  PetscCall(OptionsReal("-verify_transient_tolerance", "Tolerance on max|u - u_exact| / V at the transient check [-]", "couette",
                              tol_transient, &tol_transient, nullptr));
   PetscOptionsEnd();
+  PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
+  PetscCall(CheckTolerance(comm, "-verify_transient_tolerance", tol_transient));
   PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
   PetscCheck(V != 0 && std::isfinite(V), comm, PETSC_ERR_ARG_OUTOFRANGE, "-couette_velocity must be finite and != 0 m/s, got %g", (double)V);
   PetscCheck(t_transient >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_transient_time must be >= 0 s, got %g", (double)t_transient);

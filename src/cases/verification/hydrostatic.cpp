@@ -20,8 +20,9 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
-#include "impactsph/kernel/quintic.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/kernel/quintic.hpp"
 
 namespace impactsph {
 
@@ -71,23 +72,27 @@ class Hydrostatic {
 PetscErrorCode Hydrostatic::ReadOptions() {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Hydrostatic column", "impactsph");
-  PetscCall(PetscOptionsReal("-tank_width", "Inner width W of the tank [m]", "hydrostatic", W, &W, nullptr));
-  PetscCall(PetscOptionsReal("-column_height", "Fluid depth H [m]", "hydrostatic", H, &H, nullptr));
-  PetscCall(PetscOptionsReal("-tank_headroom", "Height of the side walls above the fluid [m]", "hydrostatic", headroom, &headroom, nullptr));
-  PetscCall(PetscOptionsString("-column_above", "Phase filling the tank above the column up to a top wall (empty: free surface)",
+  PetscCall(OptionsReal("-tank_width", "Inner width W of the tank [m]", "hydrostatic", W, &W, nullptr));
+  PetscCall(OptionsReal("-column_height", "Fluid depth H [m]", "hydrostatic", H, &H, nullptr));
+  PetscCall(OptionsReal("-tank_headroom", "Height of the side walls above the fluid [m]", "hydrostatic", headroom, &headroom, nullptr));
+  PetscCall(OptionsString("-column_above", "Phase filling the tank above the column up to a top wall (empty: free surface)",
                                "hydrostatic", above, above, sizeof above, nullptr));
-  PetscCall(PetscOptionsInt("-wall_layers", "Wall thickness in particle layers (at least the 3h of the kernel support)", "hydrostatic",
+  PetscCall(OptionsInt("-wall_layers", "Wall thickness in particle layers [-] (0: the 3h of the kernel support, the minimum)", "hydrostatic",
                             wall_layers, &wall_layers, nullptr));
   PetscCall(PetscOptionsBool("-initial_volume_masses",
                              "Fluid masses rho0 V_a from the initial kernel volumes of eq. (3), so that rho = rho0 at the free "
                              "surface too (false: rho0 times the lattice volume)", "hydrostatic", volume_masses, &volume_masses, nullptr));
-  PetscCall(PetscOptionsReal("-gravity_ramp_time", "Time T over which g rises as (1 - cos(pi t / T)) / 2 (0: at once) [s]", "hydrostatic",
+  PetscCall(OptionsReal("-gravity_ramp_time", "Time T over which g rises as (1 - cos(pi t / T)) / 2 (0: at once) [s]", "hydrostatic",
                              T, &T, nullptr));
-  PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on max|p - p_exact| / (rho0 g H) below the surface layer [-]", "hydrostatic",
+  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|p - p_exact| / (rho0 g H) below the surface layer [-]", "hydrostatic",
                              tol, &tol, nullptr));
-  PetscCall(PetscOptionsReal("-verify_mean_tolerance", "Tolerance on |mean(p - p_exact)| / (rho0 g H) below the surface layer [-]",
+  PetscCall(OptionsReal("-verify_mean_tolerance", "Tolerance on |mean(p - p_exact)| / (rho0 g H) below the surface layer [-]",
                              "hydrostatic", tol_mean, &tol_mean, nullptr));
   PetscOptionsEnd();
+  PetscCheck(wall_layers >= 0 && wall_layers <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-wall_layers must be in [0, 1000] (0: the 3h of the kernel support), got %d", (int)wall_layers);
+  PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
+  PetscCall(CheckTolerance(comm, "-verify_mean_tolerance", tol_mean));
   PetscCheck(IsFinitePositive(W) && IsFinitePositive(H) && IsFiniteNonNegative(headroom), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-tank_width and -column_height must be finite and > 0 m and -tank_headroom finite and >= 0 m, got %g, %g, %g", (double)W, (double)H, (double)headroom);
   PetscCheck(T >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-gravity_ramp_time must be >= 0 s, got %g", (double)T);
@@ -104,7 +109,10 @@ PetscErrorCode Hydrostatic::Build() {
     PetscCheck(std::fabs(len / dx - std::round(len / dx)) < 1e-9 * std::max<Real>(len / dx, 1), comm, PETSC_ERR_ARG_WRONG,
                "-tank_width %g m, -column_height %g m and -tank_headroom %g m must be multiples of -dx %g m", (double)W, (double)H,
                (double)headroom, (double)dx);
-  const Real t3 = std::max<Real>(wall_layers, std::ceil(sim.cfg.Radius() / dx)) * dx;  // wall thickness >= 3h
+  const Real min_layers = std::ceil(sim.cfg.Radius() / dx);
+  PetscCheck(wall_layers == 0 || wall_layers >= min_layers, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-wall_layers %d is thinner than the kernel support 3h: at least %d layers (or 0 for that minimum)", (int)wall_layers, (int)min_layers);
+  const Real t3 = std::max<Real>(wall_layers, min_layers) * dx;  // wall thickness >= 3h
   if (above[0]) PetscCall(RequirePhase(comm, sim.materials, above, &light));
   PetscCheck(light < 0 || (!sim.materials.Get((int)light).IsWall() && light != fluid), comm, PETSC_ERR_ARG_WRONG,
              "-column_above %s must name a fluid phase other than 'fluid'", above);
@@ -201,10 +209,17 @@ PetscErrorCode Hydrostatic::Run() {
     SetGravity(in.Time());  // g for the next step, constant within it
     return 0;
   });
+  if (!ListingOnly()) {  // the checks need the full gravity: refuse a run that would end before the ramp does
+    PetscReal t_max;
+    PetscCall(TSGetMaxTime(sim.integrator.GetTS(), &t_max));
+    PetscCheck(Ramp(t_max) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g s must exceed -gravity_ramp_time %g s", (double)t_max,
+               (double)T);
+  }
   PetscCall(sim.integrator.Solve());
   if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
-  PetscCheck(Ramp(t) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g s must exceed -gravity_ramp_time %g s", (double)t, (double)T);
+  PetscCheck(Ramp(t) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "the run stopped at t = %g s, before the gravity ramp (-gravity_ramp_time %g s) ended: raise -ts_max_steps", (double)t, (double)T);
   PetscCall(Check());
   PetscFunctionReturn(0);
 }

@@ -6,6 +6,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
 
 namespace impactsph {
@@ -28,10 +29,11 @@ PetscErrorCode RunPoiseuille2D(MPI_Comm comm) {
   Real L = 1e-3, tol = 0.02;
   PetscInt columns = 8;
   PetscOptionsBegin(comm, nullptr, "Poiseuille flow", "impactsph");
-  PetscCall(PetscOptionsReal("-channel_width", "Distance L between the plates [m]", "poiseuille", L, &L, nullptr));
-  PetscCall(PetscOptionsInt("-channel_columns", "Periodic length along x in particles [-]", "poiseuille", columns, &columns, nullptr));
-  PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / u_max [-]", "poiseuille", tol, &tol, nullptr));
+  PetscCall(OptionsReal("-channel_width", "Distance L between the plates [m]", "poiseuille", L, &L, nullptr));
+  PetscCall(OptionsInt("-channel_columns", "Periodic length along x in particles [-]", "poiseuille", columns, &columns, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / u_max [-]", "poiseuille", tol, &tol, nullptr));
   PetscOptionsEnd();
+  PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
   PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
   PetscInt fluid, wall;
   PetscCall(sim.BeginCase(comm, "poiseuille-2d", 2, L / 20, {{"fluid", &fluid}, {"wall", &wall}}));

@@ -8,6 +8,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
 
 namespace impactsph {
@@ -80,16 +81,17 @@ struct SquareOptions {
 PetscErrorCode ReadSquareOptions(MPI_Comm comm, const char *name, SquareOptions *o) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Square droplet", "impactsph");
-  PetscCall(PetscOptionsReal("-box_length", "Side of the periodic box [m]", name, o->L, &o->L, nullptr));
-  PetscCall(PetscOptionsReal("-droplet_side", "Side a of the initial square / cube of liquid [m]", name, o->a, &o->a, nullptr));
-  PetscCall(PetscOptionsReal("-droplet_margin_over_h", "Pressures are averaged farther than this from r = R, in h [-]", name,
+  PetscCall(OptionsReal("-box_length", "Side of the periodic box [m]", name, o->L, &o->L, nullptr));
+  PetscCall(OptionsReal("-droplet_side", "Side a of the initial square / cube of liquid [m]", name, o->a, &o->a, nullptr));
+  PetscCall(OptionsReal("-droplet_margin_over_h", "Pressures are averaged farther than this from r = R, in h [-]", name,
                              o->margin_over_h, &o->margin_over_h, nullptr));
-  PetscCall(PetscOptionsReal("-droplet_settle_fraction", "dp is time-averaged (max|u| maximised) over this last fraction of the run [-]",
+  PetscCall(OptionsReal("-droplet_settle_fraction", "dp is time-averaged (max|u| maximised) over this last fraction of the run [-]",
                              name, o->settle_fraction, &o->settle_fraction, nullptr));
-  PetscCall(PetscOptionsInt("-droplet_report_every", "Print t, dp, max|u| every N steps (0: never)", name, o->report_every,
+  PetscCall(OptionsInt("-droplet_report_every", "Print t, dp, max|u| every N steps (0: never)", name, o->report_every,
                             &o->report_every, nullptr));
-  PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on |dp - dp_Laplace| / dp_Laplace [-]", name, o->tol, &o->tol, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on |dp - dp_Laplace| / dp_Laplace [-]", name, o->tol, &o->tol, nullptr));
   PetscOptionsEnd();
+  PetscCall(CheckTolerance(comm, "-verify_tolerance", o->tol));
   PetscCheck(IsFinitePositive(o->L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-box_length must be finite and > 0 m, got %g", (double)o->L);
   PetscCheck(o->a > 0 && o->a < o->L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_side must be in (0, -box_length), got %g", (double)o->a);
   PetscCheck(o->margin_over_h >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_margin_over_h must be >= 0, got %g", (double)o->margin_over_h);

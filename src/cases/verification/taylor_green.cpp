@@ -10,8 +10,9 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
-#include "impactsph/physics/eos.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/physics/eos.hpp"
 
 namespace impactsph {
 
@@ -86,20 +87,23 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   PetscBool init_p = PETSC_FALSE, assert_targets = PETSC_FALSE;
   PetscInt every = 0;
   PetscOptionsBegin(comm, nullptr, "Taylor-Green vortex", "impactsph");
-  PetscCall(PetscOptionsReal("-tg_length", "Side L of the periodic box [m]", "taylor-green", L, &L, nullptr));
-  PetscCall(PetscOptionsReal("-tg_velocity", "Velocity amplitude U [m/s]", "taylor-green", U, &U, nullptr));
+  PetscCall(OptionsReal("-tg_length", "Side L of the periodic box [m]", "taylor-green", L, &L, nullptr));
+  PetscCall(OptionsReal("-tg_velocity", "Velocity amplitude U [m/s]", "taylor-green", U, &U, nullptr));
   PetscCall(PetscOptionsBool("-tg_initial_pressure",
                              "Start from the exact pressure p_back - rho U^2/4 (cos 2kx + cos 2ky), put in the particle masses "
                              "through the inverse of eq. (7)", "taylor-green", init_p, &init_p, nullptr));
-  PetscCall(PetscOptionsInt("-tg_series_every", "Print t, max|v|, U e^{bt}, E / E_0, e^{2bt} every N steps (0: never)", "taylor-green",
+  PetscCall(OptionsInt("-tg_series_every", "Print t, max|v|, U e^{bt}, E / E_0, e^{2bt} every N steps [-] (0: never)", "taylor-green",
                             every, &every, nullptr));
-  PetscCall(PetscOptionsReal("-verify_fit_start", "Start of the decay-rate fit window [s]", "taylor-green", t_fit, &t_fit, nullptr));
-  PetscCall(PetscOptionsReal("-verify_tolerance", "Target on the relative decay-rate error (reported, not asserted) [-]", "taylor-green", tol, &tol, nullptr));
-  PetscCall(PetscOptionsReal("-verify_vmax_tolerance", "Target on max|v| at t_end relative to max|v|(0) e^{bt} (reported, not asserted) [-]", "taylor-green",
+  PetscCall(OptionsReal("-verify_fit_start", "Start of the decay-rate fit window [s]", "taylor-green", t_fit, &t_fit, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance", "Target on the relative decay-rate error (reported, not asserted) [-]", "taylor-green", tol, &tol, nullptr));
+  PetscCall(OptionsReal("-verify_vmax_tolerance", "Target on max|v| at t_end relative to max|v|(0) e^{bt} (reported, not asserted) [-]", "taylor-green",
                              tol_vmax, &tol_vmax, nullptr));
   PetscCall(PetscOptionsBool("-verify_assert", "Assert the targets (-verify_tolerance, -verify_vmax_tolerance) instead of reporting them",
                              "taylor-green", assert_targets, &assert_targets, nullptr));
   PetscOptionsEnd();
+  PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_series_every must be >= 0 steps (0: never), got %d", (int)every);
+  PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
+  PetscCall(CheckTolerance(comm, "-verify_vmax_tolerance", tol_vmax));
   PetscCheck(IsFinitePositive(L) && IsFinitePositive(U), comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_length and -tg_velocity must be finite and > 0, got %g m, %g m/s", (double)L, (double)U);
   PetscCheck(t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start must be >= 0 s, got %g", (double)t_fit);
   PetscInt fluid;

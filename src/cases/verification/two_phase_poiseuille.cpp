@@ -14,6 +14,7 @@
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
 #include "impactsph/cases/verify.hpp"
+#include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
 
 namespace impactsph {
@@ -42,14 +43,15 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
   PetscInt columns = 8;
   PetscBool print_profile = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Two-phase Poiseuille flow", "impactsph");
-  PetscCall(PetscOptionsReal("-channel_width", "Distance L between the plates [m]", "two-phase-poiseuille", L, &L, nullptr));
-  PetscCall(PetscOptionsReal("-interface_height", "Height a of the interface between the lower and upper fluid [m] (default L/2)",
+  PetscCall(OptionsReal("-channel_width", "Distance L between the plates [m]", "two-phase-poiseuille", L, &L, nullptr));
+  PetscCall(OptionsReal("-interface_height", "Height a of the interface between the lower and upper fluid [m] (default L/2)",
                              "two-phase-poiseuille", a, &a, nullptr));
-  PetscCall(PetscOptionsInt("-channel_columns", "Periodic length along x in particles [-]", "two-phase-poiseuille", columns, &columns, nullptr));
-  PetscCall(PetscOptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / max u_exact [-]", "two-phase-poiseuille", tol, &tol, nullptr));
+  PetscCall(OptionsInt("-channel_columns", "Periodic length along x in particles [-]", "two-phase-poiseuille", columns, &columns, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / max u_exact [-]", "two-phase-poiseuille", tol, &tol, nullptr));
   PetscCall(PetscOptionsBool("-verify_print_profile", "Print y, u, u_exact of every fluid particle at t_end (rank order)",
                              "two-phase-poiseuille", print_profile, &print_profile, nullptr));
   PetscOptionsEnd();
+  PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
   PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
   if (a < 0) a = L / 2;
   PetscCheck(a > 0 && a < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-interface_height must be in (0, %g) m, got %g", (double)L, (double)a);

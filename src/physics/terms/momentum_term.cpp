@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/physics/terms.hpp"
 #include "impactsph/physics/viscosity.hpp"
 #include "impactsph/physics/viscous_operator.hpp"
@@ -29,9 +30,9 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
   Real K = -1;
   PetscBool K_set = PETSC_FALSE;
   PetscOptionsBegin(env.comm, nullptr, "Viscous term (5b)", "impactsph");
-  PetscCall(PetscOptionsEnum("-viscosity_K_mode", "K of eq. (5b): lattice (exact shear on the initial lattice) or continuum (2(d+2))",
+  PetscCall(OptionsEnum("-viscosity_K_mode", "K of eq. (5b): lattice (exact shear on the initial lattice) or continuum (2(d+2))",
                              "MomentumTerm", modes, mode, &mode, nullptr));
-  PetscCall(PetscOptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, &K_set));
+  PetscCall(OptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, &K_set));
   PetscOptionsEnd();
   if (parts_ == MomentumParts::kViscous || explicit_part_) {
     split_ = env.imex_split;
@@ -206,7 +207,7 @@ PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std
   PetscInt count = 16;
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "IMEX split of the viscous term (5b)", "impactsph");
-  PetscCall(PetscOptionsStringArray("-imex_implicit_phases",
+  PetscCall(OptionsStringArray("-imex_implicit_phases",
                                     "IMEX: fluid phases whose viscosity (5b) is implicit (default: all); the others stay explicit and bound dt by C2 h^2/nu",
                                     "MomentumTerm", names, &count, &set));
   PetscOptionsEnd();

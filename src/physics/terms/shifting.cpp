@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/operators/pair_loop.hpp"
 #include "impactsph/physics/terms.hpp"
 
@@ -15,15 +16,15 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
   PetscInt nnames = 16;
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(env.comm, nullptr, "Particle shifting", "impactsph");
-  PetscCall(PetscOptionsReal("-shifting_A", "Shifting coefficient A of du_s = -A h U grad C [-] (Skillen et al. 2013: 1-6)",
+  PetscCall(OptionsReal("-shifting_A", "Shifting coefficient A of du_s = -A h U grad C [-] (Skillen et al. 2013: 1-6)",
                              "ShiftingTerm", A_, &A_, nullptr));
-  PetscCall(PetscOptionsReal("-shifting_R", "Anti-pairing weight R of (1 + R (W/W(dx))^n) [-]", "ShiftingTerm", R_, &R_, nullptr));
-  PetscCall(PetscOptionsReal("-shifting_n", "Anti-pairing exponent n [-]", "ShiftingTerm", n_, &n_, nullptr));
-  PetscCall(PetscOptionsReal("-shifting_speed", "Reference speed U [m/s]; 0: the largest fluid speed of each evaluation",
+  PetscCall(OptionsReal("-shifting_R", "Anti-pairing weight R of (1 + R (W/W(dx))^n) [-]", "ShiftingTerm", R_, &R_, nullptr));
+  PetscCall(OptionsReal("-shifting_n", "Anti-pairing exponent n [-]", "ShiftingTerm", n_, &n_, nullptr));
+  PetscCall(OptionsReal("-shifting_speed", "Reference speed U [m/s]; 0: the largest fluid speed of each evaluation",
                              "ShiftingTerm", speed_, &speed_, nullptr));
   PetscCall(PetscOptionsBool("-shifting_velocity_correction", "Carry u to the shifted position: du/dt += (du_s . grad) u",
                              "ShiftingTerm", correct_, &correct_, nullptr));
-  PetscCall(PetscOptionsStringArray("-shifting_phases", "Phases whose particles are shifted (default: every fluid phase)", "ShiftingTerm",
+  PetscCall(OptionsStringArray("-shifting_phases", "Phases whose particles are shifted (default: every fluid phase)", "ShiftingTerm",
                                     names, &nnames, &set));
   PetscOptionsEnd();
   shifted_.assign(mat.NumPhases(), 0);

@@ -1,6 +1,7 @@
 // eq. (5c) as a scheme unit; the capillary bound of eq. (10).
 #include <cmath>
 
+#include "impactsph/core/options.hpp"
 #include "impactsph/physics/terms.hpp"
 
 namespace impactsph {
@@ -11,10 +12,10 @@ PetscErrorCode SurfaceTensionTerm::SetFromOptions(const TermEnv &env) {
   PetscEnum curvature = (PetscEnum)CurvatureMode::Corrected;
   Real threshold = 0.01;
   PetscOptionsBegin(env.comm, nullptr, "Surface tension (5c)", "impactsph");
-  PetscCall(PetscOptionsEnum("-surface_tension_curvature",
+  PetscCall(OptionsEnum("-surface_tension_curvature",
                              "Curvature div n: corrected (full renormalisation matrix) or adami (Adami et al. 2010, scalar)",
                              "SurfaceTensionTerm", curvatures, curvature, &curvature, nullptr));
-  PetscCall(PetscOptionsReal("-surface_tension_normal_threshold",
+  PetscCall(OptionsReal("-surface_tension_normal_threshold",
                              "A particle is on the interface where |grad C| > threshold / h (C_ab = 1/2) [-]", "SurfaceTensionTerm",
                              threshold, &threshold, nullptr));
   PetscOptionsEnd();

@@ -1,0 +1,94 @@
+#include "impactsph/core/options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <strings.h>
+#include <string>
+
+namespace impactsph {
+
+namespace {
+
+// PETSc's named values (PetscOptionsStringToInt/Real), left to PETSc to convert.
+bool PetscNamedValue(const std::string &v) {
+  static const char *names[] = {"PETSC_DEFAULT", "DEFAULT", "PETSC_DECIDE", "DECIDE", "PETSC_DETERMINE", "DETERMINE"};
+  for (const char *n : names)
+    if (v.size() == std::strlen(n) && strncasecmp(v.c_str(), n, v.size()) == 0) return true;
+  return false;
+}
+
+bool IsNumber(const std::string &v) {
+  if (v.empty()) return false;
+  char *end = nullptr;
+  (void)std::strtod(v.c_str(), &end);
+  return end && *end == '\0';
+}
+
+// 0: an integer within PetscInt, 1: not an integer, 2: beyond PetscInt's range.
+int IntegerStatus(const std::string &v) {
+  if (v.empty()) return 1;
+  char *end = nullptr;
+  errno = 0;
+  const long long x = std::strtoll(v.c_str(), &end, 10);
+  if (!end || *end != '\0') return 1;
+  if (errno == ERANGE || x < (long long)PETSC_MIN_INT || x > (long long)PETSC_MAX_INT) return 2;
+  return 0;
+}
+
+}  // namespace
+
+PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char *prefix, const char *name, OptionKind kind) {
+  PetscFunctionBeginUser;
+  const char *value = nullptr;
+  PetscBool found = PETSC_FALSE;
+  PetscCall(PetscOptionsFindPair(options, prefix, name, &value, &found));
+  if (!found) PetscFunctionReturn(0);
+  const std::string full = prefix && prefix[0] ? std::string("-") + prefix + (name + 1) : std::string(name);
+  PetscCheck(value && value[0], comm, PETSC_ERR_USER_INPUT, "%s needs a value (given without one; see -help for its range and unit)",
+             full.c_str());
+  const std::string v = value;
+  switch (kind) {
+    case OptionKind::kReal:
+      PetscCheck(IsNumber(v) || PetscNamedValue(v), comm, PETSC_ERR_USER_INPUT, "%s needs a number, got '%s'", full.c_str(), value);
+      break;
+    case OptionKind::kInt: {
+      if (PetscNamedValue(v)) break;
+      const int status = IntegerStatus(v);
+      PetscCheck(status != 1, comm, PETSC_ERR_USER_INPUT, "%s needs an integer, got '%s'", full.c_str(), value);
+      PetscCheck(status != 2, comm, PETSC_ERR_USER_INPUT, "%s %s is beyond the integers of this build ([%lld, %lld])", full.c_str(), value,
+                 (long long)PETSC_MIN_INT, (long long)PETSC_MAX_INT);
+      break;
+    }
+    case OptionKind::kRealArray: {
+      size_t start = 0;
+      int k = 0;
+      while (true) {
+        const size_t comma = v.find(',', start);
+        const std::string item = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        PetscCheck(IsNumber(item), comm, PETSC_ERR_USER_INPUT, "%s needs comma-separated numbers, got '%s' as value %d of '%s'",
+                   full.c_str(), item.c_str(), k + 1, value);
+        PetscCheck(std::isfinite(std::strtod(item.c_str(), nullptr)), comm, PETSC_ERR_USER_INPUT,
+                   "%s needs finite values, got '%s' as value %d of '%s'", full.c_str(), item.c_str(), k + 1, value);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+        ++k;
+      }
+      break;
+    }
+    case OptionKind::kString:
+    case OptionKind::kStringArray:
+    case OptionKind::kChoice:
+      break;  // non-empty, checked above
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckOptionValue(const PetscOptionItems *items, const char *name, OptionKind kind) {
+  PetscFunctionBeginUser;
+  PetscCall(CheckOptionValue(items->comm, items->options, items->prefix, name, kind));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace impactsph
