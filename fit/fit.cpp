@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -89,6 +90,11 @@ std::vector<std::string> SplitCSV(const std::string &line) {
 }  // namespace
 
 bool ReadTable(const std::string &path, Table *t, std::string *error) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = path + " is a directory, not a CSV file";
+    return false;
+  }
   std::ifstream in(path);
   if (!in) {
     *error = "cannot read " + path;

@@ -40,13 +40,18 @@ struct Args {
     auto it = opt.find(k);
     return it == opt.end() || it->second.empty() ? def : it->second[0];
   }
+  static std::string Bound(double v) {  // %g: std::to_string prints 1e-30 as 0.000000
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+  }
   double Real(const std::string &k, double def, double lo, double hi) const {
     auto it = opt.find(k);
     if (it == opt.end()) return def;
     char *end;
     const double v = std::strtod(it->second.empty() ? "" : it->second[0].c_str(), &end);
     if (it->second.empty() || *end || !(v >= lo && v <= hi))
-      Die("-" + k + " must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
+      Die("-" + k + " must be a number in [" + Bound(lo) + ", " + Bound(hi) + "], got '" +
           (it->second.empty() ? "" : it->second[0]) + "'");
     return v;
   }
@@ -156,7 +161,7 @@ int Eq18(const Args &a) {
   const size_t N = t.rows.size();
   for (size_t i = 0; i < N; ++i)
     for (int j = 0; j < 5; ++j)
-      if (!(t.Number(i, col[j]) > 0)) Die(csv + ": run " + t.rows[i][crun] + " has no positive " + vars[j]);
+      if (!(t.Number(i, col[j]) > 0 && std::isfinite(t.Number(i, col[j])))) Die(csv + ": run " + t.rows[i][crun] + " has no finite positive " + vars[j]);
   double t4ref[4];
   impactsph_model_table4_reference(t4ref);
 
