@@ -359,7 +359,8 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   const PetscInt N = (PetscInt)n64, n = N / size + (rank < N % size ? 1 : 0);
   PetscCall(particles.SetLocalSize(0));
   PetscCall(particles.SetLocalSize(n));
-  PetscCall(ReadParticleFields(v, kGroup, particles));
+  const std::string source = std::string(option) + " " + path;
+  PetscCall(ReadParticleFields(v, kGroup, particles, source.c_str()));
   PetscCall(ReadReplicatedInt64(v, comm, "/run/removed_per_phase", &st->book.removed_per_phase));
   PetscCall(ReadReplicatedInt64(v, comm, "/run/added_per_phase", &st->book.added_per_phase));
   PetscCall(PetscViewerDestroy(&v));

@@ -1,10 +1,45 @@
 #include "impactsph/io/particle_h5.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <string>
 
 namespace impactsph {
 
 namespace {
+
+// Checksum of one field over all ranks: the sum (mod 2^64) of a hash of each particle's
+// bytes, so neither the particles' order nor their ranks change it. Written with every field,
+// compared on reading: a file overwritten in place or damaged on a disk reads back otherwise.
+std::uint64_t MixWord(std::uint64_t h, std::uint64_t w) {
+  h ^= w + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  h ^= h >> 31;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  return h ^ (h >> 29);
+}
+
+PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t bytes, std::string *hex) {
+  PetscFunctionBeginUser;
+  const unsigned char *p = static_cast<const unsigned char *>(data);
+  std::uint64_t sum = 0;
+  for (PetscInt i = 0; i < n; ++i) {
+    std::uint64_t h = 0x2545f4914f6cdd1dULL;
+    for (size_t k = 0; k < bytes; k += 8) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, p + (size_t)i * bytes + k, std::min<size_t>(8, bytes - k));
+      h = MixWord(h, w);
+    }
+    sum += h;
+  }
+  std::uint64_t total = 0;
+  PetscCallMPI(MPI_Allreduce(&sum, &total, 1, MPI_UINT64_T, MPI_SUM, comm));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)total);
+  *hex = buf;
+  PetscFunctionReturn(0);
+}
 
 // HDF5 calls return a negative value on failure (HDF5 prints its own error stack).
 #define IMPACTSPH_H5(expr)                                                                      \
@@ -270,12 +305,20 @@ PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const 
       PetscCall(particles.RestoreField(f.name.c_str(), &data));
     }
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, path.c_str(), "units", PETSC_STRING, FieldUnits(f.name, particles.Dim())));
+    size_t tsize;
+    void *data;
+    std::string sum;
+    PetscCall(PetscDataTypeGetSize(f.type, &tsize));
+    PetscCall(particles.GetField(f.name.c_str(), &data));
+    PetscCall(FieldChecksum(comm, data, n, tsize * f.bs, &sum));
+    PetscCall(particles.RestoreField(f.name.c_str(), &data));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, path.c_str(), "checksum", PETSC_STRING, sum.c_str()));
   }
   PetscCall(PetscViewerHDF5PopGroup(viewer));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles) {
+PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles, const char *source) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
   PetscInt n, N;
@@ -320,6 +363,24 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
       PetscCall(particles.GetField(f.name.c_str(), &data));
       PetscCall(ReadRows(viewer, comm, Join(group, f.name), f.type, data, n, f.bs));
       PetscCall(particles.RestoreField(f.name.c_str(), &data));
+    }
+    const std::string path = Join(group, f.name);
+    PetscBool has_sum;
+    PetscCall(PetscViewerHDF5HasAttribute(viewer, path.c_str(), "checksum", &has_sum));
+    if (has_sum) {  // files of older builds have none
+      char *want = nullptr;
+      size_t tsize;
+      void *data;
+      std::string got;
+      PetscCall(PetscViewerHDF5ReadAttribute(viewer, path.c_str(), "checksum", PETSC_STRING, nullptr, &want));
+      PetscCall(PetscDataTypeGetSize(f.type, &tsize));
+      PetscCall(particles.GetField(f.name.c_str(), &data));
+      PetscCall(FieldChecksum(comm, data, n, tsize * f.bs, &got));
+      PetscCall(particles.RestoreField(f.name.c_str(), &data));
+      const bool same = got == want;
+      PetscCall(PetscFree(want));
+      PetscCheck(same, comm, PETSC_ERR_FILE_UNEXPECTED, "%s is damaged: its particle field %s differs from the checksum written with it",
+                 source, path.c_str());
     }
   }
   PetscCall(PetscViewerHDF5PopGroup(viewer));

@@ -196,6 +196,8 @@ impactsph_app_case(wall_layers_negative 1 "-wall_layers must be in [0, 1000]" "-
 # A restart that changes the physics, a damaged state file.
 impactsph_state_case(restart_other_U0 1 "was written with -impact_U0 250" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_U0 300")
 impactsph_state_case(restart_truncated 1 "is a damaged HDF5 file" "${IMPACT_OPTS} -restart ${STATE_DIR}/truncated.h5")
+impactsph_state_case(restart_altered 1 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")
+impactsph_state_case(restart_altered_np2 2 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")
 # An options file that includes itself (PETSc recursed until the stack overflowed).
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/self.opts "-options_file ${CMAKE_CURRENT_BINARY_DIR}/self.opts\n")
 add_test(NAME app_bad_options_file_cycle

@@ -2,8 +2,8 @@
 # state_files.sh <dir> <mpiexec> <np-flag> <flags...> -- <impactsph> <args...>
 # Writes the files the restart / packed-state mismatch tests load: a 2-rank checkpoint of
 # the coarse impact at step 4 (ck.h5), one of another resolution (ck7.h5), a packed state
-# (packed.h5, a packing of a few steps), the first half of ck.h5 (truncated.h5) and an empty
-# run directory (empty/).
+# (packed.h5, a packing of a few steps), the first half of ck.h5 (truncated.h5), ck.h5 with
+# one value changed (altered.h5) and an empty run directory (empty/).
 set -eu
 dir="$1"; shift
 mpiexec="$1"; npflag="$2"; shift 2
@@ -19,4 +19,6 @@ rm -rf "$dir"; mkdir -p "$dir/empty"
   -impact_pack_output "$dir/packed.h5" -run_dir "$dir/pack" > "$dir/pack.log" 2>&1
 for f in ck.h5 ck7.h5 packed.h5; do [ -s "$dir/$f" ] || { echo "FAIL: no $f"; exit 1; }; done
 head -c $(( $(stat -c %s "$dir/ck.h5") / 2 )) "$dir/ck.h5" > "$dir/truncated.h5"  # a checkpoint cut short (a full disk, a lost copy)
+cp "$dir/ck.h5" "$dir/altered.h5"  # one velocity changed in place: the file opens, its field checksum differs
+/usr/bin/python3 -c "import h5py, sys; f = h5py.File(sys.argv[1], 'r+'); d = f['particles/velocity']; d[5, 0] = d[5, 0] + 1e-9; f.close()" "$dir/altered.h5"
 echo "PASS: state files written"

@@ -37,9 +37,10 @@ PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particl
 
 // Reads every registered field from group into the owned particles: rows
 // [offset, offset + n) go to this rank, offset = sum of the local sizes of lower ranks, so
-// the local size must already be set. Errors name a missing field or a type/shape mismatch.
+// the local size must already be set. Errors name a missing field, a type/shape mismatch, or a
+// field whose checksum (written with it) differs: `source` ("-restart FILE") starts them.
 // Collective.
-PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles);
+PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles, const char *source = "the HDF5 file");
 
 // A small int64 array known on every rank (e.g. per-phase counts), as dataset path [n];
 // rank 0's values are written. Read: every rank gets the whole array (empty when the
