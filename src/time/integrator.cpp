@@ -563,10 +563,10 @@ PetscErrorCode Integrator::ChooseStep(Real h, Real *next_h) {
   // |a| and rho of the last stage evaluation, velocities of the new state.
   PetscCall(scheme_->StableTimeStep(u_.data(), constants_, &last_limit_));
   *next_h = last_limit_.dt;
-  // A step that cannot advance the time (0, not finite, or below the time's last bit) would
-  // repeat the same instant for ever.
+  // A step that cannot advance the time (0, nan, or below the time's last bit) would repeat
+  // the same instant for ever. +inf (no unit limits the step) is clipped by the TS adaptor.
   const Real t = Time(), dt = last_limit_.dt;
-  PetscCheck(std::isfinite(dt) && dt > 0 && t + dt > t, domain_->Comm(), PETSC_ERR_FP,
+  PetscCheck(dt > 0 && (std::isinf(dt) || t + dt > t), domain_->Comm(), PETSC_ERR_FP,
              "numerical blow-up at step %d, t = %.9e s: the time step of eq. (10) is %g s (bound by %s), which cannot advance the time",
              (int)StepNumber(), (double)t, (double)dt, last_limit_.binding >= 0 ? kTermNames[last_limit_.binding] : "no term");
   PetscFunctionReturn(0);

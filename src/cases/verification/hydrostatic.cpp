@@ -75,7 +75,7 @@ PetscErrorCode Hydrostatic::ReadOptions() {
   PetscCall(OptionsReal("-tank_width", "Inner width W of the tank [m]", "hydrostatic", W, &W, nullptr));
   PetscCall(OptionsReal("-column_height", "Fluid depth H [m]", "hydrostatic", H, &H, nullptr));
   PetscCall(OptionsReal("-tank_headroom", "Height of the side walls above the fluid [m]", "hydrostatic", headroom, &headroom, nullptr));
-  PetscCall(OptionsString("-column_above", "Phase filling the tank above the column up to a top wall (empty: free surface)",
+  PetscCall(OptionsString("-column_above", "Phase filling the tank above the column up to a top wall (not given: a free surface)",
                                "hydrostatic", above, above, sizeof above, nullptr));
   PetscCall(OptionsInt("-wall_layers", "Wall thickness in particle layers [-] (0: the 3h of the kernel support, the minimum)", "hydrostatic",
                             wall_layers, &wall_layers, nullptr));
