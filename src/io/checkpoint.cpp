@@ -32,6 +32,23 @@ constexpr const char *kLegacyFormat = "impactsph-checkpoint-1";  // without it: 
 // PETSc 3.18's HDF5 attributes have no PETSC_INT64: 64-bit counts go as PETSC_LONG.
 static_assert(sizeof(long) == 8, "64-bit long needed for the checkpoint's id and count attributes");
 
+// Silences HDF5's error stack while a file that may be damaged is probed: its own message
+// names neither the option nor the file; the caller reports instead.
+class QuietHDF5 {
+ public:
+  QuietHDF5() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHDF5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  QuietHDF5(const QuietHDF5 &) = delete;
+  QuietHDF5 &operator=(const QuietHDF5 &) = delete;
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void *data_ = nullptr;
+};
+
 template <typename T>
 PetscErrorCode ReadAttr(PetscViewer v, const char *path, const char *name, PetscDataType type, T *value) {
   PetscFunctionBeginUser;
@@ -153,8 +170,9 @@ PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, con
   for (const auto &fg : file_geometry)
     for (const auto &rg : run.geometry)
       PetscCheck(rg.option != fg.option || SameReal(rg.value, fg.value), comm, PETSC_ERR_ARG_WRONG,
-                 "%s %s was written with %s %g; this run has %s %g (a restart continues the same geometry and physics)", option, path, fg.option.c_str(),
-                 (double)fg.value, rg.option.c_str(), (double)rg.value);
+                 "%s %s was written with %s %s; this run has %s %s (a restart continues the same geometry and physics)", option, path,
+                 fg.option.c_str(), GeometryValueText(fg.value, rg.names).c_str(), rg.option.c_str(),
+                 GeometryValueText(rg.value, rg.names).c_str());
   PetscCheck(run.dx <= 0 || SameReal(dx, run.dx), comm, PETSC_ERR_ARG_WRONG,
              "%s %s has the particle spacing dx = %g m; this run has dx = %g m (another resolution: -impact_resolution or -dx)", option,
              path, (double)dx, (double)run.dx);
@@ -301,12 +319,11 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
     PetscCall(PetscTestFile(path, 'r', &exists));
     if (exists) is_hdf5[0] = H5Fis_hdf5(path) > 0;
     if (is_hdf5[0]) {  // a truncated or damaged file has the signature but does not open
-      H5E_auto2_t func;
-      void *data;
-      H5Eget_auto2(H5E_DEFAULT, &func, &data);
-      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      const hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-      H5Eset_auto2(H5E_DEFAULT, func, data);
+      hid_t f;
+      {
+        QuietHDF5 quiet;
+        f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+      }
       is_hdf5[1] = f >= 0;
       if (f >= 0) H5Fclose(f);
     }
@@ -491,15 +508,18 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  std::string best;
+  std::string best, skipped;
   long long best_step = -1;
   if (rank == 0) {
+    struct Candidate {
+      long long step;
+      bool base;
+      std::string path;
+    };
+    std::vector<Candidate> found;
     const std::string dir = DirName(file), base = BaseName(file);
+    QuietHDF5 quiet;  // an unreadable candidate is skipped
     if (DIR *d = opendir(dir.c_str())) {
-      H5E_auto2_t func;
-      void *data;
-      H5Eget_auto2(H5E_DEFAULT, &func, &data);
-      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // an unreadable candidate is skipped quietly
       while (struct dirent *e = readdir(d)) {
         const std::string name = e->d_name;
         const bool rotated = name.size() > base.size() + 1 && name.compare(0, base.size() + 1, base + ".") == 0 &&
@@ -517,15 +537,32 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
           }
         }
         H5Fclose(f);
-        if (step > best_step || (step == best_step && step >= 0 && name == base)) {
-          best_step = step;
-          best = path;
-        }
+        if (step >= 0) found.push_back({step, name == base, path});
       }
       closedir(d);
-      H5Eset_auto2(H5E_DEFAULT, func, data);
+    }
+    // Newest first (the unrotated file first at equal steps); one whose particle fields
+    // differ from their checksums (damaged in place) gives way to the next.
+    std::sort(found.begin(), found.end(), [](const Candidate &x, const Candidate &y) {
+      return x.step != y.step ? x.step > y.step : (x.base != y.base ? x.base : x.path < y.path);
+    });
+    for (const Candidate &c : found) {
+      const hid_t f = H5Fopen(c.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      std::string bad;
+      const int match = f >= 0 ? CompareParticleChecksums(f, kGroup, &bad) : -1;
+      if (f >= 0) H5Fclose(f);
+      if (match == 1) {
+        best = c.path;
+        best_step = c.step;
+        break;
+      }
+      skipped += "# restart latest: skipping " + c.path + " (step " + std::to_string(c.step) + "): " +
+                 (match == 0 ? "damaged, its particle field " + bad + " differs from the checksum written with it"
+                             : std::string("its particle fields cannot be read")) +
+                 "\n";
     }
   }
+  if (!skipped.empty()) PetscCall(PetscPrintf(comm, "%s", skipped.c_str()));  // rank 0's text
   int len = (int)best.size();
   PetscCallMPI(MPI_Bcast(&len, 1, MPI_INT, 0, comm));
   PetscCallMPI(MPI_Bcast(&best_step, 1, MPI_LONG_LONG, 0, comm));

@@ -10,9 +10,6 @@ namespace impactsph {
 
 namespace {
 
-// Checksum of one field over all ranks: the sum (mod 2^64) of a hash of each particle's
-// bytes, so neither the particles' order nor their ranks change it. Written with every field,
-// compared on reading: a file overwritten in place or damaged on a disk reads back otherwise.
 std::uint64_t MixWord(std::uint64_t h, std::uint64_t w) {
   h ^= w + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
   h ^= h >> 31;
@@ -20,8 +17,9 @@ std::uint64_t MixWord(std::uint64_t h, std::uint64_t w) {
   return h ^ (h >> 29);
 }
 
-PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t bytes, std::string *hex) {
-  PetscFunctionBeginUser;
+}  // namespace
+
+std::uint64_t FieldHashSum(const void *data, PetscInt n, size_t bytes) {
   const unsigned char *p = static_cast<const unsigned char *>(data);
   std::uint64_t sum = 0;
   for (PetscInt i = 0; i < n; ++i) {
@@ -33,11 +31,24 @@ PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t
     }
     sum += h;
   }
+  return sum;
+}
+
+std::string ChecksumHex(std::uint64_t sum) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)sum);
+  return buf;
+}
+
+namespace {
+
+
+PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t bytes, std::string *hex) {
+  PetscFunctionBeginUser;
+  const std::uint64_t sum = FieldHashSum(data, n, bytes);
   std::uint64_t total = 0;
   PetscCallMPI(MPI_Allreduce(&sum, &total, 1, MPI_UINT64_T, MPI_SUM, comm));
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)total);
-  *hex = buf;
+  *hex = ChecksumHex(total);
   PetscFunctionReturn(0);
 }
 
@@ -385,6 +396,69 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
   }
   PetscCall(PetscViewerHDF5PopGroup(viewer));
   PetscFunctionReturn(0);
+}
+
+namespace {
+
+herr_t CollectName(hid_t, const char *name, const H5L_info_t *, void *names) {
+  static_cast<std::vector<std::string> *>(names)->push_back(name);
+  return 0;
+}
+
+// The string attribute `checksum` of an open dataset (fixed length, as PETSc writes it);
+// false when it has none or it is of another kind.
+bool ReadChecksumAttribute(hid_t d, std::string *value) {
+  if (H5Aexists(d, "checksum") <= 0) return false;
+  const hid_t a = H5Aopen(d, "checksum", H5P_DEFAULT);
+  if (a < 0) return false;
+  const hid_t t = H5Aget_type(a);
+  bool ok = t >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0;
+  if (ok) {
+    std::vector<char> buf(H5Tget_size(t) + 1, '\0');
+    ok = H5Aread(a, t, buf.data()) >= 0;
+    if (ok) *value = buf.data();
+  }
+  if (t >= 0) H5Tclose(t);
+  H5Aclose(a);
+  return ok;
+}
+
+}  // namespace
+
+int CompareParticleChecksums(hid_t file, const char *group, std::string *bad) {
+  const hid_t g = H5Gopen2(file, group, H5P_DEFAULT);
+  if (g < 0) return -1;
+  std::vector<std::string> names;
+  int result = H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, CollectName, &names) < 0 ? -1 : 1;
+  for (size_t k = 0; k < names.size() && result == 1; ++k) {
+    const hid_t d = H5Dopen2(g, names[k].c_str(), H5P_DEFAULT);
+    if (d < 0) continue;  // a subgroup, not a field
+    std::string want;
+    if (ReadChecksumAttribute(d, &want)) {
+      const hid_t ft = H5Dget_type(d), mt = H5Tget_native_type(ft, H5T_DIR_ASCEND), sp = H5Dget_space(d);
+      const int rank = H5Sget_simple_extent_ndims(sp);
+      hsize_t dims[8] = {0};
+      const bool shaped = rank >= 1 && rank <= 8 && H5Sget_simple_extent_dims(sp, dims, nullptr) >= 0;
+      const hssize_t count = H5Sget_simple_extent_npoints(sp);
+      const size_t tsize = mt >= 0 ? H5Tget_size(mt) : 0;
+      if (!shaped || count < 0 || tsize == 0) result = -1;
+      else {
+        const size_t rows = dims[0], row_bytes = rows ? (size_t)count * tsize / rows : 0;
+        std::vector<unsigned char> data((size_t)count * tsize);
+        if (count > 0 && H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0) result = -1;
+        else if (ChecksumHex(FieldHashSum(data.data(), (PetscInt)rows, row_bytes)) != want) {
+          result = 0;
+          *bad = std::string(group) + "/" + names[k];
+        }
+      }
+      H5Sclose(sp);
+      if (mt >= 0) H5Tclose(mt);
+      H5Tclose(ft);
+    }
+    H5Dclose(d);
+  }
+  H5Gclose(g);
+  return result;
 }
 
 }  // namespace impactsph

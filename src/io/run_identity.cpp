@@ -28,14 +28,26 @@ void SetRunDiscretisation(int dim, Real dx, Real h_over_dx, const Materials &mat
   }
 }
 
-void AddGeometryOption(const std::string &option, Real value, bool domain) {
+void AddGeometryOption(const std::string &option, Real value, bool domain, const char *const *names) {
   for (auto &g : CurrentRun().geometry)
     if (g.option == option) {
       g.value = value;
       g.domain = domain;
+      g.names = names;
       return;
     }
-  CurrentRun().geometry.push_back({option, value, domain});
+  CurrentRun().geometry.push_back({option, value, domain, names});
+}
+
+std::string GeometryValueText(Real value, const char *const *names) {
+  int n = 0;
+  if (names)
+    while (names[n]) ++n;
+  n -= 2;  // the names are followed by the type name and the prefix (then null)
+  char buf[64];
+  if (names && n > 0 && value >= 0 && value < n && value == (Real)(int)value) return names[(int)value];
+  std::snprintf(buf, sizeof buf, "%g", (double)value);
+  return buf;
 }
 
 }  // namespace impactsph

@@ -195,9 +195,22 @@ impactsph_app_case(channel_columns_huge 1 "-channel_columns must be at most 1000
 impactsph_app_case(wall_layers_negative 1 "-wall_layers must be in [0, 1000]" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/hydrostatic-2d.opts -wall_layers -2")
 # A restart that changes the physics, a damaged state file.
 impactsph_state_case(restart_other_U0 1 "was written with -impact_U0 250" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_U0 300")
+impactsph_state_case(restart_other_shape 1 "was written with -impact_shape sphere, this run has -impact_shape cube" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_shape cube")
+impactsph_state_case(restart_as_packing 1 "was written with -impact_stage run, this run has -impact_stage pack" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_stage pack")
 impactsph_state_case(restart_truncated 1 "is a damaged HDF5 file" "${IMPACT_OPTS} -restart ${STATE_DIR}/truncated.h5")
 impactsph_state_case(restart_altered 1 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")
 impactsph_state_case(restart_altered_np2 2 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")
+# -restart latest passes over a newest checkpoint damaged in place to the valid one before it.
+foreach(np 1 2)
+  add_test(NAME app_good_restart_latest_damaged_np${np}
+           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_APP_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                   "-DARGS=${IMPACT_OPTS} -run_dir ${CMAKE_CURRENT_BINARY_DIR}/latest_damaged_np${np} -checkpoint_file ${STATE_DIR}/damaged/ck.h5 -restart latest -ts_max_steps 3"
+                   "-DSUCCEED=# restart: continuing at step 2"
+                   "-DOUTPUT=# restart latest: skipping ${STATE_DIR}/damaged/ck.h5 (step 4): damaged, its particle field /particles/velocity differs"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+  set_tests_properties(app_good_restart_latest_damaged_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 90 LABELS app
+                       FIXTURES_REQUIRED app_state_files)
+endforeach()
 # An options file that includes itself (PETSc recursed until the stack overflowed).
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/self.opts "-options_file ${CMAKE_CURRENT_BINARY_DIR}/self.opts\n")
 add_test(NAME app_bad_options_file_cycle

@@ -66,8 +66,10 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKi
 PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *state,
                               StateKind expect = StateKind::Checkpoint, const char *option = "-restart");
 
-// The newest valid checkpoint (largest step) among <file> and its rotated copies <file>.N;
-// empty when there is none. Collective.
+// The newest valid checkpoint (largest step) among <file> and its rotated copies <file>.N:
+// one that opens, has a step and whose particle fields match their checksums (a newest one
+// damaged in place is skipped, with a line saying so, for the one before); empty when there
+// is none. Collective.
 PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest, PetscInt *step);
 // The value of -checkpoint_file (default checkpoint.h5).
 PetscErrorCode CheckpointFileOption(std::string *file);

@@ -7,6 +7,7 @@
 #pragma once
 #include <petscviewerhdf5.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,17 @@ PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char
 // The same for a small real array (stored as native double: values round-trip bit for bit).
 PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values);
 PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values);
+
+// The checksum written with each field: the sum (mod 2^64) of a hash of each row's `bytes`
+// bytes, so neither the particles' order nor their ranks change it (a file overwritten in
+// place or damaged on a disk reads back otherwise), and its text form (16 hex digits).
+std::uint64_t FieldHashSum(const void *data, PetscInt n, size_t bytes);
+std::string ChecksumHex(std::uint64_t sum);
+
+// Serial check of a file open with the HDF5 C API (no swarm needed): 1 when every field of
+// group that carries a checksum matches it, 0 when one differs (*bad = its path), -1 when
+// the group or a field cannot be read.
+int CompareParticleChecksums(hid_t file, const char *group, std::string *bad);
 
 // Shape of dataset group/name: *rows = -1 when it does not exist, *cols = 1 for a 1D
 // dataset; *is_integer tells the HDF5 type class. Collective (every rank gets the answer).

@@ -21,6 +21,7 @@ struct GeometryOption {
   std::string option;  // the option's name, e.g. -impact_D_w
   Real value;          // in the option's unit
   bool domain;         // shapes the domain (also checked for a packed state), else only the droplet
+  const char *const *names = nullptr;  // an enumeration's value names (a PETSc list), for messages
 };
 
 struct RunIdentity {
@@ -37,8 +38,11 @@ struct RunIdentity {
 RunIdentity &CurrentRun();
 void SetRunCase(const std::string &name);
 void SetRunDiscretisation(int dim, Real dx, Real h_over_dx, const Materials &materials);
-// Records an option that shapes the geometry (replaces an earlier value of the same option).
-void AddGeometryOption(const std::string &option, Real value, bool domain);
+// Records an option that shapes the geometry (replaces an earlier value of the same option);
+// names: the value names of an enumeration option (PETSc's list: names, type, prefix, null).
+void AddGeometryOption(const std::string &option, Real value, bool domain, const char *const *names = nullptr);
+// The value as an error message shows it: the enumeration's name where names lists one.
+std::string GeometryValueText(Real value, const char *const *names);
 
 // The material properties of a phase in RunIdentity::materials order, and their option names.
 std::vector<Real> MaterialRecord(const Phase &p);

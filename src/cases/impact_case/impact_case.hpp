@@ -17,6 +17,7 @@
 namespace impactsph {
 
 extern const char *const kImpactShapeNames[];
+extern const char *const kStageNames[];
 constexpr PetscEnum kNoDroplet = (PetscEnum)2;
 
 // Every option of the case (-impact_*), SI units.
@@ -94,10 +95,10 @@ class ImpactCase {
   Real deepest_in_walls_ = 0;                           // [m] the deepest fluid excursion into a wall so far
 };
 
-// Records the geometry options for checkpoints and packed states (identity.cpp): the domain
-// (-impact_D_in, _D_w, _H_in, _H_out, _lattice) and the droplet (-impact_D0, _resolution,
-// _shape, _cube_angles, _theta, _gap).
-void RecordImpactGeometry(const ImpactGeometry &g, Real D0, Real resolution, int shape, const Real angles[2], Real theta_deg,
-                          Real gap_over_dx, int lattice);
+// Records for checkpoints and packed states (identity.cpp) the options of the domain
+// (-impact_D_in, _D_w, _H_in, _H_out, _lattice), of the droplet (-impact_stage, _D0,
+// _resolution, _shape, _cube_angles, _theta, _gap) and of the physics (-impact_U0,
+// _inlet_ratio, -p_back, -gravity, -sigma_*).
+void RecordImpactIdentity(const ImpactParams &P, const Materials &mat);
 
 }  // namespace impactsph

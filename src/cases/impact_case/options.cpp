@@ -9,8 +9,9 @@ namespace impactsph {
 
 const char *const kImpactShapeNames[] = {"sphere", "cube", "none", "ShapeKind", "SHAPE_", nullptr};
 
-namespace {
 const char *const kStageNames[] = {"run", "pack", "Stage", "STAGE_", nullptr};
+
+namespace {
 const char *const kWallPenetrationNames[] = {"stop", "remove", "warn", "WallPenetration", "WALL_PENETRATION_", nullptr};
 }  // namespace
 

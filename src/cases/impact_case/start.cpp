@@ -61,16 +61,7 @@ PetscErrorCode ImpactCase::BuildGeometry() {
              "the droplet (top at %g m) does not fit below the inlet plane: allowed -impact_H_out + -impact_H_in >= %g m",
              (double)top_of_drop, (double)(top_of_drop + dx_));
   if (has_droplet) PetscCall(CheckDropletFits(comm_, g, shape_, P_.D0));
-  RecordImpactGeometry(g, P_.D0, P_.resolution, (int)P_.shape, P_.angles, P_.theta_deg, P_.gap_over_dx, (int)P_.lattice);  // for checkpoints
-  // and the physics a restart must continue with (a packed state, gas only, is reused across them)
-  AddGeometryOption("-impact_U0", P_.U0, false);
-  AddGeometryOption("-impact_inlet_ratio", P_.inlet_ratio, false);
-  const Materials &mat = sim_.materials;
-  AddGeometryOption("-p_back", mat.BackgroundPressure(), false);
-  for (int d = 0; d < 3; ++d) AddGeometryOption("-gravity[" + std::to_string(d) + "]", mat.Gravity()[d], false);
-  for (int a = 0; a < mat.NumPhases(); ++a)
-    for (int b = a + 1; b < mat.NumPhases(); ++b)
-      AddGeometryOption("-sigma_" + mat.Get(a).name + "_" + mat.Get(b).name, mat.Sigma(a, b), false);
+  RecordImpactIdentity(P_, sim_.materials);  // for checkpoints and packed states
   Real lo[3], hi[3];
   g.Box(lo, hi);
   const BoundaryKind bc[3] = {BoundaryKind::Closed, BoundaryKind::Closed, BoundaryKind::Closed};
