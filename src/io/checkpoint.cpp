@@ -148,8 +148,9 @@ PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, con
   PetscCall(ReadAttr(v, path, "dx", PETSC_REAL, &dx));
   PetscCall(ReadAttr(v, path, "h_over_dx", PETSC_REAL, &h_over_dx));
   std::vector<Real> mat;
-  PetscCall(ReadReplicatedReal(v, comm, "/run/materials", &mat));
-  PetscCall(ReadReplicatedInt64(v, comm, "/run/count_per_phase", counts));
+  const std::string source = std::string(option) + " " + path;
+  PetscCall(ReadReplicatedReal(v, comm, "/run/materials", &mat, source.c_str()));
+  PetscCall(ReadReplicatedInt64(v, comm, "/run/count_per_phase", counts, source.c_str()));
   const bool packed = kind == StateKindName(StateKind::PackedState);
   PetscCheck(kind == StateKindName(StateKind::Checkpoint) || packed, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: unknown kind '%s'", option,
              path, kind.c_str());
@@ -378,8 +379,8 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   PetscCall(particles.SetLocalSize(n));
   const std::string source = std::string(option) + " " + path;
   PetscCall(ReadParticleFields(v, kGroup, particles, source.c_str()));
-  PetscCall(ReadReplicatedInt64(v, comm, "/run/removed_per_phase", &st->book.removed_per_phase));
-  PetscCall(ReadReplicatedInt64(v, comm, "/run/added_per_phase", &st->book.added_per_phase));
+  PetscCall(ReadReplicatedInt64(v, comm, "/run/removed_per_phase", &st->book.removed_per_phase, source.c_str()));
+  PetscCall(ReadReplicatedInt64(v, comm, "/run/added_per_phase", &st->book.added_per_phase, source.c_str()));
   PetscCall(PetscViewerDestroy(&v));
   if (!legacy) {  // the particles read hold the recorded counts per phase
     std::vector<long long> read;
@@ -498,8 +499,9 @@ PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *
   PetscBool is_int;
   PetscCall(DatasetShape(v, kState, (std::string(name) + ".reals").c_str(), &rows, &cols, &is_int));
   *found = rows >= 0 ? PETSC_TRUE : PETSC_FALSE;
-  PetscCall(ReadReplicatedReal(v, comm, (base + ".reals").c_str(), &section->reals));
-  PetscCall(ReadReplicatedInt64(v, comm, (base + ".ints").c_str(), &section->ints));
+  const std::string source = std::string("the checkpoint ") + path;
+  PetscCall(ReadReplicatedReal(v, comm, (base + ".reals").c_str(), &section->reals, source.c_str()));
+  PetscCall(ReadReplicatedInt64(v, comm, (base + ".ints").c_str(), &section->ints, source.c_str()));
   PetscCall(PetscViewerDestroy(&v));
   PetscFunctionReturn(0);
 }
@@ -549,7 +551,7 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
     for (const Candidate &c : found) {
       const hid_t f = H5Fopen(c.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
       std::string bad;
-      const int match = f >= 0 ? CompareParticleChecksums(f, kGroup, &bad) : -1;
+      const int match = f >= 0 ? CompareChecksums(f, "/", &bad) : -1;
       if (f >= 0) H5Fclose(f);
       if (match == 1) {
         best = c.path;
@@ -557,8 +559,8 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
         break;
       }
       skipped += "# restart latest: skipping " + c.path + " (step " + std::to_string(c.step) + "): " +
-                 (match == 0 ? "damaged, its particle field " + bad + " differs from the checksum written with it"
-                             : std::string("its particle fields cannot be read")) +
+                 (match == 0 ? "damaged, its dataset " + bad + " differs from the checksum written with it"
+                             : std::string("its datasets cannot be read")) +
                  "\n";
     }
   }

@@ -224,7 +224,7 @@ namespace {
 // Reads a small 1D dataset on rank 0 and broadcasts it (empty when missing).
 template <typename T>
 PetscErrorCode ReadReplicated(PetscViewer viewer, MPI_Comm comm, const char *path, PetscDataType type, MPI_Datatype mpi_type,
-                              std::vector<T> *values) {
+                              std::vector<T> *values, const char *source) {
   PetscFunctionBeginUser;
   std::string p(path);
   const size_t slash = p.rfind('/');
@@ -242,6 +242,16 @@ PetscErrorCode ReadReplicated(PetscViewer viewer, MPI_Comm comm, const char *pat
   values->resize((size_t)rows);
   PetscCall(ReadRows(viewer, comm, path, type, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
   PetscCallMPI(MPI_Bcast(values->data(), (int)rows, mpi_type, 0, comm));
+  PetscBool has_sum;
+  PetscCall(PetscViewerHDF5HasAttribute(viewer, path, "checksum", &has_sum));
+  if (has_sum) {  // files of older builds have none
+    char *want = nullptr;
+    PetscCall(PetscViewerHDF5ReadAttribute(viewer, path, "checksum", PETSC_STRING, nullptr, &want));
+    const bool same = ChecksumHex(FieldHashSum(values->data(), (PetscInt)rows, sizeof(T))) == want;
+    PetscCall(PetscFree(want));
+    PetscCheck(same, comm, PETSC_ERR_FILE_UNEXPECTED, "%s is damaged: its dataset %s differs from the checksum written with it", source,
+               path);
+  }
   PetscFunctionReturn(0);
 }
 
@@ -252,6 +262,10 @@ PetscErrorCode WriteReplicated(PetscViewer viewer, MPI_Comm comm, const char *pa
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(WriteRows(viewer, comm, path, type, values.data(), rank == 0 ? (PetscInt)values.size() : 0, 1));
+  char sum[17];  // rank 0's, as its values are the ones written
+  std::snprintf(sum, sizeof sum, "%s", ChecksumHex(FieldHashSum(values.data(), (PetscInt)values.size(), sizeof(T))).c_str());
+  PetscCallMPI(MPI_Bcast(sum, sizeof sum, MPI_CHAR, 0, comm));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, path, "checksum", PETSC_STRING, sum));
   PetscFunctionReturn(0);
 }
 }  // namespace
@@ -261,16 +275,16 @@ PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const cha
   return WriteReplicated(viewer, comm, path, PETSC_INT64, values);
 }
 
-PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values) {
-  return ReadReplicated(viewer, comm, path, PETSC_INT64, MPI_LONG_LONG, values);
+PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values, const char *source) {
+  return ReadReplicated(viewer, comm, path, PETSC_INT64, MPI_LONG_LONG, values, source);
 }
 
 PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values) {
   return WriteReplicated(viewer, comm, path, PETSC_REAL, values);
 }
 
-PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values) {
-  return ReadReplicated(viewer, comm, path, PETSC_REAL, MPIU_REAL, values);
+PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values, const char *source) {
+  return ReadReplicated(viewer, comm, path, PETSC_REAL, MPIU_REAL, values, source);
 }
 
 PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particles &particles) {
@@ -425,14 +439,20 @@ bool ReadChecksumAttribute(hid_t d, std::string *value) {
 
 }  // namespace
 
-int CompareParticleChecksums(hid_t file, const char *group, std::string *bad) {
+int CompareChecksums(hid_t file, const char *group, std::string *bad) {
   const hid_t g = H5Gopen2(file, group, H5P_DEFAULT);
   if (g < 0) return -1;
   std::vector<std::string> names;
   int result = H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, CollectName, &names) < 0 ? -1 : 1;
+  const std::string prefix = std::string(group) == "/" ? "" : std::string(group);
   for (size_t k = 0; k < names.size() && result == 1; ++k) {
     const hid_t d = H5Dopen2(g, names[k].c_str(), H5P_DEFAULT);
-    if (d < 0) continue;  // a subgroup, not a field
+    if (d < 0) {  // a group: its datasets in turn
+      H5O_info_t info;
+      if (H5Oget_info_by_name(g, names[k].c_str(), &info, H5P_DEFAULT) >= 0 && info.type == H5O_TYPE_GROUP)
+        result = CompareChecksums(file, (prefix + "/" + names[k]).c_str(), bad);
+      continue;
+    }
     std::string want;
     if (ReadChecksumAttribute(d, &want)) {
       const hid_t ft = H5Dget_type(d), mt = H5Tget_native_type(ft, H5T_DIR_ASCEND), sp = H5Dget_space(d);
@@ -448,7 +468,7 @@ int CompareParticleChecksums(hid_t file, const char *group, std::string *bad) {
         if (count > 0 && H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0) result = -1;
         else if (ChecksumHex(FieldHashSum(data.data(), (PetscInt)rows, row_bytes)) != want) {
           result = 0;
-          *bad = std::string(group) + "/" + names[k];
+          *bad = prefix + "/" + names[k];
         }
       }
       H5Sclose(sp);

@@ -200,13 +200,14 @@ impactsph_state_case(restart_as_packing 1 "was written with -impact_stage run, t
 impactsph_state_case(restart_truncated 1 "is a damaged HDF5 file" "${IMPACT_OPTS} -restart ${STATE_DIR}/truncated.h5")
 impactsph_state_case(restart_altered 1 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")
 impactsph_state_case(restart_altered_np2 2 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")
+impactsph_state_case(restart_state_altered 1 "altered_state.h5 is damaged: its dataset /state/impact_diagnostics.reals differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered_state.h5")
 # -restart latest passes over a newest checkpoint damaged in place to the valid one before it.
 foreach(np 1 2)
   add_test(NAME app_good_restart_latest_damaged_np${np}
            COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_APP_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
                    "-DARGS=${IMPACT_OPTS} -run_dir ${CMAKE_CURRENT_BINARY_DIR}/latest_damaged_np${np} -checkpoint_file ${STATE_DIR}/damaged/ck.h5 -restart latest -ts_max_steps 3"
                    "-DSUCCEED=# restart: continuing at step 2"
-                   "-DOUTPUT=# restart latest: skipping ${STATE_DIR}/damaged/ck.h5 (step 4): damaged, its particle field /particles/velocity differs"
+                   "-DOUTPUT=# restart latest: skipping ${STATE_DIR}/damaged/ck.h5 (step 4): damaged, its dataset /particles/velocity differs"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
   set_tests_properties(app_good_restart_latest_damaged_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 90 LABELS app
                        FIXTURES_REQUIRED app_state_files)

@@ -3,7 +3,7 @@
 # Writes the files the restart / packed-state mismatch tests load: a 2-rank checkpoint of
 # the coarse impact at step 4 (ck.h5), one of another resolution (ck7.h5), a packed state
 # (packed.h5, a packing of a few steps), the first half of ck.h5 (truncated.h5), ck.h5 with
-# one value changed (altered.h5), an empty run directory (empty/) and a checkpoint set whose
+# one value changed (altered.h5; altered_state.h5 in a module's state), an empty run directory (empty/) and a checkpoint set whose
 # newest file is damaged in place (damaged/ck.h5 at step 4, valid damaged/ck.h5.1 at step 2).
 set -eu
 dir="$1"; shift
@@ -23,5 +23,7 @@ for f in ck.h5 ck.h5.1 ck7.h5 packed.h5; do [ -s "$dir/$f" ] || { echo "FAIL: no
 head -c $(( $(stat -c %s "$dir/ck.h5") / 2 )) "$dir/ck.h5" > "$dir/truncated.h5"  # a checkpoint cut short (a full disk, a lost copy)
 cp "$dir/ck.h5" "$dir/altered.h5"  # one velocity changed in place: the file opens, its field checksum differs
 /usr/bin/python3 -c "import h5py, sys; f = h5py.File(sys.argv[1], 'r+'); d = f['particles/velocity']; d[5, 0] = d[5, 0] + 1e-9; f.close()" "$dir/altered.h5"
+cp "$dir/ck.h5" "$dir/altered_state.h5"  # one value of a module's checkpointed state changed
+/usr/bin/python3 -c "import h5py, sys; f = h5py.File(sys.argv[1], 'r+'); d = f['state/impact_diagnostics.reals']; d[3] = d[3] + 1.0; f.close()" "$dir/altered_state.h5"
 mkdir -p "$dir/damaged"; cp "$dir/altered.h5" "$dir/damaged/ck.h5"; cp "$dir/ck.h5.1" "$dir/damaged/ck.h5.1"
 echo "PASS: state files written"

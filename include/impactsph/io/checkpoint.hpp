@@ -67,7 +67,7 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
                               StateKind expect = StateKind::Checkpoint, const char *option = "-restart");
 
 // The newest valid checkpoint (largest step) among <file> and its rotated copies <file>.N:
-// one that opens, has a step and whose particle fields match their checksums (a newest one
+// one that opens, has a step and whose datasets match their checksums (a newest one
 // damaged in place is skipped, with a line saying so, for the one before); empty when there
 // is none. Collective.
 PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest, PetscInt *step);

@@ -44,13 +44,16 @@ PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particl
 PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles, const char *source = "the HDF5 file");
 
 // A small int64 array known on every rank (e.g. per-phase counts), as dataset path [n];
-// rank 0's values are written. Read: every rank gets the whole array (empty when the
-// dataset is missing). Collective.
+// rank 0's values are written, with a checksum attribute (FieldHashSum, 8-byte rows). Read:
+// every rank gets the whole array (empty when the dataset is missing); a checksum that
+// differs is an error that `source` starts. Collective.
 PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<long long> &values);
-PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values);
+PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values,
+                                   const char *source = "the HDF5 file");
 // The same for a small real array (stored as native double: values round-trip bit for bit).
 PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values);
-PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values);
+PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values,
+                                  const char *source = "the HDF5 file");
 
 // The checksum written with each field: the sum (mod 2^64) of a hash of each row's `bytes`
 // bytes, so neither the particles' order nor their ranks change it (a file overwritten in
@@ -58,10 +61,10 @@ PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char 
 std::uint64_t FieldHashSum(const void *data, PetscInt n, size_t bytes);
 std::string ChecksumHex(std::uint64_t sum);
 
-// Serial check of a file open with the HDF5 C API (no swarm needed): 1 when every field of
-// group that carries a checksum matches it, 0 when one differs (*bad = its path), -1 when
-// the group or a field cannot be read.
-int CompareParticleChecksums(hid_t file, const char *group, std::string *bad);
+// Serial check of a file open with the HDF5 C API (no swarm needed): 1 when every dataset
+// under group (its subgroups included) that carries a checksum matches it, 0 when one
+// differs (*bad = its path), -1 when the group or a dataset cannot be read.
+int CompareChecksums(hid_t file, const char *group, std::string *bad);
 
 // Shape of dataset group/name: *rows = -1 when it does not exist, *cols = 1 for a 1D
 // dataset; *is_integer tells the HDF5 type class. Collective (every rank gets the answer).
