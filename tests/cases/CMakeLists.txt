@@ -110,28 +110,26 @@ set_tests_properties(couette_explicit_blowup_np1 PROPERTIES PROCESSORS 1 TIMEOUT
 # linear in u, so the differences are exact up to round-off (measured 5e-16); 1e-9 fails a
 # missing or wrong term by orders of magnitude. Each also checks the system of kdk's implicit
 # kick (the implicit rows assembled on their own) against MatCreateSubMatrix of J on those rows:
-# MatEqual, bit for bit (one ulp changed in one entry fails it).
+# MatEqual, bit for bit (one ulp changed in one entry fails it). The lines are read from
+# standard output alone (check_lines.cmake): Open MPI's abort notice on standard error, at
+# the verification's failure at step 0, came between them in the merged output.
+set(IMPACTSPH_CASE_LAUNCH2 "${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS}")
+string(REPLACE ";" " " IMPACTSPH_CASE_LAUNCH2 "${IMPACTSPH_CASE_LAUNCH2}")
 add_test(NAME imex_jacobian_check_np2
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
-                 -options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts
-                 -ts_type arkimex -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
-set_tests_properties(imex_jacobian_check_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
-                     PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS\nIMEX kick system check: [^\n]* PASS"
-                     FAIL_REGULAR_EXPRESSION "check: [^\n]* FAIL")
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_CASE_LAUNCH2}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                 "-DARGS=-options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts -ts_type arkimex -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0"
+                 "-DPASS_LINES=IMEX Jacobian check:|IMEX kick system check:" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lines.cmake)
+set_tests_properties(imex_jacobian_check_np2 PROPERTIES PROCESSORS 2 TIMEOUT 90 LABELS "physics;imex")
 # The same with -imex_implicit_phases upper: the Jacobian of the implicit part of the split
 # (upper phase's nu and the walls') against differences of that part (measured 5.5e-16).
 add_test(NAME imex_jacobian_check_split_np2
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
-                 -options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts
-                 -ts_type arkimex -imex_implicit_phases upper -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
-set_tests_properties(imex_jacobian_check_split_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
-                     PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS\nIMEX kick system check: [^\n]* PASS"
-                     FAIL_REGULAR_EXPRESSION "check: [^\n]* FAIL")
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_CASE_LAUNCH2}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                 "-DARGS=-options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts -ts_type arkimex -imex_implicit_phases upper -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0"
+                 "-DPASS_LINES=IMEX Jacobian check:|IMEX kick system check:" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lines.cmake)
+set_tests_properties(imex_jacobian_check_split_np2 PROPERTIES PROCESSORS 2 TIMEOUT 90 LABELS "physics;imex")
 # The same split Jacobian stored as dim x dim blocks (-mat_type baij, as examples/imex-split.opts).
 add_test(NAME imex_jacobian_check_split_baij_np2
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
-                 -options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts
-                 -ts_type arkimex -imex_implicit_phases upper -mat_type baij -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0)
-set_tests_properties(imex_jacobian_check_split_baij_np2 PROPERTIES PROCESSORS 2 TIMEOUT 60 LABELS "physics;imex"
-                     PASS_REGULAR_EXPRESSION "IMEX Jacobian check: [^\n]* PASS\nIMEX kick system check: [^\n]* PASS"
-                     FAIL_REGULAR_EXPRESSION "check: [^\n]* FAIL")
+         COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_CASE_LAUNCH2}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                 "-DARGS=-options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts -ts_type arkimex -imex_implicit_phases upper -mat_type baij -imex_check_jacobian -ts_max_steps 0 -sph_monitor 0"
+                 "-DPASS_LINES=IMEX Jacobian check:|IMEX kick system check:" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lines.cmake)
+set_tests_properties(imex_jacobian_check_split_baij_np2 PROPERTIES PROCESSORS 2 TIMEOUT 90 LABELS "physics;imex")
