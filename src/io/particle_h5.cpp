@@ -419,22 +419,82 @@ herr_t CollectName(hid_t, const char *name, const H5L_info_t *, void *names) {
   return 0;
 }
 
-// The string attribute `checksum` of an open dataset (fixed length, as PETSc writes it);
-// false when it has none or it is of another kind.
-bool ReadChecksumAttribute(hid_t d, std::string *value) {
-  if (H5Aexists(d, "checksum") <= 0) return false;
+// The string attribute `checksum` of an open dataset (fixed length as PETSc writes it, or
+// variable length): 1 read, 0 none, -1 present but unreadable.
+int ReadChecksumAttribute(hid_t d, std::string *value) {
+  const htri_t exists = H5Aexists(d, "checksum");
+  if (exists <= 0) return exists < 0 ? -1 : 0;
   const hid_t a = H5Aopen(d, "checksum", H5P_DEFAULT);
-  if (a < 0) return false;
+  if (a < 0) return -1;
   const hid_t t = H5Aget_type(a);
-  bool ok = t >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0;
-  if (ok) {
-    std::vector<char> buf(H5Tget_size(t) + 1, '\0');
-    ok = H5Aread(a, t, buf.data()) >= 0;
-    if (ok) *value = buf.data();
+  int result = -1;
+  if (t >= 0 && H5Tget_class(t) == H5T_STRING) {
+    const htri_t variable = H5Tis_variable_str(t);
+    if (variable > 0) {
+      char *text = nullptr;
+      if (H5Aread(a, t, &text) >= 0 && text) {
+        *value = text;
+        result = 1;
+      }
+      if (text) H5free_memory(text);
+    } else if (variable == 0) {
+      std::vector<char> buf(H5Tget_size(t) + 1, '\0');
+      if (H5Aread(a, t, buf.data()) >= 0) {
+        *value = buf.data();
+        result = 1;
+      }
+    }
   }
   if (t >= 0) H5Tclose(t);
   H5Aclose(a);
+  return result;
+}
+
+// The row hash of an open dataset (rows along its first axis) in blocks of about 16 MB, so
+// that a large field does not have to fit in rank 0's memory at once; false when unreadable.
+bool DatasetHashSum(hid_t d, std::uint64_t *sum) {
+  const hid_t ft = H5Dget_type(d), sp = H5Dget_space(d);
+  const hid_t mt = ft >= 0 ? H5Tget_native_type(ft, H5T_DIR_ASCEND) : -1;
+  const int rank = sp >= 0 ? H5Sget_simple_extent_ndims(sp) : -1;
+  hsize_t dims[8] = {0};
+  bool ok = mt >= 0 && rank >= 1 && rank <= 8 && H5Sget_simple_extent_dims(sp, dims, nullptr) >= 0;
+  const size_t tsize = ok ? H5Tget_size(mt) : 0;
+  size_t row_elems = 1;
+  for (int k = 1; k < rank; ++k) row_elems *= (size_t)dims[k];
+  const size_t row_bytes = tsize * row_elems;
+  ok = ok && row_bytes > 0;
+  *sum = 0;
+  if (ok) {
+    const hsize_t rows = dims[0], block = std::max<hsize_t>(1, (hsize_t)((16u << 20) / row_bytes));
+    std::vector<unsigned char> buf((size_t)std::min(rows, block) * row_bytes);
+    for (hsize_t start = 0; start < rows && ok; start += block) {
+      hsize_t off[8] = {0}, cnt[8];
+      for (int k = 0; k < rank; ++k) cnt[k] = dims[k];
+      off[0] = start;
+      cnt[0] = std::min(block, rows - start);
+      const hid_t ms = H5Screate_simple(rank, cnt, nullptr);
+      ok = ms >= 0 && H5Sselect_hyperslab(sp, H5S_SELECT_SET, off, nullptr, cnt, nullptr) >= 0 &&
+           H5Dread(d, mt, ms, sp, H5P_DEFAULT, buf.data()) >= 0;
+      if (ms >= 0) H5Sclose(ms);
+      if (ok) *sum += FieldHashSum(buf.data(), (PetscInt)cnt[0], row_bytes);
+    }
+  }
+  if (mt >= 0) H5Tclose(mt);
+  if (sp >= 0) H5Sclose(sp);
+  if (ft >= 0) H5Tclose(ft);
   return ok;
+}
+
+// The kind of object a link of an open group names (HDF5 1.10 and 1.12+ spell it differently).
+H5O_type_t ObjectType(hid_t g, const char *name) {
+#if H5_VERSION_GE(1, 12, 0)
+  H5O_info2_t info;
+  if (H5Oget_info_by_name3(g, name, &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return H5O_TYPE_UNKNOWN;
+#else
+  H5O_info_t info;
+  if (H5Oget_info_by_name2(g, name, &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return H5O_TYPE_UNKNOWN;
+#endif
+  return info.type;
 }
 
 }  // namespace
@@ -446,34 +506,31 @@ int CompareChecksums(hid_t file, const char *group, std::string *bad) {
   int result = H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, CollectName, &names) < 0 ? -1 : 1;
   const std::string prefix = std::string(group) == "/" ? "" : std::string(group);
   for (size_t k = 0; k < names.size() && result == 1; ++k) {
+    const std::string path = prefix + "/" + names[k];
+    const H5O_type_t type = ObjectType(g, names[k].c_str());
+    if (type == H5O_TYPE_GROUP) {
+      result = CompareChecksums(file, path.c_str(), bad);
+      continue;
+    }
+    if (type != H5O_TYPE_DATASET) {  // a named datatype holds no data; an unreadable header is damage
+      if (type == H5O_TYPE_UNKNOWN) result = -1;
+      continue;
+    }
     const hid_t d = H5Dopen2(g, names[k].c_str(), H5P_DEFAULT);
-    if (d < 0) {  // a group: its datasets in turn
-      H5O_info_t info;
-      if (H5Oget_info_by_name(g, names[k].c_str(), &info, H5P_DEFAULT) >= 0 && info.type == H5O_TYPE_GROUP)
-        result = CompareChecksums(file, (prefix + "/" + names[k]).c_str(), bad);
+    if (d < 0) {
+      result = -1;
       continue;
     }
     std::string want;
-    if (ReadChecksumAttribute(d, &want)) {
-      const hid_t ft = H5Dget_type(d), mt = H5Tget_native_type(ft, H5T_DIR_ASCEND), sp = H5Dget_space(d);
-      const int rank = H5Sget_simple_extent_ndims(sp);
-      hsize_t dims[8] = {0};
-      const bool shaped = rank >= 1 && rank <= 8 && H5Sget_simple_extent_dims(sp, dims, nullptr) >= 0;
-      const hssize_t count = H5Sget_simple_extent_npoints(sp);
-      const size_t tsize = mt >= 0 ? H5Tget_size(mt) : 0;
-      if (!shaped || count < 0 || tsize == 0) result = -1;
-      else {
-        const size_t rows = dims[0], row_bytes = rows ? (size_t)count * tsize / rows : 0;
-        std::vector<unsigned char> data((size_t)count * tsize);
-        if (count > 0 && H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0) result = -1;
-        else if (ChecksumHex(FieldHashSum(data.data(), (PetscInt)rows, row_bytes)) != want) {
-          result = 0;
-          *bad = prefix + "/" + names[k];
-        }
+    const int has = ReadChecksumAttribute(d, &want);
+    std::uint64_t sum;
+    if (has < 0) result = -1;
+    else if (has == 1) {
+      if (!DatasetHashSum(d, &sum)) result = -1;
+      else if (ChecksumHex(sum) != want) {
+        result = 0;
+        *bad = path;
       }
-      H5Sclose(sp);
-      if (mt >= 0) H5Tclose(mt);
-      H5Tclose(ft);
     }
     H5Dclose(d);
   }

@@ -63,7 +63,10 @@ std::string ChecksumHex(std::uint64_t sum);
 
 // Serial check of a file open with the HDF5 C API (no swarm needed): 1 when every dataset
 // under group (its subgroups included) that carries a checksum matches it, 0 when one
-// differs (*bad = its path), -1 when the group or a dataset cannot be read.
+// differs (*bad = its path), -1 when the group, a dataset or a checksum cannot be read.
+// Datasets are read in blocks of rows (about 16 MB). Call it with HDF5's error stack
+// silenced: a damaged file is an expected answer. A field stored in another precision than
+// it was computed in (PETSc's -viewer_hdf5_sp_output) cannot match its checksum.
 int CompareChecksums(hid_t file, const char *group, std::string *bad);
 
 // Shape of dataset group/name: *rows = -1 when it does not exist, *cols = 1 for a 1D
