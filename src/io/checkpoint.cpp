@@ -500,9 +500,11 @@ PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *
   PetscCall(DatasetShape(v, kState, (std::string(name) + ".reals").c_str(), &rows, &cols, &is_int));
   *found = rows >= 0 ? PETSC_TRUE : PETSC_FALSE;
   const std::string source = std::string("the checkpoint ") + path;
-  PetscCall(ReadReplicatedReal(v, comm, (base + ".reals").c_str(), &section->reals, source.c_str()));
-  PetscCall(ReadReplicatedInt64(v, comm, (base + ".ints").c_str(), &section->ints, source.c_str()));
+  // the file is closed also when a dataset fails its checksum: an error leaves no open HDF5 file
+  PetscErrorCode ierr = ReadReplicatedReal(v, comm, (base + ".reals").c_str(), &section->reals, source.c_str());
+  if (!ierr) ierr = ReadReplicatedInt64(v, comm, (base + ".ints").c_str(), &section->ints, source.c_str());
   PetscCall(PetscViewerDestroy(&v));
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }
 

@@ -52,6 +52,23 @@ PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t
   PetscFunctionReturn(0);
 }
 
+// The dataset's `checksum` attribute (when it has one: files of older builds have none)
+// against the hex of what was read; `what` names the kind of dataset in the error.
+PetscErrorCode CheckChecksum(PetscViewer viewer, MPI_Comm comm, const char *path, const std::string &got, const char *source,
+                             const char *what) {
+  PetscFunctionBeginUser;
+  PetscBool has_sum;
+  PetscCall(PetscViewerHDF5HasAttribute(viewer, path, "checksum", &has_sum));
+  if (!has_sum) PetscFunctionReturn(0);
+  char *want = nullptr;
+  PetscCall(PetscViewerHDF5ReadAttribute(viewer, path, "checksum", PETSC_STRING, nullptr, &want));
+  const bool same = got == want;
+  PetscCall(PetscFree(want));
+  PetscCheck(same, comm, PETSC_ERR_FILE_UNEXPECTED, "%s is damaged: its %s %s differs from the checksum written with it", source, what,
+             path);
+  PetscFunctionReturn(0);
+}
+
 // HDF5 calls return a negative value on failure (HDF5 prints its own error stack).
 #define IMPACTSPH_H5(expr)                                                                      \
   do {                                                                                          \
@@ -242,16 +259,7 @@ PetscErrorCode ReadReplicated(PetscViewer viewer, MPI_Comm comm, const char *pat
   values->resize((size_t)rows);
   PetscCall(ReadRows(viewer, comm, path, type, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
   PetscCallMPI(MPI_Bcast(values->data(), (int)rows, mpi_type, 0, comm));
-  PetscBool has_sum;
-  PetscCall(PetscViewerHDF5HasAttribute(viewer, path, "checksum", &has_sum));
-  if (has_sum) {  // files of older builds have none
-    char *want = nullptr;
-    PetscCall(PetscViewerHDF5ReadAttribute(viewer, path, "checksum", PETSC_STRING, nullptr, &want));
-    const bool same = ChecksumHex(FieldHashSum(values->data(), (PetscInt)rows, sizeof(T))) == want;
-    PetscCall(PetscFree(want));
-    PetscCheck(same, comm, PETSC_ERR_FILE_UNEXPECTED, "%s is damaged: its dataset %s differs from the checksum written with it", source,
-               path);
-  }
+  PetscCall(CheckChecksum(viewer, comm, path, ChecksumHex(FieldHashSum(values->data(), (PetscInt)rows, sizeof(T))), source, "dataset"));
   PetscFunctionReturn(0);
 }
 
@@ -390,23 +398,14 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
       PetscCall(particles.RestoreField(f.name.c_str(), &data));
     }
     const std::string path = Join(group, f.name);
-    PetscBool has_sum;
-    PetscCall(PetscViewerHDF5HasAttribute(viewer, path.c_str(), "checksum", &has_sum));
-    if (has_sum) {  // files of older builds have none
-      char *want = nullptr;
-      size_t tsize;
-      void *data;
-      std::string got;
-      PetscCall(PetscViewerHDF5ReadAttribute(viewer, path.c_str(), "checksum", PETSC_STRING, nullptr, &want));
-      PetscCall(PetscDataTypeGetSize(f.type, &tsize));
-      PetscCall(particles.GetField(f.name.c_str(), &data));
-      PetscCall(FieldChecksum(comm, data, n, tsize * f.bs, &got));
-      PetscCall(particles.RestoreField(f.name.c_str(), &data));
-      const bool same = got == want;
-      PetscCall(PetscFree(want));
-      PetscCheck(same, comm, PETSC_ERR_FILE_UNEXPECTED, "%s is damaged: its particle field %s differs from the checksum written with it",
-                 source, path.c_str());
-    }
+    size_t tsize;
+    void *data;
+    std::string got;
+    PetscCall(PetscDataTypeGetSize(f.type, &tsize));
+    PetscCall(particles.GetField(f.name.c_str(), &data));
+    PetscCall(FieldChecksum(comm, data, n, tsize * f.bs, &got));  // collective: every rank hashes its rows
+    PetscCall(particles.RestoreField(f.name.c_str(), &data));
+    PetscCall(CheckChecksum(viewer, comm, path.c_str(), got, source, "particle field"));
   }
   PetscCall(PetscViewerHDF5PopGroup(viewer));
   PetscFunctionReturn(0);
