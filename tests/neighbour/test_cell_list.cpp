@@ -2,7 +2,8 @@
 // sorted by (global cell, id), with cells ordered z, y, x (x fastest); Neighbours(a) lists
 // every particle within the radius, self included once, in that order (strictly increasing
 // sorted slots), with r_a - r_b and |r_a - r_b|^2 exactly as documented. On a perturbed
-// lattice, periodic x and z, closed y; 1 and 2 ranks.
+// lattice, periodic x and z, closed y; 1 and 2 ranks. The kept lists the sums read (KeepListsAt)
+// are checked against all slots within R too.
 #include <petscsys.h>
 
 #include <algorithm>
@@ -134,12 +135,29 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       if (self != 1) ++bad_self;
     }
   }
+  // Kept lists at R (what the sums read), against all slots within R.
+  long long bad_kept = 0, kept_pairs = 0;
+  nb.KeepListsAt(R);
+  PetscCall(nb.UpdateFromSwarm(particles));  // a new cell list: the kept lists are built on first use
+  for (PetscInt a : cl.OwnedSlots()) {
+    std::vector<PetscInt> all;
+    for (PetscInt b = 0; b < ntot; ++b) {
+      const Real ddx = X[a] - X[b], ddy = Y[a] - Y[b], ddz = Z[a] - Z[b];
+      if (ddx * ddx + ddy * ddy + ddz * ddz < R * R) all.push_back(b);
+    }
+    PetscInt m = 0;
+    const PetscInt *kept = cl.KeptSlots(a, R, &m);
+    if (!kept || std::vector<PetscInt>(kept, kept + m) != all) ++bad_kept;
+    kept_pairs += m;
+  }
   int flags[4] = {slots_ok ? 0 : 1, coords ? 0 : 1, sorted ? 0 : 1, gather_ok ? 0 : 1}, gflags[4];
   PetscCallMPI(MPI_Allreduce(flags, gflags, 4, MPI_INT, MPI_MAX, comm));
   long long loc[7] = {bad_order, bad_self, bad_values, bad_radius, pairs, bad_set, bad_forms}, glob[7];
   PetscCallMPI(MPI_Allreduce(loc, glob, 7, MPI_LONG_LONG, MPI_SUM, comm));
   char what[200];
-  PetscCall(PetscPrintf(comm, "# %dD, %d cells per R: %lld neighbour pairs checked\n", dim, cells_per_radius, glob[4]));
+  long long kl[2] = {bad_kept, kept_pairs}, kg[2];
+  PetscCallMPI(MPI_Allreduce(kl, kg, 2, MPI_LONG_LONG, MPI_SUM, comm));
+  PetscCall(PetscPrintf(comm, "# %dD, %d cells per R: %lld neighbour pairs checked, %lld in kept lists\n", dim, cells_per_radius, glob[4], kg[1]));
   std::snprintf(what, sizeof what, "%dD cpr %d: Order() a permutation, OwnedSlots() = slots of owned particles, ascending",
                 dim, cells_per_radius);
   CheckTrue(what, gflags[0] == 0);
@@ -163,6 +181,9 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   std::snprintf(what, sizeof what, "%dD cpr %d: lists where the AVX-512 and the portable row pass differ (slots, r2 bits)", dim,
                 cells_per_radius);
   CheckClose(what, (double)glob[6], 0, 0);
+  std::snprintf(what, sizeof what, "%dD cpr %d: kept lists (radius R) that are not all slots within R, ascending", dim,
+                cells_per_radius);
+  CheckClose(what, (double)kg[0], 0, 0);
   PetscFunctionReturn(0);
 }
 
