@@ -114,6 +114,20 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
 
 PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator, const StateSection *restored) {
   PetscFunctionBeginUser;
+  if (!map_times_.empty()) {  // the maps' bins, before the first step rather than at the first map
+    const double nr = std::ceil(map_rmax_ * ref_.D0 / (map_dr_ * ref_.dx)), nz = std::ceil(map_zmax_ * ref_.D0 / (map_dz_ * ref_.dx));
+    PetscCheck(nr * nz <= 1e7, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+               "-diag_axisymmetric_rmax / -diag_axisymmetric_dr and -diag_axisymmetric_zmax / -diag_axisymmetric_dz give %.3g x %.3g bins "
+               "for the pressure maps (D0/dx = %.4g); at most 1e7 bins are allowed",
+               nr, nz, (double)(ref_.D0 / ref_.dx));
+    for (size_t k = 0; k < map_times_.size(); ++k) {
+      char name[64];
+      std::snprintf(name, sizeof name, "pressure_rz_%02d.csv", (int)k);
+      PetscCall(ClaimOutputFile(comm_, "-diag_axisymmetric_pressure_times (pressure_rz_NN.csv in -diag_output_dir)", OutputPath(name)));
+    }
+  }
+  PetscCall(ClaimOutputFile(comm_, "-diag_output_dir, -diag_csv", OutputPath(csv_name_)));
+  PetscCall(ClaimOutputFile(comm_, "-diag_output_dir (summary.json)", OutputPath("summary.json")));
   if (restored) {  // the checkpoint holds every sample up to and including the restart step
     PetscCall(Load(*restored));
     PetscCheck(!samples_.empty() && samples_.back().step == integrator.StepNumber(), comm_, PETSC_ERR_FILE_UNEXPECTED,

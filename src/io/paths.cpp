@@ -7,8 +7,11 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <map>
 #include <sstream>
+#include <string>
 
 namespace impactsph {
 
@@ -113,6 +116,45 @@ PetscErrorCode PrepareOutputFile(MPI_Comm comm, const char *option, const std::s
   PetscCallMPI(MPI_Bcast(&is_dir, 1, MPI_INT, 0, comm));
   PetscCheck(!is_dir, comm, PETSC_ERR_ARG_WRONG, "%s %s is a directory, not a file", option, path.c_str());
   PetscCall(PrepareOutputDir(comm, option, DirName(path)));
+  PetscCall(ClaimOutputFile(comm, option, path));
+  PetscFunctionReturn(0);
+}
+
+namespace {
+// Output files claimed so far by this process (rank 0 keeps the list): canonical path -> option.
+std::map<std::string, std::string> &Claims() {
+  static std::map<std::string, std::string> claims;
+  return claims;
+}
+}  // namespace
+
+PetscErrorCode ClaimOutputFile(MPI_Comm comm, const char *option, const std::string &path) {
+  PetscFunctionBeginUser;
+  if (ListingOnly()) PetscFunctionReturn(0);
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  int status = 0;  // 1: not a regular file, 2: claimed by another option
+  char other[256] = "";
+  if (rank == 0) {
+    struct stat st;
+    if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) status = 1;
+    char dir[PATH_MAX];
+    const std::string canonical = (realpath(DirName(path).c_str(), dir) ? std::string(dir) : DirName(path)) + "/" + BaseName(path);
+    auto it = Claims().find(canonical);
+    if (!status && it != Claims().end() && it->second != option) {
+      status = 2;
+      std::snprintf(other, sizeof other, "%s", it->second.c_str());
+    }
+    if (!status) Claims()[canonical] = option;
+  }
+  PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
+  PetscCallMPI(MPI_Bcast(other, (int)sizeof other, MPI_CHAR, 0, comm));
+  PetscCheck(status != 1, comm, PETSC_ERR_ARG_WRONG,
+             "%s %s exists and is not a regular file (a device, pipe, socket or directory): an output is written to a temporary "
+             "file and renamed over its name, which would replace it; name a regular file",
+             option, path.c_str());
+  PetscCheck(status != 2, comm, PETSC_ERR_ARG_WRONG, "%s %s is also the output file of %s: one would overwrite the other; give them different names",
+             option, path.c_str(), other);
   PetscFunctionReturn(0);
 }
 

@@ -211,7 +211,7 @@ PetscErrorCode SnapshotOptions::SetFromOptions(MPI_Comm comm, const Particles &p
   PetscCall(OptionsString("-output_basename", "Snapshot file name without extension: <dir>/<basename>.h5 and .xmf",
                                "AttachSnapshots", basebuf, basebuf, sizeof basebuf, nullptr));
   PetscCall(OptionsString("-output_fields", fields_help.c_str(), "AttachSnapshots", fieldbuf, fieldbuf, sizeof fieldbuf, &fields_set));
-  PetscCall(PetscOptionsBool("-output_final", "Also write a snapshot of the last step", "AttachSnapshots", fin, &fin, nullptr));
+  PetscCall(OptionsBool("-output_final", "Also write a snapshot of the last step", "AttachSnapshots", fin, &fin, nullptr));
   PetscOptionsEnd();
   PetscCheck(std::isfinite(interval) && interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_interval must be >= 0 s, got %g",
              (double)interval);
@@ -251,6 +251,8 @@ PetscErrorCode SnapshotWriter::Setup(const SnapshotOptions &opt, const Particles
   h5_ = opt.dir + "/" + h5_name_;
   xmf_ = opt.dir + "/" + opt.basename + ".xmf";
   PetscCall(PrepareOutputDir(comm, "-output_dir", opt_.dir));
+  PetscCall(ClaimOutputFile(comm, "-output_dir, -output_basename", h5_));
+  PetscCall(ClaimOutputFile(comm, "-output_dir, -output_basename", xmf_));
   file_exists_ = false;
   if (first_step > 0) {  // restart: keep the earlier snapshots, drop the later ones
     PetscBool exists = PETSC_FALSE;

@@ -41,6 +41,13 @@ PetscErrorCode PrepareOutputDir(MPI_Comm comm, const char *option, const std::st
 // PrepareOutputDir. Collective.
 PetscErrorCode PrepareOutputFile(MPI_Comm comm, const char *option, const std::string &path);
 
+// An output file of the run, claimed before the first step: an existing path must be a regular
+// file (outputs are written to a temporary name and renamed over theirs, which would replace a
+// device, a pipe or a socket), and no two options may name the same file (one output would
+// overwrite the other). The same option may claim its file again. Call after its directory
+// exists (PrepareOutputDir / PrepareOutputFile); nothing when ListingOnly(). Collective.
+PetscErrorCode ClaimOutputFile(MPI_Comm comm, const char *option, const std::string &path);
+
 // PetscViewerHDF5Open for a path of any length (see above). Collective.
 PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mode, PetscViewer *viewer);
 
