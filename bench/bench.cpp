@@ -68,7 +68,7 @@ PetscErrorCode ReadOptions(MPI_Comm comm, BenchOptions *o) {
   PetscCall(OptionsReal("-bench_skin_over_h", "Halo skin in units of h [-]", "bench", o->skin_over_h, &o->skin_over_h, nullptr));
   PetscCall(PetscOptionsBoundedInt("-bench_repeats", "Timed repetitions of each figure", "bench", o->repeats, &o->repeats, nullptr, 1));
   PetscCall(PetscOptionsBoundedInt("-bench_warmup", "Untimed repetitions before the timed ones", "bench", o->warmup, &o->warmup, nullptr, 0));
-  PetscCall(PetscOptionsBool("-bench_checksum", "Print bitwise checksums of volumes and forces", "bench", o->checksum, &o->checksum, nullptr));
+  PetscCall(OptionsBool("-bench_checksum", "Print bitwise checksums of volumes and forces", "bench", o->checksum, &o->checksum, nullptr));
   PetscOptionsEnd();
   PetscCheck(std::isfinite(o->dx) && o->dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-bench_dx must be > 0 m, got %g", (double)o->dx);
   PetscCheck(o->n <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-bench_n must be <= 1000 (1e9 particles), got %d", (int)o->n);
@@ -350,7 +350,7 @@ int main(int argc, char **argv) {
     PetscInt n = 40, repeats = 5;
     PetscBool rhs = PETSC_TRUE;
     PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "impactsph-bench rhs options", "impactsph-bench");
-    PetscCall(PetscOptionsBool("-bench_rhs", "Also time Scheme::Evaluate on a two-phase box", "bench", rhs, &rhs, nullptr));
+    PetscCall(OptionsBool("-bench_rhs", "Also time Scheme::Evaluate on a two-phase box", "bench", rhs, &rhs, nullptr));
     PetscCall(PetscOptionsBoundedInt("-bench_rhs_n", "Lattice points per axis of the rhs box (even)", "bench", n, &n, nullptr, 8));
     PetscCall(PetscOptionsBoundedInt("-bench_rhs_repeats", "Timed Evaluate calls", "bench", repeats, &repeats, nullptr, 1));
     PetscOptionsEnd();

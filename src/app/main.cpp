@@ -3,8 +3,12 @@
 #include <petscsys.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <fstream>
+#include <new>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,6 +36,12 @@ static PetscErrorCode CheckAppOptions(MPI_Comm comm) {
   PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, "-ts_dt", impactsph::OptionKind::kReal));
   PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-ts_max_time", &t_max, &set));
   PetscCheck(!set || impactsph::IsFinitePositive(t_max), comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time must be finite and > 0 s (the end of the run), got %g", (double)t_max);
+  PetscReal dt = 0;
+  PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-ts_dt", &dt, &set));
+  PetscCheck(!set || impactsph::IsFinitePositive(dt), comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_dt must be finite and > 0 s (the first step), got %g", (double)dt);
+  PetscInt max_steps = 0;
+  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-ts_max_steps", &max_steps, &set));
+  PetscCheck(!set || max_steps >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_steps must be >= 0, got %d", (int)max_steps);
   for (const char *vtk : {"-ts_monitor_solution_vtk", "-ts_monitor_solution_vtk_interval"}) {
     PetscCall(PetscOptionsHasName(nullptr, nullptr, vtk, &set));
     PetscCheck(!set, comm, PETSC_ERR_SUP,
@@ -68,6 +78,17 @@ static bool OptionsFileCycle(const std::string &file, std::vector<std::string> &
   return false;
 }
 
+// The message on stderr of the rank that caught the exception, then MPI_Abort: the other
+// ranks may be waiting in a collective call and cannot be told otherwise.
+[[noreturn]] static void ExceptionExit(const std::string &what) {
+  PetscMPIInt rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  std::fprintf(stderr, "[%d] impactsph: %s\n", (int)rank, what.c_str());
+  std::fflush(stderr);
+  MPI_Abort(PETSC_COMM_WORLD, 1);
+  std::exit(1);
+}
+
 int main(int argc, char **argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "-options_file") {
@@ -97,7 +118,18 @@ int main(int argc, char **argv) {
   PetscCall(CheckAppOptions(PETSC_COMM_WORLD));
   impactsph::SetRunCase(which->name);
   PetscCall(impactsph::SetupRunDirectory(PETSC_COMM_WORLD));
-  PetscCall(which->run(PETSC_COMM_WORLD));
+  // A C++ exception (memory exhausted, a size beyond any container) ends the run with a
+  // message and a non-zero exit on every rank instead of std::terminate.
+  try {
+    PetscCall(which->run(PETSC_COMM_WORLD));
+  } catch (const std::bad_alloc &) {
+    ExceptionExit("out of memory: an allocation failed (std::bad_alloc); the case's particle count or a size set by an option "
+                  "(-impact_resolution, the domain, a diagnostic's bins) exceeds this machine's memory");
+  } catch (const std::length_error &e) {
+    ExceptionExit(std::string("a size set by an option exceeds what a container can hold (std::length_error: ") + e.what() + ")");
+  } catch (const std::exception &e) {
+    ExceptionExit(std::string("internal error: uncaught C++ exception: ") + e.what());
+  }
   PetscCall(impactsph::CheckUnusedOptions(PETSC_COMM_WORLD));  // the cases without checkpoints (the impact case checks before its first step)
   PetscCall(PetscFinalize());
   return 0;

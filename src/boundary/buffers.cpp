@@ -43,7 +43,7 @@ PetscErrorCode OutflowBuffer::SetFromOptions(const TermEnv &env) {
                              "Outflow buffer pressure p_back + Z rho0 c u_n: Z in units of rho0 c [-] (1: non-reflecting for "
                              "normal plane waves; 0: p = p_back, which reflects them)",
                              "OutflowBuffer", impedance_, &impedance_, nullptr));
-  PetscCall(PetscOptionsBool("-outflow_characteristic",
+  PetscCall(OptionsBool("-outflow_characteristic",
                              "Outflow buffer at p_back moving with the outgoing invariant: u_n = u_n,interior + (p_interior - p_back) / (rho0 c) "
                              "(instead of the impedance pressure)",
                              "OutflowBuffer", characteristic_, &characteristic_, nullptr));

@@ -28,7 +28,7 @@ PetscErrorCode CostMeter::SetFromOptions(MPI_Comm comm, Real default_from_t_star
   PetscBool on = PETSC_FALSE, from_set = PETSC_FALSE;
   from_t_star_ = default_from_t_star;
   PetscOptionsBegin(comm, nullptr, "Cost of the run (benchmark of the impact)", "impactsph");
-  PetscCall(PetscOptionsBool("-cost_report", "Print the cost of the window (cost_* lines): steps, evaluations, core-seconds per t*, "
+  PetscCall(OptionsBool("-cost_report", "Print the cost of the window (cost_* lines): steps, evaluations, core-seconds per t*, "
                              "event split, ghosts, projection", "CostMeter", on, &on, nullptr));
   PetscCall(OptionsReal("-cost_from_t_star", "Start of the measured window in t* = U0 t / D0 [-] (default: first contact)",
                              "CostMeter", from_t_star_, &from_t_star_, &from_set));

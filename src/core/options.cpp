@@ -46,6 +46,14 @@ PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char 
   PetscCall(PetscOptionsFindPair(options, prefix, name, &value, &found));
   if (!found) PetscFunctionReturn(0);
   const std::string full = prefix && prefix[0] ? std::string("-") + prefix + (name + 1) : std::string(name);
+  if (kind == OptionKind::kBool) {  // alone it means true; else PETSc's logical words, any case
+    static const char *words[] = {"true", "false", "yes", "no", "on", "off", "1", "0"};
+    bool ok = !value || !value[0];
+    for (const char *w : words) ok = ok || strcasecmp(value, w) == 0;
+    PetscCheck(ok, comm, PETSC_ERR_USER_INPUT, "%s is a switch: give it alone or with true/false (yes/no, on/off, 1/0), got '%s'",
+               full.c_str(), value);
+    PetscFunctionReturn(0);
+  }
   PetscCheck(value && value[0], comm, PETSC_ERR_USER_INPUT, "%s needs a value (given without one; see -help for its range and unit)",
              full.c_str());
   const std::string v = value;
@@ -80,6 +88,7 @@ PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char 
     case OptionKind::kString:
     case OptionKind::kStringArray:
     case OptionKind::kChoice:
+    case OptionKind::kBool:
       break;  // non-empty, checked above
   }
   PetscFunctionReturn(0);

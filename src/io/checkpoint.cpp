@@ -598,7 +598,7 @@ PetscErrorCode AttachCheckpoints(Integrator &integrator) {
                                "AttachCheckpoints", file, file, sizeof file, nullptr));
   PetscCall(OptionsInt("-checkpoint_keep", "Checkpoints kept [-]: the newest is <file>, older ones <file>.1, <file>.2, ...",
                             "AttachCheckpoints", keep, &keep, nullptr));
-  PetscCall(PetscOptionsBool("-checkpoint_final", "Also write a checkpoint after the last step", "AttachCheckpoints", fin, &fin, nullptr));
+  PetscCall(OptionsBool("-checkpoint_final", "Also write a checkpoint after the last step", "AttachCheckpoints", fin, &fin, nullptr));
   PetscCall(OptionsInt("-checkpoint_kill_at_step", "Testing only: kill rank 0 (SIGKILL) in the middle of the checkpoint write of this step [-]",
                             "AttachCheckpoints", kill, &kill, nullptr));
   PetscOptionsEnd();

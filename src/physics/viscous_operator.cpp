@@ -8,6 +8,17 @@
 
 namespace impactsph {
 
+PetscErrorCode CheckJacobianType(Mat J) {
+  PetscFunctionBeginUser;
+  PetscBool ok = PETSC_FALSE;
+  PetscCall(PetscObjectBaseTypeCompareAny((PetscObject)J, &ok, MATSEQAIJ, MATMPIAIJ, MATSEQBAIJ, MATMPIBAIJ, ""));
+  MatType type;
+  PetscCall(MatGetType(J, &type));
+  PetscCheck(ok, PetscObjectComm((PetscObject)J), PETSC_ERR_SUP,
+             "-mat_type %s is not supported for the implicit viscosity's Jacobian: use aij (the default) or baij (blocks of dim x dim)", type);
+  PetscFunctionReturn(0);
+}
+
 void JacobianRows::Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
                          const unsigned char *prescribed, Real shift, Mat J, bool written_only) {
   dim_ = dim;
@@ -197,6 +208,7 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   PetscCall(MatSetBlockSize(*Jr, bs));
   PetscCall(MatSetType(*Jr, MATAIJ));
   PetscCall(MatSetFromOptions(*Jr));  // -mat_type baij: the dim x dim blocks as blocks
+  PetscCall(CheckJacobianType(*Jr));
   PetscCall(MatXAIJSetPreallocation(*Jr, bs, dnnz.data(), onnz.data(), nullptr, nullptr));
   PetscCall(MatSetOption(*Jr, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   PetscCall(MatSetOption(*Jr, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));  // every row is this rank's

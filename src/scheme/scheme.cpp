@@ -54,7 +54,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
                                "Scheme", list, list, sizeof list, nullptr));
   PetscCall(OptionsString("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
-  PetscCall(PetscOptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
+  PetscCall(OptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
                              "Scheme", reuse_state_, &reuse_state_, nullptr));
   PetscOptionsEnd();
   // IMEX when the TS will be ARKIMEX (the integrator's TSSetFromOptions reads -ts_type later)
@@ -63,7 +63,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
   PetscBool kdk_implicit = PETSC_FALSE;
   PetscOptionsBegin(domain.Comm(), nullptr, "Kick-drift-kick with implicit viscosity", "impactsph");
-  PetscCall(PetscOptionsBool("-ts_kdk_implicit_viscosity",
+  PetscCall(OptionsBool("-ts_kdk_implicit_viscosity",
                              "Under -ts_type kdk: the viscous force of the implicit phases (-imex_implicit_phases, default all) by backward Euler "
                              "at the end of each step (one linear solve, -ksp_*, -pc_*, -mat_type); its bound C2 h^2/nu leaves eq. (10)",
                              "Scheme", kdk_implicit, &kdk_implicit, nullptr));
@@ -88,9 +88,16 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscCheck(!names.empty(), domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add name no unit (default: %s)",
              "volume,eos,walls,pressure_viscous,surface_tension,gravity");
   std::vector<std::unique_ptr<Term>> made;
+  std::vector<std::pair<std::string, unsigned>> adds;  // listed unit -> what it adds to eq. (4)
   for (const auto &name : names) {
     std::unique_ptr<Term> unit;
     PetscCall(TermRegistry::Create(domain.Comm(), name, &unit));
+    for (const auto &other : adds)
+      PetscCheck(!(other.second & unit->Adds()) || other.first == name, domain.Comm(), PETSC_ERR_ARG_WRONG,
+                 "-sph_terms / -sph_terms_add: '%s' adds a force that '%s' already adds (pressure_viscous is pressure + viscosity): it "
+                 "would count twice",
+                 name.c_str(), other.first.c_str());
+    adds.emplace_back(name, unit->Adds());
     const std::vector<std::string> split = imex_ ? unit->ImexSplit(some_explicit) : std::vector<std::string>();
     if (split.empty()) {
       expanded.push_back(name);

@@ -8,12 +8,18 @@
 
 #include "impactsph/core/log.hpp"
 #include "impactsph/core/options.hpp"
+#include "impactsph/physics/viscous_operator.hpp"
 
 namespace impactsph {
 
 namespace {
 
 const char *const kTermNames[] = {"convection", "viscosity", "surface_tension", "acceleration"};
+// The inputs behind each bound of eq. (10), named when the first step cannot advance.
+const char *const kTermInputs[] = {"C1 h / (|u| + c): the speeds of sound -<phase>_c and the velocities (-impact_U0)",
+                                   "C2 h^2 / nu: nu = -<phase>_mu / -<phase>_rho0",
+                                   "C3 sqrt(rho h^3 / (2 pi sigma)): -sigma_<phase>_<phase> and -<phase>_rho0",
+                                   "C4 sqrt(h / |a|): the forces (-gravity, the pressures from -<phase>_c, -p_back)"};
 
 PetscErrorCode RHSTrampoline(TS ts, PetscReal t, Vec X, Vec F, void *ctx) {
   return static_cast<Integrator *>(ctx)->RHS(X, F);
@@ -127,9 +133,9 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(OptionsInt("-sph_monitor", "Print a monitor line every N steps [-] (0: never)", "Integrator", monitor_every_, &monitor_every_, nullptr));
   PetscCall(OptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up", "Integrator", prefix, prefix, sizeof prefix, nullptr));
   if (scheme.Imex()) {
-    PetscCall(PetscOptionsBool("-imex_check_jacobian", "IMEX: check the assembled viscous Jacobian against differences at start (error above 1e-9)",
+    PetscCall(OptionsBool("-imex_check_jacobian", "IMEX: check the assembled viscous Jacobian against differences at start (error above 1e-9)",
                                "Integrator", check_jacobian_, &check_jacobian_, nullptr));
-    PetscCall(PetscOptionsBool("-imex_jacobian_per_step",
+    PetscCall(OptionsBool("-imex_jacobian_per_step",
                                "IMEX: assemble the viscous Jacobian once per step (at the first stage's state) and only shift it "
                                "for the later stages and Newton iterations",
                                "Integrator", jacobian_per_step_, &jacobian_per_step_, nullptr));
@@ -204,6 +210,16 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(EvaluateSwarmState());
   PetscCall(TSSetTimeStep(ts_, last_limit_.dt));
   PetscCall(TSSetFromOptions(ts_));
+  {  // what PETSc accepts but this right-hand side cannot serve
+    TSType type;
+    PetscCall(TSGetType(ts_, &type));
+    const std::string t = type;
+    const bool explicit_type = t == TSEULER || t == TSRK || t == TSSSP || t == TSGLEE || t == kTSKickDriftKick;
+    PetscCheck(explicit_type || scheme.Imex(), comm, PETSC_ERR_ARG_WRONG,
+               "-ts_type %s is not supported: the scheme gives PETSc an explicit right-hand side only (an implicit TS type would "
+               "difference a dense Jacobian); use rk (the default, -ts_rk_type), euler, ssp, glee, kdk, or arkimex (implicit viscosity)",
+               type);
+  }
   if (scheme.Imex()) {
     TSType type;
     PetscCall(TSGetType(ts_, &type));
@@ -266,6 +282,7 @@ PetscErrorCode Integrator::NewSolution() {
     PetscCall(MatSetBlockSize(J_, dim));
     PetscCall(MatSetType(J_, MATAIJ));
     PetscCall(MatSetFromOptions(J_));  // -mat_type baij: the dim x dim blocks as blocks
+    PetscCall(CheckJacobianType(J_));
     PetscCall(MatXAIJSetPreallocation(J_, dim, nullptr, nullptr, nullptr, nullptr));
     PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobianTrampoline, this));
     x_implicit_.clear();
@@ -566,9 +583,11 @@ PetscErrorCode Integrator::ChooseStep(Real h, Real *next_h) {
   // A step that cannot advance the time (0, nan, or below the time's last bit) would repeat
   // the same instant for ever. +inf (no unit limits the step) is clipped by the TS adaptor.
   const Real t = Time(), dt = last_limit_.dt;
+  const int bound = last_limit_.binding;
+  const std::string inputs = StepNumber() == 0 && bound >= 0 ? std::string("; at the first step it comes from the inputs: ") + kTermInputs[bound] : "";
   PetscCheck(dt > 0 && (std::isinf(dt) || t + dt > t), domain_->Comm(), PETSC_ERR_FP,
-             "numerical blow-up at step %d, t = %.9e s: the time step of eq. (10) is %g s (bound by %s), which cannot advance the time",
-             (int)StepNumber(), (double)t, (double)dt, last_limit_.binding >= 0 ? kTermNames[last_limit_.binding] : "no term");
+             "numerical blow-up at step %d, t = %.9e s: the time step of eq. (10) is %g s (bound by %s), which cannot advance the time%s",
+             (int)StepNumber(), (double)t, (double)dt, bound >= 0 ? kTermNames[bound] : "no term", inputs.c_str());
   PetscFunctionReturn(0);
 }
 

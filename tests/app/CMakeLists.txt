@@ -218,3 +218,29 @@ add_test(NAME app_bad_options_file_cycle
          COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>" "-DARGS=-options_file ${CMAKE_CURRENT_BINARY_DIR}/self.opts"
                  "-DEXPECT_PLAIN=includes itself" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
 set_tests_properties(app_bad_options_file_cycle PROPERTIES TIMEOUT 90 LABELS app)
+
+# ---- Outputs that would overwrite one another or a non-file, TS and matrix types the scheme
+# cannot serve, switches with a wrong word, a force listed twice, a domain beyond 32-bit counts.
+set(OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+execute_process(COMMAND mkfifo ${CMAKE_CURRENT_BINARY_DIR}/not_regular_fifo ERROR_QUIET)  # a path that exists and is no regular file
+impactsph_app_case(output_csv_is_summary 1 "-diag_output_dir (summary.json) ${OUT_DIR}/a/summary.json is also the output file of -diag_output_dir, -diag_csv"
+                   "${IMPACT_OPTS} -run_dir ${OUT_DIR}/a -diag_csv summary.json -ts_max_steps 1")
+impactsph_app_case(output_snapshot_is_checkpoint 1 "is also the output file of -output_dir, -output_basename"
+                   "${IMPACT_OPTS} -run_dir ${OUT_DIR}/b -output_interval 0 -output_every 1 -output_basename checkpoint -checkpoint_every 1 -ts_max_steps 1")
+impactsph_app_case(output_csv_is_snapshot_xmf 1 "-diag_csv ${OUT_DIR}/c/particles.xmf is also the output file of -output_dir, -output_basename"
+                   "${IMPACT_OPTS} -run_dir ${OUT_DIR}/c -output_interval 0 -output_every 1 -diag_csv particles.xmf -ts_max_steps 1")
+impactsph_app_case(checkpoint_not_regular 1 "-checkpoint_file ${CMAKE_CURRENT_BINARY_DIR}/not_regular_fifo exists and is not a regular file"
+                   "${IMPACT_OPTS} -run_dir ${OUT_DIR}/d -checkpoint_every 1 -checkpoint_file ${CMAKE_CURRENT_BINARY_DIR}/not_regular_fifo -ts_max_steps 1")
+impactsph_app_case(checkpoint_not_regular_np2 2 "-checkpoint_file ${CMAKE_CURRENT_BINARY_DIR}/not_regular_fifo exists and is not a regular file"
+                   "${IMPACT_OPTS} -run_dir ${OUT_DIR}/e -checkpoint_every 1 -checkpoint_file ${CMAKE_CURRENT_BINARY_DIR}/not_regular_fifo -ts_max_steps 1")
+impactsph_app_case(pressure_map_bins 1 "at most 1e7 bins are allowed"
+                   "${IMPACT_OPTS} -run_dir ${OUT_DIR}/f -diag_axisymmetric_pressure_times 0.01 -diag_axisymmetric_dr 1e-300 -ts_max_steps 1")
+impactsph_app_case(terms_pressure_twice 1 "'pressure' adds a force that 'pressure_viscous' already adds" "${IMPACT_OPTS} -sph_terms_add pressure -ts_max_steps 0")
+impactsph_app_case(terms_viscosity_twice 1 "'viscosity' adds a force that 'pressure_viscous' already adds" "${IMPACT_OPTS} -sph_terms_add viscosity -ts_max_steps 0")
+impactsph_app_case(ts_type_implicit 1 "-ts_type beuler is not supported" "${IMPACT_OPTS} -ts_type beuler -ts_max_steps 1")
+impactsph_app_case(ts_max_steps_negative 1 "-ts_max_steps must be >= 0, got -1" "${IMPACT_OPTS} -ts_max_steps -1")
+impactsph_app_case(ts_dt_negative 1 "-ts_dt must be finite and > 0 s" "${IMPACT_OPTS} -ts_dt -1 -ts_max_steps 1")
+impactsph_app_case(mat_type_dense 1 "-mat_type seqdense is not supported for the implicit viscosity's Jacobian" "${IMPACT_OPTS} -ts_type arkimex -mat_type dense -ts_max_steps 1")
+impactsph_app_case(switch_word 1 "-cost_report is a switch: give it alone or with true/false" "${IMPACT_OPTS} -cost_report maybe -ts_max_steps 0")
+impactsph_app_case(domain_sites 1 "lattice sites at dx" "${IMPACT_OPTS} -impact_D_w 1 -ts_max_steps 0")
+impactsph_app_case(domain_sites_tiny_dx 1 "lattice sites at dx = 1.66667e-21 m" "${IMPACT_OPTS} -impact_D0 1e-20 -ts_max_steps 0")

@@ -7,11 +7,12 @@
 
 namespace impactsph {
 
-enum class OptionKind { kReal, kInt, kString, kRealArray, kStringArray, kChoice };
+enum class OptionKind { kReal, kInt, kString, kRealArray, kStringArray, kChoice, kBool };
 
 // The option `name` (under the block's prefix), if given, must carry a value of this kind:
 // a number (kReal, each entry of kRealArray), an integer within PetscInt (kInt), a non-empty
-// string (kString, kStringArray, kChoice). Collective on the block's communicator.
+// string (kString, kStringArray, kChoice), nothing or a logical word (kBool: true, no, on, 0, ...).
+// Collective on the block's communicator.
 PetscErrorCode CheckOptionValue(const PetscOptionItems *items, const char *name, OptionKind kind);
 
 // The same check for an option read with PetscOptionsGet* (no block): options database and
@@ -35,4 +36,5 @@ inline PetscErrorCode CheckedOption(PetscErrorCode check, Read read) {
 #define OptionsStringArray(name, ...) \
   IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kStringArray, name, PetscOptionsStringArray(name, __VA_ARGS__))
 #define OptionsEList(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, PetscOptionsEList(name, __VA_ARGS__))
+#define OptionsBool(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kBool, name, PetscOptionsBool(name, __VA_ARGS__))
 #define OptionsEnum(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, PetscOptionsEnum(name, __VA_ARGS__))

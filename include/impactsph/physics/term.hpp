@@ -87,6 +87,10 @@ struct TermEnv {
 class Particles;
 class JacobianRows;
 
+// Contributions to eq. (4): pressure (5a), viscosity (5b), surface tension (5c), gravity (5d),
+// the shifting velocity.
+enum AddsBits : unsigned { kAddsPressure = 1u << 0, kAddsViscosity = 1u << 1, kAddsSurfaceTension = 1u << 2, kAddsGravity = 1u << 3, kAddsShifting = 1u << 4 };
+
 class Term {
  public:
   virtual ~Term() = default;
@@ -96,6 +100,9 @@ class Term {
   // Within a group, lower runs first (openings set fluid buffer values before walls
   // extrapolate from the fluid).
   virtual int Priority() const { return 0; }
+  // The contributions to eq. (4) it adds (Adds* bits): two listed units that add the same one
+  // would count that force twice, which the scheme refuses.
+  virtual unsigned Adds() const { return 0; }
   virtual unsigned Writes() const { return 0; }           // EvalField bits (owned part written)
   virtual unsigned ReadsNeighbours() const { return 0; }  // EvalField bits read at neighbour slots
   // Its output is a function of the positions (and of what only a rebuild changes: masses,

@@ -50,6 +50,9 @@ class MomentumTerm : public Term {
   explicit MomentumTerm(MomentumParts parts, bool explicit_part = false) : parts_(parts), explicit_part_(explicit_part) {}
   const char *Name() const override;
   TermGroup Group() const override { return TermGroup::kForce; }
+  unsigned Adds() const override {
+    return parts_ == MomentumParts::kPressure ? kAddsPressure : parts_ == MomentumParts::kViscous ? kAddsViscosity : kAddsPressure | kAddsViscosity;
+  }
   unsigned ReadsNeighbours() const override;
   bool ImplicitCapable() const override { return parts_ == MomentumParts::kViscous; }
   std::vector<std::string> ImexSplit(bool some_explicit) const override {
@@ -92,6 +95,7 @@ class SurfaceTensionTerm : public Term {
  public:
   const char *Name() const override { return "surface_tension"; }
   TermGroup Group() const override { return TermGroup::kForce; }
+  unsigned Adds() const override { return kAddsSurfaceTension; }
   int Priority() const override { return 10; }
   unsigned ReadsNeighbours() const override { return kFieldV | kFieldRho; }
   PetscErrorCode SetFromOptions(const TermEnv &env) override;
@@ -109,6 +113,7 @@ class GravityTerm : public Term {
  public:
   const char *Name() const override { return "gravity"; }
   TermGroup Group() const override { return TermGroup::kAcceleration; }
+  unsigned Adds() const override { return kAddsGravity; }
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
 };
 
@@ -128,6 +133,7 @@ class ShiftingTerm : public Term {
  public:
   const char *Name() const override { return "shifting"; }
   TermGroup Group() const override { return TermGroup::kAcceleration; }
+  unsigned Adds() const override { return kAddsShifting; }
   int Priority() const override { return 100; }
   unsigned ReadsNeighbours() const override { return kFieldV | kFieldU; }
   PetscErrorCode SetFromOptions(const TermEnv &env) override;

@@ -15,6 +15,11 @@
 
 namespace impactsph {
 
+// After MatSetFromOptions on a Jacobian: -mat_type must be of the AIJ or BAIJ families (the
+// assembly preallocates with MatXAIJSetPreallocation and inserts blocks by rows); an error
+// naming the option otherwise. Collective.
+PetscErrorCode CheckJacobianType(Mat J);
+
 // Rows of J for the owned particles in one pass over the loops: each row is counted (distinct
 // block columns, for the preallocation) and kept; End preallocates and inserts. Row order does not matter;
 // within a row, contributions to one column are summed in the order given (the neighbour

@@ -79,7 +79,7 @@ PetscErrorCode Hydrostatic::ReadOptions() {
                                "hydrostatic", above, above, sizeof above, nullptr));
   PetscCall(OptionsInt("-wall_layers", "Wall thickness in particle layers [-] (0: the 3h of the kernel support, the minimum)", "hydrostatic",
                             wall_layers, &wall_layers, nullptr));
-  PetscCall(PetscOptionsBool("-initial_volume_masses",
+  PetscCall(OptionsBool("-initial_volume_masses",
                              "Fluid masses rho0 V_a from the initial kernel volumes of eq. (3), so that rho = rho0 at the free "
                              "surface too (false: rho0 times the lattice volume)", "hydrostatic", volume_masses, &volume_masses, nullptr));
   PetscCall(OptionsReal("-gravity_ramp_time", "Time T over which g rises as (1 - cos(pi t / T)) / 2 (0: at once) [s]", "hydrostatic",

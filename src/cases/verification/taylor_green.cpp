@@ -89,7 +89,7 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   PetscOptionsBegin(comm, nullptr, "Taylor-Green vortex", "impactsph");
   PetscCall(OptionsReal("-tg_length", "Side L of the periodic box [m]", "taylor-green", L, &L, nullptr));
   PetscCall(OptionsReal("-tg_velocity", "Velocity amplitude U [m/s]", "taylor-green", U, &U, nullptr));
-  PetscCall(PetscOptionsBool("-tg_initial_pressure",
+  PetscCall(OptionsBool("-tg_initial_pressure",
                              "Start from the exact pressure p_back - rho U^2/4 (cos 2kx + cos 2ky), put in the particle masses "
                              "through the inverse of eq. (7)", "taylor-green", init_p, &init_p, nullptr));
   PetscCall(OptionsInt("-tg_series_every", "Print t, max|v|, U e^{bt}, E / E_0, e^{2bt} every N steps [-] (0: never)", "taylor-green",
@@ -98,7 +98,7 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm) {
   PetscCall(OptionsReal("-verify_tolerance", "Target on the relative decay-rate error (reported, not asserted) [-]", "taylor-green", tol, &tol, nullptr));
   PetscCall(OptionsReal("-verify_vmax_tolerance", "Target on max|v| at t_end relative to max|v|(0) e^{bt} (reported, not asserted) [-]", "taylor-green",
                              tol_vmax, &tol_vmax, nullptr));
-  PetscCall(PetscOptionsBool("-verify_assert", "Assert the targets (-verify_tolerance, -verify_vmax_tolerance) instead of reporting them",
+  PetscCall(OptionsBool("-verify_assert", "Assert the targets (-verify_tolerance, -verify_vmax_tolerance) instead of reporting them",
                              "taylor-green", assert_targets, &assert_targets, nullptr));
   PetscOptionsEnd();
   PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_series_every must be >= 0 steps (0: never), got %d", (int)every);

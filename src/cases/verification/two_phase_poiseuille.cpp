@@ -48,7 +48,7 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
                              "two-phase-poiseuille", a, &a, nullptr));
   PetscCall(OptionsInt("-channel_columns", "Periodic length along x in particles [-]", "two-phase-poiseuille", columns, &columns, nullptr));
   PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / max u_exact [-]", "two-phase-poiseuille", tol, &tol, nullptr));
-  PetscCall(PetscOptionsBool("-verify_print_profile", "Print y, u, u_exact of every fluid particle at t_end (rank order)",
+  PetscCall(OptionsBool("-verify_print_profile", "Print y, u, u_exact of every fluid particle at t_end (rank order)",
                              "two-phase-poiseuille", print_profile, &print_profile, nullptr));
   PetscOptionsEnd();
   PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));

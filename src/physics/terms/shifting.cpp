@@ -22,7 +22,7 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
   PetscCall(OptionsReal("-shifting_n", "Anti-pairing exponent n [-]", "ShiftingTerm", n_, &n_, nullptr));
   PetscCall(OptionsReal("-shifting_speed", "Reference speed U [m/s]; 0: the largest fluid speed of each evaluation",
                              "ShiftingTerm", speed_, &speed_, nullptr));
-  PetscCall(PetscOptionsBool("-shifting_velocity_correction", "Carry u to the shifted position: du/dt += (du_s . grad) u",
+  PetscCall(OptionsBool("-shifting_velocity_correction", "Carry u to the shifted position: du/dt += (du_s . grad) u",
                              "ShiftingTerm", correct_, &correct_, nullptr));
   PetscCall(OptionsStringArray("-shifting_phases", "Phases whose particles are shifted (default: every fluid phase)", "ShiftingTerm",
                                     names, &nnames, &set));
