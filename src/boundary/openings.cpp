@@ -86,7 +86,7 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
   PetscCall(P.GetField(field::kVelocity, &u));
   PetscCall(P.GetField(field::kPhase, &phase));
   PetscCall(P.GetField(field::kZone, &zone));
-  long long entered = 0, outflow = 0;
+  long long entered = 0, outflow = 0, from_buffer = 0;  // net inlet crossings, net outflow crossings, buffer particles crossing z_in
   const std::vector<Real> &bu = outflow_unit_->BufferVelocity();  // local order of the last evaluation: before migration
   const Real Rw2 = g_.Rw() * g_.Rw();
   for (PetscInt i = 0; i < n; ++i) {
@@ -102,6 +102,7 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
         zone[i] = kInterior;  // joins the flow in the tube
         u[3 * i] += wt_;
         ++entered;
+        ++from_buffer;
       } else {
         u[3 * i] = u[3 * i + 1] = 0;
         u[3 * i + 2] = -w_;
@@ -128,12 +129,16 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
   PetscCall(P.RestoreField(field::kPhase, &phase));
   PetscCall(P.RestoreField(field::kVelocity, &u));
   PetscCall(P.RestoreField(field::kPosition, &x));
-  long long loc[2] = {entered, outflow}, glob[2];
-  PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPI_LONG_LONG, MPI_SUM, P.Comm()));
-  const long long gentered = glob[0];
-  entered_ += gentered;
+  long long loc[3] = {entered, outflow, from_buffer}, glob[3];
+  PetscCallMPI(MPI_Allreduce(loc, glob, 3, MPI_LONG_LONG, MPI_SUM, P.Comm()));
+  entered_ += glob[0];
   outflow_ += glob[1];
-  if (gentered > 0) {
+  // The end points of the measured flux are the steps at which a layer crosses z_in (the plug
+  // moves whole layers: at least half a layer in one step). Gas that drifts back above z_in
+  // rejoins the plug (-1) and crosses again a few steps later (+1) one particle at a time: such
+  // steps are no layer crossing (taken as end points, they made n_last == n_first and the
+  // measured flux exactly 0 in a run with one layer crossing).
+  if (glob[2] > 0 && 2 * glob[2] >= (long long)inlet_.size()) {
     if (t_first_entry_ < 0) {
       t_first_entry_ = t;
       n_first_entry_ = entered_;

@@ -352,6 +352,13 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
     std::fprintf(fp, "  },\n  \"run_units\": {");
     for (size_t k = 0; k < results.size(); ++k)
       std::fprintf(fp, "%s: %s%s", Quote(results[k].name).c_str(), Quote(results[k].unit).c_str(), k + 1 < results.size() ? ", " : "");
+    std::fprintf(fp, "},\n  \"run_notes\": {");  // why a null of "run" is not measured
+    const char *sep = "";
+    for (const RunResult &r : results)
+      if (!r.note.empty()) {
+        std::fprintf(fp, "%s%s: %s", sep, Quote(r.name).c_str(), Quote(r.note).c_str());
+        sep = ", ";
+      }
     std::fprintf(fp, "},\n");
   }
   std::fprintf(fp, "  \"petsc_options\": %s\n}\n", Quote(options).c_str());
@@ -364,11 +371,17 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
 }
 
 PetscErrorCode ImpactDiagnostics::Report(std::vector<RunResult> *results, const char *name, const char *fmt, double value,
-                                         const char *rest, const char *unit) {
+                                         const char *rest, const char *unit, const char *why) {
   PetscFunctionBeginUser;
+  if (!std::isfinite(value)) {  // not defined in this run: said so, with the reason (summary.json: null and the note)
+    const std::string note = std::string("not measured: ") + (why ? why : "not defined in this run");
+    PetscCall(PetscPrintf(comm_, "%s - %s (%s)\n", name, rest, note.c_str()));
+    results->push_back({name, (Real)NAN, unit, note});
+    PetscFunctionReturn(0);
+  }
   const std::string format = std::string("%s ") + fmt + " %s\n";
   PetscCall(PetscPrintf(comm_, format.c_str(), name, value, rest));
-  results->push_back({name, (Real)value, unit});
+  results->push_back({name, (Real)value, unit, ""});
   PetscFunctionReturn(0);
 }
 

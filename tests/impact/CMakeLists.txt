@@ -2,13 +2,18 @@ impactsph_test(test_shape test_shape.cpp NP 1)
 
 # The coarse sand impact (D0/dx = 6) in the geometry of Figure 2 runs through first
 # contact without blow-up; no fluid particle ends inside a wall; the mass balance by
-# particle counts is exactly zero; the time series is bitwise equal on 1 and 2 ranks.
+# particle counts is exactly zero; the time series is bitwise equal on 1 and 2 ranks. One
+# inlet layer crosses (t* 0.17; one every t* 1.67): the inlet flux is reported not measured
+# (it printed nan; with gas crossing back and forth at the inlet plane, exactly 0).
 set(IMPACT_ARGS -options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6
     -impact_t_star_end 0.25 -sph_monitor 0 -output_interval 5e-9)
 foreach(np 1 2)
   add_test(NAME impact_sand_coarse_np${np}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/impact_np${np}.log
-                   "^time_of_impact [0-9]" "^fluid_particles_in_walls 0 " "^gas_mass_balance 0 " "^droplet_mass_balance 0 " --
+                   "^time_of_impact [0-9]" "^fluid_particles_in_walls 0 " "^gas_mass_balance 0 " "^droplet_mass_balance 0 "
+                   "^gas_entered_through_inlet [1-9]"
+                   "^inlet_mass_flux_measured - kg/s \\(not measured: fewer than two inlet layer crossings"
+                   "^inlet_mass_flux_rel_error - - \\(not measured: fewer than two inlet layer crossings" --
                    ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${IMPACTSPH_MPI_FLAGS}
                    $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/np${np}
                    -output_dir ${CMAKE_CURRENT_BINARY_DIR}/np${np})

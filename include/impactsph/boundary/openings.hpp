@@ -100,11 +100,15 @@ class Openings {
   long long Entered() const { return entered_; }    // buffer particles that crossed z_in
   long long OutflowCrossings() const { return outflow_; }  // net gas crossings of r = D_w/2 into the outflow buffer
   Real GasMass() const { return gas_mass_; }
-  // Mass flux through the inlet plane [kg/s] measured between the first and the last step at
-  // which buffer particles crossed it (whole layers cross together); NaN before two crossings.
+  // Mass flux through the inlet plane [kg/s]: the net count of gas through it between the first
+  // and the last step at which a layer of buffer particles crossed it (whole layers cross
+  // together: at least half a layer in one step; gas drifting back up into the plug and
+  // crossing again is counted, but its steps are no layer crossing); NaN before two layer
+  // crossings (InletFluxMeasured false).
   Real MeasuredInletMassFlux() const {
-    return t_last_entry_ > t_first_entry_ ? (n_last_entry_ - n_first_entry_) * gas_mass_ / (t_last_entry_ - t_first_entry_) : NAN;
+    return InletFluxMeasured() ? (n_last_entry_ - n_first_entry_) * gas_mass_ / (t_last_entry_ - t_first_entry_) : NAN;
   }
+  bool InletFluxMeasured() const { return t_last_entry_ > t_first_entry_; }
   GlobalId NextId() const { return next_id_; }
   // Checkpoint section (see Attach); Load replaces the state set by Setup/SetInletSpeed.
   PetscErrorCode Save(StateSection *s) const;

@@ -134,11 +134,14 @@ struct ImpactSummary {
 };
 
 // One result of the run printed as "<name> <value> <unit>" and recorded in summary.json
-// ("run" block, with its unit): steps, mass balance, gas density drift, fluxes, wall time.
+// ("run" block, with its unit): steps, mass balance, gas density drift, fluxes, wall time. A
+// value that is not defined in the run (not finite) is printed "<name> - <unit> (not measured:
+// <why>)" and written null, with "not measured: <why>" in "run_notes".
 struct RunResult {
   std::string name;
   Real value;
   std::string unit;
+  std::string note;  // empty, or why the value is not measured
 };
 
 class ImpactDiagnostics {
@@ -168,9 +171,11 @@ class ImpactDiagnostics {
   // impact.csv and characteristic values cover the steps up to the stop).
   void SetStatus(const std::string &status) { status_ = status; }
   // Prints "<name> <value printed with fmt> <rest>" (rest: the unit and any comment) and
-  // records the result with its unit for WriteRunResults. Collective.
+  // records the result with its unit for WriteRunResults. A value that is not finite is not
+  // defined in this run: printed "<name> - <rest> (not measured: <why>)" (never nan or inf)
+  // and recorded with that note. Collective.
   PetscErrorCode Report(std::vector<RunResult> *results, const char *name, const char *fmt, double value, const char *rest,
-                        const char *unit);
+                        const char *unit, const char *why = nullptr);
 
   const ImpactReference &Reference() const { return ref_; }
   const std::vector<ImpactSample> &Samples() const { return samples_; }

@@ -152,7 +152,7 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   {
     PetscMPIInt size;
     PetscCallMPI(MPI_Comm_size(comm_, &size));
-    results.push_back({"ranks", (Real)size, "-"});
+    results.push_back({"ranks", (Real)size, "-", ""});
   }
   PetscCall(diag_->Report(&results, "steps", "%.0f", (double)sim_.integrator.StepNumber(), "-", "-"));
   PetscCall(diag_->Report(&results, "t_end", "%.6e", (double)sim_.integrator.Time(), "s", "s"));
@@ -160,15 +160,24 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   PetscCall(diag_->Report(&results, "gas_entered_through_inlet", "%.0f", (double)openings_.Entered(), "-", "particles"));
   PetscCall(diag_->Report(&results, "gas_removed_at_outflow", "%.0f", (double)at(book.removed_per_phase, gas), "-", "particles"));
   {  // Section 2.2: the inlet delivers rho_gas w pi (D_in/2)^2 (measured between layer crossings)
-    const Real prescribed = roles_.rho_gas * (packing ? w_start_ : w_) * M_PI * g.Rin() * g.Rin(), measured = openings_.MeasuredInletMassFlux();
+    const Real w = packing ? w_start_ : w_, prescribed = roles_.rho_gas * w * M_PI * g.Rin() * g.Rin();
+    const Real measured = openings_.MeasuredInletMassFlux();  // NaN before two layer crossings
+    char why_in[160];
+    PetscCall(PetscSNPrintf(why_in, sizeof why_in, "fewer than two inlet layer crossings in the run, one every dx / w = %.3e s",
+                            (double)(w > 0 ? g.dx / w : INFINITY)));
     PetscCall(diag_->Report(&results, "inlet_mass_flux_prescribed", "%.6e", (double)prescribed, "kg/s", "kg/s"));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_measured", "%.6e", (double)measured, "kg/s", "kg/s"));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_rel_error", "%.4e", (double)(std::fabs(measured - prescribed) / prescribed), "-", "-"));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_measured", "%.6e", (double)measured, "kg/s", "kg/s", why_in));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_rel_error", "%.4e", (double)(std::fabs(measured - prescribed) / prescribed), "-", "-",
+                            prescribed > 0 ? why_in : "no prescribed inflow (inlet speed 0)"));
     const Real span = sim_.integrator.Time() - t_half_, m = openings_.GasMass();
-    const Real in2 = (openings_.Entered() - entered_half_) * m / span, out2 = (openings_.OutflowCrossings() - outflow_half_) * m / span;
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_second_half", "%.6e", (double)in2, "kg/s", "kg/s"));
-    PetscCall(diag_->Report(&results, "outflow_mass_flux_second_half", "%.6e", (double)out2, "kg/s", "kg/s"));
-    PetscCall(diag_->Report(&results, "outflow_over_inflow_second_half", "%.4f", (double)(out2 / in2), "-", "-"));
+    const bool half = span > 0;  // false also when the run stopped before t_end / 2 (t_half_ nan)
+    const Real in2 = half ? (openings_.Entered() - entered_half_) * m / span : (Real)NAN;
+    const Real out2 = half ? (openings_.OutflowCrossings() - outflow_half_) * m / span : (Real)NAN;
+    const char *why_half = "the run has no second half: it ended at or before t_end / 2";
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_second_half", "%.6e", (double)in2, "kg/s", "kg/s", why_half));
+    PetscCall(diag_->Report(&results, "outflow_mass_flux_second_half", "%.6e", (double)out2, "kg/s", "kg/s", why_half));
+    PetscCall(diag_->Report(&results, "outflow_over_inflow_second_half", "%.4f", (double)(half && in2 > 0 ? out2 / in2 : NAN), "-", "-",
+                            half ? "no net gas inflow through the inlet plane in the second half" : why_half));
   }
   PetscCall(diag_->Report(&results, "gas_density_mean_deviation", "%.4e", (double)end.rho_mean_dev, "- (interior gas, mean of rho/rho0 - 1)", "-"));
   PetscCall(diag_->Report(&results, "gas_density_max_deviation", "%.4e", (double)end.rho_max_dev, "- (max |rho/rho0 - 1|)", "-"));
@@ -190,7 +199,8 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   }
   PetscCall(diag_->Report(&results, "wall_time", "%.2f", wall, "s", "s"));
   const Real run_t_star = P_.U0 * (sim_.integrator.Time() - t_start) / P_.D0;
-  PetscCall(diag_->Report(&results, "wall_time_per_t_star", "%.2f", run_t_star > 0 ? wall / run_t_star : (double)NAN, "s", "s"));
+  PetscCall(diag_->Report(&results, "wall_time_per_t_star", "%.2f", run_t_star > 0 ? wall / run_t_star : (double)NAN, "s", "s",
+                          "the run advanced no simulated time"));
   PetscCall(diag_->WriteRunResults(results));  // summary.json with the results above
   PetscFunctionReturn(0);
 }
