@@ -37,7 +37,7 @@ PetscErrorCode CostMeter::SetFromOptions(MPI_Comm comm, Real default_from_t_star
   PetscOptionsEnd();
   PetscCheck(!from_set || IsFiniteNonNegative(from_t_star_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-cost_from_t_star must be finite and >= 0, got %g", (double)from_t_star_);
-  PetscCheck(IsFinitePositive(project_to_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-cost_project_resolution must be finite and > 0 (D0/dx), got %g",
+  PetscCheck(IsFinitePositive(project_to_) && project_to_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-cost_project_resolution must be in (0, 1000] (D0/dx), got %g",
              (double)project_to_);
   enabled_ = on;
   if (enabled_) PetscCall(PetscLogDefaultBegin());  // the event split needs logging (as -log_view)

@@ -6,7 +6,9 @@ namespace impactsph {
 
 PetscErrorCode CheckTolerance(MPI_Comm comm, const char *option, Real tolerance) {
   PetscFunctionBeginUser;
-  PetscCheck(IsFinitePositive(tolerance), comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be finite and > 0 [-], got %g", option, (double)tolerance);
+  // a relative error: above 1 the check could not fail on any answer of the right sign and size
+  PetscCheck(IsFinitePositive(tolerance) && tolerance <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be in (0, 1] (a relative error) [-], got %g",
+             option, (double)tolerance);
   PetscFunctionReturn(0);
 }
 

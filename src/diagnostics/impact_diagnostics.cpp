@@ -82,9 +82,10 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_monitor must be >= 0, got %d", (int)monitor_every_);
   PetscCheck(smooth_window_ >= 0 && std::isfinite(smooth_window_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_smooth_window must be >= 0 (t*), got %g", (double)smooth_window_);
-  PetscCheck(IsFinitePositive(impact_distance_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_impact_distance must be finite and > 0 (dx), got %g",
-             (double)impact_distance_);
-  PetscCheck(IsFinitePositive(contact_layer_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_contact_layer must be finite and > 0 (dx), got %g", (double)contact_layer_);
+  PetscCheck(IsFinitePositive(impact_distance_) && impact_distance_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_impact_distance must be in (0, 10] (dx), got %g", (double)impact_distance_);
+  PetscCheck(IsFinitePositive(contact_layer_) && contact_layer_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_contact_layer must be in (0, 10] (dx), got %g",
+             (double)contact_layer_);
   PetscCheck(sectors_ >= 1 && sectors_ <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_sectors must be in [1, 100000], got %d",
              (int)sectors_);
   PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
@@ -93,6 +94,9 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
     PetscCheck(times[k] >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_axisymmetric_pressure_times must be >= 0 (t* after the impact), got %g",
                (double)times[k]);
   PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG, "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
+  PetscCheck(!point_set || std::hypot(point[0], point[1]) <= 10 * ref_.D0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_impact_point (%g, %g) m must lie within 10 D0 = %g m of the droplet's axis (x = y = 0)", (double)point[0], (double)point[1],
+             (double)(10 * ref_.D0));
   PetscCheck(IsFinitePositive(tip_prominence_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_tip_prominence must be finite and > 0, got %g", (double)tip_prominence_);
   PetscCheck(IsFinitePositive(map_dr_) && IsFinitePositive(map_dz_) && IsFinitePositive(map_rmax_) && IsFinitePositive(map_zmax_), comm,
              PETSC_ERR_ARG_OUTOFRANGE, "-diag_axisymmetric_dr, _dz (dx), _rmax, _zmax (D0) must be finite and > 0, got %g, %g, %g, %g",

@@ -144,7 +144,8 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   for (int k = 0; k < 4; ++k)
     PetscCheck(std::isfinite(constants_.C[k]) && constants_.C[k] > 0 && constants_.C[k] <= 2, comm, PETSC_ERR_ARG_OUTOFRANGE,
                "-ts_sph_C%d must be in (0, 2], got %g", k + 1, (double)constants_.C[k]);
-  PetscCheck(IsFinitePositive(blowup_factor), comm, PETSC_ERR_ARG_OUTOFRANGE, "-blowup_speed_over_c must be finite and > 0, got %g", (double)blowup_factor);
+  PetscCheck(IsFinitePositive(blowup_factor) && blowup_factor <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-blowup_speed_over_c must be in (0, 1000] (above it the check never fires in a weakly compressible flow), got %g", (double)blowup_factor);
   PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_monitor must be >= 0, got %d", (int)monitor_every_);
   blowup_speed_ = blowup_factor * cmax;
   dump_prefix_ = prefix;

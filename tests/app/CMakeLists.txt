@@ -102,7 +102,7 @@ impactsph_app_case(t_star_end_inf 1 "-impact_t_star_end must be finite and > 0, 
 impactsph_app_case(pack_relax_time_inf 1 "-impact_pack_relax_time must be finite and >= 0, got 1., 2., inf" "${IMPACT_OPTS} -impact_stage pack -impact_pack_relax_time inf -ts_max_steps 0")
 impactsph_app_case(viscosity_K_nan 1 "-viscosity_K must be finite and > 0, got nan" "${IMPACT_OPTS} -viscosity_K nan -ts_max_steps 0")
 impactsph_app_case(viscosity_K_negative 1 "-viscosity_K must be finite and > 0, got -1" "${IMPACT_OPTS} -viscosity_K -1 -ts_max_steps 0")
-impactsph_app_case(blowup_speed_inf 1 "-blowup_speed_over_c must be finite and > 0, got inf" "${IMPACT_OPTS} -blowup_speed_over_c inf -ts_max_steps 0")
+impactsph_app_case(blowup_speed_inf 1 "-blowup_speed_over_c must be in (0, 1000]" "${IMPACT_OPTS} -blowup_speed_over_c inf -ts_max_steps 0")
 impactsph_app_case(cost_from_t_star_nan 1 "-cost_from_t_star must be finite and >= 0, got nan" "${IMPACT_OPTS} -cost_report -cost_from_t_star nan -ts_max_steps 0")
 impactsph_app_case(ts_max_time_inf 1 "-ts_max_time must be finite and > 0 s" "${IMPACT_OPTS} -ts_max_time inf")
 # A file that is not HDF5 (here an options file) given as a state: HDF5's own error named neither.
@@ -190,7 +190,7 @@ impactsph_app_case(droplet_phase_wall 1 "-impact_droplet_phase plate must name a
 impactsph_app_case(pack_output_uncreatable 1 "-impact_pack_output: cannot create the directory" "${IMPACT_OPTS} -impact_stage pack -impact_pack_output ${NOT_DIR}/p.h5 -ts_max_steps 1")
 impactsph_app_case(checkpoint_file_directory 1 "is a directory, not a file" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_file ${CMAKE_CURRENT_BINARY_DIR} -ts_max_steps 1")
 # Verification cases: a tolerance that passes anything, sizes outside their range.
-impactsph_app_case(verify_tolerance_inf 1 "-verify_tolerance must be finite and > 0" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -verify_tolerance inf")
+impactsph_app_case(verify_tolerance_inf 1 "-verify_tolerance must be in (0, 1]" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -verify_tolerance inf")
 impactsph_app_case(channel_columns_huge 1 "-channel_columns must be at most 100000" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -channel_columns 100000000")
 impactsph_app_case(wall_layers_negative 1 "-wall_layers must be in [0, 1000]" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/hydrostatic-2d.opts -wall_layers -2")
 # A restart that changes the physics, a damaged state file.
@@ -244,3 +244,9 @@ impactsph_app_case(mat_type_dense 1 "-mat_type seqdense is not supported for the
 impactsph_app_case(switch_word 1 "-cost_report is a switch: give it alone or with true/false" "${IMPACT_OPTS} -cost_report maybe -ts_max_steps 0")
 impactsph_app_case(domain_sites 1 "lattice sites at dx" "${IMPACT_OPTS} -impact_D_w 1 -ts_max_steps 0")
 impactsph_app_case(domain_sites_tiny_dx 1 "lattice sites at dx = 1.66667e-21 m" "${IMPACT_OPTS} -impact_D0 1e-20 -ts_max_steps 0")
+impactsph_app_case(impact_point_far 1 "m must lie within 10 D0" "${IMPACT_OPTS} -diag_impact_point 1,1 -ts_max_steps 0")
+impactsph_app_case(impact_distance_huge 1 "-diag_impact_distance must be in (0, 10]" "${IMPACT_OPTS} -diag_impact_distance 1e308 -ts_max_steps 0")
+impactsph_app_case(contact_layer_huge 1 "-diag_contact_layer must be in (0, 10]" "${IMPACT_OPTS} -diag_contact_layer 1e308 -ts_max_steps 0")
+impactsph_app_case(blowup_speed_huge 1 "-blowup_speed_over_c must be in (0, 1000]" "${IMPACT_OPTS} -blowup_speed_over_c 1e308 -ts_max_steps 0")
+impactsph_app_case(cost_projection_huge 1 "-cost_project_resolution must be in (0, 1000]" "${IMPACT_OPTS} -cost_report -cost_project_resolution 1e308 -ts_max_steps 0")
+impactsph_app_case(verify_tolerance_huge 1 "-verify_tolerance must be in (0, 1]" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -verify_tolerance 1e308 -ts_max_steps 0")
