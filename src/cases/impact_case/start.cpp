@@ -64,13 +64,15 @@ PetscErrorCode ImpactCase::BuildGeometry() {
   RecordImpactIdentity(P_, sim_.materials);  // for checkpoints and packed states
   Real lo[3], hi[3];
   g.Box(lo, hi);
-  {  // lattice sites of the box: beyond 32-bit counts the set-up would never end or overflow
+  {  // lattice sites of the box: beyond the index range the set-up would never end or overflow
     double sites = 1;
     for (int d = 0; d < 3; ++d) sites *= (hi[d] - lo[d]) / dx_;
-    PetscCheck(std::isfinite(sites) && sites < 2147483647.0, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+    const bool idx32 = sizeof(PetscInt) == 4;
+    PetscCheck(std::isfinite(sites) && sites < (idx32 ? 2147483647.0 : 9007199254740992.0), comm_, PETSC_ERR_ARG_OUTOFRANGE,
                "the domain (%g x %g x %g m from -impact_D_w, -impact_H_out, -impact_H_in) holds %.3g lattice sites at dx = %g m "
-               "(-impact_D0 / -impact_resolution): at most 2^31 are allowed",
-               (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)(hi[2] - lo[2]), sites, (double)dx_);
+               "(-impact_D0 / -impact_resolution): at most %s are allowed",
+               (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)(hi[2] - lo[2]), sites, (double)dx_,
+               idx32 ? "2^31 (this PETSc has 32-bit indices)" : "2^53");
   }
   const BoundaryKind bc[3] = {BoundaryKind::Closed, BoundaryKind::Closed, BoundaryKind::Closed};
   PetscCall(sim_.domain.Setup(comm_, 3, lo, hi, bc, sim_.cfg.Radius(), sim_.cfg.Skin(), sim_.domain.CellsPerRadius()));
