@@ -50,6 +50,8 @@ PetscErrorCode OutflowBuffer::SetFromOptions(const TermEnv &env) {
   PetscOptionsEnd();
   PetscCheck(std::isfinite(impedance_) && impedance_ >= 0 && impedance_ <= 10, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-outflow_impedance must be in [0, 10] (units of rho0 c), got %g", (double)impedance_);
+  RecordChoice("-outflow_impedance", impedance_);
+  RecordChoice("-outflow_characteristic", characteristic_ ? "true" : "false");
   PetscFunctionReturn(0);
 }
 

@@ -37,6 +37,13 @@ PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
   PetscFunctionBeginUser;
   PetscCall(materials.ReportStability(particles.Comm(), u_max));
   PetscCall(scheme.Setup(cfg, domain, materials));
+  {  // the scheme's units and their choices, for checkpoints (a restart must keep them)
+    std::string listed;
+    for (const auto &name : scheme.ListedUnits()) listed += (listed.empty() ? "" : ",") + name;
+    AddPhysicsOption("-sph_terms", listed);
+    for (const auto &u : scheme.Units())
+      for (const auto &c : u->Choices()) AddPhysicsOption(c.first, c.second);
+  }
   PetscCall(integrator.Setup(particles, domain, scheme, default_max_time));
   if (restart.pending) PetscCall(FinishRestart(&restart, integrator));
   if (!restart_read) {

@@ -1,11 +1,13 @@
 #include "impactsph/core/options.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <strings.h>
 #include <string>
+#include <vector>
 
 namespace impactsph {
 
@@ -85,8 +87,24 @@ PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char 
       }
       break;
     }
-    case OptionKind::kString:
     case OptionKind::kStringArray:
+    case OptionKind::kList: {  // names: none empty, none twice (a phase, unit or field counted twice)
+      std::vector<std::string> seen;
+      size_t start = 0;
+      while (true) {
+        const size_t comma = v.find(',', start);
+        const std::string item = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        PetscCheck(!item.empty() && item.find_first_not_of(" \t") != std::string::npos, comm, PETSC_ERR_USER_INPUT,
+                   "%s needs comma-separated names, got an empty entry as entry %d of '%s'", full.c_str(), (int)seen.size() + 1, value);
+        PetscCheck(std::find(seen.begin(), seen.end(), item) == seen.end(), comm, PETSC_ERR_USER_INPUT,
+                   "%s names '%s' twice ('%s'): each entry may appear once", full.c_str(), item.c_str(), value);
+        seen.push_back(item);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      break;
+    }
+    case OptionKind::kString:
     case OptionKind::kChoice:
     case OptionKind::kBool:
       break;  // non-empty, checked above

@@ -264,6 +264,9 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKi
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "phases", PETSC_STRING, phases.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_domain", PETSC_STRING, dom.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_droplet", PETSC_STRING, drop.c_str()));
+    std::string physics;
+    for (const auto &t : run.physics) physics += (physics.empty() ? "" : ";") + t.option + "=" + t.text;
+    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "physics", PETSC_STRING, physics.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "dx", PETSC_REAL, &rdx));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "h_over_dx", PETSC_REAL, &rh));
     std::vector<Real> mat;
@@ -371,6 +374,13 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
                           option, path));
   else
     PetscCall(CheckIdentity(comm, v, path, option, expect, step, t, &counts));
+  {  // the scheme's record, compared by FinishRestart (the scheme is set up after the load)
+    PetscBool has = PETSC_FALSE;
+    PetscCall(PetscViewerHDF5HasAttribute(v, kRun, "physics", &has));
+    st->has_physics = has && expect == StateKind::Checkpoint;
+    st->physics.clear();
+    if (st->has_physics) PetscCall(ReadStringAttr(v, path, "physics", &st->physics));
+  }
   PetscCheck(n64 >= 0 && n64 <= PETSC_MAX_INT, comm, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: bad particle count %lld", path,
              (long long)n64);
   // Even split in file order; Migrate below sends each particle to its owner.
@@ -455,6 +465,34 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
     PetscCheck(st->step < max_steps, comm, PETSC_ERR_ARG_OUTOFRANGE,
                "-restart %s: the checkpoint is at step %d, -ts_max_steps is %d: nothing left to run", st->file.c_str(), (int)st->step,
                (int)max_steps);
+  }
+  if (st->has_physics) {  // the units and their choices (-sph_terms, -viscosity_K_mode, ...) as recorded by the run that wrote it
+    std::vector<std::pair<std::string, std::string>> file;
+    for (const auto &item : Split(st->physics, ';')) {
+      const size_t eq = item.find('=');
+      if (eq != std::string::npos) file.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    }
+    const auto &mine = CurrentRun().physics;
+    auto text_of = [](const auto &list, const std::string &name, std::string *text) {
+      for (const auto &e : list)
+        if (e.first == name) return *text = e.second, true;
+      return false;
+    };
+    for (const auto &f : file) {
+      std::string r;
+      bool has = false;
+      for (const auto &m : mine)
+        if (m.option == f.first) has = true, r = m.text;
+      PetscCheck(has && r == f.second, comm, PETSC_ERR_ARG_WRONG,
+                 "-restart %s was written with %s %s; this run has %s %s (a restart continues the same geometry and physics)",
+                 st->file.c_str(), f.first.c_str(), f.second.c_str(), f.first.c_str(), has ? r.c_str() : "(no such unit or option)");
+    }
+    for (const auto &m : mine) {
+      std::string f;
+      PetscCheck(text_of(file, m.option, &f), comm, PETSC_ERR_ARG_WRONG,
+                 "-restart %s was written without %s; this run has %s %s (a restart continues the same geometry and physics)",
+                 st->file.c_str(), m.option.c_str(), m.option.c_str(), m.text.c_str());
+    }
   }
   integrator.Book() = st->book;
   PetscInt n;

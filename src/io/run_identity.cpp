@@ -1,5 +1,9 @@
 #include "impactsph/io/run_identity.hpp"
 
+#include <cstdio>
+
+#include "impactsph/physics/term.hpp"
+
 namespace impactsph {
 
 const char *const kMaterialOptionSuffix[5] = {"rho0", "c", "mu", "gamma", "wall"};
@@ -22,6 +26,8 @@ void SetRunDiscretisation(int dim, Real dx, Real h_over_dx, const Materials &mat
   r.h_over_dx = h_over_dx;
   r.phases.clear();
   r.materials.clear();
+  r.physics.clear();  // a new case: the scheme records its own (Simulation::Prepare)
+  AddPhysicsOption("-viscosity_eta_over_h", ExactDecimal(materials.EtaOverH()));
   for (int i = 0; i < materials.NumPhases(); ++i) {
     r.phases.push_back(materials.Get(i).name);
     r.materials.push_back(MaterialRecord(materials.Get(i)));
@@ -37,6 +43,15 @@ void AddGeometryOption(const std::string &option, Real value, bool domain, const
       return;
     }
   CurrentRun().geometry.push_back({option, value, domain, names});
+}
+
+void AddPhysicsOption(const std::string &option, const std::string &text) {
+  for (auto &t : CurrentRun().physics)
+    if (t.option == option) {
+      t.text = text;
+      return;
+    }
+  CurrentRun().physics.push_back({option, text});
 }
 
 std::string GeometryValueText(Real value, const char *const *names) {

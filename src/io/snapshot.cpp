@@ -210,7 +210,7 @@ PetscErrorCode SnapshotOptions::SetFromOptions(MPI_Comm comm, const Particles &p
                                sizeof dirbuf, nullptr));
   PetscCall(OptionsString("-output_basename", "Snapshot file name without extension: <dir>/<basename>.h5 and .xmf",
                                "AttachSnapshots", basebuf, basebuf, sizeof basebuf, nullptr));
-  PetscCall(OptionsString("-output_fields", fields_help.c_str(), "AttachSnapshots", fieldbuf, fieldbuf, sizeof fieldbuf, &fields_set));
+  PetscCall(OptionsList("-output_fields", fields_help.c_str(), "AttachSnapshots", fieldbuf, fieldbuf, sizeof fieldbuf, &fields_set));
   PetscCall(OptionsBool("-output_final", "Also write a snapshot of the last step", "AttachSnapshots", fin, &fin, nullptr));
   PetscOptionsEnd();
   PetscCheck(std::isfinite(interval) && interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_interval must be >= 0 s, got %g",

@@ -8,7 +8,11 @@ namespace impactsph {
 
 namespace {
 const char *const kWallKindNames[] = {"none", "noslip", "slip", "WallKind", "WALL_", nullptr};
-}
+// Upper ends of the material options, far beyond any material (osmium 2.26e4 kg/m^3, glass near
+// its transition 1e12 Pa s, liquid metals ~2 N/m) but below the values whose products in eqs. (4)-(7)
+// and (10) overflow: such an input is refused by name instead of ending as a blow-up at step 0.
+constexpr double kMaxDensity = 1e6, kMaxViscosity = 1e15, kMaxSoundSpeed = 1e8, kMaxSurfaceTension = 1e3, kMaxPressure = 1e12;
+}  // namespace
 
 PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
   PetscFunctionBeginUser;
@@ -28,7 +32,8 @@ PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
   PetscCall(OptionsReal("-viscosity_eta_over_h", "eta / h in the viscous term (5b) [-]", "Materials", eta, &eta, nullptr));
   PetscOptionsEnd();
   PetscCheck(set && nphase >= 1, comm, PETSC_ERR_ARG_WRONG, "-phases must name at least one phase, e.g. -phases gas,liquid,wall");
-  PetscCheck(std::isfinite(p_back) && p_back >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-p_back must be >= 0 Pa, got %g", (double)p_back);
+  PetscCheck(std::isfinite(p_back) && p_back >= 0 && p_back <= kMaxPressure, comm, PETSC_ERR_ARG_OUTOFRANGE, "-p_back must be in [0, %g] Pa, got %g",
+             kMaxPressure, (double)p_back);
   PetscCheck(std::isfinite(eta) && eta > 0 && eta <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-viscosity_eta_over_h must be in (0, 1], got %g", (double)eta);
   if (gset) PetscCheck(ng == dim, comm, PETSC_ERR_ARG_SIZ, "-gravity needs %d components, got %d", dim, (int)ng);
   for (int d = 0; d < dim; ++d)
@@ -52,9 +57,12 @@ PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
                                 kWallKindNames[0], &wall, nullptr));
     PetscOptionsEnd();
     ph.wall = static_cast<WallKind>(wall);
-    PetscCheck(std::isfinite(ph.rho0) && ph.rho0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-%srho0 must be > 0 kg/m^3, got %g", pre.c_str(), (double)ph.rho0);
-    PetscCheck(std::isfinite(ph.mu) && ph.mu >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-%smu must be >= 0 Pa s, got %g", pre.c_str(), (double)ph.mu);
-    PetscCheck(std::isfinite(ph.c) && ph.c > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-%sc must be > 0 m/s, got %g", pre.c_str(), (double)ph.c);
+    PetscCheck(std::isfinite(ph.rho0) && ph.rho0 > 0 && ph.rho0 <= kMaxDensity, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-%srho0 must be in (0, %g] kg/m^3, got %g", pre.c_str(), kMaxDensity, (double)ph.rho0);
+    PetscCheck(std::isfinite(ph.mu) && ph.mu >= 0 && ph.mu <= kMaxViscosity, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-%smu must be in [0, %g] Pa s, got %g", pre.c_str(), kMaxViscosity, (double)ph.mu);
+    PetscCheck(std::isfinite(ph.c) && ph.c > 0 && ph.c <= kMaxSoundSpeed, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-%sc must be in (0, %g] m/s, got %g", pre.c_str(), kMaxSoundSpeed, (double)ph.c);
     PetscCheck(std::isfinite(ph.gamma) && ph.gamma >= 1 && ph.gamma <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "-%sgamma must be in [1, 10], got %g", pre.c_str(), (double)ph.gamma);
   }
   sigma_.assign(nphase * nphase, 0.0);
@@ -69,7 +77,8 @@ PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
         const std::string opt2 = "-sigma_" + phases_[b].name + "_" + phases_[a].name;
         PetscCall(OptionsReal(opt2.c_str(), "Surface tension coefficient of the phase pair [N/m]", "Materials", s, &s, &sset));
       }
-      PetscCheck(std::isfinite(s) && s >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be >= 0 N/m, got %g", opt.c_str(), (double)s);
+      PetscCheck(std::isfinite(s) && s >= 0 && s <= kMaxSurfaceTension, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be in [0, %g] N/m, got %g",
+                 opt.c_str(), kMaxSurfaceTension, (double)s);
       SetSurfaceTension((int)a, (int)b, s);
     }
   PetscOptionsEnd();

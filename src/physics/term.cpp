@@ -1,10 +1,32 @@
 #include "impactsph/physics/term.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "impactsph/physics/terms.hpp"
 
 namespace impactsph {
+
+void Term::RecordChoice(const std::string &option, const std::string &text) {
+  for (auto &c : choices_)
+    if (c.first == option) {
+      c.second = text;
+      return;
+    }
+  choices_.emplace_back(option, text);
+}
+
+std::string ExactDecimal(Real value) {
+  char buf[64];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, (double)value);
+    if (std::strtod(buf, nullptr) == (double)value) break;
+  }
+  return buf;
+}
+
+void Term::RecordChoice(const std::string &option, Real value) { RecordChoice(option, ExactDecimal(value)); }
 
 std::map<std::string, TermRegistry::Factory> &TermRegistry::Table() {
   static std::map<std::string, Factory> table;

@@ -50,9 +50,9 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
   char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(domain.Comm(), nullptr, "Scheme: the units of eq. (4)", "impactsph");
-  PetscCall(OptionsString("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
+  PetscCall(OptionsList("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
                                "Scheme", list, list, sizeof list, nullptr));
-  PetscCall(OptionsString("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
+  PetscCall(OptionsList("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
   PetscCall(OptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
                              "Scheme", reuse_state_, &reuse_state_, nullptr));
@@ -85,6 +85,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   implicit_reads_ = 0;
   std::vector<std::string> names = SplitList(list), more = SplitList(extra), expanded;
   names.insert(names.end(), more.begin(), more.end());
+  listed_ = names;
   PetscCheck(!names.empty(), domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add name no unit (default: %s)",
              "volume,eos,walls,pressure_viscous,surface_tension,gravity");
   std::vector<std::unique_ptr<Term>> made;

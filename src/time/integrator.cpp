@@ -765,6 +765,19 @@ PetscErrorCode Integrator::Monitor(PetscInt step, Real t) {
 
 PetscErrorCode Integrator::Solve() {
   PetscFunctionBeginUser;
+  {  // a run that cannot end: its end time is more steps away than any machine takes (an end
+     // time or a speed far off its range); bounded by -ts_max_steps it is not refused
+    PetscReal t_max, dt;
+    PetscInt max_steps;
+    PetscCall(TSGetMaxTime(ts_, &t_max));
+    PetscCall(TSGetMaxSteps(ts_, &max_steps));
+    PetscCall(TSGetTimeStep(ts_, &dt));
+    const double steps = (double)(t_max - Time()) / (double)dt, kMaxRunSteps = 1e9;
+    PetscCheck((double)(max_steps - StepNumber()) <= kMaxRunSteps || !(steps > kMaxRunSteps), domain_->Comm(), PETSC_ERR_ARG_OUTOFRANGE,
+               "the end time t = %g s (-ts_max_time, or the case's end such as -impact_t_star_end with -impact_D0 / -impact_U0) is "
+               "%.3g steps away at this step's dt = %g s of eq. (10): at most %g are allowed; give a nearer end or bound the run with -ts_max_steps",
+               (double)t_max, steps, (double)dt, kMaxRunSteps);
+  }
   PetscCall(TSSolve(ts_, nullptr));
   Vec X;
   PetscCall(TSGetSolution(ts_, &X));

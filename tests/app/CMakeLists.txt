@@ -64,7 +64,7 @@ set_tests_properties(app_good_impact_help PROPERTIES TIMEOUT 90 LABELS app)
 # the option or file (exit status non-zero), on the coarse impact (D0/dx = 6), set-up only.
 set(IMPACT_OPTS "-options_file ${CMAKE_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -sph_monitor 0 -diag_monitor 0 -output_interval 0")
 set(NOT_DIR ${CMAKE_SOURCE_DIR}/README.md/sub)  # a directory that cannot be created, also as root
-impactsph_app_case(phases_duplicate 1 "-phases names the phase gas twice" "${IMPACT_OPTS} -phases gas,sand,plate,top,gas -ts_max_steps 0")
+impactsph_app_case(phases_duplicate 1 "-phases names 'gas' twice" "${IMPACT_OPTS} -phases gas,sand,plate,top,gas -ts_max_steps 0")
 impactsph_app_case(cube_angles_count 1 "-impact_cube_angles takes 2 values (about x, then y [deg]), got 4" "${IMPACT_OPTS} -impact_shape cube -impact_cube_angles 45,0,10,20 -ts_max_steps 0")
 impactsph_app_case(plate_smaller_than_droplet 1 "-impact_D_w" "${IMPACT_OPTS} -impact_D_w 20e-6 -impact_D_in 10e-6 -ts_max_steps 0")
 impactsph_app_case(droplet_wider_than_tube 1 "-impact_D_in" "${IMPACT_OPTS} -impact_H_out 10e-6 -impact_H_in 60e-6 -impact_D_in 20e-6 -ts_max_steps 0")
@@ -97,7 +97,7 @@ impactsph_app_case(wall_penetration_stop 1 "wall penetration at step 11" "-optio
 impactsph_app_case(wall_penetration_depth_zero 1 "-impact_wall_penetration_depth must be > 0 and <= 10 dx, got 0" "${IMPACT_OPTS} -impact_wall_penetration_depth 0 -ts_max_steps 0")
 # inf passes a bare x > 0: before the finite checks, -impact_U0 inf ran zero steps with t* nan and
 # exit 0, a packing with -impact_pack_relax_time inf never ended, -viscosity_K nan or -1 was ignored.
-impactsph_app_case(U0_inf 1 "-impact_U0 must be finite and > 0 m/s, got inf" "${IMPACT_OPTS} -impact_U0 inf -ts_max_steps 0")
+impactsph_app_case(U0_inf 1 "-impact_U0 must be in (0, 1e5] m/s, got inf" "${IMPACT_OPTS} -impact_U0 inf -ts_max_steps 0")
 impactsph_app_case(t_star_end_inf 1 "-impact_t_star_end must be finite and > 0, got inf" "${IMPACT_OPTS} -impact_t_star_end inf -ts_max_steps 0")
 impactsph_app_case(pack_relax_time_inf 1 "-impact_pack_relax_time must be finite and >= 0, got 1., 2., inf" "${IMPACT_OPTS} -impact_stage pack -impact_pack_relax_time inf -ts_max_steps 0")
 impactsph_app_case(viscosity_K_nan 1 "-viscosity_K must be finite and > 0, got nan" "${IMPACT_OPTS} -viscosity_K nan -ts_max_steps 0")
@@ -183,9 +183,26 @@ impactsph_app_case(gravity_not_finite 1 "-gravity needs finite values" "${IMPACT
 # an endless loop or a diagnostics error.
 impactsph_app_case(time_step_underflow 1 "which cannot advance the time" "${IMPACT_OPTS} -gravity 0,0,-1e300 -ts_max_steps 2")
 # The scheme's units: an empty list, a force without the state units it reads.
-impactsph_app_case(sph_terms_empty 1 "name no unit" "${IMPACT_OPTS} -sph_terms , -ts_max_steps 1")
+impactsph_app_case(sph_terms_empty 1 "-sph_terms needs comma-separated names, got an empty entry" "${IMPACT_OPTS} -sph_terms , -ts_max_steps 1")
 impactsph_app_case(sph_terms_without_state 1 "which no unit of the list computes" "${IMPACT_OPTS} -sph_terms pressure_viscous,walls -ts_max_steps 1")
-impactsph_app_case(droplet_phase_wall 1 "-impact_droplet_phase plate must name a fluid phase other than the gas" "${IMPACT_OPTS} -impact_droplet_phase plate -ts_max_steps 0")
+# Values far outside any material or run, refused by name (they ended as a blow-up at step 0 or a run that cannot end).
+impactsph_app_case(density_huge 1 "-sand_rho0 must be in (0, 1e+06] kg/m^3, got 1e+308" "${IMPACT_OPTS} -sand_rho0 1e308 -ts_max_steps 0")
+impactsph_app_case(viscosity_huge 1 "-gas_mu must be in [0, 1e+15] Pa s" "${IMPACT_OPTS} -gas_mu 1e308 -ts_max_steps 0")
+impactsph_app_case(sound_speed_huge 1 "-sand_c must be in (0, 1e+08] m/s" "${IMPACT_OPTS} -sand_c 1e308 -ts_max_steps 0")
+impactsph_app_case(sigma_huge 1 "-sigma_gas_sand must be in [0, 1000" "${IMPACT_OPTS} -sigma_gas_sand 1e308 -ts_max_steps 0")
+impactsph_app_case(p_back_huge 1 "-p_back must be in [0, 1e+12] Pa" "${IMPACT_OPTS} -p_back 1e308 -ts_max_steps 0")
+impactsph_app_case(impact_speed_huge 1 "-impact_U0 must be in (0, 1e5] m/s" "${IMPACT_OPTS} -impact_U0 1e308 -ts_max_steps 0")
+impactsph_app_case(droplet_huge 1 "-impact_D0 must be in (0, 1] m" "${IMPACT_OPTS} -impact_D0 1e308 -ts_max_steps 0")
+impactsph_app_case(run_without_end 1 "steps away at this step's dt" "${IMPACT_OPTS} -impact_t_star_end 1e308")
+impactsph_app_case(run_without_end_speed 1 "steps away at this step's dt" "${IMPACT_OPTS} -impact_U0 1e-300")
+impactsph_app_case(run_without_end_max_time 1 "steps away at this step's dt" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -ts_max_time 1e308")
+impactsph_app_case(couette_supersonic 1 "-couette_velocity must be below -fluid_c" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/couette-2d.opts -couette_velocity 1e308")
+impactsph_app_case(interface_height_negative 1 "-interface_height must be in (0, 0.001) m, got -1" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts -interface_height -1")
+# Lists: an empty entry or one named twice.
+impactsph_app_case(phases_empty_entry 1 "-phases needs comma-separated names, got an empty entry as entry 2" "${IMPACT_OPTS} -phases gas,,sand,plate,top -ts_max_steps 0")
+impactsph_app_case(output_fields_twice 1 "-output_fields names 'velocity' twice" "${IMPACT_OPTS} -output_fields velocity,velocity -ts_max_steps 0")
+impactsph_app_case(units_twice 1 "-sph_terms_add names 'shifting' twice" "${IMPACT_OPTS} -sph_terms_add shifting,shifting -ts_max_steps 0")
+impactsph_app_case(droplet_phase_wall 1 "-impact_droplet_phase plate names a wall phase (-plate_wall noslip): the droplet must be a fluid" "${IMPACT_OPTS} -impact_droplet_phase plate -ts_max_steps 0")
 # Output files checked before the first step (the packed state is written only at the end).
 impactsph_app_case(pack_output_uncreatable 1 "-impact_pack_output: cannot create the directory" "${IMPACT_OPTS} -impact_stage pack -impact_pack_output ${NOT_DIR}/p.h5 -ts_max_steps 1")
 impactsph_app_case(checkpoint_file_directory 1 "is a directory, not a file" "${IMPACT_OPTS} -checkpoint_every 1 -checkpoint_file ${CMAKE_CURRENT_BINARY_DIR} -ts_max_steps 1")
@@ -197,6 +214,12 @@ impactsph_app_case(wall_layers_negative 1 "-wall_layers must be in [0, 1000]" "-
 impactsph_state_case(restart_other_U0 1 "was written with -impact_U0 250" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_U0 300")
 impactsph_state_case(restart_other_shape 1 "was written with -impact_shape sphere, this run has -impact_shape cube" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_shape cube")
 impactsph_state_case(restart_as_packing 1 "was written with -impact_stage run, this run has -impact_stage pack" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -impact_stage pack")
+# The scheme's units and their options are part of the physics a restart continues.
+impactsph_state_case(restart_other_units 1 "was written with -sph_terms volume,eos,walls,pressure_viscous,surface_tension,gravity, this run has -sph_terms volume,eos,walls,pressure_viscous,surface_tension,gravity,shifting" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -sph_terms_add shifting")
+impactsph_state_case(restart_other_K_mode 1 "was written with -viscosity_K_mode lattice, this run has -viscosity_K_mode continuum" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -viscosity_K_mode continuum")
+impactsph_state_case(restart_K_given 1 "was written without -viscosity_K, this run has -viscosity_K 20" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -viscosity_K 20")
+impactsph_state_case(restart_other_eta 1 "was written with -viscosity_eta_over_h 0.1, this run has -viscosity_eta_over_h 0.05" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -viscosity_eta_over_h 0.05")
+impactsph_state_case(restart_other_impedance_np2 2 "was written with -outflow_impedance 1, this run has -outflow_impedance 0.5" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -outflow_impedance 0.5")
 impactsph_state_case(restart_truncated 1 "is a damaged HDF5 file" "${IMPACT_OPTS} -restart ${STATE_DIR}/truncated.h5")
 impactsph_state_case(restart_altered 1 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")
 impactsph_state_case(restart_altered_np2 2 "altered.h5 is damaged: its particle field /particles/velocity differs from the checksum" "${IMPACT_OPTS} -restart ${STATE_DIR}/altered.h5")

@@ -7,11 +7,12 @@
 
 namespace impactsph {
 
-enum class OptionKind { kReal, kInt, kString, kRealArray, kStringArray, kChoice, kBool };
+enum class OptionKind { kReal, kInt, kString, kRealArray, kStringArray, kList, kChoice, kBool };
 
 // The option `name` (under the block's prefix), if given, must carry a value of this kind:
 // a number (kReal, each entry of kRealArray), an integer within PetscInt (kInt), a non-empty
-// string (kString, kStringArray, kChoice), nothing or a logical word (kBool: true, no, on, 0, ...).
+// string (kString, kChoice), comma-separated names, none empty or repeated (kStringArray, and kList
+// for a list read as one string), nothing or a logical word (kBool: true, no, on, 0, ...).
 // Collective on the block's communicator.
 PetscErrorCode CheckOptionValue(const PetscOptionItems *items, const char *name, OptionKind kind);
 
@@ -35,6 +36,7 @@ inline PetscErrorCode CheckedOption(PetscErrorCode check, Read read) {
   IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kRealArray, name, PetscOptionsRealArray(name, __VA_ARGS__))
 #define OptionsStringArray(name, ...) \
   IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kStringArray, name, PetscOptionsStringArray(name, __VA_ARGS__))
+#define OptionsList(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kList, name, PetscOptionsString(name, __VA_ARGS__))
 #define OptionsEList(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, PetscOptionsEList(name, __VA_ARGS__))
 #define OptionsBool(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kBool, name, PetscOptionsBool(name, __VA_ARGS__))
 #define OptionsEnum(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, PetscOptionsEnum(name, __VA_ARGS__))

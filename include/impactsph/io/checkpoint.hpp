@@ -47,6 +47,10 @@ struct RestartState {
   PetscInt step = 0;
   MassBookkeeping book;
   int written_ranks = 0;
+  // the file's record of the scheme (RunIdentity::physics as "option=text;..."), compared by
+  // FinishRestart once the scheme is set up; has_physics false: a file written before it
+  bool has_physics = false;
+  std::string physics;
   // Owned particles after the restart migration, sorted by id, and every field's bytes in
   // that order (Particles::Fields() order).
   std::vector<GlobalId> ids;

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "impactsph/core/config.hpp"
@@ -91,6 +92,9 @@ class JacobianRows;
 // the shifting velocity.
 enum AddsBits : unsigned { kAddsPressure = 1u << 0, kAddsViscosity = 1u << 1, kAddsSurfaceTension = 1u << 2, kAddsGravity = 1u << 3, kAddsShifting = 1u << 4 };
 
+// A number as the shortest decimal that reads back to the same double (records, messages).
+std::string ExactDecimal(Real value);
+
 class Term {
  public:
   virtual ~Term() = default;
@@ -130,9 +134,18 @@ class Term {
                          TimeStepLimit *lim) const {}
   PetscLogEvent Event() const { return event_; }
   void SetEvent(PetscLogEvent ev) { event_ = ev; }
+  // The options that shape this unit's physics, with the values it was set up with (option,
+  // text): recorded in checkpoints, which a restart must continue unchanged.
+  const std::vector<std::pair<std::string, std::string>> &Choices() const { return choices_; }
+
+ protected:
+  // For SetFromOptions: records an option's value (a number as its shortest exact decimal).
+  void RecordChoice(const std::string &option, const std::string &text);
+  void RecordChoice(const std::string &option, Real value);
 
  private:
   PetscLogEvent event_ = 0;
+  std::vector<std::pair<std::string, std::string>> choices_;
 };
 
 // Units by name. The built-in ones are registered by RegisterBuiltinTerms (physics/terms.hpp);

@@ -69,6 +69,8 @@ class Scheme {
   // switch it off, or it times the skip instead of the units.
   void SetReuseState(bool reuse) { reuse_state_ = reuse ? PETSC_TRUE : PETSC_FALSE; }
   const std::vector<std::unique_ptr<Term>> &Units() const { return units_; }
+  // The units as -sph_terms and -sph_terms_add list them (before an IMEX split), in order.
+  const std::vector<std::string> &ListedUnits() const { return listed_; }
   // The first unit of type T (nullptr if none), e.g. Find<MomentumTerm>().
   template <typename T>
   T *Find() const {
@@ -96,7 +98,8 @@ class Scheme {
   QuinticKernel kernel_;
   Neighbourhood nb_;
   TermEnv env_;
-  std::vector<std::unique_ptr<Term>> units_;  // in run order (group, priority, order added)
+  std::vector<std::unique_ptr<Term>> units_;
+  std::vector<std::string> listed_;  // in run order (group, priority, order added)
   Evaluation e_;
   std::vector<Real> amag_, ghost_values_;
   std::vector<Real> positions_;  // owned positions of the last evaluation (local order)

@@ -60,8 +60,10 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCheck(IsFiniteNonNegative(P->pack_flush_ratio) && IsFiniteNonNegative(P->pack_flush_t) && IsFiniteNonNegative(P->pack_relax_t), comm,
              PETSC_ERR_ARG_OUTOFRANGE, "-impact_pack_flush_ratio, -impact_pack_flush_time and -impact_pack_relax_time must be finite and >= 0, got %g, %g, %g",
              (double)P->pack_flush_ratio, (double)P->pack_flush_t, (double)P->pack_relax_t);
-  PetscCheck(IsFinitePositive(P->D0), comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_D0 must be finite and > 0 m, got %g", (double)P->D0);
-  PetscCheck(IsFinitePositive(P->U0), comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_U0 must be finite and > 0 m/s, got %g", (double)P->U0);
+  // upper ends: a droplet or particle (the domain is set in m by -impact_D_w, -impact_H_*), and
+  // speeds below any weakly compressible c >= 10 U0 (-<phase>_c <= 1e8 m/s)
+  PetscCheck(IsFinitePositive(P->D0) && P->D0 <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_D0 must be in (0, 1] m, got %g", (double)P->D0);
+  PetscCheck(IsFinitePositive(P->U0) && P->U0 <= 1e5, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_U0 must be in (0, 1e5] m/s, got %g", (double)P->U0);
   PetscCheck(P->theta_deg >= 0 && P->theta_deg < 90, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_theta must be in [0, 90) deg, got %g", (double)P->theta_deg);
   PetscCheck(P->resolution >= 4 && P->resolution <= 400, comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_resolution must be in [4, 400], got %g", (double)P->resolution);
   PetscCheck(IsFinitePositive(P->t_star_end), comm, PETSC_ERR_ARG_OUTOFRANGE, "-impact_t_star_end must be finite and > 0, got %g", (double)P->t_star_end);

@@ -26,8 +26,10 @@ PetscErrorCode ImpactCase::ReadOptions() {
   PetscCall(RequirePhase(comm_, sim_.materials, "gas", &gas_));
   drop_ = sim_.materials.Find(P_.droplet_phase);
   PetscCheck(drop_ >= 0, comm_, PETSC_ERR_ARG_WRONG, "-impact_droplet_phase %s is not one of -phases", P_.droplet_phase);
-  PetscCheck(drop_ != gas_ && !sim_.materials.Get((int)drop_).IsWall(), comm_, PETSC_ERR_ARG_WRONG,
-             "-impact_droplet_phase %s must name a fluid phase other than the gas", P_.droplet_phase);
+  PetscCheck(drop_ != gas_, comm_, PETSC_ERR_ARG_WRONG, "-impact_droplet_phase %s must name a fluid phase other than the gas", P_.droplet_phase);
+  PetscCheck(!sim_.materials.Get((int)drop_).IsWall(), comm_, PETSC_ERR_ARG_WRONG,
+             "-impact_droplet_phase %s names a wall phase (-%s_wall %s): the droplet must be a fluid (-%s_wall none)", P_.droplet_phase,
+             P_.droplet_phase, sim_.materials.Get((int)drop_).wall == WallKind::NoSlip ? "noslip" : "slip", P_.droplet_phase);
   PetscCall(RequirePhase(comm_, sim_.materials, "plate", &plate_));
   PetscCall(RequirePhase(comm_, sim_.materials, "top", &top_));
   PetscCheck(sim_.materials.Get((int)plate_).wall == WallKind::NoSlip, comm_, PETSC_ERR_ARG_WRONG, "-plate_wall must be noslip");
@@ -58,7 +60,7 @@ PetscErrorCode ImpactCase::BuildGeometry() {
   else
     for (const auto &v : shape_.Vertices()) top_of_drop = std::max(top_of_drop, v[2]);
   PetscCheck(top_of_drop + dx_ <= g.H_out + g.H_in, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-             "the droplet (top at %g m) does not fit below the inlet plane: allowed -impact_H_out + -impact_H_in >= %g m",
+             "the droplet (top at %g m, from -impact_D0 and -impact_gap) does not fit below the inlet plane: allowed -impact_H_out + -impact_H_in >= %g m",
              (double)top_of_drop, (double)(top_of_drop + dx_));
   if (has_droplet) PetscCall(CheckDropletFits(comm_, g, shape_, P_.D0));
   RecordImpactIdentity(P_, sim_.materials);  // for checkpoints and packed states
@@ -102,8 +104,11 @@ PetscErrorCode ImpactCase::BuildGeometry() {
 PetscErrorCode ImpactCase::PlaceParticles() {
   PetscFunctionBeginUser;
   PetscCall(RestartIfRequested(sim_, &restarted_));
-  if (restarted_) SetLayerPatterns((LatticeKind)P_.lattice, P_.g, &pl_);
-  else if (P_.packed[0]) PetscCall(LoadPackedState());
+  if (restarted_) {
+    SetLayerPatterns((LatticeKind)P_.lattice, P_.g, &pl_);
+    if (P_.packed[0])  // a resumed run keeps its command line: said, not refused
+      PetscCall(PetscPrintf(comm_, "# -impact_packed_state %s is not read: -restart continues from its checkpoint\n", P_.packed));
+  } else if (P_.packed[0]) PetscCall(LoadPackedState());
   else PetscCall(FillImpactDomain(sim_.particles, sim_.domain, P_.g, (LatticeKind)P_.lattice, roles_, w_start_, vp_, &pl_));
   PetscFunctionReturn(0);
 }

@@ -88,6 +88,9 @@ PetscErrorCode RunCouette2D(MPI_Comm comm) {
   }
   const Real nu = pf.Nu();
   PetscCheck(nu > 0, comm, PETSC_ERR_ARG_WRONG, "couette-2d needs -fluid_mu > 0");
+  // a plate faster than sound leaves the weakly compressible model (c >= 10 |V| is the usual rule; eq. 10 warns below it)
+  PetscCheck(std::fabs(V) < pf.c, comm, PETSC_ERR_ARG_OUTOFRANGE, "-couette_velocity must be below -fluid_c = %g m/s in magnitude, got %g m/s",
+             (double)pf.c, (double)V);
   PetscCall(sim.Prepare(0.5, std::fabs(V)));
   PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
 

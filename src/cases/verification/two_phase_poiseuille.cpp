@@ -40,12 +40,13 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
   PetscFunctionBeginUser;
   Simulation sim;
   Real L = 1e-3, a = -1, tol = 0.02;
+  PetscBool a_set = PETSC_FALSE;
   PetscInt columns = 8;
   PetscBool print_profile = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Two-phase Poiseuille flow", "impactsph");
   PetscCall(OptionsReal("-channel_width", "Distance L between the plates [m]", "two-phase-poiseuille", L, &L, nullptr));
   PetscCall(OptionsReal("-interface_height", "Height a of the interface between the lower and upper fluid [m] (default L/2)",
-                             "two-phase-poiseuille", a, &a, nullptr));
+                             "two-phase-poiseuille", a, &a, &a_set));
   PetscCall(OptionsInt("-channel_columns", "Periodic length along x in particles [-]", "two-phase-poiseuille", columns, &columns, nullptr));
   PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / max u_exact [-]", "two-phase-poiseuille", tol, &tol, nullptr));
   PetscCall(OptionsBool("-verify_print_profile", "Print y, u, u_exact of every fluid particle at t_end (rank order)",
@@ -53,7 +54,7 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm) {
   PetscOptionsEnd();
   PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
   PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
-  if (a < 0) a = L / 2;
+  if (!a_set) a = L / 2;
   PetscCheck(a > 0 && a < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-interface_height must be in (0, %g) m, got %g", (double)L, (double)a);
   PetscInt lower, upper, wall;
   PetscCall(sim.BeginCase(comm, "two-phase-poiseuille-2d", 2, L / 20, {{"lower", &lower}, {"upper", &upper}, {"wall", &wall}}));

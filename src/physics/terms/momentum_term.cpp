@@ -46,6 +46,10 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
     PetscCheck(IsFinitePositive(K), env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-viscosity_K must be finite and > 0, got %g", (double)K);
     K_ = K;
   }
+  if (parts_ != MomentumParts::kPressure) {
+    RecordChoice("-viscosity_K_mode", modes[mode]);
+    if (K_set) RecordChoice("-viscosity_K", K_);
+  }
   PetscFunctionReturn(0);
 }
 

@@ -46,6 +46,15 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
   PetscCheck(std::isfinite(speed_) && speed_ >= 0, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-shifting_speed must be >= 0 m/s (0: the largest fluid speed), got %g", (double)speed_);
   w_dx_ = env.kernel->W(env.cfg->dx);
+  RecordChoice("-shifting_A", A_);
+  RecordChoice("-shifting_R", R_);
+  RecordChoice("-shifting_n", n_);
+  RecordChoice("-shifting_speed", speed_);
+  RecordChoice("-shifting_velocity_correction", correct_ ? "true" : "false");
+  std::string shifted;
+  for (int k = 0; k < mat.NumPhases(); ++k)
+    if (shifted_[k]) shifted += (shifted.empty() ? "" : ",") + mat.Get(k).name;
+  RecordChoice("-shifting_phases", shifted);
   PetscFunctionReturn(0);
 }
 

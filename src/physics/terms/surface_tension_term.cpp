@@ -22,6 +22,8 @@ PetscErrorCode SurfaceTensionTerm::SetFromOptions(const TermEnv &env) {
   PetscCheck(std::isfinite(threshold) && threshold > 0 && threshold < 1, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-surface_tension_normal_threshold must be in (0, 1), got %g", (double)threshold);
   st_.Setup(*env.materials, *env.kernel, threshold, (CurvatureMode)curvature);
+  RecordChoice("-surface_tension_curvature", curvatures[curvature]);
+  RecordChoice("-surface_tension_normal_threshold", threshold);
   PetscFunctionReturn(0);
 }
 
