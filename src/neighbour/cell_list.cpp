@@ -71,6 +71,8 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
     if (i < n_owned) owned_slots_.push_back(k);
   }
   kept_valid_ = false;
+  kept_through_ = 0;
+  kept_next_owned_ = 0;
   PetscCall(PetscLogEventEnd(Events().neighbour_search, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -292,19 +294,36 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
   nl.n = n;
 }
 
-void CellList::KeepLists() const {
+template <bool kDisplacements>
+bool CellList::KeepThrough(PetscInt a, NeighbourList &nl) const {
   const PetscInt nt = NumTotal();
-  kept_start_.assign(nt + 1, 0);
-  kept_.clear();
-  size_t k = 0;
-  for (PetscInt a = 0; a < nt; ++a) {
-    if (k < owned_slots_.size() && owned_slots_[k] == a) {
-      Scan<false>(a, keep_radius_, kept_work_);
-      kept_.insert(kept_.end(), kept_work_.b.begin(), kept_work_.b.begin() + kept_work_.n);
-      ++k;
-    }
-    kept_start_[a + 1] = (PetscInt)kept_.size();
+  if (kept_through_ == 0) {
+    kept_start_.assign(nt + 1, 0);
+    kept_.clear();
   }
+  bool scanned = false;
+  while (kept_through_ < nt && kept_through_ <= a) {
+    const PetscInt s = kept_through_;
+    if (kept_next_owned_ < owned_slots_.size() && owned_slots_[kept_next_owned_] == s) {
+      if (s == a) {  // the caller's list: scanned into its own work space, then kept
+        Scan<kDisplacements>(s, keep_radius_, nl);
+        kept_.insert(kept_.end(), nl.b.begin(), nl.b.begin() + nl.n);
+        scanned = true;
+      } else {
+        Scan<false>(s, keep_radius_, kept_work_);
+        kept_.insert(kept_.end(), kept_work_.b.begin(), kept_work_.b.begin() + kept_work_.n);
+      }
+      ++kept_next_owned_;
+    }
+    kept_start_[s + 1] = (PetscInt)kept_.size();
+    ++kept_through_;
+  }
+  if (kept_through_ == nt) kept_valid_ = true;
+  return scanned;
+}
+
+void CellList::KeepLists() const {
+  KeepThrough<false>(NumTotal(), kept_work_);
   kept_valid_ = true;
 }
 
@@ -335,14 +354,14 @@ IMPACTSPH_SIMD_CLONES void CellList::FromKept(PetscInt a, NeighbourList &nl) con
 const PetscInt *CellList::KeptSlots(PetscInt a, Real radius, PetscInt *n) const {
   *n = 0;
   if (radius != keep_radius_) return nullptr;
-  if (!kept_valid_) KeepLists();
+  if (!kept_valid_) KeepLists();  // any slot's list, in any order: all of them now
   *n = kept_start_[a + 1] - kept_start_[a];
   return kept_.data() + kept_start_[a];
 }
 
 void CellList::Neighbours(PetscInt a, Real radius, NeighbourList &nl) const {
   if (radius == keep_radius_) {
-    if (!kept_valid_) KeepLists();
+    if (!kept_valid_ && a >= kept_through_ && KeepThrough<true>(a, nl)) return;
     FromKept<true>(a, nl);
   } else {
     Scan<true>(a, radius, nl);
@@ -363,7 +382,7 @@ void CellList::ScanDistances(PetscInt a, Real radius, NeighbourList &nl) const {
 
 void CellList::NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const {
   if (radius == keep_radius_) {
-    if (!kept_valid_) KeepLists();
+    if (!kept_valid_ && a >= kept_through_ && KeepThrough<false>(a, nl)) return;
     FromKept<false>(a, nl);
   } else {
     Scan<false>(a, radius, nl);

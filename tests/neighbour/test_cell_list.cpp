@@ -3,7 +3,7 @@
 // every particle within the radius, self included once, in that order (strictly increasing
 // sorted slots), with r_a - r_b and |r_a - r_b|^2 exactly as documented. On a perturbed
 // lattice, periodic x and z, closed y; 1 and 2 ranks. The kept lists the sums read (KeepListsAt)
-// are checked against all slots within R too.
+// are checked against all slots within R too, also as they are built on first use.
 #include <petscsys.h>
 
 #include <algorithm>
@@ -150,13 +150,59 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
     if (!kept || std::vector<PetscInt>(kept, kept + m) != all) ++bad_kept;
     kept_pairs += m;
   }
+  // The kept lists built as the first unit walks them (CellList::KeepThrough): lists and bits of
+  // a scan for every request, ascending with skipped slots, a ghost slot and a KeptSlots call
+  // in between (which builds the rest), then descending (one build through the last slot).
+  long long bad_walk = 0;
+  auto check_list = [&](PetscInt a, const NeighbourList &nl, bool displacements) {
+    const Real *X = cl.X(0), *Y = cl.X(1), *Z = cl.X(2);
+    std::vector<PetscInt> all;
+    for (PetscInt b = 0; b < ntot; ++b) {
+      const Real ddx = X[a] - X[b], ddy = Y[a] - Y[b], ddz = Z[a] - Z[b];
+      if (ddx * ddx + ddy * ddy + ddz * ddz < R * R) all.push_back(b);
+    }
+    bool ok = std::vector<PetscInt>(nl.b.begin(), nl.b.begin() + nl.n) == all;
+    for (PetscInt j = 0; j < nl.n && ok; ++j) {
+      const PetscInt b = nl.b[j];
+      const Real ddx = X[a] - X[b], ddy = Y[a] - Y[b], ddz = Z[a] - Z[b];
+      ok = nl.r2[j] == ddx * ddx + ddy * ddy + ddz * ddz && (!displacements || (nl.dx[j] == ddx && nl.dy[j] == ddy && nl.dz[j] == ddz));
+    }
+    if (!ok) ++bad_walk;
+  };
+  for (int order = 0; order < 2; ++order) {
+    PetscCall(nb.UpdateFromSwarm(particles));
+    std::vector<PetscInt> slots = cl.OwnedSlots();
+    if (order == 1) std::reverse(slots.begin(), slots.end());
+    NeighbourList nl;
+    for (size_t k = 0; k < slots.size(); ++k) {
+      if (order == 0 && k % 3 == 2) continue;
+      if (order == 0 && k == slots.size() / 3 && ntot > cl.NumOwned()) {  // a ghost's request: an empty kept list
+        PetscInt ghost = 0;
+        while (ghost < ntot && cl.Order()[ghost] < cl.NumOwned()) ++ghost;
+        cl.NeighbourDistances(ghost, R, nl);
+        if (nl.n != 0) ++bad_walk;
+      }
+      if (order == 0 && k == 2 * slots.size() / 3) {
+        PetscInt m = 0;
+        if (!cl.KeptSlots(slots.back(), R, &m) || m == 0) ++bad_walk;
+      }
+      const bool displacements = k % 2 == 0;
+      if (displacements) cl.Neighbours(slots[k], R, nl);
+      else cl.NeighbourDistances(slots[k], R, nl);
+      check_list(slots[k], nl, displacements);
+    }
+    for (PetscInt a : cl.OwnedSlots()) {  // what the later units read: every kept list
+      cl.Neighbours(a, R, nl);
+      check_list(a, nl, true);
+    }
+  }
   int flags[4] = {slots_ok ? 0 : 1, coords ? 0 : 1, sorted ? 0 : 1, gather_ok ? 0 : 1}, gflags[4];
   PetscCallMPI(MPI_Allreduce(flags, gflags, 4, MPI_INT, MPI_MAX, comm));
   long long loc[7] = {bad_order, bad_self, bad_values, bad_radius, pairs, bad_set, bad_forms}, glob[7];
   PetscCallMPI(MPI_Allreduce(loc, glob, 7, MPI_LONG_LONG, MPI_SUM, comm));
   char what[200];
-  long long kl[2] = {bad_kept, kept_pairs}, kg[2];
-  PetscCallMPI(MPI_Allreduce(kl, kg, 2, MPI_LONG_LONG, MPI_SUM, comm));
+  long long kl[3] = {bad_kept, kept_pairs, bad_walk}, kg[3];
+  PetscCallMPI(MPI_Allreduce(kl, kg, 3, MPI_LONG_LONG, MPI_SUM, comm));
   PetscCall(PetscPrintf(comm, "# %dD, %d cells per R: %lld neighbour pairs checked, %lld in kept lists\n", dim, cells_per_radius, glob[4], kg[1]));
   std::snprintf(what, sizeof what, "%dD cpr %d: Order() a permutation, OwnedSlots() = slots of owned particles, ascending",
                 dim, cells_per_radius);
@@ -184,6 +230,9 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   std::snprintf(what, sizeof what, "%dD cpr %d: kept lists (radius R) that are not all slots within R, ascending", dim,
                 cells_per_radius);
   CheckClose(what, (double)kg[0], 0, 0);
+  std::snprintf(what, sizeof what, "%dD cpr %d: lists built on first use (ascending with gaps, a ghost, descending) that differ from a scan",
+                dim, cells_per_radius);
+  CheckClose(what, (double)kg[2], 0, 0);
   PetscFunctionReturn(0);
 }
 

@@ -55,6 +55,8 @@ class CellList {
   // Lists at this radius (the kernel support) are kept from their first use until the next
   // Build: one scan per evaluation for all units. Only the slots are kept; r_ab and r2 are
   // recomputed with the scan's own expressions, so lists and values are bitwise those of a scan.
+  // The first unit that walks the owned slots in ascending order builds them as it goes and
+  // takes each list from the scan itself (no second pass over the pairs).
   void KeepListsAt(Real radius) { keep_radius_ = radius; }
   size_t KeptPairs() const { return kept_.size(); }
   // The kept list of slot a (ascending slots, as Neighbours gives them) when lists at this
@@ -81,10 +83,16 @@ class CellList {
   Real keep_radius_ = -1;
   mutable bool kept_valid_ = false;
   mutable std::vector<PetscInt> kept_start_, kept_;  // per sorted slot: [start, start+1) into kept_
+  mutable PetscInt kept_through_ = 0;                // kept_start_ set for the slots < kept_through_
+  mutable size_t kept_next_owned_ = 0;               // owned_slots_ index of the next list to build
   mutable NeighbourList kept_work_;
   template <bool kDisplacements>
   void Scan(PetscInt a, Real radius, NeighbourList &nl) const;
   void KeepLists() const;
+  // Builds the kept lists of the slots < a; if a is an owned slot not yet built, its list is
+  // scanned into nl (with displacements if asked), kept, and true returned.
+  template <bool kDisplacements>
+  bool KeepThrough(PetscInt a, NeighbourList &nl) const;
   template <bool kDisplacements>
   void FromKept(PetscInt a, NeighbourList &nl) const;
 };
