@@ -2,6 +2,7 @@
 // Every parameter is a PETSc option; run with -help for the list.
 #include <petscsys.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -42,6 +43,42 @@ static PetscErrorCode CheckAppOptions(MPI_Comm comm) {
   PetscInt max_steps = 0;
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-ts_max_steps", &max_steps, &set));
   PetscCheck(!set || max_steps >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_steps must be >= 0, got %d", (int)max_steps);
+  // PETSc's adaptor and linear solver take these without naming them in their errors (or wrap
+  // an integer): numbers checked here, ranges as the solvers need them.
+  struct Bounded {
+    const char *name;
+    impactsph::OptionKind kind;
+    double lo, hi;  // lo excluded where lo_open; hi included
+    bool lo_open;
+    const char *range, *what;
+  };
+  const Bounded bounded[] = {
+      {"-ts_adapt_dt_max", impactsph::OptionKind::kReal, 0, 1e300, true, "> 0", "the largest time step [s]"},
+      {"-ts_adapt_dt_min", impactsph::OptionKind::kReal, 0, 1e300, false, ">= 0", "the smallest time step [s]"},
+      {"-ksp_rtol", impactsph::OptionKind::kReal, 0, 1, true, "in (0, 1]", "the relative residual tolerance [-]"},
+      {"-ksp_atol", impactsph::OptionKind::kReal, 0, 1e300, false, ">= 0", "the absolute residual tolerance"},
+      {"-ksp_max_it", impactsph::OptionKind::kInt, 1, 1e300, false, ">= 1", "the iteration limit [-]"},
+      {"-snes_rtol", impactsph::OptionKind::kReal, 0, 1, true, "in (0, 1]", "the relative tolerance [-]"},
+      {"-snes_max_it", impactsph::OptionKind::kInt, 1, 1e300, false, ">= 1", "the iteration limit [-]"},
+  };
+  for (const auto &o : bounded) {
+    PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, o.name, o.kind));
+    PetscReal v = 0;
+    PetscCall(PetscOptionsGetReal(nullptr, nullptr, o.name, &v, &set));
+    const bool ok = std::isfinite((double)v) && (o.lo_open ? v > o.lo : v >= o.lo) && v <= o.hi;
+    PetscCheck(!set || ok, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s (%s) must be %s, got %g", o.name, o.what, o.range, (double)v);
+  }
+  {  // the process grid of the domain (-da_processors_x/y/z): whole numbers dividing the ranks
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(comm, &size));
+    for (const char *p : {"-da_processors_x", "-da_processors_y", "-da_processors_z"}) {
+      PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, p, impactsph::OptionKind::kInt));
+      PetscInt np = 0;
+      PetscCall(PetscOptionsGetInt(nullptr, nullptr, p, &np, &set));
+      PetscCheck(!set || (np >= 1 && np <= size && size % np == 0), comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "%s must be a whole number in [1, %d] that divides the %d ranks, got %d", p, (int)size, (int)size, (int)np);
+    }
+  }
   for (const char *vtk : {"-ts_monitor_solution_vtk", "-ts_monitor_solution_vtk_interval"}) {
     PetscCall(PetscOptionsHasName(nullptr, nullptr, vtk, &set));
     PetscCheck(!set, comm, PETSC_ERR_SUP,
