@@ -87,7 +87,10 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
   };
   double t0 = MPI_Wtime(), c0 = cpu();
-  for (PetscInt r = 0; r < repeats; ++r) PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
+  for (PetscInt r = 0; r < repeats; ++r) {
+    scheme.ForgetNeighbourCandidates();  // a scan every evaluation, as after each migration (kdk: one evaluation per step)
+    PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
+  }
   double t = MPI_Wtime() - t0, tmax, c = cpu() - c0, cmax;
   PetscCallMPI(MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(&c, &cmax, 1, MPI_DOUBLE, MPI_MAX, comm));
@@ -111,5 +114,21 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
     PetscCall(PetscPrintf(comm, "rhs%s_unit_%s_time %.6e s\n", suffix, units[k]->Name(), dmax));
   }
   PetscCall(PetscPrintf(comm, "rhs%s_total_time %.6e s\n", suffix, tmax / repeats));
+  {  // three evaluations per particle set, as the stages of an rk 3 step: the second and third
+     // filter the first one's Verlet candidates (-neighbour_verlet_skin)
+    for (int k = 0; k < 3; ++k) PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));  // the pattern's warm-up
+    PetscCallMPI(MPI_Barrier(comm));
+    const PetscInt n3 = 3 * ((repeats + 2) / 3);
+    double s0 = MPI_Wtime(), d0 = cpu();
+    for (PetscInt r = 0; r < n3; ++r) {
+      if (r % 3 == 0) scheme.ForgetNeighbourCandidates();
+      PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
+    }
+    double s = MPI_Wtime() - s0, smax, d = cpu() - d0, dmax;
+    PetscCallMPI(MPI_Allreduce(&s, &smax, 1, MPI_DOUBLE, MPI_MAX, comm));
+    PetscCallMPI(MPI_Allreduce(&d, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm));
+    PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages %.6e particles/s/core\n", suffix, (double)N * n3 / (size * smax)));
+    PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages_cpu %.6e particles/s/core\n", suffix, (double)N * n3 / (size * dmax)));
+  }
   PetscFunctionReturn(0);
 }

@@ -73,6 +73,33 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
   kept_valid_ = false;
   kept_through_ = 0;
   kept_next_owned_ = 0;
+  {  // Verlet candidates: the same particles as the last Build, none moved half the skin
+    const bool same = (PetscInt)set_ids_.size() == n_total && set_n_owned_ == n_owned && std::equal(id, id + n_total, set_ids_.begin());
+    if (!same) {
+      last_set_builds_ = same_set_builds_;
+      same_set_builds_ = 0;
+      set_ids_.assign(id, id + n_total);
+      set_n_owned_ = n_owned;
+      verlet_valid_ = false;
+    }
+    ++same_set_builds_;
+    const Real skin = verlet_skin_ * keep_radius_;
+    if (verlet_valid_) {
+      Real d2 = 0;
+      for (PetscInt k = 0; k < n_total * dim_; k += dim_) {
+        Real s = 0;
+        for (int d = 0; d < dim_; ++d) s += (x[k + d] - verlet_x_[k + d]) * (x[k + d] - verlet_x_[k + d]);
+        d2 = std::max(d2, s);
+      }
+      verlet_valid_ = 4 * d2 < 0.98 * skin * skin;  // |dr_a| + |dr_b| < skin: no pair outside R + skin came within R
+    }
+    from_candidates_ = verlet_valid_;
+    // gather candidates on this Build's scans when the last set (or this one) was built more than once
+    build_verlet_ = !verlet_valid_ && skin > 0 && keep_radius_ > 0 && (last_set_builds_ >= 2 || same_set_builds_ >= 2);
+    if (build_verlet_) verlet_x_.assign(x, x + n_total * dim_);
+    slot_of_.resize(n_total);
+    for (PetscInt k = 0; k < n_total; ++k) slot_of_[order_[k]] = k;
+  }
   PetscCall(PetscLogEventEnd(Events().neighbour_search, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -305,21 +332,106 @@ bool CellList::KeepThrough(PetscInt a, NeighbourList &nl) const {
   while (kept_through_ < nt && kept_through_ <= a) {
     const PetscInt s = kept_through_;
     if (kept_next_owned_ < owned_slots_.size() && owned_slots_[kept_next_owned_] == s) {
-      if (s == a) {  // the caller's list: scanned into its own work space, then kept
-        Scan<kDisplacements>(s, keep_radius_, nl);
-        kept_.insert(kept_.end(), nl.b.begin(), nl.b.begin() + nl.n);
-        scanned = true;
+      NeighbourList &into = s == a ? nl : kept_work_;  // the caller's list: into its own work space
+      if (verlet_valid_) {
+        if (s == a) FromCandidates<kDisplacements>(s, into);
+        else FromCandidates<false>(s, into);
+      } else if (build_verlet_) {
+        if (s == a) ScanKeepingCandidates<kDisplacements>(s, into);
+        else ScanKeepingCandidates<false>(s, into);
       } else {
-        Scan<false>(s, keep_radius_, kept_work_);
-        kept_.insert(kept_.end(), kept_work_.b.begin(), kept_work_.b.begin() + kept_work_.n);
+        if (s == a) Scan<kDisplacements>(s, keep_radius_, into);
+        else Scan<false>(s, keep_radius_, into);
       }
+      kept_.insert(kept_.end(), into.b.begin(), into.b.begin() + into.n);
+      scanned = s == a;
       ++kept_next_owned_;
     }
     kept_start_[s + 1] = (PetscInt)kept_.size();
     ++kept_through_;
+    if (kept_next_owned_ == owned_slots_.size()) {  // the rest are ghosts: empty lists, and the lists are complete
+      for (PetscInt g = kept_through_; g < nt; ++g) kept_start_[g + 1] = (PetscInt)kept_.size();
+      kept_through_ = nt;
+    }
   }
-  if (kept_through_ == nt) kept_valid_ = true;
+  if (kept_through_ == nt) {
+    kept_valid_ = true;
+    if (build_verlet_) verlet_valid_ = true;  // the next Build of the same particles may filter them
+  }
   return scanned;
+}
+
+// The list of owned slot a at the kept radius from a scan at radius (1 + skin): its slots kept
+// as candidates (local indices), the entries with r2 < R^2 (same bits: the scan's r2) returned.
+template <bool kDisplacements>
+void CellList::ScanKeepingCandidates(PetscInt a, NeighbourList &nl) const {
+  const Real R2 = keep_radius_ * keep_radius_;
+  Scan<false>(a, keep_radius_ * (1 + verlet_skin_), verlet_work_);
+  const PetscInt i = order_[a];
+  if (vstart_.size() < (size_t)n_owned_) vstart_.resize(n_owned_), vlen_.resize(n_owned_);
+  if (kept_next_owned_ == 0) verlet_.clear();  // the first owned slot of this Build
+  vstart_[i] = (PetscInt)verlet_.size();
+  vlen_[i] = verlet_work_.n;
+  nl.Reserve((size_t)verlet_work_.n);
+  PetscInt m = 0;
+  for (PetscInt j = 0; j < verlet_work_.n; ++j) {
+    const PetscInt b = verlet_work_.b[j];
+    verlet_.push_back(order_[b]);
+    nl.b[m] = b;
+    nl.r2[m] = verlet_work_.r2[j];
+    m += verlet_work_.r2[j] < R2;
+  }
+  nl.n = m;
+  if (kDisplacements) {
+    const Real xa = sx_[0][a], ya = sx_[1][a], za = sx_[2][a];
+    for (PetscInt j = 0; j < m; ++j) {
+      const PetscInt b = nl.b[j];
+      nl.dx[j] = xa - sx_[0][b];
+      nl.dy[j] = ya - sx_[1][b];
+      nl.dz[j] = za - sx_[2][b];
+    }
+  }
+}
+
+// The list of owned slot a from its candidates: the current slots within R, r2 with the scan's
+// expression, sorted by slot (insertion sort: between the stages of a step few particles change
+// cells, so the mapped candidates are nearly in order).
+template <bool kDisplacements>
+void CellList::FromCandidates(PetscInt a, NeighbourList &nl) const {
+  const Real R2 = keep_radius_ * keep_radius_;
+  const PetscInt i = order_[a], begin = vstart_[i], len = vlen_[i];
+  nl.Reserve((size_t)len);
+  const Real *__restrict X = sx_[0].data(), *__restrict Y = sx_[1].data(), *__restrict Z = sx_[2].data();
+  const Real xa = X[a], ya = Y[a], za = Z[a];
+  PetscInt *B = nl.b.data();
+  Real *RR = nl.r2.data();
+  PetscInt m = 0;
+  for (PetscInt j = 0; j < len; ++j) {
+    const PetscInt b = slot_of_[verlet_[begin + j]];
+    const Real dx = xa - X[b], dy = ya - Y[b], dz = za - Z[b];
+    const Real r2 = dx * dx + dy * dy + dz * dz;
+    B[m] = b;
+    RR[m] = r2;
+    m += r2 < R2;
+  }
+  for (PetscInt j = 1; j < m; ++j) {
+    const PetscInt b = B[j];
+    const Real r2 = RR[j];
+    PetscInt k = j;
+    for (; k > 0 && B[k - 1] > b; --k) {
+      B[k] = B[k - 1];
+      RR[k] = RR[k - 1];
+    }
+    B[k] = b;
+    RR[k] = r2;
+  }
+  nl.n = m;
+  if (kDisplacements)
+    for (PetscInt j = 0; j < m; ++j) {
+      nl.dx[j] = xa - X[B[j]];
+      nl.dy[j] = ya - Y[B[j]];
+      nl.dz[j] = za - Z[B[j]];
+    }
 }
 
 void CellList::KeepLists() const {

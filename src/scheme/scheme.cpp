@@ -54,9 +54,16 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
                                "Scheme", list, list, sizeof list, nullptr));
   PetscCall(OptionsList("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
+  PetscCall(OptionsReal("-neighbour_verlet_skin",
+                        "Verlet candidates within (1 + skin) R, filtered while the same particles are evaluated again (the stages of a "
+                        "step) and none moved skin R / 2: fewer scans, the same lists and bits; 0: a scan every evaluation [-]",
+                        "Scheme", verlet_skin_, &verlet_skin_, nullptr));
   PetscCall(OptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
                              "Scheme", reuse_state_, &reuse_state_, nullptr));
   PetscOptionsEnd();
+  PetscCheck(std::isfinite(verlet_skin_) && verlet_skin_ >= 0 && verlet_skin_ <= 0.5, domain.Comm(), PETSC_ERR_ARG_OUTOFRANGE,
+             "-neighbour_verlet_skin must be in [0, 0.5] (a fraction of the interaction radius), got %g", (double)verlet_skin_);
+  nb_.SetVerletSkin(verlet_skin_);
   // IMEX when the TS will be ARKIMEX (the integrator's TSSetFromOptions reads -ts_type later)
   char ts_type[64] = "";
   PetscBool has_type = PETSC_FALSE;

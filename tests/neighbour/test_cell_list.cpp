@@ -196,13 +196,55 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       check_list(a, nl, true);
     }
   }
+  // Verlet candidates (skin 0.4 R, so that particles change cells and the insertion sort works):
+  // the same particles built again after moves below skin R / 2 filter the first build's
+  // candidates; a move beyond it scans again. Every list must be a scan's.
+  long long bad_verlet = 0, from_candidates = 0, builds = 0;
+  {
+    nb.SetVerletSkin(0.4);
+    Real *xs;
+    PetscInt nloc;
+    PetscCall(particles.LocalSize(&nloc));
+    std::vector<Real> x0;
+    PetscCall(particles.GetField(field::kPosition, &xs));
+    x0.assign(xs, xs + nloc * dim);
+    PetscCall(particles.RestoreField(field::kPosition, &xs));
+    GlobalId *gid;
+    // max |move| / R of each build from the start; round 4 moves 0.3 R > 0.4 R / 2 from round 0's
+    // positions (a new scan), round 5 0.02 R further along round 4's directions (filtered)
+    const Real amplitude[6] = {0, 0.02, 0.05, 0.09, 0.3, 0.32};
+    for (int round = 0; round < 6; ++round) {
+      PetscCall(particles.GetField(field::kPosition, &xs));
+      PetscCall(particles.GetField(field::kId, &gid));
+      for (PetscInt i = 0; i < nloc; ++i)
+        for (int d = 0; d < dim; ++d) {  // a move per particle, direction from its id
+          const double u = std::sin(12.9898 * (double)(gid[i] + 1) + 78.233 * (d + 1) + 3.7 * std::min(round, 4));
+          xs[dim * i + d] = x0[dim * i + d] + amplitude[round] * R * u / std::sqrt((double)dim);
+        }
+      PetscCall(particles.RestoreField(field::kId, &gid));
+      PetscCall(particles.RestoreField(field::kPosition, &xs));
+      PetscCall(nb.UpdateFromSwarm(particles));
+      NeighbourList nl;
+      for (PetscInt a : cl.OwnedSlots()) {
+        cl.Neighbours(a, R, nl);
+        check_list(a, nl, true);
+      }
+      bad_verlet += bad_walk;
+      bad_walk = 0;
+      from_candidates += cl.ListsFromCandidates() ? 1 : 0;
+      ++builds;
+    }
+    nb.SetVerletSkin(0);
+  }
   int flags[4] = {slots_ok ? 0 : 1, coords ? 0 : 1, sorted ? 0 : 1, gather_ok ? 0 : 1}, gflags[4];
   PetscCallMPI(MPI_Allreduce(flags, gflags, 4, MPI_INT, MPI_MAX, comm));
   long long loc[7] = {bad_order, bad_self, bad_values, bad_radius, pairs, bad_set, bad_forms}, glob[7];
   PetscCallMPI(MPI_Allreduce(loc, glob, 7, MPI_LONG_LONG, MPI_SUM, comm));
   char what[200];
-  long long kl[3] = {bad_kept, kept_pairs, bad_walk}, kg[3];
-  PetscCallMPI(MPI_Allreduce(kl, kg, 3, MPI_LONG_LONG, MPI_SUM, comm));
+  long long kl[5] = {bad_kept, kept_pairs, bad_walk, bad_verlet, from_candidates}, kg[5];
+  PetscCallMPI(MPI_Allreduce(kl, kg, 5, MPI_LONG_LONG, MPI_SUM, comm));
+  PetscMPIInt nranks;
+  PetscCallMPI(MPI_Comm_size(comm, &nranks));
   PetscCall(PetscPrintf(comm, "# %dD, %d cells per R: %lld neighbour pairs checked, %lld in kept lists\n", dim, cells_per_radius, glob[4], kg[1]));
   std::snprintf(what, sizeof what, "%dD cpr %d: Order() a permutation, OwnedSlots() = slots of owned particles, ascending",
                 dim, cells_per_radius);
@@ -233,6 +275,13 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   std::snprintf(what, sizeof what, "%dD cpr %d: lists built on first use (ascending with gaps, a ghost, descending) that differ from a scan",
                 dim, cells_per_radius);
   CheckClose(what, (double)kg[2], 0, 0);
+  std::snprintf(what, sizeof what, "%dD cpr %d: lists from Verlet candidates (moves of 0.02-0.3 R, skin 0.4 R) that differ from a scan", dim,
+                cells_per_radius);
+  CheckClose(what, (double)kg[3], 0, 0);
+  // rounds 1-3 and 5 filter (4 on every rank), round 0 gathers, round 4 (0.3 R) scans again and gathers
+  std::snprintf(what, sizeof what, "%dD cpr %d: builds served by candidates, summed over ranks (%lld builds per rank)", dim, cells_per_radius,
+                builds);
+  CheckClose(what, (double)kg[4], 4.0 * nranks, 0);
   PetscFunctionReturn(0);
 }
 

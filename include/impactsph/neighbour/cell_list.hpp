@@ -58,6 +58,19 @@ class CellList {
   // The first unit that walks the owned slots in ascending order builds them as it goes and
   // takes each list from the scan itself (no second pass over the pairs).
   void KeepListsAt(Real radius) { keep_radius_ = radius; }
+  // Verlet candidates: when the same particles (ids, local order) are built again, as in the
+  // stages of one time step, the kept lists are filtered from candidates within
+  // radius (1 + skin) found by the last scan, while no particle has moved skin radius / 2 since;
+  // each filtered list is sorted by slot, so lists and bits are those of a scan. Candidates are
+  // gathered only after a set of particles was built at least twice (skin 0: never).
+  void SetVerletSkin(Real skin_over_radius) { verlet_skin_ = skin_over_radius; }
+  // Drops the candidates (the next lists come from a scan), as a migration would: for benchmarks.
+  void ForgetCandidates() {
+    set_ids_.clear();
+    verlet_valid_ = false;
+  }
+  // Kept lists of the last evaluation that came from candidates (0: from a scan).
+  bool ListsFromCandidates() const { return from_candidates_; }
   size_t KeptPairs() const { return kept_.size(); }
   // The kept list of slot a (ascending slots, as Neighbours gives them) when lists at this
   // radius are kept, else nullptr; *n its length.
@@ -86,6 +99,22 @@ class CellList {
   mutable PetscInt kept_through_ = 0;                // kept_start_ set for the slots < kept_through_
   mutable size_t kept_next_owned_ = 0;               // owned_slots_ index of the next list to build
   mutable NeighbourList kept_work_;
+  // Verlet candidates (local indices, per owned local index: [vstart, vstart + vlen)), the ids
+  // and positions of the build that found them.
+  Real verlet_skin_ = 0;
+  bool build_verlet_ = false;       // this Build's scans gather candidates
+  bool from_candidates_ = false;    // this Build's lists are filtered from candidates
+  mutable bool verlet_valid_ = false;  // the kept lists are filtered from the candidates
+  int same_set_builds_ = 0, last_set_builds_ = 0;
+  PetscInt set_n_owned_ = -1;
+  std::vector<GlobalId> set_ids_;
+  std::vector<Real> verlet_x_;
+  mutable std::vector<PetscInt> verlet_, vstart_, vlen_, slot_of_;
+  mutable NeighbourList verlet_work_;
+  template <bool kDisplacements>
+  void FromCandidates(PetscInt a, NeighbourList &nl) const;
+  template <bool kDisplacements>
+  void ScanKeepingCandidates(PetscInt a, NeighbourList &nl) const;
   template <bool kDisplacements>
   void Scan(PetscInt a, Real radius, NeighbourList &nl) const;
   void KeepLists() const;

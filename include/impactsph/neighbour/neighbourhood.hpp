@@ -26,6 +26,8 @@ class Neighbourhood {
   const CellList &Cells() const { return cells_; }
   // Neighbour lists at this radius are scanned once per Update and shared by every sum.
   void KeepListsAt(Real radius) { cells_.KeepListsAt(radius); }
+  void SetVerletSkin(Real skin_over_radius) { cells_.SetVerletSkin(skin_over_radius); }
+  void ForgetCandidates() { cells_.ForgetCandidates(); }
   const std::vector<Real> &Positions() const { return x_; }  // local order, owned first
   const std::vector<GlobalId> &Ids() const { return id_; }
 

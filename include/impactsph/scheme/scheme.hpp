@@ -68,6 +68,9 @@ class Scheme {
   // -sph_reuse_state from code: a benchmark that evaluates the same positions again must
   // switch it off, or it times the skip instead of the units.
   void SetReuseState(bool reuse) { reuse_state_ = reuse ? PETSC_TRUE : PETSC_FALSE; }
+  // The next evaluation scans for its neighbours as after a migration (no Verlet candidates):
+  // for benchmarks that evaluate the same particles again.
+  void ForgetNeighbourCandidates() { nb_.ForgetCandidates(); }
   const std::vector<std::unique_ptr<Term>> &Units() const { return units_; }
   // The units as -sph_terms and -sph_terms_add list them (before an IMEX split), in order.
   const std::vector<std::string> &ListedUnits() const { return listed_; }
@@ -99,7 +102,8 @@ class Scheme {
   Neighbourhood nb_;
   TermEnv env_;
   std::vector<std::unique_ptr<Term>> units_;
-  std::vector<std::string> listed_;  // in run order (group, priority, order added)
+  std::vector<std::string> listed_;
+  Real verlet_skin_ = 0.05;  // -neighbour_verlet_skin  // in run order (group, priority, order added)
   Evaluation e_;
   std::vector<Real> amag_, ghost_values_;
   std::vector<Real> positions_;  // owned positions of the last evaluation (local order)
