@@ -198,6 +198,8 @@ impactsph_app_case(run_without_end_speed 1 "steps away at this step's dt" "${IMP
 impactsph_app_case(run_without_end_max_time 1 "steps away at this step's dt" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -ts_max_time 1e308")
 impactsph_app_case(couette_supersonic 1 "-couette_velocity must be below -fluid_c" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/couette-2d.opts -couette_velocity 1e308")
 impactsph_app_case(interface_height_negative 1 "-interface_height must be in (0, 0.001) m, got -1" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/two-phase-poiseuille-2d.opts -interface_height -1")
+# A case beyond the node's memory (below PETSc's index range), refused before any allocation.
+impactsph_app_case(impact_beyond_memory 1 "the case holds about 1.86e+08 particles (-impact_resolution" "${IMPACT_OPTS} -impact_resolution 200 -ts_max_steps 0")
 # PETSc's adaptor, solver and process-grid options, checked before PETSc reads them.
 impactsph_app_case(ts_adapt_dt_max_negative 1 "-ts_adapt_dt_max (the largest time step [s]) must be > 0" "${IMPACT_OPTS} -ts_adapt_dt_max -1 -ts_max_steps 0")
 impactsph_app_case(ksp_rtol_negative 1 "-ksp_rtol (the relative residual tolerance [-]) must be in (0, 1]" "${IMPACT_OPTS} -options_file ${CMAKE_SOURCE_DIR}/examples/kdk-split.opts -ksp_rtol -1 -ts_max_steps 0")

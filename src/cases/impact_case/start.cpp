@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "impact_case.hpp"
+#include "impactsph/core/memory.hpp"
 #include "impactsph/impact_setup/run_checks.hpp"
 #include "impactsph/io/checkpoint.hpp"
 #include "impactsph/io/paths.hpp"
@@ -75,6 +76,11 @@ PetscErrorCode ImpactCase::BuildGeometry() {
                "(-impact_D0 / -impact_resolution): at most %s are allowed",
                (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)(hi[2] - lo[2]), sites, (double)dx_,
                idx32 ? "2^31 (this PETSc has 32-bit indices)" : "2^53");
+    // 0.41-0.43 particles per lattice site of the box (the cylinder of D_w in its square box;
+    // 51,516 of 126,852 at D0/dx 10, 296,360 of 689,700 at 20), 2.4 kB each measured (fields,
+    // cell list, kept lists; 171 MB at D0/dx 10, 332 MB at 14 on 1 rank): 0.4 and 2 kB counted,
+    // so that only a case that surely cannot fit is refused.
+    PetscCall(CheckMemoryFits(comm_, 0.4 * sites, 2000.0, "-impact_resolution with -impact_D0, -impact_D_w, -impact_H_out, -impact_H_in"));
   }
   const BoundaryKind bc[3] = {BoundaryKind::Closed, BoundaryKind::Closed, BoundaryKind::Closed};
   PetscCall(sim_.domain.Setup(comm_, 3, lo, hi, bc, sim_.cfg.Radius(), sim_.cfg.Skin(), sim_.domain.CellsPerRadius()));
