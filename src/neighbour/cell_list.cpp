@@ -108,7 +108,9 @@ size_t CellList::MemoryBytes() const {
   return order_.capacity() * sizeof(PetscInt) + owned_slots_.capacity() * sizeof(PetscInt) +
          (kept_.capacity() + kept_start_.capacity()) * sizeof(PetscInt) +
          cell_start_.capacity() * sizeof(PetscInt) + key_.capacity() * sizeof(PetscInt) +
-         (sx_[0].capacity() + sx_[1].capacity() + sx_[2].capacity()) * sizeof(Real);
+         (sx_[0].capacity() + sx_[1].capacity() + sx_[2].capacity()) * sizeof(Real) +
+         (verlet_.capacity() + vstart_.capacity() + vlen_.capacity() + slot_of_.capacity()) * sizeof(PetscInt) +
+         set_ids_.capacity() * sizeof(GlobalId) + verlet_x_.capacity() * sizeof(Real);
 }
 
 namespace {
