@@ -473,11 +473,6 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
       if (eq != std::string::npos) file.emplace_back(item.substr(0, eq), item.substr(eq + 1));
     }
     const auto &mine = CurrentRun().physics;
-    auto text_of = [](const auto &list, const std::string &name, std::string *text) {
-      for (const auto &e : list)
-        if (e.first == name) return *text = e.second, true;
-      return false;
-    };
     for (const auto &f : file) {
       std::string r;
       bool has = false;
@@ -487,12 +482,8 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
                  "-restart %s was written with %s %s; this run has %s %s (a restart continues the same geometry and physics)",
                  st->file.c_str(), f.first.c_str(), f.second.c_str(), f.first.c_str(), has ? r.c_str() : "(no such unit or option)");
     }
-    for (const auto &m : mine) {
-      std::string f;
-      PetscCheck(text_of(file, m.option, &f), comm, PETSC_ERR_ARG_WRONG,
-                 "-restart %s was written without %s; this run has %s %s (a restart continues the same geometry and physics)",
-                 st->file.c_str(), m.option.c_str(), m.option.c_str(), m.text.c_str());
-    }
+    // an option of this run the file does not record: a unit the file's -sph_terms lacks (its
+    // mismatch is reported above) or a record added by a later version; not compared
   }
   integrator.Book() = st->book;
   PetscInt n;

@@ -224,7 +224,7 @@ impactsph_state_case(restart_as_packing 1 "was written with -impact_stage run, t
 # The scheme's units and their options are part of the physics a restart continues.
 impactsph_state_case(restart_other_units 1 "was written with -sph_terms volume,eos,walls,pressure_viscous,surface_tension,gravity, this run has -sph_terms volume,eos,walls,pressure_viscous,surface_tension,gravity,shifting" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -sph_terms_add shifting")
 impactsph_state_case(restart_other_K_mode 1 "was written with -viscosity_K_mode lattice, this run has -viscosity_K_mode continuum" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -viscosity_K_mode continuum")
-impactsph_state_case(restart_K_given 1 "was written without -viscosity_K, this run has -viscosity_K 20" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -viscosity_K 20")
+impactsph_state_case(restart_K_given 1 "this run has -viscosity_K 20 (a restart continues" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -viscosity_K 20")
 impactsph_state_case(restart_other_eta 1 "was written with -viscosity_eta_over_h 0.1, this run has -viscosity_eta_over_h 0.05" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -viscosity_eta_over_h 0.05")
 impactsph_state_case(restart_other_impedance_np2 2 "was written with -outflow_impedance 1, this run has -outflow_impedance 0.5" "${IMPACT_OPTS} -restart ${STATE_DIR}/ck.h5 -outflow_impedance 0.5")
 impactsph_state_case(restart_truncated 1 "is a damaged HDF5 file" "${IMPACT_OPTS} -restart ${STATE_DIR}/truncated.h5")

@@ -48,7 +48,7 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
   }
   if (parts_ != MomentumParts::kPressure) {
     RecordChoice("-viscosity_K_mode", modes[mode]);
-    if (K_set) RecordChoice("-viscosity_K", K_);
+    RecordChoice("-viscosity_K", K_);  // the K in use, given or from the mode
   }
   PetscFunctionReturn(0);
 }
