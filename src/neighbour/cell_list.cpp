@@ -97,8 +97,10 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
     // gather candidates on this Build's scans when the last set (or this one) was built more than once
     build_verlet_ = !verlet_valid_ && skin > 0 && keep_radius_ > 0 && (last_set_builds_ >= 2 || same_set_builds_ >= 2);
     if (build_verlet_) verlet_x_.assign(x, x + n_total * dim_);
-    slot_of_.resize(n_total);
-    for (PetscInt k = 0; k < n_total; ++k) slot_of_[order_[k]] = k;
+    if (from_candidates_) {  // local index -> slot of this Build, for the filter only
+      slot_of_.resize(n_total);
+      for (PetscInt k = 0; k < n_total; ++k) slot_of_[order_[k]] = k;
+    }
   }
   PetscCall(PetscLogEventEnd(Events().neighbour_search, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -128,6 +130,20 @@ inline void RowDistances(Real xa, Real ya, Real za, const Real *__restrict X, co
   for (PetscInt k = 0; k < len; ++k) {
     const Real dx = xa - X[k], dy = ya - Y[k], dz = za - Z[k];
     out[k] = dx * dx + dy * dy + dz * dz;
+  }
+}
+
+// nl.dx, dy, dz = r_a - r_b for the entries [first, n) of a list of slots b: the one expression
+// of every list's displacements (scan, kept lists, candidates), so they agree bit for bit.
+inline void Displacements(Real xa, Real ya, Real za, const Real *__restrict X, const Real *__restrict Y, const Real *__restrict Z,
+                          PetscInt first, PetscInt n, NeighbourList &nl) {
+  const PetscInt *B = nl.b.data();
+  Real *DX = nl.dx.data(), *DY = nl.dy.data(), *DZ = nl.dz.data();
+  for (PetscInt j = first; j < n; ++j) {
+    const PetscInt b = B[j];
+    DX[j] = xa - X[b];
+    DY[j] = ya - Y[b];
+    DZ[j] = za - Z[b];
   }
 }
 
@@ -284,15 +300,7 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
       }
       n = m;
     }
-    if (kDisplacements) {
-      Real *DX = nl.dx.data(), *DY = nl.dy.data(), *DZ = nl.dz.data();
-      for (PetscInt j = first; j < n; ++j) {
-        const PetscInt b = B[j];
-        DX[j] = xa - X[b];
-        DY[j] = ya - Y[b];
-        DZ[j] = za - Z[b];
-      }
-    }
+    if (kDisplacements) Displacements(xa, ya, za, X, Y, Z, first, n, nl);
     nr = 0;
     ncand = 0;
   };
@@ -384,15 +392,7 @@ void CellList::ScanKeepingCandidates(PetscInt a, NeighbourList &nl) const {
     m += verlet_work_.r2[j] < R2;
   }
   nl.n = m;
-  if (kDisplacements) {
-    const Real xa = sx_[0][a], ya = sx_[1][a], za = sx_[2][a];
-    for (PetscInt j = 0; j < m; ++j) {
-      const PetscInt b = nl.b[j];
-      nl.dx[j] = xa - sx_[0][b];
-      nl.dy[j] = ya - sx_[1][b];
-      nl.dz[j] = za - sx_[2][b];
-    }
-  }
+  if (kDisplacements) Displacements(sx_[0][a], sx_[1][a], sx_[2][a], sx_[0].data(), sx_[1].data(), sx_[2].data(), 0, m, nl);
 }
 
 // The list of owned slot a from its candidates: the current slots within R, r2 with the scan's
@@ -428,12 +428,7 @@ void CellList::FromCandidates(PetscInt a, NeighbourList &nl) const {
     RR[k] = r2;
   }
   nl.n = m;
-  if (kDisplacements)
-    for (PetscInt j = 0; j < m; ++j) {
-      nl.dx[j] = xa - X[B[j]];
-      nl.dy[j] = ya - Y[B[j]];
-      nl.dz[j] = za - Z[B[j]];
-    }
+  if (kDisplacements) Displacements(xa, ya, za, X, Y, Z, 0, m, nl);
 }
 
 void CellList::KeepLists() const {
