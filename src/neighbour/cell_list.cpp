@@ -94,9 +94,28 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
       verlet_valid_ = 4 * d2 < 0.98 * skin * skin;  // |dr_a| + |dr_b| < skin: no pair outside R + skin came within R
     }
     from_candidates_ = verlet_valid_;
-    // gather candidates on this Build's scans when the last set (or this one) was built more than once
-    build_verlet_ = !verlet_valid_ && skin > 0 && keep_radius_ > 0 && (last_set_builds_ >= 2 || same_set_builds_ >= 2);
-    if (build_verlet_) verlet_x_.assign(x, x + n_total * dim_);
+    if (from_candidates_) {
+      ++filters_since_gather_;
+    } else if (gathering_) {  // the candidates of the last gathering are spent
+      last_gather_filters_ = filters_since_gather_;
+      gathering_ = false;
+    }
+    // Gather candidates on this Build's scans when the last set (or this one) was built more than
+    // once, and the last gathering served at least kMinFilters builds or kRetryAfter builds went
+    // by without one: a gathering scan (radius R (1 + skin), candidates stored) costs more than a
+    // plain one, a filter less, and one filter does not repay it (kdk on one rank: particles
+    // stay, but the fastest gas moves half the skin in one or two steps).
+    constexpr int kMinFilters = 2, kRetryAfter = 8;
+    const bool eligible = !verlet_valid_ && skin > 0 && keep_radius_ > 0 && (last_set_builds_ >= 2 || same_set_builds_ >= 2);
+    build_verlet_ = eligible && (last_gather_filters_ >= kMinFilters || refused_gathers_ >= kRetryAfter);
+    if (build_verlet_) {
+      verlet_x_.assign(x, x + n_total * dim_);
+      gathering_ = true;
+      filters_since_gather_ = 0;
+      refused_gathers_ = 0;
+    } else if (eligible) {
+      ++refused_gathers_;
+    }
     if (from_candidates_) {  // local index -> slot of this Build, for the filter only
       slot_of_.resize(n_total);
       for (PetscInt k = 0; k < n_total; ++k) slot_of_[order_[k]] = k;

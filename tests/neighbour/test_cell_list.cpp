@@ -200,6 +200,7 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   // the same particles built again after moves below skin R / 2 filter the first build's
   // candidates; a move beyond it scans again. Every list must be a scan's.
   long long bad_verlet = 0, from_candidates = 0, builds = 0;
+  long filtered_rounds = 0, gathering_rounds = 0;  // bit k: round k
   {
     nb.SetVerletSkin(0.4);
     Real *xs;
@@ -211,14 +212,19 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
     PetscCall(particles.RestoreField(field::kPosition, &xs));
     GlobalId *gid;
     // max |move| / R of each build from the start; round 4 moves 0.3 R > 0.4 R / 2 from round 0's
-    // positions (a new scan), round 5 0.02 R further along round 4's directions (filtered)
-    const Real amplitude[6] = {0, 0.02, 0.05, 0.09, 0.3, 0.32};
-    for (int round = 0; round < 6; ++round) {
+    // positions (a new scan), round 5 0.02 R further along round 4's directions (filtered).
+    // Round 6 moves far again: round 4's candidates served one build only, so rounds 6-13 scan
+    // without gathering (small moves along round 6's directions), round 14 gathers again (eight
+    // builds refused), round 15 filters.
+    const int rounds = 16;
+    const Real amplitude[rounds] = {0, 0.02, 0.05, 0.09, 0.3, 0.32, 0.9, 0.91, 0.92, 0.93, 0.94, 0.95, 0.96, 0.97, 0.98, 0.99};
+    const int direction[rounds] = {0, 1, 2, 3, 4, 4, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6};
+    for (int round = 0; round < rounds; ++round) {
       PetscCall(particles.GetField(field::kPosition, &xs));
       PetscCall(particles.GetField(field::kId, &gid));
       for (PetscInt i = 0; i < nloc; ++i)
         for (int d = 0; d < dim; ++d) {  // a move per particle, direction from its id
-          const double u = std::sin(12.9898 * (double)(gid[i] + 1) + 78.233 * (d + 1) + 3.7 * std::min(round, 4));
+          const double u = std::sin(12.9898 * (double)(gid[i] + 1) + 78.233 * (d + 1) + 3.7 * direction[round]);
           xs[dim * i + d] = x0[dim * i + d] + amplitude[round] * R * u / std::sqrt((double)dim);
         }
       PetscCall(particles.RestoreField(field::kId, &gid));
@@ -232,6 +238,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       bad_verlet += bad_walk;
       bad_walk = 0;
       from_candidates += cl.ListsFromCandidates() ? 1 : 0;
+      if (cl.ListsFromCandidates()) filtered_rounds |= 1L << round;
+      if (cl.GathersCandidates()) gathering_rounds |= 1L << round;
       ++builds;
     }
     nb.SetVerletSkin(0);
@@ -278,10 +286,20 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   std::snprintf(what, sizeof what, "%dD cpr %d: lists from Verlet candidates (moves of 0.02-0.3 R, skin 0.4 R) that differ from a scan", dim,
                 cells_per_radius);
   CheckClose(what, (double)kg[3], 0, 0);
-  // rounds 1-3 and 5 filter (4 on every rank), round 0 gathers, round 4 (0.3 R) scans again and gathers
+  // rounds 1-3, 5 and 15 filter (5 on every rank), rounds 0, 4 and 14 gather
   std::snprintf(what, sizeof what, "%dD cpr %d: builds served by candidates, summed over ranks (%lld builds per rank)", dim, cells_per_radius,
                 builds);
-  CheckClose(what, (double)kg[4], 4.0 * nranks, 0);
+  CheckClose(what, (double)kg[4], 5.0 * nranks, 0);
+  long masks[2] = {filtered_rounds, gathering_rounds}, lo[2], hi[2];
+  PetscCallMPI(MPI_Allreduce(masks, lo, 2, MPI_LONG, MPI_BAND, comm));
+  PetscCallMPI(MPI_Allreduce(masks, hi, 2, MPI_LONG, MPI_BOR, comm));
+  const long filtered_expected = 1L << 1 | 1L << 2 | 1L << 3 | 1L << 5 | 1L << 15, gathering_expected = 1L << 0 | 1L << 4 | 1L << 14;
+  std::snprintf(what, sizeof what, "%dD cpr %d: the rounds served by candidates are 1-3, 5, 15 on every rank (bits %#lx..%#lx)", dim,
+                cells_per_radius, (unsigned long)lo[0], (unsigned long)hi[0]);
+  CheckTrue(what, lo[0] == filtered_expected && hi[0] == filtered_expected);
+  std::snprintf(what, sizeof what, "%dD cpr %d: the rounds that gather are 0, 4 and 14 (one filter does not repay a gathering; bits %#lx..%#lx)",
+                dim, cells_per_radius, (unsigned long)lo[1], (unsigned long)hi[1]);
+  CheckTrue(what, lo[1] == gathering_expected && hi[1] == gathering_expected);
   PetscFunctionReturn(0);
 }
 

@@ -62,7 +62,8 @@ class CellList {
   // stages of one time step, the kept lists are filtered from candidates within
   // radius (1 + skin) found by the last scan, while no particle has moved skin radius / 2 since;
   // each filtered list is sorted by slot, so lists and bits are those of a scan. Candidates are
-  // gathered only after a set of particles was built at least twice (skin 0: never).
+  // gathered only after a set of particles was built at least twice (skin 0: never), and only
+  // while the last gathering served two builds or more (else again after eight builds).
   void SetVerletSkin(Real skin_over_radius) { verlet_skin_ = skin_over_radius; }
   // Drops the candidates (the next lists come from a scan), as a migration would: for benchmarks.
   void ForgetCandidates() {
@@ -71,6 +72,8 @@ class CellList {
   }
   // Kept lists of the last evaluation that came from candidates (0: from a scan).
   bool ListsFromCandidates() const { return from_candidates_; }
+  // Whether the last Build's scans gather candidates.
+  bool GathersCandidates() const { return build_verlet_; }
   size_t KeptPairs() const { return kept_.size(); }
   // The kept list of slot a (ascending slots, as Neighbours gives them) when lists at this
   // radius are kept, else nullptr; *n its length.
@@ -106,6 +109,10 @@ class CellList {
   bool from_candidates_ = false;    // this Build's lists are filtered from candidates
   mutable bool verlet_valid_ = false;  // the kept lists are filtered from the candidates
   int same_set_builds_ = 0, last_set_builds_ = 0;
+  // whether gathering pays: builds served by the last gathering's candidates, and eligible
+  // builds that did not gather since (Build)
+  bool gathering_ = false;
+  int filters_since_gather_ = 0, last_gather_filters_ = 2, refused_gathers_ = 0;
   PetscInt set_n_owned_ = -1;
   std::vector<GlobalId> set_ids_;
   std::vector<Real> verlet_x_;
