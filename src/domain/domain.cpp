@@ -20,7 +20,6 @@ PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_r
   PetscInt bc[8] = {0, 0, 0};
   PetscInt n = 8, nb = 8;
   PetscBool set_lo = PETSC_FALSE, set_hi = PETSC_FALSE;
-  PetscInt cells_per_radius = 2;
   PetscOptionsBegin(comm, nullptr, "Domain (box) options", "impactsph");
   n = 8;
   PetscCall(OptionsRealArray("-domain_lower", "Lower corner of the box [m]", "Domain", lower, &n, &set_lo));
@@ -33,13 +32,24 @@ PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_r
   PetscCall(PetscOptionsEnumArray("-domain_bc", "Boundary kind per axis", "Domain", kBoundaryKindNames,
                                   (PetscEnum *)bc, &nb, &set_bc));
   if (set_bc) PetscCheck(nb == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_bc needs %d values (periodic|closed|open per axis), got %d", dim, (int)nb);
-  // Range checked in CheckAndBuild: PetscOptionsBoundedInt's message does not name the option.
-  PetscCall(OptionsInt("-neighbour_cells_per_radius", "Cells of the neighbour grid per interaction radius [1, 8]",
-                            "Domain", cells_per_radius, &cells_per_radius, nullptr));
   PetscOptionsEnd();
+  int cells_per_radius = 2;
+  PetscCall(CellsPerRadiusFromOptions(comm, &cells_per_radius));
   BoundaryKind kinds[3];
   for (int d = 0; d < 3; ++d) kinds[d] = static_cast<BoundaryKind>(bc[d]);
-  PetscCall(Setup(comm, dim, lower, upper, kinds, interaction_radius, skin, (int)cells_per_radius));
+  PetscCall(Setup(comm, dim, lower, upper, kinds, interaction_radius, skin, cells_per_radius));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Domain::CellsPerRadiusFromOptions(MPI_Comm comm, int *cells_per_radius) {
+  PetscFunctionBeginUser;
+  PetscInt cpr = 2;
+  PetscOptionsBegin(comm, nullptr, "Neighbour grid options", "impactsph");
+  PetscCall(OptionsInt("-neighbour_cells_per_radius", "Cells of the neighbour grid per interaction radius [1, 8]", "Domain", cpr, &cpr,
+                       nullptr));
+  PetscOptionsEnd();
+  PetscCheck(cpr >= 1 && cpr <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-neighbour_cells_per_radius must be in [1, 8], got %lld", (long long)cpr);
+  *cells_per_radius = (int)cpr;
   PetscFunctionReturn(0);
 }
 

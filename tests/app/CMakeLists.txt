@@ -193,6 +193,7 @@ impactsph_app_case(sigma_huge 1 "-sigma_gas_sand must be in [0, 1000" "${IMPACT_
 impactsph_app_case(p_back_huge 1 "-p_back must be in [0, 1e+12] Pa" "${IMPACT_OPTS} -p_back 1e308 -ts_max_steps 0")
 impactsph_app_case(impact_speed_huge 1 "-impact_U0 must be in (0, 1e5] m/s" "${IMPACT_OPTS} -impact_U0 1e308 -ts_max_steps 0")
 impactsph_app_case(droplet_huge 1 "-impact_D0 must be in (0, 1] m" "${IMPACT_OPTS} -impact_D0 1e308 -ts_max_steps 0")
+impactsph_app_case(impact_cells_per_radius 1 "-neighbour_cells_per_radius must be in [1, 8], got 99" "${IMPACT_OPTS} -neighbour_cells_per_radius 99 -ts_max_steps 0")
 impactsph_app_case(run_without_end 1 "steps away at this step's dt" "${IMPACT_OPTS} -impact_t_star_end 1e308")
 impactsph_app_case(run_without_end_speed 1 "steps away at this step's dt" "${IMPACT_OPTS} -impact_U0 1e-300")
 impactsph_app_case(run_without_end_max_time 1 "steps away at this step's dt" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -ts_max_time 1e308")

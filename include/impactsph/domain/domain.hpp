@@ -27,6 +27,9 @@ class Domain {
   // interaction_radius R = 3h [m] and skin [m] set the cell size and the halo reach.
   // default_length [m]: the box edge when -domain_upper is not given (lower corner 0).
   PetscErrorCode SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin, Real default_length = 1e-3);
+  // -neighbour_cells_per_radius alone (default 2; range checked by Setup): for cases that set
+  // up their box themselves.
+  static PetscErrorCode CellsPerRadiusFromOptions(MPI_Comm comm, int *cells_per_radius);
   // Programmatic set-up (tests, cases); same checks as SetFromOptions.
   PetscErrorCode Setup(MPI_Comm comm, int dim, const Real lower[], const Real upper[],
                        const BoundaryKind bc[], Real interaction_radius, Real skin,

@@ -83,7 +83,9 @@ PetscErrorCode ImpactCase::BuildGeometry() {
     PetscCall(CheckMemoryFits(comm_, 0.4 * sites, 2000.0, "-impact_resolution with -impact_D0, -impact_D_w, -impact_H_out, -impact_H_in"));
   }
   const BoundaryKind bc[3] = {BoundaryKind::Closed, BoundaryKind::Closed, BoundaryKind::Closed};
-  PetscCall(sim_.domain.Setup(comm_, 3, lo, hi, bc, sim_.cfg.Radius(), sim_.cfg.Skin(), sim_.domain.CellsPerRadius()));
+  int cells_per_radius = 2;
+  PetscCall(Domain::CellsPerRadiusFromOptions(comm_, &cells_per_radius));
+  PetscCall(sim_.domain.Setup(comm_, 3, lo, hi, bc, sim_.cfg.Radius(), sim_.cfg.Skin(), cells_per_radius));
   roles_.gas = gas_;
   roles_.plate = plate_;
   roles_.top = top_;
