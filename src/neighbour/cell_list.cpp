@@ -64,7 +64,10 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
   }
   owned_slots_.clear();
   owned_slots_.reserve(n_owned);
-  for (int d = 0; d < 3; ++d) sx_[d].resize(n_total);
+  for (int d = 0; d < 3; ++d) {  // padded: the AVX2 row pass loads whole vectors
+    sx_[d].resize(n_total + kRowPad);
+    std::fill(sx_[d].end() - kRowPad, sx_[d].end(), 0.0);
+  }
   for (PetscInt k = 0; k < n_total; ++k) {
     const PetscInt i = order_[k];
     for (int d = 0; d < 3; ++d) sx_[d][k] = d < dim_ ? x[dim_ * i + d] : 0.0;
@@ -230,9 +233,11 @@ __attribute__((target("avx2"))) PetscInt RowAcceptAVX2(Real xa, Real ya, Real za
   PetscInt m = 0;
   for (PetscInt k = 0; k < len; k += 4) {
     const __m256i in = _mm256_cmpgt_epi64(_mm256_set1_epi64x((long long)(len - k)), lane);  // lanes < len - k
-    const __m256d dx = _mm256_sub_pd(vxa, _mm256_maskload_pd(X + k, in));
-    const __m256d dy = _mm256_sub_pd(vya, _mm256_maskload_pd(Y + k, in));
-    const __m256d dz = _mm256_sub_pd(vza, _mm256_maskload_pd(Z + k, in));
+    // whole loads: past the row they read the next rows or the padding (CellList::Build), whose
+    // lanes the mask drops
+    const __m256d dx = _mm256_sub_pd(vxa, _mm256_loadu_pd(X + k));
+    const __m256d dy = _mm256_sub_pd(vya, _mm256_loadu_pd(Y + k));
+    const __m256d dz = _mm256_sub_pd(vza, _mm256_loadu_pd(Z + k));
     const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
     const int keep = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(r2, vR2, _CMP_LT_OQ), _mm256_castsi256_pd(in)));
     const __m256i perm = _mm256_load_si256((const __m256i *)(const void *)g_avx2_compress.pd[keep]);

@@ -94,6 +94,7 @@ class CellList {
   PetscInt n_owned_ = 0;
   int c0_[3] = {0, 0, 0}, nc_[3] = {1, 1, 1};
   std::vector<PetscInt> order_, owned_slots_, cell_start_;
+  static constexpr PetscInt kRowPad = 4;  // sx_ entries past NumTotal() (0): whole-vector loads of a row's end
   std::vector<Real> sx_[3];
   std::vector<PetscInt> key_;  // work space
   Real keep_radius_ = -1;
