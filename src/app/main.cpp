@@ -2,7 +2,6 @@
 // Every parameter is a PETSc option; run with -help for the list.
 #include <petscsys.h>
 
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -25,68 +24,6 @@ static const char help[] =
     "  mpiexec -n 2 impactsph -options_file examples/sand-reference.opts\n"
     "-help lists each option as the case reads it: the case is set up, no step is taken and no file is\n"
     "written, e.g. impactsph -options_file examples/sand-reference.opts -help -ts_max_steps 0\n";
-
-// Options that are accepted by PETSc but wrong for this application, rejected before the case.
-static PetscErrorCode CheckAppOptions(MPI_Comm comm) {
-  PetscFunctionBeginUser;
-  PetscBool set;
-  PetscReal t_max = 0;
-  // PETSc's TS reads these without a word on a missing value or a wrapped integer.
-  PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, "-ts_max_time", impactsph::OptionKind::kReal));
-  PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, "-ts_max_steps", impactsph::OptionKind::kInt));
-  PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, "-ts_dt", impactsph::OptionKind::kReal));
-  PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-ts_max_time", &t_max, &set));
-  PetscCheck(!set || impactsph::IsFinitePositive(t_max), comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time must be finite and > 0 s (the end of the run), got %g", (double)t_max);
-  PetscReal dt = 0;
-  PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-ts_dt", &dt, &set));
-  PetscCheck(!set || impactsph::IsFinitePositive(dt), comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_dt must be finite and > 0 s (the first step), got %g", (double)dt);
-  PetscInt max_steps = 0;
-  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-ts_max_steps", &max_steps, &set));
-  PetscCheck(!set || max_steps >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_steps must be >= 0, got %d", (int)max_steps);
-  // PETSc's adaptor and linear solver take these without naming them in their errors (or wrap
-  // an integer): numbers checked here, ranges as the solvers need them.
-  struct Bounded {
-    const char *name;
-    impactsph::OptionKind kind;
-    double lo, hi;  // lo excluded where lo_open; hi included
-    bool lo_open;
-    const char *range, *what;
-  };
-  const Bounded bounded[] = {
-      {"-ts_adapt_dt_max", impactsph::OptionKind::kReal, 0, 1e300, true, "> 0", "the largest time step [s]"},
-      {"-ts_adapt_dt_min", impactsph::OptionKind::kReal, 0, 1e300, false, ">= 0", "the smallest time step [s]"},
-      {"-ksp_rtol", impactsph::OptionKind::kReal, 0, 1, true, "in (0, 1]", "the relative residual tolerance [-]"},
-      {"-ksp_atol", impactsph::OptionKind::kReal, 0, 1e300, false, ">= 0", "the absolute residual tolerance"},
-      {"-ksp_max_it", impactsph::OptionKind::kInt, 1, 1e300, false, ">= 1", "the iteration limit [-]"},
-      {"-snes_rtol", impactsph::OptionKind::kReal, 0, 1, true, "in (0, 1]", "the relative tolerance [-]"},
-      {"-snes_max_it", impactsph::OptionKind::kInt, 1, 1e300, false, ">= 1", "the iteration limit [-]"},
-  };
-  for (const auto &o : bounded) {
-    PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, o.name, o.kind));
-    PetscReal v = 0;
-    PetscCall(PetscOptionsGetReal(nullptr, nullptr, o.name, &v, &set));
-    const bool ok = std::isfinite((double)v) && (o.lo_open ? v > o.lo : v >= o.lo) && v <= o.hi;
-    PetscCheck(!set || ok, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s (%s) must be %s, got %g", o.name, o.what, o.range, (double)v);
-  }
-  {  // the process grid of the domain (-da_processors_x/y/z): whole numbers dividing the ranks
-    PetscMPIInt size;
-    PetscCallMPI(MPI_Comm_size(comm, &size));
-    for (const char *p : {"-da_processors_x", "-da_processors_y", "-da_processors_z"}) {
-      PetscCall(impactsph::CheckOptionValue(comm, nullptr, nullptr, p, impactsph::OptionKind::kInt));
-      PetscInt np = 0;
-      PetscCall(PetscOptionsGetInt(nullptr, nullptr, p, &np, &set));
-      PetscCheck(!set || (np >= 1 && np <= size && size % np == 0), comm, PETSC_ERR_ARG_OUTOFRANGE,
-                 "%s must be a whole number in [1, %d] that divides the %d ranks, got %d", p, (int)size, (int)size, (int)np);
-    }
-  }
-  for (const char *vtk : {"-ts_monitor_solution_vtk", "-ts_monitor_solution_vtk_interval"}) {
-    PetscCall(PetscOptionsHasName(nullptr, nullptr, vtk, &set));
-    PetscCheck(!set, comm, PETSC_ERR_SUP,
-               "%s is not supported: the TS solution is the particles' state without a mesh, so PETSc's VTK monitor writes nothing; use "
-               "-output_every <N> or -output_interval <s> (HDF5 + XDMF snapshots for ParaView)", vtk);
-  }
-  PetscFunctionReturn(0);
-}
 
 // PETSc follows -options_file inside options files without a depth limit: a file that
 // includes itself (or a cycle of files) overflows the stack before any message. Followed here
@@ -152,7 +89,6 @@ int main(int argc, char **argv) {
   for (const auto &c : cases)
     if (name == std::string(c.name)) which = &c;
   PetscCheck(which, PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -case %s; allowed: %s", name, list.c_str());
-  PetscCall(CheckAppOptions(PETSC_COMM_WORLD));
   impactsph::SetRunCase(which->name);
   PetscCall(impactsph::SetupRunDirectory(PETSC_COMM_WORLD));
   // A C++ exception (memory exhausted, a size beyond any container) ends the run with a

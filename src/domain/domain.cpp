@@ -111,6 +111,18 @@ PetscErrorCode Domain::CheckAndBuild() {
                            ncell_[1], ncell_[2], PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, 0, nullptr, nullptr,
                            nullptr, &da_));
   }
+  {  // -da_processors_x/y/z: whole numbers dividing the ranks (PETSc wraps an integer and names no option)
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(comm_, &size));
+    for (const char *p : {"-da_processors_x", "-da_processors_y", "-da_processors_z"}) {
+      PetscCall(CheckOptionValue(comm_, nullptr, nullptr, p, OptionKind::kInt));
+      PetscInt np = 0;
+      PetscBool set = PETSC_FALSE;
+      PetscCall(PetscOptionsGetInt(nullptr, nullptr, p, &np, &set));
+      PetscCheck(!set || (np >= 1 && np <= size && size % np == 0), comm_, PETSC_ERR_ARG_OUTOFRANGE,
+                 "%s must be a whole number in [1, %d] that divides the %d ranks, got %d", p, (int)size, (int)size, (int)np);
+    }
+  }
   PetscCall(DMSetFromOptions(da_));  // honours -da_processors_x/y/z
   PetscCall(DMSetUp(da_));
   PetscInt M, N, P, m, n, p;

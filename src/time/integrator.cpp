@@ -9,6 +9,7 @@
 #include "impactsph/core/log.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/physics/viscous_operator.hpp"
+#include "impactsph/time/solver_options.hpp"
 
 namespace impactsph {
 
@@ -117,6 +118,7 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   domain_ = &domain;
   scheme_ = &scheme;
   MPI_Comm comm = particles.Comm();
+  PetscCall(CheckSolverOptions(comm));
   PetscCall(RegisterTSAdaptSPH());
   PetscCall(RegisterTSKDK());
   Real cmax = 0;

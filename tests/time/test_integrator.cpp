@@ -91,6 +91,27 @@ double PositionError(const Result &a, const Result &ref) {
   return e;
 }
 
+// A program that sets up a case itself (no application main) gets PETSc's solver options
+// checked by the Integrator: each bad value below is refused at set-up.
+PetscErrorCode TestSolverOptionsChecked() {
+  PetscFunctionBeginUser;
+  const Options bad[] = {{{"-ts_dt", "-1"}},          {{"-ts_max_steps", "-3"}},   {{"-ts_max_time", "inf"}},
+                         {{"-ts_adapt_dt_max", "0"}}, {{"-ksp_rtol", "2"}},        {{"-snes_max_it", "0"}},
+                         {{"-ts_dt", "abc"}},         {{"-ts_monitor_solution_vtk", "a-%03d.vtu"}}};
+  for (const Options &o : bad) {
+    PetscCall(SetOptions(o, true));
+    Simulation sim;
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
+    const PetscErrorCode ierr = impactsph_test::SetupBox(PETSC_COMM_WORLD, TaylorGreen(8), &sim, 1.0);
+    PetscCall(PetscPopErrorHandler());
+    PetscCall(SetOptions(o, false));
+    char what[160];
+    std::snprintf(what, sizeof what, "%s %s is refused when a program sets up the case", o[0].first.c_str(), o[0].second.c_str());
+    CheckTrue(what, ierr == PETSC_ERR_ARG_OUTOFRANGE || ierr == PETSC_ERR_USER_INPUT || ierr == PETSC_ERR_SUP);
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode TestDefaults() {
   PetscFunctionBeginUser;
   Simulation sim;
@@ -242,6 +263,7 @@ PetscErrorCode TestOrder(const char *rk_type, int order_expected, double min_ord
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
   PetscCall(TestDefaults());
+  PetscCall(TestSolverOptionsChecked());
   // Two-phase box with surface tension: convection binds by default; with C1 = 2 and
   // C4 = 0.01 the acceleration term of the random flow binds.
   impactsph_test::BoxProblem box = impactsph_test::TwoPhaseBox(1.0);
