@@ -70,8 +70,16 @@ PetscErrorCode JacobianRows::EndRow() {
   }
   const size_t nc = touched_.size();
   order_.resize(nc);
-  for (size_t t = 0; t < nc; ++t) order_[t] = {col_gid_[touched_[t]], touched_[t]};
-  std::sort(order_.begin(), order_.end());  // global indices are distinct
+  if (sizeof(PetscInt) == 4) {  // one integer compare per step of the sort: (global index, column) packed
+    order_keys_.resize(nc);
+    for (size_t t = 0; t < nc; ++t)
+      order_keys_[t] = (unsigned long long)(std::uint32_t)col_gid_[touched_[t]] << 32 | (std::uint32_t)touched_[t];
+    std::sort(order_keys_.begin(), order_keys_.end());
+    for (size_t t = 0; t < nc; ++t) order_[t] = {(PetscInt)(order_keys_[t] >> 32), (PetscInt)(order_keys_[t] & 0xffffffffu)};
+  } else {
+    for (size_t t = 0; t < nc; ++t) order_[t] = {col_gid_[touched_[t]], touched_[t]};
+    std::sort(order_.begin(), order_.end());  // global indices are distinct
+  }
   touched_.clear();
   const size_t base = kept_used_;
   kept_used_ += nc;

@@ -7,6 +7,7 @@
 #pragma once
 #include <petscmat.h>
 
+#include <cstdint>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -47,6 +48,7 @@ class JacobianRows {
   // d(force density of the row's particle) / d(u of column k's particle) += c r r^T (r: dim values).
   void AddOuter(PetscInt k, Real c, const Real *r) {
     Touch(k);
+    if (dim_ == 3) return Outer<3>(&acc_[(size_t)k * 9], nullptr, c, r);
     Real *a = &acc_[(size_t)k * dim_ * dim_];
     for (int p = 0; p < dim_; ++p)
       for (int q = 0; q < dim_; ++q) a[p * dim_ + q] += c * r[p] * r[q];
@@ -56,6 +58,7 @@ class JacobianRows {
   void AddOuterPair(PetscInt ka, PetscInt kb, Real c, const Real *r) {
     Touch(ka);
     Touch(kb);
+    if (dim_ == 3 && ka != kb) return Outer<3>(&acc_[(size_t)ka * 9], &acc_[(size_t)kb * 9], c, r);
     Real *a = &acc_[(size_t)ka * dim_ * dim_], *b = &acc_[(size_t)kb * dim_ * dim_];
     for (int p = 0; p < dim_; ++p) {
       const Real cr = c * r[p];
@@ -80,6 +83,19 @@ class JacobianRows {
   const std::vector<unsigned char> &Written() const { return written_; }
 
  private:
+  // a += c r r^T (and b -= it): the expressions of AddOuter / AddOuterPair with the block size
+  // known (c r_p first, then times r_q: the same bits)
+  template <int kDim>
+  static void Outer(Real *__restrict a, Real *__restrict b, Real c, const Real *r) {
+    for (int p = 0; p < kDim; ++p) {
+      const Real cr = c * r[p];
+      for (int q = 0; q < kDim; ++q) {
+        const Real t = cr * r[q];
+        a[p * kDim + q] += t;
+        if (b) b[p * kDim + q] -= t;
+      }
+    }
+  }
   void Touch(PetscInt k) {
     if (!touched_flag_[k]) {
       touched_flag_[k] = 1;
@@ -105,6 +121,7 @@ class JacobianRows {
   std::vector<Real> kept_vals_;
   size_t kept_used_ = 0;                                 // blocks in kept_cols_ / kept_vals_ in use
   std::vector<std::pair<PetscInt, PetscInt>> order_;    // (global index, column) of the row being ended
+  std::vector<unsigned long long> order_keys_;         // the same as global index << 32 | column (32-bit PetscInt)
   PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);
   PetscErrorCode SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc, const Real *vals);
 };
