@@ -16,6 +16,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
   std::vector<Real> is_fluid(materials.NumPhases());
   for (int i = 0; i < materials.NumPhases(); ++i) is_fluid[i] = materials.Get(i).IsWall() ? 0.0 : 1.0;
   std::vector<Real> w;
+  std::vector<PetscInt> fluid;
   PairWork work;
   auto inert = [&](PetscInt i, const Phase &ph) {  // no fluid in reach
     p_owned[i] = materials.BackgroundPressure();
@@ -38,11 +39,18 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
       },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *wk) {
         const Phase &ph = materials.Get(s.phase[a]);
-        if (w.size() < (size_t)nl.n) w.resize(nl.n);
-        for (PetscInt j = 0; j < nl.n; ++j) w[j] = wk[j] * is_fluid[s.phase[nl.b[j]]];  // fluid neighbours only
-        Real sw = 0, sp = 0, srho = 0, snu = 0, sg = 0, su[3] = {0, 0, 0};
+        if (w.size() < (size_t)nl.n) w.resize(nl.n), fluid.resize(nl.n);
+        // the fluid neighbours with a weight, in list order: the sums start at +0, and a term of
+        // weight 0 adds +-0, which leaves any such sum as it is, so they are skipped
+        PetscInt nf = 0;
         for (PetscInt j = 0; j < nl.n; ++j) {
-          const PetscInt b = nl.b[j];
+          w[j] = wk[j] * is_fluid[s.phase[nl.b[j]]];
+          fluid[nf] = j;
+          nf += w[j] != 0;
+        }
+        Real sw = 0, sp = 0, srho = 0, snu = 0, sg = 0, su[3] = {0, 0, 0};
+        for (PetscInt k = 0; k < nf; ++k) {
+          const PetscInt j = fluid[k], b = nl.b[j];
           const Real wj = w[j];
           sw += wj;
           sp += s.p[b] * wj;
