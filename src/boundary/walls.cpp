@@ -15,7 +15,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
   const Real *g = materials.Gravity();
   std::vector<Real> is_fluid(materials.NumPhases());
   for (int i = 0; i < materials.NumPhases(); ++i) is_fluid[i] = materials.Get(i).IsWall() ? 0.0 : 1.0;
-  std::vector<Real> w;
+  std::vector<Real> w, r2;
   std::vector<PetscInt> fluid;
   PairWork work;
   auto inert = [&](PetscInt i, const Phase &ph) {  // no fluid in reach
@@ -24,7 +24,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
     nu_owned[i] = 0;
     for (int d = 0; d < dim; ++d) u_owned[dim * i + d] = wall_u_owned[dim * i + d];
   };
-  ForEachOwnedNeighbourhood<PairValues::kW, true>(
+  ForEachOwnedNeighbourhood<PairValues::kNone, true>(
       cells, kernel, kernel.Support(), work,
       [&](PetscInt a, PetscInt i) {
         if (!materials.Get(s.phase[a]).IsWall() || (selected && !selected[i])) return true;
@@ -37,21 +37,22 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
         inert(i, materials.Get(s.phase[a]));
         return true;
       },
-      [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *wk) {
+      [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *) {
         const Phase &ph = materials.Get(s.phase[a]);
-        if (w.size() < (size_t)nl.n) w.resize(nl.n), fluid.resize(nl.n);
-        // the fluid neighbours with a weight, in list order: the sums start at +0, and a term of
-        // weight 0 adds +-0, which leaves any such sum as it is, so they are skipped
+        if (w.size() < (size_t)nl.n) w.resize(nl.n), r2.resize(nl.n), fluid.resize(nl.n);
+        // the fluid neighbours in list order, and W for them only: the sums start at +0, and a
+        // wall's term (weight 0) adds +-0, which leaves any such sum as it is
         PetscInt nf = 0;
         for (PetscInt j = 0; j < nl.n; ++j) {
-          w[j] = wk[j] * is_fluid[s.phase[nl.b[j]]];
           fluid[nf] = j;
-          nf += w[j] != 0;
+          nf += is_fluid[s.phase[nl.b[j]]] != 0;
         }
+        for (PetscInt k = 0; k < nf; ++k) r2[k] = nl.r2[fluid[k]];
+        KernelValues(kernel, nf, r2.data(), w.data());
         Real sw = 0, sp = 0, srho = 0, snu = 0, sg = 0, su[3] = {0, 0, 0};
         for (PetscInt k = 0; k < nf; ++k) {
           const PetscInt j = fluid[k], b = nl.b[j];
-          const Real wj = w[j];
+          const Real wj = w[k];
           sw += wj;
           sp += s.p[b] * wj;
           srho += s.rho[b] * wj;

@@ -29,6 +29,8 @@ void KernelValues(const QuinticKernel &k, const NeighbourList &nl, std::vector<R
   KernelValuesLoop(k, nl.n, nl.r2.data(), w.data());
 }
 
+void KernelValues(const QuinticKernel &k, PetscInt n, const Real *r2, Real *w) { KernelValuesLoop(k, n, r2, w); }
+
 void KernelDerivatives(const QuinticKernel &k, const NeighbourList &nl, std::vector<Real> &F) {
   if (F.size() < (size_t)nl.n) F.resize(nl.n);
   KernelDerivativesLoop(k, nl.n, nl.r2.data(), F.data());
