@@ -24,7 +24,10 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
     nu_owned[i] = 0;
     for (int d = 0; d < dim; ++d) u_owned[dim * i + d] = wall_u_owned[dim * i + d];
   };
-  ForEachOwnedNeighbourhood<PairValues::kNone, true>(
+  // r_w - r_f for the fluid entries only, with the lists' expression (x_a - x_b on the cell
+  // list's copies), so the same bits as the lists' displacements
+  const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
+  ForEachOwnedNeighbourhood<PairValues::kNone, false>(
       cells, kernel, kernel.Support(), work,
       [&](PetscInt a, PetscInt i) {
         if (!materials.Get(s.phase[a]).IsWall() || (selected && !selected[i])) return true;
@@ -57,7 +60,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
           sp += s.p[b] * wj;
           srho += s.rho[b] * wj;
           snu += s.nu[b] * wj;
-          const Real gr = g[0] * nl.dx[j] + g[1] * nl.dy[j] + g[2] * nl.dz[j];  // g . (r_w - r_f)
+          const Real gr = g[0] * (X[a] - X[b]) + g[1] * (Y[a] - Y[b]) + g[2] * (Z[a] - Z[b]);  // g . (r_w - r_f)
           sg += s.rho[b] * gr * wj;
           for (int d = 0; d < dim; ++d) su[d] += s.u[dim * b + d] * wj;
         }
