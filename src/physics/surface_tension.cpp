@@ -1,5 +1,6 @@
 #include "impactsph/physics/surface_tension.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "impactsph/core/log.hpp"
@@ -90,9 +91,38 @@ void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
   // the curvature sums of pass 2 became one-sided (+91% in 2D at rho ratio 1000).
   // A particle without a neighbour of a phase it interacts with sums exact zeros (grad C = +0,
   // no flag): it is skipped on its kept slots, before its list and kernel values are formed.
+  // The box of each phase's particles (owned and ghosts): a particle farther than R from the
+  // box of every phase it interacts with has no such neighbour, and its list is not walked.
+  const PetscInt nt = cells.NumTotal();
+  const int dim3 = 3;
+  box_.assign((size_t)nph * 2 * dim3, 0.0);
+  for (int q = 0; q < nph; ++q)
+    for (int d = 0; d < dim3; ++d) {
+      box_[(q * 2 + 0) * dim3 + d] = INFINITY;
+      box_[(q * 2 + 1) * dim3 + d] = -INFINITY;
+    }
+  for (int d = 0; d < dim3; ++d) {
+    const Real *X = cells.X(d);
+    for (PetscInt k = 0; k < nt; ++k) {
+      Real *lo = &box_[(s.phase[k] * 2 + 0) * dim3], *hi = &box_[(s.phase[k] * 2 + 1) * dim3];
+      lo[d] = std::min(lo[d], X[k]);
+      hi[d] = std::max(hi[d], X[k]);
+    }
+  }
+  const Real reach = kernel_.Support() * (1 + 1e-9);
+  auto near_box = [&](PetscInt a, int q) {
+    for (int d = 0; d < dim3; ++d) {
+      const Real x = cells.X(d)[a];
+      if (x < box_[(q * 2 + 0) * dim3 + d] - reach || x > box_[(q * 2 + 1) * dim3 + d] + reach) return false;
+    }
+    return true;
+  };
   auto no_sigma = [&](PetscInt a, PetscInt) {
     const PetscInt pa = s.phase[a];
     if (materials_->SigmaMax((int)pa) <= 0 || materials_->Get((int)pa).IsWall()) return true;
+    bool near = false;
+    for (int q = 0; q < nph && !near; ++q) near = interacts_[pa * nph + q] != 0 && near_box(a, q);
+    if (!near) return true;  // as the list walk below would find
     PetscInt nk;
     const PetscInt *kept = cells.KeptSlots(a, kernel_.Support(), &nk);
     if (!kept) return false;
