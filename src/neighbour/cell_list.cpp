@@ -76,56 +76,60 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
   kept_valid_ = false;
   kept_through_ = 0;
   kept_next_owned_ = 0;
-  {  // Verlet candidates: the same particles as the last Build, none moved half the skin
-    const bool same = (PetscInt)set_ids_.size() == n_total && set_n_owned_ == n_owned && std::equal(id, id + n_total, set_ids_.begin());
-    if (!same) {
-      last_set_builds_ = same_set_builds_;
-      same_set_builds_ = 0;
-      set_ids_.assign(id, id + n_total);
-      set_n_owned_ = n_owned;
-      verlet_valid_ = false;
-    }
-    ++same_set_builds_;
-    const Real skin = verlet_skin_ * keep_radius_;
-    if (verlet_valid_) {
-      Real d2 = 0;
-      for (PetscInt k = 0; k < n_total * dim_; k += dim_) {
-        Real s = 0;
-        for (int d = 0; d < dim_; ++d) s += (x[k + d] - verlet_x_[k + d]) * (x[k + d] - verlet_x_[k + d]);
-        d2 = std::max(d2, s);
-      }
-      verlet_valid_ = 4 * d2 < 0.98 * skin * skin;  // |dr_a| + |dr_b| < skin: no pair outside R + skin came within R
-    }
-    from_candidates_ = verlet_valid_;
-    if (from_candidates_) {
-      ++filters_since_gather_;
-    } else if (gathering_) {  // the candidates of the last gathering are spent
-      last_gather_filters_ = filters_since_gather_;
-      gathering_ = false;
-    }
-    // Gather candidates on this Build's scans when the last set (or this one) was built more than
-    // once, and the last gathering served at least kMinFilters builds or kRetryAfter builds went
-    // by without one: a gathering scan (radius R (1 + skin), candidates stored) costs more than a
-    // plain one, a filter less, and one filter does not repay it (kdk on one rank: particles
-    // stay, but the fastest gas moves half the skin in one or two steps).
-    constexpr int kMinFilters = 2, kRetryAfter = 8;
-    const bool eligible = !verlet_valid_ && skin > 0 && keep_radius_ > 0 && (last_set_builds_ >= 2 || same_set_builds_ >= 2);
-    build_verlet_ = eligible && (last_gather_filters_ >= kMinFilters || refused_gathers_ >= kRetryAfter);
-    if (build_verlet_) {
-      verlet_x_.assign(x, x + n_total * dim_);
-      gathering_ = true;
-      filters_since_gather_ = 0;
-      refused_gathers_ = 0;
-    } else if (eligible) {
-      ++refused_gathers_;
-    }
-    if (from_candidates_) {  // local index -> slot of this Build, for the filter only
-      slot_of_.resize(n_total);
-      for (PetscInt k = 0; k < n_total; ++k) slot_of_[order_[k]] = k;
-    }
-  }
+  ChooseCandidates(n_owned, n_total, x, id);
   PetscCall(PetscLogEventEnd(Events().neighbour_search, 0, 0, 0, 0));
   PetscFunctionReturn(0);
+}
+
+// Whether this Build's lists are filtered from the last gathering's candidates (the same
+// particles, none moved half the skin), and whether its scans gather new ones.
+void CellList::ChooseCandidates(PetscInt n_owned, PetscInt n_total, const Real *x, const GlobalId *id) {
+  const bool same = (PetscInt)set_ids_.size() == n_total && set_n_owned_ == n_owned && std::equal(id, id + n_total, set_ids_.begin());
+  if (!same) {
+    last_set_builds_ = same_set_builds_;
+    same_set_builds_ = 0;
+    set_ids_.assign(id, id + n_total);
+    set_n_owned_ = n_owned;
+    verlet_valid_ = false;
+  }
+  ++same_set_builds_;
+  const Real skin = verlet_skin_ * keep_radius_;
+  if (verlet_valid_) {
+    Real d2 = 0;
+    for (PetscInt k = 0; k < n_total * dim_; k += dim_) {
+      Real s = 0;
+      for (int d = 0; d < dim_; ++d) s += (x[k + d] - verlet_x_[k + d]) * (x[k + d] - verlet_x_[k + d]);
+      d2 = std::max(d2, s);
+    }
+    verlet_valid_ = 4 * d2 < 0.98 * skin * skin;  // |dr_a| + |dr_b| < skin: no pair outside R + skin came within R
+  }
+  from_candidates_ = verlet_valid_;
+  if (from_candidates_) {
+    ++filters_since_gather_;
+  } else if (gathering_) {  // the candidates of the last gathering are spent
+    last_gather_filters_ = filters_since_gather_;
+    gathering_ = false;
+  }
+  // Gather candidates on this Build's scans when the last set (or this one) was built more than
+  // once, and the last gathering served at least kMinFilters builds or kRetryAfter builds went
+  // by without one: a gathering scan (radius R (1 + skin), candidates stored) costs more than a
+  // plain one, a filter less, and one filter does not repay it (kdk on one rank: particles
+  // stay, but the fastest gas moves half the skin in one or two steps).
+  constexpr int kMinFilters = 2, kRetryAfter = 8;
+  const bool eligible = !verlet_valid_ && skin > 0 && keep_radius_ > 0 && (last_set_builds_ >= 2 || same_set_builds_ >= 2);
+  build_verlet_ = eligible && (last_gather_filters_ >= kMinFilters || refused_gathers_ >= kRetryAfter);
+  if (build_verlet_) {
+    verlet_x_.assign(x, x + n_total * dim_);
+    gathering_ = true;
+    filters_since_gather_ = 0;
+    refused_gathers_ = 0;
+  } else if (eligible) {
+    ++refused_gathers_;
+  }
+  if (from_candidates_) {  // local index -> slot of this Build, for the filter only
+    slot_of_.resize(n_total);
+    for (PetscInt k = 0; k < n_total; ++k) slot_of_[order_[k]] = k;
+  }
 }
 
 size_t CellList::MemoryBytes() const {

@@ -119,6 +119,7 @@ class CellList {
   std::vector<Real> verlet_x_;
   mutable std::vector<PetscInt> verlet_, vstart_, vlen_, slot_of_;
   mutable NeighbourList verlet_work_;
+  void ChooseCandidates(PetscInt n_owned, PetscInt n_total, const Real *x, const GlobalId *id);
   template <bool kDisplacements>
   void FromCandidates(PetscInt a, NeighbourList &nl) const;
   template <bool kDisplacements>

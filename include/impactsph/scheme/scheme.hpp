@@ -102,8 +102,8 @@ class Scheme {
   Neighbourhood nb_;
   TermEnv env_;
   std::vector<std::unique_ptr<Term>> units_;
-  std::vector<std::string> listed_;
-  Real verlet_skin_ = 0.05;  // -neighbour_verlet_skin  // in run order (group, priority, order added)
+  std::vector<std::string> listed_;  // in run order (group, priority, order added)
+  Real verlet_skin_ = 0.05;           // -neighbour_verlet_skin
   Evaluation e_;
   std::vector<Real> amag_, ghost_values_;
   std::vector<Real> positions_;  // owned positions of the last evaluation (local order)
