@@ -148,6 +148,7 @@ struct SlotRange {
   PetscInt begin, end;
 };
 constexpr int kMaxRanges = 64;  // flushed when full; a particle visits ~20 rows at 2 cells per R
+constexpr int kMaxRows = 64;    // rows of cells per batch of the row setup (Scan)
 
 // out[k] = |r_a - r_b|^2 for the contiguous slots b = begin + k: a pure streaming loop that
 // vectorises. Same expression (and so the same bits) as the displacement pass below.
@@ -332,6 +333,33 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
     nr = 0;
     ncand = 0;
   };
+  // The rows' x extents in passes of their own (the square roots and cell coordinates of all
+  // rows are independent, so they pipeline and vectorise): the rows, cells and order of a
+  // row-at-a-time loop, so the same candidates.
+  Real rem[kMaxRows], cell_lo[kMaxRows], cell_hi[kMaxRows];
+  PetscInt row_of[kMaxRows];
+  int nrows = 0;
+  const Real lx = dom.Lower()[0], icx = dom.InvCellSize(0);
+  const int xmax = nc_[0] - 1;
+  auto rows = [&]() {
+    for (int k = 0; k < nrows; ++k) {  // Domain::CellCoord of x_a -+ the row's extent
+      const Real ext = std::sqrt(std::max<Real>(rem[k], 0.0));
+      cell_lo[k] = std::floor((xa - ext - lx) * icx);
+      cell_hi[k] = std::floor((xa + ext - lx) * icx);
+    }
+    for (int k = 0; k < nrows; ++k) {
+      if (rem[k] < 0) continue;
+      const int xlo = std::max(static_cast<int>(cell_lo[k]) - c0_[0], 0);
+      const int xhi = std::min(static_cast<int>(cell_hi[k]) - c0_[0], xmax);
+      if (xlo > xhi) continue;
+      const PetscInt begin = cell_start_[row_of[k] + xlo], end = cell_start_[row_of[k] + xhi + 1];
+      if (end == begin) continue;
+      ranges[nr++] = {begin, end};
+      ncand += end - begin;
+      if (nr == kMaxRanges) flush();
+    }
+    nrows = 0;
+  };
   for (int cz = zlo; cz <= zhi; ++cz) {
     Real dzmin = 0;
     if (dim_ == 3) {
@@ -341,20 +369,12 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
     for (int cy = ylo; cy <= yhi; ++cy) {
       const Real yc0 = ly + (cy + c0_[1]) * csy, yc1 = yc0 + csy;
       const Real dymin = std::max<Real>(std::max<Real>(yc0 - ya, ya - yc1), 0.0);
-      const Real rem = Rpad * Rpad - dymin * dymin - dzmin * dzmin;
-      if (rem < 0) continue;
-      const Real ext = std::sqrt(rem);
-      const int xlo = std::max(dom.CellCoord(0, xa - ext) - c0_[0], 0);
-      const int xhi = std::min(dom.CellCoord(0, xa + ext) - c0_[0], nc_[0] - 1);
-      if (xlo > xhi) continue;
-      const PetscInt row = nc_[0] * (cy + nc_[1] * cz);
-      const PetscInt begin = cell_start_[row + xlo], end = cell_start_[row + xhi + 1];
-      if (end == begin) continue;
-      ranges[nr++] = {begin, end};
-      ncand += end - begin;
-      if (nr == kMaxRanges) flush();
+      rem[nrows] = Rpad * Rpad - dymin * dymin - dzmin * dzmin;
+      row_of[nrows++] = nc_[0] * (cy + nc_[1] * cz);
+      if (nrows == kMaxRows) rows();
     }
   }
+  rows();
   if (nr) flush();
   nl.n = n;
 }
