@@ -71,6 +71,7 @@ class OutflowBuffer : public Term {
   Real impedance_ = 1;
   PetscBool characteristic_ = PETSC_FALSE;
   std::vector<Real> buffer_u_, buffer_p_;
+  std::vector<unsigned char> interior_;  // per sorted slot: interior fluid (the Shepard means' neighbours)
 };
 
 class Openings {
