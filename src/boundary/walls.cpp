@@ -27,6 +27,9 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
   // r_w - r_f for the fluid entries only, with the lists' expression (x_a - x_b on the cell
   // list's copies), so the same bits as the lists' displacements
   const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
+  const PetscInt nt = cells.NumTotal();
+  std::vector<unsigned char> fluid_slot(nt);  // per sorted slot: a fluid particle (one load per entry below)
+  for (PetscInt b = 0; b < nt; ++b) fluid_slot[b] = is_fluid[s.phase[b]] != 0;
   ForEachOwnedNeighbourhood<PairValues::kNone, false>(
       cells, kernel, kernel.Support(), work,
       [&](PetscInt a, PetscInt i) {
@@ -35,8 +38,9 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
         PetscInt m = 0;
         const PetscInt *list = cells.KeptSlots(a, kernel.Support(), &m);
         if (!list) return false;
-        for (PetscInt j = 0; j < m; ++j)
-          if (is_fluid[s.phase[list[j]]] != 0) return false;
+        unsigned char any = 0;  // the whole list, without a branch per entry (it vectorises)
+        for (PetscInt j = 0; j < m; ++j) any |= fluid_slot[list[j]];
+        if (any) return false;
         inert(i, materials.Get(s.phase[a]));
         return true;
       },
@@ -48,7 +52,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
         PetscInt nf = 0;
         for (PetscInt j = 0; j < nl.n; ++j) {
           fluid[nf] = j;
-          nf += is_fluid[s.phase[nl.b[j]]] != 0;
+          nf += fluid_slot[nl.b[j]];
         }
         for (PetscInt k = 0; k < nf; ++k) r2[k] = nl.r2[fluid[k]];
         KernelValues(kernel, nf, r2.data(), w.data());
