@@ -49,14 +49,22 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   e_.dim = e_.s.dim = domain.Dim();
   env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
   char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
+  char ts_type[64] = "";  // the integrator's TSSetFromOptions reads it later
+  PetscBool has_type = PETSC_FALSE;
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
+  const bool kdk = has_type && std::string(ts_type) == "kdk";
   PetscOptionsBegin(domain.Comm(), nullptr, "Scheme: the units of eq. (4)", "impactsph");
   PetscCall(OptionsList("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
                                "Scheme", list, list, sizeof list, nullptr));
   PetscCall(OptionsList("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
+  // kdk evaluates each set of positions once: a filter there costs about a plain scan and a
+  // gathering two, so its default is a scan every evaluation
+  if (kdk) verlet_skin_ = 0;
   PetscCall(OptionsReal("-neighbour_verlet_skin",
                         "Verlet candidates within (1 + skin) R, filtered while the same particles are evaluated again (the stages of a "
-                        "step) and none moved skin R / 2: fewer scans, the same lists and bits; 0: a scan every evaluation [-]",
+                        "step) and none moved skin R / 2: fewer scans, the same lists and bits; 0: a scan every evaluation (the "
+                        "default under -ts_type kdk, 0.05 otherwise) [-]",
                         "Scheme", verlet_skin_, &verlet_skin_, nullptr));
   PetscCall(OptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
                              "Scheme", reuse_state_, &reuse_state_, nullptr));
@@ -64,10 +72,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscCheck(std::isfinite(verlet_skin_) && verlet_skin_ >= 0 && verlet_skin_ <= 0.5, domain.Comm(), PETSC_ERR_ARG_OUTOFRANGE,
              "-neighbour_verlet_skin must be in [0, 0.5] (a fraction of the interaction radius), got %g", (double)verlet_skin_);
   nb_.SetVerletSkin(verlet_skin_);
-  // IMEX when the TS will be ARKIMEX (the integrator's TSSetFromOptions reads -ts_type later)
-  char ts_type[64] = "";
-  PetscBool has_type = PETSC_FALSE;
-  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
+  // IMEX when the TS will be ARKIMEX, or kdk with its implicit kick
   PetscBool kdk_implicit = PETSC_FALSE;
   PetscOptionsBegin(domain.Comm(), nullptr, "Kick-drift-kick with implicit viscosity", "impactsph");
   PetscCall(OptionsBool("-ts_kdk_implicit_viscosity",
@@ -75,7 +80,6 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
                              "at the end of each step (one linear solve, -ksp_*, -pc_*, -mat_type); its bound C2 h^2/nu leaves eq. (10)",
                              "Scheme", kdk_implicit, &kdk_implicit, nullptr));
   PetscOptionsEnd();
-  const bool kdk = has_type && std::string(ts_type) == "kdk";
   PetscCheck(!kdk_implicit || kdk, domain.Comm(), PETSC_ERR_ARG_WRONG, "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type %s)",
              has_type ? ts_type : "rk, the default");
   imex_ = (has_type && std::string(ts_type) == TSARKIMEX) || (kdk && kdk_implicit);

@@ -112,6 +112,27 @@ PetscErrorCode TestSolverOptionsChecked() {
   PetscFunctionReturn(0);
 }
 
+// -neighbour_verlet_skin defaults to 0.05 of R, and to 0 under -ts_type kdk (one evaluation per
+// set of positions: candidates do not pay there); a given value holds under either.
+PetscErrorCode TestVerletSkinDefault() {
+  PetscFunctionBeginUser;
+  struct Case {
+    Options opts;
+    Real skin;
+    const char *what;
+  } cases[] = {{{}, 0.05, "default -neighbour_verlet_skin 0.05 (rk)"},
+               {{{"-ts_type", "kdk"}}, 0.0, "default -neighbour_verlet_skin 0 under -ts_type kdk"},
+               {{{"-ts_type", "kdk"}, {"-neighbour_verlet_skin", "0.1"}}, 0.1, "-neighbour_verlet_skin 0.1 holds under -ts_type kdk"}};
+  for (const Case &c : cases) {
+    PetscCall(SetOptions(c.opts, true));
+    Simulation sim;
+    PetscCall(impactsph_test::SetupBox(PETSC_COMM_WORLD, TaylorGreen(8), &sim, 1.0));
+    PetscCall(SetOptions(c.opts, false));
+    CheckClose(c.what, sim.scheme.VerletSkin(), c.skin, 0);
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode TestDefaults() {
   PetscFunctionBeginUser;
   Simulation sim;
@@ -264,6 +285,7 @@ int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
   PetscCall(TestDefaults());
   PetscCall(TestSolverOptionsChecked());
+  PetscCall(TestVerletSkinDefault());
   // Two-phase box with surface tension: convection binds by default; with C1 = 2 and
   // C4 = 0.01 the acceleration term of the random flow binds.
   impactsph_test::BoxProblem box = impactsph_test::TwoPhaseBox(1.0);

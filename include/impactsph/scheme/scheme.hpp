@@ -45,6 +45,8 @@ class Scheme {
   // (the others are shift I with a zero right-hand side: their increment is zero).
   const std::vector<unsigned char> &ImplicitRows() const { return rows_.Written(); }
   bool Imex() const { return imex_; }
+  // -neighbour_verlet_skin as set up (a fraction of R; 0: no Verlet candidates)
+  Real VerletSkin() const { return verlet_skin_; }
   // Whether a unit runs in an evaluation of this part.
   bool Runs(const Term &unit, EvalPart part) const;
   // Writes volume, density and pressure of the last evaluation into the swarm.
