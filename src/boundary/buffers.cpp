@@ -64,30 +64,21 @@ PetscErrorCode OutflowBuffer::Apply(const TermEnv &env, Evaluation &e) {
   const std::vector<PetscInt> &zone = zones_->ZoneLocal(), &zone_sorted = zones_->ZoneSorted();
   buffer_u_.assign((size_t)e.n * dim, NAN);
   buffer_p_.assign((size_t)e.n, NAN);
-  // The Shepard means over the interior fluid neighbours (ghosted velocities and pressures):
-  // their entries compacted first, their kernel values in one vectorised pass (the same
-  // values, summed in list order: the same bits as a sum that skips the others).
+  // The Shepard means over the interior fluid neighbours (ghosted velocities and pressures),
+  // their kernel values only (KeptKernelValues)
   const PetscInt nt = (PetscInt)zone_sorted.size();
   interior_.resize(nt);
   for (PetscInt b = 0; b < nt; ++b) interior_[b] = zone_sorted[b] == kInterior && !mat.Get((int)e.s.phase[b]).IsWall();
   PairWork work;
-  std::vector<PetscInt> nb;
-  std::vector<Real> r2, w;
+  KeptKernelValues interior;
   ForEachOwnedNeighbourhood<PairValues::kNone, false>(
       env.nb->Cells(), kernel, kernel.Support(), work, [&](PetscInt, PetscInt i) { return zone[i] != kOutflowBuffer; },
       [&](PetscInt, PetscInt i, const NeighbourList &nl, const Real *) {
-        if (nb.size() < (size_t)nl.n) nb.resize(nl.n), r2.resize(nl.n), w.resize(nl.n);
-        PetscInt m = 0;
-        for (PetscInt j = 0; j < nl.n; ++j) {
-          nb[m] = nl.b[j];
-          r2[m] = nl.r2[j];
-          m += interior_[nl.b[j]];
-        }
-        KernelValues(kernel, m, r2.data(), w.data());
+        interior.Fill(kernel, nl, interior_.data());
         Real sw = 0, sp = 0, su[3] = {0, 0, 0};
-        for (PetscInt t = 0; t < m; ++t) {
-          const PetscInt b = nb[t];
-          const Real wj = w[t];
+        for (PetscInt t = 0; t < interior.n; ++t) {
+          const PetscInt b = interior.b[t];
+          const Real wj = interior.w[t];
           sw += wj;
           sp += wj * e.s.p[b];
           for (int d = 0; d < dim; ++d) su[d] += wj * e.s.u[dim * b + d];

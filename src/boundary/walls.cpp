@@ -13,11 +13,8 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
   PetscFunctionBeginUser;
   const int dim = kernel.Dim();
   const Real *g = materials.Gravity();
-  std::vector<Real> is_fluid(materials.NumPhases());
-  for (int i = 0; i < materials.NumPhases(); ++i) is_fluid[i] = materials.Get(i).IsWall() ? 0.0 : 1.0;
-  std::vector<Real> w, r2;
-  std::vector<PetscInt> fluid;
   PairWork work;
+  KeptKernelValues fluid;
   auto inert = [&](PetscInt i, const Phase &ph) {  // no fluid in reach
     p_owned[i] = materials.BackgroundPressure();
     rho_owned[i] = ph.rho0;
@@ -29,7 +26,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
   const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
   const PetscInt nt = cells.NumTotal();
   std::vector<unsigned char> fluid_slot(nt);  // per sorted slot: a fluid particle (one load per entry below)
-  for (PetscInt b = 0; b < nt; ++b) fluid_slot[b] = is_fluid[s.phase[b]] != 0;
+  for (PetscInt b = 0; b < nt; ++b) fluid_slot[b] = !materials.Get((int)s.phase[b]).IsWall();
   ForEachOwnedNeighbourhood<PairValues::kNone, false>(
       cells, kernel, kernel.Support(), work,
       [&](PetscInt a, PetscInt i) {
@@ -46,20 +43,13 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
       },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *) {
         const Phase &ph = materials.Get(s.phase[a]);
-        if (w.size() < (size_t)nl.n) w.resize(nl.n), r2.resize(nl.n), fluid.resize(nl.n);
         // the fluid neighbours in list order, and W for them only: the sums start at +0, and a
         // wall's term (weight 0) adds +-0, which leaves any such sum as it is
-        PetscInt nf = 0;
-        for (PetscInt j = 0; j < nl.n; ++j) {
-          fluid[nf] = j;
-          nf += fluid_slot[nl.b[j]];
-        }
-        for (PetscInt k = 0; k < nf; ++k) r2[k] = nl.r2[fluid[k]];
-        KernelValues(kernel, nf, r2.data(), w.data());
+        fluid.Fill(kernel, nl, fluid_slot.data());
         Real sw = 0, sp = 0, srho = 0, snu = 0, sg = 0, su[3] = {0, 0, 0};
-        for (PetscInt k = 0; k < nf; ++k) {
-          const PetscInt j = fluid[k], b = nl.b[j];
-          const Real wj = w[k];
+        for (PetscInt k = 0; k < fluid.n; ++k) {
+          const PetscInt b = fluid.b[k];
+          const Real wj = fluid.w[k];
           sw += wj;
           sp += s.p[b] * wj;
           srho += s.rho[b] * wj;

@@ -29,7 +29,17 @@ void KernelValues(const QuinticKernel &k, const NeighbourList &nl, std::vector<R
   KernelValuesLoop(k, nl.n, nl.r2.data(), w.data());
 }
 
-void KernelValues(const QuinticKernel &k, PetscInt n, const Real *r2, Real *w) { KernelValuesLoop(k, n, r2, w); }
+void KeptKernelValues::Fill(const QuinticKernel &k, const NeighbourList &nl, const unsigned char *keep) {
+  if (b.size() < (size_t)nl.n) b.resize(nl.n), r2.resize(nl.n), w.resize(nl.n);
+  PetscInt m = 0;
+  for (PetscInt j = 0; j < nl.n; ++j) {  // branch-free compaction
+    b[m] = nl.b[j];
+    r2[m] = nl.r2[j];
+    m += keep[nl.b[j]] != 0;
+  }
+  n = m;
+  KernelValuesLoop(k, m, r2.data(), w.data());
+}
 
 void KernelDerivatives(const QuinticKernel &k, const NeighbourList &nl, std::vector<Real> &F) {
   if (F.size() < (size_t)nl.n) F.resize(nl.n);
