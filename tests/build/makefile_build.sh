@@ -12,7 +12,11 @@ mkdir -p "$work"
 # A make that runs this test (ctest under make) must not lend us its jobserver or flags.
 unset MAKEFLAGS MFLAGS MAKELEVEL
 start=$(date +%s)
-if ! make -C "$src/makefiles" PETSC_DIR="$petsc_dir" OBJDIR="$work/obj" BINDIR="$work/bin" -j2 >"$work/make.log" 2>&1; then
+# -O0: this test checks the makefile system (sources, flags, links), not the optimiser, and
+# -O0 halves the suite's longest test; with -ffp-contract=off the numbers are the -O3 build's
+# (the diff below checks that too).
+if ! make -C "$src/makefiles" PETSC_DIR="$petsc_dir" OBJDIR="$work/obj" BINDIR="$work/bin" \
+     IMPACTSPH_OPTFLAGS="-O0 -DNDEBUG" -j2 >"$work/make.log" 2>&1; then
   tail -n 60 "$work/make.log"
   echo "FAIL: make -C makefiles PETSC_DIR=$petsc_dir failed (log: $work/make.log)"
   exit 1
