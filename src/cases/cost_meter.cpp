@@ -85,8 +85,21 @@ PetscErrorCode CostMeter::Sample(Simulation &sim) {
     }
     event_names_ = found;
     PetscCall(Take(sim, &start_));
+    kicks_seen_ = sim.integrator.LastKick().kicks;
     started_ = true;
     PetscFunctionReturn(0);
+  }
+  const Integrator::KickStats &kick = sim.integrator.LastKick();
+  if (kick.kicks != kicks_seen_) {  // a kick in this step (kdk: one per step)
+    kicks_seen_ = kick.kicks;
+    kicks_ += 1;
+    kick_rows_sum_ += kick.rows;
+    kick_iterations_ += kick.iterations;
+    for (int d = 0; d < 3; ++d) {
+      const bool any = kick.rows > 0 && d < sim.domain.Dim();
+      kick_lo_.push_back(any ? kick.lo[d] : INFINITY);
+      kick_hi_.push_back(any ? kick.hi[d] : -INFINITY);
+    }
   }
   Neighbourhood &nb = sim.scheme.GetNeighbourhood();
   const double ghosts = nb.NumGhosts(), remote = nb.GetHalo().NumRemoteGhosts();
@@ -147,6 +160,10 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
                         (double)(start_.t / t_unit_), (double)(end.t / t_unit_), (int)steps, (int)P));
   PetscCall(line("resolution", r, "D0/dx"));
   PetscCall(line("ranks", P, "-"));
+  {
+    const char *names[3] = {"process_grid_x", "process_grid_y", "process_grid_z"};
+    for (int d = 0; d < 3; ++d) PetscCall(line(names[d], sim.domain.ProcGrid(d), "ranks"));
+  }
   PetscCall(line("window_t_star", span, "-"));
   PetscCall(line("particles", N, "-"));
   PetscCall(line("dx", sim.cfg.dx, "m"));
@@ -192,6 +209,37 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   PetscCall(line("halo_broadcasts_per_evaluation", bcasts / std::max(evals, 1.0), "-"));
   PetscCall(line("halo_bytes_per_evaluation_per_rank_mean", sum[4] / std::max(evals, 1.0) / P, "B"));
   PetscCall(line("halo_bytes_per_evaluation_per_rank_max", gmx[3] / std::max(evals, 1.0), "B"));
+  // Implicit kicks: rows per kick (all ranks, the most loaded rank), the rows' bounding box
+  // (extent and centre, means over the kicks), Krylov iterations per kick. The kick's rows sit where the droplet is,
+  // so on many ranks a few do its work (bench/scaling-model).
+  if (kicks_ > 0) {
+    double rows_tot = 0, rows_max = 0;
+    PetscCallMPI(MPI_Allreduce(&kick_rows_sum_, &rows_tot, 1, MPI_DOUBLE, MPI_SUM, comm));
+    PetscCallMPI(MPI_Allreduce(&kick_rows_sum_, &rows_max, 1, MPI_DOUBLE, MPI_MAX, comm));
+    const size_t nk = kick_lo_.size();
+    std::vector<double> lo(nk), hi(nk);
+    PetscCallMPI(MPI_Allreduce(kick_lo_.data(), lo.data(), (int)nk, MPI_DOUBLE, MPI_MIN, comm));
+    PetscCallMPI(MPI_Allreduce(kick_hi_.data(), hi.data(), (int)nk, MPI_DOUBLE, MPI_MAX, comm));
+    double ext[3] = {0, 0, 0}, mid[3] = {0, 0, 0}, with_rows = 0;
+    for (size_t k = 0; k + 2 < nk; k += 3) {
+      if (!(hi[k] >= lo[k])) continue;  // no rows on any rank at this kick
+      with_rows += 1;
+      for (int d = 0; d < 3; ++d) {
+        if (!(hi[k + d] >= lo[k + d])) continue;
+        ext[d] += hi[k + d] - lo[k + d];
+        mid[d] += 0.5 * (hi[k + d] + lo[k + d]) - sim.domain.Lower()[d];
+      }
+    }
+    PetscCall(line("implicit_kicks_per_step", kicks_ / std::max(steps, 1.0), "-"));
+    PetscCall(line("implicit_rows_mean", rows_tot / kicks_, "-"));
+    PetscCall(line("implicit_rows_per_rank_max", rows_max / kicks_, "-"));
+    PetscCall(line("implicit_rows_imbalance", rows_tot > 0 ? rows_max / (rows_tot / P) : 1.0, "max/mean"));
+    const char *names[3] = {"implicit_extent_x", "implicit_extent_y", "implicit_extent_z"};
+    const char *centres[3] = {"implicit_centre_x", "implicit_centre_y", "implicit_centre_z"};  // from the domain's lower corner
+    for (int d = 0; d < 3; ++d) PetscCall(line(names[d], with_rows > 0 ? ext[d] / with_rows : 0.0, "m"));
+    for (int d = 0; d < 3; ++d) PetscCall(line(centres[d], with_rows > 0 ? mid[d] / with_rows : 0.0, "m"));
+    PetscCall(line("implicit_ksp_iterations_per_kick", kick_iterations_ / kicks_, "-"));
+  }
   // Projection. Step bounds of eq. (10) at rest: acoustic C1 h/(c + U0) ~ dx, viscous
   // C2 h^2/nu ~ dx^2, surface tension C3 (rho h^3/(2 pi sigma))^1/2 ~ dx^1.5.
   const TimeStepConstants &k = sim.integrator.Constants();

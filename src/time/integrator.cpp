@@ -424,6 +424,17 @@ PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   Real *x;
   PetscCall(VecGetArrayRead(D, &du));
   PetscCall(VecGetArray(X, &x));
+  KickStats &ks = last_kick_;
+  ks.kicks += 1;
+  ks.rows = (PetscInt)rows.size();
+  PetscCall(KSPGetIterationNumber(ksp_, &ks.iterations));
+  for (int d = 0; d < 3; ++d) ks.lo[d] = 0, ks.hi[d] = -1;
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (int d = 0; d < dim; ++d) {
+      const Real xd = x[2 * dim * rows[r] + d];
+      if (r == 0 || xd < ks.lo[d]) ks.lo[d] = xd;
+      if (r == 0 || xd > ks.hi[d]) ks.hi[d] = xd;
+    }
   for (size_t r = 0; r < rows.size(); ++r)
     for (int d = 0; d < dim; ++d) x[2 * dim * rows[r] + dim + d] += du[dim * r + d];
   PetscCall(VecRestoreArray(X, &x));

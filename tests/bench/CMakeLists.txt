@@ -8,3 +8,9 @@ add_test(NAME bench_rhs_times_every_unit
 set_tests_properties(bench_rhs_times_every_unit PROPERTIES TIMEOUT 60 LABELS bench
                      PASS_REGULAR_EXPRESSION "rhs_unit_volume_time [1-9][^\n]*\nrhs_unit_eos_time [1-9]"
                      FAIL_REGULAR_EXPRESSION "rhs_unit_volume_time 0\\.0")
+
+# The strong-scaling model with the implicit kick's rows on the ranks that hold them, on cost
+# reports whose projection is worked out by hand (the figures in the script's docstring).
+add_test(NAME bench_scaling_model
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_scaling_model.py ${CMAKE_SOURCE_DIR}/bench/scaling-model)
+set_tests_properties(bench_scaling_model PROPERTIES TIMEOUT 60 LABELS bench)

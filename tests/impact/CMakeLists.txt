@@ -49,6 +49,26 @@ add_test(NAME impact_restart_kdk
                  $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -ts_type kdk)
 set_tests_properties(impact_restart_kdk PROPERTIES PROCESSORS 2 TIMEOUT 300 FIXTURES_REQUIRED impact_coarse_kdk LABELS time)
 
+# Kick-drift-kick with the sand's viscosity implicit (examples/kdk-split.opts) on the coarse
+# impact, 2 ranks, through first contact: the usual checks, and the cost report's account of
+# the kicks (bench/scaling-model reads it). The rows are the droplet (114 particles, all rows)
+# and the gas within R = 3 dx of it: fewer than the 2,000 particles of a (D0 + 2R)^3 box
+# (D0 = 25 um, D0 + 2R = 50 um); the most loaded of the 2 ranks holds between half and all
+# of them; their box is about D0 + 2R across (measured 53 um), centred on the droplet's axis
+# (domain centre + 1.04 um) within a dx (4.2 um).
+add_test(NAME impact_sand_coarse_kdk_split_np2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${CMAKE_CURRENT_BINARY_DIR}/kdk_split_np2.log
+                 "^time_of_impact [0-9]" "^fluid_particles_in_walls 0 " "^gas_mass_balance 0 " "^droplet_mass_balance 0 "
+                 =cost_implicit_kicks_per_step:1:1 =cost_implicit_rows_mean:114:2000 =cost_implicit_rows_imbalance:1:2
+                 =cost_implicit_extent_x:25e-6:65e-6 =cost_implicit_extent_y:25e-6:65e-6
+                 =cost_implicit_centre_x:86.0e-6:94.4e-6 =cost_implicit_centre_y:86.0e-6:94.4e-6
+                 =cost_implicit_ksp_iterations_per_kick:1:100 --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS}
+                 $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS} -options_file ${CMAKE_SOURCE_DIR}/examples/kdk-split.opts
+                 -output_interval 0 -cost_report -diag_output_dir ${CMAKE_CURRENT_BINARY_DIR}/kdk_split_np2
+                 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/kdk_split_np2)
+set_tests_properties(impact_sand_coarse_kdk_split_np2 PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS time)
+
 # IMEX on the coarse impact, 12 steps before first contact: (i) an evaluation at the positions
 # of the last one keeps the cell list, volumes and EOS (-sph_reuse_state, the IFunction at the
 # previous stage's value): impact.csv byte-equal with it off, on 1 rank (full implicit

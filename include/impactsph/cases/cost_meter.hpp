@@ -45,6 +45,11 @@ class CostMeter {
   double steps_ = 0, owned_sum_ = 0, ghost_sum_ = 0, remote_sum_ = 0, ghost_max_ = 0, remote_max_ = 0;
   int sources_max_ = 0;
   double binding_[4] = {0, 0, 0, 0};
+  // the implicit kicks of the window: this rank's rows summed, the Krylov iterations, and per
+  // kick this rank's box of its rows (lo then hi per axis; reduced over ranks at the end)
+  long long kicks_seen_ = 0;
+  double kicks_ = 0, kick_rows_sum_ = 0, kick_iterations_ = 0;
+  std::vector<double> kick_lo_, kick_hi_;
 };
 
 }  // namespace impactsph

@@ -58,6 +58,15 @@ class Integrator {
   PetscInt StepNumber() const;
   Real Time() const;
   const TimeStepLimit &LastLimit() const { return last_limit_; }
+  // This rank's part of the last implicit kick (-ts_kdk_implicit_viscosity): its rows (owned
+  // particles with implicit terms), their bounding box [m] (lo > hi: none) and the Krylov
+  // iterations of the solve; kicks counts the kicks so far (the cost report's sampling).
+  struct KickStats {
+    long long kicks = 0;
+    PetscInt rows = 0, iterations = 0;
+    Real lo[3] = {0, 0, 0}, hi[3] = {-1, -1, -1};
+  };
+  const KickStats &LastKick() const { return last_kick_; }
   TimeStepConstants &Constants() { return constants_; }
   // A process run after each step at its stage, with its own -log_view event "SPH_<name>".
   PetscErrorCode AddProcess(StepStage stage, const std::string &name, Hook hook);
@@ -98,6 +107,7 @@ class Integrator {
   PetscErrorCode EvaluateImplicit(Vec X);
   Mat J_ = nullptr;
   KSP ksp_ = nullptr;  // -ts_kdk_implicit_viscosity
+  KickStats last_kick_;
   std::vector<Real> x_implicit_;  // the packed state of the last implicit evaluation
   PetscLogEvent solve_event_ = 0;
   PetscBool check_jacobian_ = PETSC_FALSE;
