@@ -20,8 +20,9 @@ PetscErrorCode CheckJacobianType(Mat J) {
 }
 
 void JacobianRows::Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
-                         const unsigned char *prescribed, Real shift, Mat J, bool written_only) {
+                         const unsigned char *prescribed, Real shift, Mat J, bool written_only, const GlobalId *id) {
   dim_ = dim;
+  id_ = id;
   written_only_ = written_only;
   n_ = n;
   first_ = first_gid;
@@ -166,11 +167,15 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   PetscFunctionBeginUser;
   PetscCheck(written_only_, comm, PETSC_ERR_ORDER, "JacobianRows::EndReduced: Begin without written_only");
   const int bs = dim_, bs2 = dim_ * dim_;
-  // the reduced index of each owned particle with a written row (-1: none)
+  // the reduced index of each owned particle with a written row (-1: none), in id order
+  PetscCheck(id_, comm, PETSC_ERR_ORDER, "JacobianRows::EndReduced: Begin without the particles' ids");
   PetscInt m = 0, r0 = 0;
   red_of_local_.assign(n_, -1);
+  reduced_rows_.clear();
   for (PetscInt i = 0; i < n_; ++i)
-    if (written_[i]) red_of_local_[i] = m++;
+    if (written_[i]) reduced_rows_.push_back(i);
+  std::sort(reduced_rows_.begin(), reduced_rows_.end(), [&](PetscInt a, PetscInt b) { return id_[a] < id_[b]; });
+  for (PetscInt i : reduced_rows_) red_of_local_[i] = m++;
   PetscCallMPI(MPI_Exscan(&m, &r0, 1, MPIU_INT, MPI_SUM, comm));
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));

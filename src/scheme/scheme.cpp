@@ -201,6 +201,10 @@ PetscErrorCode Scheme::Rebuild(const Particles &particles) {
     gid_local_.resize(nt);
     for (PetscInt i = 0; i < n; ++i) gid_local_[i] = first_gid_ + i;
     PetscCall(nb_.FillGhosts(gid_local_.data()));
+    GlobalId *id;
+    PetscCall(particles.GetField(field::kId, &id));
+    id_local_.assign(id, id + n);
+    PetscCall(particles.RestoreField(field::kId, &id));
     for (auto &a : accel_part_) a.clear();
   }
   for (auto &u : units_) PetscCall(u->Rebuild(env_, particles));
@@ -369,7 +373,9 @@ PetscErrorCode Scheme::ImplicitRowsOf(Real shift, Mat J, bool written_only) {
   PetscFunctionBeginUser;
   gid_sorted_.resize(e_.n_total);
   nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
-  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J, written_only);
+  PetscCheck((PetscInt)id_local_.size() == e_.n, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImplicitRowsOf: %d ids for %d particles (Rebuild first)",
+             (int)id_local_.size(), (int)e_.n);
+  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J, written_only, id_local_.data());
   for (auto &unit : units_)
     if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
   PetscFunctionReturn(0);

@@ -398,13 +398,9 @@ PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   PetscCall(PetscLogEventBegin(solve_event_, 0, 0, 0, 0));
   const int dim = domain_->Dim();
   PetscCall(EvaluateImplicit(X));  // the scheme's state at X; dudt_ = a_I(X)
-  Mat Jr;  // the u rows and columns of the implicit particles, in local order
+  Mat Jr;  // the u rows and columns of the implicit particles, in id order within each rank
   PetscCall(scheme_->AssembleImplicitSystem(1.0 / dt, &Jr));
-  const std::vector<unsigned char> &active = scheme_->ImplicitRows();
-  const PetscInt n = (PetscInt)(u_.size() / dim);
-  std::vector<PetscInt> rows;
-  for (PetscInt i = 0; i < n; ++i)
-    if (active[i]) rows.push_back(i);
+  const std::vector<PetscInt> &rows = scheme_->ImplicitSystemRows();  // the system's rows, in its order
   Vec B, D;
   PetscCall(MatCreateVecs(Jr, &D, &B));
   Real *b;
@@ -560,13 +556,12 @@ PetscErrorCode Integrator::CheckImplicitSystem(PetscBool *same) {
   PetscCall(EvaluateImplicit(X));
   Mat Jr, sub;
   PetscCall(scheme_->AssembleImplicitSystem(shift, &Jr));
-  const std::vector<unsigned char> active = scheme_->ImplicitRows();
+  const std::vector<PetscInt> rows = scheme_->ImplicitSystemRows();  // the system's order (by id)
   PetscCall(scheme_->AssembleImplicitJacobian(shift, J_));
   PetscInt lo;
   PetscCall(VecGetOwnershipRange(X, &lo, nullptr));
   std::vector<PetscInt> blocks;
-  for (size_t i = 0; i < active.size(); ++i)
-    if (active[i]) blocks.push_back(2 * (lo / (2 * dim) + (PetscInt)i) + 1);  // the u block of particle i
+  for (PetscInt i : rows) blocks.push_back(2 * (lo / (2 * dim) + i) + 1);  // the u block of particle i
   IS is;
   PetscCall(ISCreateBlock(particles_->Comm(), dim, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &is));
   PetscCall(MatCreateSubMatrix(J_, is, is, MAT_INITIAL_MATRIX, &sub));

@@ -29,8 +29,9 @@ class JacobianRows {
  public:
   // gid: global particle index per sorted slot (owned + ghosts); rho, prescribed: owned.
   // written_only: End leaves the x rows and the rows no unit wrote empty (not shift I).
+  // id: owned particles' ids (EndReduced numbers its rows in id order; may be null for End).
   void Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
-             const unsigned char *prescribed, Real shift, Mat J, bool written_only = false);
+             const unsigned char *prescribed, Real shift, Mat J, bool written_only = false, const GlobalId *id = nullptr);
   int Dim() const { return dim_; }
   PetscInt GlobalIndex(PetscInt slot) const { return (*gid_)[slot]; }
   // Column index of this rank's accumulator: of a sorted slot; of a global particle index
@@ -81,6 +82,9 @@ class JacobianRows {
   PetscErrorCode EndReduced(MPI_Comm comm, Mat *Jr);
   // Per owned particle: 1 when a unit wrote its u row (an implicit term), after End.
   const std::vector<unsigned char> &Written() const { return written_; }
+  // After EndReduced: the owned particles of the reduced rows, in their order (by id, so that
+  // the Krylov sums do not depend on the particles' local order, e.g. across a restart).
+  const std::vector<PetscInt> &ReducedRows() const { return reduced_rows_; }
 
  private:
   // a += c r r^T (and b -= it): the expressions of AddOuter / AddOuterPair with the block size
@@ -107,6 +111,8 @@ class JacobianRows {
   const std::vector<PetscInt> *gid_ = nullptr;
   const Real *rho_ = nullptr;
   const unsigned char *prescribed_ = nullptr;
+  const GlobalId *id_ = nullptr;
+  std::vector<PetscInt> reduced_rows_;
   Real shift_ = 0;
   bool written_only_ = false;
   Mat J_ = nullptr;

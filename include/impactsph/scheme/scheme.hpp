@@ -44,6 +44,8 @@ class Scheme {
   // After either assembly: per owned particle, 1 when its u row has implicit terms
   // (the others are shift I with a zero right-hand side: their increment is zero).
   const std::vector<unsigned char> &ImplicitRows() const { return rows_.Written(); }
+  // After AssembleImplicitSystem: the owned particles of its rows, in its order.
+  const std::vector<PetscInt> &ImplicitSystemRows() const { return rows_.ReducedRows(); }
   bool Imex() const { return imex_; }
   // -neighbour_verlet_skin as set up (a fraction of R; 0: no Verlet candidates)
   Real VerletSkin() const { return verlet_skin_; }
@@ -93,6 +95,7 @@ class Scheme {
   unsigned implicit_reads_ = 0;  // EvalField bits the implicit units read from neighbours
   PetscLogEvent jacobian_event_ = 0, matrix_event_ = 0;
   std::vector<PetscInt> gid_local_, gid_sorted_;  // global particle index, local order / sorted slots
+  std::vector<GlobalId> id_local_;                  // owned particles' ids (the implicit system's row order)
   PetscInt first_gid_ = 0;
   JacobianRows rows_;
   std::vector<Real> accel_part_[2];  // IMEX: du/dt of the last explicit / implicit evaluation
