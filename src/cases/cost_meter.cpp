@@ -34,7 +34,13 @@ PetscErrorCode CostMeter::SetFromOptions(MPI_Comm comm, Real default_from_t_star
                              "CostMeter", from_t_star_, &from_t_star_, &from_set));
   PetscCall(OptionsReal("-cost_project_resolution", "Resolution D0/dx of the projected cost [-]", "CostMeter", project_to_,
                              &project_to_, nullptr));
+  PetscCall(OptionsReal("-cost_kick_weight",
+                        "Cost of an implicit kick's row in explicit particle evaluations, for the ranks' loads "
+                        "(cost_implicit_weighted_load_imbalance) [-] (measured 7.0 at D0/dx 10, 1 rank)",
+                        "CostMeter", kick_weight_, &kick_weight_, nullptr));
   PetscOptionsEnd();
+  PetscCheck(std::isfinite(kick_weight_) && kick_weight_ >= 0 && kick_weight_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-cost_kick_weight must be in [0, 1000], got %g", (double)kick_weight_);
   PetscCheck(!from_set || IsFiniteNonNegative(from_t_star_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-cost_from_t_star must be finite and >= 0, got %g", (double)from_t_star_);
   PetscCheck(IsFinitePositive(project_to_) && project_to_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-cost_project_resolution must be in (0, 1000] (D0/dx), got %g",
@@ -234,6 +240,12 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
     PetscCall(line("implicit_rows_mean", rows_tot / kicks_, "-"));
     PetscCall(line("implicit_rows_per_rank_max", rows_max / kicks_, "-"));
     PetscCall(line("implicit_rows_imbalance", rows_tot > 0 ? rows_max / (rows_tot / P) : 1.0, "max/mean"));
+    // the load of a rank in explicit particle evaluations, owned + w rows (w: -cost_kick_weight),
+    // most loaded over the mean
+    double load = owned_sum_ / std::max(steps, 1.0) + kick_weight_ * kick_rows_sum_ / kicks_, load_max = 0, load_sum = 0;
+    PetscCallMPI(MPI_Allreduce(&load, &load_max, 1, MPI_DOUBLE, MPI_MAX, comm));
+    PetscCallMPI(MPI_Allreduce(&load, &load_sum, 1, MPI_DOUBLE, MPI_SUM, comm));
+    PetscCall(line("implicit_weighted_load_imbalance", load_sum > 0 ? load_max / (load_sum / P) : 1.0, "max/mean"));
     const char *names[3] = {"implicit_extent_x", "implicit_extent_y", "implicit_extent_z"};
     const char *centres[3] = {"implicit_centre_x", "implicit_centre_y", "implicit_centre_z"};  // from the domain's lower corner
     for (int d = 0; d < 3; ++d) PetscCall(line(names[d], with_rows > 0 ? ext[d] / with_rows : 0.0, "m"));

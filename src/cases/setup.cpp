@@ -44,7 +44,24 @@ PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
     for (const auto &u : scheme.Units())
       for (const auto &c : u->Choices()) AddPhysicsOption(c.first, c.second);
   }
-  PetscCall(integrator.Setup(particles, domain, scheme, default_max_time));
+  PetscCall(BalanceAtStart());
+  PetscCall(integrator.Setup(particles, domain, scheme, default_max_time));  // migrates to the cut grid
+  if (balance.Every() > 0) {
+    PetscCall(integrator.AddProcess(StepStage::kBeforeMigration, "balance", [this](Integrator &I) {
+      if (I.StepNumber() % balance.Every()) return PetscErrorCode(0);
+      return balance.Apply(domain, particles, scheme.Imex() ? &scheme.ImplicitRows() : nullptr);
+    }));
+    // the cuts travel in checkpoints, so that a restart on the same grid continues with them
+    integrator.AddCheckpointState("domain_balance", [this](StateSection *st) {
+      st->ints.clear();
+      for (int d = 0; d < 3; ++d) {
+        st->ints.push_back(d < domain.Dim() ? domain.NumCells(d) : 1);
+        st->ints.push_back(domain.ProcGrid(d));
+        for (int c : domain.CellStarts(d)) st->ints.push_back(c);
+      }
+      return PetscErrorCode(0);
+    });
+  }
   if (restart.pending) PetscCall(FinishRestart(&restart, integrator));
   if (!restart_read) {
     PetscBool set = PETSC_FALSE;
@@ -53,6 +70,42 @@ PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
   }
   PetscFunctionReturn(0);
 }
+
+// -domain_balance_every: the first cut, by the particles' counts, before the set-up's
+// migration. A restart has its cuts already (RestartIfRequested: the checkpoint's, when they
+// fit this grid; else PETSc's even cells until the next balance step), because its particles
+// must stay where the loading put them.
+PetscErrorCode Simulation::BalanceAtStart() {
+  PetscFunctionBeginUser;
+  PetscCall(balance.SetFromOptions(particles.Comm()));
+  if (balance.Every() == 0 || restart.pending) PetscFunctionReturn(0);
+  PetscCall(balance.Apply(domain, particles, nullptr));
+  PetscFunctionReturn(0);
+}
+
+namespace {
+// The cuts of a checkpoint's /state/domain_balance, if they fit the domain's grid.
+PetscErrorCode RestoreBalanceCuts(const char *file, Domain &domain) {
+  PetscFunctionBeginUser;
+  StateSection st;
+  PetscBool found = PETSC_FALSE;
+  PetscCall(ReadCheckpointState(domain.Comm(), file, "domain_balance", &st, &found));
+  if (!found) PetscFunctionReturn(0);
+  std::vector<std::vector<int>> starts(3);
+  size_t k = 0;
+  bool fits = true;
+  for (int d = 0; d < 3 && fits; ++d) {
+    fits = k + 2 <= st.ints.size() && st.ints[k] == (d < domain.Dim() ? domain.NumCells(d) : 1) && st.ints[k + 1] == domain.ProcGrid(d);
+    const size_t np = fits ? (size_t)st.ints[k + 1] : 0;
+    fits = fits && k + 2 + np + 1 <= st.ints.size();
+    if (fits) starts[d].assign(st.ints.begin() + k + 2, st.ints.begin() + k + 2 + np + 1);
+    k += 2 + np + 1;
+  }
+  if (!fits) PetscFunctionReturn(0);
+  for (int d = 0; d < domain.Dim(); ++d) PetscCall(domain.SetCellStarts(d, starts[d]));
+  PetscFunctionReturn(0);
+}
+}  // namespace
 
 PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted) {
   PetscFunctionBeginUser;
@@ -75,7 +128,11 @@ PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted) {
                "-restart latest: no valid checkpoint %s or %s.<N> (set by -checkpoint_file or -run_dir)", ck.c_str(), ck.c_str());
     PetscCall(PetscPrintf(comm, "# restart latest: %s (step %d)\n", path.c_str(), (int)step));
   }
-  if (set) PetscCall(LoadCheckpoint(path.c_str(), sim.particles, sim.domain, &sim.restart));
+  if (set) {
+    PetscCall(sim.balance.SetFromOptions(comm));
+    if (sim.balance.Every() > 0) PetscCall(RestoreBalanceCuts(path.c_str(), sim.domain));  // before the loading's migration
+    PetscCall(LoadCheckpoint(path.c_str(), sim.particles, sim.domain, &sim.restart));
+  }
   if (restarted) *restarted = set;
   PetscFunctionReturn(0);
 }

@@ -141,6 +141,21 @@ PetscErrorCode Domain::CheckAndBuild() {
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode Domain::SetCellStarts(int d, const std::vector<int> &starts) {
+  PetscFunctionBeginUser;
+  PetscCheck(d >= 0 && d < dim_, comm_, PETSC_ERR_ARG_OUTOFRANGE, "SetCellStarts: axis %d of a %dD domain", d, dim_);
+  bool ok = (int)starts.size() == nproc_[d] + 1 && starts.front() == 0 && starts.back() == ncell_[d];
+  for (size_t i = 1; ok && i < starts.size(); ++i) ok = starts[i] > starts[i - 1];
+  PetscCheck(ok, comm_, PETSC_ERR_ARG_OUTOFRANGE, "SetCellStarts: axis %d needs %d increasing cell starts from 0 to %d", d, nproc_[d] + 1,
+             ncell_[d]);
+  std::vector<int> lo(starts), hi(starts);
+  PetscCallMPI(MPI_Allreduce(starts.data(), lo.data(), (int)starts.size(), MPI_INT, MPI_MIN, comm_));
+  PetscCallMPI(MPI_Allreduce(starts.data(), hi.data(), (int)starts.size(), MPI_INT, MPI_MAX, comm_));
+  PetscCheck(lo == hi, comm_, PETSC_ERR_ARG_WRONG, "SetCellStarts: the ranks passed different cell starts for axis %d", d);
+  proc_cell_start_[d] = starts;
+  PetscFunctionReturn(0);
+}
+
 int Domain::ProcIndex(int d, int cell) const {
   cell = std::min(std::max(cell, 0), ncell_[d] - 1);
   const auto &s = proc_cell_start_[d];

@@ -280,4 +280,8 @@ impactsph_app_case(impact_distance_huge 1 "-diag_impact_distance must be in (0, 
 impactsph_app_case(contact_layer_huge 1 "-diag_contact_layer must be in (0, 10]" "${IMPACT_OPTS} -diag_contact_layer 1e308 -ts_max_steps 0")
 impactsph_app_case(blowup_speed_huge 1 "-blowup_speed_over_c must be in (0, 1000]" "${IMPACT_OPTS} -blowup_speed_over_c 1e308 -ts_max_steps 0")
 impactsph_app_case(cost_projection_huge 1 "-cost_project_resolution must be in (0, 1000]" "${IMPACT_OPTS} -cost_report -cost_project_resolution 1e308 -ts_max_steps 0")
+impactsph_app_case(cost_kick_weight_negative 1 "-cost_kick_weight must be in [0, 1000], got -1" "${IMPACT_OPTS} -cost_report -cost_kick_weight -1 -ts_max_steps 0")
+# The load balance's options (parallel/balance.hpp), checked before any cut.
+impactsph_app_case(balance_every_negative 2 "-domain_balance_every must be in [0, 1e9] (steps), got -1" "${IMPACT_OPTS} -domain_balance_every -1 -ts_max_steps 0")
+impactsph_app_case(balance_weight_nan 1 "-domain_balance_implicit_weight must be in [0, 1000], got nan" "${IMPACT_OPTS} -domain_balance_every 5 -domain_balance_implicit_weight nan -ts_max_steps 0")
 impactsph_app_case(verify_tolerance_huge 1 "-verify_tolerance must be in (0, 1]" "-options_file ${CMAKE_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -verify_tolerance 1e308 -ts_max_steps 0")

@@ -69,6 +69,16 @@ add_test(NAME impact_sand_coarse_kdk_split_np2
                  -output_dir ${CMAKE_CURRENT_BINARY_DIR}/kdk_split_np2)
 set_tests_properties(impact_sand_coarse_kdk_split_np2 PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS time)
 
+# The process grid cut by the particles' weights (-domain_balance_every): rk 3 on 8 ranks
+# equal to 1 rank byte for byte with its owned counts balanced; kdk-split on 3 ranks with
+# its ranks' loads balanced and a restart that keeps the cuts (tests/impact/balance_check.sh).
+add_test(NAME impact_balance
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/balance_check.sh ${CMAKE_CURRENT_BINARY_DIR}/balance ${CMAKE_CURRENT_BINARY_DIR}/np1
+                 ${CMAKE_SOURCE_DIR}/examples/kdk-split.opts --
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${IMPACTSPH_MPI_FLAGS} --
+                 $<TARGET_FILE:impactsph-app> ${IMPACT_ARGS})
+set_tests_properties(impact_balance PROPERTIES PROCESSORS 2 TIMEOUT 300 FIXTURES_REQUIRED impact_coarse LABELS parallel)
+
 # IMEX on the coarse impact, 12 steps before first contact: (i) an evaluation at the positions
 # of the last one keeps the cell list, volumes and EOS (-sph_reuse_state, the IFunction at the
 # previous stage's value): impact.csv byte-equal with it off, on 1 rank (full implicit

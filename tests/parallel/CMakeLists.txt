@@ -3,3 +3,4 @@
 impactsph_test(test_ghosts test_ghosts.cpp NP 1 2 8 LABELS parallel TIMEOUT 120)
 impactsph_test(test_migrate test_migrate.cpp NP 1 2 3 LABELS parallel TIMEOUT 120)
 impactsph_test(test_determinism test_determinism.cpp NP 1 2 8 LABELS parallel TIMEOUT 120)
+impactsph_test(test_balance test_balance.cpp NP 1 2 3 LABELS parallel TIMEOUT 120)

@@ -14,7 +14,7 @@ namespace impactsph {
 
 class CostMeter {
  public:
-  // Reads -cost_report, -cost_from_t_star, -cost_project_resolution; turns PETSc's event
+  // Reads -cost_report, -cost_from_t_star, -cost_project_resolution, -cost_kick_weight; turns PETSc's event
   // logging on when enabled (before any event of the run is open). default_from_t_star [-].
   PetscErrorCode SetFromOptions(MPI_Comm comm, Real default_from_t_star);
   bool Enabled() const { return enabled_; }
@@ -39,6 +39,7 @@ class CostMeter {
   PetscErrorCode Sample(Simulation &sim);
   bool enabled_ = false, started_ = false;
   Real from_t_star_ = 0, project_to_ = 41.7, t_unit_ = 1;  // t_unit_: D0/U0 [s]
+  Real kick_weight_ = 7;                                  // -cost_kick_weight [-]
   std::vector<std::string> event_names_;
   std::vector<PetscLogEvent> events_;
   Snapshot start_, end_;

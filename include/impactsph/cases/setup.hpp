@@ -7,6 +7,7 @@
 #include "impactsph/cases/lattice.hpp"
 #include "impactsph/core/config.hpp"
 #include "impactsph/io/checkpoint.hpp"
+#include "impactsph/parallel/balance.hpp"
 #include "impactsph/scheme/scheme.hpp"
 #include "impactsph/time/integrator.hpp"
 
@@ -19,6 +20,7 @@ struct Simulation {
   Particles particles;
   Scheme scheme;
   Integrator integrator;
+  LoadBalance balance;   // -domain_balance_every: cut by Prepare, then every that many steps
   RestartState restart;  // filled by RestartIfRequested, applied by Prepare
   // Reads the SPH config (defaults in cfg), materials and particle fields; the domain is
   // set by the case. register_fields (optional) adds the case's own particle fields before
@@ -35,6 +37,7 @@ struct Simulation {
   // pending restart's time, step, dt and field values. A -restart that the case did not
   // read (RestartIfRequested) is an error.
   PetscErrorCode Prepare(Real default_max_time, Real u_max);
+  PetscErrorCode BalanceAtStart();
   bool restart_read = false;   // RestartIfRequested was called
   bool output_attached = false;
 };

@@ -58,6 +58,12 @@ class Domain {
 
   // Process grid.
   int ProcGrid(int d) const { return nproc_[d]; }
+  // Process index i of axis d owns the cells [CellStarts(d)[i], CellStarts(d)[i + 1]).
+  const std::vector<int> &CellStarts(int d) const { return proc_cell_start_[d]; }
+  // New cell ranges along d (parallel/balance.hpp): ProcGrid(d) + 1 increasing starts from 0
+  // to NumCells(d), the same on every rank; particles move to their new owners at the next
+  // migration. Collective (checks that every rank passed the same).
+  PetscErrorCode SetCellStarts(int d, const std::vector<int> &starts);
   int OwnerRank(const Real x[]) const;
   void RankBox(int rank, Real lo[], Real hi[]) const;
 
