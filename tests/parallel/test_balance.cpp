@@ -92,13 +92,17 @@ PetscErrorCode TestDomainAndApply() {
   const int nc = dom.NumCells(0);
   // SetCellStarts: wrong sizes and orders are errors on every rank; a valid set moves owners
   PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
-  std::vector<int> bad(size + 1, 0);
-  bad.back() = nc;  // all ranges but the last empty (not increasing) when size > 1
-  const PetscErrorCode e1 = size > 1 ? dom.SetCellStarts(0, bad) : 1;
-  const PetscErrorCode e2 = dom.SetCellStarts(0, std::vector<int>{0});
+  std::vector<int> short_of_end(size + 1);
+  for (int i = 0; i <= size; ++i) short_of_end[i] = i;  // ends at size < NumCells
+  const PetscErrorCode e1 = dom.SetCellStarts(0, short_of_end);
+  const PetscErrorCode e2 = dom.SetCellStarts(0, std::vector<int>(size + 2, 0));
+  std::vector<int> flat(size + 1, 0);
+  flat.back() = nc;  // ranges 0 .. size-2 empty
+  const PetscErrorCode e3 = size > 1 ? dom.SetCellStarts(0, flat) : 0;
   PetscCall(PetscPopErrorHandler());
-  CheckTrue("SetCellStarts refuses starts that are not increasing", e1 != 0);
+  CheckTrue("SetCellStarts refuses starts that do not end at NumCells", e1 != 0);
   CheckTrue("SetCellStarts refuses the wrong number of starts", e2 != 0);
+  if (size > 1) CheckTrue("SetCellStarts refuses empty ranges", e3 != 0);
   std::vector<int> starts(size + 1);
   for (int i = 0; i <= size; ++i) starts[i] = i == size ? nc : i;  // ranks 0 .. size-2 one cell wide
   PetscCall(dom.SetCellStarts(0, starts));
