@@ -53,12 +53,7 @@ PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
     }));
     // the cuts travel in checkpoints, so that a restart on the same grid continues with them
     integrator.AddCheckpointState("domain_balance", [this](StateSection *st) {
-      st->ints.clear();
-      for (int d = 0; d < 3; ++d) {
-        st->ints.push_back(d < domain.Dim() ? domain.NumCells(d) : 1);
-        st->ints.push_back(domain.ProcGrid(d));
-        for (int c : domain.CellStarts(d)) st->ints.push_back(c);
-      }
+      LoadBalance::SaveCuts(domain, st);
       return PetscErrorCode(0);
     });
   }
@@ -84,25 +79,15 @@ PetscErrorCode Simulation::BalanceAtStart() {
 }
 
 namespace {
-// The cuts of a checkpoint's /state/domain_balance, if they fit the domain's grid.
+// The cuts of a checkpoint's /state/domain_balance (LoadBalance::SaveCuts), if it has them
+// and they fit the domain's grid.
 PetscErrorCode RestoreBalanceCuts(const char *file, Domain &domain) {
   PetscFunctionBeginUser;
   StateSection st;
   PetscBool found = PETSC_FALSE;
   PetscCall(ReadCheckpointState(domain.Comm(), file, "domain_balance", &st, &found));
-  if (!found) PetscFunctionReturn(0);
-  std::vector<std::vector<int>> starts(3);
-  size_t k = 0;
-  bool fits = true;
-  for (int d = 0; d < 3 && fits; ++d) {
-    fits = k + 2 <= st.ints.size() && st.ints[k] == (d < domain.Dim() ? domain.NumCells(d) : 1) && st.ints[k + 1] == domain.ProcGrid(d);
-    const size_t np = fits ? (size_t)st.ints[k + 1] : 0;
-    fits = fits && k + 2 + np + 1 <= st.ints.size();
-    if (fits) starts[d].assign(st.ints.begin() + k + 2, st.ints.begin() + k + 2 + np + 1);
-    k += 2 + np + 1;
-  }
-  if (!fits) PetscFunctionReturn(0);
-  for (int d = 0; d < domain.Dim(); ++d) PetscCall(domain.SetCellStarts(d, starts[d]));
+  bool restored = false;
+  if (found) PetscCall(LoadBalance::RestoreCuts(st, domain, &restored));
   PetscFunctionReturn(0);
 }
 }  // namespace

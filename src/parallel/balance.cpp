@@ -77,4 +77,35 @@ PetscErrorCode LoadBalance::Apply(Domain &domain, const Particles &particles, co
   PetscFunctionReturn(0);
 }
 
+namespace {
+int CellsAlong(const Domain &domain, int d) { return d < domain.Dim() ? domain.NumCells(d) : 1; }
+}  // namespace
+
+void LoadBalance::SaveCuts(const Domain &domain, StateSection *st) {
+  st->reals.clear();
+  st->ints.clear();
+  for (int d = 0; d < 3; ++d) {
+    st->ints.push_back(CellsAlong(domain, d));
+    st->ints.push_back(domain.ProcGrid(d));
+    for (int c : domain.CellStarts(d)) st->ints.push_back(c);
+  }
+}
+
+PetscErrorCode LoadBalance::RestoreCuts(const StateSection &st, Domain &domain, bool *restored) {
+  PetscFunctionBeginUser;
+  *restored = false;
+  std::vector<int> starts[3];
+  size_t k = 0;
+  for (int d = 0; d < 3; ++d) {
+    if (k + 2 > st.ints.size() || st.ints[k] != CellsAlong(domain, d) || st.ints[k + 1] != domain.ProcGrid(d)) PetscFunctionReturn(0);
+    const size_t np = (size_t)st.ints[k + 1];
+    if (k + 2 + np + 1 > st.ints.size()) PetscFunctionReturn(0);
+    starts[d].assign(st.ints.begin() + k + 2, st.ints.begin() + k + 2 + np + 1);
+    k += 2 + np + 1;
+  }
+  for (int d = 0; d < domain.Dim(); ++d) PetscCall(domain.SetCellStarts(d, starts[d]));
+  *restored = true;
+  PetscFunctionReturn(0);
+}
+
 }  // namespace impactsph

@@ -1,7 +1,7 @@
 // Load balance of the process grid (src/parallel/balance.cpp): the cuts of one axis on
 // weights worked out by hand and on random weights (every range within the heaviest cell of
 // an even share), the minimum width, Domain::SetCellStarts (its checks, the owners it
-// implies), and LoadBalance::Apply on particles crowded into one end of the box and a
+// implies), the cuts through a checkpoint section, and LoadBalance::Apply on particles crowded into one end of the box and a
 // weighted cluster: after the migration each rank owns an even share of the weight, within
 // what the cells allow.
 #include <petscsys.h>
@@ -113,6 +113,21 @@ PetscErrorCode TestDomainAndApply() {
     owners = owners && dom.OwnerRank(x) == want;
   }
   CheckTrue("after SetCellStarts every cell's position is owned by its range's rank", owners && dom.CellStarts(0) == starts);
+  // the cuts through a checkpoint section: restored on the same grid, refused on another
+  StateSection saved;
+  LoadBalance::SaveCuts(dom, &saved);
+  std::vector<int> even(size + 1);
+  for (int i = 0; i <= size; ++i) even[i] = (int)((long long)nc * i / size);
+  PetscCall(dom.SetCellStarts(0, even));
+  bool restored = false;
+  PetscCall(LoadBalance::RestoreCuts(saved, dom, &restored));
+  CheckTrue("SaveCuts then RestoreCuts gives the saved cuts back", restored && dom.CellStarts(0) == starts);
+  StateSection other = saved;
+  other.ints[0] += 1;  // another cell count along x
+  PetscCall(dom.SetCellStarts(0, even));
+  PetscCall(LoadBalance::RestoreCuts(other, dom, &restored));
+  CheckTrue("RestoreCuts leaves the cuts of another grid alone", !restored && dom.CellStarts(0) == even);
+  PetscCall(dom.SetCellStarts(0, starts));
 
   // Apply: a lattice of spacing dx, twice as dense in x < 1 (the crowd), with a cluster of
   // "implicit rows" in 3 < x < 3.5 of weight 1 + 4; rank 0 creates all particles.
@@ -136,6 +151,8 @@ PetscErrorCode TestDomainAndApply() {
   }
   PetscCall(impactsph_test::AppendParticles(particles, ids, x, m));
   const Real w_implicit = 4;
+  // a particle's weight in round 0 (counts) and round 1 (the cluster's rows weigh 1 + 4)
+  auto weight = [&](int round, Real x0) { return 1 + (round == 1 && x0 > 3.0 && x0 < 3.5 ? w_implicit : 0.0); };
   PetscCall(PetscOptionsSetValue(nullptr, "-domain_balance_every", "1"));
   PetscCall(PetscOptionsSetValue(nullptr, "-domain_balance_implicit_weight", "4"));
   LoadBalance balance;
@@ -149,7 +166,7 @@ PetscErrorCode TestDomainAndApply() {
       PetscCall(particles.LocalSize(&n));
       PetscCall(particles.GetField(field::kPosition, &px));
       rows.resize(n);
-      for (PetscInt i = 0; i < n; ++i) rows[i] = px[2 * i] > 3.0 && px[2 * i] < 3.5;
+      for (PetscInt i = 0; i < n; ++i) rows[i] = weight(1, px[2 * i]) > 1;
       PetscCall(particles.RestoreField(field::kPosition, &px));
     }
     PetscCall(balance.Apply(dom, particles, round == 1 ? &rows : nullptr));
@@ -163,7 +180,7 @@ PetscErrorCode TestDomainAndApply() {
       PetscCall(particles.GetField(field::kPosition, &px));
       for (PetscInt i = 0; i < n; ++i) {
         const int c = std::min(std::max(dom.CellCoord(0, px[2 * i]), 0), nc - 1);
-        wcell[c] += 1 + (round == 1 && px[2 * i] > 3.0 && px[2 * i] < 3.5 ? w_implicit : 0.0);
+        wcell[c] += weight(round, px[2 * i]);
       }
       PetscCall(particles.RestoreField(field::kPosition, &px));
     }
@@ -180,7 +197,7 @@ PetscErrorCode TestDomainAndApply() {
       Real *px;
       PetscCall(particles.LocalSize(&n));
       PetscCall(particles.GetField(field::kPosition, &px));
-      for (PetscInt i = 0; i < n; ++i) mine += 1 + (round == 1 && px[2 * i] > 3.0 && px[2 * i] < 3.5 ? w_implicit : 0.0);
+      for (PetscInt i = 0; i < n; ++i) mine += weight(round, px[2 * i]);
       PetscCall(particles.RestoreField(field::kPosition, &px));
     }
     double worst = 0, local = std::fabs(mine - total / size);
