@@ -73,6 +73,11 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
     for (int d = 0; d < 3; ++d) sx_[d][k] = d < dim_ ? x[dim_ * i + d] : 0.0;
     if (i < n_owned) owned_slots_.push_back(k);
   }
+  sxyz_.resize(4 * (size_t)n_total);
+  for (PetscInt k = 0; k < n_total; ++k) {
+    for (int d = 0; d < 3; ++d) sxyz_[4 * k + d] = sx_[d][k];
+    sxyz_[4 * k + 3] = 0.0;
+  }
   kept_valid_ = false;
   kept_through_ = 0;
   kept_next_owned_ = 0;
@@ -136,7 +141,7 @@ size_t CellList::MemoryBytes() const {
   return order_.capacity() * sizeof(PetscInt) + owned_slots_.capacity() * sizeof(PetscInt) +
          (kept_.capacity() + kept_start_.capacity()) * sizeof(PetscInt) +
          cell_start_.capacity() * sizeof(PetscInt) + key_.capacity() * sizeof(PetscInt) +
-         (sx_[0].capacity() + sx_[1].capacity() + sx_[2].capacity()) * sizeof(Real) +
+         (sx_[0].capacity() + sx_[1].capacity() + sx_[2].capacity() + sxyz_.capacity()) * sizeof(Real) +
          (verlet_.capacity() + vstart_.capacity() + vlen_.capacity() + slot_of_.capacity()) * sizeof(PetscInt) +
          set_ids_.capacity() * sizeof(GlobalId) + verlet_x_.capacity() * sizeof(Real);
 }
@@ -259,6 +264,52 @@ __attribute__((target("avx2"))) PetscInt RowAcceptAVX2(Real xa, Real ya, Real za
   }
   return m;
 }
+
+// A kept list's entries with AVX-512, eight per iteration: B = L, r_ab = r_a - r_b and r2 as in
+// RowDistances / Displacements (the same IEEE operations, so the same bits). The positions come
+// from the records xyz (x, y, z, 0 per slot): eight 32-byte loads and a transpose instead of 24
+// single loads, and whole-vector stores (the scalar loop was bound by its five stores a pair).
+// Lanes past n are neither loaded from L nor stored.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12: the intrinsics' undefined pass-through operand
+template <bool kDisplacements>
+__attribute__((target("avx512f,avx512vl"))) void KeptAVX512(Real xa, Real ya, Real za, const Real *__restrict xyz,
+                                                           const PetscInt *__restrict L, PetscInt n, PetscInt *__restrict B,
+                                                           Real *__restrict RR, Real *__restrict DX, Real *__restrict DY,
+                                                           Real *__restrict DZ) {
+  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za);
+  for (PetscInt j = 0; j < n; j += 8) {
+    const PetscInt left = n - j;
+    const __mmask8 lanes = left >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << left) - 1u);
+    if constexpr (sizeof(PetscInt) == 4)
+      _mm256_mask_storeu_epi32((void *)(B + j), lanes, _mm256_maskz_loadu_epi32(lanes, (const void *)(L + j)));
+    else
+      _mm512_mask_storeu_epi64((void *)(B + j), lanes, _mm512_maskz_loadu_epi64(lanes, (const void *)(L + j)));
+    __m256d q[8];
+    if (left >= 8)
+      for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + k]);
+    else
+      for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + (k < left ? k : 0)]);
+    // [q0 | q2], [q1 | q3], [q4 | q6], [q5 | q7]: the unpacks pair neighbours 0-1, 2-3, ...
+    const __m512d zA = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[2], 1);
+    const __m512d zB = _mm512_insertf64x4(_mm512_castpd256_pd512(q[1]), q[3], 1);
+    const __m512d zC = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[6], 1);
+    const __m512d zD = _mm512_insertf64x4(_mm512_castpd256_pd512(q[5]), q[7], 1);
+    const __m512d lo0 = _mm512_unpacklo_pd(zA, zB), hi0 = _mm512_unpackhi_pd(zA, zB);  // (x, z) and (y, 0) of 0-3
+    const __m512d lo1 = _mm512_unpacklo_pd(zC, zD), hi1 = _mm512_unpackhi_pd(zC, zD);  // of 4-7
+    const __m512d dx = _mm512_sub_pd(vxa, _mm512_shuffle_f64x2(lo0, lo1, 0x88));
+    const __m512d dy = _mm512_sub_pd(vya, _mm512_shuffle_f64x2(hi0, hi1, 0x88));
+    const __m512d dz = _mm512_sub_pd(vza, _mm512_shuffle_f64x2(lo0, lo1, 0xDD));
+    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    _mm512_mask_storeu_pd(RR + j, lanes, r2);
+    if (kDisplacements) {
+      _mm512_mask_storeu_pd(DX + j, lanes, dx);
+      _mm512_mask_storeu_pd(DY + j, lanes, dy);
+      _mm512_mask_storeu_pd(DZ + j, lanes, dz);
+    }
+  }
+}
+#pragma GCC diagnostic pop
 
 bool g_wide_rows = true;
 
@@ -494,6 +545,13 @@ IMPACTSPH_SIMD_CLONES void CellList::FromKept(PetscInt a, NeighbourList &nl) con
   const Real xa = X[a], ya = Y[a], za = Z[a];
   PetscInt *__restrict B = nl.b.data();
   Real *__restrict RR = nl.r2.data(), *__restrict DX = nl.dx.data(), *__restrict DY = nl.dy.data(), *__restrict DZ = nl.dz.data();
+#ifdef IMPACTSPH_AVX512_ROWS
+  if (HaveAVX512Rows()) {
+    KeptAVX512<kDisplacements>(xa, ya, za, sxyz_.data(), L, n, B, RR, DX, DY, DZ);
+    nl.n = n;
+    return;
+  }
+#endif
   for (PetscInt j = 0; j < n; ++j) {
     const PetscInt b = L[j];
     const Real dx = xa - X[b], dy = ya - Y[b], dz = za - Z[b];

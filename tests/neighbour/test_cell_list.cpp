@@ -191,10 +191,16 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       else cl.NeighbourDistances(slots[k], R, nl);
       check_list(slots[k], nl, displacements);
     }
-    for (PetscInt a : cl.OwnedSlots()) {  // what the later units read: every kept list
-      cl.Neighbours(a, R, nl);
-      check_list(a, nl, true);
+    for (const bool wide : {true, false}) {  // what the later units read: every kept list, by the
+      CellList::UseWideRows(wide);           // kept lists' pass in both forms (AVX-512, portable)
+      for (PetscInt a : cl.OwnedSlots()) {
+        cl.Neighbours(a, R, nl);
+        check_list(a, nl, true);
+        cl.NeighbourDistances(a, R, nl);
+        check_list(a, nl, false);
+      }
     }
+    CellList::UseWideRows(true);
   }
   // Verlet candidates (skin 0.4 R, so that particles change cells and the insertion sort works):
   // the same particles built again after moves below skin R / 2 filter the first build's

@@ -84,8 +84,9 @@ class CellList {
   // The same list (n, b, r2: same particles, order and bits) without the displacements
   // dx, dy, dz, which are left unspecified: for sums that need only |r_ab| (eq. 3, 1a).
   void NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const;
-  // The scan's row pass: AVX-512 or else AVX2 where the CPU has it (the default), or the
-  // portable pass (same lists and bits). Returns whether a wide pass is in use. For tests.
+  // The scan's row pass (AVX-512 or else AVX2) and the kept lists' pass (AVX-512) where the
+  // CPU has them (the default), or the portable passes (same lists and bits). Returns whether
+  // a wide pass is in use. For tests.
   static bool UseWideRows(bool on);
 
  private:
@@ -96,6 +97,7 @@ class CellList {
   std::vector<PetscInt> order_, owned_slots_, cell_start_;
   static constexpr PetscInt kRowPad = 4;  // sx_ entries past NumTotal() (0): whole-vector loads of a row's end
   std::vector<Real> sx_[3];
+  std::vector<Real> sxyz_;  // x, y, z, 0 per slot (the same values): one load per neighbour in the AVX-512 list pass
   std::vector<PetscInt> key_;  // work space
   Real keep_radius_ = -1;
   mutable bool kept_valid_ = false;

@@ -20,6 +20,9 @@ enum class MomentumParts { kPressureViscous, kPressure, kViscous };
 PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, const QuinticKernel &kernel,
                                  const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned,
                                  const Real *nu = nullptr, const unsigned char *active = nullptr);
+// The 3D pressure-viscous pair pass: AVX-512 where the CPU has it (the default), or the
+// portable one (same forces, bit for bit). Returns whether the AVX-512 form exists. For tests.
+bool UseWidePairScale(bool on);
 inline PetscErrorCode AddPressureViscousForces(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
                                                const SortedState &s, Real eta2, Real K, Real *force_owned) {
   return AddMomentumForces(MomentumParts::kPressureViscous, cells, kernel, materials, s, eta2, K, force_owned);
