@@ -41,8 +41,9 @@ static const char help[] =
     "The domain options (-domain_*) are set by the benchmark; -neighbour_cells_per_radius\n"
     "and -da_processors_x/y/z are honoured.\n"
     "rhs_rate[_surface_tension][_cpu]: Scheme::Evaluate on a two-phase box (-bench_rhs_n), a\n"
-    "neighbour scan in every evaluation; rhs_rate[_surface_tension]_three_stages[_cpu]: three\n"
-    "evaluations per particle set (the stages of an rk 3 step: two filter Verlet candidates).\n"
+    "neighbour scan in every evaluation (_cpu_best: the fastest evaluation's CPU time);\n"
+    "rhs_rate[_surface_tension]_three_stages[_cpu]: three evaluations per particle set (the\n"
+    "stages of an rk 3 step: two filter Verlet candidates).\n"
     "The impact itself: bench/impact-bench (cost_* lines per resolution, projection to\n"
     "D0/dx = 41.7) and bench/scaling-model (strong scaling from its ghost counts).\n";
 

@@ -6,6 +6,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -86,14 +87,17 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
   };
-  double t0 = MPI_Wtime(), c0 = cpu();
+  double t0 = MPI_Wtime(), c0 = cpu(), cbest = INFINITY;
   for (PetscInt r = 0; r < repeats; ++r) {
     scheme.ForgetNeighbourCandidates();  // a scan every evaluation, as after each migration (kdk: one evaluation per step)
+    const double c1 = cpu();
     PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
+    cbest = std::min(cbest, cpu() - c1);
   }
-  double t = MPI_Wtime() - t0, tmax, c = cpu() - c0, cmax;
+  double t = MPI_Wtime() - t0, tmax, c = cpu() - c0, cmax, cbest_max;
   PetscCallMPI(MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(&c, &cmax, 1, MPI_DOUBLE, MPI_MAX, comm));
+  PetscCallMPI(MPI_Allreduce(&cbest, &cbest_max, 1, MPI_DOUBLE, MPI_MAX, comm));
   for (int k = 0; k < 5; ++k) PetscCall(PetscLogEventGetPerfInfo(0, list[k], &after[k]));
   for (size_t k = 0; k < units.size(); ++k) PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &uafter[k]));
   PetscInt N;
@@ -102,6 +106,8 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   PetscCall(PetscPrintf(comm, "rhs_rate%s %.6e particles/s/core\n", suffix, (double)N * repeats / (size * tmax)));
   // from the calling thread's CPU time (less sensitive to other jobs on a shared machine)
   PetscCall(PetscPrintf(comm, "rhs_rate%s_cpu %.6e particles/s/core\n", suffix, (double)N * repeats / (size * cmax)));
+  // from the fastest evaluation (the least disturbed by other jobs; the slowest rank's)
+  PetscCall(PetscPrintf(comm, "rhs_rate%s_cpu_best %.6e particles/s/core\n", suffix, (double)N / (size * cbest_max)));
   const char *names[2] = {"neighbour_search", "ghost_update"};
   for (int k = 0; k < 2; ++k) {
     double dt = (after[k].time - before[k].time) / repeats, dmax;
