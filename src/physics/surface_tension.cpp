@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "impactsph/core/log.hpp"
-#include "impactsph/core/simd.hpp"
 #include "impactsph/operators/pair_loop.hpp"
 
 namespace impactsph {
@@ -60,23 +59,6 @@ Real CurvatureFromMoments(const Real A[3][3], const Real B[3][3], int dim, Curva
     }
   }
   return kappa;
-}
-
-// Pass 1's per-pair factors, in a loop without a carried sum so that it vectorises (its two
-// divisions were the pass's cost in scalar form): cw = w c and ch = 0.5 c with c and w as in
-// NormalsPass, the same IEEE operations per pair, so the sums over them keep their bits.
-IMPACTSPH_SIMD_CLONES void NormalFactors(PetscInt n, const PetscInt *__restrict B, const Real *__restrict F,
-                                         const Real *__restrict V, const Real *__restrict rho, const PetscInt *__restrict phase,
-                                         const Real *__restrict on_row, Real Va, Real rhoa, Real *__restrict cw,
-                                         Real *__restrict ch) {
-  for (PetscInt j = 0; j < n; ++j) {
-    const PetscInt b = B[j];
-    const Real on = on_row[phase[b]];
-    const Real c = on * (Va * Va + V[b] * V[b]) / Va * F[j];
-    const Real w = rhoa / (rhoa + rho[b]);
-    cw[j] = w * c;
-    ch[j] = 0.5 * c;
-  }
 }
 
 }  // namespace
@@ -152,17 +134,19 @@ void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
   ForEachOwnedNeighbourhood<PairValues::kF, true>(cells, kernel_, kernel_.Support(), work, no_sigma,
                                                   [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
     const PetscInt pa = s.phase[a];
-    if (cw_.size() < (size_t)nl.n) cw_.resize(nl.n), ch_.resize(nl.n);
-    NormalFactors(nl.n, nl.b.data(), F, s.V.data(), s.rho.data(), s.phase.data(), &interacts_[pa * nph], s.V[a], s.rho[a],
-                  cw_.data(), ch_.data());
+    const Real Va = s.V[a], rhoa = s.rho[a];
     Real g[3] = {0, 0, 0}, q[3] = {0, 0, 0};
     for (PetscInt j = 0; j < nl.n; ++j) {
-      g[0] += cw_[j] * nl.dx[j];
-      g[1] += cw_[j] * nl.dy[j];
-      g[2] += cw_[j] * nl.dz[j];
-      q[0] += ch_[j] * nl.dx[j];
-      q[1] += ch_[j] * nl.dy[j];
-      q[2] += ch_[j] * nl.dz[j];
+      const PetscInt b = nl.b[j];
+      const Real on = interacts_[pa * nph + s.phase[b]];
+      const Real c = on * (Va * Va + s.V[b] * s.V[b]) / Va * F[j];
+      const Real w = rhoa / (rhoa + s.rho[b]);
+      g[0] += w * c * nl.dx[j];
+      g[1] += w * c * nl.dy[j];
+      g[2] += w * c * nl.dz[j];
+      q[0] += 0.5 * c * nl.dx[j];
+      q[1] += 0.5 * c * nl.dy[j];
+      q[2] += 0.5 * c * nl.dz[j];
     }
     const Real mag = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
     for (int d = 0; d < dim; ++d) gradC_[dim * i + d] = g[d];

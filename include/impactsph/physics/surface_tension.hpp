@@ -44,7 +44,6 @@ class SurfaceTension {
   CurvatureMode curvature_ = CurvatureMode::Corrected;
   std::vector<Real> interacts_;  // nphase x nphase: 1 if sigma > 0
   std::vector<Real> gradC_, normal_, kappa_, nsorted_;
-  std::vector<Real> cw_, ch_;  // pass 1's per-pair factors (work space)
   std::vector<Real> box_;  // per phase: lower and upper corner of its particles (pass 1's skip)
   std::vector<PetscInt> flag_;
 };
