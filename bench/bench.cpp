@@ -43,7 +43,9 @@ static const char help[] =
     "rhs_rate[_surface_tension][_cpu]: Scheme::Evaluate on a two-phase box (-bench_rhs_n), a\n"
     "neighbour scan in every evaluation (_cpu_best: the fastest evaluation's CPU time);\n"
     "rhs_rate[_surface_tension]_three_stages[_cpu]: three evaluations per particle set (the\n"
-    "stages of an rk 3 step: two filter Verlet candidates).\n"
+    "stages of an rk 3 step: two filter Verlet candidates). rhs[_surface_tension]_time_wide_\n"
+    "over_portable_cpu: the CPU time of evaluations with the wide (AVX-512/AVX2) passes over\n"
+    "that with the portable ones (same bits), the two alternating.\n"
     "The impact itself: bench/impact-bench (cost_* lines per resolution, projection to\n"
     "D0/dx = 41.7) and bench/scaling-model (strong scaling from its ghost counts).\n";
 

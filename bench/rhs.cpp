@@ -13,6 +13,7 @@
 #include "impactsph/cases/lattice.hpp"
 #include "impactsph/core/log.hpp"
 #include "impactsph/parallel/migrate.hpp"
+#include "impactsph/physics/momentum.hpp"
 #include "impactsph/scheme/scheme.hpp"
 
 using namespace impactsph;
@@ -135,6 +136,26 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
     PetscCallMPI(MPI_Allreduce(&d, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm));
     PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages %.6e particles/s/core\n", suffix, (double)N * n3 / (size * smax)));
     PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages_cpu %.6e particles/s/core\n", suffix, (double)N * n3 / (size * dmax)));
+  }
+  {  // the wide passes (the scan's rows, the kept lists, the pressure-viscous pairs: AVX-512 or
+     // AVX2 where the CPU has them) against the portable ones (the same bits), alternating
+     // evaluation by evaluation so that both see the same load on a shared machine
+    const bool wide_rows = CellList::UseWideRows(true), wide_pairs = UseWidePairScale(true);
+    double c[2] = {0, 0}, cmax2[2];
+    for (PetscInt r = 0; r < 2 * repeats; ++r) {
+      const int wide = r % 2 == 0;
+      CellList::UseWideRows(wide);
+      UseWidePairScale(wide);
+      scheme.ForgetNeighbourCandidates();
+      const double c1 = cpu();
+      PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
+      c[wide] += cpu() - c1;
+    }
+    CellList::UseWideRows(true);
+    UseWidePairScale(true);
+    PetscCallMPI(MPI_Allreduce(c, cmax2, 2, MPI_DOUBLE, MPI_MAX, comm));
+    if (wide_rows || wide_pairs)
+      PetscCall(PetscPrintf(comm, "rhs%s_time_wide_over_portable_cpu %.4f -\n", suffix, cmax2[1] / cmax2[0]));
   }
   PetscFunctionReturn(0);
 }
