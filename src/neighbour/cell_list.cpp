@@ -309,6 +309,45 @@ __attribute__((target("avx512f,avx512vl"))) void KeptAVX512(Real xa, Real ya, Re
     }
   }
 }
+// Verlet candidates filtered with AVX-512, eight per iteration: slot b = slot_of[cand[j]], r2 as
+// in RowDistances (the same bits), the (slot, r2) with r2 < R2 compressed and stored whole: up
+// to 8 entries past the returned count are overwritten (the caller reserves them). The same
+// entries in the same order as the scalar filter (whose loop waited on its dependent loads).
+template <typename Int>
+__attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(Real xa, Real ya, Real za, const Real *__restrict xyz,
+                                                                     const PetscInt *__restrict slot_of, const Int *__restrict cand,
+                                                                     PetscInt len, Real R2, PetscInt *__restrict B,
+                                                                     Real *__restrict RR) {
+  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za), vR2 = _mm512_set1_pd(R2);
+  PetscInt m = 0;
+  alignas(32) PetscInt b[8];
+  for (PetscInt j = 0; j < len; j += 8) {
+    const PetscInt left = len - j;
+    const __mmask8 lanes = left >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << left) - 1u);
+    const int k_end = left >= 8 ? 8 : (int)left;
+    for (int k = 0; k < 8; ++k) b[k] = slot_of[cand[j + (k < k_end ? k : 0)]];
+    __m256d q[8];
+    for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)b[k]);
+    const __m512d zA = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[2], 1);
+    const __m512d zB = _mm512_insertf64x4(_mm512_castpd256_pd512(q[1]), q[3], 1);
+    const __m512d zC = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[6], 1);
+    const __m512d zD = _mm512_insertf64x4(_mm512_castpd256_pd512(q[5]), q[7], 1);
+    const __m512d lo0 = _mm512_unpacklo_pd(zA, zB), hi0 = _mm512_unpackhi_pd(zA, zB);
+    const __m512d lo1 = _mm512_unpacklo_pd(zC, zD), hi1 = _mm512_unpackhi_pd(zC, zD);
+    const __m512d dx = _mm512_sub_pd(vxa, _mm512_shuffle_f64x2(lo0, lo1, 0x88));
+    const __m512d dy = _mm512_sub_pd(vya, _mm512_shuffle_f64x2(hi0, hi1, 0x88));
+    const __m512d dz = _mm512_sub_pd(vza, _mm512_shuffle_f64x2(lo0, lo1, 0xDD));
+    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, vR2, _CMP_LT_OQ);
+    _mm512_storeu_pd(RR + m, _mm512_maskz_compress_pd(keep, r2));
+    if constexpr (sizeof(PetscInt) == 4)
+      _mm256_storeu_si256((__m256i *)(void *)(B + m), _mm256_maskz_compress_epi32(keep, _mm256_load_si256((const __m256i *)(const void *)b)));
+    else
+      _mm512_storeu_si512((void *)(B + m), _mm512_maskz_compress_epi64(keep, _mm512_load_si512((const void *)b)));
+    m += __builtin_popcount((unsigned)keep);
+  }
+  return m;
+}
 #pragma GCC diagnostic pop
 
 bool g_wide_rows = true;
@@ -501,19 +540,26 @@ template <bool kDisplacements>
 void CellList::FromCandidates(PetscInt a, NeighbourList &nl) const {
   const Real R2 = keep_radius_ * keep_radius_;
   const PetscInt i = order_[a], begin = vstart_[i], len = vlen_[i];
-  nl.Reserve((size_t)len);
+  nl.Reserve((size_t)len + 8);  // + 8: the AVX-512 filter's whole-vector stores
   const Real *__restrict X = sx_[0].data(), *__restrict Y = sx_[1].data(), *__restrict Z = sx_[2].data();
   const Real xa = X[a], ya = Y[a], za = Z[a];
   PetscInt *B = nl.b.data();
   Real *RR = nl.r2.data();
   PetscInt m = 0;
-  for (PetscInt j = 0; j < len; ++j) {
-    const PetscInt b = slot_of_[verlet_[begin + j]];
-    const Real dx = xa - X[b], dy = ya - Y[b], dz = za - Z[b];
-    const Real r2 = dx * dx + dy * dy + dz * dz;
-    B[m] = b;
-    RR[m] = r2;
-    m += r2 < R2;
+#ifdef IMPACTSPH_AVX512_ROWS
+  if (HaveAVX512Rows()) {
+    m = CandidatesAVX512(xa, ya, za, sxyz_.data(), slot_of_.data(), verlet_.data() + begin, len, R2, B, RR);
+  } else
+#endif
+  {
+    for (PetscInt j = 0; j < len; ++j) {
+      const PetscInt b = slot_of_[verlet_[begin + j]];
+      const Real dx = xa - X[b], dy = ya - Y[b], dz = za - Z[b];
+      const Real r2 = dx * dx + dy * dy + dz * dz;
+      B[m] = b;
+      RR[m] = r2;
+      m += r2 < R2;
+    }
   }
   for (PetscInt j = 1; j < m; ++j) {
     const PetscInt b = B[j];

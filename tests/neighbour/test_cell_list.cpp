@@ -235,12 +235,14 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
         }
       PetscCall(particles.RestoreField(field::kId, &gid));
       PetscCall(particles.RestoreField(field::kPosition, &xs));
+      CellList::UseWideRows(round % 2 == 0);  // the wide passes (rows, kept lists, candidates) in even rounds, the portable in odd
       PetscCall(nb.UpdateFromSwarm(particles));
       NeighbourList nl;
       for (PetscInt a : cl.OwnedSlots()) {
         cl.Neighbours(a, R, nl);
         check_list(a, nl, true);
       }
+      CellList::UseWideRows(true);
       bad_verlet += bad_walk;
       bad_walk = 0;
       from_candidates += cl.ListsFromCandidates() ? 1 : 0;
