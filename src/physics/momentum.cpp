@@ -117,7 +117,8 @@ __attribute__((target("avx512f"))) void PairScaleAVX512(PetscInt n, const PetscI
 
 template <bool kPressure, bool kViscous, int kDim>
 PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Materials &materials, const SortedState &s,
-                   Real eta2, Real K, Real *force_owned, const Real *nu, const unsigned char *active) {
+                   Real eta2, Real K, Real *force_owned, const Real *nu, const unsigned char *active,
+                   std::vector<Real> *records_in) {
   const Real *V = s.V.data(), *p = s.p.data(), *rho = s.rho.data(), *visc = s.visc.data();
   const Real *u = s.u.data();
   PetscLogDouble pairs = 0;
@@ -126,7 +127,8 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
 #ifdef IMPACTSPH_AVX512_PAIRS
   constexpr bool kRecords = kPressure && kViscous && kDim == 3;
   const bool wide = kRecords && HaveAVX512Pairs();
-  static std::vector<Real> records;  // scratch, kept between calls (no new allocation per evaluation)
+  std::vector<Real> own;
+  std::vector<Real> &records = records_in ? *records_in : own;
   if (wide) {
     const PetscInt nt = cells.NumTotal();
     if (records.size() < (size_t)kRecord * nt) records.resize((size_t)kRecord * nt);
@@ -161,9 +163,10 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
 
 template <bool kPressure, bool kViscous>
 PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Materials &materials, const SortedState &s,
-                   Real eta2, Real K, Real *force_owned, const Real *nu, const unsigned char *active) {
-  return kernel.Dim() == 3 ? Sum<kPressure, kViscous, 3>(cells, kernel, materials, s, eta2, K, force_owned, nu, active)
-                           : Sum<kPressure, kViscous, 2>(cells, kernel, materials, s, eta2, K, force_owned, nu, active);
+                   Real eta2, Real K, Real *force_owned, const Real *nu, const unsigned char *active,
+                   std::vector<Real> *records) {
+  return kernel.Dim() == 3 ? Sum<kPressure, kViscous, 3>(cells, kernel, materials, s, eta2, K, force_owned, nu, active, records)
+                           : Sum<kPressure, kViscous, 2>(cells, kernel, materials, s, eta2, K, force_owned, nu, active, records);
 }
 
 }  // namespace
@@ -180,14 +183,16 @@ bool UseWidePairScale(bool on) {
 
 PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, const QuinticKernel &kernel,
                                  const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned,
-                                 const Real *nu, const unsigned char *active) {
+                                 const Real *nu, const unsigned char *active, std::vector<Real> *records) {
   PetscFunctionBeginUser;
   PetscLogDouble pairs = 0;
   if (!nu) nu = s.nu.data();
   switch (parts) {
-    case MomentumParts::kPressureViscous: pairs = Sum<true, true>(cells, kernel, materials, s, eta2, K, force_owned, nu, active); break;
-    case MomentumParts::kPressure: pairs = Sum<true, false>(cells, kernel, materials, s, eta2, K, force_owned, nu, active); break;
-    case MomentumParts::kViscous: pairs = Sum<false, true>(cells, kernel, materials, s, eta2, K, force_owned, nu, active); break;
+    case MomentumParts::kPressureViscous:
+      pairs = Sum<true, true>(cells, kernel, materials, s, eta2, K, force_owned, nu, active, records);
+      break;
+    case MomentumParts::kPressure: pairs = Sum<true, false>(cells, kernel, materials, s, eta2, K, force_owned, nu, active, records); break;
+    case MomentumParts::kViscous: pairs = Sum<false, true>(cells, kernel, materials, s, eta2, K, force_owned, nu, active, records); break;
   }
   PetscCall(PetscLogFlops((parts == MomentumParts::kPressure ? 10.0 : 30.0) * pairs));
   PetscFunctionReturn(0);

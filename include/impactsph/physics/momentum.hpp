@@ -1,6 +1,8 @@
 // Pressure force (5a, summed form) and viscous force (5b, Cleary, with eq. 6), the
 // pairwise-antisymmetric part of eq. (4): conserves linear momentum to round-off.
 #pragma once
+#include <vector>
+
 #include "impactsph/kernel/quintic.hpp"
 #include "impactsph/neighbour/cell_list.hpp"
 #include "impactsph/physics/material.hpp"
@@ -16,10 +18,12 @@ enum class MomentumParts { kPressureViscous, kPressure, kViscous };
 // particles; walls get nothing. eta2 = eta^2 [m^2], K the factor of eq. (5b).
 // nu: the kinematic viscosity per sorted slot that eq. (6) averages (nullptr: s.nu), a part of
 // it for an additive split of (5b) (IMEX with -imex_implicit_phases); active: per sorted
-// slot, 0 skips the row (nullptr: every fluid row).
+// slot, 0 skips the row (nullptr: every fluid row). records: work space of the AVX-512 pair
+// pass, kept by the caller between calls (nullptr: one for this call).
 PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, const QuinticKernel &kernel,
                                  const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned,
-                                 const Real *nu = nullptr, const unsigned char *active = nullptr);
+                                 const Real *nu = nullptr, const unsigned char *active = nullptr,
+                                 std::vector<Real> *records = nullptr);
 // The 3D pressure-viscous pair pass: AVX-512 where the CPU has it (the default), or the
 // portable one (same forces, bit for bit). Returns whether the AVX-512 form exists. For tests.
 bool UseWidePairScale(bool on);

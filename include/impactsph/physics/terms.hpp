@@ -75,6 +75,7 @@ class MomentumTerm : public Term {
   bool explicit_part_;    // the explicit part of the split (5b)
   bool split_ = false;    // -imex_implicit_phases leaves some fluid phases explicit
   std::vector<Real> nu_part_;         // this unit's part of nu per sorted slot
+  std::vector<Real> pair_records_;    // work space of the AVX-512 pair pass (AddMomentumForces)
   std::vector<Real> wall_nu_owned_, wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
   Real K_ = 8;
   WallChains chains_;  // walls' Shepard chains of the Jacobian being assembled

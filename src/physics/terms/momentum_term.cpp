@@ -64,9 +64,10 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
   if (split_) {
     PetscCall(SplitViscosity(env, e));
     PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data(), nu_part_.data(),
-                                explicit_part_ ? nullptr : e.imex.active.data()));
+                                explicit_part_ ? nullptr : e.imex.active.data(), &pair_records_));
   } else {
-    PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data()));
+    PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data(), nullptr, nullptr,
+                                &pair_records_));
   }
   PetscFunctionReturn(0);
 }
