@@ -41,10 +41,14 @@ IMPACTSPH_SIMD_CLONES void PairScale(PetscInt n, const PetscInt *__restrict B, c
 }
 
 #ifdef IMPACTSPH_AVX512_PAIRS
-bool g_wide_pairs = true;  // UseWidePairScale
+bool g_wide_pairs = true, g_avx2_only = false;  // UseWidePairScale
 
 bool HaveAVX512Pairs() {
   static const bool have = __builtin_cpu_supports("avx512f");
+  return have && g_wide_pairs && !g_avx2_only;
+}
+bool HaveAVX2Pairs() {
+  static const bool have = __builtin_cpu_supports("avx2");
   return have && g_wide_pairs;
 }
 
@@ -112,6 +116,40 @@ __attribute__((target("avx512f"))) void PairScaleAVX512(PetscInt n, const PetscI
     _mm512_mask_storeu_pd(sc + j, lanes, _mm512_mul_pd(_mm512_mul_pd(f[7], _mm512_maskz_loadu_pd(lanes, F + j)), bracket));
   }
 }
+// The same with AVX2, four neighbours at a time: two 32-byte loads per record and two 4 x 4
+// transposes; the last block's missing lanes are neither loaded from the lists nor stored.
+__attribute__((target("avx2"))) void PairScaleAVX2(PetscInt n, const PetscInt *__restrict B, const Real *__restrict DX,
+                                                   const Real *__restrict DY, const Real *__restrict DZ, const Real *__restrict R2,
+                                                   const Real *__restrict F, const Real *__restrict rec, Real pa, Real rhoa, Real nua,
+                                                   Real uax, Real uay, Real uaz, Real eta2, Real K, Real *__restrict sc) {
+  const __m256d vpa = _mm256_set1_pd(pa), vrhoa = _mm256_set1_pd(rhoa), vnua = _mm256_set1_pd(nua);
+  const __m256d vuax = _mm256_set1_pd(uax), vuay = _mm256_set1_pd(uay), vuaz = _mm256_set1_pd(uaz);
+  const __m256d veta2 = _mm256_set1_pd(eta2), vK = _mm256_set1_pd(K);
+  for (PetscInt j = 0; j < n; j += 4) {
+    const PetscInt left = n - j;
+    const __m256i lanes = _mm256_setr_epi64x(-1, left > 1 ? -1 : 0, left > 2 ? -1 : 0, left > 3 ? -1 : 0);
+    __m256d f[8];
+    for (int half = 0; half < 2; ++half) {  // fields 0-3, 4-7
+      __m256d r[4];
+      for (int k = 0; k < 4; ++k) r[k] = _mm256_loadu_pd(rec + (size_t)kRecord * (k < left ? B[j + k] : B[j]) + 4 * half);
+      const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);  // fields 0 2, 1 3 of 0-1
+      const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);  // of 2-3
+      f[4 * half + 0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+      f[4 * half + 1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+      f[4 * half + 2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+      f[4 * half + 3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+    }
+    const __m256d dx = _mm256_maskload_pd(DX + j, lanes), dy = _mm256_maskload_pd(DY + j, lanes),
+                  dz = _mm256_maskload_pd(DZ + j, lanes);
+    const __m256d ux = _mm256_sub_pd(vuax, f[0]), uy = _mm256_sub_pd(vuay, f[1]), uz = _mm256_sub_pd(vuaz, f[2]);
+    const __m256d mu = _mm256_mul_pd(
+        _mm256_mul_pd(_mm256_div_pd(_mm256_mul_pd(vrhoa, f[3]), _mm256_add_pd(vrhoa, f[3])), _mm256_add_pd(vnua, f[4])), f[5]);
+    const __m256d ur = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ux, dx), _mm256_mul_pd(uy, dy)), _mm256_mul_pd(uz, dz));
+    const __m256d visc = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(vK, mu), ur), _mm256_add_pd(_mm256_maskload_pd(R2 + j, lanes), veta2));
+    const __m256d bracket = _mm256_sub_pd(visc, _mm256_add_pd(vpa, f[6]));
+    _mm256_maskstore_pd(sc + j, lanes, _mm256_mul_pd(_mm256_mul_pd(f[7], _mm256_maskload_pd(F + j, lanes)), bracket));
+  }
+}
 #pragma GCC diagnostic pop
 #endif
 
@@ -126,10 +164,10 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
   std::vector<Real> sc;
 #ifdef IMPACTSPH_AVX512_PAIRS
   constexpr bool kRecords = kPressure && kViscous && kDim == 3;
-  const bool wide = kRecords && HaveAVX512Pairs();
+  const bool wide = kRecords && HaveAVX512Pairs(), wide2 = kRecords && !wide && HaveAVX2Pairs();
   std::vector<Real> own;
   std::vector<Real> &records = records_in ? *records_in : own;
-  if (wide) {
+  if (wide || wide2) {
     const PetscInt nt = cells.NumTotal();
     if (records.size() < (size_t)kRecord * nt) records.resize((size_t)kRecord * nt);
     FillRecords(nt, u, rho, nu, visc, p, V, records.data());
@@ -145,6 +183,9 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
         if (kRecords && wide)
           PairScaleAVX512(nl.n, nl.b.data(), nl.dx.data(), nl.dy.data(), nl.dz.data(), nl.r2.data(), F, records.data(), p[a], rho[a],
                           nu[a], u[kDim * a], u[kDim * a + 1], uaz, eta2, K, sc.data());
+        else if (kRecords && wide2)
+          PairScaleAVX2(nl.n, nl.b.data(), nl.dx.data(), nl.dy.data(), nl.dz.data(), nl.r2.data(), F, records.data(), p[a], rho[a],
+                        nu[a], u[kDim * a], u[kDim * a + 1], uaz, eta2, K, sc.data());
         else
 #endif
           PairScale<kPressure, kViscous, kDim>(nl.n, nl.b.data(), nl.dx.data(), nl.dy.data(), nl.dz.data(), nl.r2.data(), F, V, p, rho,
@@ -171,12 +212,14 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
 
 }  // namespace
 
-bool UseWidePairScale(bool on) {
+bool UseWidePairScale(bool on, bool avx2_only) {
 #ifdef IMPACTSPH_AVX512_PAIRS
   g_wide_pairs = on;
-  return __builtin_cpu_supports("avx512f");
+  g_avx2_only = avx2_only;
+  return avx2_only ? __builtin_cpu_supports("avx2") : __builtin_cpu_supports("avx512f") || __builtin_cpu_supports("avx2");
 #else
   (void)on;
+  (void)avx2_only;
   return false;
 #endif
 }

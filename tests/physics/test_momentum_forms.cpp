@@ -1,6 +1,6 @@
 // The wide passes of the right-hand side give the portable passes' bits: the 3D
-// pressure-viscous pair pass (eqs. 5a, 5b with eq. 6; AVX-512 from per-slot records) and the
-// kept lists' pass of the cell list (AVX-512) where the CPU has them. A periodic 3D two-phase
+// pressure-viscous pair pass (eqs. 5a, 5b with eq. 6; AVX-512 and AVX2 from per-slot records)
+// and the list passes of the cell list (AVX-512) where the CPU has them. A periodic 3D two-phase
 // box (rho ratio 10, ball of the light phase, random velocities, positions jittered by up to
 // 0.1 dx so that distances, list lengths and pressures vary) is evaluated with every
 // combination of the two forms; du/dt must be equal bit for bit, not zero, and conserve
@@ -46,22 +46,26 @@ int main(int argc, char **argv) {
     PetscCall(sim.particles.RestoreField(field::kVelocity, &us));
     PetscCall(sim.particles.RestoreField(field::kPosition, &xs));
 
-    const bool wide_pairs = UseWidePairScale(true), wide_rows = CellList::UseWideRows(true);
-    PetscCall(PetscPrintf(comm, "# wide pair pass: %s; wide list passes: %s\n", wide_pairs ? "AVX-512" : "absent on this CPU",
+    const bool avx2_pairs = UseWidePairScale(true, true), wide_pairs = UseWidePairScale(true), wide_rows = CellList::UseWideRows(true);
+    PetscCall(PetscPrintf(comm, "# wide pair pass: %s (AVX2 form: %s); wide list passes: %s\n",
+                          wide_pairs ? "present" : "absent on this CPU", avx2_pairs ? "present" : "absent",
                           wide_rows ? "present" : "absent on this CPU"));
     std::vector<Real> ref(3 * n), A(3 * n);
     PetscCall(sim.scheme.Evaluate(X.data(), U.data(), ref.data()));
-    for (int form = 1; form < 4; ++form) {
-      UseWidePairScale(!(form & 1));
-      CellList::UseWideRows(!(form & 2));
-      PetscCall(sim.scheme.Evaluate(X.data(), U.data(), A.data()));
-      int same = std::memcmp(A.data(), ref.data(), sizeof(Real) * A.size()) == 0, all = 0;
-      PetscCallMPI(MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, comm));
-      char what[160];
-      std::snprintf(what, sizeof what, "du/dt with the pair pass %s and the list passes %s equals the wide forms' bit for bit",
-                    form & 1 ? "portable" : "wide", form & 2 ? "portable" : "wide");
-      CheckTrue(what, all == 1);
-    }
+    const char *pair_names[3] = {"portable", "AVX2", "widest"};
+    for (int pairs = 0; pairs < 3; ++pairs)  // against the widest forms of both
+      for (int rows = 0; rows < 2; ++rows) {
+        if (pairs == 2 && rows == 1) continue;
+        UseWidePairScale(pairs > 0, pairs == 1);
+        CellList::UseWideRows(rows == 1);
+        PetscCall(sim.scheme.Evaluate(X.data(), U.data(), A.data()));
+        int same = std::memcmp(A.data(), ref.data(), sizeof(Real) * A.size()) == 0, all = 0;
+        PetscCallMPI(MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, comm));
+        char what[160];
+        std::snprintf(what, sizeof what, "du/dt with the pair pass %s and the list passes %s equals the widest forms' bit for bit",
+                      pair_names[pairs], rows == 1 ? "wide" : "portable");
+        CheckTrue(what, all == 1);
+      }
     UseWidePairScale(true);
     CellList::UseWideRows(true);
 

@@ -24,9 +24,10 @@ PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, con
                                  const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned,
                                  const Real *nu = nullptr, const unsigned char *active = nullptr,
                                  std::vector<Real> *records = nullptr);
-// The 3D pressure-viscous pair pass: AVX-512 where the CPU has it (the default), or the
-// portable one (same forces, bit for bit). Returns whether the AVX-512 form exists. For tests.
-bool UseWidePairScale(bool on);
+// The 3D pressure-viscous pair pass: AVX-512 or else AVX2 where the CPU has it (the default;
+// avx2_only: AVX2 even where AVX-512 exists), or the portable one (same forces, bit for bit).
+// Returns whether the asked wide form exists. For tests and benchmarks.
+bool UseWidePairScale(bool on, bool avx2_only = false);
 inline PetscErrorCode AddPressureViscousForces(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
                                                const SortedState &s, Real eta2, Real K, Real *force_owned) {
   return AddMomentumForces(MomentumParts::kPressureViscous, cells, kernel, materials, s, eta2, K, force_owned);
