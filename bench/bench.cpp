@@ -44,8 +44,9 @@ static const char help[] =
     "neighbour scan in every evaluation (_cpu_best: the fastest evaluation's CPU time);\n"
     "rhs_rate[_surface_tension]_three_stages[_cpu]: three evaluations per particle set (the\n"
     "stages of an rk 3 step: two filter Verlet candidates). rhs[_surface_tension]_time_wide_\n"
-    "over_portable_cpu: the CPU time of evaluations with the wide (AVX-512/AVX2) passes over\n"
-    "that with the portable ones (same bits), the two alternating.\n"
+    "over_portable_cpu (_avx2_over_portable_cpu): the CPU time of evaluations with the widest\n"
+    "(AVX-512, else AVX2) passes (with the AVX2 ones) over that with the portable ones (same\n"
+    "bits), the forms alternating.\n"
     "The impact itself: bench/impact-bench (cost_* lines per resolution, projection to\n"
     "D0/dx = 41.7) and bench/scaling-model (strong scaling from its ghost counts).\n";
 

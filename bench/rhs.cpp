@@ -141,21 +141,23 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
      // AVX2 where the CPU has them) against the portable ones (the same bits), alternating
      // evaluation by evaluation so that both see the same load on a shared machine
     const bool wide_rows = CellList::UseWideRows(true), wide_pairs = UseWidePairScale(true);
-    double c[2] = {0, 0}, cmax2[2];
-    for (PetscInt r = 0; r < 2 * repeats; ++r) {
-      const int wide = r % 2 == 0;
-      CellList::UseWideRows(wide);
-      UseWidePairScale(wide);
+    const bool avx2 = CellList::UseWideRows(true, true) && UseWidePairScale(true, true);
+    double c[3] = {0, 0, 0}, cmax3[3];  // portable, AVX2, widest
+    for (PetscInt r = 0; r < 3 * repeats; ++r) {
+      const int form = 2 - r % 3;
+      CellList::UseWideRows(form > 0, form == 1);
+      UseWidePairScale(form > 0, form == 1);
       scheme.ForgetNeighbourCandidates();
       const double c1 = cpu();
       PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
-      c[wide] += cpu() - c1;
+      c[form] += cpu() - c1;
     }
     CellList::UseWideRows(true);
     UseWidePairScale(true);
-    PetscCallMPI(MPI_Allreduce(c, cmax2, 2, MPI_DOUBLE, MPI_MAX, comm));
+    PetscCallMPI(MPI_Allreduce(c, cmax3, 3, MPI_DOUBLE, MPI_MAX, comm));
     if (wide_rows || wide_pairs)
-      PetscCall(PetscPrintf(comm, "rhs%s_time_wide_over_portable_cpu %.4f -\n", suffix, cmax2[1] / cmax2[0]));
+      PetscCall(PetscPrintf(comm, "rhs%s_time_wide_over_portable_cpu %.4f -\n", suffix, cmax3[2] / cmax3[0]));
+    if (avx2) PetscCall(PetscPrintf(comm, "rhs%s_time_avx2_over_portable_cpu %.4f -\n", suffix, cmax3[1] / cmax3[0]));
   }
   PetscFunctionReturn(0);
 }

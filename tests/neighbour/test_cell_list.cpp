@@ -101,15 +101,17 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
     gather_ok = gathered[2 * k] == (Real)order[k] && gathered[2 * k + 1] == -(Real)lid[order[k]];
 
   // Neighbour lists: order, self term, exact displacements, radius, and every slot within the
-  // radius listed (against all slots), by the scan's row pass in both forms (AVX-512 where the
-  // CPU has it, and the portable one) and from the kept lists.
+  // radius listed (against all slots), by the scan's row pass in each form (AVX-512 where the
+  // CPU has it, AVX2, and the portable one) and from the kept lists.
   long long bad_order = 0, bad_self = 0, bad_values = 0, bad_radius = 0, bad_set = 0, bad_forms = 0, pairs = 0;
-  NeighbourList nl, nl_portable;
+  NeighbourList nl, nl_portable, nl_avx2;
   const Real *X = cl.X(0), *Y = cl.X(1), *Z = cl.X(2);
   for (const Real radius : {R, 0.4 * R}) {
     for (PetscInt a : cl.OwnedSlots()) {
       CellList::UseWideRows(false);
       cl.ScanDistances(a, radius, nl_portable);
+      CellList::UseWideRows(true, true);  // the AVX2 row pass, also where AVX-512 exists
+      cl.ScanDistances(a, radius, nl_avx2);
       CellList::UseWideRows(true);
       cl.Neighbours(a, radius, nl);
       std::vector<PetscInt> all;
@@ -118,8 +120,9 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
         if (ddx * ddx + ddy * ddy + ddz * ddz < radius * radius) all.push_back(b);
       }
       if (std::vector<PetscInt>(nl.b.begin(), nl.b.begin() + nl.n) != all) ++bad_set;
-      bool same = nl_portable.n == nl.n;
-      for (PetscInt j = 0; j < nl.n && same; ++j) same = nl_portable.b[j] == nl.b[j] && nl_portable.r2[j] == nl.r2[j];
+      bool same = nl_portable.n == nl.n && nl_avx2.n == nl.n;
+      for (PetscInt j = 0; j < nl.n && same; ++j)
+        same = nl_portable.b[j] == nl.b[j] && nl_portable.r2[j] == nl.r2[j] && nl_avx2.b[j] == nl.b[j] && nl_avx2.r2[j] == nl.r2[j];
       if (!same) ++bad_forms;
       pairs += nl.n;
       int self = 0;
@@ -191,8 +194,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       else cl.NeighbourDistances(slots[k], R, nl);
       check_list(slots[k], nl, displacements);
     }
-    for (const bool wide : {true, false}) {  // what the later units read: every kept list, by the
-      CellList::UseWideRows(wide);           // kept lists' pass in both forms (AVX-512, portable)
+    for (int form = 0; form < 3; ++form) {  // what the later units read: every kept list, by the kept
+      CellList::UseWideRows(form < 2, form == 1);  // lists' pass in each form (widest, AVX2, portable)
       for (PetscInt a : cl.OwnedSlots()) {
         cl.Neighbours(a, R, nl);
         check_list(a, nl, true);
@@ -235,7 +238,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
         }
       PetscCall(particles.RestoreField(field::kId, &gid));
       PetscCall(particles.RestoreField(field::kPosition, &xs));
-      CellList::UseWideRows(round % 2 == 0);  // the wide passes (rows, kept lists, candidates) in even rounds, the portable in odd
+      // the widest passes (rows, kept lists, candidates), the AVX2 ones and the portable ones in turn
+      CellList::UseWideRows(round % 3 != 2, round % 3 == 1);
       PetscCall(nb.UpdateFromSwarm(particles));
       NeighbourList nl;
       for (PetscInt a : cl.OwnedSlots()) {
