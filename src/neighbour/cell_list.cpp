@@ -265,13 +265,28 @@ __attribute__((target("avx2"))) PetscInt RowAcceptAVX2(Real xa, Real ya, Real za
   return m;
 }
 
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12: the intrinsics' undefined pass-through operand
+// r_a - r_b of eight neighbours from their records q[k] = (x, y, z, 0): [q0 | q2], [q1 | q3],
+// [q4 | q6], [q5 | q7], whose unpacks pair neighbours 0-1, 2-3, ..., then the lanes in order.
+__attribute__((target("avx512f,avx512vl"))) inline void Displacements8(const __m256d q[8], __m512d xa, __m512d ya, __m512d za,
+                                                                      __m512d *dx, __m512d *dy, __m512d *dz) {
+  const __m512d zA = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[2], 1);
+  const __m512d zB = _mm512_insertf64x4(_mm512_castpd256_pd512(q[1]), q[3], 1);
+  const __m512d zC = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[6], 1);
+  const __m512d zD = _mm512_insertf64x4(_mm512_castpd256_pd512(q[5]), q[7], 1);
+  const __m512d lo0 = _mm512_unpacklo_pd(zA, zB), hi0 = _mm512_unpackhi_pd(zA, zB);  // (x, z), (y, 0) of 0-3
+  const __m512d lo1 = _mm512_unpacklo_pd(zC, zD), hi1 = _mm512_unpackhi_pd(zC, zD);  // of 4-7
+  *dx = _mm512_sub_pd(xa, _mm512_shuffle_f64x2(lo0, lo1, 0x88));
+  *dy = _mm512_sub_pd(ya, _mm512_shuffle_f64x2(hi0, hi1, 0x88));
+  *dz = _mm512_sub_pd(za, _mm512_shuffle_f64x2(lo0, lo1, 0xDD));
+}
+
 // A kept list's entries with AVX-512, eight per iteration: B = L, r_ab = r_a - r_b and r2 as in
 // RowDistances / Displacements (the same IEEE operations, so the same bits). The positions come
 // from the records xyz (x, y, z, 0 per slot): eight 32-byte loads and a transpose instead of 24
 // single loads, and whole-vector stores (the scalar loop was bound by its five stores a pair).
 // Lanes past n are neither loaded from L nor stored.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12: the intrinsics' undefined pass-through operand
 template <bool kDisplacements>
 __attribute__((target("avx512f,avx512vl"))) void KeptAVX512(Real xa, Real ya, Real za, const Real *__restrict xyz,
                                                            const PetscInt *__restrict L, PetscInt n, PetscInt *__restrict B,
@@ -290,16 +305,8 @@ __attribute__((target("avx512f,avx512vl"))) void KeptAVX512(Real xa, Real ya, Re
       for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + k]);
     else
       for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + (k < left ? k : 0)]);
-    // [q0 | q2], [q1 | q3], [q4 | q6], [q5 | q7]: the unpacks pair neighbours 0-1, 2-3, ...
-    const __m512d zA = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[2], 1);
-    const __m512d zB = _mm512_insertf64x4(_mm512_castpd256_pd512(q[1]), q[3], 1);
-    const __m512d zC = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[6], 1);
-    const __m512d zD = _mm512_insertf64x4(_mm512_castpd256_pd512(q[5]), q[7], 1);
-    const __m512d lo0 = _mm512_unpacklo_pd(zA, zB), hi0 = _mm512_unpackhi_pd(zA, zB);  // (x, z) and (y, 0) of 0-3
-    const __m512d lo1 = _mm512_unpacklo_pd(zC, zD), hi1 = _mm512_unpackhi_pd(zC, zD);  // of 4-7
-    const __m512d dx = _mm512_sub_pd(vxa, _mm512_shuffle_f64x2(lo0, lo1, 0x88));
-    const __m512d dy = _mm512_sub_pd(vya, _mm512_shuffle_f64x2(hi0, hi1, 0x88));
-    const __m512d dz = _mm512_sub_pd(vza, _mm512_shuffle_f64x2(lo0, lo1, 0xDD));
+    __m512d dx, dy, dz;
+    Displacements8(q, vxa, vya, vza, &dx, &dy, &dz);
     const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
     _mm512_mask_storeu_pd(RR + j, lanes, r2);
     if (kDisplacements) {
@@ -328,15 +335,8 @@ __attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(Real xa, R
     for (int k = 0; k < 8; ++k) b[k] = slot_of[cand[j + (k < k_end ? k : 0)]];
     __m256d q[8];
     for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)b[k]);
-    const __m512d zA = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[2], 1);
-    const __m512d zB = _mm512_insertf64x4(_mm512_castpd256_pd512(q[1]), q[3], 1);
-    const __m512d zC = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[6], 1);
-    const __m512d zD = _mm512_insertf64x4(_mm512_castpd256_pd512(q[5]), q[7], 1);
-    const __m512d lo0 = _mm512_unpacklo_pd(zA, zB), hi0 = _mm512_unpackhi_pd(zA, zB);
-    const __m512d lo1 = _mm512_unpacklo_pd(zC, zD), hi1 = _mm512_unpackhi_pd(zC, zD);
-    const __m512d dx = _mm512_sub_pd(vxa, _mm512_shuffle_f64x2(lo0, lo1, 0x88));
-    const __m512d dy = _mm512_sub_pd(vya, _mm512_shuffle_f64x2(hi0, hi1, 0x88));
-    const __m512d dz = _mm512_sub_pd(vza, _mm512_shuffle_f64x2(lo0, lo1, 0xDD));
+    __m512d dx, dy, dz;
+    Displacements8(q, vxa, vya, vza, &dx, &dy, &dz);
     const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, vR2, _CMP_LT_OQ);
     _mm512_storeu_pd(RR + m, _mm512_maskz_compress_pd(keep, r2));
