@@ -9,7 +9,7 @@
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(IMPACTSPH_NO_CLONES)
 #include <immintrin.h>
-#define IMPACTSPH_AVX512_PAIRS 1
+#define IMPACTSPH_WIDE_PAIRS 1
 #endif
 
 namespace impactsph {
@@ -40,7 +40,7 @@ IMPACTSPH_SIMD_CLONES void PairScale(PetscInt n, const PetscInt *__restrict B, c
   }
 }
 
-#ifdef IMPACTSPH_AVX512_PAIRS
+#ifdef IMPACTSPH_WIDE_PAIRS
 bool g_wide_pairs = true, g_avx2_only = false;  // UseWidePairScale
 
 bool HaveAVX512Pairs() {
@@ -162,7 +162,7 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
   PetscLogDouble pairs = 0;
   PairWork work;
   std::vector<Real> sc;
-#ifdef IMPACTSPH_AVX512_PAIRS
+#ifdef IMPACTSPH_WIDE_PAIRS
   constexpr bool kRecords = kPressure && kViscous && kDim == 3;
   const bool wide = kRecords && HaveAVX512Pairs(), wide2 = kRecords && !wide && HaveAVX2Pairs();
   std::vector<Real> own;
@@ -179,7 +179,7 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
         if (sc.size() < (size_t)nl.n) sc.resize(nl.n);
         const Real uaz = kDim == 3 ? u[kDim * a + 2] : 0.0;
-#ifdef IMPACTSPH_AVX512_PAIRS
+#ifdef IMPACTSPH_WIDE_PAIRS
         if (kRecords && wide)
           PairScaleAVX512(nl.n, nl.b.data(), nl.dx.data(), nl.dy.data(), nl.dz.data(), nl.r2.data(), F, records.data(), p[a], rho[a],
                           nu[a], u[kDim * a], u[kDim * a + 1], uaz, eta2, K, sc.data());
@@ -213,7 +213,7 @@ PetscLogDouble Sum(const CellList &cells, const QuinticKernel &kernel, const Mat
 }  // namespace
 
 bool UseWidePairScale(bool on, bool avx2_only) {
-#ifdef IMPACTSPH_AVX512_PAIRS
+#ifdef IMPACTSPH_WIDE_PAIRS
   g_wide_pairs = on;
   g_avx2_only = avx2_only;
   return avx2_only ? __builtin_cpu_supports("avx2") : __builtin_cpu_supports("avx512f") || __builtin_cpu_supports("avx2");
