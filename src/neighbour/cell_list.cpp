@@ -350,45 +350,6 @@ __attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(Real xa, R
 }
 #pragma GCC diagnostic pop
 
-// The kept lists' pass with AVX2: four entries per iteration, the 4 x 4 transpose of the
-// records (x, y, z, 0) of four neighbours; masked loads and stores for the last block. The same
-// bits as KeptAVX512 and the scalar loop.
-template <bool kDisplacements>
-__attribute__((target("avx2"))) void KeptAVX2(Real xa, Real ya, Real za, const Real *__restrict xyz, const PetscInt *__restrict L,
-                                             PetscInt n, PetscInt *__restrict B, Real *__restrict RR, Real *__restrict DX,
-                                             Real *__restrict DY, Real *__restrict DZ) {
-  const __m256d vxa = _mm256_set1_pd(xa), vya = _mm256_set1_pd(ya), vza = _mm256_set1_pd(za);
-  for (PetscInt j = 0; j < n; j += 4) {
-    const PetscInt left = n - j;
-    const int k_end = left >= 4 ? 4 : (int)left;
-    for (int k = 0; k < k_end; ++k) B[j + k] = L[j + k];
-    __m256d q[4];
-    for (int k = 0; k < 4; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + (k < k_end ? k : 0)]);
-    const __m256d t0 = _mm256_unpacklo_pd(q[0], q[1]), t1 = _mm256_unpackhi_pd(q[0], q[1]);  // (x, z), (y, 0) of 0-1
-    const __m256d t2 = _mm256_unpacklo_pd(q[2], q[3]), t3 = _mm256_unpackhi_pd(q[2], q[3]);  // of 2-3
-    const __m256d dx = _mm256_sub_pd(vxa, _mm256_permute2f128_pd(t0, t2, 0x20));
-    const __m256d dy = _mm256_sub_pd(vya, _mm256_permute2f128_pd(t1, t3, 0x20));
-    const __m256d dz = _mm256_sub_pd(vza, _mm256_permute2f128_pd(t0, t2, 0x31));
-    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-    if (k_end == 4) {
-      _mm256_storeu_pd(RR + j, r2);
-      if (kDisplacements) {
-        _mm256_storeu_pd(DX + j, dx);
-        _mm256_storeu_pd(DY + j, dy);
-        _mm256_storeu_pd(DZ + j, dz);
-      }
-    } else {
-      const __m256i lanes = _mm256_setr_epi64x(-1, left > 1 ? -1 : 0, left > 2 ? -1 : 0, 0);
-      _mm256_maskstore_pd(RR + j, lanes, r2);
-      if (kDisplacements) {
-        _mm256_maskstore_pd(DX + j, lanes, dx);
-        _mm256_maskstore_pd(DY + j, lanes, dy);
-        _mm256_maskstore_pd(DZ + j, lanes, dz);
-      }
-    }
-  }
-}
-
 bool g_wide_rows = true, g_avx2_rows_only = false;
 
 bool HaveAVX512Rows() {
@@ -633,11 +594,6 @@ IMPACTSPH_SIMD_CLONES void CellList::FromKept(PetscInt a, NeighbourList &nl) con
 #ifdef IMPACTSPH_AVX512_ROWS
   if (HaveAVX512Rows()) {
     KeptAVX512<kDisplacements>(xa, ya, za, sxyz_.data(), L, n, B, RR, DX, DY, DZ);
-    nl.n = n;
-    return;
-  }
-  if (HaveAVX2Rows()) {
-    KeptAVX2<kDisplacements>(xa, ya, za, sxyz_.data(), L, n, B, RR, DX, DY, DZ);
     nl.n = n;
     return;
   }

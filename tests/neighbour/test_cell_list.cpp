@@ -195,7 +195,7 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       check_list(slots[k], nl, displacements);
     }
     for (int form = 0; form < 3; ++form) {  // what the later units read: every kept list, by the kept
-      CellList::UseWideRows(form < 2, form == 1);  // lists' pass in each form (widest, AVX2, portable)
+      CellList::UseWideRows(form < 2, form == 1);  // lists' pass in each form (widest; AVX2 rows: portable)
       for (PetscInt a : cl.OwnedSlots()) {
         cl.Neighbours(a, R, nl);
         check_list(a, nl, true);
@@ -238,7 +238,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
         }
       PetscCall(particles.RestoreField(field::kId, &gid));
       PetscCall(particles.RestoreField(field::kPosition, &xs));
-      // the widest passes (rows, kept lists, candidates), the AVX2 ones and the portable ones in turn
+      // the widest passes (rows, kept lists, candidates), the AVX2 row pass with the portable others,
+      // and the portable ones in turn
       CellList::UseWideRows(round % 3 != 2, round % 3 == 1);
       PetscCall(nb.UpdateFromSwarm(particles));
       NeighbourList nl;

@@ -84,10 +84,10 @@ class CellList {
   // The same list (n, b, r2: same particles, order and bits) without the displacements
   // dx, dy, dz, which are left unspecified: for sums that need only |r_ab| (eq. 3, 1a).
   void NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const;
-  // The scan's row pass and the kept lists' pass (AVX-512 or else AVX2) and the candidates'
-  // filter (AVX-512) where the CPU has them (the default; avx2_only: the AVX2 forms even where
-  // AVX-512 exists, and the portable filter), or the portable passes (same lists and bits).
-  // Returns whether a wide pass is in use. For tests and benchmarks.
+  // The scan's row pass (AVX-512 or else AVX2), the kept lists' pass and the candidates'
+  // filter (AVX-512) where the CPU has them (the default; avx2_only: the AVX2 row pass even
+  // where AVX-512 exists, the other two portable), or the portable passes (same lists and
+  // bits). Returns whether a wide pass is in use. For tests and benchmarks.
   static bool UseWideRows(bool on, bool avx2_only = false);
 
  private:
