@@ -14,6 +14,19 @@
 
 namespace impactsph {
 
+namespace {
+// Whether this CPU runs the AVX-512 list passes (whatever UseWideRows says): the (x, y, z, 0)
+// records they read are kept only then.
+bool CpuHasAVX512Lists() {
+#ifdef IMPACTSPH_AVX512_ROWS
+  static const bool have = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  return have;
+#else
+  return false;
+#endif
+}
+}  // namespace
+
 PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt n_total, const Real *x,
                                const GlobalId *id) {
   PetscFunctionBeginUser;
@@ -68,15 +81,16 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
     sx_[d].resize(n_total + kRowPad);
     std::fill(sx_[d].end() - kRowPad, sx_[d].end(), 0.0);
   }
+  const bool records = CpuHasAVX512Lists();  // the AVX-512 list passes read them; no other CPU needs them
+  sxyz_.resize(records ? 4 * (size_t)n_total : 0);
   for (PetscInt k = 0; k < n_total; ++k) {
     const PetscInt i = order_[k];
     for (int d = 0; d < 3; ++d) sx_[d][k] = d < dim_ ? x[dim_ * i + d] : 0.0;
+    if (records) {
+      for (int d = 0; d < 3; ++d) sxyz_[4 * k + d] = sx_[d][k];
+      sxyz_[4 * k + 3] = 0.0;
+    }
     if (i < n_owned) owned_slots_.push_back(k);
-  }
-  sxyz_.resize(4 * (size_t)n_total);
-  for (PetscInt k = 0; k < n_total; ++k) {
-    for (int d = 0; d < 3; ++d) sxyz_[4 * k + d] = sx_[d][k];
-    sxyz_[4 * k + 3] = 0.0;
   }
   kept_valid_ = false;
   kept_through_ = 0;
@@ -268,9 +282,10 @@ __attribute__((target("avx2"))) PetscInt RowAcceptAVX2(Real xa, Real ya, Real za
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12: the intrinsics' undefined pass-through operand
 // r_a - r_b of eight neighbours from their records q[k] = (x, y, z, 0): [q0 | q2], [q1 | q3],
-// [q4 | q6], [q5 | q7], whose unpacks pair neighbours 0-1, 2-3, ..., then the lanes in order.
+// [q4 | q6], [q5 | q7], whose unpacks pair neighbours 0-1, 2-3, ..., then the lanes in order;
+// and r2 as in RowDistances.
 __attribute__((target("avx512f,avx512vl"))) inline void Displacements8(const __m256d q[8], __m512d xa, __m512d ya, __m512d za,
-                                                                      __m512d *dx, __m512d *dy, __m512d *dz) {
+                                                                      __m512d *dx, __m512d *dy, __m512d *dz, __m512d *r2) {
   const __m512d zA = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[2], 1);
   const __m512d zB = _mm512_insertf64x4(_mm512_castpd256_pd512(q[1]), q[3], 1);
   const __m512d zC = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[6], 1);
@@ -280,6 +295,7 @@ __attribute__((target("avx512f,avx512vl"))) inline void Displacements8(const __m
   *dx = _mm512_sub_pd(xa, _mm512_shuffle_f64x2(lo0, lo1, 0x88));
   *dy = _mm512_sub_pd(ya, _mm512_shuffle_f64x2(hi0, hi1, 0x88));
   *dz = _mm512_sub_pd(za, _mm512_shuffle_f64x2(lo0, lo1, 0xDD));
+  *r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(*dx, *dx), _mm512_mul_pd(*dy, *dy)), _mm512_mul_pd(*dz, *dz));
 }
 
 // A kept list's entries with AVX-512, eight per iteration: B = L, r_ab = r_a - r_b and r2 as in
@@ -305,9 +321,8 @@ __attribute__((target("avx512f,avx512vl"))) void KeptAVX512(Real xa, Real ya, Re
       for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + k]);
     else
       for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + (k < left ? k : 0)]);
-    __m512d dx, dy, dz;
-    Displacements8(q, vxa, vya, vza, &dx, &dy, &dz);
-    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    __m512d dx, dy, dz, r2;
+    Displacements8(q, vxa, vya, vza, &dx, &dy, &dz, &r2);
     _mm512_mask_storeu_pd(RR + j, lanes, r2);
     if (kDisplacements) {
       _mm512_mask_storeu_pd(DX + j, lanes, dx);
@@ -335,9 +350,8 @@ __attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(Real xa, R
     for (int k = 0; k < 8; ++k) b[k] = slot_of[cand[j + (k < k_end ? k : 0)]];
     __m256d q[8];
     for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)b[k]);
-    __m512d dx, dy, dz;
-    Displacements8(q, vxa, vya, vza, &dx, &dy, &dz);
-    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    __m512d dx, dy, dz, r2;
+    Displacements8(q, vxa, vya, vza, &dx, &dy, &dz, &r2);
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, vR2, _CMP_LT_OQ);
     _mm512_storeu_pd(RR + m, _mm512_maskz_compress_pd(keep, r2));
     if constexpr (sizeof(PetscInt) == 4)
@@ -352,10 +366,7 @@ __attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(Real xa, R
 
 bool g_wide_rows = true, g_avx2_rows_only = false;
 
-bool HaveAVX512Rows() {
-  static const bool have = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
-  return have && g_wide_rows && !g_avx2_rows_only;
-}
+bool HaveAVX512Rows() { return CpuHasAVX512Lists() && g_wide_rows && !g_avx2_rows_only; }
 bool HaveAVX2Rows() {
   static const bool have = __builtin_cpu_supports("avx2");
   return have && g_wide_rows;

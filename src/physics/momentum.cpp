@@ -83,10 +83,10 @@ __attribute__((target("avx512f"))) void PairScaleAVX512(PetscInt n, const PetscI
   const __m512d vuax = _mm512_set1_pd(uax), vuay = _mm512_set1_pd(uay), vuaz = _mm512_set1_pd(uaz);
   const __m512d veta2 = _mm512_set1_pd(eta2), vK = _mm512_set1_pd(K);
   for (PetscInt j = 0; j < n; j += 8) {
-    const PetscInt left = n - j;  // the last block's missing lanes read slot 0's record, and are not stored
+    const PetscInt left = n - j;  // the last block's missing lanes read the block's first record, and are not stored
     const __mmask8 lanes = left >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << left) - 1u);
     __m512d r[8];
-    for (int k = 0; k < 8; ++k) r[k] = _mm512_loadu_pd(rec + (size_t)kRecord * (k < left ? B[j + k] : 0));
+    for (int k = 0; k < 8; ++k) r[k] = _mm512_loadu_pd(rec + (size_t)kRecord * (k < left ? B[j + k] : B[j]));
     // transpose: t = pairs of neighbours per field pair, v = quads, f[q] = field q of all eight
     __m512d t[8], v[8], f[8];
     for (int k = 0; k < 4; ++k) {
