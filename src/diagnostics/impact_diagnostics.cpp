@@ -63,6 +63,8 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
                        "checkpoint [-] (0: at checkpoints only)", "impact", flush_every_, &flush_every_, nullptr));
   PetscCall(OptionsInt("-pressure_min_contact", "p* only when the contact layer holds at least this many particles [-]",
                             "impact", min_contact_, &min_contact_, nullptr));
+  PetscCall(OptionsReal("-pressure_area_diameter", "Fixed-area pressure p_Nf* = F_N* D0^2 / max(S_c4, pi D_f^2/4): "
+                        "the diameter D_f of the smallest contact area, in D0 [-]", "impact", area_diameter_, &area_diameter_, nullptr));
   PetscCall(OptionsRealArray("-impact_point", "Impact point x,y [m] (default: centroid of the first particles in contact)",
                                   "impact", point, &npoint, &point_set));
   PetscCall(OptionsReal("-tip_prominence", "Depth of a dip of D* counted as a tip of a rolling cube [-]", "impact",
@@ -92,6 +94,8 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscCheck(sectors_ >= 1 && sectors_ <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_sectors must be in [1, 100000], got %d",
              (int)sectors_);
   PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
+  PetscCheck(IsFinitePositive(area_diameter_) && area_diameter_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_pressure_area_diameter must be in (0, 10] (D0), got %g", (double)area_diameter_);
   PetscCheck(flush_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_flush_every must be >= 0 samples (0: at checkpoints only), got %d",
              (int)flush_every_);
   PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ, "-diag_axisymmetric_pressure_times takes at most 64 times");

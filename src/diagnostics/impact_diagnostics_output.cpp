@@ -183,6 +183,10 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     const Real min_area = min_contact_ * ref_.dx * ref_.dx;
     S.p_N3.push_back(ContactPressure(samples_[k].S_c3, S.F_N[k], D0, min_area));
     S.p_N4.push_back(ContactPressure(samples_[k].S_c4, S.F_N[k], D0, min_area));
+    // the fixed-area pressure: Method 4's area, never below the disc of diameter D_f (NaN before Method 4)
+    const Real S_f = 0.25 * M_PI * std::pow(area_diameter_ * D0, 2);
+    const Real S_c4 = samples_[k].S_c4;
+    S.p_Nf.push_back(std::isnan(S_c4) ? NAN : D0 * D0 / std::max(S_c4, S_f) * S.F_N[k]);
   }
   // roll angle: trapezoid of omega_roll over t
   S.roll_angle.assign(n, 0);
@@ -222,6 +226,7 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     R.p_N = AnalysePulse(S.t_star_impact, S.p_N, 0);
     R.m3 = SummariseContact(samples_, S.t_star_impact, [](const ImpactSample &q) { return q.D_star3; }, S.p_N3);
     R.m4 = SummariseContact(samples_, S.t_star_impact, [](const ImpactSample &q) { return q.D_star4; }, S.p_N4);
+    R.p_Nf = AnalysePulse(S.t_star_impact, S.p_Nf, 0);
     if (UT0 > 0) R.tau = AnalysePulse(S.t_star_impact, S.p_T, 0);
     R.slip_end_over_D0 = samples_.back().slip / D0;
     R.L_star_end = S.L_star.back();
@@ -229,7 +234,7 @@ PetscErrorCode ImpactDiagnostics::Derive() {
   if (!final_) {  // the run stopped before its end: no value that needs the end
     R.D_star_end = R.D_star_m1_end = R.L_star_end = R.slip_end_over_D0 = R.q_N_end = R.q_T_end = NAN;
     R.T95_found = false;
-    R.F_N.decayed = R.p_N.decayed = R.tau.decayed = false;
+    R.F_N.decayed = R.p_N.decayed = R.tau.decayed = R.p_Nf.decayed = false;
     for (ContactMeasureSummary *m : {&R.m3, &R.m4}) {
       m->D_star_end = NAN;
       m->T95_found = false;
@@ -252,7 +257,7 @@ bool ImpactDiagnostics::WriteCSV(std::string *error) const {
                "F_N_star_raw[-],F_N_star[-],F_T_star_raw[-],F_T_star[-],p_N_star_raw[-],p_N_star[-],p_T_star_raw[-],tau_star[-],"
                "slip[m],L_star[-],x_cm[m],y_cm[m],z_cm[m],u_cm_x[m/s],u_cm_y[m/s],u_cm_z[m/s],contact_x[m],contact_y[m],"
                "omega_roll[rad/s],roll_angle[deg],V_c3[m^3],S_c3[m^2],D_star3[-],p_N3_star[-],"
-               "V_c4[m^3],S_c4[m^2],D_star4[-],p_N4_star[-]\n");
+               "V_c4[m^3],S_c4[m^2],D_star4[-],p_N4_star[-],p_Nf_star[-]\n");
   const ImpactSeries &S = series_;
   for (size_t k = 0; k < samples_.size(); ++k) {
     const ImpactSample &s = samples_[k];
@@ -294,7 +299,8 @@ bool ImpactDiagnostics::WriteCSV(std::string *error) const {
     Put(fp, s.V_c4);
     Put(fp, s.S_c4);
     Put(fp, s.D_star4);
-    Put(fp, S.p_N4[k], true);
+    Put(fp, S.p_N4[k]);
+    Put(fp, S.p_Nf[k], true);
   }
   return CloseAndRename(fp, tmp, path, "-diag_output_dir, -diag_csv", error);
 }
@@ -320,7 +326,7 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
                    "\"inputs.D0_over_dx\": \"-\", \"inputs.z_wall\": \"m\", \"inputs.droplet_particles\": \"-\", "
                    "\"inputs.total_particles\": \"-\", \"inputs.Re\": \"-\", \"inputs.We\": \"-\", \"inputs.Oh\": \"-\", "
                    "\"settings.smooth_window_t_star\": \"t*\", \"settings.impact_distance_dx\": \"dx\", "
-                   "\"settings.contact_layer_dx\": \"dx\", \"settings.sectors\": \"-\", \"settings.pressure_min_contact\": \"-\", "
+                   "\"settings.contact_layer_dx\": \"dx\", \"settings.sectors\": \"-\", \"settings.pressure_min_contact\": \"-\", \"settings.pressure_area_diameter_D0\": \"D0\", "
                    "\"settings.tip_prominence\": \"-\", \"samples\": \"-\", \"t_last\": \"s\", \"characteristic.t_impact\": \"s\", "
                    "\"characteristic.impact_point\": \"m\", \"characteristic.D_star_end\": \"-\", \"characteristic.D_star_m1_end\": \"-\", "
                    "\"characteristic.T95_D\": \"t*\", \"characteristic.D_star3_end\": \"-\", \"characteristic.T95_D3\": \"t*\", "
@@ -344,9 +350,9 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
                (int)total_particles_);
   std::fprintf(fp, "    \"Re\": %s, \"We\": %s, \"Oh\": %s\n  },\n", Num(Re).c_str(), Num(We).c_str(), Num(Oh).c_str());
   std::fprintf(fp, "  \"settings\": {\"smooth_window_t_star\": %s, \"impact_distance_dx\": %s, \"contact_layer_dx\": %s, "
-                   "\"sectors\": %d, \"pressure_min_contact\": %d, \"tip_prominence\": %s},\n",
+                   "\"sectors\": %d, \"pressure_min_contact\": %d, \"pressure_area_diameter_D0\": %s, \"tip_prominence\": %s},\n",
                Num(smooth_window_).c_str(), Num(impact_distance_).c_str(), Num(contact_layer_).c_str(), (int)sectors_,
-               (int)min_contact_, Num(tip_prominence_).c_str());
+               (int)min_contact_, Num(area_diameter_).c_str(), Num(tip_prominence_).c_str());
   std::fprintf(fp, "  \"samples\": %d, \"t_last\": %s,\n", (int)samples_.size(), Num(samples_.empty() ? NAN : samples_.back().t).c_str());
   // a run that stopped early: the values so far under another key, so that no reader takes them for results
   std::fprintf(fp, "  \"%s\": {\n    \"times_from\": \"impact, t* = U0 (t - t_impact) / D0\",\n",
@@ -360,6 +366,7 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
   PulseJSON(fp, "tau", R.tau, false);
   ContactJSON(fp, 3, R.m3);
   ContactJSON(fp, 4, R.m4);
+  PulseJSON(fp, "p_Nf", R.p_Nf, false);
   std::fprintf(fp, "    \"L_star_end\": %s, \"slip_end_over_D0\": %s, \"roll_angle_end_deg\": %s, \"tips\": %d,\n",
                Num(R.L_star_end).c_str(), Num(R.slip_end_over_D0).c_str(), Num(R.roll_angle_end).c_str(), R.tips);
   std::fprintf(fp, "    \"q_N_start\": %s, \"q_N_end\": %s, \"impulse_N\": %s, \"impulse_N_raw\": %s,\n", Num(R.q_N_start).c_str(),
@@ -462,6 +469,10 @@ PetscErrorCode ImpactDiagnostics::Print() const {
     PetscCall(line(("T_max_p_N" + K).c_str(), m.p_N.found ? m.p_N.t_peak : NAN, unit.c_str()));
     PetscCall(line(("p_N" + K + "_star_mean").c_str(), m.p_N.decayed ? m.p_N.mean : NAN, unit.c_str()));
   }
+  PetscCall(line("p_Nf_star_max", R.p_Nf.found ? R.p_Nf.peak : NAN, "- (fixed area, -diag_pressure_area_diameter)"));
+  PetscCall(line("T_max_p_Nf", R.p_Nf.found ? R.p_Nf.t_peak : NAN, "-"));
+  PetscCall(line("T_5_p_Nf", R.p_Nf.decayed ? R.p_Nf.t_5 : NAN, "-"));
+  PetscCall(line("p_Nf_star_mean", R.p_Nf.decayed ? R.p_Nf.mean : NAN, "-"));
   PetscCall(line("tau_star_max", R.tau.found ? R.tau.peak : NAN, "-"));
   PetscCall(line("T_max_tau", R.tau.found ? R.tau.t_peak : NAN, "-"));
   PetscCall(line("L_star_end", R.L_star_end, "-"));

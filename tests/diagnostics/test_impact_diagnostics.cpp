@@ -461,6 +461,111 @@ PetscErrorCode TestContactConvergence() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The fixed-area pressure p_Nf* = F_N* D0^2 / max(S_c4, pi D_f^2 / 4) on a lattice sphere (spacing
+// D0/N) pushed through the plate plane and truncated there, decelerated by a smooth pulse from
+// the contact on: q_N* = 1 - A S(t*/T), F* = (A/T) S'(t*/T), penetration d* = t* - A T I(t*/T)
+// (I the integral of S). The exact section is S/D0^2 = pi (d* - d*^2), so the exact pressure is
+// F* / max(pi (d* - d*^2), pi Df^2 / 4). With A 0.5, T 0.2, Df 0.5 its maximum lies just after the
+// area leaves the floor (t* ~ 0.07), where the measure depends on both F* and S_c4 (here F* ~ t*^2
+// at first contact, so p_N4* has the same maximum; in the impact F* is finite there and only the
+// floor keeps the maximum finite). Errors of the maximum, its time and the pulse mean against the exact
+// series analysed the same way (AnalysePulse on 20,001 points).
+struct FixedAreaResult {
+  Real max = 0, t_max = 0, mean = 0;          // measured
+  Real e_max = 0, e_t_max = 0, e_mean = 0;    // relative, absolute (t*), relative
+  bool bitwise = false;
+};
+
+Real PulseIntegral(Real x) { return x <= 0 ? 0 : x >= 1 ? 0.5 + (x - 1) : x * x * x * x * (2.5 - 3 * x + x * x); }
+
+PetscErrorCode FixedAreaPressure(int N, FixedAreaResult *res) {
+  PetscFunctionBeginUser;
+  const Real h = D0 / N, U0 = 2.0, A = 0.5, T = 0.2, Df = 0.5, dts = 0.0025, t_end = 0.3;
+  ImpactReference r = Reference(0, U0);
+  r.dx = h;
+  r.has_impact_point = true;
+  Pair pr(r);
+  PetscCall(PetscOptionsSetValue(nullptr, "-diag_smooth_window", "0.005"));
+  PetscCall(PetscOptionsSetValue(nullptr, "-diag_pressure_area_diameter", "0.5"));
+  PetscCall(pr.Setup("fixed_area_" + std::to_string(N)));
+  std::vector<std::array<Real, 3>> rel;
+  for (int i = -N; i < N; ++i)
+    for (int j = -N; j < N; ++j)
+      for (int k = -N; k < N; ++k) {
+        const Real p[3] = {(i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h};
+        if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < 0.25 * D0 * D0) rel.push_back({p[0], p[1], p[2]});
+      }
+  auto q = [&](Real ts) { return 1 - A * Step(ts / T); };
+  auto pen = [&](Real ts) { return ts - A * T * PulseIntegral(ts / T); };
+  const int nsteps = (int)std::lround(t_end / dts);
+  for (int step = 0; step <= nsteps; ++step) {
+    const Real ts = step * dts, zc = zw + 0.5 * D0 - pen(ts) * D0;
+    std::vector<Part> all;
+    for (const auto &c : rel) {
+      if (zc + c[2] < zw) continue;
+      Part p;
+      p.x[0] = c[0];
+      p.x[1] = c[1];
+      p.x[2] = zc + c[2];
+      p.u[2] = -U0 * q(ts);
+      p.m = rho * h * h * h;
+      p.V = h * h * h;
+      all.push_back(p);
+    }
+    PetscCall(pr.Sample(all, ts * D0 / U0, step));
+  }
+  PetscCall(pr.d0.Finish());
+  PetscCall(pr.d1.Finish());
+  const ImpactSummary &R = pr.d0.Summary(), &R1 = pr.d1.Summary();
+  auto same = [](Real x, Real y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  res->bitwise = pr.bitwise && R.p_Nf.found == R1.p_Nf.found && R.p_Nf.decayed == R1.p_Nf.decayed && same(R.p_Nf.peak, R1.p_Nf.peak) &&
+                 same(R.p_Nf.t_peak, R1.p_Nf.t_peak) && same(R.p_Nf.t_5, R1.p_Nf.t_5) && same(R.p_Nf.mean, R1.p_Nf.mean);
+  // the exact series, analysed by the same rule
+  std::vector<Real> te, pe;
+  for (int k = 0; k <= 20000; ++k) {
+    const Real ts = k * t_end / 20000, d = pen(ts);
+    te.push_back(ts);
+    pe.push_back(A / T * StepD(ts / T) / std::max(M_PI * (d - d * d), 0.25 * M_PI * Df * Df));
+  }
+  const PulseValues ex = AnalysePulse(te, pe, 0);
+  res->max = R.p_Nf.peak;
+  res->t_max = R.p_Nf.t_peak;
+  res->mean = R.p_Nf.mean;
+  res->e_max = std::fabs(R.p_Nf.peak / ex.peak - 1);
+  res->e_t_max = std::fabs(R.p_Nf.t_peak - ex.t_peak);
+  res->e_mean = std::fabs(R.p_Nf.mean / ex.mean - 1);
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "# D0/dx %d: p_Nf* max %.4f at t* %.4f, mean %.4f (exact %.4f at %.4f, mean %.4f): errors %.2e, %.4f t*, %.2e "
+                        "(p_N4* max %.1f)\n",
+                        N, (double)R.p_Nf.peak, (double)R.p_Nf.t_peak, (double)R.p_Nf.mean, (double)ex.peak, (double)ex.t_peak,
+                        (double)ex.mean, (double)res->e_max, (double)res->e_t_max, (double)res->e_mean, (double)R.m4.p_N.peak));
+  PetscCall(PetscOptionsClearValue(nullptr, "-diag_smooth_window"));
+  PetscCall(PetscOptionsClearValue(nullptr, "-diag_pressure_area_diameter"));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TestFixedAreaPressure() {
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- fixed-area pressure p_Nf* (eq. 17 over max(S_c4, pi D_f^2/4)): a decelerated truncated sphere\n"));
+  const int Ns[3] = {10, 20, 40};
+  FixedAreaResult R[3];
+  for (int k = 0; k < 3; ++k) PetscCall(FixedAreaPressure(Ns[k], &R[k]));
+  for (int k = 0; k < 3; ++k)
+    CheckTrue(("p_Nf* summary and samples bitwise equal on both distributions (D0/dx " + std::to_string(Ns[k]) + ")").c_str(),
+              R[k].bitwise);
+  const Real order = std::log2(R[0].e_max / R[2].e_max) / 2;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# p_Nf* max: observed order 10 -> 40 %.2f\n", (double)order));
+  CheckTrue("p_Nf* max error falls with dx: 10 > 20 > 40", R[0].e_max > R[1].e_max && R[1].e_max > R[2].e_max);
+  CheckTrue("p_Nf* mean error falls with dx: 10 > 20 > 40", R[0].e_mean > R[1].e_mean && R[1].e_mean > R[2].e_mean);
+  // measured: max 30%, 13%, 3.3%; mean 24%, 6.9%, 0.21%; T_max 0.016, 0.0012, 0.0012 t* (the sample spacing 0.0025)
+  CheckTrue("p_Nf* max converges at better than first order (observed order 10 -> 40 >= 1.2)", order >= 1.2);
+  CheckTrue("p_Nf* max at D0/dx 40 within 5% of the exact maximum", R[2].e_max < 0.05);
+  CheckTrue("p_Nf* mean at D0/dx 40 within 1% of the exact mean", R[2].e_mean < 0.01);
+  CheckTrue("T_max of p_Nf* at D0/dx 20 and 40 within one sample (0.0025 t*) of the exact time", R[1].e_t_max <= 0.0025 && R[2].e_t_max <= 0.0025);
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
 PetscErrorCode TestDeceleration() {
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- uniform deceleration: F*, p* (eqs. 13, 16, 17)\n"));
@@ -816,6 +921,7 @@ int main(int argc, char **argv) {
   PetscCall(TestSeriesFunctions());
   PetscCall(TestDisc());
   PetscCall(TestContactConvergence());
+  PetscCall(TestFixedAreaPressure());
   PetscCall(TestDeceleration());
   PetscCall(TestPulse());
   PetscCall(TestRoll());

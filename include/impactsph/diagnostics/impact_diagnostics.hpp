@@ -103,6 +103,10 @@ struct ImpactSeries {
   std::vector<Real> p_N_raw, p_T_raw, p_N, p_T;       // eq. (17), p_T* = tau* [-]
   std::vector<Real> p_N3;                             // eq. (17) with S_c3 of Method 3 [-]
   std::vector<Real> p_N4;                             // eq. (17) with S_c4 of Method 4 [-]
+  // eq. (17) over a contact area of at least a fixed physical disc: F_N* D0^2 / max(S_c4, pi D_f^2 / 4)
+  // (-diag_pressure_area_diameter D_f / D0). Its maximum stays finite as dx -> 0 where p_N*'s
+  // grows without bound (the contact area of the first particles goes to zero with dx) [-]
+  std::vector<Real> p_Nf;
   std::vector<Real> L_star;                           // eq. (19) [-]
   std::vector<Real> roll_angle;                       // int omega_roll dt [deg]
 };
@@ -126,6 +130,7 @@ struct ImpactSummary {
   Real T95_D = NAN;
   PulseValues F_N, p_N, tau;           // peak, T_max, T_5%, mean
   ContactMeasureSummary m3, m4;        // Methods 3 and 4
+  PulseValues p_Nf;                    // the fixed-area pressure (ImpactSeries::p_Nf)
   Real L_star_end = NAN, slip_end_over_D0 = NAN;
   Real roll_angle_end = 0;             // [deg]
   int tips = 0;                        // dips of D* deeper than -diag_tip_prominence
@@ -220,6 +225,7 @@ class ImpactDiagnostics {
   Real impact_distance_ = 0.75;     // [dx], Section 3.2
   Real contact_layer_ = 1.0;        // dz [dx]
   Real tip_prominence_ = 0.15;      // [-] (D*): above the particle-count noise of D* at D0/dx ~ 6-10
+  Real area_diameter_ = 0.5;        // D_f of the fixed-area pressure p_Nf* [D0]
   std::string options_;             // PetscOptionsGetAll at SetFromOptions
   int ranks_ = 1;                   // MPI ranks of the run
   std::vector<Real> map_times_;     // t* from the impact
