@@ -62,6 +62,18 @@ expect value_list_null "a list holds numbers or strings only" \
   "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"options\": {\"-impact_cube_angles\": [null, 1]}}]}"
 expect value_white_space "empty or with white space (one option, one value)" \
   "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"options\": {\"-impact_resolution\": \"4 -impact_D0 30e-6\"}}]}"
+# "extends": another spec's runs under this spec's base and options
+expect extends_missing "\"extends\": spec no-such-spec.json not found (paths are relative to the spec)" \
+  "{\"extends\": \"no-such-spec.json\"}"
+printf '%s\n' "{\"extends\": \"extends_cycle.json\", \"base\": \"$base\", \"runs\": [{\"name\": \"a\"}]}" > "$work/cycle_parent.json"
+expect extends_cycle "\"extends\" makes a cycle: extends_cycle.json -> cycle_parent.json -> extends_cycle.json" \
+  "{\"extends\": \"cycle_parent.json\"}"
+printf '%s\n' "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\", \"group\": \"U0\"}, {\"name\": \"b\", \"group\": \"mu\"}]}" > "$work/parent.json"
+expect extends_group "\"groups\" names 'rho', not a group of parent.json; its groups: U0, mu" \
+  "{\"extends\": \"parent.json\", \"groups\": [\"rho\"]}"
+expect groups_alone "\"groups\" needs \"extends\"" "{\"base\": \"$base\", \"groups\": [\"U0\"], \"runs\": [{\"name\": \"a\"}]}"
+expect extends_duplicate "duplicate run name 'a' (runs 1 and 3)" \
+  "{\"extends\": \"parent.json\", \"runs\": [{\"name\": \"a\"}]}"
 # an output root that cannot be a folder, a collect from a root that does not exist
 printf '%s\n' "{\"base\": \"$base\", \"runs\": [{\"name\": \"a\"}]}" > "$work/root.json"
 for sub in "run $src/README.md/out:cannot create the output folder" "collect $work/no-such-root:no such output folder"; do
