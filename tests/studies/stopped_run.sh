@@ -37,4 +37,16 @@ cmp "$work/out/budget/impact.csv" "$work/direct/impact.csv" || fail "impact.csv 
 # the same run without the budget has the same identity: already done, not run again
 study run "$work/plain.json" -o "$work/out" --build "$build" > "$work/plain.log" 2>&1 || { cat "$work/plain.log"; fail "plain spec failed"; }
 grep -q "budget: done already (same options), skipped" "$work/plain.log" || fail "the run without -max_wall_time was not recognised as done"
-echo "stopped run passed (done at attempt $done_, impact.csv byte-identical)"
+# a stop that lands on the final step: the app finished (summary.json final and complete) but the
+# launcher exited non-zero, so run.json says interrupted and the final checkpoint is left. The
+# run is done: status says so, run skips it (a continuation would have nothing left to run)
+/usr/bin/python3 - "$work/out/budget/run.json" <<'PY'
+import json, sys
+p = sys.argv[1]; st = json.load(open(p)); st["status"] = "interrupted"; st["exit_code"] = 143; json.dump(st, open(p, "w"))
+PY
+cp "$work/direct/impact.csv" "$work/out/budget/checkpoint.h5"  # any file: the runner only sees that one is there
+study status "$work/plain.json" -o "$work/out" > "$work/status2.log"; cat "$work/status2.log"
+grep -Eq "^budget +done" "$work/status2.log" || fail "a run whose summary is final and complete is not shown done"
+study run "$work/plain.json" -o "$work/out" --build "$build" > "$work/final.log" 2>&1 || { cat "$work/final.log"; fail "run after a stop at the end failed"; }
+grep -q "budget: done already (same options), skipped" "$work/final.log" || { cat "$work/final.log"; fail "the run finished at the stop was started again"; }
+echo "stopped run passed (done at attempt $done_, impact.csv byte-identical; a stop at the final step counts as done)"
