@@ -16,6 +16,7 @@ PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y, cons
   f.n = n;
   f.beta = Eigen::VectorXd::Zero(k + 1);
   f.se = Eigen::VectorXd::Constant(k + 1, NAN);
+  f.cov = Eigen::MatrixXd::Constant(k + 1, k + 1, NAN);
   f.used.assign(k, false);
   Eigen::VectorXd ly = y.array().log().matrix();
   Eigen::MatrixXd L = X.array().log().matrix();
@@ -53,16 +54,22 @@ PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y, cons
   const double rss = res.squaredNorm(), tss = (ly.array() - ly.mean()).square().sum();
   f.r2 = tss > 0 ? 1 - rss / tss : (rss == 0 ? 1.0 : NAN);
   Eigen::VectorXd se = Eigen::VectorXd::Constant(p, NAN);
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(p, p, NAN);
   if (f.dof > 0) {  // cov = s^2 (A^T A)^-1, s^2 = RSS / (n - p)
     const Eigen::MatrixXd inv = (A.transpose() * A).inverse();
     const double s2 = rss / f.dof;
     for (int i = 0; i < p; ++i) se[i] = std::sqrt(s2 * inv(i, i));
+    for (int i = 0; i < p; ++i)
+      for (int j = i; j < p; ++j) cov(i, j) = cov(j, i) = s2 * inv(i, j);  // symmetric to the bit
+    f.s = std::sqrt(s2);
   }
-  f.beta[0] = b[0];
-  f.se[0] = se[0];
-  for (size_t i = 0; i < keep.size(); ++i) {
-    f.beta[keep[i] + 1] = b[i + 1];
-    f.se[keep[i] + 1] = se[i + 1];
+  // parameter i of A (0: intercept, i > 0: the variable keep[i - 1]) is parameter full[i] of beta
+  std::vector<int> full(1, 0);
+  for (int j : keep) full.push_back(j + 1);
+  for (int i = 0; i < p; ++i) {
+    f.beta[full[i]] = b[i];
+    f.se[full[i]] = se[i];
+    for (int j = 0; j < p; ++j) f.cov(full[i], full[j]) = cov(i, j);
   }
   f.fitted = (A * b).array().exp().matrix();
   f.max_rel_dev = 0;

@@ -15,6 +15,9 @@ struct PowerLawFit {
   std::vector<std::string> names;  // the k variables
   Eigen::VectorXd beta;            // 1 + k: ln a, exponents (0 where dropped)
   Eigen::VectorXd se;              // standard errors of beta (NaN: dropped, or no degree of freedom)
+  Eigen::MatrixXd cov;             // (1 + k) x (1 + k) covariance of beta, s^2 (A^T A)^-1 over the kept columns A;
+                                   // NaN in the row and column of a dropped variable, all NaN when dof = 0
+  double s = NAN;                  // residual standard deviation of ln y, sqrt(RSS / dof) (NaN when dof = 0)
   std::vector<bool> used;          // k: the variable took part in the fit
   std::vector<std::string> notes;  // why a variable was dropped
   int n = 0, dof = 0;              // rows, n - parameters

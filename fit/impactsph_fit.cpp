@@ -185,6 +185,8 @@ int Eq18(const Args &a) {
   std::fprintf(pc, "run[-],quantity[-],U0[m/s],D0[m],mu[Pa s],rho[kg/m^3],sigma[N/m],theta_i[deg],simulated[-],fitted[-],table4[-]\n");
   std::fprintf(cf, "# impactsph-fit eq18 of %s (D0/dx = %s): phi* = a (U/U0)^b (D/D0)^c (mu/mu0)^d (rho/rho0)^e (sigma/sigma0)^f\n",
                std::filesystem::path(csv).filename().string().c_str(), Resolutions(t).c_str());
+  std::fprintf(cf, "# cov18 NAME: covariance of (ln a, b, c, d, e, f), s^2 (X^T X)^-1, upper triangle row by row (21 numbers; nan:\n"
+                  "# variable not fitted; no line: no degree of freedom). resid18 NAME s dof: residual standard deviation of ln phi*\n");
   std::fprintf(cf, "ref U0 %.17g D0 %.17g mu %.17g rho %.17g sigma %.17g\n", ref[0], ref[1], ref[2], ref[3], ref[4]);
   for (int j = 0; j < 5; ++j) {
     double lo = INFINITY, hi = -INFINITY;
@@ -240,6 +242,13 @@ int Eq18(const Args &a) {
       for (int j = 0; j < 5; ++j) std::fprintf(tc, ",%.10g,%.6g", f.beta[j + 1], f.se[j + 1]);
       std::fprintf(tc, ",%zu,%.8g,%.6g,%d\n", n, f.r2, f.max_rel_dev, f.within5);
       std::fprintf(cf, "eq18 %s %.17g %.17g %.17g %.17g %.17g %.17g\n", name, f.a(), f.beta[1], f.beta[2], f.beta[3], f.beta[4], f.beta[5]);
+      if (f.dof > 0) {
+        std::fprintf(cf, "cov18 %s", name);
+        for (int i = 0; i < 6; ++i)
+          for (int j = i; j < 6; ++j) std::fprintf(cf, " %.17g", f.cov(i, j));
+        std::fprintf(cf, "\n");
+      }
+      std::fprintf(cf, "resid18 %s %.17g %d\n", name, f.s, f.dof);
       for (size_t r = 0; r < n; ++r) {
         const size_t i = rows[r];
         std::fprintf(pc, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t.rows[i][crun].c_str(), name,
@@ -334,6 +343,8 @@ int PowerLaws(const Args &a) {
                    "paper_A[-],paper_B[-]\n");
   std::fprintf(cf, "# impactsph-fit powerlaw of %s (D0/dx = %s): q = A theta_i^B, theta_i in deg\n",
                std::filesystem::path(csv).filename().string().c_str(), Resolutions(t).c_str());
+  std::fprintf(cf, "# covpowerlaw GROUP Q: covariance of (ln A, B): var(ln A) cov(ln A, B) var(B) (no line: no degree of freedom);\n"
+                  "# residpowerlaw GROUP Q s dof: residual standard deviation of ln q\n");
   int nfit = 0;
   for (auto &g : groups)
     for (const char *q : qs) {
@@ -370,6 +381,9 @@ int PowerLaws(const Args &a) {
       std::fprintf(pc, "%s,%s,%.10g,%.6g,%.10g,%.6g,%g,%g,%zu,%.8g,%.6g,%s,%s\n", g.first.c_str(), q, f.a(), f.se[0], f.beta[1], f.se[1],
                    tlo, thi, rows.size(), f.r2, f.max_rel_dev, pl ? Fmt(pl->A, "%g").c_str() : "nan", pl ? Fmt(pl->B, "%g").c_str() : "nan");
       std::fprintf(cf, "powerlaw %s %s %.17g %.17g %g %g\n", g.first.c_str(), q, f.a(), f.beta[1], tlo, thi);
+      if (f.dof > 0)
+        std::fprintf(cf, "covpowerlaw %s %s %.17g %.17g %.17g\n", g.first.c_str(), q, f.cov(0, 0), f.cov(0, 1), f.cov(1, 1));
+      std::fprintf(cf, "residpowerlaw %s %s %.17g %d\n", g.first.c_str(), q, f.s, f.dof);
     }
   std::fclose(md), std::fclose(pc), std::fclose(cf);
   std::printf("impactsph-fit powerlaw: %zu runs in %zu groups, %d power laws; %s/oblique.md, powerlaw.csv, coefficients.txt\n", t.rows.size(),

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -31,6 +32,10 @@ const char *const kShapeNames[] = {"sphere", "cube-face", "cube-edge-perpendicul
 
 struct PowerLaw {  // q = A theta^B, theta in [lo, hi] deg
   double A, B, lo, hi;
+  bool has_cov = false;
+  double cov[3] = {NAN, NAN, NAN};  // var(ln A), cov(ln A, B), var(B)
+  double s = NAN;                   // residual standard deviation of ln q
+  int dof = -1;                     // its degrees of freedom (-1: not given)
 };
 
 struct Range {
@@ -44,6 +49,12 @@ struct impactsph_model {
   bool has[IMPACTSPH_MODEL_NQ];
   double coef[IMPACTSPH_MODEL_NQ][6];  // a, b, c, d, e, f (f: sigma)
   Range range[5];
+  // eq. (18) uncertainty (lines cov18, resid18): covariance of (ln a, b, c, d, e, f), NaN where not fitted
+  bool has_cov[IMPACTSPH_MODEL_NQ] = {};
+  double cov[IMPACTSPH_MODEL_NQ][6][6];
+  double resid_s[IMPACTSPH_MODEL_NQ];  // residual standard deviation of ln phi (NaN: not given)
+  int resid_dof[IMPACTSPH_MODEL_NQ];   // -1: not given
+  double resolution[IMPACTSPH_MODEL_NQ];  // relative discretisation uncertainty (resolution18; NaN: not given)
   bool fitted_file = false;
   std::map<std::string, PowerLaw> laws;  // key "group/quantity"
 };
@@ -53,6 +64,8 @@ namespace {
 void Builtin(impactsph_model *m) {
   for (int k = 0; k < IMPACTSPH_MODEL_NQ; ++k) {
     m->has[k] = true;
+    m->has_cov[k] = false;  // the paper gives no uncertainty for Table 4
+    m->resid_s[k] = NAN, m->resid_dof[k] = -1, m->resolution[k] = NAN;
     for (int j = 0; j < 5; ++j) m->coef[k][j] = kTable4[k][j];
     m->coef[k][5] = 0;
   }
@@ -75,6 +88,64 @@ int Index(const std::string &q) {
   return -1;
 }
 
+// The n numbers left on the line, read as strtod reads them ("nan" is a number here); "" or why not.
+std::string Numbers(std::istringstream &ss, int n, double *v) {
+  std::string tok;
+  int got = 0;
+  while (ss >> tok) {
+    char *end = nullptr;
+    const double x = std::strtod(tok.c_str(), &end);
+    if (end == tok.c_str() || *end) return "'" + tok + "' is not a number";
+    if (std::isinf(x)) return "'" + tok + "' is not finite";
+    if (got < n) v[got] = x;
+    ++got;
+  }
+  if (got != n) return "expected " + std::to_string(n) + (n == 1 ? " number" : " numbers") + ", got " + std::to_string(got);
+  return "";
+}
+
+// A symmetric n x n covariance (NaN: a parameter not fitted, its whole row and column): the
+// intercept given, variances >= 0, and positive semi-definite (LDL^T of the correlation matrix
+// of the given parameters). "" or why not.
+std::string CheckCovariance(const double *c, int n, const char *const *param) {
+  auto at = [&](int i, int j) { return c[i * n + j]; };
+  if (!std::isfinite(at(0, 0))) return std::string("the variance of ") + param[0] + " must be given";
+  std::vector<int> idx;
+  for (int i = 0; i < n; ++i) {
+    const double d = at(i, i);
+    if (std::isfinite(d) && d < 0) return std::string("the variance of ") + param[i] + " is negative";
+    if (std::isfinite(d)) idx.push_back(i);
+    for (int j = 0; j < n; ++j)
+      if (j != i && std::isfinite(at(i, j)) != (std::isfinite(d) && std::isfinite(at(j, j))))
+        return std::string("cov(") + param[i] + ", " + param[j] + ") must be nan exactly when a variance of the two is nan";
+  }
+  const int p = (int)idx.size();
+  std::vector<double> R(p * p), L(p * p, 0.0), D(p, 0.0);
+  for (int a = 0; a < p; ++a)
+    for (int b = 0; b < p; ++b) {
+      const double ca = at(idx[a], idx[a]), cb = at(idx[b], idx[b]), cab = at(idx[a], idx[b]);
+      if (ca == 0 || cb == 0) {
+        if (a != b && cab != 0) return std::string("cov(") + param[idx[a]] + ", " + param[idx[b]] + ") is not 0 beside a zero variance";
+        R[a * p + b] = a == b ? 1 : 0;
+      } else {
+        R[a * p + b] = cab / std::sqrt(ca * cb);
+      }
+    }
+  for (int a = 0; a < p; ++a) {
+    double d = R[a * p + a];
+    for (int k = 0; k < a; ++k) d -= L[a * p + k] * L[a * p + k] * D[k];
+    if (d < -1e-9) return "not positive semi-definite (not a covariance matrix)";
+    D[a] = d;
+    L[a * p + a] = 1;
+    for (int b = a + 1; b < p; ++b) {
+      double x = R[b * p + a];
+      for (int k = 0; k < a; ++k) x -= L[b * p + k] * L[a * p + k] * D[k];
+      L[b * p + a] = d > 1e-12 ? x / d : 0;
+    }
+  }
+  return "";
+}
+
 int Load(impactsph_model *m, const char *file) {
   std::ifstream in(file);
   if (!in) return Fail(IMPACTSPH_MODEL_ERR_FILE, std::string("cannot read coefficient file ") + file);
@@ -82,6 +153,10 @@ int Load(impactsph_model *m, const char *file) {
   bool any_eq18 = false;
   std::string line;
   int lineno = 0;
+  bool file_eq18[IMPACTSPH_MODEL_NQ] = {};
+  std::map<std::string, int> seen;       // "key/quantity" of the uncertainty lines: line number
+  std::map<std::string, bool> file_laws;
+  std::map<std::string, PowerLaw> pending;  // covpowerlaw / residpowerlaw, attached at the end
   while (std::getline(in, line)) {
     ++lineno;
     const size_t hash = line.find('#');
@@ -122,15 +197,91 @@ int Load(impactsph_model *m, const char *file) {
         any_eq18 = true;
       }
       m->has[k] = true;
+      file_eq18[k] = true;
       for (int j = 0; j < 6; ++j) m->coef[k][j] = c[j];
+    } else if (key == "cov18" || key == "resid18" || key == "resolution18") {
+      std::string q;
+      if (!(ss >> q)) return bad(key + ": expected <quantity> and numbers");
+      const int k = Index(q);
+      if (k < 0) return bad(key + ": unknown quantity " + q);
+      if (seen.count(key + "/" + q)) return bad(key + ": a second line for " + q + " (the first at line " + std::to_string(seen[key + "/" + q]) + ")");
+      seen[key + "/" + q] = lineno;
+      if (key == "cov18") {
+        double t[21], c[36];
+        std::string why = Numbers(ss, 21, t);
+        if (!why.empty()) return bad("cov18 " + q + ": " + why + " (the upper triangle of the 6 x 6 covariance of ln a, b, c, d, e, f, row by row)");
+        for (int i = 0, n = 0; i < 6; ++i)
+          for (int j = i; j < 6; ++j, ++n) c[i * 6 + j] = c[j * 6 + i] = t[n];
+        static const char *const param[6] = {"ln a", "b", "c", "d", "e", "f"};
+        why = CheckCovariance(c, 6, param);
+        if (!why.empty()) return bad("cov18 " + q + ": " + why);
+        m->has_cov[k] = true;
+        for (int i = 0; i < 6; ++i)
+          for (int j = 0; j < 6; ++j) m->cov[k][i][j] = c[i * 6 + j];
+      } else if (key == "resolution18") {
+        double r;
+        const std::string why = Numbers(ss, 1, &r);
+        if (!why.empty() || !(r >= 0)) return bad("resolution18 " + q + ": expected <quantity> u_rel (a relative standard uncertainty >= 0)" +
+                                                  (why.empty() ? "" : ": " + why));
+        m->resolution[k] = r;
+      } else {
+        double t[2];
+        const std::string why = Numbers(ss, 2, t);
+        if (!why.empty() || !(std::isnan(t[0]) || t[0] >= 0) || !(t[1] >= 0 && t[1] == std::floor(t[1])))
+          return bad("resid18 " + q + ": expected <quantity> s dof (s >= 0 or nan, dof an integer >= 0)" + (why.empty() ? "" : ": " + why));
+        m->resid_s[k] = t[0], m->resid_dof[k] = (int)t[1];
+      }
     } else if (key == "powerlaw") {
       std::string g, q;
       PowerLaw p;
       if (!(ss >> g >> q >> p.A >> p.B >> p.lo >> p.hi)) return bad("powerlaw: expected <group> <quantity> A B theta_min theta_max");
       m->laws[g + "/" + q] = p;
+      file_laws[g + "/" + q] = true;
+    } else if (key == "covpowerlaw" || key == "residpowerlaw") {
+      std::string g, q;
+      if (!(ss >> g >> q)) return bad(key + ": expected <group> <quantity> and numbers");
+      const std::string id = g + "/" + q;
+      if (seen.count(key + "/" + id)) return bad(key + ": a second line for " + g + " " + q + " (the first at line " + std::to_string(seen[key + "/" + id]) + ")");
+      seen[key + "/" + id] = lineno;
+      PowerLaw &p = pending[id];
+      if (key == "covpowerlaw") {
+        double t[3];
+        std::string why = Numbers(ss, 3, t);
+        if (!why.empty()) return bad("covpowerlaw " + g + " " + q + ": " + why + " (var(ln A) cov(ln A, B) var(B))");
+        const double c[4] = {t[0], t[1], t[1], t[2]};
+        static const char *const param[2] = {"ln A", "B"};
+        why = CheckCovariance(c, 2, param);
+        if (!why.empty()) return bad("covpowerlaw " + g + " " + q + ": " + why);
+        p.has_cov = true;
+        for (int i = 0; i < 3; ++i) p.cov[i] = t[i];
+      } else {
+        double t[2];
+        const std::string why = Numbers(ss, 2, t);
+        if (!why.empty() || !(std::isnan(t[0]) || t[0] >= 0) || !(t[1] >= 0 && t[1] == std::floor(t[1])))
+          return bad("residpowerlaw " + g + " " + q + ": expected <group> <quantity> s dof (s >= 0 or nan, dof an integer >= 0)" +
+                     (why.empty() ? "" : ": " + why));
+        p.s = t[0], p.dof = (int)t[1];
+      }
     } else {
-      return bad("unknown line '" + key + "' (allowed: ref, range, eq18, powerlaw)");
+      return bad("unknown line '" + key + "' (allowed: ref, range, eq18, cov18, resid18, resolution18, powerlaw, covpowerlaw, residpowerlaw)");
     }
+  }
+  // an uncertainty belongs to the coefficients of the same file
+  for (const auto &kv : seen) {
+    const size_t slash = kv.first.find('/');
+    const std::string key = kv.first.substr(0, slash), what = kv.first.substr(slash + 1);
+    const bool eq18 = key == "cov18" || key == "resid18" || key == "resolution18";
+    if (eq18 ? !file_eq18[Index(what)] : !file_laws.count(what)) {
+      std::string shown = what;
+      if (!eq18) shown[shown.find('/')] = ' ';
+      return Fail(IMPACTSPH_MODEL_ERR_FORMAT, std::string(file) + ":" + std::to_string(kv.second) + ": " + key + " " + shown +
+                                                  ": no " + (eq18 ? "eq18" : "powerlaw") + " line for it in this file");
+    }
+  }
+  for (const auto &kv : pending) {
+    PowerLaw &p = m->laws[kv.first];
+    p.has_cov = kv.second.has_cov, p.s = kv.second.s, p.dof = kv.second.dof;
+    for (int i = 0; i < 3; ++i) p.cov[i] = kv.second.cov[i];
   }
   m->fitted_file = true;
   return IMPACTSPH_MODEL_OK;

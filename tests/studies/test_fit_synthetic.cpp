@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-2-Clause
 // The eq. (18) fit (fit/fit.cpp) on synthetic data: exact power laws are recovered to round-off,
 // unvaried and collinear variables are dropped, and with noise the reported standard errors
-// match the scatter of the estimates over many noise draws (fixed seed). The grid convergence
+// match the scatter of the estimates over many noise draws (fixed seed), as does the full
+// covariance for a prediction away from the reference (and a straight line by hand). The grid convergence
 // estimate (fit/convergence.cpp) on f(h) = f0 + C h^p: order and limit to round-off, and the
 // oscillatory, diverging, two-grid and out-of-bounds cases. The least-squares uncertainty of Eca &
 // Hoekstra (2014) on four or more grids: an exact power law, the same with +-1% scatter (every
@@ -93,6 +94,15 @@ int main() {
     CHECK(f.notes.size() == 1 && f.notes[0] == "sigma not varied: exponent dropped", "notes: %s", f.notes.empty() ? "" : f.notes[0].c_str());
     for (int j = 0; j < 4; ++j) CHECK(std::fabs(f.beta[j + 1] - kE[j]) < 1e-13, "exponent %d: %.17g", j, f.beta[j + 1]);
     CHECK(f.dof == 17 - 5, "dof %d", f.dof);
+    // the covariance: NaN in sigma's row and column, its diagonal the squared standard errors
+    bool nan_ok = true, diag_ok = true, sym_ok = true;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        nan_ok &= std::isnan(f.cov(i, j)) == (i == 5 || j == 5);
+        sym_ok &= (i == 5 || j == 5) || f.cov(i, j) == f.cov(j, i);
+      }
+    for (int i = 0; i < 5; ++i) diag_ok &= std::sqrt(f.cov(i, i)) == f.se[i];
+    CHECK(nan_ok && diag_ok && sym_ok, "dropped sigma: covariance nan pattern %d, diagonal = se^2 %d, symmetric %d", nan_ok, diag_ok, sym_ok);
   }
   // 3. mu varied together with D (collinear): mu's exponent is dropped, not split arbitrarily
   {
@@ -115,6 +125,7 @@ int main() {
     const PowerLawFit f = FitPowerLaw(X, y, kNames);
     CHECK(f.used[0] && !f.used[1] && f.dof == 0, "used U %d D %d dof %d", (int)f.used[0], (int)f.used[1], f.dof);
     CHECK(std::isnan(f.se[0]) && std::isnan(f.se[1]), "standard errors without a degree of freedom: %g %g", f.se[0], f.se[1]);
+    CHECK(f.cov.rows() == 6 && f.cov.array().isNaN().all() && std::isnan(f.s), "no degree of freedom: covariance and s must be NaN");
     CHECK(std::fabs(f.fitted[0] - 2) < 1e-14 && std::fabs(f.fitted[1] - 3) < 1e-14, "exact fit %g %g", f.fitted[0], f.fitted[1]);
   }
   // 5. multiplicative noise (lognormal, sd s = 2%): one draw within 3 SE; over 2000 draws the
@@ -124,12 +135,21 @@ int main() {
     const Eigen::VectorXd y0 = Law(X, kE);
     const int draws = 2000;
     const double s = 0.02;
-    double err2[6] = {0}, se2[6] = {0};
+    double err2[6] = {0}, se2[6] = {0}, pred_err2 = 0, pred_u2 = 0;
     int inside[6] = {0};
+    // a prediction away from the reference, ln phi = g^T beta: its variance is g^T Cov g
+    Eigen::VectorXd g(6);
+    g << 1, std::log(1.4), std::log(0.7), std::log(1.3), std::log(0.6), std::log(1.2);
+    double truth_pred = std::log(kA);
+    for (int j = 0; j < 5; ++j) truth_pred += g[j + 1] * kE[j];
     for (int d = 0; d < draws; ++d) {
       Eigen::VectorXd y = y0;
       for (int i = 0; i < y.size(); ++i) y[i] *= std::exp(s * Normal());
       const PowerLawFit f = FitPowerLaw(X, y, kNames);
+      const double pe = g.dot(f.beta) - truth_pred;
+      pred_err2 += pe * pe / draws;
+      pred_u2 += g.dot(f.cov * g) / draws;
+      if (d == 0) CHECK(std::fabs(f.s / s - 1) < 0.5, "draw 0: residual sd %g, noise %g", f.s, s);
       for (int j = 0; j < 6; ++j) {
         const double truth = j == 0 ? std::log(kA) : kE[j - 1], e = f.beta[j] - truth;
         err2[j] += e * e / draws;
@@ -145,6 +165,31 @@ int main() {
       CHECK(std::fabs(ratio - 1) < 0.08, "coefficient %d: rms error / rms SE = %g", j, ratio);
       CHECK(std::fabs(frac - 0.667) < 0.053, "coefficient %d: fraction within 1 SE = %g", j, frac);
     }
+    const double pred_ratio = std::sqrt(pred_err2 / pred_u2);
+    std::printf("noisy: prediction g^T beta: rms error / rms sqrt(g^T Cov g) = %.4f\n", pred_ratio);
+    CHECK(std::fabs(pred_ratio - 1) < 0.08, "prediction: rms error / rms u = %g", pred_ratio);
+  }
+  // 5b. one variable, three points: the covariance against the textbook formulas of a straight
+  //     line, var(b) = s^2 / Sxx, var(ln a) = s^2 (1/n + m^2 / Sxx), cov = -s^2 m / Sxx
+  {
+    Eigen::MatrixXd X(3, 1);
+    Eigen::VectorXd y(3);
+    X << 1, 2, 4;
+    y << 1.0, 1.5, 3.5;
+    const PowerLawFit f = FitPowerLaw(X, y, {"x"});
+    const double L[3] = {0, std::log(2.0), std::log(4.0)}, ly[3] = {0, std::log(1.5), std::log(3.5)};
+    const double m = (L[0] + L[1] + L[2]) / 3, my = (ly[0] + ly[1] + ly[2]) / 3;
+    double sxx = 0, sxy = 0;
+    for (int i = 0; i < 3; ++i) sxx += (L[i] - m) * (L[i] - m), sxy += (L[i] - m) * (ly[i] - my);
+    const double b = sxy / sxx, a0 = my - b * m;
+    double rss = 0;
+    for (int i = 0; i < 3; ++i) rss += std::pow(ly[i] - a0 - b * L[i], 2);
+    const double s2 = rss / 1;
+    auto near = [](double x, double ref) { return std::fabs(x - ref) <= 1e-12 * std::fabs(ref); };
+    CHECK(f.dof == 1 && near(f.s, std::sqrt(s2)), "straight line: dof %d s %.17g vs %.17g", f.dof, f.s, std::sqrt(s2));
+    CHECK(near(f.cov(1, 1), s2 / sxx) && near(f.cov(0, 0), s2 * (1.0 / 3 + m * m / sxx)) && near(f.cov(0, 1), -s2 * m / sxx) &&
+              f.cov(0, 1) == f.cov(1, 0),
+          "straight line: cov %.17g %.17g %.17g", f.cov(0, 0), f.cov(0, 1), f.cov(1, 1));
   }
   // 6. one variable (eqs. 20-21: q = A theta^B)
   {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-2-Clause
 /* The impact model through its C interface: Table 4 built in against eq. (18) written out by
  * hand, the dimensional values against eqs. (16)-(17) and (19), eqs. (20)-(21), the range
- * warnings, and the errors for bad inputs and coefficient files. */
+ * warnings, and the errors for bad inputs and coefficient files (with and without the
+ * uncertainty lines cov18, resid18, resolution18, covpowerlaw, residpowerlaw). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -102,6 +103,62 @@ int main(int argc, char **argv) {
   x.U = 301;
   CHECK(impactsph_model_evaluate(f, &x, &o) == IMPACTSPH_MODEL_OK && (o.out_of_range & IMPACTSPH_RANGE_U), "U = 301 outside");
   impactsph_model_destroy(f);
+
+  /* uncertainty lines (cov18, resid18, resolution18, covpowerlaw, residpowerlaw): a valid set loads and gives
+   * the same values; malformed ones are refused with the line and the reason */
+  snprintf(path, sizeof path, "%s/coefficients_cov.txt", tmp);
+  fp = fopen(path, "w");
+  fprintf(fp, "ref U0 250 D0 25e-6 mu 11 rho 2665 sigma 0.4\n"
+              "eq18 D_star_end 0.9 0.1 0 0 0 0\n"
+              "cov18 D_star_end 1e-4 1e-5 nan 0 0 0 4e-4 nan 0 0 0 nan nan nan nan 1e-3 0 0 1e-3 0 1e-3\n"
+              "resid18 D_star_end 0.02 15\nresolution18 D_star_end 0.03\n"
+              "residpowerlaw sphere tau_max 0.05 3\npowerlaw sphere tau_max 10 -0.5 15 75\ncovpowerlaw sphere tau_max 0.01 -0.002 0.0005\n");
+  fclose(fp);
+  CHECK(impactsph_model_create(path, &f) == IMPACTSPH_MODEL_OK, "load with uncertainty lines: %s", impactsph_model_last_error());
+  if (f) {
+    x.U = 300;
+    CHECK(impactsph_model_evaluate(f, &x, &o) == IMPACTSPH_MODEL_OK && close_to(o.D_star_end, 0.9 * pow(1.2, 0.1), 1e-14) &&
+              close_to(o.tau_max, 10 * pow(30, -0.5), 1e-14),
+          "values with uncertainty lines: D* %.17g", o.D_star_end);
+    impactsph_model_destroy(f);
+    f = NULL;
+  }
+  {
+    static const char *const head = "ref U0 250 D0 25e-6 mu 11 rho 2665 sigma 0.4\neq18 D_star_end 0.9 0.1 0 0 0 0\n";
+    static const struct {
+      const char *text, *message;
+    } cases[] = {
+        {"cov18 D_star_end 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0\n", ":3: cov18 D_star_end: expected 21 numbers, got 20 (the upper triangle"},
+        {"cov18 D_star_end 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1 7\n", ":3: cov18 D_star_end: expected 21 numbers, got 22"},
+        {"cov18 D_star_end 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 x\n", ":3: cov18 D_star_end: 'x' is not a number"},
+        {"cov18 D_star_end 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 inf\n", ":3: cov18 D_star_end: 'inf' is not finite"},
+        {"cov18 D_star_end 1 0 0 0 0 0 -1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n", ":3: cov18 D_star_end: the variance of b is negative"},
+        {"cov18 D_star_end 1 2 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n", ":3: cov18 D_star_end: not positive semi-definite"},
+        {"cov18 D_star_end 1 0.9 0.9 0 0 0 1 -0.9 0 0 0 1 0 0 0 1 0 0 1 0 1\n", ":3: cov18 D_star_end: not positive semi-definite"},
+        {"cov18 D_star_end 1 nan 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n", ":3: cov18 D_star_end: cov(ln a, b) must be nan exactly when"},
+        {"cov18 D_star_end nan 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n", ":3: cov18 D_star_end: the variance of ln a must be given"},
+        {"cov18 F_N_max 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n", ":3: cov18 F_N_max: no eq18 line for it in this file"},
+        {"cov18 nonsense 1\n", ":3: cov18: unknown quantity nonsense"},
+        {"resid18 D_star_end 0.1\n", ":3: resid18 D_star_end: expected <quantity> s dof"},
+        {"resid18 D_star_end 0.1 2.5\n", ":3: resid18 D_star_end: expected <quantity> s dof"},
+        {"resid18 D_star_end 0.1 2\nresid18 D_star_end 0.1 2\n", ":4: resid18: a second line for D_star_end (the first at line 3)"},
+        {"covpowerlaw sphere tau_max 0.01 0 0.01\n", ":3: covpowerlaw sphere tau_max: no powerlaw line for it in this file"},
+        {"powerlaw sphere tau_max 10 -0.5 15 75\ncovpowerlaw sphere tau_max 0.01 0.02 0.01\n",
+         ":4: covpowerlaw sphere tau_max: not positive semi-definite"},
+        {"resolution18 D_star_end -0.1\n", ":3: resolution18 D_star_end: expected <quantity> u_rel (a relative standard uncertainty >= 0)"},
+        {"resolution18 D_star_end 0.1 0.2\n", ":3: resolution18 D_star_end: expected <quantity> u_rel (a relative standard uncertainty >= 0): expected 1 number, got 2"},
+        {"covariance D_star_end 1\n", ":3: unknown line 'covariance' (allowed: ref, range, eq18, cov18, resid18, resolution18, powerlaw"}};
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; ++c) {
+      snprintf(path, sizeof path, "%s/bad_cov_%d.txt", tmp, (int)c);
+      fp = fopen(path, "w");
+      fprintf(fp, "%s%s", head, cases[c].text);
+      fclose(fp);
+      f = NULL;
+      const int rc = impactsph_model_create(path, &f);
+      CHECK(rc == IMPACTSPH_MODEL_ERR_FORMAT && !f && strstr(impactsph_model_last_error(), cases[c].message),
+            "bad uncertainty line %d: rc %d, message '%s', expected '%s'", (int)c, rc, impactsph_model_last_error(), cases[c].message);
+    }
+  }
   printf("%s (%d failures)\n", failures ? "FAILED" : "passed", failures);
   return failures ? 1 : 0;
 }
