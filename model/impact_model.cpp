@@ -2,6 +2,7 @@
 // Low-order impact model: eq. (18) with Table 4 or fitted coefficients, eqs. (19)-(21).
 #include "impactsph/model/impact_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +41,7 @@ struct PowerLaw {  // q = A theta^B, theta in [lo, hi] deg
 
 struct Range {
   double lo = -INFINITY, hi = INFINITY;
+  bool single = false;  // the fitted runs all had one value (min = max): a dropped exponent holds there
 };
 
 }  // namespace
@@ -185,7 +187,7 @@ int Load(impactsph_model *m, const char *file) {
       for (int i = 0; i < 5; ++i)
         if (v == vars[i]) j = i;
       if (j < 0 || !(lo <= hi)) return bad("range: unknown variable " + v + " or min > max");
-      m->range[j] = {lo * (1 - 1e-9), hi * (1 + 1e-9)};
+      m->range[j] = {lo * (1 - 1e-9), hi * (1 + 1e-9), lo == hi};
     } else if (key == "eq18") {
       std::string q;
       double c[6];
@@ -421,6 +423,77 @@ int impactsph_model_table4(int k, double coef[5]) {
 
 void impactsph_model_table4_reference(double ref[4]) {
   for (int j = 0; j < 4; ++j) ref[j] = kTable4Ref[j];
+}
+
+const char *impactsph_model_quantity_unit(int k) {
+  static const char *const units[IMPACTSPH_MODEL_NQ_ALL] = {"m", "s", "N", "N", "s", "s", "Pa", "Pa", "s", "s", "Pa", "m"};
+  return k >= 0 && k < IMPACTSPH_MODEL_NQ_ALL ? units[k] : nullptr;
+}
+
+int impactsph_model_evaluate_uncertainty(const impactsph_model *m, const impactsph_model_input *in, int k, int kind,
+                                         impactsph_model_uncertainty *u) {
+  if (!m || !in || !u) return Fail(IMPACTSPH_MODEL_ERR_INPUT, "impactsph_model_evaluate_uncertainty: null argument");
+  if (k < 0 || k >= IMPACTSPH_MODEL_NQ_ALL)
+    return Fail(IMPACTSPH_MODEL_ERR_INPUT, "impactsph_model_evaluate_uncertainty: output index must be in [0, 12), got " + std::to_string(k));
+  if (kind != IMPACTSPH_UNCERTAINTY_CONFIDENCE && kind != IMPACTSPH_UNCERTAINTY_PREDICTION)
+    return Fail(IMPACTSPH_MODEL_ERR_INPUT, "impactsph_model_evaluate_uncertainty: kind must be IMPACTSPH_UNCERTAINTY_CONFIDENCE (0) or "
+                                           "IMPACTSPH_UNCERTAINTY_PREDICTION (1), got " + std::to_string(kind));
+  impactsph_model_output o;
+  const int rc = impactsph_model_evaluate(m, in, &o);
+  if (rc != IMPACTSPH_MODEL_OK) return rc;
+  const double si[IMPACTSPH_MODEL_NQ_ALL] = {o.contact_diameter, o.T95_D_s,    o.F_N_mean_N,  o.F_N_max_N, o.F_N_T_max_s, o.F_N_T_5_s,
+                                             o.p_N_mean_Pa,      o.p_N_max_Pa, o.p_N_T_max_s, o.p_N_T_5_s, o.tau_max_Pa,  o.slip};
+  u->value = k == IMPACTSPH_MODEL_TAU_MAX ? o.tau_max : k == IMPACTSPH_MODEL_L_STAR_END ? o.L_star_end : impactsph_model_quantity_value(&o, k);
+  u->value_si = si[k];
+  u->u_ln_fit = u->s_ln_residual = u->u_rel_resolution = u->u_rel = u->u = u->u_si = NAN;
+  u->dof = -1;
+  u->included = 0;
+  // the law that gave the value, as impactsph_model_evaluate chose it
+  static const char *const law_name[IMPACTSPH_MODEL_NQ_ALL] = {"D_star_end", nullptr, nullptr,   nullptr,   nullptr,  nullptr,
+                                                               nullptr,      "p_N_max", nullptr, nullptr, "tau_max", "L_star_end"};
+  const double th = in->theta_deg;
+  const PowerLaw *L = law_name[k] && th > 0 ? Law(m, in->shape, law_name[k]) : nullptr;
+  if (L) {  // q = A theta^B: g = (1, ln theta)
+    if (L->has_cov) {
+      const double t = std::log(th), v = L->cov[0] + 2 * t * L->cov[1] + t * t * L->cov[2];
+      u->u_ln_fit = std::sqrt(std::max(v, 0.0));
+    }
+    u->s_ln_residual = L->s, u->dof = L->dof;
+  } else if (k < IMPACTSPH_MODEL_NQ && m->has[k]) {  // eq. (18): g = (1, ln(x_j / x0_j))
+    const double x[5] = {in->U, in->D, in->mu, in->rho, in->sigma};
+    double g[6] = {1, 0, 0, 0, 0, 0};
+    for (int j = 0; j < 5; ++j) g[j + 1] = std::log(x[j] / m->ref[j]);
+    if (m->has_cov[k]) {
+      bool known = true;
+      for (int j = 1; j < 6; ++j)  // an exponent not fitted: known only where the runs were (one value, the input there)
+        if (std::isnan(m->cov[k][j][j]) && g[j] != 0) {
+          const Range &r = m->range[j - 1];
+          if (r.single && x[j - 1] >= r.lo && x[j - 1] <= r.hi)
+            g[j] = 0;
+          else
+            known = false;
+        }
+      double v = 0;
+      for (int i = 0; i < 6 && known; ++i)
+        for (int j = 0; j < 6; ++j)
+          if (g[i] != 0 && g[j] != 0) v += g[i] * g[j] * m->cov[k][i][j];
+      if (known) u->u_ln_fit = std::sqrt(std::max(v, 0.0));
+    }
+    u->s_ln_residual = m->resid_s[k], u->dof = m->resid_dof[k];
+    u->u_rel_resolution = m->resolution[k];
+  }
+  if (std::isfinite(u->u_ln_fit) && std::isfinite(u->value) &&
+      (kind == IMPACTSPH_UNCERTAINTY_CONFIDENCE || std::isfinite(u->s_ln_residual))) {
+    double v = u->u_ln_fit * u->u_ln_fit;
+    u->included = IMPACTSPH_UNCERTAINTY_FIT;
+    if (kind == IMPACTSPH_UNCERTAINTY_PREDICTION) v += u->s_ln_residual * u->s_ln_residual, u->included |= IMPACTSPH_UNCERTAINTY_RESIDUAL;
+    if (std::isfinite(u->u_rel_resolution))
+      v += u->u_rel_resolution * u->u_rel_resolution, u->included |= IMPACTSPH_UNCERTAINTY_RESOLUTION;
+    u->u_rel = std::sqrt(v);
+    u->u = u->u_rel * std::fabs(u->value);
+    u->u_si = u->u_rel * std::fabs(u->value_si);
+  }
+  return IMPACTSPH_MODEL_OK;
 }
 
 }  // extern "C"

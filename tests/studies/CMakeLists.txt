@@ -8,6 +8,11 @@ add_executable(test_model test_model.c)
 target_link_libraries(test_model PRIVATE impactsph_model m)
 add_test(NAME studies_model COMMAND test_model ${CMAKE_CURRENT_BINARY_DIR})
 
+# the uncertainty of the outputs on a hand-made coefficient file with a known covariance
+add_executable(test_model_uncertainty test_model_uncertainty.c)
+target_link_libraries(test_model_uncertainty PRIVATE impactsph_model m)
+add_test(NAME studies_model_uncertainty COMMAND test_model_uncertainty ${CMAKE_CURRENT_BINARY_DIR})
+
 add_test(NAME studies_bad_specs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_specs.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                                         ${CMAKE_CURRENT_BINARY_DIR}/bad_specs)
 set_tests_properties(studies_bad_specs PROPERTIES TIMEOUT 120)

@@ -90,6 +90,54 @@ size_t impactsph_model_range_message(const impactsph_model *model, const impacts
 int impactsph_model_table4(int k, double coef[5]);
 void impactsph_model_table4_reference(double ref[4]);
 
+/* ---- Uncertainty of the outputs (coefficient lines cov18, resid18, resolution18, covpowerlaw,
+ * residpowerlaw; docs/model.md). For eq. (18), ln phi = ln a + b ln(U/U0) + c ln(D/D0) +
+ * d ln(mu/mu0) + e ln(rho/rho0) + f ln(sigma/sigma0) = g^T beta, and the standard uncertainty of
+ * the fitted mean is u_fit = sqrt(g^T Cov g), g = (1, ln(U/U0), ..., ln(sigma/sigma0)), Cov the
+ * covariance of beta of the least squares (s^2 (X^T X)^-1); a power law q = A theta^B likewise
+ * with g = (1, ln theta). All are standard uncertainties (one standard deviation, coverage
+ * factor 1), on ln phi, i.e. relative to phi to first order. NaN: the set gives none (Table 4
+ * and eqs. (19)-(21) of the paper give none). */
+
+/* Output indices beyond the ten of eq. (18) (0 .. IMPACTSPH_MODEL_NQ - 1, impactsph_model_quantity_name). */
+#define IMPACTSPH_MODEL_TAU_MAX 10    /* tau*,max (eqs. 20-21); dimensional tau_max_Pa */
+#define IMPACTSPH_MODEL_L_STAR_END 11 /* L*_end (eq. 19); dimensional slip */
+#define IMPACTSPH_MODEL_NQ_ALL 12
+
+/* kind: what the combined u_rel describes. */
+#define IMPACTSPH_UNCERTAINTY_CONFIDENCE 0 /* the fitted mean: u_fit (+ resolution) */
+#define IMPACTSPH_UNCERTAINTY_PREDICTION 1 /* a new simulation at this input: u_fit, the residual scatter s (+ resolution) */
+
+/* Bits of impactsph_model_uncertainty.included: the parts combined in quadrature in u_rel. */
+#define IMPACTSPH_UNCERTAINTY_FIT 1
+#define IMPACTSPH_UNCERTAINTY_RESIDUAL 2
+#define IMPACTSPH_UNCERTAINTY_RESOLUTION 4
+
+typedef struct {
+  double value;            /* the output, non-dimensional (as in impactsph_model_output) */
+  double value_si;         /* its dimensional counterpart, unit impactsph_model_quantity_unit(k) */
+  double u_ln_fit;         /* sqrt(g^T Cov g): standard uncertainty of ln of the fitted mean; NaN: no covariance */
+  double s_ln_residual;    /* residual standard deviation of ln phi about the fit (resid18); NaN: not given */
+  double u_rel_resolution; /* the set's relative discretisation uncertainty (resolution18); NaN: not given */
+  double u_rel;            /* combined relative standard uncertainty of kind (u_fit, [s,] [resolution] in quadrature); NaN: not given */
+  double u;                /* u_rel |value| [-] */
+  double u_si;             /* u_rel |value_si| [impactsph_model_quantity_unit(k)] */
+  int dof;                 /* degrees of freedom of the fit's residuals; -1: not given */
+  int included;            /* IMPACTSPH_UNCERTAINTY_* bits in u_rel (0 when u_rel is NaN) */
+} impactsph_model_uncertainty;
+
+/* The uncertainty of output k (0 <= k < IMPACTSPH_MODEL_NQ_ALL) at input in: for kind
+ * CONFIDENCE u_rel = sqrt(u_fit^2 + r^2), for PREDICTION sqrt(u_fit^2 + s^2 + r^2), r the
+ * resolution18 value when the set gives one (else left out, and `included` says so). u_rel is
+ * NaN when u_fit is (no covariance, or an input away from the reference in a variable the fit
+ * did not vary) or, for PREDICTION, s is. Returns IMPACTSPH_MODEL_OK or the error of
+ * impactsph_model_evaluate (or IMPACTSPH_MODEL_ERR_INPUT for a bad k or kind). */
+int impactsph_model_evaluate_uncertainty(const impactsph_model *model, const impactsph_model_input *in, int k, int kind,
+                                         impactsph_model_uncertainty *u);
+
+/* The unit of value_si of output k: "m", "s", "N" or "Pa"; NULL if k is out of range. */
+const char *impactsph_model_quantity_unit(int k);
+
 #ifdef __cplusplus
 }
 #endif
