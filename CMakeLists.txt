@@ -78,6 +78,27 @@ set_target_properties(impactsph_model PROPERTIES POSITION_INDEPENDENT_CODE ON EX
 target_include_directories(impactsph_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(impactsph_model PRIVATE -Wall -Wextra)
+# Named coefficient sets (impactsph-model -coefficients NAME; docs/model.md): model/coefficients/*.txt,
+# copied into the build tree's share/impactsph/coefficients (found there by the build tree's
+# binaries) and installed into <prefix>/share/impactsph/coefficients (cmake/install.cmake), found
+# relative to the installed binary (relocatable), or at the configured prefix.
+set(IMPACTSPH_COEFFICIENTS_SUBDIR impactsph/coefficients)
+file(GLOB IMPACTSPH_COEFFICIENT_SETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/coefficients/*.txt)
+foreach(_impactsph_set ${IMPACTSPH_COEFFICIENT_SETS})
+  get_filename_component(_impactsph_set_name ${_impactsph_set} NAME)
+  configure_file(${_impactsph_set} ${CMAKE_CURRENT_BINARY_DIR}/share/${IMPACTSPH_COEFFICIENTS_SUBDIR}/${_impactsph_set_name} COPYONLY)
+endforeach()
+if(IMPACTSPH_SHARED)  # the code lives in lib/ (the shared library), else in the executable in bin/
+  file(RELATIVE_PATH _impactsph_coefficients_rel /${CMAKE_INSTALL_LIBDIR} /${CMAKE_INSTALL_DATADIR}/${IMPACTSPH_COEFFICIENTS_SUBDIR})
+  target_compile_definitions(impactsph_model PRIVATE IMPACTSPH_MODEL_SHARED)
+  target_link_libraries(impactsph_model PRIVATE ${CMAKE_DL_LIBS})
+else()
+  file(RELATIVE_PATH _impactsph_coefficients_rel /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DATADIR}/${IMPACTSPH_COEFFICIENTS_SUBDIR})
+endif()
+target_compile_definitions(impactsph_model PRIVATE
+  IMPACTSPH_MODEL_COEFFICIENTS_REL="${_impactsph_coefficients_rel}"
+  IMPACTSPH_MODEL_BUILD_COEFFICIENTS="${CMAKE_CURRENT_BINARY_DIR}/share/${IMPACTSPH_COEFFICIENTS_SUBDIR}"
+  IMPACTSPH_MODEL_INSTALL_COEFFICIENTS="${CMAKE_INSTALL_FULL_DATADIR}/${IMPACTSPH_COEFFICIENTS_SUBDIR}")
 add_executable(impactsph-model model/impactsph_model_cli.c)
 target_link_libraries(impactsph-model PRIVATE impactsph_model m)
 add_library(impactsph_fit ${IMPACTSPH_LIBRARY_TYPE} fit/fit.cpp fit/convergence.cpp)

@@ -5,7 +5,8 @@
 #   include/impactsph/...           public headers (fit/: fit.hpp, convergence.hpp; fortran/: the .mod)
 #   lib/cmake/impactsph/            impactsphConfig.cmake (+ Version, one targets file per component)
 #   lib/pkgconfig/                  impactsph-model.pc (no PETSc, no MPI), impactsph.pc (the core)
-#   share/impactsph/                examples/, scripts/, python/ (the reader package)
+#   share/impactsph/                examples/, scripts/, python/ (the reader package), coefficients/
+#                                   (the impact model's named coefficient sets, model/coefficients/*.txt)
 #   share/doc/impactsph/            README.md, LICENSE, CITATION.cff, docs/*.md
 # Everything is relocatable: `cmake --install BUILD --prefix P` works for any P.
 include(CMakePackageConfigHelpers)
@@ -58,6 +59,9 @@ if(TARGET impactsph_model_fortran)
   install(EXPORT impactsph-model-fortran-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
 endif()
 
+# The impact model's named coefficient sets (impactsph-model -coefficients NAME), found relative to
+# the installed binaries.
+install(FILES ${IMPACTSPH_COEFFICIENT_SETS} DESTINATION ${CMAKE_INSTALL_DATADIR}/${IMPACTSPH_COEFFICIENTS_SUBDIR})
 # Examples (options files, study specs, the model's Fortran example), scripts, the Python reader.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${IMPACTSPH_DATA_DIR}/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/model/example_fortran.f90 DESTINATION ${IMPACTSPH_DATA_DIR}/examples/model)

@@ -9,9 +9,24 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <dirent.h>  // POSIX, not std::filesystem: a C or Fortran link of the static library needs no more
+#include <sys/stat.h>
+
+#if defined(IMPACTSPH_MODEL_SHARED) && (defined(__linux__) || defined(__APPLE__))
+#include <dlfcn.h>
+#define IMPACTSPH_MODEL_HAVE_DLADDR 1
+#endif
+
+// Where named coefficient sets are looked up (CMakeLists.txt defines these; a build without them,
+// e.g. makefiles/, has the environment variable and the path relative to the binary only).
+#ifndef IMPACTSPH_MODEL_COEFFICIENTS_REL  // from the directory of the binary holding this code
+#define IMPACTSPH_MODEL_COEFFICIENTS_REL "../share/impactsph/coefficients"
+#endif
 
 namespace {
 
@@ -58,6 +73,7 @@ struct impactsph_model {
   int resid_dof[IMPACTSPH_MODEL_NQ];   // -1: not given
   double resolution[IMPACTSPH_MODEL_NQ];  // relative discretisation uncertainty (resolution18; NaN: not given)
   bool fitted_file = false;
+  std::string source = "built-in";  // "built-in" (Table 4) or the coefficient file's path
   std::map<std::string, PowerLaw> laws;  // key "group/quantity"
 };
 
@@ -286,7 +302,117 @@ int Load(impactsph_model *m, const char *file) {
     for (int i = 0; i < 3; ++i) p.cov[i] = kv.second.cov[i];
   }
   m->fitted_file = true;
+  m->source = file;
   return IMPACTSPH_MODEL_OK;
+}
+
+// ---- named coefficient sets
+const char *const kBuiltinName = "table4";
+const char *const kEnvPath = "IMPACTSPH_COEFFICIENTS_PATH";
+
+struct SearchDir {
+  std::string path, origin;
+};
+
+bool IsDir(const std::string &p) {
+  struct stat st;
+  return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool IsFile(const std::string &p) {
+  struct stat st;
+  return stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string RealPath(const std::string &p) {  // "" if it does not exist
+  char *r = realpath(p.c_str(), nullptr);
+  const std::string s = r ? r : "";
+  std::free(r);
+  return s;
+}
+
+// The file of the binary (executable or shared library) that holds this code; "" if unknown.
+std::string CodePath() {
+#ifdef IMPACTSPH_MODEL_HAVE_DLADDR
+  static const int anchor = 0;
+  Dl_info info;
+  if (dladdr(&anchor, &info) && info.dli_fname && std::strchr(info.dli_fname, '/')) {
+    const std::string p = RealPath(info.dli_fname);
+    if (!p.empty()) return p;
+  }
+#endif
+#ifdef __linux__
+  return RealPath("/proc/self/exe");
+#else
+  return "";
+#endif
+}
+
+// In order: each entry of IMPACTSPH_COEFFICIENTS_PATH; then, for an installed binary (its
+// ../share/impactsph/coefficients exists), that directory, else the build tree's
+// share/impactsph/coefficients; last the configured install prefix's. Duplicates once.
+std::vector<SearchDir> SearchDirs() {
+  std::vector<SearchDir> dirs;
+  if (const char *env = std::getenv(kEnvPath)) {
+    std::stringstream ss(env);
+    std::string d;
+    while (std::getline(ss, d, ':'))
+      if (!d.empty()) dirs.push_back({d, kEnvPath});
+  }
+  const std::string code = CodePath();
+  bool installed = false;
+  if (!code.empty()) {
+    const std::string rel = RealPath(code.substr(0, code.rfind('/') + 1) + IMPACTSPH_MODEL_COEFFICIENTS_REL);
+    if (!rel.empty() && IsDir(rel)) {
+      dirs.push_back({rel, "install prefix of " + code});
+      installed = true;
+    }
+  }
+#ifdef IMPACTSPH_MODEL_BUILD_COEFFICIENTS
+  if (!installed) dirs.push_back({IMPACTSPH_MODEL_BUILD_COEFFICIENTS, "build tree"});
+#else
+  (void)installed;
+#endif
+#ifdef IMPACTSPH_MODEL_INSTALL_COEFFICIENTS
+  dirs.push_back({IMPACTSPH_MODEL_INSTALL_COEFFICIENTS, "install prefix"});
+#endif
+  std::vector<SearchDir> unique;
+  std::set<std::string> seen;
+  for (auto &d : dirs) {
+    const std::string real = RealPath(d.path);
+    if (seen.insert(real.empty() ? d.path : real).second) unique.push_back(d);
+  }
+  return unique;
+}
+
+// NAME -> file of the available sets, in search order (the first of a name wins; "table4" is
+// the built-in set and cannot be shadowed).
+std::vector<std::pair<std::string, std::string>> AvailableSets(const std::vector<SearchDir> &dirs) {
+  std::vector<std::pair<std::string, std::string>> sets = {{kBuiltinName, "built-in"}};
+  std::set<std::string> names = {kBuiltinName};
+  for (const SearchDir &d : dirs) {
+    std::vector<std::pair<std::string, std::string>> here;
+    if (DIR *dp = opendir(d.path.c_str())) {
+      while (const dirent *e = readdir(dp)) {
+        const std::string f = e->d_name, path = d.path + "/" + f;
+        if (f.size() > 4 && f.compare(f.size() - 4, 4, ".txt") == 0 && IsFile(path)) here.push_back({f.substr(0, f.size() - 4), path});
+      }
+      closedir(dp);
+    }
+    std::sort(here.begin(), here.end());
+    for (auto &h : here)
+      if (names.insert(h.first).second) sets.push_back(h);
+  }
+  return sets;
+}
+
+bool IsFileName(const std::string &s) {
+  return s.find('/') != std::string::npos || (s.size() >= 4 && s.compare(s.size() - 4, 4, ".txt") == 0);
+}
+
+size_t Copy(const std::string &s, char *buf, size_t n) {
+  if (buf && n) std::snprintf(buf, n, "%s", s.c_str());
+  return s.size();
 }
 
 const PowerLaw *Law(const impactsph_model *m, int shape, const char *q) {
@@ -312,6 +438,39 @@ int impactsph_model_create(const char *file, impactsph_model **model) {
   *model = m;
   return IMPACTSPH_MODEL_OK;
 }
+
+int impactsph_model_create_named(const char *name_or_file, impactsph_model **model) {
+  *model = nullptr;
+  const std::string s = name_or_file ? name_or_file : "";
+  if (s.empty() || s == kBuiltinName) return impactsph_model_create(nullptr, model);
+  if (IsFileName(s)) return impactsph_model_create(s.c_str(), model);
+  const std::vector<SearchDir> dirs = SearchDirs();
+  for (const SearchDir &d : dirs) {
+    const std::string p = d.path + "/" + s + ".txt";
+    if (IsFile(p)) return impactsph_model_create(p.c_str(), model);
+  }
+  std::string searched, available;
+  for (const SearchDir &d : dirs) searched += (searched.empty() ? "" : ", ") + d.path + " (" + d.origin + (IsDir(d.path) ? "" : ", absent") + ")";
+  for (auto &a : AvailableSets(dirs)) available += (available.empty() ? "" : ", ") + a.first;
+  return Fail(IMPACTSPH_MODEL_ERR_NAME, "no coefficient set named '" + s + "': looked for " + s + ".txt in " +
+                                            (searched.empty() ? std::string("no directory") : searched) + "; available: " + available +
+                                            " (a file is named by a path with a '/' or ending in .txt; more directories: " + kEnvPath +
+                                            ", colon-separated)");
+}
+
+size_t impactsph_model_coefficients_path(char *buf, size_t n) {
+  std::string s;
+  for (const SearchDir &d : SearchDirs()) s += d.path + "\t" + d.origin + (IsDir(d.path) ? "" : ", absent") + "\n";
+  return Copy(s, buf, n);
+}
+
+size_t impactsph_model_list_coefficients(char *buf, size_t n) {
+  std::string s;
+  for (auto &a : AvailableSets(SearchDirs())) s += a.first + "\t" + a.second + "\n";
+  return Copy(s, buf, n);
+}
+
+const char *impactsph_model_source(const impactsph_model *model) { return model ? model->source.c_str() : nullptr; }
 
 void impactsph_model_destroy(impactsph_model *model) { delete model; }
 

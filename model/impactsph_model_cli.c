@@ -8,7 +8,8 @@
 #include "impactsph/model/impact_model.h"
 
 static const char *usage =
-    "usage: impactsph-model -U m/s -D m -mu Pa.s -rho kg/m^3 [-sigma N/m] [-theta deg] [-shape NAME] [-coefficients FILE] [-csv]\n"
+    "usage: impactsph-model -U m/s -D m -mu Pa.s -rho kg/m^3 [-sigma N/m] [-theta deg] [-shape NAME] [-coefficients NAME|FILE] [-csv]\n"
+    "       impactsph-model -list-coefficients\n"
     "  -U      impact speed U0 > 0 [m/s]\n"
     "  -D      diameter D0 > 0 (cube: of the sphere of equal volume) [m]\n"
     "  -mu     dynamic viscosity > 0 [Pa s]\n"
@@ -16,12 +17,39 @@ static const char *usage =
     "  -sigma  surface tension > 0 [N/m] (default 0.4, Table 3)\n"
     "  -theta  impact angle from the wall normal in [0, 90) [deg] (default 0)\n"
     "  -shape  sphere | cube-face | cube-edge-perpendicular | cube-edge-parallel | cube-corner (default sphere)\n"
-    "  -coefficients FILE  coefficients of impactsph-fit (default: the paper's Table 4 and eqs. 19-21)\n"
+    "  -coefficients NAME|FILE  a named coefficient set (-list-coefficients) or a file of impactsph-fit (a path with\n"
+    "          a '/' or ending in .txt); default table4: the paper's Table 4 and eqs. 19-21\n"
+    "  -list-coefficients  the named sets and the directories searched for them (IMPACTSPH_COEFFICIENTS_PATH first)\n"
     "  -csv    one line name,value,unit per output instead of the table\n";
 
 static int die(const char *msg, const char *arg) {
   fprintf(stderr, "impactsph-model: error: %s%s\n%s", msg, arg ? arg : "", usage);
   return 2;
+}
+
+/* -list-coefficients: NAME<TAB>FILE lines of the library, then the directories searched */
+static int list_coefficients(void) {
+  size_t n = impactsph_model_list_coefficients(NULL, 0) + 1, k = impactsph_model_coefficients_path(NULL, 0) + 1;
+  char *sets = malloc(n), *dirs = malloc(k), *line;
+  if (!sets || !dirs) return 1;
+  impactsph_model_list_coefficients(sets, n);
+  impactsph_model_coefficients_path(dirs, k);
+  printf("# coefficient sets for -coefficients NAME (the first of a name in the directories below):\n");
+  for (line = strtok(sets, "\n"); line; line = strtok(NULL, "\n")) {
+    char *tab = strchr(line, '\t');
+    if (!tab) continue;
+    *tab = 0;
+    printf("%-16s %s\n", line, !strcmp(tab + 1, "built-in") ? "built-in: the paper's Table 4 and eqs. (19)-(21), no uncertainty" : tab + 1);
+  }
+  printf("# searched, in order:\n");
+  for (line = strtok(dirs, "\n"); line; line = strtok(NULL, "\n")) {
+    char *tab = strchr(line, '\t');
+    if (tab) *tab = 0;
+    printf("#   %s (%s)\n", line, tab ? tab + 1 : "");
+  }
+  free(sets);
+  free(dirs);
+  return 0;
 }
 
 static int number(const char *opt, const char *s, double *v) {
@@ -49,6 +77,7 @@ int main(int argc, char **argv) {
       csv = 1;
       continue;
     }
+    if (!strcmp(o, "-list-coefficients")) return list_coefficients();
     if (i + 1 >= argc) return die("missing value after ", o);
     const char *v = argv[++i];
     double *t = !strcmp(o, "-U") ? &in.U : !strcmp(o, "-D") ? &in.D : !strcmp(o, "-mu") ? &in.mu : !strcmp(o, "-rho") ? &in.rho
@@ -69,7 +98,11 @@ int main(int argc, char **argv) {
   }
   if (isnan(in.U) || isnan(in.D) || isnan(in.mu) || isnan(in.rho)) return die("-U, -D, -mu and -rho are required", NULL);
   impactsph_model *m;
-  if (impactsph_model_create(coef, &m) != IMPACTSPH_MODEL_OK) return die(impactsph_model_last_error(), NULL);
+  if (impactsph_model_create_named(coef, &m) != IMPACTSPH_MODEL_OK) {
+    char msg[8192];
+    snprintf(msg, sizeof msg, "-coefficients %s: %s", coef, impactsph_model_last_error());
+    return die(msg, NULL);
+  }
   impactsph_model_output out;
   if (impactsph_model_evaluate(m, &in, &out) != IMPACTSPH_MODEL_OK) {
     int rc = die(impactsph_model_last_error(), NULL);
@@ -95,9 +128,9 @@ int main(int argc, char **argv) {
               {"F_N_T_max", out.F_N_T_max_s, "s"},       {"F_N_T_5", out.F_N_T_5_s, "s"},
               {"p_N_T_max", out.p_N_T_max_s, "s"},       {"p_N_T_5", out.p_N_T_5_s, "s"}};
   if (!csv)
-    printf("# impactsph-model (%s): U = %g m/s, D = %g m, mu = %g Pa s, rho = %g kg/m^3, sigma = %g N/m, theta_i = %g deg, %s\n"
+    printf("# impactsph-model (coefficients %s: %s): U = %g m/s, D = %g m, mu = %g Pa s, rho = %g kg/m^3, sigma = %g N/m, theta_i = %g deg, %s\n"
            "# non-dimensional values: times t* = U0 t / D0 from the impact; F* eq. (16), p* eq. (17), L* eq. (19)\n",
-           coef ? coef : "Table 4", in.U, in.D, in.mu, in.rho, in.sigma, in.theta_deg, shapes[in.shape]);
+           coef && *coef ? coef : "table4", impactsph_model_source(m), in.U, in.D, in.mu, in.rho, in.sigma, in.theta_deg, shapes[in.shape]);
   else
     printf("name,value,unit\n");
   for (size_t k = 0; k < sizeof rows / sizeof rows[0]; ++k)

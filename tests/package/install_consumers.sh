@@ -24,7 +24,7 @@ prefix=$work/prefix
 unset MAKEFLAGS MFLAGS MAKELEVEL
 if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 # nothing from the build tree or the environment may leak into the consumers
-unset CMAKE_PREFIX_PATH PKG_CONFIG_PATH
+unset CMAKE_PREFIX_PATH PKG_CONFIG_PATH IMPACTSPH_COEFFICIENTS_PATH
 
 step "install into $prefix"
 cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || { tail -20 "$work/install.log"; fail "cmake --install failed"; }
@@ -38,7 +38,7 @@ for f in bin/impactsph bin/impactsph-bench bin/impactsph-model bin/impactsph-fit
          "$libdir/pkgconfig/impactsph-model.pc" "$libdir/pkgconfig/impactsph.pc" \
          share/impactsph/examples/sand-reference.opts share/impactsph/scripts/study share/impactsph/scripts/plot_impact.py \
          share/impactsph/python/impactsph/__init__.py share/doc/impactsph/LICENSE share/doc/impactsph/CITATION.cff \
-         share/doc/impactsph/install.md; do
+         share/doc/impactsph/install.md share/impactsph/coefficients/sweep-d10.txt; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
 [ -x "$prefix/share/impactsph/scripts/study" ] || fail "the installed scripts/study is not executable"
@@ -52,6 +52,15 @@ if [ "$have_fortran" = ON ]; then
   done
 fi
 echo "installed $(find "$prefix" -type f | wc -l) files"
+
+step "the named coefficient sets: found in the prefix the installed impactsph-model runs from"
+sets=$("$prefix/bin/impactsph-model" -list-coefficients) || fail "the installed impactsph-model -list-coefficients failed"
+echo "$sets"
+echo "$sets" | grep -q "^sweep-d10 *$(realpath "$prefix")/share/impactsph/coefficients/sweep-d10.txt$" \
+  || fail "the installed impactsph-model does not find sweep-d10 in $prefix/share/impactsph/coefficients"
+echo "$sets" | grep -q "(build tree)" && fail "the installed impactsph-model searches the build tree"
+"$prefix/bin/impactsph-model" -U 250 -D 25e-6 -mu 11 -rho 2665 -coefficients sweep-d10 -csv > /dev/null \
+  || fail "the installed impactsph-model -coefficients sweep-d10 failed"
 
 step "the model library has no PETSc or MPI"
 model_lib=$(ls "$prefix/$libdir"/libimpactsph_model.* | head -1)

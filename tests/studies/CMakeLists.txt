@@ -28,6 +28,20 @@ target_link_libraries(test_model_vs_fit PRIVATE impactsph_model m)
 add_test(NAME studies_model_vs_fit COMMAND test_model_vs_fit ${CMAKE_CURRENT_BINARY_DIR}/pipeline/out/fit 18)
 set_tests_properties(studies_model_vs_fit PROPERTIES FIXTURES_REQUIRED studies_pipeline)
 
+# the shipped set sweep-d10, by name, at the committed sweep's 21 runs: the fit's own predictions to
+# 1e-12 and, at the reference point, u(ln phi) = se(ln a) of its table4.csv
+add_test(NAME studies_model_sweep_d10 COMMAND test_model_vs_fit ${PROJECT_SOURCE_DIR}/examples/studies/results/parametric-sweep 210 sweep-d10)
+set_tests_properties(studies_model_sweep_d10 PROPERTIES ENVIRONMENT IMPACTSPH_COEFFICIENTS_PATH=)
+# named coefficient sets: the search path, the list, unknown names (library and command line)
+add_executable(test_model_named test_model_named.c)
+target_link_libraries(test_model_named PRIVATE impactsph_model m)
+add_test(NAME studies_model_named COMMAND test_model_named ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME studies_model_coefficients COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_coefficients.sh $<TARGET_FILE:impactsph-model>
+                                                 ${CMAKE_CURRENT_BINARY_DIR}/model_coefficients)
+# the committed sweep's fit and the shipped sweep-d10 are what impactsph-fit writes today
+add_test(NAME studies_sweep_refit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_refit.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:impactsph-fit>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/sweep_refit)
+
 add_test(NAME studies_model_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_cli.sh $<TARGET_FILE:impactsph-model>
                                         $<$<TARGET_EXISTS:impactsph-model-fortran>:$<TARGET_FILE:impactsph-model-fortran>>)
 

@@ -4,7 +4,9 @@
  * uncertainty; at the reference point of the file (g = (1, 0, ..., 0)) the uncertainty
  * u(ln phi) = sqrt(g^T Cov g) is the standard error of ln a: sqrt(var ln a) of the cov18 line to
  * round-off, and se_a / a of table4.csv to its 6 digits.
- * usage: test_model_vs_fit FIT_DIR [MIN_ROWS] */
+ * With SET (a name or file for impactsph_model_create_named) the model is that set instead of
+ * FIT_DIR/coefficients.txt (e.g. the shipped sweep-d10 against the committed sweep's fit).
+ * usage: test_model_vs_fit FIT_DIR [MIN_ROWS [SET]] */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,17 +16,18 @@
 
 int main(int argc, char **argv) {
   if (argc < 2) {
-    fprintf(stderr, "usage: test_model_vs_fit FIT_DIR [MIN_ROWS]\n");
+    fprintf(stderr, "usage: test_model_vs_fit FIT_DIR [MIN_ROWS [SET]]\n");
     return 2;
   }
   const int min_rows = argc > 2 ? atoi(argv[2]) : 1;
   char path[4096];
   snprintf(path, sizeof path, "%s/coefficients.txt", argv[1]);
   impactsph_model *m;
-  if (impactsph_model_create(path, &m) != IMPACTSPH_MODEL_OK) {
+  if (impactsph_model_create_named(argc > 3 ? argv[3] : path, &m) != IMPACTSPH_MODEL_OK) {
     printf("FAIL: %s\n", impactsph_model_last_error());
     return 1;
   }
+  printf("coefficients: %s\n", impactsph_model_source(m));
   snprintf(path, sizeof path, "%s/predictions.csv", argv[1]);
   FILE *fp = fopen(path, "r");
   if (!fp) {

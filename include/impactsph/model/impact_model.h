@@ -21,6 +21,7 @@ extern "C" {
 #define IMPACTSPH_MODEL_ERR_FILE 1   /* coefficient file cannot be read */
 #define IMPACTSPH_MODEL_ERR_FORMAT 2 /* coefficient file malformed */
 #define IMPACTSPH_MODEL_ERR_INPUT 3  /* input out of its physical range (e.g. U <= 0) */
+#define IMPACTSPH_MODEL_ERR_NAME 4   /* no coefficient set of that name (impactsph_model_create_named) */
 
 /* Shapes (Figure 12): a cube is given by the diameter of the sphere of equal volume. */
 #define IMPACTSPH_SHAPE_SPHERE 0
@@ -74,6 +75,23 @@ typedef struct {
  * impactsph-fit (lines "ref", "range", "eq18", "powerlaw"); returns IMPACTSPH_MODEL_OK or an
  * error code, with the message in impactsph_model_last_error(). */
 int impactsph_model_create(const char *file, impactsph_model **model);
+
+/* A coefficient set by name or file. NULL, "" or "table4": the built-in set (the paper's Table 4
+ * and eqs. 19-21, as impactsph_model_create(NULL)); a string with a '/' or ending in ".txt": that
+ * file; otherwise a name, the file NAME.txt in the first directory of
+ * impactsph_model_coefficients_path() that has one (IMPACTSPH_MODEL_ERR_NAME if none: the message
+ * names the directories searched and the sets available). */
+int impactsph_model_create_named(const char *name_or_file, impactsph_model **model);
+/* The directories searched for a named set, in order, one per line "DIR<TAB>ORIGIN": each entry of
+ * the environment variable IMPACTSPH_COEFFICIENTS_PATH (colon-separated), the build tree's
+ * share/impactsph/coefficients (or, for an installed binary, its prefix's), the configured install
+ * prefix's share/impactsph/coefficients. The available sets, one per line "NAME<TAB>FILE" ("table4"
+ * first, FILE "built-in"; a name found twice: the first). Both write at most n bytes with a
+ * terminating NUL (as snprintf) and return the full length. */
+size_t impactsph_model_coefficients_path(char *buf, size_t n);
+size_t impactsph_model_list_coefficients(char *buf, size_t n);
+/* Where the model's coefficients came from: "built-in" or the file read. */
+const char *impactsph_model_source(const impactsph_model *model);
 void impactsph_model_destroy(impactsph_model *model);
 int impactsph_model_evaluate(const impactsph_model *model, const impactsph_model_input *in, impactsph_model_output *out);
 
