@@ -16,8 +16,8 @@ PETSC_GENERIC = {"-help", "-log_view", "-options_file", "-version", "-on_error_a
 MPIEXEC = {"-n", "-np"}
 # Command-line flags of tools that are not the application: scripts/study (-o, -n, -j),
 # impactsph-model (-U -D -mu -rho -sigma -theta -shape -coefficients -list-coefficients (read as
-# -list) -csv), pip/python/cmake/make/ctest.
-TOOLS = {"-o", "-j", "-U", "-D", "-mu", "-rho", "-sigma", "-theta", "-shape", "-coefficients", "-list", "-csv",
+# -list) -uncertainty -csv), pip/python/cmake/make/ctest.
+TOOLS = {"-o", "-j", "-U", "-D", "-mu", "-rho", "-sigma", "-theta", "-shape", "-coefficients", "-list", "-uncertainty", "-csv",
          "-c", "-m", "-R", "-S", "-B", "-C", "-e", "-f", "-q", "-x", "-u", "-l", "-L", "-I", "-p", "-h", "-k",
          "-limpactsph_model", "-lstdc", "-lm", "-march", "-O", "-g", "-std", "-DCMAKE_BUILD_TYPE",
          "-r", "-t",  # bench/impact-bench

@@ -38,6 +38,12 @@ target_link_libraries(test_model_named PRIVATE impactsph_model m)
 add_test(NAME studies_model_named COMMAND test_model_named ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME studies_model_coefficients COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_coefficients.sh $<TARGET_FILE:impactsph-model>
                                                  ${CMAKE_CURRENT_BINARY_DIR}/model_coefficients)
+if(TARGET impactsph_model_fortran)  # the Fortran bindings of the named sets and uncertainties
+  add_executable(test_model_fortran test_model_fortran.f90)
+  target_link_libraries(test_model_fortran PRIVATE impactsph_model_fortran)
+  add_test(NAME studies_model_fortran COMMAND test_model_fortran)
+  set_tests_properties(studies_model_fortran PROPERTIES ENVIRONMENT IMPACTSPH_COEFFICIENTS_PATH=)
+endif()
 # the committed sweep's fit and the shipped sweep-d10 are what impactsph-fit writes today
 add_test(NAME studies_sweep_refit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_refit.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:impactsph-fit>
                                           ${CMAKE_CURRENT_BINARY_DIR}/sweep_refit)

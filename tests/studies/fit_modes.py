@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: BSD-2-Clause
 """impactsph-fit powerlaw / spread / table / convergence / eq18 errors on synthetic inputs with known answers,
-and impactsph-model reading the power laws the fit wrote.
+and impactsph-model reading the power laws the fit wrote (with their covariance: u_fit_tau_max).
 usage: fit_modes.py IMPACTSPH_FIT IMPACTSPH_MODEL WORK_DIR"""
 import csv
 import math
@@ -62,6 +62,14 @@ p = run([model, "-U", "250", "-D", "25e-6", "-mu", "11", "-rho", "2665", "-theta
          os.path.join(out, "coefficients.txt")])
 tau = [float(l.split(",")[1]) for l in p.splitlines() if l.startswith("tau_max,") and l.endswith(",-")]
 check(tau and close(tau[0], 16.7 * 30 ** -0.391, 1e-8), "model tau* from the fitted law: %s" % tau)
+# the power laws' covariance and residual scatter (5 runs: dof 3; exact data: s at round-off), read by the model
+cf = open(os.path.join(out, "coefficients.txt")).read()
+check("\ncovpowerlaw sphere tau_max " in cf and "\nresidpowerlaw sphere tau_max " in cf and "\nresidpowerlaw cube-face p_N_max " in cf,
+      "no covpowerlaw / residpowerlaw lines in the powerlaw coefficients.txt")
+r = [l.split() for l in cf.splitlines() if l.startswith("residpowerlaw sphere tau_max ")]
+check(r and int(r[0][4]) == 3 and float(r[0][3]) < 1e-12, "residpowerlaw sphere tau_max: %s" % r)
+u = [float(l.split(",")[1]) for l in p.splitlines() if l.startswith("u_fit_tau_max,")]
+check(u and 0 <= u[0] < 1e-10, "model u_fit_tau_max from covpowerlaw: %s" % u)
 
 # 2. D* = C t*^a from a time series
 series = os.path.join(work, "case")
