@@ -90,6 +90,7 @@ impactsph_app_case(checkpoint_name_too_long 1 "NAME_MAX" "${IMPACT_OPTS} -checkp
 string(REPEAT "p/" 2100 LONG_PATH)
 impactsph_app_case(run_dir_too_long 1 "PATH_MAX" "${IMPACT_OPTS} -run_dir ${CMAKE_CURRENT_BINARY_DIR}/${LONG_PATH}")
 impactsph_app_case(shifting_A_negative 1 "-shifting_A must be in [0, 20], got -1" "-options_file ${PROJECT_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -sph_terms_add shifting -shifting_A -1")
+impactsph_app_case(shifting_speed_twice 1 "-shifting_speed_of_sound and -shifting_speed 2 m/s both set the reference speed U: give one" "-options_file ${PROJECT_SOURCE_DIR}/examples/verification/poiseuille-2d.opts -sph_terms_add shifting -shifting_speed_of_sound -shifting_speed 2")
 impactsph_app_case(shifting_phases_wall 1 "-shifting_phases: plate is not a fluid phase of -phases" "${IMPACT_OPTS} -sph_terms_add shifting -shifting_phases sand,plate -ts_max_steps 0")
 impactsph_app_case(imex_implicit_phases_wall 1 "-imex_implicit_phases: 'plate' is not a fluid phase (fluid phases: gas, sand)" "${IMPACT_OPTS} -ts_type arkimex -imex_implicit_phases sand,plate -ts_max_steps 0")
 # Kick-drift-kick: its implicit viscosity without -ts_type kdk; an unknown TS type names the option.

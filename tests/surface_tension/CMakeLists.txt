@@ -21,3 +21,12 @@ add_test(NAME verify_oscillating-droplet-2d_np1
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
                  -options_file ${PROJECT_SOURCE_DIR}/examples/verification/oscillating-droplet-2d.opts -verify_damping 0)
 set_tests_properties(verify_oscillating-droplet-2d_np1 PROPERTIES PROCESSORS 1 TIMEOUT 300 LABELS "surface_tension;verification")
+# The same drop with the transport-velocity form (examples/transport-velocity.opts: p_back out
+# of the momentum, into the particles' transport): the damping against the two-fluid theory
+# within 15% (measured 0.992 of it); the frequency is reported, not asserted (-3.3% here, against
+# -1.25% of the paper's form; issue "Surface tension in motion" is open on it).
+add_test(NAME verify_oscillating-droplet-2d-transport_np1
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
+                 -options_file ${PROJECT_SOURCE_DIR}/examples/verification/oscillating-droplet-2d.opts
+                 -options_file ${PROJECT_SOURCE_DIR}/examples/transport-velocity.opts -verify_frequency 0)
+set_tests_properties(verify_oscillating-droplet-2d-transport_np1 PROPERTIES PROCESSORS 1 TIMEOUT 300 LABELS "surface_tension;verification")

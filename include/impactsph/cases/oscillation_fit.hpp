@@ -35,13 +35,13 @@ PetscErrorCode WriteOscillationSeries(MPI_Comm comm, const char *option, const c
 
 // The verdict of a dynamic surface-tension case: the damped-sine fit of e(t) (from the series'
 // first time on) against the theory's mode, printed, then VERIFY <name> <prefix>frequency
-// (within tol_omega), <prefix>damping (within tol_gamma; reported only when check_damping is
-// false) and <prefix>frequency_vs_inviscid_lamb (reported), and an error when a check failed.
+// (within tol_omega; reported only when check_frequency is false), <prefix>damping (within
+// tol_gamma; reported only when check_damping is false) and <prefix>frequency_vs_inviscid_lamb (reported), and an error when a check failed.
 // run: "<steps> steps, <wall> s wall ..." context for the printed line. Collective.
 struct OscillationVerdict {
   const char *name = "", *prefix = "";
   Real t_fit = 0, tol_omega = 0.03, tol_gamma = 0.15;
-  bool check_damping = true, with_offset = false;
+  bool check_frequency = true, check_damping = true, with_offset = false;
   int steps = 0;
   double wall = 0;
   const char *runs = "";

@@ -130,7 +130,13 @@ class GravityTerm : public Term {
 // volume (3) follows the positions and the mass stays, so mass is conserved exactly.
 // Particles with prescribed motion are not shifted, nor those of phases left out of
 // -shifting_phases (the impact's gas: shifted, it drifts out through the outflow buffer).
-// Options -shifting_A, -shifting_R, -shifting_n, -shifting_speed, -shifting_velocity_correction.
+// With U the speed of sound (-shifting_speed_of_sound) and R = 0, du_s = -A h c grad C is the
+// transport velocity of Adami, Hu & Adams (2013) in rate form: their u~ - u = -(dt/2)(p_b/m_a)
+// sum_b (V_a^2 + V_b^2) grad_a W_ab is -dt (p_b / rho) grad C for equal volumes, so A h c =
+// dt p_b / rho with p_b = (A / C1) rho c^2 at dt = C1 h / c. With -p_back 0 the background
+// pressure then acts on the transport only, not on the momentum (examples/transport-velocity.opts).
+// Options -shifting_A, -shifting_R, -shifting_n, -shifting_speed, -shifting_speed_of_sound,
+// -shifting_velocity_correction.
 class ShiftingTerm : public Term {
  public:
   const char *Name() const override { return "shifting"; }
@@ -143,7 +149,7 @@ class ShiftingTerm : public Term {
 
  private:
   Real A_ = 2, R_ = 0.2, n_ = 4, speed_ = 0, w_dx_ = 1;
-  PetscBool correct_ = PETSC_TRUE;
+  PetscBool correct_ = PETSC_TRUE, sound_ = PETSC_FALSE;
   std::vector<char> shifted_;  // per phase: its particles are shifted (-shifting_phases)
   PairWork work_;              // kept across evaluations
 };

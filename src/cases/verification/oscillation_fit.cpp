@@ -158,7 +158,7 @@ PetscErrorCode WriteOscillationSeries(MPI_Comm comm, const char *option, const c
 
 PetscErrorCode ReadOscillationVerdict(MPI_Comm comm, const char *name, OscillationVerdict *v) {
   PetscFunctionBeginUser;
-  PetscBool check = v->check_damping ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool check = v->check_damping ? PETSC_TRUE : PETSC_FALSE, check_f = v->check_frequency ? PETSC_TRUE : PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Verification against the two-fluid viscous theory", "impactsph");
   PetscCall(OptionsReal("-verify_tolerance", "Tolerance on |omega / omega_theory - 1|, omega_theory the two-fluid viscous normal mode [-]",
                         name, v->tol_omega, &v->tol_omega, nullptr));
@@ -166,8 +166,11 @@ PetscErrorCode ReadOscillationVerdict(MPI_Comm comm, const char *name, Oscillati
                         nullptr));
   PetscCall(OptionsBool("-verify_damping", "Assert the damping rate (false: report it only, see the surface-tension results)", name,
                         check, &check, nullptr));
+  PetscCall(OptionsBool("-verify_frequency", "Assert the frequency (false: report it only, see the surface-tension results)", name,
+                        check_f, &check_f, nullptr));
   PetscOptionsEnd();
   v->check_damping = check;
+  v->check_frequency = check_f;
   PetscCall(CheckTolerance(comm, "-verify_tolerance", v->tol_omega));
   PetscCall(CheckTolerance(comm, "-verify_damping_tolerance", v->tol_gamma));
   PetscFunctionReturn(0);
@@ -186,7 +189,8 @@ PetscErrorCode VerifyOscillation(MPI_Comm comm, const OscillationVerdict &v, con
   VerifyReport report(comm, v.name);
   const Real nan = NAN;
   const std::string p = v.prefix;
-  PetscCall(report.Check((p + "frequency").c_str(), fit.ok ? fit.omega : nan, omega_t, v.tol_omega));
+  if (v.check_frequency) PetscCall(report.Check((p + "frequency").c_str(), fit.ok ? fit.omega : nan, omega_t, v.tol_omega));
+  else PetscCall(report.Report((p + "frequency").c_str(), fit.ok ? fit.omega : nan, omega_t, v.tol_omega));
   if (v.check_damping) PetscCall(report.Check((p + "damping").c_str(), fit.ok ? fit.gamma : nan, gamma_t, v.tol_gamma));
   else PetscCall(report.Report((p + "damping").c_str(), fit.ok ? fit.gamma : nan, gamma_t, v.tol_gamma));
   PetscCall(report.Report((p + "frequency_vs_inviscid_lamb").c_str(), fit.ok ? fit.omega : nan, theory.omega_inviscid, 1.0));

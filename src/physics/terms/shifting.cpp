@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-2-Clause
 // Particle shifting in rate form (Lind et al. 2012; Skillen et al. 2013; the anti-pairing
 // term of Monaghan 2000 as in Sun et al. 2017). Not part of the paper's scheme: an option.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "impactsph/core/options.hpp"
@@ -23,6 +25,9 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
   PetscCall(OptionsReal("-shifting_n", "Anti-pairing exponent n [-]", "ShiftingTerm", n_, &n_, nullptr));
   PetscCall(OptionsReal("-shifting_speed", "Reference speed U [m/s]; 0: the largest fluid speed of each evaluation",
                              "ShiftingTerm", speed_, &speed_, nullptr));
+  PetscCall(OptionsBool("-shifting_speed_of_sound", "Reference speed U = the largest speed of sound of the shifted phases "
+                        "(the transport-velocity form of Adami et al. 2013 in rate form, with -p_back 0: examples/transport-velocity.opts)",
+                        "ShiftingTerm", sound_, &sound_, nullptr));
   PetscCall(OptionsBool("-shifting_velocity_correction", "Carry u to the shifted position: du/dt += (du_s . grad) u",
                              "ShiftingTerm", correct_, &correct_, nullptr));
   PetscCall(OptionsStringArray("-shifting_phases", "Phases whose particles are shifted (default: every fluid phase)", "ShiftingTerm",
@@ -46,11 +51,21 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
              (double)n_);
   PetscCheck(std::isfinite(speed_) && speed_ >= 0, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-shifting_speed must be >= 0 m/s (0: the largest fluid speed), got %g", (double)speed_);
+  char given[32];
+  std::snprintf(given, sizeof given, "%g", (double)speed_);  // PETSc's %g prints 2 as "2."
+  PetscCheck(!(sound_ && speed_ > 0), env.comm, PETSC_ERR_ARG_INCOMP,
+             "-shifting_speed_of_sound and -shifting_speed %s m/s both set the reference speed U: give one", given);
+  if (sound_) {  // a constant: D = A h c
+    speed_ = 0;
+    for (int k = 0; k < mat.NumPhases(); ++k)
+      if (shifted_[k]) speed_ = std::max(speed_, mat.Get(k).c);
+  }
   w_dx_ = env.kernel->W(env.cfg->dx);
   RecordChoice("-shifting_A", A_);
   RecordChoice("-shifting_R", R_);
   RecordChoice("-shifting_n", n_);
   RecordChoice("-shifting_speed", speed_);
+  RecordChoice("-shifting_speed_of_sound", sound_ ? "true" : "false");
   RecordChoice("-shifting_velocity_correction", correct_ ? "true" : "false");
   std::string shifted;
   for (int k = 0; k < mat.NumPhases(); ++k)
