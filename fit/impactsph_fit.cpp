@@ -482,7 +482,9 @@ const ConvergenceQuantity kConvergenceQuantities[] = {
     {"p_N3_T_max", "T_max,p_N (Method 3)", "table4_T_max_p_N"},
     {"D_star4_end", "D*_end (Method 4)", "table4_D_star_end"}, {"T95_D4", "T_95%,D* (Method 4)", "table4_T95_D"},
     {"p_N4_mean", "p_N*,mean (Method 4)", "table4_p_N_mean"},  {"p_N4_max", "p_N*,max (Method 4)", "table4_p_N_max"},
-    {"p_N4_T_max", "T_max,p_N (Method 4)", "table4_T_max_p_N"}};
+    {"p_N4_T_max", "T_max,p_N (Method 4)", "table4_T_max_p_N"},
+    {"p_Nf_max", "p_Nf*,max (fixed area)", "table4_p_N_max"},  {"p_Nf_T_max", "T_max,p_Nf (fixed area)", "table4_T_max_p_N"},
+    {"p_Nf_T_5", "T_5%,p_Nf (fixed area)", "table4_T_5_p_N"},  {"p_Nf_mean", "p_Nf*,mean (fixed area)", "table4_p_N_mean"}};
 
 // ---------------------------------------------------------------- shapes table
 // Every characteristic value per run (values.md): with -reference RUN the change of each run

@@ -6,7 +6,7 @@ application wrote the column p_Nf_star (-diag_pressure_area_diameter, summary "p
 rules are those of the application (AnalysePulse, src/diagnostics/time_series.cpp); from the
 CSV's 10 significant digits the values agree with the application's to about 1e-9.
 
-usage: fixed_area_pressure.py RUN_DIR_OR_IMPACT_CSV... [--diameter 0.5] [--csv]
+usage: fixed_area_pressure.py RUN_DIR_OR_IMPACT_CSV... [--diameter 0.5] [--csv [--group NAME]]
 D0 is read from the summary.json beside each impact.csv."""
 import argparse
 import csv
@@ -43,12 +43,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--diameter", type=float, default=0.5, help="D_f / D0 [-] (default 0.5)")
-    ap.add_argument("--csv", action="store_true", help="one CSV row per run")
+    ap.add_argument("--csv", action="store_true", help="one CSV row per run (the columns impactsph-fit convergence reads)")
+    ap.add_argument("--group", default="", help="the group column of the CSV rows")
     a = ap.parse_args()
     if not (a.diameter > 0 and a.diameter <= 10):
         sys.exit("fixed_area_pressure.py: error: --diameter must be in (0, 10] (D0), got %g" % a.diameter)
     if a.csv:
-        print("run[-],D0_over_dx[-],p_Nf_max[-],p_Nf_T_max[-],p_Nf_T_5[-],p_Nf_mean[-],final[-]")
+        print("run[-],group[-],D0_over_dx[-],p_Nf_max[-],p_Nf_T_max[-],p_Nf_T_5[-],p_Nf_mean[-],final[-],source[-]")
     for r in a.runs:
         path = os.path.join(r, "impact.csv") if os.path.isdir(r) else r
         summary = os.path.join(os.path.dirname(path), "summary.json")
@@ -73,7 +74,9 @@ def main():
             v["T_5"] = v["mean"] = math.nan
         name = os.path.basename(os.path.dirname(os.path.abspath(path)))
         if a.csv:
-            print("%s,%s,%.10g,%.10g,%.10g,%.10g,%d" % (name, res, v["max"], v["T_max"], v["T_5"], v["mean"], 1 if s.get("final") else 0))
+            source = "summary" if "p_Nf" in (s.get("characteristic") or {}) else "impact.csv"
+            print("%s,%s,%s,%.10g,%.10g,%.10g,%.10g,%d,%s" % (name, a.group, res, v["max"], v["T_max"], v["T_5"], v["mean"],
+                                                       1 if s.get("final") else 0, source))
         else:
             print("%s (D0/dx %s%s): p_Nf* max %.6g at t* %.4g, T_5%% %.4g, mean %.6g" %
                   (name, res, "" if s.get("final") else ", NOT FINAL", v["max"], v["T_max"], v["T_5"], v["mean"]))
