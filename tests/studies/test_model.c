@@ -8,19 +8,7 @@
 #include <string.h>
 
 #include "impactsph/model/impact_model.h"
-
-static int failures = 0;
-#define CHECK(cond, ...)                                   \
-  do {                                                     \
-    if (!(cond)) {                                         \
-      printf("FAIL %s:%d: ", __FILE__, __LINE__);          \
-      printf(__VA_ARGS__);                                 \
-      printf("\n");                                        \
-      ++failures;                                          \
-    }                                                      \
-  } while (0)
-
-static int close_to(double a, double b, double tol) { return fabs(a - b) <= tol * fabs(b); }
+#include "model_check.h"
 
 int main(int argc, char **argv) {
   const char *tmp = argc > 1 ? argv[1] : ".";

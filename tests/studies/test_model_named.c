@@ -11,17 +11,7 @@
 #include <sys/stat.h>
 
 #include "impactsph/model/impact_model.h"
-
-static int failures = 0;
-#define CHECK(cond, ...)                          \
-  do {                                            \
-    if (!(cond)) {                                \
-      printf("FAIL %s:%d: ", __FILE__, __LINE__); \
-      printf(__VA_ARGS__);                        \
-      printf("\n");                               \
-      ++failures;                                 \
-    }                                             \
-  } while (0)
+#include "model_check.h"
 
 static void write(const char *dir, const char *name, double a) {
   char path[1024];

@@ -10,19 +10,7 @@
 #include <string.h>
 
 #include "impactsph/model/impact_model.h"
-
-static int failures = 0;
-#define CHECK(cond, ...)                          \
-  do {                                            \
-    if (!(cond)) {                                \
-      printf("FAIL %s:%d: ", __FILE__, __LINE__); \
-      printf(__VA_ARGS__);                        \
-      printf("\n");                               \
-      ++failures;                                 \
-    }                                             \
-  } while (0)
-
-static int close_to(double a, double b, double tol) { return fabs(a - b) <= tol * fabs(b); }
+#include "model_check.h"
 
 static impactsph_model *load(const char *path, const char *text) {
   FILE *fp = fopen(path, "w");
