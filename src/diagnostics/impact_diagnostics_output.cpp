@@ -172,6 +172,7 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     S.F_T.assign(n, NAN);
   }
   // eq. (17): p* = F* D0^2 / S_c, only when the contact layer holds >= min_contact particles
+  const Real S_f = 0.25 * M_PI * std::pow(area_diameter_ * D0, 2);  // the disc of p_Nf* [m^2]
   for (size_t k = 0; k < n; ++k) {
     const bool ok = samples_[k].contact >= min_contact_ && samples_[k].S_c > 0;
     const Real f = ok ? D0 * D0 / samples_[k].S_c : 0;
@@ -184,7 +185,6 @@ PetscErrorCode ImpactDiagnostics::Derive() {
     S.p_N3.push_back(ContactPressure(samples_[k].S_c3, S.F_N[k], D0, min_area));
     S.p_N4.push_back(ContactPressure(samples_[k].S_c4, S.F_N[k], D0, min_area));
     // the fixed-area pressure: Method 4's area, never below the disc of diameter D_f (NaN before Method 4)
-    const Real S_f = 0.25 * M_PI * std::pow(area_diameter_ * D0, 2);
     const Real S_c4 = samples_[k].S_c4;
     S.p_Nf.push_back(std::isnan(S_c4) ? NAN : D0 * D0 / std::max(S_c4, S_f) * S.F_N[k]);
   }
