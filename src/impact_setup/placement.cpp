@@ -100,7 +100,7 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
 }
 
 PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop, Real rho_d, const Real u0[3],
-                            Real dx, const Real *given_shift, Real shift_dx[3], Real *volume_error) {
+                            Real dx, const Real *given_shift, bool search_z, Real shift_dx[3], Real *volume_error) {
   PetscFunctionBeginUser;
   PetscInt n;
   PetscCall(particles.LocalSize(&n));
@@ -118,7 +118,8 @@ PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt 
     for (int d = 0; d < 3; ++d) shift[d] = given_shift[d] * dx;
     PetscCall(shape.LatticeVolumeError(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3), dx * dx * dx, shift, volume_error));
   } else
-    PetscCall(shape.BestCentreShift(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx, shift, volume_error));
+    PetscCall(shape.BestCentreShift(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx, search_z, shift,
+                                   volume_error));
   for (int d = 0; d < 3; ++d) shift_dx[d] = shift[d] / dx;
   const Real *c = shape.Centre();
   const Real c2[3] = {c[0] + shift[0], c[1] + shift[1], c[2] + shift[2]};

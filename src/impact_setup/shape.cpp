@@ -46,21 +46,21 @@ std::array<std::array<Real, 3>, 8> DropletShape::Vertices() const {
 }
 
 PetscErrorCode DropletShape::BestCentreShift(MPI_Comm comm, const Real *xyz, PetscInt n, Real dx, Real volume_per_point,
-                                             Real shift[3], Real *rel_error) const {
+                                             bool search_z, Real shift[3], Real *rel_error) const {
   PetscFunctionBeginUser;
-  const int m = 4;
-  std::vector<long long> count(m * m * m, 0), gcount(m * m * m);
+  const int m = 4, nc = search_z ? m * m * m : m * m;  // z offset (c / m^2) 0 unless searched
+  std::vector<long long> count(nc, 0), gcount(nc);
   DropletShape s = *this;
-  for (int c = 0; c < m * m * m; ++c) {
+  for (int c = 0; c < nc; ++c) {
     const Real off[3] = {(c % m) * dx / m, ((c / m) % m) * dx / m, (c / (m * m)) * dx / m};
     const Real cc[3] = {centre_[0] + off[0], centre_[1] + off[1], centre_[2] + off[2]};
     s.SetCentre(cc);
     for (PetscInt i = 0; i < n; ++i) count[c] += s.Contains(xyz + 3 * i);
   }
-  PetscCallMPI(MPI_Allreduce(count.data(), gcount.data(), m * m * m, MPI_LONG_LONG, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(count.data(), gcount.data(), nc, MPI_LONG_LONG, MPI_SUM, comm));
   int best = 0;
   Real best_err = INFINITY;
-  for (int c = 0; c < m * m * m; ++c) {  // first minimum: the same choice on every rank count
+  for (int c = 0; c < nc; ++c) {  // first minimum: the same choice on every rank count
     const Real err = std::fabs(gcount[c] * volume_per_point - Volume()) / Volume();
     if (err < best_err) {
       best_err = err;

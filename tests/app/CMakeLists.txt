@@ -74,6 +74,21 @@ set(NOT_DIR ${PROJECT_SOURCE_DIR}/README.md/sub)  # a directory that cannot be c
 impactsph_app_case(phases_duplicate 1 "-phases names 'gas' twice" "${IMPACT_OPTS} -phases gas,sand,plate,top,gas -ts_max_steps 0")
 impactsph_app_case(cube_angles_count 1 "-impact_cube_angles takes 2 values (about x, then y [deg]), got 4" "${IMPACT_OPTS} -impact_shape cube -impact_cube_angles 45,0,10,20 -ts_max_steps 0")
 impactsph_app_case(centre_shift_count 1 "-impact_centre_shift takes 3 values (x,y,z in dx), got 2" "${IMPACT_OPTS} -impact_centre_shift 0.5,0.5 -ts_max_steps 0")
+impactsph_app_case(centre_search_value 1 "-impact_centre_search" "${IMPACT_OPTS} -impact_centre_search xz -ts_max_steps 0")
+# The default centre offset searched in x, y holds -impact_gap: at D0/dx 12 the lowest point
+# is 1 dx above the plate (centre 2.0833e-6 + 12.5e-6 m); the xyz search lifts it by 0.5 dx.
+foreach(axes xy xyz)
+  if(axes STREQUAL "xy")
+    set(shifted "# droplet centre (1.04167e-06, 5.20833e-07, 1.45833e-05) m; lattice volume / nominal - 1 = 5.282e-03\n# droplet centre shifted by (0.5, 0.25, 0) dx")
+  else()
+    set(shifted "# droplet centre (1.04167e-06, 1.04167e-06, 1.5625e-05) m; lattice volume / nominal - 1 = 8.606e-04\n# droplet centre shifted by (0.5, 0.5, 0.5) dx")
+  endif()
+  add_test(NAME app_good_centre_search_${axes}
+           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                   "-DARGS=${IMPACT_OPTS} -impact_resolution 12 -impact_centre_search ${axes} -ts_max_steps 0 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/centre_search_${axes}"
+                   "-DSUCCEED=${shifted}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
+  set_tests_properties(app_good_centre_search_${axes} PROPERTIES TIMEOUT 90 LABELS app)
+endforeach()
 impactsph_app_case(centre_shift_range 1 "-impact_centre_shift: each offset must be in [0, 1) dx, got 0.5,1,0" "${IMPACT_OPTS} -impact_centre_shift 0.5,1,0 -ts_max_steps 0")
 impactsph_app_case(plate_smaller_than_droplet 1 "-impact_D_w" "${IMPACT_OPTS} -impact_D_w 20e-6 -impact_D_in 10e-6 -ts_max_steps 0")
 impactsph_app_case(droplet_wider_than_tube 1 "-impact_D_in" "${IMPACT_OPTS} -impact_H_out 10e-6 -impact_H_in 60e-6 -impact_D_in 20e-6 -ts_max_steps 0")

@@ -9,8 +9,9 @@
 
 using namespace impactsph;
 
-// Lattice volume of the shape after BestCentreShift (as the impact case places it).
-static double LatticeVolume(DropletShape s, double D0, double dx) {
+// Lattice volume of the shape after BestCentreShift (as the impact case places it); with
+// search_z false the shift's z must stay 0 (the droplet's height, and gap, held).
+static double LatticeVolume(DropletShape s, double D0, double dx, bool search_z = true) {
   const int M = (int)std::ceil(D0 / dx) + 2;
   std::vector<Real> pts;
   for (int k = -M; k < M; ++k)
@@ -20,7 +21,8 @@ static double LatticeVolume(DropletShape s, double D0, double dx) {
   Real shift[3], err;
   const Real zero[3] = {0, 0, 0};
   s.SetCentre(zero);
-  if (s.BestCentreShift(PETSC_COMM_WORLD, pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx, shift, &err)) return -1;
+  if (s.BestCentreShift(PETSC_COMM_WORLD, pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx, search_z, shift, &err)) return -1;
+  if (!search_z) impactsph_test::CheckClose("centre search in x, y only: z shift", shift[2], 0.0, 0.0);
   s.SetCentre(shift);
   long long n = 0;
   for (size_t q = 0; q < pts.size() / 3; ++q) n += s.Contains(&pts[3 * q]);
@@ -44,6 +46,8 @@ int main(int argc, char **argv) {
     const double vs = LatticeVolume(s, D0, dx);
     std::snprintf(what, sizeof what, "sphere volume / (pi D0^3/6) at D0/dx = %g", res);
     impactsph_test::CheckClose(what, vs / V0, 1.0, 0.02);
+    std::snprintf(what, sizeof what, "sphere volume / (pi D0^3/6) at D0/dx = %g, x-y search", res);
+    impactsph_test::CheckClose(what, LatticeVolume(s, D0, dx, false) / V0, 1.0, 0.02);
     for (const auto &a : angles) {
       s.Set(ShapeKind::Cube, D0, a[0], a[1]);
       const double vc = LatticeVolume(s, D0, dx) / V0;

@@ -47,9 +47,9 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
 // updated); interior gas particles inside the shape take the droplet's phase, density rho_d
 // [kg/m^3] and velocity u0 [m/s], with m = rho_d V (each keeps its volume).
 // The centre moves by given_shift [dx] when not null, else by the best-volume offset
-// (DropletShape::BestCentreShift); shift [dx] returns the one used. *volume_error:
-// |lattice volume / nominal - 1|. Collective.
+// (DropletShape::BestCentreShift) in x, y and, if search_z, z; shift [dx] returns the one
+// used. *volume_error: |lattice volume / nominal - 1|. Collective.
 PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop, Real rho_d, const Real u0[3],
-                            Real dx, const Real *given_shift, Real shift[3], Real *volume_error);
+                            Real dx, const Real *given_shift, bool search_z, Real shift[3], Real *volume_error);
 
 }  // namespace impactsph

@@ -29,12 +29,13 @@ class DropletShape {
   Real LowestOffset() const;
   // The 8 vertices of the cube (rotated, around the centre) [m].
   std::array<std::array<Real, 3>, 8> Vertices() const;
-  // Among centre shifts of a quarter dx in x, y, z (0, 1/4, 1/2, 3/4), the one whose count
-  // of the given points inside the shape, times volume_per_point, is closest to Volume():
-  // a shape on a lattice holds whole planes of particles, and the shift keeps its volume
-  // (hence its mass and momentum) nearest the nominal one. xyz: n local points (3 each);
+  // Among centre shifts of a quarter dx in x, y and, if search_z, z (0, 1/4, 1/2, 3/4), the
+  // first whose count of the given points inside the shape, times volume_per_point, is
+  // closest to Volume(): a shape on a lattice holds whole planes of particles, and the shift
+  // keeps its volume (hence its mass and momentum) nearest the nominal one. Without search_z
+  // the height, and so the gap to the plate, stays as set. xyz: n local points (3 each);
   // collective over comm. Returns the shift [m] and the relative volume error.
-  PetscErrorCode BestCentreShift(MPI_Comm comm, const Real *xyz, PetscInt n, Real dx, Real volume_per_point,
+  PetscErrorCode BestCentreShift(MPI_Comm comm, const Real *xyz, PetscInt n, Real dx, Real volume_per_point, bool search_z,
                                  Real shift[3], Real *rel_error) const;
   // |lattice volume / nominal - 1| with the centre moved by shift [m]: the points of xyz
   // inside, each of volume_per_point [m^3], summed over comm. Collective.

@@ -20,6 +20,7 @@ namespace impactsph {
 
 extern const char *const kImpactShapeNames[];
 extern const char *const kStageNames[];
+extern const char *const kCentreSearchNames[];
 extern const char *const kWallPenetrationNames[];
 constexpr PetscEnum kNoDroplet = (PetscEnum)2;
 
@@ -31,6 +32,7 @@ struct ImpactParams {
   Real angles[2] = {0, 0};  // cube rotation about x then y [deg]
   Real centre_shift[3] = {0, 0, 0};  // [dx]: the droplet centre's offset on the lattice when given
   bool centre_shift_given = false;   // else the offset of best lattice volume (DropletShape::BestCentreShift)
+  PetscEnum centre_search = (PetscEnum)0;  // its axes (kCentreSearchNames): xy, xyz
   PetscEnum lattice = (PetscEnum)LatticeKind::Cartesian;
   ImpactGeometry g;
   // Packing procedure of Section 2.3

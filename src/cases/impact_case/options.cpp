@@ -13,6 +13,8 @@ const char *const kImpactShapeNames[] = {"sphere", "cube", "none", "ShapeKind", 
 
 const char *const kStageNames[] = {"run", "pack", "Stage", "STAGE_", nullptr};
 
+const char *const kCentreSearchNames[] = {"xy", "xyz", "CentreSearch", "CENTRE_SEARCH_", nullptr};
+
 const char *const kWallPenetrationNames[] = {"stop", "remove", "warn", "WallPenetration", "WALL_PENETRATION_", nullptr};
 
 PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
@@ -32,9 +34,15 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
   PetscCall(OptionsRealArray("-cube_angles", "Cube rotation about x, then y [deg]: 0,0 face; 45,0 edge; 45,45 corner", "impact",
                                   angles, &na, &angles_set));
   PetscCall(OptionsRealArray("-centre_shift",
-                             "Offset of the droplet centre on the lattice, x,y,z in dx, each in [0, 1) [-] (default: of the 4 x 4 x 4 "
-                             "offsets k/4 dx, the first whose lattice volume is nearest pi D0^3 / 6; a placement study gives others)",
+                             "Offset of the droplet centre on the lattice, x,y,z in dx, each in [0, 1) [-] (default: of the offsets k/4 dx "
+                             "along the axes of -impact_centre_search, the first whose lattice volume is nearest pi D0^3 / 6; a "
+                             "placement study gives others)",
                              "impact", shift, &nshift, &shift_set));
+  PetscCall(OptionsEnum("-centre_search",
+                        "Axes of the default centre offset's search: xy holds the droplet's height, so its lowest point is "
+                        "-impact_gap above the plate and over the lattice's layers alike at every D0/dx; xyz (the rule before) also "
+                        "moves it up by 0, 1/4, 1/2 or 3/4 dx for the volume",
+                        "impact", kCentreSearchNames, P->centre_search, &P->centre_search, nullptr));
   PetscCall(OptionsEnum("-lattice", "Initial arrangement (Section 2.3)", "impact", kLatticeKindNames, P->lattice, &P->lattice, nullptr));
   PetscCall(OptionsReal("-gap", "Initial gap between the droplet's lowest point and the plate, in dx [-]", "impact", P->gap_over_dx, &P->gap_over_dx, nullptr));
   PetscCall(OptionsReal("-t_star_end", "End of the run in t* = U0 t / D0 [-]", "impact", P->t_star_end, &P->t_star_end, nullptr));

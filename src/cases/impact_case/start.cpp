@@ -176,15 +176,14 @@ PetscErrorCode ImpactCase::PlaceTheDroplet() {
   const Real u0[3] = {P_.U0 * std::sin(th), 0, -P_.U0 * std::cos(th)};
   Real err, shift[3];
   PetscCall(PlaceDroplet(sim_.particles, shape_, gas_, drop_, sim_.materials.Get((int)drop_).rho0, u0, dx_,
-                         P_.centre_shift_given ? P_.centre_shift : nullptr, shift, &err));
+                         P_.centre_shift_given ? P_.centre_shift : nullptr, P_.centre_search == (PetscEnum)1, shift, &err));
   const Real *c = shape_.Centre();
-  PetscCall(PetscPrintf(comm_, "# droplet centre (%g, %g, %g) m; lattice volume / nominal - 1 = %.3e\n", (double)c[0], (double)c[1],
-                        (double)c[2], (double)err));
-  if (P_.centre_shift_given) {
-    char given[96];  // PETSc's %g prints 0 as "0."
-    std::snprintf(given, sizeof given, "%g, %g, %g", (double)shift[0], (double)shift[1], (double)shift[2]);
-    PetscCall(PetscPrintf(comm_, "# droplet centre shifted by (%s) dx on the lattice (-impact_centre_shift)\n", given));
-  }
+  char given[96];  // PETSc's %g prints 0 as "0."
+  std::snprintf(given, sizeof given, "%g, %g, %g", (double)c[0], (double)c[1], (double)c[2]);
+  PetscCall(PetscPrintf(comm_, "# droplet centre (%s) m; lattice volume / nominal - 1 = %.3e\n", given, (double)err));
+  std::snprintf(given, sizeof given, "%g, %g, %g", (double)shift[0], (double)shift[1], (double)shift[2]);
+  PetscCall(PetscPrintf(comm_, "# droplet centre shifted by (%s) dx on the lattice (%s)\n", given,
+                        P_.centre_shift_given ? "-impact_centre_shift" : P_.centre_search ? "-impact_centre_search xyz" : "-impact_centre_search xy"));
   PetscFunctionReturn(0);
 }
 
