@@ -99,6 +99,24 @@ if(IMPACTSPH_LONG_TESTS)
   impactsph_verify_imex(hydrostatic-2d 2 "")
   impactsph_verify_imex(square-droplet-2d 1 "-droplet_report_every 0")
 endif()
+# The transport-velocity form (examples/transport-velocity.opts: -p_back 0, the background
+# pressure in the particles' transport) with no-slip walls, whose pressure extrapolation
+# (Adami 2012) takes p_back: the same tolerances as the paper's form. Measured at h = dx
+# (paper's form beside): Poiseuille profile 1.226e-3 (1.207e-3), Couette transient 1.358e-3
+# (1.439e-3), two-phase Poiseuille 1.761e-2 (1.754e-2). Not for a free surface: hydrostatic-2d's
+# surface particles drift out along -grad C and the run stops with a non-finite position.
+foreach(case poiseuille-2d:2 couette-2d:1 two-phase-poiseuille-2d:1)
+  string(REPLACE ":" ";" case "${case}")
+  list(GET case 0 name)
+  list(GET case 1 np)
+  add_test(NAME verify_${name}_transport_np${np}
+           COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${IMPACTSPH_VERIFY_LAUNCH${np}}" "-DEXE=$<TARGET_FILE:impactsph-app>"
+                   "-DOPTS=${PROJECT_SOURCE_DIR}/examples/verification/${name}.opts"
+                   "-DEXTRA=-options_file ${PROJECT_SOURCE_DIR}/examples/transport-velocity.opts"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_verify.cmake)
+  set_tests_properties(verify_${name}_transport_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 300 LABELS "verification;surface_tension"
+                       PASS_REGULAR_EXPRESSION "VERIFY" FAIL_REGULAR_EXPRESSION "VERIFY-RUN-FAILED")
+endforeach()
 add_test(NAME couette_explicit_blowup_np1
          COMMAND sh ${PROJECT_SOURCE_DIR}/tests/time/check_blowup.sh ${CMAKE_CURRENT_BINARY_DIR}/couette_explicit_blowup_np1 1
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
