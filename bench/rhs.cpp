@@ -16,6 +16,7 @@
 #include "impactsph/parallel/migrate.hpp"
 #include "impactsph/physics/momentum.hpp"
 #include "impactsph/scheme/scheme.hpp"
+#include "impactsph/time/time_scheme.hpp"
 
 using namespace impactsph;
 
@@ -63,7 +64,9 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   PetscCall(AddLattice(P, dom, s, nullptr));
   PetscCall(Migrate(P, dom, nullptr));
   Scheme scheme;
-  PetscCall(scheme.Setup(cfg, dom, mat));
+  TimeScheme time;  // -ts_type kdk: the Verlet skin's default 0, as in a run
+  PetscCall(time.SetFromOptions(comm));
+  PetscCall(scheme.Setup(cfg, dom, mat, time.Needs()));
   scheme.SetReuseState(false);  // every repeat at the same positions: time the units, not their skip
   PetscCall(scheme.Rebuild(P));
   PetscInt nloc;

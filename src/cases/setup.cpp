@@ -20,7 +20,8 @@ PetscErrorCode Simulation::Begin(MPI_Comm comm, const std::function<PetscErrorCo
   SetRunDiscretisation(cfg.dim, cfg.dx, cfg.h_over_dx, materials);  // recorded in checkpoints (io/run_identity.hpp)
   PetscCall(particles.Create(comm, cfg.dim));
   if (register_fields) PetscCall(register_fields(particles));
-  PetscCall(RegisterIntegratorFields(particles));
+  PetscCall(time.SetFromOptions(comm));
+  PetscCall(time.RegisterFields(particles));
   PetscCall(particles.FinalizeFields());
   PetscFunctionReturn(0);
 }
@@ -39,7 +40,7 @@ PetscErrorCode Simulation::BeginCase(MPI_Comm comm, const char *case_name, int d
 PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
   PetscFunctionBeginUser;
   PetscCall(materials.ReportStability(particles.Comm(), u_max));
-  PetscCall(scheme.Setup(cfg, domain, materials));
+  PetscCall(scheme.Setup(cfg, domain, materials, time.Needs()));
   {  // the scheme's units and their choices, for checkpoints (a restart must keep them)
     std::string listed;
     for (const auto &name : scheme.ListedUnits()) listed += (listed.empty() ? "" : ",") + name;
@@ -48,7 +49,7 @@ PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
       for (const auto &c : u->Choices()) AddPhysicsOption(c.first, c.second);
   }
   PetscCall(BalanceAtStart());
-  PetscCall(integrator.Setup(particles, domain, scheme, default_max_time));  // migrates to the cut grid
+  PetscCall(integrator.Setup(particles, domain, scheme, time, default_max_time));  // migrates to the cut grid
   if (balance.Every() > 0) {
     PetscCall(integrator.AddProcess(StepStage::kBeforeMigration, "balance", [this](Integrator &I) {
       if (I.StepNumber() % balance.Every()) return PetscErrorCode(0);

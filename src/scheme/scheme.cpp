@@ -9,7 +9,6 @@
 #include "impactsph/boundary/walls.hpp"
 #include "impactsph/core/log.hpp"
 
-#include <petscts.h>
 
 #include "impactsph/core/options.hpp"
 
@@ -38,7 +37,7 @@ PetscErrorCode RegisterBuiltinUnits() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials) {
+PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials, const SchemeNeeds &needs) {
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());
   PetscCall(RegisterBuiltinUnits());
@@ -50,18 +49,14 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   e_.dim = e_.s.dim = domain.Dim();
   env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
   char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
-  char ts_type[64] = "";  // the integrator's TSSetFromOptions reads it later
-  PetscBool has_type = PETSC_FALSE;
-  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", ts_type, sizeof ts_type, &has_type));
-  const bool kdk = has_type && std::string(ts_type) == "kdk";
   PetscOptionsBegin(domain.Comm(), nullptr, "Scheme: the units of eq. (4)", "impactsph");
   PetscCall(OptionsList("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
                                "Scheme", list, list, sizeof list, nullptr));
   PetscCall(OptionsList("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
                                sizeof extra, nullptr));
-  // kdk evaluates each set of positions once: a filter there costs about a plain scan and a
-  // gathering two, so its default is a scan every evaluation
-  if (kdk) verlet_skin_ = 0;
+  // evaluated once per set of positions (kdk), a filter costs about a plain scan and a
+  // gathering two, so the default there is a scan every evaluation
+  if (!needs.positions_repeat) verlet_skin_ = 0;
   PetscCall(OptionsReal("-neighbour_verlet_skin",
                         "Verlet candidates within (1 + skin) R, filtered while the same particles are evaluated again (the stages of a "
                         "step) and none moved skin R / 2: fewer scans, the same lists and bits; 0: a scan every evaluation (the "
@@ -73,17 +68,7 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscCheck(std::isfinite(verlet_skin_) && verlet_skin_ >= 0 && verlet_skin_ <= 0.5, domain.Comm(), PETSC_ERR_ARG_OUTOFRANGE,
              "-neighbour_verlet_skin must be in [0, 0.5] (a fraction of the interaction radius), got %g", (double)verlet_skin_);
   nb_.SetVerletSkin(verlet_skin_);
-  // IMEX when the TS will be ARKIMEX, or kdk with its implicit kick
-  PetscBool kdk_implicit = PETSC_FALSE;
-  PetscOptionsBegin(domain.Comm(), nullptr, "Kick-drift-kick with implicit viscosity", "impactsph");
-  PetscCall(OptionsBool("-ts_kdk_implicit_viscosity",
-                             "Under -ts_type kdk: the viscous force of the implicit phases (-imex_implicit_phases, default all) by backward Euler "
-                             "at the end of each step (one linear solve, -ksp_*, -pc_*, -mat_type); its bound C2 h^2/nu leaves eq. (10)",
-                             "Scheme", kdk_implicit, &kdk_implicit, nullptr));
-  PetscOptionsEnd();
-  PetscCheck(!kdk_implicit || kdk, domain.Comm(), PETSC_ERR_ARG_WRONG, "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type %s)",
-             has_type ? ts_type : "rk, the default");
-  imex_ = (has_type && std::string(ts_type) == TSARKIMEX) || (kdk && kdk_implicit);
+  imex_ = needs.implicit_split;
   bool some_explicit = false;
   env_.imex = imex_;
   env_.implicit_phase.clear();

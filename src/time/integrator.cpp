@@ -114,7 +114,7 @@ Real Integrator::Time() const {
   return t;
 }
 
-PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Scheme &scheme, Real default_max_time) {
+PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Scheme &scheme, const TimeScheme &time, Real default_max_time) {
   PetscFunctionBeginUser;
   particles_ = &particles;
   domain_ = &domain;
@@ -166,8 +166,9 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
   PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
-  bool kdk = false;
-  PetscCall(KickDriftKickSelected(&kdk));
+  PetscCheck(scheme.Imex() == time.implicit_viscosity, comm, PETSC_ERR_ARG_WRONGSTATE,
+             "Integrator::Setup: the scheme was set up for another time integration (Scheme::Setup with TimeScheme::Needs())");
+  const bool kdk = time.kdk;
   if (scheme.Imex() && kdk) {
     // -ts_kdk_implicit_viscosity: (I/dt - A) du = a_I, one Krylov solve per step; the same
     // defaults as the IMEX path's (-ksp_*, -pc_* override)

@@ -156,7 +156,7 @@ PetscErrorCode TSSetUp_KDK(TS ts) {
   PetscCall(TSGetApplicationContext(ts, &ctx));
   PetscCheck(ctx, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_WRONGSTATE, "TS type kdk needs an impactsph Integrator");
   PetscCheck(Owner(ts).GetParticles().HasField(field::kStepRate), PetscObjectComm((PetscObject)ts), PETSC_ERR_ORDER,
-             "-ts_type kdk: the particle field %s was not registered (RegisterIntegratorFields before Particles::FinalizeFields)",
+             "-ts_type kdk: the particle field %s was not registered (TimeScheme::RegisterFields before Particles::FinalizeFields)",
              field::kStepRate);
   PetscCall(VecDuplicate(ts->vec_sol, &k->Y));
   PetscCall(VecDuplicate(ts->vec_sol, &k->F));
@@ -209,23 +209,6 @@ PetscErrorCode RegisterTSKDK() {
   PetscFunctionBeginUser;
   if (!done) PetscCall(TSRegister(kTSKickDriftKick, TSCreate_KDK));
   done = true;
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode KickDriftKickSelected(bool *selected) {
-  PetscFunctionBeginUser;
-  char type[64] = "";
-  PetscBool set = PETSC_FALSE;
-  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-ts_type", type, sizeof type, &set));
-  *selected = set && std::string(type) == kTSKickDriftKick;
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode RegisterIntegratorFields(Particles &particles) {
-  PetscFunctionBeginUser;
-  bool kdk = false;
-  PetscCall(KickDriftKickSelected(&kdk));
-  if (kdk) PetscCall(particles.RegisterField(field::kStepRate, PETSC_REAL, 2 * particles.Dim() + 1, true));
   PetscFunctionReturn(0);
 }
 

@@ -77,7 +77,8 @@ inline PetscErrorCode SetupBox(MPI_Comm comm, const BoxProblem &b, Simulation *s
   sim->materials.SetPhases(b.phases, b.p_back, dim);
   if (b.sigma > 0) sim->materials.SetSurfaceTension(0, 1, b.sigma);
   PetscCall(sim->particles.Create(comm, dim));
-  PetscCall(impactsph::RegisterIntegratorFields(sim->particles));
+  PetscCall(sim->time.SetFromOptions(comm));
+  PetscCall(sim->time.RegisterFields(sim->particles));
   PetscCall(sim->particles.FinalizeFields());
   impactsph::LatticeSpec s;
   for (int d = 0; d < dim; ++d) {
@@ -125,8 +126,8 @@ inline PetscErrorCode SetupBox(MPI_Comm comm, const BoxProblem &b, Simulation *s
   PetscCall(sim->particles.RestoreField(f::kMass, &m));
   PetscCall(sim->particles.RestoreField(f::kVelocity, &u));
   PetscCall(sim->particles.RestoreField(f::kPosition, &x));
-  PetscCall(sim->scheme.Setup(sim->cfg, sim->domain, sim->materials));
-  PetscCall(sim->integrator.Setup(sim->particles, sim->domain, sim->scheme, max_time));
+  PetscCall(sim->scheme.Setup(sim->cfg, sim->domain, sim->materials, sim->time.Needs()));
+  PetscCall(sim->integrator.Setup(sim->particles, sim->domain, sim->scheme, sim->time, max_time));
   PetscFunctionReturn(0);
 }
 

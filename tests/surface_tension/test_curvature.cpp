@@ -103,7 +103,7 @@ PetscErrorCode RunDroplet(MPI_Comm comm, int dim, int R_over_dx, Real rho_gas, b
   }
   PetscCall(Migrate(particles, domain, nullptr));
   Scheme scheme;
-  PetscCall(scheme.Setup(cfg, domain, mat));
+  PetscCall(scheme.Setup(cfg, domain, mat, SchemeNeeds{}));  // no time integration: explicit units
   PetscCall(scheme.Rebuild(particles));
   PetscInt n;
   PetscCall(particles.LocalSize(&n));

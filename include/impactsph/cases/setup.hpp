@@ -20,6 +20,7 @@ struct Simulation {
   Materials materials;
   Particles particles;
   Scheme scheme;
+  TimeScheme time;  // read by Begin, before the particle fields and the scheme
   Integrator integrator;
   LoadBalance balance;   // -domain_balance_every: cut by Prepare, then every that many steps
   RestartState restart;  // filled by RestartIfRequested, applied by Prepare

@@ -18,13 +18,21 @@ namespace impactsph {
 // in the registry (idempotent; Scheme::Setup calls it).
 PetscErrorCode RegisterBuiltinUnits();
 
+// What the time integration asks of the scheme (TimeScheme::Needs in time/time_scheme.hpp).
+struct SchemeNeeds {
+  bool implicit_split = false;   // the viscous term (eqs. 5b-6) split off for an implicit solve
+  bool positions_repeat = true;  // evaluations come again at nearly the same positions (the
+                                 // stages of a step): Verlet candidates pay; else a scan each
+};
+
 class Scheme {
  public:
   // Reads -sph_terms (the list of units, default volume,eos,walls,pressure_viscous,
   // surface_tension,gravity) and -sph_terms_add (extra registered units), creates them and
-  // runs their SetFromOptions. With -ts_type arkimex (IMEX) a fused unit is replaced by its
-  // ImexSplit() units (pressure_viscous -> pressure, viscosity). Collective.
-  PetscErrorCode Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials);
+  // runs their SetFromOptions. With needs.implicit_split (IMEX, kdk's implicit kick) a fused
+  // unit is replaced by its ImexSplit() units (pressure_viscous -> pressure, viscosity).
+  // Collective.
+  PetscErrorCode Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials, const SchemeNeeds &needs);
   // A unit made by the caller (the openings' buffers), before or after Setup; its
   // SetFromOptions runs once the scheme is set up. Collective.
   PetscErrorCode AddUnit(std::unique_ptr<Term> unit);

@@ -14,7 +14,7 @@
 // the RHSFunction; their bound C2 h^2/nu leaves eq. (10).
 // Kick-drift-kick (-ts_type kdk, registered here; src/time/kick_drift_kick.cpp): one
 // evaluation per step instead of rk 3's three; the last evaluation's rates travel with the
-// particles (field step_rate, registered by RegisterIntegratorFields) to the next step.
+// particles (field step_rate, registered by TimeScheme::RegisterFields) to the next step.
 #pragma once
 #include <petscts.h>
 
@@ -25,6 +25,7 @@
 #include "impactsph/parallel/migrate.hpp"
 #include "impactsph/scheme/scheme.hpp"
 #include "impactsph/time/stop_request.hpp"
+#include "impactsph/time/time_scheme.hpp"
 
 namespace impactsph {
 
@@ -43,9 +44,10 @@ class Integrator {
   Integrator &operator=(const Integrator &) = delete;
   ~Integrator();
 
-  // Creates and configures the TS (TSSetFromOptions: -ts_max_time, -ts_monitor, ...).
+  // Creates and configures the TS of time (TimeScheme::SetFromOptions; TSSetFromOptions:
+  // -ts_max_time, -ts_monitor, ...) over the scheme set up with time.Needs().
   // default_max_time [s] is used unless -ts_max_time is given. Collective.
-  PetscErrorCode Setup(Particles &particles, const Domain &domain, Scheme &scheme, Real default_max_time);
+  PetscErrorCode Setup(Particles &particles, const Domain &domain, Scheme &scheme, const TimeScheme &time, Real default_max_time);
   PetscErrorCode Solve();
 
   TS GetTS() const { return ts_; }
@@ -160,13 +162,7 @@ class Integrator {
 // Registers the TSAdapt type "sph" (eq. 10); idempotent.
 PetscErrorCode RegisterTSAdaptSPH();
 
-// The TS type of kick-drift-kick leapfrog (-ts_type kdk); idempotent.
-constexpr const char *kTSKickDriftKick = "kdk";
+// Registers the TS type of kick-drift-kick leapfrog (-ts_type kdk, kTSKickDriftKick); idempotent.
 PetscErrorCode RegisterTSKDK();
-// Whether -ts_type selects kdk (read before the TS exists: fields, solver set-up).
-PetscErrorCode KickDriftKickSelected(bool *selected);
-// The particle fields the time integration chosen by -ts_type needs (kdk: step_rate), to be
-// called before Particles::FinalizeFields. Collective.
-PetscErrorCode RegisterIntegratorFields(Particles &particles);
 
 }  // namespace impactsph
