@@ -120,11 +120,46 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   domain_ = &domain;
   scheme_ = &scheme;
   MPI_Comm comm = particles.Comm();
+  PetscCheck(scheme.Imex() == time.implicit_viscosity, comm, PETSC_ERR_ARG_WRONGSTATE,
+             "Integrator::Setup: the scheme was set up for another time integration (Scheme::Setup with TimeScheme::Needs())");
   PetscCall(CheckSolverOptions(comm));
   PetscCall(RegisterTSAdaptSPH());
   PetscCall(RegisterTSKDK());
+  PetscCall(ReadOptions(comm));
+  const size_t nphase = scheme.GetMaterials().Phases().size();  // per-phase counts, never empty
+  if (book_.removed_per_phase.size() < nphase) book_.removed_per_phase.resize(nphase, 0);
+  if (book_.added_per_phase.size() < nphase) book_.added_per_phase.resize(nphase, 0);
+  PetscCall(Migrate(particles, domain, &book_, removal_));
+  PetscCall(scheme.Rebuild(particles));
+  PetscCall(TSCreate(comm, &ts_));
+  PetscCall(TSSetApplicationContext(ts_, this));
+  PetscCall(TSSetType(ts_, TSRK));
+  PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
+  PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
+  PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
+  if (scheme.Imex()) PetscCall(time.kdk ? SetupImplicitKick(comm) : SetupImexStages());
+  PetscCall(TSSetPostStep(ts_, PostStepTrampoline));
+  PetscCall(TSSetMaxTime(ts_, default_max_time));
+  PetscCall(TSSetMaxSteps(ts_, PETSC_MAX_INT));
+  PetscCall(TSSetExactFinalTime(ts_, TS_EXACTFINALTIME_MATCHSTEP));
+  TSAdapt adapt;
+  PetscCall(TSGetAdapt(ts_, &adapt));
+  PetscCall(TSAdaptSetType(adapt, "sph"));
+  PetscCall(NewSolution());
+  // Initial step from eq. (10) at the initial state.
+  PetscCall(EvaluateSwarmState());
+  PetscCall(TSSetTimeStep(ts_, last_limit_.dt));
+  PetscCall(TSSetFromOptions(ts_));
+  PetscCall(CheckTSType(comm, time.kdk));
+  if (monitor_every_ > 0) PetscCall(TSMonitorSet(ts_, MonitorTrampoline, this, nullptr));
+  PetscFunctionReturn(0);
+}
+
+// The options of Setup: eq. (10)'s constants, the blow-up check, the monitor, the stop requests.
+PetscErrorCode Integrator::ReadOptions(MPI_Comm comm) {
+  PetscFunctionBeginUser;
   Real cmax = 0;
-  for (const auto &ph : scheme.GetMaterials().Phases()) cmax = std::max(cmax, ph.c);
+  for (const auto &ph : scheme_->GetMaterials().Phases()) cmax = std::max(cmax, ph.c);
   Real blowup_factor = 10;
   char prefix[PETSC_MAX_PATH_LEN] = "blowup";
   PetscOptionsBegin(comm, nullptr, "Time integration", "impactsph");
@@ -136,7 +171,7 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
                              "Integrator", blowup_factor, &blowup_factor, nullptr));
   PetscCall(OptionsInt("-sph_monitor", "Print a monitor line every N steps [-] (0: never)", "Integrator", monitor_every_, &monitor_every_, nullptr));
   PetscCall(OptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up", "Integrator", prefix, prefix, sizeof prefix, nullptr));
-  if (scheme.Imex()) {
+  if (scheme_->Imex()) {
     PetscCall(OptionsBool("-imex_check_jacobian", "IMEX: check the assembled viscous Jacobian against differences at start (error above 1e-9)",
                                "Integrator", check_jacobian_, &check_jacobian_, nullptr));
     PetscCall(OptionsBool("-imex_jacobian_per_step",
@@ -154,103 +189,88 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(stops_.SetFromOptions(comm));
   blowup_speed_ = blowup_factor * cmax;
   dump_prefix_ = prefix;
+  PetscFunctionReturn(0);
+}
 
-  const size_t nphase = scheme.GetMaterials().Phases().size();  // per-phase counts, never empty
-  if (book_.removed_per_phase.size() < nphase) book_.removed_per_phase.resize(nphase, 0);
-  if (book_.added_per_phase.size() < nphase) book_.added_per_phase.resize(nphase, 0);
-  PetscCall(Migrate(particles, domain, &book_, removal_));
-  PetscCall(scheme.Rebuild(particles));
-  PetscCall(TSCreate(comm, &ts_));
-  PetscCall(TSSetApplicationContext(ts_, this));
-  PetscCall(TSSetType(ts_, TSRK));
-  PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
-  PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
-  PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
-  PetscCheck(scheme.Imex() == time.implicit_viscosity, comm, PETSC_ERR_ARG_WRONGSTATE,
-             "Integrator::Setup: the scheme was set up for another time integration (Scheme::Setup with TimeScheme::Needs())");
-  const bool kdk = time.kdk;
-  if (scheme.Imex() && kdk) {
-    // -ts_kdk_implicit_viscosity: (I/dt - A) du = a_I, one Krylov solve per step; the same
-    // defaults as the IMEX path's (-ksp_*, -pc_* override)
-    PetscCall(KSPCreate(comm, &ksp_));
-    PetscCall(KSPSetType(ksp_, KSPGMRES));
-    PC pc;
-    PetscCall(KSPGetPC(ksp_, &pc));
-    PetscCall(PCSetType(pc, PCJACOBI));
-    PetscCall(KSPSetTolerances(ksp_, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 200));
-    PetscCall(KSPSetFromOptions(ksp_));
-    PetscCall(NamedEvent("implicit_viscous_kick", &solve_event_));
-  } else if (scheme.Imex()) {
-    // f_I is linear in u at fixed x but not in x: Newton (basic line search) converges in two
-    // iterations (the first makes x exact, the x rows being shift I; the second removes the
-    // residual of the moved positions) with the Jacobian of the first (lag 2: one assembly
-    // per stage). Defaults; -snes_*, -ksp_*, -pc_* override.
-    PetscCall(TSSetIFunction(ts_, nullptr, IFunctionTrampoline, this));
-    SNES snes;
-    KSP ksp;
-    SNESLineSearch ls;
-    PetscCall(TSGetSNES(ts_, &snes));
-    PetscCall(SNESSetType(snes, SNESNEWTONLS));
-    PetscCall(SNESGetLineSearch(snes, &ls));
-    PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
-    PetscCall(SNESSetTolerances(snes, PETSC_DEFAULT, 1e-8, PETSC_DEFAULT, 10, PETSC_DEFAULT));
-    PetscCall(SNESSetLagJacobian(snes, 2));
-    PetscCall(SNESGetKSP(snes, &ksp));
-    PetscCall(KSPSetType(ksp, KSPGMRES));
-    PC pc;
-    PetscCall(KSPGetPC(ksp, &pc));
-    PetscCall(PCSetType(pc, PCJACOBI));  // ILU costs more than its saved iterations (impact: 6 vs 8)
-    PetscCall(KSPSetTolerances(ksp, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 200));
-    PetscCall(TSSetPreStage(ts_, PreStageTrampoline));
-    PetscCall(TSSetPostStage(ts_, PostStageTrampoline));
-    PetscCall(NamedEvent("implicit_stage", &solve_event_));
-  }
-  PetscCall(TSSetPostStep(ts_, PostStepTrampoline));
-  PetscCall(TSSetMaxTime(ts_, default_max_time));
-  PetscCall(TSSetMaxSteps(ts_, PETSC_MAX_INT));
-  PetscCall(TSSetExactFinalTime(ts_, TS_EXACTFINALTIME_MATCHSTEP));
-  TSAdapt adapt;
-  PetscCall(TSGetAdapt(ts_, &adapt));
-  PetscCall(TSAdaptSetType(adapt, "sph"));
-  PetscCall(NewSolution());
-  // Initial step from eq. (10) at the initial state.
-  PetscCall(EvaluateSwarmState());
-  PetscCall(TSSetTimeStep(ts_, last_limit_.dt));
-  PetscCall(TSSetFromOptions(ts_));
+// -ts_kdk_implicit_viscosity: (I/dt - A) du = a_I, one Krylov solve per step; the same
+// defaults as the IMEX path's (-ksp_*, -pc_* override).
+PetscErrorCode Integrator::SetupImplicitKick(MPI_Comm comm) {
+  PetscFunctionBeginUser;
+  PetscCall(KSPCreate(comm, &ksp_));
+  PetscCall(KSPSetType(ksp_, KSPGMRES));
+  PC pc;
+  PetscCall(KSPGetPC(ksp_, &pc));
+  PetscCall(PCSetType(pc, PCJACOBI));
+  PetscCall(KSPSetTolerances(ksp_, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 200));
+  PetscCall(KSPSetFromOptions(ksp_));
+  PetscCall(NamedEvent("implicit_viscous_kick", &solve_event_));
+  PetscFunctionReturn(0);
+}
+
+// ARKIMEX: f_I is linear in u at fixed x but not in x: Newton (basic line search) converges
+// in two iterations (the first makes x exact, the x rows being shift I; the second removes
+// the residual of the moved positions) with the Jacobian of the first (lag 2: one assembly
+// per stage). Defaults; -snes_*, -ksp_*, -pc_* override.
+PetscErrorCode Integrator::SetupImexStages() {
+  PetscFunctionBeginUser;
+  PetscCall(TSSetIFunction(ts_, nullptr, IFunctionTrampoline, this));
+  SNES snes;
+  KSP ksp;
+  SNESLineSearch ls;
+  PetscCall(TSGetSNES(ts_, &snes));
+  PetscCall(SNESSetType(snes, SNESNEWTONLS));
+  PetscCall(SNESGetLineSearch(snes, &ls));
+  PetscCall(SNESLineSearchSetType(ls, SNESLINESEARCHBASIC));
+  PetscCall(SNESSetTolerances(snes, PETSC_DEFAULT, 1e-8, PETSC_DEFAULT, 10, PETSC_DEFAULT));
+  PetscCall(SNESSetLagJacobian(snes, 2));
+  PetscCall(SNESGetKSP(snes, &ksp));
+  PetscCall(KSPSetType(ksp, KSPGMRES));
+  PC pc;
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCJACOBI));  // ILU costs more than its saved iterations (impact: 6 vs 8)
+  PetscCall(KSPSetTolerances(ksp, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 200));
+  PetscCall(TSSetPreStage(ts_, PreStageTrampoline));
+  PetscCall(TSSetPostStage(ts_, PostStageTrampoline));
+  PetscCall(NamedEvent("implicit_stage", &solve_event_));
+  PetscFunctionReturn(0);
+}
+
+// After TSSetFromOptions: the TS type must suit the scheme (explicit types, or the implicit
+// split's own); the implicit units are named, and -imex_check_jacobian runs.
+PetscErrorCode Integrator::CheckTSType(MPI_Comm comm, bool kdk) {
+  PetscFunctionBeginUser;
   {  // what PETSc accepts but this right-hand side cannot serve
     TSType type;
     PetscCall(TSGetType(ts_, &type));
     const std::string t = type;
     const bool explicit_type = t == TSEULER || t == TSRK || t == TSSSP || t == TSGLEE || t == kTSKickDriftKick;
-    PetscCheck(explicit_type || scheme.Imex(), comm, PETSC_ERR_ARG_WRONG,
+    PetscCheck(explicit_type || scheme_->Imex(), comm, PETSC_ERR_ARG_WRONG,
                "-ts_type %s is not supported: the scheme gives PETSc an explicit right-hand side only (an implicit TS type would "
                "difference a dense Jacobian); use rk (the default, -ts_rk_type), euler, ssp, glee, kdk, or arkimex (implicit viscosity)",
                type);
   }
-  if (scheme.Imex()) {
-    TSType type;
-    PetscCall(TSGetType(ts_, &type));
-    PetscCheck(std::string(type) == (kdk ? kTSKickDriftKick : TSARKIMEX), comm, PETSC_ERR_ARG_WRONG,
-               "IMEX scheme but TS type %s (-ts_type arkimex, or kdk with -ts_kdk_implicit_viscosity)", type);
-    PetscCall(PetscPrintf(comm, kdk ? "kick-drift-kick, backward Euler for the implicit units:" : "IMEX (TS arkimex): implicit units:"));
-    for (const auto &u : scheme.Units())
-      if (u->ImplicitCapable()) PetscCall(PetscPrintf(comm, " %s", u->Name()));
-    PetscCall(PetscPrintf(comm, "; their bound (C2 h^2/nu) is not part of eq. (10)\n"));
-    if (check_jacobian_) {
-      Real err;
-      PetscCall(CheckImplicitJacobian(&err));
-      const Real tol = 1e-9;
-      PetscCall(PetscPrintf(comm, "IMEX Jacobian check: max|J v - (a_I(u + v) - a_I(u))| / max|a_I(u + v) - a_I(u)| = %.3e tolerance=%.1e %s\n",
-                            (double)err, (double)tol, err <= tol ? "PASS" : "FAIL"));
-      PetscCheck(err <= tol, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the assembled Jacobian differs from the differences by %g", (double)err);
-      PetscBool same;
-      PetscCall(CheckImplicitSystem(&same));
-      PetscCall(PetscPrintf(comm, "IMEX kick system check: the implicit rows' system (kdk's implicit kick) equal to the submatrix of J, entry for entry: %s\n",
-                            same ? "PASS" : "FAIL"));
-      PetscCheck(same, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the implicit rows' system differs from the submatrix of the Jacobian");
-    }
+  if (!scheme_->Imex()) PetscFunctionReturn(0);
+  TSType type;
+  PetscCall(TSGetType(ts_, &type));
+  PetscCheck(std::string(type) == (kdk ? kTSKickDriftKick : TSARKIMEX), comm, PETSC_ERR_ARG_WRONG,
+             "IMEX scheme but TS type %s (-ts_type arkimex, or kdk with -ts_kdk_implicit_viscosity)", type);
+  PetscCall(PetscPrintf(comm, kdk ? "kick-drift-kick, backward Euler for the implicit units:" : "IMEX (TS arkimex): implicit units:"));
+  for (const auto &u : scheme_->Units())
+    if (u->ImplicitCapable()) PetscCall(PetscPrintf(comm, " %s", u->Name()));
+  PetscCall(PetscPrintf(comm, "; their bound (C2 h^2/nu) is not part of eq. (10)\n"));
+  if (check_jacobian_) {
+    Real err;
+    PetscCall(CheckImplicitJacobian(&err));
+    const Real tol = 1e-9;
+    PetscCall(PetscPrintf(comm, "IMEX Jacobian check: max|J v - (a_I(u + v) - a_I(u))| / max|a_I(u + v) - a_I(u)| = %.3e tolerance=%.1e %s\n",
+                          (double)err, (double)tol, err <= tol ? "PASS" : "FAIL"));
+    PetscCheck(err <= tol, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the assembled Jacobian differs from the differences by %g", (double)err);
+    PetscBool same;
+    PetscCall(CheckImplicitSystem(&same));
+    PetscCall(PetscPrintf(comm, "IMEX kick system check: the implicit rows' system (kdk's implicit kick) equal to the submatrix of J, entry for entry: %s\n",
+                          same ? "PASS" : "FAIL"));
+    PetscCheck(same, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the implicit rows' system differs from the submatrix of the Jacobian");
   }
-  if (monitor_every_ > 0) PetscCall(TSMonitorSet(ts_, MonitorTrampoline, this, nullptr));
   PetscFunctionReturn(0);
 }
 

@@ -117,6 +117,10 @@ class Integrator {
   PetscErrorCode Monitor(PetscInt step, Real t);
 
  private:
+  PetscErrorCode ReadOptions(MPI_Comm comm);
+  PetscErrorCode SetupImplicitKick(MPI_Comm comm);
+  PetscErrorCode SetupImexStages();
+  PetscErrorCode CheckTSType(MPI_Comm comm, bool kdk);
   PetscErrorCode NewSolution();
   PetscErrorCode Unpack(Vec X);  // x_, u_ from the packed state
   PetscErrorCode EvaluateImplicit(Vec X);
