@@ -452,16 +452,14 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKi
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *st, StateKind expect,
-                              const char *option) {
+// Before PETSc's HDF5 viewer opens it (HDF5's own messages name neither the option nor the
+// file): the file exists, is HDF5, opens, and every dataset is readable. Collective.
+static PetscErrorCode CheckReadableHDF5(MPI_Comm comm, const char *path, const char *option) {
   PetscFunctionBeginUser;
-  MPI_Comm comm = particles.Comm();
-  PetscCheck(domain.Comm() != MPI_COMM_NULL, comm, PETSC_ERR_ORDER, "restart: set up the domain before loading %s", path);
-  PetscMPIInt size, rank;
-  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscBool exists = PETSC_FALSE;
-  int is_hdf5[3] = {0, 0, 0};  // HDF5 signature, opens, objects readable: checked first, HDF5's own message names neither the option nor the file
+  int is_hdf5[3] = {0, 0, 0};  // HDF5 signature, opens, objects readable
   if (rank == 0) {
     PetscCall(PetscTestFile(path, 'r', &exists));
     if (exists) is_hdf5[0] = H5Fis_hdf5(path) > 0;
@@ -491,11 +489,13 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
              "%s %s is a damaged HDF5 file (truncated, or its end overwritten): it opens but its datasets cannot be read; use an "
              "older checkpoint (-restart latest skips damaged ones)",
              option, path);
-  const IOEvents *ev;
-  PetscCall(GetIOEvents(&ev));
-  PetscCall(PetscLogEventBegin(ev->restart, 0, 0, 0, 0));
-  PetscViewer v;
-  PetscCall(OpenHDF5(comm, path, FILE_MODE_READ, &v));
+  PetscFunctionReturn(0);
+}
+
+// The format of the run record (*legacy: written before the record existed) and, where
+// written, the checksum of the run's attributes. Collective.
+static PetscErrorCode CheckRunRecord(MPI_Comm comm, PetscViewer v, const char *path, const char *option, bool *legacy_out) {
+  PetscFunctionBeginUser;
   PetscBool has_format;
   PetscCall(PetscViewerHDF5HasAttribute(v, kRun, "format", &has_format));
   PetscCheck(has_format, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is not an impactsph checkpoint or packed state (no %s/format)", option,
@@ -503,6 +503,7 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   std::string format;
   PetscCall(ReadStringAttr(v, path, "format", &format));
   const bool legacy = format == kLegacyFormat;
+  *legacy_out = legacy;
   PetscCheck(legacy || format == kFormat, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s has the format '%s'; this impactsph reads %s (and %s)",
              option, path, format.c_str(), kFormat, kLegacyFormat);
   if (!legacy) {  // the run record under its checksum (files of builds before it have none: said so)
@@ -522,6 +523,57 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
                             option, path, kRun));
     }
   }
+  PetscFunctionReturn(0);
+}
+
+// The loaded particles' field values sorted by id, into st (Setup recomputes some of them
+// and may reorder the particles; FinishRestart puts them back).
+static PetscErrorCode KeepFieldValuesById(Particles &particles, const char *path, RestartState *st) {
+  PetscFunctionBeginUser;
+  PetscInt nl;
+  PetscCall(particles.LocalSize(&nl));
+  GlobalId *id;
+  PetscCall(particles.GetField(field::kId, &id));
+  std::vector<PetscInt> order(nl);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](PetscInt a, PetscInt b) { return id[a] < id[b]; });
+  st->ids.resize(nl);
+  for (PetscInt k = 0; k < nl; ++k) st->ids[k] = id[order[k]];
+  PetscCall(particles.RestoreField(field::kId, &id));
+  for (PetscInt k = 1; k < nl; ++k)
+    PetscCheck(st->ids[k] != st->ids[k - 1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: particle id %lld appears twice",
+               path, (long long)st->ids[k]);
+  st->values.assign(particles.Fields().size(), {});
+  for (size_t f = 0; f < particles.Fields().size(); ++f) {
+    const FieldSpec &spec = particles.Fields()[f];
+    size_t tsize;
+    PetscCall(PetscDataTypeGetSize(spec.type, &tsize));
+    const size_t row = tsize * (size_t)spec.bs;
+    char *data;
+    PetscCall(particles.GetField(spec.name.c_str(), &data));
+    st->values[f].resize(row * (size_t)nl);
+    for (PetscInt k = 0; k < nl; ++k) std::memcpy(&st->values[f][row * k], data + row * order[k], row);
+    PetscCall(particles.RestoreField(spec.name.c_str(), &data));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *st, StateKind expect,
+                              const char *option) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = particles.Comm();
+  PetscCheck(domain.Comm() != MPI_COMM_NULL, comm, PETSC_ERR_ORDER, "restart: set up the domain before loading %s", path);
+  PetscMPIInt size, rank;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(CheckReadableHDF5(comm, path, option));
+  const IOEvents *ev;
+  PetscCall(GetIOEvents(&ev));
+  PetscCall(PetscLogEventBegin(ev->restart, 0, 0, 0, 0));
+  PetscViewer v;
+  PetscCall(OpenHDF5(comm, path, FILE_MODE_READ, &v));
+  bool legacy;
+  PetscCall(CheckRunRecord(comm, v, path, option, &legacy));
   PetscInt dim, step, ranks;
   long n64, next_id, removed;
   PetscReal t, dt, removed_mass;
@@ -582,32 +634,7 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   st->book.removed_count = removed;
   st->book.removed_mass = removed_mass;
   st->written_ranks = (int)ranks;
-  // Keep the field values by id: Setup recomputes some of them and may reorder particles.
-  PetscInt nl;
-  PetscCall(particles.LocalSize(&nl));
-  GlobalId *id;
-  PetscCall(particles.GetField(field::kId, &id));
-  std::vector<PetscInt> order(nl);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](PetscInt a, PetscInt b) { return id[a] < id[b]; });
-  st->ids.resize(nl);
-  for (PetscInt k = 0; k < nl; ++k) st->ids[k] = id[order[k]];
-  PetscCall(particles.RestoreField(field::kId, &id));
-  for (PetscInt k = 1; k < nl; ++k)
-    PetscCheck(st->ids[k] != st->ids[k - 1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: particle id %lld appears twice",
-               path, (long long)st->ids[k]);
-  st->values.assign(particles.Fields().size(), {});
-  for (size_t f = 0; f < particles.Fields().size(); ++f) {
-    const FieldSpec &spec = particles.Fields()[f];
-    size_t tsize;
-    PetscCall(PetscDataTypeGetSize(spec.type, &tsize));
-    const size_t row = tsize * (size_t)spec.bs;
-    char *data;
-    PetscCall(particles.GetField(spec.name.c_str(), &data));
-    st->values[f].resize(row * (size_t)nl);
-    for (PetscInt k = 0; k < nl; ++k) std::memcpy(&st->values[f][row * k], data + row * order[k], row);
-    PetscCall(particles.RestoreField(spec.name.c_str(), &data));
-  }
+  PetscCall(KeepFieldValuesById(particles, path, st));
   PetscCall(PetscPrintf(comm, "# restart: %s: %d particles, step %d, t = %.9e s, dt = %.6e s (written on %d ranks, read on %d)\n",
                         path, (int)N, (int)step, (double)t, (double)dt, (int)ranks, (int)size));
   PetscFunctionReturn(0);
