@@ -37,19 +37,13 @@ PetscErrorCode RegisterBuiltinUnits() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials, const SchemeNeeds &needs) {
+// -sph_terms and -sph_terms_add (the listed units, in order: *names), the Verlet skin and
+// -sph_reuse_state. Collective.
+PetscErrorCode Scheme::ReadOptions(const SchemeNeeds &needs, std::vector<std::string> *names) {
   PetscFunctionBeginUser;
-  PetscCall(RegisterLogEvents());
-  PetscCall(RegisterBuiltinUnits());
-  cfg_ = cfg;
-  domain_ = &domain;
-  materials_ = &materials;
-  kernel_.Set(domain.Dim(), cfg.H());
-  nb_.KeepListsAt(kernel_.Support());  // one neighbour scan per evaluation, shared by the units
-  e_.dim = e_.s.dim = domain.Dim();
-  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
+  MPI_Comm comm = domain_->Comm();
   char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
-  PetscOptionsBegin(domain.Comm(), nullptr, "Scheme: the units of eq. (4)", "impactsph");
+  PetscOptionsBegin(comm, nullptr, "Scheme: the units of eq. (4)", "impactsph");
   PetscCall(OptionsList("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
                                "Scheme", list, list, sizeof list, nullptr));
   PetscCall(OptionsList("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
@@ -65,9 +59,90 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscCall(OptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
                              "Scheme", reuse_state_, &reuse_state_, nullptr));
   PetscOptionsEnd();
-  PetscCheck(std::isfinite(verlet_skin_) && verlet_skin_ >= 0 && verlet_skin_ <= 0.5, domain.Comm(), PETSC_ERR_ARG_OUTOFRANGE,
+  PetscCheck(std::isfinite(verlet_skin_) && verlet_skin_ >= 0 && verlet_skin_ <= 0.5, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-neighbour_verlet_skin must be in [0, 0.5] (a fraction of the interaction radius), got %g", (double)verlet_skin_);
   nb_.SetVerletSkin(verlet_skin_);
+  *names = SplitList(list);
+  const std::vector<std::string> more = SplitList(extra);
+  names->insert(names->end(), more.begin(), more.end());
+  PetscCheck(!names->empty(), comm, PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add name no unit (default: %s)",
+             "volume,eos,walls,pressure_viscous,surface_tension,gravity");
+  PetscFunctionReturn(0);
+}
+
+// The listed units made and inserted in their groups; under the implicit split a fused unit
+// is replaced by its ImexSplit() parts (some_explicit: -imex_implicit_phases leaves phases
+// explicit). A force added twice or a unit given twice is an error. Collective.
+PetscErrorCode Scheme::CreateUnits(const std::vector<std::string> &names, bool some_explicit) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = domain_->Comm();
+  std::vector<std::string> expanded;
+  std::vector<std::unique_ptr<Term>> made;
+  std::vector<std::pair<std::string, unsigned>> adds;  // listed unit -> what it adds to eq. (4)
+  for (const auto &name : names) {
+    std::unique_ptr<Term> unit;
+    PetscCall(TermRegistry::Create(comm, name, &unit));
+    for (const auto &other : adds)
+      PetscCheck(!(other.second & unit->Adds()) || other.first == name, comm, PETSC_ERR_ARG_WRONG,
+                 "-sph_terms / -sph_terms_add: '%s' adds a force that '%s' already adds (pressure_viscous is pressure + viscosity): it "
+                 "would count twice",
+                 name.c_str(), other.first.c_str());
+    adds.emplace_back(name, unit->Adds());
+    const std::vector<std::string> split = imex_ ? unit->ImexSplit(some_explicit) : std::vector<std::string>();
+    if (split.empty()) {
+      expanded.push_back(name);
+      made.push_back(std::move(unit));
+    } else {
+      for (const auto &part : split) {
+        std::unique_ptr<Term> piece;
+        PetscCall(TermRegistry::Create(comm, part, &piece));
+        expanded.push_back(part);
+        made.push_back(std::move(piece));
+      }
+    }
+  }
+  for (size_t k = 0; k < made.size(); ++k) {
+    for (size_t l = 0; l < k; ++l)
+      PetscCheck(expanded[k] != expanded[l], comm, PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add: unit '%s' given twice%s",
+                 expanded[k].c_str(), imex_ ? " (under -ts_type arkimex pressure_viscous is pressure + viscosity)" : "");
+    PetscCall(Insert(std::move(made[k])));
+  }
+  PetscFunctionReturn(0);
+}
+
+// A unit that reads a field of its neighbours needs a state unit that computes it (eq. 3:
+// volume gives V and rho; eq. 7: eos gives p and nu); otherwise it would read stale memory.
+PetscErrorCode Scheme::CheckStateFields() const {
+  PetscFunctionBeginUser;
+  unsigned state_writes = 0;
+  for (const auto &u : units_)
+    if (u->Group() == TermGroup::kState) state_writes |= u->Writes();
+  for (const auto &u : units_) {
+    const unsigned missing = u->ReadsNeighbours() & (kFieldV | kFieldRho | kFieldP | kFieldNu) & ~state_writes;
+    std::string fields;
+    for (const auto &f : {std::make_pair(kFieldV, "V"), std::make_pair(kFieldRho, "rho"), std::make_pair(kFieldP, "p"), std::make_pair(kFieldNu, "nu")})
+      if (missing & f.first) fields += std::string(fields.empty() ? "" : ", ") + f.second;
+    PetscCheck(!missing, domain_->Comm(), PETSC_ERR_ARG_WRONG,
+               "-sph_terms: unit '%s' reads %s of its neighbours, which no unit of the list computes (volume: V and rho, eq. 3; eos: p and nu, eq. 7)",
+               u->Name(), fields.c_str());
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials, const SchemeNeeds &needs) {
+  PetscFunctionBeginUser;
+  PetscCall(RegisterLogEvents());
+  PetscCall(RegisterBuiltinUnits());
+  cfg_ = cfg;
+  domain_ = &domain;
+  materials_ = &materials;
+  kernel_.Set(domain.Dim(), cfg.H());
+  nb_.KeepListsAt(kernel_.Support());  // one neighbour scan per evaluation, shared by the units
+  e_.dim = e_.s.dim = domain.Dim();
+  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
+  std::vector<std::string> names;
+  PetscCall(ReadOptions(needs, &names));
+  listed_ = names;
   imex_ = needs.implicit_split;
   bool some_explicit = false;
   env_.imex = imex_;
@@ -80,60 +155,14 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   env_.imex_split = some_explicit;
   units_.clear();
   implicit_reads_ = 0;
-  std::vector<std::string> names = SplitList(list), more = SplitList(extra), expanded;
-  names.insert(names.end(), more.begin(), more.end());
-  listed_ = names;
-  PetscCheck(!names.empty(), domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add name no unit (default: %s)",
-             "volume,eos,walls,pressure_viscous,surface_tension,gravity");
-  std::vector<std::unique_ptr<Term>> made;
-  std::vector<std::pair<std::string, unsigned>> adds;  // listed unit -> what it adds to eq. (4)
-  for (const auto &name : names) {
-    std::unique_ptr<Term> unit;
-    PetscCall(TermRegistry::Create(domain.Comm(), name, &unit));
-    for (const auto &other : adds)
-      PetscCheck(!(other.second & unit->Adds()) || other.first == name, domain.Comm(), PETSC_ERR_ARG_WRONG,
-                 "-sph_terms / -sph_terms_add: '%s' adds a force that '%s' already adds (pressure_viscous is pressure + viscosity): it "
-                 "would count twice",
-                 name.c_str(), other.first.c_str());
-    adds.emplace_back(name, unit->Adds());
-    const std::vector<std::string> split = imex_ ? unit->ImexSplit(some_explicit) : std::vector<std::string>();
-    if (split.empty()) {
-      expanded.push_back(name);
-      made.push_back(std::move(unit));
-    } else {
-      for (const auto &part : split) {
-        std::unique_ptr<Term> piece;
-        PetscCall(TermRegistry::Create(domain.Comm(), part, &piece));
-        expanded.push_back(part);
-        made.push_back(std::move(piece));
-      }
-    }
-  }
-  for (size_t k = 0; k < made.size(); ++k) {
-    for (size_t l = 0; l < k; ++l)
-      PetscCheck(expanded[k] != expanded[l], domain.Comm(), PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add: unit '%s' given twice%s",
-                 expanded[k].c_str(), imex_ ? " (under -ts_type arkimex pressure_viscous is pressure + viscosity)" : "");
-    PetscCall(Insert(std::move(made[k])));
-  }
+  PetscCall(CreateUnits(names, some_explicit));
   for (auto &unit : pending_) PetscCall(Insert(std::move(unit)));
   pending_.clear();
-  // A unit that reads a field of its neighbours needs a state unit that computes it (eq. 3:
-  // volume gives V and rho; eq. 7: eos gives p and nu); otherwise it would read stale memory.
-  unsigned state_writes = 0;
-  for (const auto &u : units_)
-    if (u->Group() == TermGroup::kState) state_writes |= u->Writes();
-  for (const auto &u : units_) {
-    const unsigned missing = u->ReadsNeighbours() & (kFieldV | kFieldRho | kFieldP | kFieldNu) & ~state_writes;
-    std::string fields;
-    for (const auto &f : {std::make_pair(kFieldV, "V"), std::make_pair(kFieldRho, "rho"), std::make_pair(kFieldP, "p"), std::make_pair(kFieldNu, "nu")})
-      if (missing & f.first) fields += std::string(fields.empty() ? "" : ", ") + f.second;
-    PetscCheck(!missing, domain.Comm(), PETSC_ERR_ARG_WRONG,
-               "-sph_terms: unit '%s' reads %s of its neighbours, which no unit of the list computes (volume: V and rho, eq. 3; eos: p and nu, eq. 7)",
-               u->Name(), fields.c_str());
-  }
+  PetscCall(CheckStateFields());
   setup_ = true;
   PetscFunctionReturn(0);
 }
+
 
 PetscErrorCode Scheme::AddUnit(std::unique_ptr<Term> unit) {
   PetscFunctionBeginUser;

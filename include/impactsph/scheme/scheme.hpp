@@ -96,6 +96,9 @@ class Scheme {
   }
 
  private:
+  PetscErrorCode ReadOptions(const SchemeNeeds &needs, std::vector<std::string> *names);
+  PetscErrorCode CreateUnits(const std::vector<std::string> &names, bool some_explicit);
+  PetscErrorCode CheckStateFields() const;
   PetscErrorCode RefreshGhosts(unsigned fields);
   PetscErrorCode Insert(std::unique_ptr<Term> unit);
   PetscErrorCode ImplicitRowsOf(Real shift, Mat J, bool written_only);
