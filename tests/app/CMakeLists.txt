@@ -115,10 +115,11 @@ impactsph_app_case(kdk_implicit_without_kdk 1 "-ts_kdk_implicit_viscosity needs 
 impactsph_app_case(kdk_implicit_with_arkimex 1 "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type arkimex)" "${IMPACT_OPTS} -ts_type arkimex -ts_kdk_implicit_viscosity -ts_max_steps 0")
 impactsph_app_case(ts_type_unknown 1 "Unknown TS type: kdkk" "${IMPACT_OPTS} -ts_type kdkk -ts_max_steps 0")
 impactsph_app_case(explicit_part_without_split 1 "unit pressure_viscous_explicit is the explicit part of the IMEX split" "${IMPACT_OPTS} -sph_terms volume,eos,walls,pressure_viscous_explicit -ts_max_steps 0")
-# At U0 = 1500 m/s (D0/dx = 6) a gas particle trapped under the droplet is driven 0.56 dx into
-# the plate at step 11 (0.77 dx at the end; the failure seen at D0/dx = 20 at U0 = 250 m/s):
+# At U0 = 1500 m/s (D0/dx = 6) a gas particle trapped under the droplet is driven 0.54 dx into
+# the plate at step 9 (the failure seen at D0/dx = 20 at U0 = 250 m/s; step 11 with the former
+# -impact_centre_search xyz, which lifted the droplet 0.25 dx at D0/dx 6):
 # -impact_wall_penetration stop with the depth at 0.5 dx ends the run naming the particle.
-impactsph_app_case(wall_penetration_stop 1 "wall penetration at step 11" "-options_file ${PROJECT_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500 -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -impact_wall_penetration stop -impact_wall_penetration_depth 0.5 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_stop -run_dir_overwrite")
+impactsph_app_case(wall_penetration_stop 1 "wall penetration at step 9" "-options_file ${PROJECT_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500 -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -impact_wall_penetration stop -impact_wall_penetration_depth 0.5 -run_dir ${CMAKE_CURRENT_BINARY_DIR}/penetration_stop -run_dir_overwrite")
 impactsph_app_case(wall_penetration_depth_zero 1 "-impact_wall_penetration_depth must be > 0 and <= 10 dx, got 0" "${IMPACT_OPTS} -impact_wall_penetration_depth 0 -ts_max_steps 0")
 # inf passes a bare x > 0: before the finite checks, -impact_U0 inf ran zero steps with t* nan and
 # exit 0, a packing with -impact_pack_relax_time inf never ended, -viscosity_K nan or -1 was ignored.

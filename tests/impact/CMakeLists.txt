@@ -138,9 +138,9 @@ add_test(NAME impact_wall_penetration_remove_np2
 set_tests_properties(impact_wall_penetration_remove_np2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
 
 # A run that stops on a failure all ranks see (here the wall watch's stop, on 2 ranks) still
-# writes its time series up to the stop and a summary.json that says it stopped (11 samples).
+# writes its time series up to the stop and a summary.json that says it stopped (9 samples).
 add_test(NAME impact_stopped_run_keeps_results_np2
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stopped_run_check.sh ${CMAKE_CURRENT_BINARY_DIR}/stopped_run 11 --
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stopped_run_check.sh ${CMAKE_CURRENT_BINARY_DIR}/stopped_run 9 --
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${IMPACTSPH_MPI_FLAGS} $<TARGET_FILE:impactsph-app>
                  -options_file ${PROJECT_SOURCE_DIR}/examples/sand-reference.opts -impact_resolution 6 -impact_U0 1500
                  -impact_t_star_end 0.25 -output_interval 0 -sph_monitor 0 -diag_monitor 0 -impact_wall_penetration stop
