@@ -645,6 +645,40 @@ PetscErrorCode Integrator::VecToSwarm(Vec X) {
   PetscFunctionReturn(0);
 }
 
+// Every particle of this rank (id, x, u) to PATH.csv with its units sidecar; the note says
+// where it went or why it could not be written.
+static std::string DumpRankState(const std::string &prefix, int rank, int dim, PetscInt n, const GlobalId *id, const Real *xs,
+                                 const Real *us) {
+  char path[PETSC_MAX_PATH_LEN];
+  std::snprintf(path, sizeof path, "%s-rank%d.csv", prefix.c_str(), rank);
+  // the header of names, the units in the sidecar PATH-metadata.json (core/csv_table.hpp)
+  static const std::vector<CsvColumn> columns = {{"id", "-", "integer", "particle id"},
+                                                 {"x", "m", "double", "position, x"},
+                                                 {"y", "m", "double", "position, y (0 in 1D)"},
+                                                 {"z", "m", "double", "position, z (0 in 1D and 2D)"},
+                                                 {"ux", "m/s", "double", "velocity, x"},
+                                                 {"uy", "m/s", "double", "velocity, y (0 in 1D)"},
+                                                 {"uz", "m/s", "double", "velocity, z (0 in 1D and 2D)"}};
+  FILE *fp = std::fopen(path, "w");
+  bool dumped = fp != nullptr;
+  if (fp) {
+    std::fputs(CsvHeader(columns).c_str(), fp);
+    for (PetscInt i = 0; i < n; ++i) {
+      std::fprintf(fp, "%lld", (long long)id[i]);
+      for (int d = 0; d < 3; ++d) std::fprintf(fp, ",%.17g", d < dim ? (double)xs[dim * i + d] : 0.0);
+      for (int d = 0; d < 3; ++d) std::fprintf(fp, ",%.17g", d < dim ? (double)us[dim * i + d] : 0.0);
+      std::fprintf(fp, "\n");
+    }
+    dumped = !std::ferror(fp);
+    dumped = std::fclose(fp) == 0 && dumped;
+  }
+  std::string why;
+  if (dumped) dumped = WriteCsvMetadata(path, columns, "impactsph blow-up dump: every particle of one rank", &why);
+  if (dumped) return std::string("state dumped to ") + path;
+  return why.empty() ? std::string("no state dump: cannot write ") + path + " (-blowup_dump, -run_dir)"
+                     : "no state dump: " + why + " (-blowup_dump, -run_dir)";
+}
+
 PetscErrorCode Integrator::CheckBlowUp() {
   PetscFunctionBeginUser;
   const int dim = domain_->Dim();
@@ -680,34 +714,7 @@ PetscErrorCode Integrator::CheckBlowUp() {
   int lbad = bad >= 0 ? 1 : 0, gbad = 0;
   PetscCallMPI(MPI_Allreduce(&lbad, &gbad, 1, MPI_INT, MPI_MAX, particles_->Comm()));
   if (gbad) {
-    char path[PETSC_MAX_PATH_LEN];
-    PetscCall(PetscSNPrintf(path, sizeof path, "%s-rank%d.csv", dump_prefix_.c_str(), (int)rank));
-    // the header of names, the units in the sidecar PATH-metadata.json (core/csv_table.hpp)
-    static const std::vector<CsvColumn> columns = {{"id", "-", "integer", "particle id"},
-                                                   {"x", "m", "double", "position, x"},
-                                                   {"y", "m", "double", "position, y (0 in 1D)"},
-                                                   {"z", "m", "double", "position, z (0 in 1D and 2D)"},
-                                                   {"ux", "m/s", "double", "velocity, x"},
-                                                   {"uy", "m/s", "double", "velocity, y (0 in 1D)"},
-                                                   {"uz", "m/s", "double", "velocity, z (0 in 1D and 2D)"}};
-    FILE *fp = std::fopen(path, "w");
-    bool dumped = fp != nullptr;
-    if (fp) {
-      std::fputs(CsvHeader(columns).c_str(), fp);
-      for (PetscInt i = 0; i < n; ++i) {
-        std::fprintf(fp, "%lld", (long long)id[i]);
-        for (int d = 0; d < 3; ++d) std::fprintf(fp, ",%.17g", d < dim ? (double)xs[dim * i + d] : 0.0);
-        for (int d = 0; d < 3; ++d) std::fprintf(fp, ",%.17g", d < dim ? (double)us[dim * i + d] : 0.0);
-        std::fprintf(fp, "\n");
-      }
-      dumped = !std::ferror(fp);
-      dumped = std::fclose(fp) == 0 && dumped;
-    }
-    std::string why;
-    if (dumped) dumped = WriteCsvMetadata(path, columns, "impactsph blow-up dump: every particle of one rank", &why);
-    const std::string dump_note = dumped        ? std::string("state dumped to ") + path
-                                  : why.empty() ? std::string("no state dump: cannot write ") + path + " (-blowup_dump, -run_dir)"
-                                                : "no state dump: " + why + " (-blowup_dump, -run_dir)";
+    const std::string dump_note = DumpRankState(dump_prefix_, (int)rank, dim, n, id, xs, us);
     if (bad >= 0)
       PetscCall(PetscPrintf(PETSC_COMM_SELF,
                             "[%d] impactsph: blow-up at step %d, t = %.9e s: particle id %lld at (%g, %g, %g) m has |u| = %g m/s "
