@@ -34,19 +34,9 @@ PetscErrorCode Halo::Unit(MPI_Datatype base, int bs, MPI_Datatype *unit) {
 
 // (About 90 lines: one collective sequence — send lists, the two-sided exchange of (rank, index)
 // pairs, the SF — whose steps share their arrays; split, each piece would take them all.)
-PetscErrorCode Halo::Build(const Domain &domain, PetscInt n_owned, const Real *x_owned) {
-  PetscFunctionBeginUser;
-  PetscCall(RegisterLogEvents());
-  PetscCall(PetscLogEventBegin(Events().ghost_build, 0, 0, 0, 0));
-  domain_ = &domain;
-  if (comm_ == MPI_COMM_NULL) PetscCallMPI(MPI_Comm_dup(domain.Comm(), &comm_));
-  PetscMPIInt rank, size;
-  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
-  PetscCallMPI(MPI_Comm_size(comm_, &size));
-  n_owned_ = n_owned;
+// 1. Per destination rank, the (owned index, shift code) pairs it needs, in index order.
+static std::map<int, std::vector<PetscInt>> HaloSendLists(const Domain &domain, PetscMPIInt rank, PetscInt n_owned, const Real *x_owned) {
   const int dim = domain.Dim();
-
-  // 1. Per destination rank, the (owned index, shift code) pairs it needs, in index order.
   std::map<int, std::vector<PetscInt>> sends;  // rank -> [index, code, index, code, ...]
   std::vector<std::pair<int, int>> dest;
   // A particle deeper than HaloReach() inside this rank's box (with a margin far above
@@ -76,16 +66,24 @@ PetscErrorCode Halo::Build(const Domain &domain, PetscInt n_owned, const Real *x
       v.push_back(d.second);
     }
   }
-  // 2. Tell each destination how many pairs it gets (two-sided discovery).
+  return sends;
+}
+
+// 2-3. The pairs each source sends here, received in ascending source rank (a fixed ghost
+// layout): source k's pairs at recv[2 offset[k] ...], fromranks[k] its rank. Collective.
+static PetscErrorCode ExchangeHaloPairs(MPI_Comm comm, std::map<int, std::vector<PetscInt>> &sends, std::vector<PetscMPIInt> *sources,
+                                        std::vector<PetscInt> *offset_out, std::vector<PetscInt> *recv_out) {
+  PetscFunctionBeginUser;
+  // how many pairs each destination gets (two-sided discovery)
   std::vector<PetscMPIInt> toranks, tocounts;
   for (const auto &s : sends) {
     toranks.push_back(s.first);
     tocounts.push_back((PetscMPIInt)(s.second.size() / 2));
   }
   PetscMPIInt nfrom = 0, *fromranks = nullptr, *fromcounts = nullptr;
-  PetscCall(PetscCommBuildTwoSided(comm_, 1, MPI_INT, (PetscMPIInt)toranks.size(), toranks.data(), tocounts.data(),
+  PetscCall(PetscCommBuildTwoSided(comm, 1, MPI_INT, (PetscMPIInt)toranks.size(), toranks.data(), tocounts.data(),
                                    &nfrom, &fromranks, &fromcounts));
-  // 3. Exchange the pair lists. Receives in ascending source rank for a fixed ghost layout.
+  // the pair lists, received in ascending source rank
   std::vector<PetscMPIInt> order(nfrom);
   for (PetscMPIInt k = 0; k < nfrom; ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](PetscMPIInt a, PetscMPIInt b) { return fromranks[a] < fromranks[b]; });
@@ -97,36 +95,55 @@ PetscErrorCode Halo::Build(const Domain &domain, PetscInt n_owned, const Real *x
   for (PetscMPIInt k = 0; k < nfrom; ++k) {
     req.emplace_back();
     PetscCallMPI(MPI_Irecv(recv.data() + 2 * offset[k], 2 * fromcounts[order[k]], MPIU_INT, fromranks[order[k]], tag,
-                           comm_, &req.back()));
+                           comm, &req.back()));
   }
   for (auto &s : sends) {
     req.emplace_back();
-    PetscCallMPI(MPI_Isend(s.second.data(), (PetscMPIInt)s.second.size(), MPIU_INT, s.first, tag, comm_, &req.back()));
+    PetscCallMPI(MPI_Isend(s.second.data(), (PetscMPIInt)s.second.size(), MPIU_INT, s.first, tag, comm, &req.back()));
   }
   PetscCallMPI(MPI_Waitall((PetscMPIInt)req.size(), req.data(), MPI_STATUSES_IGNORE));
+  sources->resize(nfrom);
+  for (PetscMPIInt k = 0; k < nfrom; ++k) (*sources)[k] = fromranks[order[k]];
+  PetscCall(PetscFree(fromranks));
+  PetscCall(PetscFree(fromcounts));
+  *offset_out = std::move(offset);
+  *recv_out = std::move(recv);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Halo::Build(const Domain &domain, PetscInt n_owned, const Real *x_owned) {
+  PetscFunctionBeginUser;
+  PetscCall(RegisterLogEvents());
+  PetscCall(PetscLogEventBegin(Events().ghost_build, 0, 0, 0, 0));
+  domain_ = &domain;
+  if (comm_ == MPI_COMM_NULL) PetscCallMPI(MPI_Comm_dup(domain.Comm(), &comm_));
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  n_owned_ = n_owned;
+  std::map<int, std::vector<PetscInt>> sends = HaloSendLists(domain, rank, n_owned, x_owned);
+  std::vector<PetscMPIInt> from;  // source ranks, ascending
+  std::vector<PetscInt> offset, recv;
+  PetscCall(ExchangeHaloPairs(comm_, sends, &from, &offset, &recv));
+  const PetscMPIInt nfrom = (PetscMPIInt)from.size();
   // 4. The ghost SF: leaf g -> (source rank, source index).
   const PetscInt nghost = offset[nfrom];
   PetscSFNode *remote;
   PetscCall(PetscMalloc1(nghost, &remote));
   shift_.resize(nghost);
-  PetscMPIInt self;
-  PetscCallMPI(MPI_Comm_rank(comm_, &self));
   n_remote_ = 0;
   n_sources_ = 0;
   for (PetscMPIInt k = 0; k < nfrom; ++k)
-    if (fromranks[order[k]] != self) {
+    if (from[k] != rank) {
       n_remote_ += offset[k + 1] - offset[k];
       ++n_sources_;
     }
   for (PetscMPIInt k = 0; k < nfrom; ++k) {
     for (PetscInt g = offset[k]; g < offset[k + 1]; ++g) {
-      remote[g].rank = fromranks[order[k]];
+      remote[g].rank = from[k];
       remote[g].index = recv[2 * g];
       shift_[g] = (int)recv[2 * g + 1];
     }
   }
-  PetscCall(PetscFree(fromranks));
-  PetscCall(PetscFree(fromcounts));
   if (sf_) PetscCall(PetscSFDestroy(&sf_));
   PetscCall(PetscSFCreate(comm_, &sf_));
   PetscCall(PetscSFSetGraph(sf_, n_owned, nghost, nullptr, PETSC_COPY_VALUES, remote, PETSC_OWN_POINTER));
