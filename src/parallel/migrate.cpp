@@ -9,6 +9,25 @@
 namespace impactsph {
 
 // (About 80 lines: one collective sequence — wrap, owner ranks, removal count, DMSwarmMigrate.)
+// The removals of one migration, summed over the ranks, into book (count, mass, per phase).
+static PetscErrorCode CountRemovals(MPI_Comm comm, long long count, Real mass, std::vector<long long> removed_phase,
+                                    MassBookkeeping *book) {
+  PetscFunctionBeginUser;
+  long long local = count, global = 0;
+  PetscCallMPI(MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, comm));
+  Real gmass = 0;
+  PetscCallMPI(MPI_Allreduce(&mass, &gmass, 1, MPIU_REAL, MPI_SUM, comm));
+  book->removed_count += global;
+  book->removed_mass += gmass;
+  int nph = (int)removed_phase.size(), gnph = 0;
+  PetscCallMPI(MPI_Allreduce(&nph, &gnph, 1, MPI_INT, MPI_MAX, comm));
+  removed_phase.resize(gnph, 0);
+  std::vector<long long> g(gnph, 0);
+  if (gnph) PetscCallMPI(MPI_Allreduce(removed_phase.data(), g.data(), gnph, MPI_LONG_LONG, MPI_SUM, comm));
+  for (int k = 0; k < gnph; ++k) book->Count(book->removed_per_phase, k, g[k]);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeeping *book, const RemovalRegion &remove,
                        bool *out_of_domain) {
   PetscFunctionBeginUser;
@@ -75,20 +94,7 @@ PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeepi
   // Remove from the back so that DMSwarm's move-last-into-slot never moves an unvisited point.
   for (auto it = removed.rbegin(); it != removed.rend(); ++it) PetscCall(DMSwarmRemovePointAtIndex(dm, *it));
   PetscCall(DMSwarmMigrate(dm, PETSC_TRUE));
-  if (book) {
-    long long local = (long long)removed.size(), global = 0;
-    PetscCallMPI(MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, particles.Comm()));
-    Real gmass = 0;
-    PetscCallMPI(MPI_Allreduce(&removed_mass, &gmass, 1, MPIU_REAL, MPI_SUM, particles.Comm()));
-    book->removed_count += global;
-    book->removed_mass += gmass;
-    int nph = (int)removed_phase.size(), gnph = 0;
-    PetscCallMPI(MPI_Allreduce(&nph, &gnph, 1, MPI_INT, MPI_MAX, particles.Comm()));
-    removed_phase.resize(gnph, 0);
-    std::vector<long long> g(gnph, 0);
-    if (gnph) PetscCallMPI(MPI_Allreduce(removed_phase.data(), g.data(), gnph, MPI_LONG_LONG, MPI_SUM, particles.Comm()));
-    for (int k = 0; k < gnph; ++k) book->Count(book->removed_per_phase, k, g[k]);
-  }
+  if (book) PetscCall(CountRemovals(particles.Comm(), (long long)removed.size(), removed_mass, removed_phase, book));
   PetscCall(PetscLogEventEnd(Events().migrate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
