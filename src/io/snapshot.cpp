@@ -105,6 +105,80 @@ int PruneLaterSteps(const std::string &h5, PetscInt last_step) {
 }  // namespace
 
 // (About 90 lines: writes one XML document from top to bottom.)
+// The 1- and 2-dimensional datasets of a step's group, with their shapes, types and units.
+static std::vector<H5Dataset> StepDatasets(hid_t g) {
+  std::vector<H5Dataset> sets;
+  for (const auto &dname : LinkNames(g)) {
+    hid_t d = H5Dopen2(g, dname.c_str(), H5P_DEFAULT);
+    if (d < 0) continue;
+    H5Dataset ds;
+    ds.name = dname;
+    hid_t sp = H5Dget_space(d), ty = H5Dget_type(d);
+    const int nd = H5Sget_simple_extent_ndims(sp);
+    ds.dims.resize(nd > 0 ? nd : 0);
+    if (nd > 0) H5Sget_simple_extent_dims(sp, ds.dims.data(), nullptr);
+    ds.integer = H5Tget_class(ty) == H5T_INTEGER;
+    ds.bytes = H5Tget_size(ty);
+    ds.units = ReadStringAttribute(d, "units");
+    H5Tclose(ty);
+    H5Sclose(sp);
+    H5Dclose(d);
+    if (nd >= 1 && nd <= 2) sets.push_back(ds);
+  }
+  return sets;
+}
+
+// The XDMF file's comment naming every field with its units, and the phases' names.
+static std::string XdmfHeader(hid_t f, const std::string &gname, const std::vector<H5Dataset> &sets, const H5Dataset *conn) {
+  std::ostringstream o;
+  o << "  <!-- impactsph particle snapshots; fields [units]:";
+  for (const auto &s : sets)
+    if (&s != conn) o << " " << s.name << " [" << (s.units.empty() ? "-" : s.units) << "]";
+  hid_t g2 = H5Gopen2(f, gname.c_str(), H5P_DEFAULT);
+  const std::string phases = g2 >= 0 ? ReadStringAttribute(g2, kPhaseNames) : std::string();
+  if (g2 >= 0) H5Gclose(g2);
+  if (!phases.empty()) o << "; phase 0, 1, ...: " << phases;
+  o << " -->\n";
+  return o.str();
+}
+
+// One step's Grid: its time, the particles as a Polyvertex with explicit connectivity, the
+// positions and every per-particle dataset as an attribute.
+static std::string XdmfGrid(const std::string &h5_name, const std::string &gname, double t, const std::vector<H5Dataset> &sets,
+                            const H5Dataset *pos, const H5Dataset *conn) {
+  const unsigned long long N = pos->dims[0];
+  const int dim = pos->dims.size() == 2 ? (int)pos->dims[1] : 1;
+  std::ostringstream o;
+  auto item = [&](const H5Dataset &s) {
+    std::ostringstream di;
+    di << "<DataItem Dimensions=\"" << DimsText(s.dims) << "\" NumberType=\"" << (s.integer ? "Int" : "Float")
+      << "\" Precision=\"" << s.bytes << "\" Format=\"HDF\">" << h5_name << ":/" << gname << "/" << s.name << "</DataItem>";
+    return di.str();
+  };
+  char tbuf[64];
+  std::snprintf(tbuf, sizeof tbuf, "%.17g", t);
+  o << "      <Grid Name=\"" << gname << "\" GridType=\"Uniform\">\n"
+    << "        <Time Value=\"" << tbuf << "\"/>\n"
+    << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\"";
+  // ParaView's Xdmf3 readers make no cells from a Polyvertex without connectivity
+  // (the Xdmf2 reader does): the explicit vertex list makes both show the particles.
+  if (conn && conn->dims[0] == N) o << ">\n          " << item(*conn) << "\n        </Topology>\n";
+  else o << "/>\n";
+  o << "        <Geometry GeometryType=\"" << (dim == 2 ? "XY" : "XYZ") << "\">\n"
+    << "          " << item(*pos) << "\n"
+    << "        </Geometry>\n";
+  for (const auto &s : sets) {
+    if (&s == pos || &s == conn || s.dims[0] != N) continue;
+    const unsigned long long cols = s.dims.size() == 2 ? s.dims[1] : 1;
+    const char *type = cols == 1 ? "Scalar" : cols == (unsigned long long)dim ? "Vector" : "Matrix";
+    o << "        <Attribute Name=\"" << s.name << "\" AttributeType=\"" << type << "\" Center=\"Node\">\n"
+      << "          " << item(s) << "\n"
+      << "        </Attribute>\n";
+  }
+  o << "      </Grid>\n";
+  return o.str();
+}
+
 PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name, const std::string &xmf_path) {
   PetscFunctionBeginUser;
   hid_t f = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -117,24 +191,7 @@ PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name,
     if (g < 0) continue;
     double t = 0;
     ReadRealAttribute(g, "time", &t);
-    std::vector<H5Dataset> sets;
-    for (const auto &dname : LinkNames(g)) {
-      hid_t d = H5Dopen2(g, dname.c_str(), H5P_DEFAULT);
-      if (d < 0) continue;
-      H5Dataset ds;
-      ds.name = dname;
-      hid_t sp = H5Dget_space(d), ty = H5Dget_type(d);
-      const int nd = H5Sget_simple_extent_ndims(sp);
-      ds.dims.resize(nd > 0 ? nd : 0);
-      if (nd > 0) H5Sget_simple_extent_dims(sp, ds.dims.data(), nullptr);
-      ds.integer = H5Tget_class(ty) == H5T_INTEGER;
-      ds.bytes = H5Tget_size(ty);
-      ds.units = ReadStringAttribute(d, "units");
-      H5Tclose(ty);
-      H5Sclose(sp);
-      H5Dclose(d);
-      if (nd >= 1 && nd <= 2) sets.push_back(ds);
-    }
+    const std::vector<H5Dataset> sets = StepDatasets(g);
     H5Gclose(g);
     const H5Dataset *pos = nullptr, *conn = nullptr;
     for (const auto &s : sets) {
@@ -142,46 +199,11 @@ PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name,
       if (s.name == kConnectivity) conn = &s;
     }
     if (!pos) continue;  // not a particle group
-    const unsigned long long N = pos->dims[0];
-    const int dim = pos->dims.size() == 2 ? (int)pos->dims[1] : 1;
     if (!have_header) {
-      header << "  <!-- impactsph particle snapshots; fields [units]:";
-      for (const auto &s : sets)
-        if (&s != conn) header << " " << s.name << " [" << (s.units.empty() ? "-" : s.units) << "]";
-      hid_t g2 = H5Gopen2(f, gname.c_str(), H5P_DEFAULT);
-      const std::string phases = g2 >= 0 ? ReadStringAttribute(g2, kPhaseNames) : std::string();
-      if (g2 >= 0) H5Gclose(g2);
-      if (!phases.empty()) header << "; phase 0, 1, ...: " << phases;
-      header << " -->\n";
+      header << XdmfHeader(f, gname, sets, conn);
       have_header = true;
     }
-    auto item = [&](const H5Dataset &s) {
-      std::ostringstream o;
-      o << "<DataItem Dimensions=\"" << DimsText(s.dims) << "\" NumberType=\"" << (s.integer ? "Int" : "Float")
-        << "\" Precision=\"" << s.bytes << "\" Format=\"HDF\">" << h5_name << ":/" << gname << "/" << s.name << "</DataItem>";
-      return o.str();
-    };
-    char tbuf[64];
-    std::snprintf(tbuf, sizeof tbuf, "%.17g", t);
-    grids << "      <Grid Name=\"" << gname << "\" GridType=\"Uniform\">\n"
-          << "        <Time Value=\"" << tbuf << "\"/>\n"
-          << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\"";
-    // ParaView's Xdmf3 readers make no cells from a Polyvertex without connectivity
-    // (the Xdmf2 reader does): the explicit vertex list makes both show the particles.
-    if (conn && conn->dims[0] == N) grids << ">\n          " << item(*conn) << "\n        </Topology>\n";
-    else grids << "/>\n";
-    grids << "        <Geometry GeometryType=\"" << (dim == 2 ? "XY" : "XYZ") << "\">\n"
-          << "          " << item(*pos) << "\n"
-          << "        </Geometry>\n";
-    for (const auto &s : sets) {
-      if (&s == pos || &s == conn || s.dims[0] != N) continue;
-      const unsigned long long cols = s.dims.size() == 2 ? s.dims[1] : 1;
-      const char *type = cols == 1 ? "Scalar" : cols == (unsigned long long)dim ? "Vector" : "Matrix";
-      grids << "        <Attribute Name=\"" << s.name << "\" AttributeType=\"" << type << "\" Center=\"Node\">\n"
-            << "          " << item(s) << "\n"
-            << "        </Attribute>\n";
-    }
-    grids << "      </Grid>\n";
+    grids << XdmfGrid(h5_name, gname, t, sets, pos, conn);
   }
   PetscCheck(H5Fclose(f) >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Fclose(%s) failed", h5_path.c_str());
   // Write to a temporary name and rename, so a reader never sees a half-written file.
