@@ -5,9 +5,9 @@
 
 namespace impactsph {
 
-void Openings::Setup(const ImpactGeometry &g, PetscInt gas_phase, Real gas_mass, Real gas_rho,
+void Openings::Setup(const OpeningsLayout &layout, PetscInt gas_phase, Real gas_mass, Real gas_rho,
                      const std::vector<std::array<Real, 2>> &inlet, Real top_z, GlobalId first_id) {
-  g_ = g;
+  layout_ = layout;
   gas_ = gas_phase;
   gas_mass_ = gas_mass;
   gas_rho_ = gas_rho;
@@ -76,7 +76,7 @@ PetscErrorCode Openings::PreMigration(Particles &P, const Materials &mat, Real t
   PetscFunctionReturn(0);
 }
 
-// Zone transitions through the inlet plane and the outflow radius, and the buffers' motion.
+// Zone transitions through the inlet plane and the outflow cylinder, and the buffers' motion.
 PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t) {
   PetscFunctionBeginUser;
   PetscInt n;
@@ -89,17 +89,17 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
   PetscCall(P.GetField(field::kZone, &zone));
   long long entered = 0, outflow = 0, from_buffer = 0;  // net inlet crossings, net outflow crossings, buffer particles crossing z_in
   const std::vector<Real> &bu = outflow_unit_->BufferVelocity();  // local order of the last evaluation: before migration
-  const Real Rw2 = g_.Rw() * g_.Rw();
+  const Real Rw2 = layout_.outflow.radius * layout_.outflow.radius;
   for (PetscInt i = 0; i < n; ++i) {
     if (mat.Get((int)phase[i]).IsWall()) continue;
     const Real *xi = x + 3 * i;
     const Real r2 = xi[0] * xi[0] + xi[1] * xi[1];
-    if (zone[i] == kInterior && xi[2] >= g_.Zin() && r2 < g_.Rin() * g_.Rin()) {
+    if (zone[i] == kInterior && xi[2] >= layout_.inlet.plane && r2 < layout_.inlet.radius * layout_.inlet.radius) {
       zone[i] = kInletBuffer;  // pushed back up into the inlet: it rejoins the plug
       --entered;
     }
     if (zone[i] == kInletBuffer) {
-      if (xi[2] < g_.Zin()) {
+      if (xi[2] < layout_.inlet.plane) {
         zone[i] = kInterior;  // joins the flow in the tube
         u[3 * i] += wt_;
         ++entered;
@@ -108,10 +108,10 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
         u[3 * i] = u[3 * i + 1] = 0;
         u[3 * i + 2] = -w_;
       }
-    } else if (xi[2] < g_.H_out) {
+    } else if (xi[2] < layout_.outflow.below) {
       const PetscInt was = zone[i];
       zone[i] = r2 >= Rw2 ? kOutflowBuffer : kInterior;
-      if (phase[i] == gas_) outflow += (zone[i] == kOutflowBuffer) - (was == kOutflowBuffer);  // net gas crossings of r = D_w/2
+      if (phase[i] == gas_) outflow += (zone[i] == kOutflowBuffer) - (was == kOutflowBuffer);  // net gas crossings of the outflow cylinder
       // an outflow buffer particle moves with the flow next to it (when it has interior
       // neighbours), so the buffer drains and does not dam the outflow
       if (was == kOutflowBuffer && zone[i] == kOutflowBuffer && (size_t)(3 * i + 2) < bu.size() && std::isfinite(bu[3 * i])) {
@@ -156,9 +156,9 @@ PetscErrorCode Openings::CreateInletLayers(Particles &P, const Materials &mat, R
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(P.Comm(), &rank));
-  const Real dx = g_.dx;
+  const Real dx = layout_.dx;
   const long long nl = (long long)inlet_.size();
-  while (w_ > 0 && z_last_ - w_ * (t - t_last_) + dx <= g_.ZtopBuffer() - 0.5 * dx) {
+  while (w_ > 0 && z_last_ - w_ * (t - t_last_) + dx <= layout_.inlet.top - 0.5 * dx) {
     const Real z = z_last_ - w_ * (t - t_last_) + dx;
     if (rank == 0) {
       PetscInt first;

@@ -28,15 +28,16 @@ PetscErrorCode Run() {
   PetscMPIInt rank, size;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  ImpactGeometry g;
+  // the openings of a small tube (D_in 4 mm) over a plate (D_w 8 mm), H_in = H_out = 2 mm
+  OpeningsLayout g;
   g.dx = 1e-3;
-  g.D_in = 4e-3;
-  g.D_w = 8e-3;
-  g.H_in = 2e-3;
-  g.H_out = 2e-3;
-  g.wall = 3e-3;
-  g.inlet = 2e-3;  // ZtopBuffer = Zin + 2 dx: the top layer (Zin + 1.5 dx) is renewed once the plug moved dx (at t2)
-  const Real zin = g.Zin(), dx = g.dx, w = 1.0, m = 1e-9;
+  g.inlet.plane = 2e-3 + 2e-3;  // H_out + H_in
+  g.inlet.radius = 0.5 * 4e-3;
+  g.inlet.top = g.inlet.plane + 2e-3;  // z_in + 2 dx: the top layer (z_in + 1.5 dx) is renewed once the plug moved dx (at t2)
+  g.outflow.radius = 0.5 * 8e-3;
+  g.outflow.below = 2e-3;
+  g.outflow.removal = g.outflow.radius + 1e-5;
+  const Real zin = g.inlet.plane, dx = g.dx, w = 1.0, m = 1e-9;
   std::vector<std::array<Real, 2>> layer = {{{-0.5e-3, -0.5e-3}}, {{0.5e-3, -0.5e-3}}, {{-0.5e-3, 0.5e-3}}, {{0.5e-3, 0.5e-3}}};
   Materials mat;
   Phase gas;

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-2-Clause
-// The inlet and the outflow of Figure 2 (Section 2.2), the open boundaries of the scheme.
-// Inlet: a buffer of gas particles above the tube moves down at the inlet speed (a plug);
-// a buffer particle crossing the inlet plane z_in joins the interior; whenever the top
-// layer has moved down by dx a new layer is created above it, so the inflow is steady and
-// gap-free. Outflow: a gas particle crossing r = D_w/2 enters the outflow buffer, where it
-// keeps its velocity and the ambient state; it is removed at r = D_w/2 + buffer.
+// Open boundaries of the scheme about the z axis, placed by whoever sets up the case
+// (OpeningsLayout; the impact's, Figure 2, in impact/setup/openings_layout.hpp).
+// Inlet: a buffer of gas particles above a disc in a plane z = const moves down at the inlet
+// speed (a plug); a buffer particle crossing the inlet plane joins the interior; whenever the
+// top layer has moved down by dx a new layer is created above it, so the inflow is steady and
+// gap-free. Outflow: a gas particle crossing the cylinder of the outflow enters the outflow
+// buffer, where it keeps its velocity and the ambient state; it is removed beyond the
+// buffer's outer radius.
 // Counts per phase make the mass balance exact: inside(t) = inside(0) + created - removed.
 #pragma once
 #include <array>
@@ -13,7 +15,6 @@
 
 #include <memory>
 
-#include "impactsph/impact_setup/geometry.hpp"
 #include "impactsph/parallel/migrate.hpp"
 #include "impactsph/physics/term.hpp"
 
@@ -75,11 +76,27 @@ class OutflowBuffer : public Term {
   std::vector<unsigned char> interior_;  // per sorted slot: interior fluid (the Shepard means' neighbours)
 };
 
+// Where the openings are (lengths [m], about the z axis).
+struct OpeningsLayout {
+  Real dx = 0;  // spacing of the inlet layers
+  // Inlet: the disc r < radius in the inlet plane z = plane (z_in), under the plug's buffer
+  // plane <= z < top.
+  struct Disc {
+    Real plane = 0, radius = 0, top = 0;
+  } inlet;
+  // Outflow: the cylinder r = radius below z = below, the buffer beyond it; particles beyond
+  // r = removal are removed.
+  struct Cylinder {
+    Real radius = 0, below = 0, removal = 0;
+  } outflow;
+  bool Removed(const Real x[3]) const { return x[0] * x[0] + x[1] * x[1] > outflow.removal * outflow.removal; }
+};
+
 class Openings {
  public:
   // inlet: in-plane points of a new layer [m]; top_z: z of the current top inlet layer [m];
   // first_id: first id for created particles; gas_mass [kg], gas_rho [kg/m^3].
-  void Setup(const ImpactGeometry &g, PetscInt gas_phase, Real gas_mass, Real gas_rho,
+  void Setup(const OpeningsLayout &layout, PetscInt gas_phase, Real gas_mass, Real gas_rho,
              const std::vector<std::array<Real, 2>> &inlet, Real top_z, GlobalId first_id);
   // Inlet speed w [m/s] (downward along -z) from time t [s] on.
   void SetInletSpeed(Real w, Real t);
@@ -93,14 +110,14 @@ class Openings {
   // reads the outflow's buffer velocities.
   void MakeUnits(std::unique_ptr<Term> *buffers, std::unique_ptr<Term> *outflow);
   // Particles removed at each migration: beyond the outflow buffer.
-  bool Removed(const Real *x) const { return g_.Removed(x); }
+  bool Removed(const Real *x) const { return layout_.Removed(x); }
   // After a step, before migration, at time t [s]: zone transitions and new inlet layers
   // (created particles counted in book). Collective.
   PetscErrorCode PreMigration(Particles &particles, const Materials &materials, Real t, MassBookkeeping *book);
 
   long long Created() const { return created_; }    // particles created in the inlet buffer
-  long long Entered() const { return entered_; }    // buffer particles that crossed z_in
-  long long OutflowCrossings() const { return outflow_; }  // net gas crossings of r = D_w/2 into the outflow buffer
+  long long Entered() const { return entered_; }    // buffer particles that crossed the inlet plane
+  long long OutflowCrossings() const { return outflow_; }  // net gas crossings of the outflow cylinder into its buffer
   Real GasMass() const { return gas_mass_; }
   // Mass flux through the inlet plane [kg/s]: the net count of gas through it between the first
   // and the last step at which a layer of buffer particles crossed it (whole layers cross
@@ -119,7 +136,7 @@ class Openings {
  private:
   PetscErrorCode UpdateZones(Particles &particles, const Materials &materials, Real t);
   PetscErrorCode CreateInletLayers(Particles &particles, const Materials &materials, Real t, MassBookkeeping *book);
-  ImpactGeometry g_;
+  OpeningsLayout layout_;
   PetscInt gas_ = 0;
   Real gas_mass_ = 0, gas_rho_ = 1;
   std::vector<std::array<Real, 2>> inlet_;

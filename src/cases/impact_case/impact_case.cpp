@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "impactsph/cases/registry.hpp"
+#include "impactsph/impact_setup/openings_layout.hpp"
 #include "impactsph/io/checkpoint.hpp"
 #include "impactsph/io/paths.hpp"
 #include "impactsph/io/run_dir.hpp"
@@ -110,7 +111,7 @@ PetscErrorCode ImpactCase::StoppedEarly(std::string *why) {
 PetscErrorCode ImpactCase::AttachProcesses() {
   PetscFunctionBeginUser;
   Integrator &I = sim_.integrator;
-  openings_.Setup(P_.g, gas_, roles_.rho_gas * vp_, roles_.rho_gas, pl_.inlet, pl_.top_inlet_z, pl_.next_id);
+  openings_.Setup(ImpactOpeningsLayout(P_.g), gas_, roles_.rho_gas * vp_, roles_.rho_gas, pl_.inlet, pl_.top_inlet_z, pl_.next_id);
   openings_.SetInletSpeed(w_start_, 0);
   openings_.SetInletTangentialSpeed(w_t_);
   // The openings: removal beyond the outflow buffer, their units in the scheme, their
