@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: BSD-2-Clause
-impactsph_test(test_shape test_shape.cpp NP 1)
+# The impact package (src/impact/): its set-up and diagnostics on their own (setup/,
+# diagnostics/), then the case as the application runs it (below).
+add_subdirectory(setup)
+add_subdirectory(diagnostics)
 
 # The coarse sand impact (D0/dx = 6) in the geometry of Figure 2 runs through first
 # contact without blow-up; no fluid particle ends inside a wall; the mass balance by

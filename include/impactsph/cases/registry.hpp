@@ -35,7 +35,7 @@ PetscErrorCode RunCouette2D(MPI_Comm comm, RunOutcome *outcome);
 PetscErrorCode RunTaylorGreen2D(MPI_Comm comm, RunOutcome *outcome);
 PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm, RunOutcome *outcome);
 PetscErrorCode RunHydrostatic2D(MPI_Comm comm, RunOutcome *outcome);
-// Droplet / molten sand impact (src/cases/impact/).
+// Droplet / molten sand impact (src/impact/case/).
 PetscErrorCode RunImpact(MPI_Comm comm, RunOutcome *outcome);
 
 }  // namespace impactsph

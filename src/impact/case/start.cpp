@@ -11,7 +11,7 @@
 #include "impactsph/core/csv_table.hpp"
 #include "impactsph/core/memory.hpp"
 #include "impactsph/core/options.hpp"
-#include "impactsph/impact_setup/run_checks.hpp"
+#include "impactsph/impact/setup/run_checks.hpp"
 #include "impactsph/io/checkpoint.hpp"
 #include "impactsph/io/paths.hpp"
 #include "impactsph/io/run_dir.hpp"

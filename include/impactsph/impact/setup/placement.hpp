@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "impactsph/domain/domain.hpp"
-#include "impactsph/impact_setup/geometry.hpp"
-#include "impactsph/impact_setup/shape.hpp"
+#include "impactsph/impact/setup/geometry.hpp"
+#include "impactsph/impact/setup/shape.hpp"
 #include "impactsph/particles/particles.hpp"
 
 namespace impactsph {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/impact_setup/placement.hpp"
+#include "impactsph/impact/setup/placement.hpp"
 
 #include "impactsph/boundary/openings.hpp"
 

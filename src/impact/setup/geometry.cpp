@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/impact_setup/geometry.hpp"
+#include "impactsph/impact/setup/geometry.hpp"
 
 #include <cmath>
 

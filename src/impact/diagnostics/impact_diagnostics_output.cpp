@@ -14,7 +14,7 @@
 
 #include "impactsph/core/csv_table.hpp"
 #include "impactsph/core/version.hpp"
-#include "impactsph/diagnostics/impact_diagnostics.hpp"
+#include "impactsph/impact/diagnostics/impact_diagnostics.hpp"
 #include "impactsph/io/paths.hpp"
 
 namespace impactsph {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "impactsph/cases/registry.hpp"
-#include "impactsph/impact_setup/openings_layout.hpp"
+#include "impactsph/impact/setup/openings_layout.hpp"
 #include "impactsph/io/checkpoint.hpp"
 #include "impactsph/io/paths.hpp"
 #include "impactsph/io/run_dir.hpp"

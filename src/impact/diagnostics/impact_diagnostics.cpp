@@ -2,7 +2,7 @@
 // Sampling of the impact diagnostics (Sections 3.2, 4.1, 4.4): one pass over the droplet's
 // particles for the order-independent sums, a second one over the contact layer for the
 // sectors of Method 1. Post-processing and output: impact_output.cpp.
-#include "impactsph/diagnostics/impact_diagnostics.hpp"
+#include "impactsph/impact/diagnostics/impact_diagnostics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // removal of particles beyond the outflow buffer, r > D_w/2 + its width.
 #pragma once
 #include "impactsph/boundary/openings.hpp"
-#include "impactsph/impact_setup/geometry.hpp"
+#include "impactsph/impact/setup/geometry.hpp"
 
 namespace impactsph {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/impact_setup/run_checks.hpp"
+#include "impactsph/impact/setup/run_checks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/impact_setup/shape.hpp"
+#include "impactsph/impact/setup/shape.hpp"
 
 #include <algorithm>
 #include <cmath>

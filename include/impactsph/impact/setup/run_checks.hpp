@@ -2,8 +2,8 @@
 // A check of the impact set-up that changes none of its numbers: the droplet must fit the
 // domain of Figure 2 (the plate, the air layer under the top wall and the inlet tube).
 #pragma once
-#include "impactsph/impact_setup/geometry.hpp"
-#include "impactsph/impact_setup/shape.hpp"
+#include "impactsph/impact/setup/geometry.hpp"
+#include "impactsph/impact/setup/shape.hpp"
 
 namespace impactsph {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/cases/cost_meter.hpp"
+#include "impactsph/impact/diagnostics/cost_meter.hpp"
 
 #include <time.h>
 

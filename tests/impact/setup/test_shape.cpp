@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "check.hpp"
-#include "impactsph/impact_setup/shape.hpp"
+#include "impactsph/impact/setup/shape.hpp"
 
 using namespace impactsph;
 

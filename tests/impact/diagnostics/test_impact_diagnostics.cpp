@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "check.hpp"
-#include "impactsph/diagnostics/impact_diagnostics.hpp"
+#include "impactsph/impact/diagnostics/impact_diagnostics.hpp"
 
 using namespace impactsph;
 using impactsph_test::CheckClose;

@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "impactsph/boundary/openings.hpp"
-#include "impactsph/cases/cost_meter.hpp"
 #include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/diagnostics/impact_diagnostics.hpp"
-#include "impactsph/impact_setup/placement.hpp"
-#include "impactsph/impact_setup/shape.hpp"
+#include "impactsph/impact/diagnostics/cost_meter.hpp"
+#include "impactsph/impact/diagnostics/impact_diagnostics.hpp"
+#include "impactsph/impact/setup/placement.hpp"
+#include "impactsph/impact/setup/shape.hpp"
 
 namespace impactsph {
 
