@@ -18,7 +18,7 @@ if(IMPACTSPH_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPE
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(IMPACTSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
-option(IMPACTSPH_SHARED "Build the libraries (core, model, fit) as shared libraries" ${BUILD_SHARED_LIBS})
+option(IMPACTSPH_SHARED "Build the libraries (core, impact, model, fit) as shared libraries" ${BUILD_SHARED_LIBS})
 option(IMPACTSPH_BUILD_TESTS "Build the CTest suite (tests/)" ${IMPACTSPH_TOP_LEVEL})
 option(IMPACTSPH_INSTALL "Generate the install rules and the CMake / pkg-config package files" ON)
 if(IMPACTSPH_SHARED)
@@ -34,9 +34,23 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc>=3.18)
 pkg_check_modules(HDF5MPI REQUIRED IMPORTED_TARGET hdf5-openmpi)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# The core library (namespace impactsph::core once installed or included).
-file(GLOB_RECURSE IMPACTSPH_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER IMPACTSPH_LIB_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+# The engine library (namespace impactsph::core once installed or included): every src/**/*.cpp
+# outside the packages and the application. Each package (src/<package>/) is a library of its own
+# over it, the way an application sits over PETSc: the impact (src/impact/: impactsph_impact,
+# impactsph::impact). The application (src/app/) links the packages (docs/architecture.md).
+set(IMPACTSPH_PACKAGES impact)
+file(GLOB_RECURSE IMPACTSPH_ALL_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(IMPACTSPH_LIB_SOURCES ${IMPACTSPH_ALL_SOURCES})
+list(FILTER IMPACTSPH_LIB_SOURCES EXCLUDE REGEX "^src/app/")
+set(IMPACTSPH_APP_SOURCES ${IMPACTSPH_ALL_SOURCES})
+list(FILTER IMPACTSPH_APP_SOURCES INCLUDE REGEX "^src/app/")
+set(IMPACTSPH_PACKAGES_TARGETS "")
+foreach(_impactsph_pkg ${IMPACTSPH_PACKAGES})
+  set(IMPACTSPH_${_impactsph_pkg}_SOURCES ${IMPACTSPH_ALL_SOURCES})
+  list(FILTER IMPACTSPH_${_impactsph_pkg}_SOURCES INCLUDE REGEX "^src/${_impactsph_pkg}/")
+  list(FILTER IMPACTSPH_LIB_SOURCES EXCLUDE REGEX "^src/${_impactsph_pkg}/")
+  list(APPEND IMPACTSPH_PACKAGES_TARGETS impactsph_${_impactsph_pkg})
+endforeach()
 add_library(impactsph ${IMPACTSPH_LIBRARY_TYPE} ${IMPACTSPH_LIB_SOURCES})
 add_library(impactsph::core ALIAS impactsph)
 set_target_properties(impactsph PROPERTIES EXPORT_NAME core)
@@ -62,9 +76,20 @@ add_custom_target(impactsph-version
 add_dependencies(impactsph impactsph-version)
 target_include_directories(impactsph PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-add_executable(impactsph-app src/app/main.cpp)
+# The packages: impactsph_<package> (impactsph::<package>), each over the engine only, with the
+# engine's warnings and floating-point flags (the same bits as when they were part of it).
+foreach(_impactsph_pkg ${IMPACTSPH_PACKAGES})
+  add_library(impactsph_${_impactsph_pkg} ${IMPACTSPH_LIBRARY_TYPE} ${IMPACTSPH_${_impactsph_pkg}_SOURCES})
+  add_library(impactsph::${_impactsph_pkg} ALIAS impactsph_${_impactsph_pkg})
+  set_target_properties(impactsph_${_impactsph_pkg} PROPERTIES EXPORT_NAME ${_impactsph_pkg})
+  target_link_libraries(impactsph_${_impactsph_pkg} PUBLIC impactsph)
+  target_compile_options(impactsph_${_impactsph_pkg} PRIVATE -Wall -Wextra -Wno-unused-parameter ${IMPACTSPH_FP_FLAGS})
+endforeach()
+
+# The application: -case NAME runs a case of a package (src/app/cases.cpp).
+add_executable(impactsph-app ${IMPACTSPH_APP_SOURCES})
 set_target_properties(impactsph-app PROPERTIES OUTPUT_NAME impactsph)
-target_link_libraries(impactsph-app PRIVATE impactsph)
+target_link_libraries(impactsph-app PRIVATE ${IMPACTSPH_PACKAGES_TARGETS})
 
 add_executable(impactsph-bench bench/bench.cpp bench/rhs.cpp)
 target_link_libraries(impactsph-bench PRIVATE impactsph)

@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: BSD-2-Clause
 # Install rules and package files (included from the top CMakeLists.txt when IMPACTSPH_INSTALL):
 #   bin/            impactsph, impactsph-bench, impactsph-model, impactsph-fit[, impactsph-model-fortran]
-#   lib/            the core, impactsph_model, impactsph_fit[, impactsph_model_fortran]
+#   lib/            the core (the engine), the impact package impactsph_impact, impactsph_model,
+#                   impactsph_fit[, impactsph_model_fortran]
 #   include/impactsph/...           public headers (fit/: fit.hpp, convergence.hpp; fortran/: the .mod)
 #   lib/cmake/impactsph/            impactsphConfig.cmake (+ Version, one targets file per component)
-#   lib/pkgconfig/                  impactsph-model.pc (no PETSc, no MPI), impactsph.pc (the core)
+#   lib/pkgconfig/                  impactsph-model.pc (no PETSc, no MPI), impactsph.pc (the core),
+#                                   impactsph-impact.pc (the impact package)
 #   share/impactsph/                examples/, scripts/, python/ (the reader package), coefficients/
 #                                   (the impact model's named coefficient sets, model/coefficients/*.txt)
 #   share/doc/impactsph/            README.md, LICENSE, CITATION.cff, docs/*.md
@@ -23,6 +25,7 @@ if(IMPACTSPH_SHARED)
     list(APPEND _impactsph_exes impactsph-model-fortran)
   endif()
   set_target_properties(${_impactsph_exes} PROPERTIES INSTALL_RPATH "$ORIGIN/${_impactsph_bin_to_lib}")
+  set_target_properties(${IMPACTSPH_PACKAGES_TARGETS} PROPERTIES INSTALL_RPATH "$ORIGIN")  # beside the core
 endif()
 
 install(TARGETS impactsph-app impactsph-bench impactsph-model impactsph-fit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -44,6 +47,13 @@ install(FILES ${PROJECT_SOURCE_DIR}/fit/fit.hpp ${PROJECT_SOURCE_DIR}/fit/conver
 install(EXPORT impactsph-model-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
 install(EXPORT impactsph-fit-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
 install(EXPORT impactsph-core-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
+# The packages over the core (impactsph::impact), one export set each.
+foreach(_impactsph_pkg ${IMPACTSPH_PACKAGES})
+  install(TARGETS impactsph_${_impactsph_pkg} EXPORT impactsph-${_impactsph_pkg}-targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT impactsph-${_impactsph_pkg}-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
+endforeach()
 
 set(IMPACTSPH_HAVE_FORTRAN OFF)
 if(TARGET impactsph_model_fortran)
@@ -121,3 +131,8 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/impactsph-model.pc.in ${CMAKE_CURRENT
 configure_file(${PROJECT_SOURCE_DIR}/cmake/impactsph.pc.in ${CMAKE_CURRENT_BINARY_DIR}/package/impactsph.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/package/impactsph-model.pc ${CMAKE_CURRENT_BINARY_DIR}/package/impactsph.pc
         DESTINATION ${IMPACTSPH_PKGCONFIG_DIR})
+foreach(IMPACTSPH_PC_PACKAGE ${IMPACTSPH_PACKAGES})
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/impactsph-package.pc.in
+                 ${CMAKE_CURRENT_BINARY_DIR}/package/impactsph-${IMPACTSPH_PC_PACKAGE}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/package/impactsph-${IMPACTSPH_PC_PACKAGE}.pc DESTINATION ${IMPACTSPH_PKGCONFIG_DIR})
+endforeach()

@@ -8,9 +8,11 @@
 #   make -C makefiles help
 #
 # Builds what the CMake build builds:
-#   OBJDIR/libimpactsph.a        every src/**/*.cpp except src/app/main.cpp (PETSc's CXX, CXX_FLAGS,
-#                                CXXPPFLAGS, PETSC_LIB; the code version of `git describe`, as CMake)
-#   BINDIR/impactsph             src/app/main.cpp;  BINDIR/impactsph-bench: every bench/*.cpp
+#   OBJDIR/libimpactsph.a        the engine: every src/**/*.cpp outside src/app and src/impact
+#                                (PETSc's CXX, CXX_FLAGS, CXXPPFLAGS, PETSC_LIB; the code version of
+#                                `git describe`, as CMake)
+#   OBJDIR/libimpactsph_impact.a the impact package: src/impact/**
+#   BINDIR/impactsph             src/app/*.cpp;  BINDIR/impactsph-bench: every bench/*.cpp
 #   OBJDIR/libimpactsph_model.a  the impact model (model/, C interface; no PETSc, no MPI: MODEL_CXX)
 #   BINDIR/impactsph-model       its command line (MODEL_CC)
 #   OBJDIR/libimpactsph_fit.a    the study fits (fit/, Eigen); BINDIR/impactsph-fit
@@ -27,7 +29,7 @@
 #   PREFIX, DESTDIR  install location (default /usr/local); LIBDIR, INCLUDEDIR, DATADIR below PREFIX
 #   MPIEXEC_FLAGS    extra mpiexec flags of `check` (as root: --allow-run-as-root)
 #   CHECKDIR         where `check` runs (default OBJDIR/check)
-# Targets: all (default), lib, impactsph, impactsph-bench, model, fit, fortran, check, install,
+# Targets: all (default), lib (the engine and the packages), impactsph, impactsph-bench, model, fit, fortran, check, install,
 # help, clean-impactsph (also run by clean).
 
 MAKEFILE_DIR := $(dir $(abspath $(lastword $(MAKEFILE_LIST))))
@@ -67,11 +69,16 @@ MODEL_FFLAGS ?= $(IMPACTSPH_OPTFLAGS) -fPIC
 # What a C or Fortran link of the static C++ model library adds (impactsph-model.pc too).
 MODEL_CXX_RUNTIME ?= -lstdc++ -lm
 
-LIB_SRCS := $(sort $(filter-out $(SRCDIR)/src/app/main.cpp,$(shell find $(SRCDIR)/src -name '*.cpp')))
+ALL_SRCS := $(sort $(shell find $(SRCDIR)/src -name '*.cpp'))
+APP_SRCS := $(filter $(SRCDIR)/src/app/%,$(ALL_SRCS))
+IMPACT_SRCS := $(filter $(SRCDIR)/src/impact/%,$(ALL_SRCS))
+LIB_SRCS := $(filter-out $(APP_SRCS) $(IMPACT_SRCS),$(ALL_SRCS))
 LIB_OBJS := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(LIB_SRCS))
-APP_OBJ := $(OBJDIR)/src/app/main.o
+IMPACT_OBJS := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(IMPACT_SRCS))
+APP_OBJ := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(APP_SRCS))
 BENCH_OBJ := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(sort $(wildcard $(SRCDIR)/bench/*.cpp)))
 LIBIMPACTSPH := $(OBJDIR)/libimpactsph.a
+LIBIMPACT := $(OBJDIR)/libimpactsph_impact.a
 MODEL_OBJ := $(OBJDIR)/model/impact_model.o
 LIBMODEL := $(OBJDIR)/libimpactsph_model.a
 MODEL_CLI_OBJ := $(OBJDIR)/model/impactsph_model_cli.o
@@ -85,7 +92,7 @@ VERSION_HEADER := $(OBJDIR)/generated/impactsph_version.h
 PROJECT_VERSION := $(shell sed -n 's/^project.impactsph VERSION \([0-9.]*\).*/\1/p' $(SRCDIR)/CMakeLists.txt)
 
 EXES := $(BINDIR)/impactsph $(BINDIR)/impactsph-bench $(BINDIR)/impactsph-model $(BINDIR)/impactsph-fit
-LIBS := $(LIBIMPACTSPH) $(LIBMODEL) $(LIBFIT)
+LIBS := $(LIBIMPACTSPH) $(LIBIMPACT) $(LIBMODEL) $(LIBFIT)
 ifneq ($(strip $(MODEL_FC)),)
   EXES += $(BINDIR)/impactsph-model-fortran
   LIBS += $(LIBMODEL_FORTRAN)
@@ -94,7 +101,7 @@ endif
 
 .PHONY: all lib impactsph impactsph-bench model fit fortran check install help clean-impactsph FORCE
 all: $(EXES) $(LIBS)
-lib: $(LIBIMPACTSPH)
+lib: $(LIBIMPACTSPH) $(LIBIMPACT)
 impactsph: $(BINDIR)/impactsph
 impactsph-bench: $(BINDIR)/impactsph-bench
 model: $(LIBMODEL) $(BINDIR)/impactsph-model
@@ -120,12 +127,14 @@ $(OBJDIR)/bench/%.o: $(SRCDIR)/bench/%.cpp
 	$(CXX) -o $@ -c $(CXX_FLAGS) $(CXXFLAGS) $(CXXCPPFLAGS) $(CXX_DEPFLAGS) $<
 
 $(LIBIMPACTSPH): $(LIB_OBJS)
+$(LIBIMPACT): $(IMPACT_OBJS)
+$(LIBIMPACTSPH) $(LIBIMPACT):
 	@mkdir -p $(@D)
 	@rm -f $@
 	$(AR) $(AR_FLAGS) $@ $^
 	$(RANLIB) $@
 
-$(BINDIR)/impactsph: $(APP_OBJ) $(LIBIMPACTSPH)
+$(BINDIR)/impactsph: $(APP_OBJ) $(LIBIMPACT) $(LIBIMPACTSPH)
 	@mkdir -p $(@D)
 	$(CXXLINKER) -o $@ $^ $(PETSC_LIB)
 
@@ -250,6 +259,8 @@ ifneq ($(FORTRAN),)
 	install -m 644 $(FMODDIR)/impactsph_model.mod $(SRCDIR)/model/impactsph_model.f90 $(DEST)/$(INCLUDEDIR)/impactsph/fortran
 endif
 	for pc in impactsph-model impactsph; do sed $(PC_SED) $(SRCDIR)/cmake/$$pc.pc.in > $(DEST)/$(LIBDIR)/pkgconfig/$$pc.pc; done
+	for pkg in impact; do sed $(PC_SED) -e "s|@IMPACTSPH_PC_PACKAGE@|$$pkg|g" $(SRCDIR)/cmake/impactsph-package.pc.in \
+	  > $(DEST)/$(LIBDIR)/pkgconfig/impactsph-$$pkg.pc; done
 	cp -R $(SRCDIR)/examples/. $(DEST)/$(DATADIR)/impactsph/examples
 	install -m 644 $(SRCDIR)/model/example_fortran.f90 $(DEST)/$(DATADIR)/impactsph/examples/model
 	rm -rf $(DEST)/$(DATADIR)/impactsph/scripts $(DEST)/$(DATADIR)/impactsph/python
@@ -268,5 +279,5 @@ clean: clean-impactsph
 clean-impactsph:
 	rm -rf $(OBJDIR) $(BINDIR)
 
--include $(LIB_OBJS:.o=.d) $(APP_OBJ:.o=.d) $(BENCH_OBJ:.o=.d) $(MODEL_OBJ:.o=.d) $(MODEL_CLI_OBJ:.o=.d) \
+-include $(LIB_OBJS:.o=.d) $(IMPACT_OBJS:.o=.d) $(APP_OBJ:.o=.d) $(BENCH_OBJ:.o=.d) $(MODEL_OBJ:.o=.d) $(MODEL_CLI_OBJ:.o=.d) \
          $(FIT_OBJS:.o=.d) $(FIT_CLI_OBJ:.o=.d)

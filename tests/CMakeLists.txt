@@ -15,7 +15,7 @@ function(impactsph_test name source)
   cmake_parse_arguments(T "" "TIMEOUT" "NP;ARGS;LABELS" ${ARGN})
   if(NOT TARGET ${name})
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE impactsph)
+    target_link_libraries(${name} PRIVATE impactsph ${IMPACTSPH_PACKAGES_TARGETS})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
     # The library's value-preserving FP flags (no fma contraction): a test that recomputes a
     # library expression, e.g. |r_a - r_b|^2 in a brute-force search, rounds it identically.

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "impactsph/cases/registry.hpp"
+#include "cases.hpp"
 #include "impactsph/core/help.hpp"
 #include "impactsph/core/log.hpp"
 #include "impactsph/core/options.hpp"

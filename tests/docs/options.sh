@@ -32,8 +32,8 @@ for f in "$src"/examples/*.opts "$src"/examples/verification/*.opts; do
   run_help "$(basename "$f" .opts)" -options_file "$f"
 done
 # every case of the registry, also those without an options file
-cases=$(sed -n 's/^ *{"\([a-z0-9-]*\)", ".*/\1/p' "$src/src/cases/registry.cpp")
-[ -n "$cases" ] || { echo "FAIL: no cases found in src/cases/registry.cpp"; exit 1; }
+cases=$(sed -n 's/^ *{"\([a-z0-9-]*\)", ".*/\1/p' "$src/src/app/cases.cpp")
+[ -n "$cases" ] || { echo "FAIL: no cases found in src/app/cases.cpp"; exit 1; }
 for c in $cases; do
   case $c in
     operator-demo) run_help "case-$c" -case "$c" -dim 3 -dx 0.125 -domain_upper 1,1,1 ;;

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: BSD-2-Clause
-// The cases the application can run (-case NAME). A case is one function that reads its
-// options, sets up particles, runs and reports; adding a case adds one entry here.
+// What a case is to the application (-case NAME): one function that reads its options, sets up
+// particles, runs and reports. The cases live in their packages (impact/, verification/); the
+// application's table of them is src/app/cases.cpp.
 #pragma once
-#include <vector>
-
 #include "impactsph/core/types.hpp"
 
 namespace impactsph {
@@ -21,8 +20,6 @@ struct CaseEntry {
   PetscErrorCode (*run)(MPI_Comm comm, RunOutcome *outcome);
 };
 
-const std::vector<CaseEntry> &Cases();
-
 // Verification cases (src/cases/verification/).
 PetscErrorCode RunOperatorDemoCase(MPI_Comm comm, RunOutcome *outcome);
 PetscErrorCode RunPoiseuille2D(MPI_Comm comm, RunOutcome *outcome);
@@ -35,7 +32,5 @@ PetscErrorCode RunCouette2D(MPI_Comm comm, RunOutcome *outcome);
 PetscErrorCode RunTaylorGreen2D(MPI_Comm comm, RunOutcome *outcome);
 PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm, RunOutcome *outcome);
 PetscErrorCode RunHydrostatic2D(MPI_Comm comm, RunOutcome *outcome);
-// Droplet / molten sand impact (src/impact/case/).
-PetscErrorCode RunImpact(MPI_Comm comm, RunOutcome *outcome);
 
 }  // namespace impactsph

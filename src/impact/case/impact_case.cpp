@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "impactsph/cases/registry.hpp"
+#include "impactsph/impact/case/run_impact.hpp"
 #include "impactsph/impact/setup/openings_layout.hpp"
 #include "impactsph/io/checkpoint.hpp"
 #include "impactsph/io/paths.hpp"

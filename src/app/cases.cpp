@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/cases/registry.hpp"
+// The cases the application runs (-case NAME), from the impact package and the verification
+// cases; adding a case adds one entry here.
+#include "cases.hpp"
+
+#include "impactsph/impact/case/run_impact.hpp"
 
 namespace impactsph {
 
