@@ -18,7 +18,7 @@ if(IMPACTSPH_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPE
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(IMPACTSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
-option(IMPACTSPH_SHARED "Build the libraries (core, impact, model, fit) as shared libraries" ${BUILD_SHARED_LIBS})
+option(IMPACTSPH_SHARED "Build the libraries (core, impact, verification, model, fit) as shared libraries" ${BUILD_SHARED_LIBS})
 option(IMPACTSPH_BUILD_TESTS "Build the CTest suite (tests/)" ${IMPACTSPH_TOP_LEVEL})
 option(IMPACTSPH_INSTALL "Generate the install rules and the CMake / pkg-config package files" ON)
 if(IMPACTSPH_SHARED)
@@ -37,8 +37,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The engine library (namespace impactsph::core once installed or included): every src/**/*.cpp
 # outside the packages and the application. Each package (src/<package>/) is a library of its own
 # over it, the way an application sits over PETSc: the impact (src/impact/: impactsph_impact,
-# impactsph::impact). The application (src/app/) links the packages (docs/architecture.md).
-set(IMPACTSPH_PACKAGES impact)
+# impactsph::impact) and the verification cases (src/verification/: impactsph_verification,
+# impactsph::verification). The application (src/app/) links the packages (docs/architecture.md).
+set(IMPACTSPH_PACKAGES impact verification)
 file(GLOB_RECURSE IMPACTSPH_ALL_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 set(IMPACTSPH_LIB_SOURCES ${IMPACTSPH_ALL_SOURCES})
 list(FILTER IMPACTSPH_LIB_SOURCES EXCLUDE REGEX "^src/app/")

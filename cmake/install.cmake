@@ -1,12 +1,12 @@
 # SPDX-License-Identifier: BSD-2-Clause
 # Install rules and package files (included from the top CMakeLists.txt when IMPACTSPH_INSTALL):
 #   bin/            impactsph, impactsph-bench, impactsph-model, impactsph-fit[, impactsph-model-fortran]
-#   lib/            the core (the engine), the impact package impactsph_impact, impactsph_model,
-#                   impactsph_fit[, impactsph_model_fortran]
+#   lib/            the core (the engine), the packages impactsph_impact and impactsph_verification,
+#                   impactsph_model, impactsph_fit[, impactsph_model_fortran]
 #   include/impactsph/...           public headers (fit/: fit.hpp, convergence.hpp; fortran/: the .mod)
 #   lib/cmake/impactsph/            impactsphConfig.cmake (+ Version, one targets file per component)
 #   lib/pkgconfig/                  impactsph-model.pc (no PETSc, no MPI), impactsph.pc (the core),
-#                                   impactsph-impact.pc (the impact package)
+#                                   impactsph-impact.pc, impactsph-verification.pc (the packages)
 #   share/impactsph/                examples/, scripts/, python/ (the reader package), coefficients/
 #                                   (the impact model's named coefficient sets, model/coefficients/*.txt)
 #   share/doc/impactsph/            README.md, LICENSE, CITATION.cff, docs/*.md
@@ -47,7 +47,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/fit/fit.hpp ${PROJECT_SOURCE_DIR}/fit/conver
 install(EXPORT impactsph-model-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
 install(EXPORT impactsph-fit-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
 install(EXPORT impactsph-core-targets NAMESPACE impactsph:: DESTINATION ${IMPACTSPH_CMAKE_DIR})
-# The packages over the core (impactsph::impact), one export set each.
+# The packages over the core (impactsph::impact, impactsph::verification), one export set each.
 foreach(_impactsph_pkg ${IMPACTSPH_PACKAGES})
   install(TARGETS impactsph_${_impactsph_pkg} EXPORT impactsph-${_impactsph_pkg}-targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -8,10 +8,11 @@
 #   make -C makefiles help
 #
 # Builds what the CMake build builds:
-#   OBJDIR/libimpactsph.a        the engine: every src/**/*.cpp outside src/app and src/impact
-#                                (PETSc's CXX, CXX_FLAGS, CXXPPFLAGS, PETSC_LIB; the code version of
-#                                `git describe`, as CMake)
-#   OBJDIR/libimpactsph_impact.a the impact package: src/impact/**
+#   OBJDIR/libimpactsph.a        the engine: every src/**/*.cpp outside src/app, src/impact and
+#                                src/verification (PETSc's CXX, CXX_FLAGS, CXXPPFLAGS, PETSC_LIB; the
+#                                code version of `git describe`, as CMake)
+#   OBJDIR/libimpactsph_impact.a, OBJDIR/libimpactsph_verification.a   the packages: src/impact/**,
+#                                src/verification/**
 #   BINDIR/impactsph             src/app/*.cpp;  BINDIR/impactsph-bench: every bench/*.cpp
 #   OBJDIR/libimpactsph_model.a  the impact model (model/, C interface; no PETSc, no MPI: MODEL_CXX)
 #   BINDIR/impactsph-model       its command line (MODEL_CC)
@@ -72,13 +73,16 @@ MODEL_CXX_RUNTIME ?= -lstdc++ -lm
 ALL_SRCS := $(sort $(shell find $(SRCDIR)/src -name '*.cpp'))
 APP_SRCS := $(filter $(SRCDIR)/src/app/%,$(ALL_SRCS))
 IMPACT_SRCS := $(filter $(SRCDIR)/src/impact/%,$(ALL_SRCS))
-LIB_SRCS := $(filter-out $(APP_SRCS) $(IMPACT_SRCS),$(ALL_SRCS))
+VERIFICATION_SRCS := $(filter $(SRCDIR)/src/verification/%,$(ALL_SRCS))
+LIB_SRCS := $(filter-out $(APP_SRCS) $(IMPACT_SRCS) $(VERIFICATION_SRCS),$(ALL_SRCS))
 LIB_OBJS := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(LIB_SRCS))
 IMPACT_OBJS := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(IMPACT_SRCS))
+VERIFICATION_OBJS := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(VERIFICATION_SRCS))
 APP_OBJ := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(APP_SRCS))
 BENCH_OBJ := $(patsubst $(SRCDIR)/%.cpp,$(OBJDIR)/%.o,$(sort $(wildcard $(SRCDIR)/bench/*.cpp)))
 LIBIMPACTSPH := $(OBJDIR)/libimpactsph.a
 LIBIMPACT := $(OBJDIR)/libimpactsph_impact.a
+LIBVERIFICATION := $(OBJDIR)/libimpactsph_verification.a
 MODEL_OBJ := $(OBJDIR)/model/impact_model.o
 LIBMODEL := $(OBJDIR)/libimpactsph_model.a
 MODEL_CLI_OBJ := $(OBJDIR)/model/impactsph_model_cli.o
@@ -92,7 +96,7 @@ VERSION_HEADER := $(OBJDIR)/generated/impactsph_version.h
 PROJECT_VERSION := $(shell sed -n 's/^project.impactsph VERSION \([0-9.]*\).*/\1/p' $(SRCDIR)/CMakeLists.txt)
 
 EXES := $(BINDIR)/impactsph $(BINDIR)/impactsph-bench $(BINDIR)/impactsph-model $(BINDIR)/impactsph-fit
-LIBS := $(LIBIMPACTSPH) $(LIBIMPACT) $(LIBMODEL) $(LIBFIT)
+LIBS := $(LIBIMPACTSPH) $(LIBIMPACT) $(LIBVERIFICATION) $(LIBMODEL) $(LIBFIT)
 ifneq ($(strip $(MODEL_FC)),)
   EXES += $(BINDIR)/impactsph-model-fortran
   LIBS += $(LIBMODEL_FORTRAN)
@@ -101,7 +105,7 @@ endif
 
 .PHONY: all lib impactsph impactsph-bench model fit fortran check install help clean-impactsph FORCE
 all: $(EXES) $(LIBS)
-lib: $(LIBIMPACTSPH) $(LIBIMPACT)
+lib: $(LIBIMPACTSPH) $(LIBIMPACT) $(LIBVERIFICATION)
 impactsph: $(BINDIR)/impactsph
 impactsph-bench: $(BINDIR)/impactsph-bench
 model: $(LIBMODEL) $(BINDIR)/impactsph-model
@@ -128,13 +132,14 @@ $(OBJDIR)/bench/%.o: $(SRCDIR)/bench/%.cpp
 
 $(LIBIMPACTSPH): $(LIB_OBJS)
 $(LIBIMPACT): $(IMPACT_OBJS)
-$(LIBIMPACTSPH) $(LIBIMPACT):
+$(LIBVERIFICATION): $(VERIFICATION_OBJS)
+$(LIBIMPACTSPH) $(LIBIMPACT) $(LIBVERIFICATION):
 	@mkdir -p $(@D)
 	@rm -f $@
 	$(AR) $(AR_FLAGS) $@ $^
 	$(RANLIB) $@
 
-$(BINDIR)/impactsph: $(APP_OBJ) $(LIBIMPACT) $(LIBIMPACTSPH)
+$(BINDIR)/impactsph: $(APP_OBJ) $(LIBIMPACT) $(LIBVERIFICATION) $(LIBIMPACTSPH)
 	@mkdir -p $(@D)
 	$(CXXLINKER) -o $@ $^ $(PETSC_LIB)
 
@@ -259,7 +264,7 @@ ifneq ($(FORTRAN),)
 	install -m 644 $(FMODDIR)/impactsph_model.mod $(SRCDIR)/model/impactsph_model.f90 $(DEST)/$(INCLUDEDIR)/impactsph/fortran
 endif
 	for pc in impactsph-model impactsph; do sed $(PC_SED) $(SRCDIR)/cmake/$$pc.pc.in > $(DEST)/$(LIBDIR)/pkgconfig/$$pc.pc; done
-	for pkg in impact; do sed $(PC_SED) -e "s|@IMPACTSPH_PC_PACKAGE@|$$pkg|g" $(SRCDIR)/cmake/impactsph-package.pc.in \
+	for pkg in impact verification; do sed $(PC_SED) -e "s|@IMPACTSPH_PC_PACKAGE@|$$pkg|g" $(SRCDIR)/cmake/impactsph-package.pc.in \
 	  > $(DEST)/$(LIBDIR)/pkgconfig/impactsph-$$pkg.pc; done
 	cp -R $(SRCDIR)/examples/. $(DEST)/$(DATADIR)/impactsph/examples
 	install -m 644 $(SRCDIR)/model/example_fortran.f90 $(DEST)/$(DATADIR)/impactsph/examples/model
@@ -279,5 +284,5 @@ clean: clean-impactsph
 clean-impactsph:
 	rm -rf $(OBJDIR) $(BINDIR)
 
--include $(LIB_OBJS:.o=.d) $(IMPACT_OBJS:.o=.d) $(APP_OBJ:.o=.d) $(BENCH_OBJ:.o=.d) $(MODEL_OBJ:.o=.d) $(MODEL_CLI_OBJ:.o=.d) \
+-include $(LIB_OBJS:.o=.d) $(IMPACT_OBJS:.o=.d) $(VERIFICATION_OBJS:.o=.d) $(APP_OBJ:.o=.d) $(BENCH_OBJ:.o=.d) $(MODEL_OBJ:.o=.d) $(MODEL_CLI_OBJ:.o=.d) \
          $(FIT_OBJS:.o=.d) $(FIT_CLI_OBJ:.o=.d)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: BSD-2-Clause
 """The initial-value solution of a 2D drop's linear capillary oscillation between two viscous
-fluids, against which the normal mode of include/impactsph/cases/capillary_theory.hpp is checked.
+fluids, against which the normal mode of include/impactsph/verification/capillary_theory.hpp is checked.
 
 The verification case oscillating-droplet-2d starts from the irrotational flow of mode n (stream
 function A r^n sin(n theta) inside, A R^2n r^-n sin(n theta) outside, zeta(0) = 0) and fits a

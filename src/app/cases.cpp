@@ -4,6 +4,7 @@
 #include "cases.hpp"
 
 #include "impactsph/impact/case/run_impact.hpp"
+#include "impactsph/verification/cases.hpp"
 
 namespace impactsph {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "check.hpp"
-#include "impactsph/cases/operator_demo.hpp"
 #include "impactsph/kernel/quintic.hpp"
+#include "impactsph/verification/operator_demo.hpp"
 
 using namespace impactsph;
 using impactsph_test::CheckClose;

@@ -24,7 +24,7 @@ import sys
 RECIPE = "packaging/spack/impactsph/package.py"
 # CMake options the recipe leaves alone, with the reason.
 EXCLUDED = {
-    # tests/cases: registers the hour-long tests, beside the suite spack install --test builds
+    # tests/verification: registers the hour-long tests, beside the suite spack install --test builds
     # (IMPACTSPH_BUILD_TESTS); a developer's switch, not a property of an installed package.
     "IMPACTSPH_LONG_TESTS",
 }

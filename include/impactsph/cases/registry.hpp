@@ -20,17 +20,4 @@ struct CaseEntry {
   PetscErrorCode (*run)(MPI_Comm comm, RunOutcome *outcome);
 };
 
-// Verification cases (src/cases/verification/).
-PetscErrorCode RunOperatorDemoCase(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunPoiseuille2D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunSquareDroplet2D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunSquareDroplet3D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunOscillatingDroplet2D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunOscillatingDroplet3D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunCapillaryWave2D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunCouette2D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunTaylorGreen2D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm, RunOutcome *outcome);
-PetscErrorCode RunHydrostatic2D(MPI_Comm comm, RunOutcome *outcome);
-
 }  // namespace impactsph

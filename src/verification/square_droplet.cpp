@@ -6,11 +6,11 @@
 #include <cmath>
 #include <vector>
 
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/cases/verify.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/verification/cases.hpp"
+#include "impactsph/verification/verify.hpp"
 
 namespace impactsph {
 

@@ -7,19 +7,19 @@
 // smaller (1.9e-3 at Ly = Lx). The amplitude is read from the liquid's Fourier moment, exact
 // to first order: zeta = (1/Lx) sum_liquid cos(k x) dx^2 (both interfaces: 2 zeta Lx / 2),
 // reported as eps = k zeta. Checked against the two-fluid viscous normal mode
-// (cases/capillary_theory.hpp; Lamb's omega^2 = sigma k^3 / (rho_1 + rho_2) beside it),
+// (verification/capillary_theory.hpp; Lamb's omega^2 = sigma k^3 / (rho_1 + rho_2) beside it),
 // frequency and damping from a damped-sine fit of the odd part of a +u and a -u run.
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-#include "impactsph/cases/capillary_theory.hpp"
-#include "impactsph/cases/oscillation_fit.hpp"
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/cases/verify.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/verification/capillary_theory.hpp"
+#include "impactsph/verification/cases.hpp"
+#include "impactsph/verification/oscillation_fit.hpp"
+#include "impactsph/verification/verify.hpp"
 
 namespace impactsph {
 

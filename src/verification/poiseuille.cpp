@@ -3,12 +3,12 @@
 // y = 0 and y = L, from rest, compared with the transient series solution.
 #include <cmath>
 
-#include "impactsph/cases/channel.hpp"
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/cases/verify.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/verification/cases.hpp"
+#include "impactsph/verification/channel.hpp"
+#include "impactsph/verification/verify.hpp"
 
 namespace impactsph {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/cases/capillary_theory.hpp"
+#include "impactsph/verification/capillary_theory.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>

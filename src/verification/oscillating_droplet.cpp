@@ -5,9 +5,9 @@
 // at r = R), so that the shape amplitude is eps(t) = eps0 sin(omega t) e^{-gamma t}. The
 // amplitude is read from the liquid's moment: 2D eps = <Re((z - z_c)^n)> / R^n, 3D (n = 2,
 // axis z) eps = <r^2 P_2(cos theta)> / (0.6 R^2), both exact to first order in eps.
-// Checked against the normal mode of two viscous fluids (cases/capillary_theory.hpp, the
+// Checked against the normal mode of two viscous fluids (verification/capillary_theory.hpp, the
 // frequency and the damping rate), read by a least-squares damped-sine fit
-// (cases/oscillation_fit.hpp); Lamb's inviscid frequency, eq. (5c)'s sigma kappa as the
+// (verification/oscillation_fit.hpp); Lamb's inviscid frequency, eq. (5c)'s sigma kappa as the
 // only restoring force, is reported beside it:
 //   2D omega^2 = n (n^2 - 1) sigma / (R^3 (rho_i + rho_o))
 //   3D omega^2 = n (n + 1)(n - 1)(n + 2) sigma / (R^3 ((n + 1) rho_i + n rho_o))
@@ -16,13 +16,13 @@
 #include <cstdio>
 #include <vector>
 
-#include "impactsph/cases/capillary_theory.hpp"
-#include "impactsph/cases/oscillation_fit.hpp"
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/cases/verify.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/verification/capillary_theory.hpp"
+#include "impactsph/verification/cases.hpp"
+#include "impactsph/verification/oscillation_fit.hpp"
+#include "impactsph/verification/verify.hpp"
 
 namespace impactsph {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/cases/channel.hpp"
+#include "impactsph/verification/channel.hpp"
 
 #include <algorithm>
 #include <cmath>

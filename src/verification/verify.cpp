@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/cases/verify.hpp"
+#include "impactsph/verification/verify.hpp"
 
 #include <cmath>
 

@@ -7,12 +7,12 @@
 //   u(y,t) = V y / L + sum_{n>=1} 2 V (-1)^n / (n pi) sin(n pi y / L) exp(-n^2 pi^2 nu t / L^2)
 #include <cmath>
 
-#include "impactsph/cases/channel.hpp"
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/cases/verify.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/verification/cases.hpp"
+#include "impactsph/verification/channel.hpp"
+#include "impactsph/verification/verify.hpp"
 
 namespace impactsph {
 

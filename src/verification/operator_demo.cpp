@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/cases/operator_demo.hpp"
+#include "impactsph/verification/operator_demo.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "impactsph/cases/lattice.hpp"
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/kernel/quintic.hpp"
 #include "impactsph/neighbour/neighbourhood.hpp"
 #include "impactsph/operators/sums.hpp"
 #include "impactsph/parallel/migrate.hpp"
+#include "impactsph/verification/cases.hpp"
 
 namespace impactsph {
 

@@ -11,12 +11,12 @@
 // L^2 / (pi^2 nu_min), an upper bound of it).
 #include <cmath>
 
-#include "impactsph/cases/channel.hpp"
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/cases/verify.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
+#include "impactsph/verification/cases.hpp"
+#include "impactsph/verification/channel.hpp"
+#include "impactsph/verification/verify.hpp"
 
 namespace impactsph {
 

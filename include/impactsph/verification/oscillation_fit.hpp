@@ -7,8 +7,8 @@
 #include <functional>
 #include <vector>
 
-#include "impactsph/cases/capillary_theory.hpp"
 #include "impactsph/core/types.hpp"
+#include "impactsph/verification/capillary_theory.hpp"
 
 namespace impactsph {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-2-Clause
-// The linear theory of capillary oscillations (cases/capillary_theory.hpp) against values
+// The linear theory of capillary oscillations (verification/capillary_theory.hpp) against values
 // computed independently in 30-digit arithmetic (mpmath 1.2's Bessel functions and
 // determinant, its Muller root finder started at Lamb's frequency), and against its limits:
 // Lamb's inviscid frequency, and the damping of a drop in a void, (n - 1)(2 n + 1) nu / R^2
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "check.hpp"
-#include "impactsph/cases/capillary_theory.hpp"
-#include "impactsph/cases/oscillation_fit.hpp"
+#include "impactsph/verification/capillary_theory.hpp"
+#include "impactsph/verification/oscillation_fit.hpp"
 
 using namespace impactsph;
 using impactsph_test::CheckClose;

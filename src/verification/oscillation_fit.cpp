@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-2-Clause
-#include "impactsph/cases/oscillation_fit.hpp"
-#include "impactsph/cases/verify.hpp"
+#include "impactsph/verification/oscillation_fit.hpp"
+#include "impactsph/verification/verify.hpp"
 
 #include <string>
 

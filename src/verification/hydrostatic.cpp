@@ -18,12 +18,12 @@
 // of 1000 (c_light = c or 4 c) it blows up within 0.03 s, starting at the side walls.
 #include <cmath>
 
-#include "impactsph/cases/registry.hpp"
 #include "impactsph/cases/setup.hpp"
-#include "impactsph/cases/verify.hpp"
 #include "impactsph/core/options.hpp"
 #include "impactsph/io/paths.hpp"
 #include "impactsph/kernel/quintic.hpp"
+#include "impactsph/verification/cases.hpp"
+#include "impactsph/verification/verify.hpp"
 
 namespace impactsph {
 
