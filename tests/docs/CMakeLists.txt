@@ -3,6 +3,10 @@
 # of docs/user-guide.md against a tiny impact's impact.csv header and summary.json keys (both
 # ways). docs_options: every option README.md and docs/*.md name exists in -help (the union
 # over the cases). docs_version: impactsph -version prints the version the build recorded.
+# docs_layering: the layering of docs/architecture.md on the #include lines of src/ and include/
+# (check_layering.py): no folder-level cycle, no engine folder includes a package (impact/,
+# verification/), neither package includes the other; docs_layering_self_test: the check fails on
+# scratch copies with an injected include of each kind.
 add_test(NAME docs_columns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/columns.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:impactsph-app>
                  ${CMAKE_CURRENT_BINARY_DIR}/columns)
@@ -15,3 +19,8 @@ add_test(NAME docs_version
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:impactsph-app> -DHEADER=${IMPACTSPH_VERSION_HEADER}
                  -DSRC=${PROJECT_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake)
 set_tests_properties(docs_version PROPERTIES TIMEOUT 60 LABELS docs)
+add_test(NAME docs_layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_layering PROPERTIES TIMEOUT 60 LABELS docs)
+add_test(NAME docs_layering_self_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py --self-test ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_layering_self_test PROPERTIES TIMEOUT 60 LABELS docs)
