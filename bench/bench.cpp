@@ -69,16 +69,24 @@ struct BenchOptions {
 PetscErrorCode ReadOptions(MPI_Comm comm, BenchOptions *o) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "impactsph-bench options", "impactsph-bench");
-  PetscCall(PetscOptionsBoundedInt("-bench_n", "Lattice points per axis", "bench", o->n, &o->n, nullptr, 4));
+  PetscCall(PetscOptionsBoundedInt("-bench_n", "Lattice points per axis", "bench", o->n, &o->n,
+                                   nullptr, 4));
   PetscCall(OptionsReal("-bench_dx", "Lattice spacing dx [m]", "bench", o->dx, &o->dx, nullptr));
-  PetscCall(OptionsReal("-bench_h_over_dx", "Smoothing length h over dx [-]", "bench", o->h_over_dx, &o->h_over_dx, nullptr));
-  PetscCall(OptionsReal("-bench_skin_over_h", "Halo skin in units of h [-]", "bench", o->skin_over_h, &o->skin_over_h, nullptr));
-  PetscCall(PetscOptionsBoundedInt("-bench_repeats", "Timed repetitions of each figure", "bench", o->repeats, &o->repeats, nullptr, 1));
-  PetscCall(PetscOptionsBoundedInt("-bench_warmup", "Untimed repetitions before the timed ones", "bench", o->warmup, &o->warmup, nullptr, 0));
-  PetscCall(OptionsBool("-bench_checksum", "Print bitwise checksums of volumes and forces", "bench", o->checksum, &o->checksum, nullptr));
+  PetscCall(OptionsReal("-bench_h_over_dx", "Smoothing length h over dx [-]", "bench", o->h_over_dx,
+                        &o->h_over_dx, nullptr));
+  PetscCall(OptionsReal("-bench_skin_over_h", "Halo skin in units of h [-]", "bench",
+                        o->skin_over_h, &o->skin_over_h, nullptr));
+  PetscCall(PetscOptionsBoundedInt("-bench_repeats", "Timed repetitions of each figure", "bench",
+                                   o->repeats, &o->repeats, nullptr, 1));
+  PetscCall(PetscOptionsBoundedInt("-bench_warmup", "Untimed repetitions before the timed ones",
+                                   "bench", o->warmup, &o->warmup, nullptr, 0));
+  PetscCall(OptionsBool("-bench_checksum", "Print bitwise checksums of volumes and forces", "bench",
+                        o->checksum, &o->checksum, nullptr));
   PetscOptionsEnd();
-  PetscCheck(std::isfinite(o->dx) && o->dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-bench_dx must be > 0 m, got %g", (double)o->dx);
-  PetscCheck(o->n <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-bench_n must be <= 1000 (1e9 particles), got %d", (int)o->n);
+  PetscCheck(std::isfinite(o->dx) && o->dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-bench_dx must be > 0 m, got %g", (double)o->dx);
+  PetscCheck(o->n <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-bench_n must be <= 1000 (1e9 particles), got %d", (int)o->n);
   PetscFunctionReturn(0);
 }
 
@@ -100,8 +108,8 @@ double ThreadCpuSeconds() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
-PetscErrorCode Time(MPI_Comm comm, PetscInt warmup, PetscInt repeats, const std::function<PetscErrorCode()> &op,
-                    Timing *t) {
+PetscErrorCode Time(MPI_Comm comm, PetscInt warmup, PetscInt repeats,
+                    const std::function<PetscErrorCode()> &op, Timing *t) {
   PetscFunctionBeginUser;
   for (PetscInt k = 0; k < warmup; ++k) PetscCall(op());
   double sum = 0, best = 1e300, cpu_sum = 0;
@@ -133,7 +141,8 @@ std::uint64_t Bits(Real v) {
   return u;
 }
 // Order-independent checksum of the bits of bs values per particle, keyed by id.
-PetscErrorCode Checksum(MPI_Comm comm, PetscInt n, const GlobalId *id, const Real *v, int bs, std::uint64_t *sum) {
+PetscErrorCode Checksum(MPI_Comm comm, PetscInt n, const GlobalId *id, const Real *v, int bs,
+                        std::uint64_t *sum) {
   PetscFunctionBeginUser;
   std::uint64_t local = 0;
   for (PetscInt i = 0; i < n; ++i) {
@@ -221,7 +230,8 @@ PetscErrorCode RunBench() {
   // Ghost build (Halo::Build + ghost ids) and neighbour search (ghost positions + CellList::Build).
   impactsph::Neighbourhood nb;
   Timing t_ghost_build, t_search, t_xchg_pos, t_xchg_scalar, t_sorted, t_vol, t_force;
-  PetscCall(Time(comm, o.warmup, o.repeats, [&]() { return nb.Rebuild(particles, domain); }, &t_ghost_build));
+  PetscCall(Time(
+      comm, o.warmup, o.repeats, [&]() { return nb.Rebuild(particles, domain); }, &t_ghost_build));
   const PetscInt n = nb.NumOwned();
   std::vector<Real> x_owned(3 * (size_t)n);
   std::vector<GlobalId> id_owned(n);
@@ -235,7 +245,8 @@ PetscErrorCode RunBench() {
     std::copy(id, id + n, id_owned.begin());
     PetscCall(particles.RestoreField(impactsph::field::kId, &id));
   }
-  PetscCall(Time(comm, o.warmup, o.repeats, [&]() { return nb.Update(x_owned.data()); }, &t_search));
+  PetscCall(Time(
+      comm, o.warmup, o.repeats, [&]() { return nb.Update(x_owned.data()); }, &t_search));
   const PetscInt ntot = nb.NumTotal();
 
   // Ghost exchange: positions (with periodic shifts) and one scalar field.
@@ -243,17 +254,22 @@ PetscErrorCode RunBench() {
     std::vector<Real> xl(3 * (size_t)ntot), sl(ntot, 1.0);
     std::copy(x_owned.begin(), x_owned.end(), xl.begin());
     impactsph::Halo &halo = nb.GetHalo();
-    PetscCall(Time(comm, o.warmup, o.repeats,
-                   [&]() { return halo.BroadcastPositions(xl.data(), xl.data() + 3 * (size_t)n); }, &t_xchg_pos));
-    PetscCall(Time(comm, o.warmup, o.repeats, [&]() { return halo.Broadcast(sl.data(), sl.data() + n, 1); },
-                   &t_xchg_scalar));
+    PetscCall(Time(
+        comm, o.warmup, o.repeats,
+        [&]() { return halo.BroadcastPositions(xl.data(), xl.data() + 3 * (size_t)n); },
+        &t_xchg_pos));
+    PetscCall(Time(
+        comm, o.warmup, o.repeats, [&]() { return halo.Broadcast(sl.data(), sl.data() + n, 1); },
+        &t_xchg_scalar));
   }
 
   // Volumes, eq. (3).
   const impactsph::QuinticKernel kernel(cfg.dim, cfg.H());
   const impactsph::CellList &cells = nb.Cells();
   std::vector<Real> V(n);
-  PetscCall(Time(comm, o.warmup, o.repeats, [&]() { return impactsph::ComputeVolumes(cells, kernel, V.data()); }, &t_vol));
+  PetscCall(Time(
+      comm, o.warmup, o.repeats,
+      [&]() { return impactsph::ComputeVolumes(cells, kernel, V.data()); }, &t_vol));
 
   // Fields of the momentum-shaped loop: two phases (mu), smooth p and u.
   std::vector<Real> p(n), u(3 * (size_t)n), mu(n), f(3 * (size_t)n);
@@ -267,39 +283,42 @@ PetscErrorCode RunBench() {
     mu[a] = xa[2] < 0.5 * L ? 1e-3 : 1e-1;
   }
   std::vector<Real> Vs, ps, us, mus;
-  PetscCall(Time(comm, o.warmup, o.repeats, [&]() { return nb.GhostedSorted(V.data(), Vs); }, &t_sorted));
+  PetscCall(Time(
+      comm, o.warmup, o.repeats, [&]() { return nb.GhostedSorted(V.data(), Vs); }, &t_sorted));
   PetscCall(nb.GhostedSorted(p.data(), ps));
   PetscCall(nb.GhostedSorted(u.data(), us, 3));
   PetscCall(nb.GhostedSorted(mu.data(), mus));
   const Real eta2 = 0.01 * cfg.H() * cfg.H();
   impactsph_bench::ForceLoopWork work;
   double pairs = 0;
-  PetscCall(Time(comm, o.warmup, o.repeats,
-                 [&]() {
-                   pairs = impactsph_bench::ForceLoop(cells, kernel, Vs.data(), ps.data(), us.data(), mus.data(), eta2,
-                                                      f.data(), work);
-                   return PetscErrorCode(0);
-                 },
-                 &t_force));
+  PetscCall(Time(
+      comm, o.warmup, o.repeats,
+      [&]() {
+        pairs = impactsph_bench::ForceLoop(cells, kernel, Vs.data(), ps.data(), us.data(),
+                                           mus.data(), eta2, f.data(), work);
+        return PetscErrorCode(0);
+      },
+      &t_force));
 
   // One SPH-like step end to end: ghost plan, neighbour search, volumes, the four ghosted
   // sorted fields, the momentum-shaped loop (what a time step costs between migrations).
   Timing t_step;
-  PetscCall(Time(comm, o.warmup, o.repeats,
-                 [&]() {
-                   PetscFunctionBeginUser;
-                   PetscCall(nb.Rebuild(particles, domain));
-                   PetscCall(nb.Update(x_owned.data()));
-                   PetscCall(impactsph::ComputeVolumes(cells, kernel, V.data()));
-                   PetscCall(nb.GhostedSorted(V.data(), Vs));
-                   PetscCall(nb.GhostedSorted(p.data(), ps));
-                   PetscCall(nb.GhostedSorted(u.data(), us, 3));
-                   PetscCall(nb.GhostedSorted(mu.data(), mus));
-                   impactsph_bench::ForceLoop(cells, kernel, Vs.data(), ps.data(), us.data(), mus.data(), eta2, f.data(),
-                                              work);
-                   PetscFunctionReturn(0);
-                 },
-                 &t_step));
+  PetscCall(Time(
+      comm, o.warmup, o.repeats,
+      [&]() {
+        PetscFunctionBeginUser;
+        PetscCall(nb.Rebuild(particles, domain));
+        PetscCall(nb.Update(x_owned.data()));
+        PetscCall(impactsph::ComputeVolumes(cells, kernel, V.data()));
+        PetscCall(nb.GhostedSorted(V.data(), Vs));
+        PetscCall(nb.GhostedSorted(p.data(), ps));
+        PetscCall(nb.GhostedSorted(u.data(), us, 3));
+        PetscCall(nb.GhostedSorted(mu.data(), mus));
+        impactsph_bench::ForceLoop(cells, kernel, Vs.data(), ps.data(), us.data(), mus.data(), eta2,
+                                   f.data(), work);
+        PetscFunctionReturn(0);
+      },
+      &t_step));
 
   // Global figures.
   double loc[4] = {pairs, (double)nb.NumGhosts(), 0, 0}, glob[4];
@@ -310,8 +329,10 @@ PetscErrorCode RunBench() {
   PetscCallMPI(MPI_Allreduce(loc, glob, 4, MPI_DOUBLE, MPI_SUM, comm));
   const double Nd = (double)N, P = (double)size;
 
-  PetscCall(PetscPrintf(comm, "# impactsph-bench: %d^3 periodic lattice, h/dx = %g, R = 3h, %d cells per R, %d ranks\n",
-                        (int)o.n, (double)o.h_over_dx, domain.CellsPerRadius(), (int)size));
+  PetscCall(PetscPrintf(
+      comm,
+      "# impactsph-bench: %d^3 periodic lattice, h/dx = %g, R = 3h, %d cells per R, %d ranks\n",
+      (int)o.n, (double)o.h_over_dx, domain.CellsPerRadius(), (int)size));
   PetscCall(PetscPrintf(comm, "particles %lld -\n", N));
   PetscCall(PetscPrintf(comm, "ranks %d -\n", (int)size));
   PetscCall(Line(comm, "neighbours_per_particle", glob[0] / Nd, "-"));
@@ -357,12 +378,18 @@ int main(int argc, char **argv) {
     PetscInt n = 40, repeats = 5;
     PetscBool rhs = PETSC_TRUE;
     PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "impactsph-bench rhs options", "impactsph-bench");
-    PetscCall(OptionsBool("-bench_rhs", "Also time Scheme::Evaluate on a two-phase box", "bench", rhs, &rhs, nullptr));
-    PetscCall(PetscOptionsBoundedInt("-bench_rhs_n", "Lattice points per axis of the rhs box (even)", "bench", n, &n, nullptr, 8));
-    PetscCall(PetscOptionsBoundedInt("-bench_rhs_repeats", "Timed Evaluate calls", "bench", repeats, &repeats, nullptr, 1));
+    PetscCall(OptionsBool("-bench_rhs", "Also time Scheme::Evaluate on a two-phase box", "bench",
+                          rhs, &rhs, nullptr));
+    PetscCall(PetscOptionsBoundedInt("-bench_rhs_n",
+                                     "Lattice points per axis of the rhs box (even)", "bench", n,
+                                     &n, nullptr, 8));
+    PetscCall(PetscOptionsBoundedInt("-bench_rhs_repeats", "Timed Evaluate calls", "bench", repeats,
+                                     &repeats, nullptr, 1));
     PetscOptionsEnd();
     if (rhs) {
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# rhs: %d^3 periodic two-phase box (liquid slab in gas), h = dx\n", (int)n));
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                            "# rhs: %d^3 periodic two-phase box (liquid slab in gas), h = dx\n",
+                            (int)n));
       PetscCall(BenchRHS(PETSC_COMM_WORLD, n, repeats, PETSC_FALSE));
       PetscCall(BenchRHS(PETSC_COMM_WORLD, n, repeats, PETSC_TRUE));
     }

@@ -28,8 +28,9 @@ struct ForceLoopWork {
 };
 
 // Returns the number of (a, b) pairs visited (self included).
-inline double ForceLoop(const CellList &cells, const QuinticKernel &kernel, const Real *V, const Real *p,
-                        const Real *u, const Real *mu, Real eta2, Real *f_owned, ForceLoopWork &work) {
+inline double ForceLoop(const CellList &cells, const QuinticKernel &kernel, const Real *V,
+                        const Real *p, const Real *u, const Real *mu, Real eta2, Real *f_owned,
+                        ForceLoopWork &work) {
   NeighbourList &nl = work.nl;
   const auto &order = cells.Order();
   const int dim = kernel.Dim();
@@ -47,7 +48,8 @@ inline double ForceLoop(const CellList &cells, const QuinticKernel &kernel, cons
       const PetscInt b = B[j];
       const Real r2 = R2[j], r = std::sqrt(r2);
       const Real F = kernel.dWdr(r) / std::max<Real>(r, 1e-300);  // self term: W'(0) = 0
-      const Real udotr = (uax - u[3 * b]) * DX[j] + (uay - u[3 * b + 1]) * DY[j] + (uaz - u[3 * b + 2]) * DZ[j];
+      const Real udotr =
+          (uax - u[3 * b]) * DX[j] + (uay - u[3 * b + 1]) * DY[j] + (uaz - u[3 * b + 2]) * DZ[j];
       const Real mub = mu[b], muab = 2.0 * mua * mub / (mua + mub);
       S[j] = V[b] * F * (-(pa + p[b]) + muab * udotr / (r2 + eta2));
     }

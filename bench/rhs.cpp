@@ -22,7 +22,8 @@ using namespace impactsph;
 
 PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool st) {
   PetscFunctionBeginUser;
-  PetscCall(PetscLogDefaultBegin());  // the per-event breakdown needs logging on (as -log_view does)
+  PetscCall(
+      PetscLogDefaultBegin());  // the per-event breakdown needs logging on (as -log_view does)
   PetscCall(RegisterLogEvents());
   PetscMPIInt size;
   PetscCallMPI(MPI_Comm_size(comm, &size));
@@ -31,7 +32,8 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   cfg.dx = 1e-3 / n;
   Domain dom;
   const Real lo[3] = {0, 0, 0}, hi[3] = {n * cfg.dx, n * cfg.dx, n * cfg.dx};
-  const BoundaryKind bc[3] = {BoundaryKind::Periodic, BoundaryKind::Periodic, BoundaryKind::Periodic};
+  const BoundaryKind bc[3] = {BoundaryKind::Periodic, BoundaryKind::Periodic,
+                              BoundaryKind::Periodic};
   PetscCall(dom.Setup(comm, 3, lo, hi, bc, cfg.Radius(), cfg.Skin()));
   Materials mat;
   Phase gas, liq;
@@ -67,7 +69,8 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   TimeScheme time;  // -ts_type kdk: the Verlet skin's default 0, as in a run
   PetscCall(time.SetFromOptions(comm));
   PetscCall(scheme.Setup(cfg, dom, mat, time.Needs()));
-  scheme.SetReuseState(false);  // every repeat at the same positions: time the units, not their skip
+  scheme.SetReuseState(
+      false);  // every repeat at the same positions: time the units, not their skip
   PetscCall(scheme.Rebuild(P));
   PetscInt nloc;
   PetscCall(P.LocalSize(&nloc));
@@ -81,11 +84,13 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));  // warm-up
   const LogEvents &ev = Events();
   PetscEventPerfInfo before[5], after[5];
-  const PetscLogEvent list[5] = {ev.neighbour_search, ev.ghost_update, ev.kernel_sums, ev.ghost_build, ev.migrate};
+  const PetscLogEvent list[5] = {ev.neighbour_search, ev.ghost_update, ev.kernel_sums,
+                                 ev.ghost_build, ev.migrate};
   for (int k = 0; k < 5; ++k) PetscCall(PetscLogEventGetPerfInfo(0, list[k], &before[k]));
   const auto &units = scheme.Units();  // each unit of the scheme has its own event
   std::vector<PetscEventPerfInfo> ubefore(units.size()), uafter(units.size());
-  for (size_t k = 0; k < units.size(); ++k) PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &ubefore[k]));
+  for (size_t k = 0; k < units.size(); ++k)
+    PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &ubefore[k]));
   PetscCallMPI(MPI_Barrier(comm));
   auto cpu = [] {
     timespec ts;
@@ -94,7 +99,8 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   };
   double t0 = MPI_Wtime(), c0 = cpu(), cbest = INFINITY;
   for (PetscInt r = 0; r < repeats; ++r) {
-    scheme.ForgetNeighbourCandidates();  // a scan every evaluation, as after each migration (kdk: one evaluation per step)
+    scheme.ForgetNeighbourCandidates();  // a scan every evaluation, as after each migration (kdk:
+                                         // one evaluation per step)
     const double c1 = cpu();
     PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));
     cbest = std::min(cbest, cpu() - c1);
@@ -104,22 +110,27 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   PetscCallMPI(MPI_Allreduce(&c, &cmax, 1, MPI_DOUBLE, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(&cbest, &cbest_max, 1, MPI_DOUBLE, MPI_MAX, comm));
   for (int k = 0; k < 5; ++k) PetscCall(PetscLogEventGetPerfInfo(0, list[k], &after[k]));
-  for (size_t k = 0; k < units.size(); ++k) PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &uafter[k]));
+  for (size_t k = 0; k < units.size(); ++k)
+    PetscCall(PetscLogEventGetPerfInfo(0, units[k]->Event(), &uafter[k]));
   PetscInt N;
   PetscCall(P.GlobalSize(&N));
   const char *suffix = st ? "_surface_tension" : "";
-  PetscCall(PetscPrintf(comm, "rhs_rate%s %.6e particles/s/core\n", suffix, (double)N * repeats / (size * tmax)));
+  PetscCall(PetscPrintf(comm, "rhs_rate%s %.6e particles/s/core\n", suffix,
+                        (double)N * repeats / (size * tmax)));
   // from the calling thread's CPU time (less sensitive to other jobs on a shared machine)
-  PetscCall(PetscPrintf(comm, "rhs_rate%s_cpu %.6e particles/s/core\n", suffix, (double)N * repeats / (size * cmax)));
+  PetscCall(PetscPrintf(comm, "rhs_rate%s_cpu %.6e particles/s/core\n", suffix,
+                        (double)N * repeats / (size * cmax)));
   // from the fastest evaluation (the least disturbed by other jobs; the slowest rank's)
-  PetscCall(PetscPrintf(comm, "rhs_rate%s_cpu_best %.6e particles/s/core\n", suffix, (double)N / (size * cbest_max)));
+  PetscCall(PetscPrintf(comm, "rhs_rate%s_cpu_best %.6e particles/s/core\n", suffix,
+                        (double)N / (size * cbest_max)));
   const char *names[2] = {"neighbour_search", "ghost_update"};
   for (int k = 0; k < 2; ++k) {
     double dt = (after[k].time - before[k].time) / repeats, dmax;
     PetscCallMPI(MPI_Allreduce(&dt, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm));
     PetscCall(PetscPrintf(comm, "rhs%s_%s_time %.6e s\n", suffix, names[k], dmax));
   }
-  for (size_t k = 0; k < units.size(); ++k) {  // per unit (inclusive: its own ghost refreshes are in ghost_update too)
+  for (size_t k = 0; k < units.size();
+       ++k) {  // per unit (inclusive: its own ghost refreshes are in ghost_update too)
     double dt = (uafter[k].time - ubefore[k].time) / repeats, dmax;
     PetscCallMPI(MPI_Allreduce(&dt, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm));
     PetscCall(PetscPrintf(comm, "rhs%s_unit_%s_time %.6e s\n", suffix, units[k]->Name(), dmax));
@@ -127,7 +138,8 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
   PetscCall(PetscPrintf(comm, "rhs%s_total_time %.6e s\n", suffix, tmax / repeats));
   {  // three evaluations per particle set, as the stages of an rk 3 step: the second and third
      // filter the first one's Verlet candidates (-neighbour_verlet_skin)
-    for (int k = 0; k < 3; ++k) PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));  // the pattern's warm-up
+    for (int k = 0; k < 3; ++k)
+      PetscCall(scheme.Evaluate(X.data(), U.data(), A.data()));  // the pattern's warm-up
     PetscCallMPI(MPI_Barrier(comm));
     const PetscInt n3 = 3 * ((repeats + 2) / 3);
     double s0 = MPI_Wtime(), d0 = cpu();
@@ -138,8 +150,10 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
     double s = MPI_Wtime() - s0, smax, d = cpu() - d0, dmax;
     PetscCallMPI(MPI_Allreduce(&s, &smax, 1, MPI_DOUBLE, MPI_MAX, comm));
     PetscCallMPI(MPI_Allreduce(&d, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm));
-    PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages %.6e particles/s/core\n", suffix, (double)N * n3 / (size * smax)));
-    PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages_cpu %.6e particles/s/core\n", suffix, (double)N * n3 / (size * dmax)));
+    PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages %.6e particles/s/core\n", suffix,
+                          (double)N * n3 / (size * smax)));
+    PetscCall(PetscPrintf(comm, "rhs_rate%s_three_stages_cpu %.6e particles/s/core\n", suffix,
+                          (double)N * n3 / (size * dmax)));
   }
   {  // the wide passes (the scan's rows, the kept lists, the pressure-viscous pairs: AVX-512 or
      // AVX2 where the CPU has them) against the portable ones (the same bits), alternating
@@ -160,8 +174,11 @@ PetscErrorCode BenchRHS(MPI_Comm comm, PetscInt n, PetscInt repeats, PetscBool s
     UseWidePairScale(true);
     PetscCallMPI(MPI_Allreduce(c, cmax3, 3, MPI_DOUBLE, MPI_MAX, comm));
     if (wide_rows || wide_pairs)
-      PetscCall(PetscPrintf(comm, "rhs%s_time_wide_over_portable_cpu %.4f -\n", suffix, cmax3[2] / cmax3[0]));
-    if (avx2) PetscCall(PetscPrintf(comm, "rhs%s_time_avx2_over_portable_cpu %.4f -\n", suffix, cmax3[1] / cmax3[0]));
+      PetscCall(PetscPrintf(comm, "rhs%s_time_wide_over_portable_cpu %.4f -\n", suffix,
+                            cmax3[2] / cmax3[0]));
+    if (avx2)
+      PetscCall(PetscPrintf(comm, "rhs%s_time_avx2_over_portable_cpu %.4f -\n", suffix,
+                            cmax3[1] / cmax3[0]));
   }
   PetscFunctionReturn(0);
 }

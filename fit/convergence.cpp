@@ -10,12 +10,18 @@ namespace impactsph::fit {
 
 const char *ToString(Convergence c) {
   switch (c) {
-    case Convergence::kMonotone: return "monotone";
-    case Convergence::kOscillatory: return "oscillatory";
-    case Convergence::kDiverging: return "diverging";
-    case Convergence::kTwoGrids: return "two grids";
-    case Convergence::kConverged: return "converged";
-    default: return "one grid";
+    case Convergence::kMonotone:
+      return "monotone";
+    case Convergence::kOscillatory:
+      return "oscillatory";
+    case Convergence::kDiverging:
+      return "diverging";
+    case Convergence::kTwoGrids:
+      return "two grids";
+    case Convergence::kConverged:
+      return "converged";
+    default:
+      return "one grid";
   }
 }
 
@@ -49,8 +55,8 @@ double ObservedOrder(double r21, double r32, double e21, double e32, bool *ok) {
 
 }  // namespace
 
-GridConvergence EstimateGridConvergence(std::vector<double> h, std::vector<double> f, double p_assumed, double p_min,
-                                        double p_max) {
+GridConvergence EstimateGridConvergence(std::vector<double> h, std::vector<double> f,
+                                        double p_assumed, double p_min, double p_max) {
   GridConvergence g;
   std::vector<size_t> idx(h.size());
   std::iota(idx.begin(), idx.end(), 0);
@@ -73,7 +79,8 @@ GridConvergence EstimateGridConvergence(std::vector<double> h, std::vector<doubl
     g.gci = safety * std::fabs(e21 / fs[0]) / (rp - 1);
     g.uncertainty = g.gci * std::fabs(fs[0]);
   };
-  const double scale = std::max({std::fabs(fs[0]), std::fabs(fs[1]), hs.size() > 2 ? std::fabs(fs[2]) : 0.0});
+  const double scale =
+      std::max({std::fabs(fs[0]), std::fabs(fs[1]), hs.size() > 2 ? std::fabs(fs[2]) : 0.0});
   if (std::fabs(e21) <= 1e-12 * scale) {
     g.kind = Convergence::kConverged;
     g.p = NAN;
@@ -96,7 +103,9 @@ GridConvergence EstimateGridConvergence(std::vector<double> h, std::vector<doubl
   const bool oscillatory = e32 / e21 < 0;
   if (!ok) {
     g.kind = Convergence::kDiverging;
-    g.note = "no observed order (the differences do not shrink toward the fine grid): assumed order, Fs = 3";
+    g.note =
+        "no observed order (the differences do not shrink toward the fine grid): assumed order, Fs "
+        "= 3";
     finish(p_assumed, 3.0);
     return g;
   }
@@ -114,11 +123,16 @@ GridConvergence EstimateGridConvergence(std::vector<double> h, std::vector<doubl
 // ---------------------------------------------------------------- Eca & Hoekstra (2014)
 const char *ToString(ErrorForm f) {
   switch (f) {
-    case ErrorForm::kFreeOrder: return "free order";
-    case ErrorForm::kFirstOrder: return "first order";
-    case ErrorForm::kSecondOrder: return "second order";
-    case ErrorForm::kFirstSecond: return "first+second order";
-    default: return "none";
+    case ErrorForm::kFreeOrder:
+      return "free order";
+    case ErrorForm::kFirstOrder:
+      return "first order";
+    case ErrorForm::kSecondOrder:
+      return "second order";
+    case ErrorForm::kFirstSecond:
+      return "first+second order";
+    default:
+      return "none";
   }
 }
 
@@ -139,7 +153,9 @@ Eigen::MatrixXd Design(const Grids &g, ErrorForm form, double p) {
   for (int i = 0; i < n; ++i) {
     const double t = g.t[i];
     X(i, 0) = 1;
-    X(i, 1) = form == ErrorForm::kFreeOrder ? std::pow(t, p) : form == ErrorForm::kSecondOrder ? t * t : t;
+    X(i, 1) = form == ErrorForm::kFreeOrder     ? std::pow(t, p)
+              : form == ErrorForm::kSecondOrder ? t * t
+                                                : t;
     if (k == 3) X(i, 2) = t * t;
   }
   return X;
@@ -168,7 +184,8 @@ Solved Solve(const Grids &g, const Eigen::MatrixXd &X) {
 double Slope(const Grids &g, double p) {
   const Solved s = Solve(g, Design(g, ErrorForm::kFreeOrder, p));
   double d = 0;
-  for (size_t i = 0; i < g.t.size(); ++i) d += g.v[i] * s.r[i] * std::pow(g.t[i], p) * std::log(g.t[i]);
+  for (size_t i = 0; i < g.t.size(); ++i)
+    d += g.v[i] * s.r[i] * std::pow(g.t[i], p) * std::log(g.t[i]);
   return -2 * s.beta[1] * d;
 }
 
@@ -197,7 +214,8 @@ double FreeOrder(const Grids &g, bool *at_bound) {
   const double ratio = 0.5 * (std::sqrt(5.0) - 1);
   for (int it = 0; it < 200 && b - a > 1e-15 * b; ++it) {
     const double c = b - ratio * (b - a), d = a + ratio * (b - a);
-    if (Solve(g, Design(g, ErrorForm::kFreeOrder, c)).s2 < Solve(g, Design(g, ErrorForm::kFreeOrder, d)).s2)
+    if (Solve(g, Design(g, ErrorForm::kFreeOrder, c)).s2 <
+        Solve(g, Design(g, ErrorForm::kFreeOrder, d)).s2)
       b = d;
     else
       a = c;
@@ -206,7 +224,8 @@ double FreeOrder(const Grids &g, bool *at_bound) {
 }
 
 ErrorFit Fit(const Grids &g, ErrorForm form, bool weighted, bool *at_bound = nullptr) {
-  const int n = (int)g.t.size(), npar = form == ErrorForm::kFirstOrder || form == ErrorForm::kSecondOrder ? 2 : 3;
+  const int n = (int)g.t.size(),
+            npar = form == ErrorForm::kFirstOrder || form == ErrorForm::kSecondOrder ? 2 : 3;
   ErrorFit e;
   e.form = form;
   e.weighted = weighted;
@@ -219,7 +238,8 @@ ErrorFit Fit(const Grids &g, ErrorForm form, bool weighted, bool *at_bound = nul
   const Eigen::MatrixXd X = Design(g, form, e.p);
   const Solved s = Solve(g, X);
   e.f0 = s.beta[0];
-  const double q = form == ErrorForm::kFirstSecond ? 1 : e.p;  // t = h / h1: alpha_h = alpha_t / h1^q
+  const double q =
+      form == ErrorForm::kFirstSecond ? 1 : e.p;  // t = h / h1: alpha_h = alpha_t / h1^q
   e.alpha1 = s.beta[1] / std::pow(g.h1, q);
   e.alpha2 = form == ErrorForm::kFirstSecond ? s.beta[2] / (g.h1 * g.h1) : NAN;
   e.error_fine = form == ErrorForm::kFirstSecond ? s.beta[1] + s.beta[2] : s.beta[1];  // at t = 1
@@ -233,11 +253,14 @@ ErrorFit Fit(const Grids &g, ErrorForm form, bool weighted, bool *at_bound = nul
 }
 
 // The fit of smaller U_s; ties keep the first.
-const ErrorFit &Better(const ErrorFit &a, const ErrorFit &b) { return b.standard_deviation < a.standard_deviation ? b : a; }
+const ErrorFit &Better(const ErrorFit &a, const ErrorFit &b) {
+  return b.standard_deviation < a.standard_deviation ? b : a;
+}
 
 }  // namespace
 
-LeastSquaresUncertainty EstimateLeastSquaresUncertainty(std::vector<double> h, std::vector<double> f) {
+LeastSquaresUncertainty EstimateLeastSquaresUncertainty(std::vector<double> h,
+                                                        std::vector<double> f) {
   LeastSquaresUncertainty u;
   const size_t n = std::min(h.size(), f.size());
   u.grids = (int)n;
@@ -300,15 +323,18 @@ LeastSquaresUncertainty EstimateLeastSquaresUncertainty(std::vector<double> h, s
     std::vector<ErrorForm> forms = {ErrorForm::kFirstOrder, ErrorForm::kSecondOrder};
     if (!high) forms.push_back(ErrorForm::kFirstSecond);
     const size_t first = u.fits.size();
-    for (ErrorForm form : forms) u.fits.push_back(Fit(g, form, false)), u.fits.push_back(Fit(gw, form, true));
+    for (ErrorForm form : forms)
+      u.fits.push_back(Fit(g, form, false)), u.fits.push_back(Fit(gw, form, true));
     u.chosen = u.fits[first];
     for (size_t k = first + 1; k < u.fits.size(); ++k) u.chosen = Better(u.chosen, u.fits[k]);
-    why = high ? (u.p_at_bound ? "p at the search's bound 8 (the values flatten toward the fine grids): "
-                               : "p >= 2: ")
-                     + std::string("the better of the first- and second-order fits")
-               : (no_convergence ? "no convergence (the least squares of the free order lie at p -> 0): "
-                                 : "p < 0.5: ")
-                     + std::string("the best of the first-, second- and first+second-order fits");
+    why = high ? (u.p_at_bound
+                      ? "p at the search's bound 8 (the values flatten toward the fine grids): "
+                      : "p >= 2: ") +
+                     std::string("the better of the first- and second-order fits")
+               : (no_convergence
+                      ? "no convergence (the least squares of the free order lie at p -> 0): "
+                      : "p < 0.5: ") +
+                     std::string("the best of the first-, second- and first+second-order fits");
   }
   // 3-4. data range, safety factor, uncertainty of the finest value
   const ErrorFit &c = u.chosen;
@@ -319,10 +345,15 @@ LeastSquaresUncertainty EstimateLeastSquaresUncertainty(std::vector<double> h, s
   const bool scatter = !(c.standard_deviation < u.data_range);
   u.safety = !u.p_at_bound && u.p_observed >= 0.5 && u.p_observed < 2.1 && !scatter ? 1.25 : 3.0;
   const double e = std::fabs(c.error_fine), d = std::fabs(u.f_fine - c.fit_fine);
-  u.uncertainty = scatter ? 3 * (c.standard_deviation / u.data_range) * (e + c.standard_deviation + d)
-                          : u.safety * e + c.standard_deviation + d;
+  u.uncertainty = scatter
+                      ? 3 * (c.standard_deviation / u.data_range) * (e + c.standard_deviation + d)
+                      : u.safety * e + c.standard_deviation + d;
   u.uncertainty_relative = u.f_fine != 0 ? u.uncertainty / std::fabs(u.f_fine) : NAN;
-  u.note = why + (scatter ? "; U_s >= the data range (scatter): U = 3 (U_s / range) (|eps| + U_s + |f1 - fit1|)" : "");
+  u.note =
+      why +
+      (scatter
+           ? "; U_s >= the data range (scatter): U = 3 (U_s / range) (|eps| + U_s + |f1 - fit1|)"
+           : "");
   return u;
 }
 

@@ -22,22 +22,22 @@ const char *ToString(Convergence c);
 
 struct GridConvergence {
   Convergence kind = Convergence::kOneGrid;
-  int grids = 0;                 // resolutions used (the finest three at most)
-  double p_observed = NAN;       // from the three finest (NaN: none)
-  double p = NAN;                // order used for the extrapolation and the GCI
-  double safety = NAN;           // Fs: 1.25 with an observed order inside the bounds, else 3
-  double f_fine = NAN;           // value on the finest grid
-  double f_extrapolated = NAN;   // Richardson: (r^p f1 - f2) / (r^p - 1)
-  double gci = NAN;              // GCI_fine = Fs |(f1 - f2) / f1| / (r^p - 1) (relative)
-  double uncertainty = NAN;      // GCI |f1|: the exact value lies in f1 +- uncertainty (~95%)
+  int grids = 0;                // resolutions used (the finest three at most)
+  double p_observed = NAN;      // from the three finest (NaN: none)
+  double p = NAN;               // order used for the extrapolation and the GCI
+  double safety = NAN;          // Fs: 1.25 with an observed order inside the bounds, else 3
+  double f_fine = NAN;          // value on the finest grid
+  double f_extrapolated = NAN;  // Richardson: (r^p f1 - f2) / (r^p - 1)
+  double gci = NAN;             // GCI_fine = Fs |(f1 - f2) / f1| / (r^p - 1) (relative)
+  double uncertainty = NAN;     // GCI |f1|: the exact value lies in f1 +- uncertainty (~95%)
   std::string note;
 };
 
 // h: grid sizes (any order, > 0, distinct), f: values. p_assumed: the order used when none
 // can be observed; p_min, p_max: an observed order outside [p_min, p_max] is clipped to the
 // bound and the safety factor raised to 3 (Roache).
-GridConvergence EstimateGridConvergence(std::vector<double> h, std::vector<double> f, double p_assumed, double p_min,
-                                        double p_max);
+GridConvergence EstimateGridConvergence(std::vector<double> h, std::vector<double> f,
+                                        double p_assumed, double p_min, double p_max);
 
 // ---------------------------------------------------------------- four or more grids with scatter
 // The least-squares procedure of Eca & Hoekstra (2014, J. Comput. Phys. 262, 104-130, "A procedure
@@ -87,9 +87,10 @@ const char *ToString(ErrorForm f);
 struct ErrorFit {
   ErrorForm form = ErrorForm::kNone;
   bool weighted = false;
-  double p = NAN;                   // the order of alpha's term: fitted, 1 or 2 (NaN for kFirstSecond)
-  double f0 = NAN;                  // phi_0
-  double alpha1 = NAN, alpha2 = NAN;  // coefficients of h^p (h for kFirstSecond) and of h^2, in h's units
+  double p = NAN;   // the order of alpha's term: fitted, 1 or 2 (NaN for kFirstSecond)
+  double f0 = NAN;  // phi_0
+  double alpha1 = NAN,
+         alpha2 = NAN;  // coefficients of h^p (h for kFirstSecond) and of h^2, in h's units
   double standard_deviation = NAN;  // U_s
   double fit_fine = NAN;            // the fit at the finest grid
   double error_fine = NAN;          // fit_fine - f0: the error estimate of the finest grid
@@ -98,24 +99,26 @@ struct ErrorFit {
 
 struct LeastSquaresUncertainty {
   int grids = 0;
-  std::vector<ErrorFit> fits;       // every fit made: free order unweighted, weighted, then the fixed forms
-  ErrorFit chosen;                  // the fit that gives the error estimate (form, weighted or not)
-  double p_observed = NAN;          // the free-order fit's order (the one with the smaller U_s)
-  bool p_at_bound = false;          // the least squares lie at a bound of the search: 0.005 or 8
-  double f_fine = NAN;              // phi_1, the finest grid's value
-  double f0 = NAN;                  // the chosen fit's phi_0
-  double f0_standard_error = NAN;   // its least-squares standard error (see above)
-  double standard_deviation = NAN;  // the chosen fit's U_s
-  double data_range = NAN;          // Delta_phi
-  double safety = NAN;              // Fs
-  double error_fine = NAN;          // epsilon of the finest grid (signed: fit_1 - phi_0)
-  double uncertainty = NAN;         // U_phi of phi_1: the exact value lies in phi_1 +- U (~95%)
+  std::vector<ErrorFit>
+      fits;                 // every fit made: free order unweighted, weighted, then the fixed forms
+  ErrorFit chosen;          // the fit that gives the error estimate (form, weighted or not)
+  double p_observed = NAN;  // the free-order fit's order (the one with the smaller U_s)
+  bool p_at_bound = false;  // the least squares lie at a bound of the search: 0.005 or 8
+  double f_fine = NAN;      // phi_1, the finest grid's value
+  double f0 = NAN;          // the chosen fit's phi_0
+  double f0_standard_error = NAN;     // its least-squares standard error (see above)
+  double standard_deviation = NAN;    // the chosen fit's U_s
+  double data_range = NAN;            // Delta_phi
+  double safety = NAN;                // Fs
+  double error_fine = NAN;            // epsilon of the finest grid (signed: fit_1 - phi_0)
+  double uncertainty = NAN;           // U_phi of phi_1: the exact value lies in phi_1 +- U (~95%)
   double uncertainty_relative = NAN;  // U / |phi_1|
   std::string note;
 };
 
 // h: grid sizes (any order, > 0, distinct), f: values; four or more. Fewer grids, a non-positive,
 // non-finite or repeated h, or a non-finite value give NaN with a note.
-LeastSquaresUncertainty EstimateLeastSquaresUncertainty(std::vector<double> h, std::vector<double> f);
+LeastSquaresUncertainty EstimateLeastSquaresUncertainty(std::vector<double> h,
+                                                        std::vector<double> f);
 
 }  // namespace impactsph::fit

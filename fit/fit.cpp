@@ -12,7 +12,8 @@
 
 namespace impactsph::fit {
 
-PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y, const std::vector<std::string> &names) {
+PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y,
+                        const std::vector<std::string> &names) {
   PowerLawFit f;
   const int n = (int)X.rows(), k = (int)X.cols();
   f.names = names;
@@ -91,9 +92,12 @@ std::vector<std::string> SplitCSV(const std::string &line) {
   std::string cur;
   bool quoted = false;
   for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) out.push_back(cur), cur.clear();
-    else if (c != '\r') cur += c;
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.push_back(cur), cur.clear();
+    else if (c != '\r')
+      cur += c;
   }
   out.push_back(cur);
   return out;
@@ -102,7 +106,8 @@ std::vector<std::string> SplitCSV(const std::string &line) {
 // The names and units ("schema:unitText") of the columns of a table's sidecar PATH-metadata.json
 // (core/csv_table.hpp), in order; false when there is no sidecar. A minimal reading of its JSON:
 // the strings and punctuation in order, a string followed by ':' a key, a "name" key a new column.
-bool ReadSidecar(const std::string &meta, std::vector<std::string> *names, std::vector<std::string> *units, std::string *error) {
+bool ReadSidecar(const std::string &meta, std::vector<std::string> *names,
+                 std::vector<std::string> *units, std::string *error) {
   std::ifstream in(meta);
   if (!in) return false;
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -115,11 +120,19 @@ bool ReadSidecar(const std::string &meta, std::vector<std::string> *names, std::
         if (text[i] == '\\' && i + 1 < text.size()) {
           const char e = text[++i];
           if (e == 'u') {  // \uXXXX: ASCII as itself (the writer escapes only control characters)
-            const unsigned code = i + 4 < text.size() ? (unsigned)std::strtoul(text.substr(i + 1, 4).c_str(), nullptr, 16) : 0;
+            const unsigned code =
+                i + 4 < text.size()
+                    ? (unsigned)std::strtoul(text.substr(i + 1, 4).c_str(), nullptr, 16)
+                    : 0;
             v += code < 0x80 ? (char)code : '?';
             i += 4;
           } else {
-            v += e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e == 'b' ? '\b' : e == 'f' ? '\f' : e;
+            v += e == 'n'   ? '\n'
+                 : e == 't' ? '\t'
+                 : e == 'r' ? '\r'
+                 : e == 'b' ? '\b'
+                 : e == 'f' ? '\f'
+                            : e;
           }
         } else {
           v += text[i];
@@ -170,7 +183,8 @@ bool ReadTable(const std::string &path, Table *t, std::string *error) {
     t->columns.push_back(b == std::string::npos ? h : h.substr(0, b));
     t->units.push_back(b == std::string::npos ? "" : h.substr(b + 1, h.size() - b - 2));
   }
-  // a header of names: the units from the sidecar, when there is one, which must describe these columns
+  // a header of names: the units from the sidecar, when there is one, which must describe these
+  // columns
   std::vector<std::string> names, units;
   std::string sidecar_error;
   const std::string meta = path + "-metadata.json";
@@ -191,7 +205,8 @@ bool ReadTable(const std::string &path, Table *t, std::string *error) {
     if (line.empty()) continue;
     auto r = SplitCSV(line);
     if (r.size() != t->columns.size()) {
-      *error = path + ": a row has " + std::to_string(r.size()) + " fields, the header " + std::to_string(t->columns.size());
+      *error = path + ": a row has " + std::to_string(r.size()) + " fields, the header " +
+               std::to_string(t->columns.size());
       return false;
     }
     t->rows.push_back(r);

@@ -14,10 +14,11 @@ namespace impactsph::fit {
 struct PowerLawFit {
   std::vector<std::string> names;  // the k variables
   Eigen::VectorXd beta;            // 1 + k: ln a, exponents (0 where dropped)
-  Eigen::VectorXd se;              // standard errors of beta (NaN: dropped, or no degree of freedom)
-  Eigen::MatrixXd cov;             // (1 + k) x (1 + k) covariance of beta, s^2 (A^T A)^-1 over the kept columns A;
-                                   // NaN in the row and column of a dropped variable, all NaN when dof = 0
-  double s = NAN;                  // residual standard deviation of ln y, sqrt(RSS / dof) (NaN when dof = 0)
+  Eigen::VectorXd se;  // standard errors of beta (NaN: dropped, or no degree of freedom)
+  Eigen::MatrixXd
+      cov;         // (1 + k) x (1 + k) covariance of beta, s^2 (A^T A)^-1 over the kept columns A;
+                   // NaN in the row and column of a dropped variable, all NaN when dof = 0
+  double s = NAN;  // residual standard deviation of ln y, sqrt(RSS / dof) (NaN when dof = 0)
   std::vector<bool> used;          // k: the variable took part in the fit
   std::vector<std::string> notes;  // why a variable was dropped
   int n = 0, dof = 0;              // rows, n - parameters
@@ -30,11 +31,13 @@ struct PowerLawFit {
 };
 
 // X: n x k values of the variables already divided by their normalisers (> 0); y: n values (> 0).
-PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y, const std::vector<std::string> &names);
+PowerLawFit FitPowerLaw(const Eigen::MatrixXd &X, const Eigen::VectorXd &y,
+                        const std::vector<std::string> &names);
 
-// A CSV table as the study runner, the application (impact.csv) and impactsph-fit write it: a header
-// of names with the units in the sidecar PATH-metadata.json beside it (core/csv_table.hpp), or the
-// earlier header "name[unit],..." (no sidecar needed). A sidecar that names other columns is an error.
+// A CSV table as the study runner, the application (impact.csv) and impactsph-fit write it: a
+// header of names with the units in the sidecar PATH-metadata.json beside it (core/csv_table.hpp),
+// or the earlier header "name[unit],..." (no sidecar needed). A sidecar that names other columns is
+// an error.
 struct Table {
   std::vector<std::string> columns;  // names without [unit]
   std::vector<std::string> units;    // "" where neither the header nor a sidecar gives one

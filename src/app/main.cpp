@@ -29,17 +29,21 @@ static const char help[] =
     "impactsph -version prints impactsph's and PETSc's versions and exits.\n"
     "Run a case with -case NAME (see -help for the list), usually from an options file:\n"
     "  mpiexec -n 2 impactsph -options_file examples/sand-reference.opts\n"
-    "-help lists impactsph's options first, in the order the case reads them, then PETSc's; -help impactsph\n"
-    "lists impactsph's only. The case is set up to list them: no step is taken, nothing is written, e.g.\n"
+    "-help lists impactsph's options first, in the order the case reads them, then PETSc's; -help "
+    "impactsph\n"
+    "lists impactsph's only. The case is set up to list them: no step is taken, nothing is "
+    "written, e.g.\n"
     "  impactsph -options_file examples/sand-reference.opts -help impactsph\n";
 
 // PETSc follows -options_file inside options files without a depth limit: a file that
 // includes itself (or a cycle of files) overflows the stack before any message. Followed here
 // first, before PetscInitialize; a missing file is left to PETSc's own error.
-static bool OptionsFileCycle(const std::string &file, std::vector<std::string> &chain, std::string *why) {
+static bool OptionsFileCycle(const std::string &file, std::vector<std::string> &chain,
+                             std::string *why) {
   for (const auto &f : chain)
     if (f == file) {
-      *why = "-options_file " + file + " includes itself (through " + std::to_string(chain.size()) + " file(s))";
+      *why = "-options_file " + file + " includes itself (through " + std::to_string(chain.size()) +
+             " file(s))";
       return true;
     }
   if (chain.size() >= 32) {
@@ -66,18 +70,22 @@ static bool OptionsFileCycle(const std::string &file, std::vector<std::string> &
 // reported. Returns one warning line per repetition.
 static std::string Tokens(const std::string &line) { return line.substr(0, line.find('#')); }
 static bool IsOptionName(const std::string &w) {
-  return w.size() > 1 && w[0] == '-' && !std::isdigit((unsigned char)w[1]) && w[1] != '.' && w[1] != '-';
+  return w.size() > 1 && w[0] == '-' && !std::isdigit((unsigned char)w[1]) && w[1] != '.' &&
+         w[1] != '-';
 }
-static void RepeatedIn(const std::vector<std::string> &words, const std::string &source, std::string *warnings) {
+static void RepeatedIn(const std::vector<std::string> &words, const std::string &source,
+                       std::string *warnings) {
   std::map<std::string, std::string> seen;
   for (size_t i = 0; i < words.size(); ++i) {
     if (!IsOptionName(words[i]) || words[i] == "-options_file") continue;
-    std::string name = words[i], value = i + 1 < words.size() && !IsOptionName(words[i + 1]) ? words[i + 1] : "";
+    std::string name = words[i],
+                value = i + 1 < words.size() && !IsOptionName(words[i + 1]) ? words[i + 1] : "";
     for (auto &c : name) c = (char)std::tolower((unsigned char)c);
     auto it = seen.find(name);
     if (it != seen.end() && it->second != value)
-      *warnings += "# WARNING: option " + words[i] + " is given twice " + source + " with different values (" + it->second + ", then " +
-                   value + "): the last one is used\n";
+      *warnings += "# WARNING: option " + words[i] + " is given twice " + source +
+                   " with different values (" + it->second + ", then " + value +
+                   "): the last one is used\n";
     seen[name] = value;
   }
 }
@@ -86,7 +94,8 @@ static void RepeatedOptions(int argc, char **argv, std::string *warnings) {
   RepeatedIn(args, "on the command line", warnings);
   for (size_t i = 0; i + 1 < args.size(); ++i)
     if (args[i] == "-options_file") files.push_back(args[i + 1]);
-  for (size_t k = 0; k < files.size() && k < 64; ++k) {  // nested files too (cycles are refused before)
+  for (size_t k = 0; k < files.size() && k < 64;
+       ++k) {  // nested files too (cycles are refused before)
     std::ifstream in(files[k]);
     std::vector<std::string> words;
     std::string line, w;
@@ -126,7 +135,8 @@ static int PrintVersion() {
     if (r && std::string(r) != "0") return 0;
   }
   char petsc[256] = "";
-  if (PetscGetVersion(petsc, sizeof petsc) != 0) std::snprintf(petsc, sizeof petsc, "PETSc (version unknown)");
+  if (PetscGetVersion(petsc, sizeof petsc) != 0)
+    std::snprintf(petsc, sizeof petsc, "PETSc (version unknown)");
   std::printf("impactsph %s\n%s\n", impactsph::CodeVersion(), petsc);
   return std::fflush(stdout) == 0 ? 0 : 1;
 }
@@ -156,12 +166,14 @@ int main(int argc, char **argv) {
   }
   char name[64] = "operator-demo";
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "impactsph", "impactsph");
-  PetscCall(OptionsString("-case", help_text.c_str(), "impactsph", name, name, sizeof name, nullptr));
+  PetscCall(
+      OptionsString("-case", help_text.c_str(), "impactsph", name, name, sizeof name, nullptr));
   PetscOptionsEnd();
   const impactsph::CaseEntry *which = nullptr;
   for (const auto &c : cases)
     if (name == std::string(c.name)) which = &c;
-  PetscCheck(which, PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -case %s; allowed: %s", name, list.c_str());
+  PetscCheck(which, PETSC_COMM_WORLD, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -case %s; allowed: %s",
+             name, list.c_str());
   impactsph::SetRunCase(which->name);
   PetscCall(impactsph::SetupRunDirectory(PETSC_COMM_WORLD));
   // A C++ exception (memory exhausted, a size beyond any container) ends the run with a
@@ -170,18 +182,27 @@ int main(int argc, char **argv) {
   impactsph::RunOutcome outcome;
   try {
     const PetscErrorCode ierr = which->run(PETSC_COMM_WORLD, &outcome);
-    impactsph::ReleaseRunDirectory();  // before an error return, which the launcher may follow by killing the ranks
+    impactsph::ReleaseRunDirectory();  // before an error return, which the launcher may follow by
+                                       // killing the ranks
     PetscCall(ierr);
   } catch (const std::bad_alloc &) {
-    ExceptionExit("out of memory: an allocation failed (std::bad_alloc); the case's particle count or a size set by an option "
-                  "(-impact_resolution, the domain, a diagnostic's bins) exceeds this machine's memory");
+    ExceptionExit(
+        "out of memory: an allocation failed (std::bad_alloc); the case's particle count or a size "
+        "set by an option "
+        "(-impact_resolution, the domain, a diagnostic's bins) exceeds this machine's memory");
   } catch (const std::length_error &e) {
-    ExceptionExit(std::string("a size set by an option exceeds what a container can hold (std::length_error: ") + e.what() + ")");
+    ExceptionExit(
+        std::string(
+            "a size set by an option exceeds what a container can hold (std::length_error: ") +
+        e.what() + ")");
   } catch (const std::exception &e) {
     ExceptionExit(std::string("internal error: uncaught C++ exception: ") + e.what());
   }
-  PetscCall(impactsph::CheckUnusedOptions(PETSC_COMM_WORLD));  // the cases without checkpoints (the impact case checks before its first step)
+  PetscCall(impactsph::CheckUnusedOptions(
+      PETSC_COMM_WORLD));  // the cases without checkpoints (the impact case checks before its first
+                           // step)
   impactsph::FinishHelpListing();
   PetscCall(PetscFinalize());
-  return outcome.stopped ? impactsph::kExitStopped : 0;  // stopped before the end: outputs written, resumable
+  return outcome.stopped ? impactsph::kExitStopped
+                         : 0;  // stopped before the end: outputs written, resumable
 }

@@ -17,7 +17,8 @@ PetscErrorCode BufferState::Rebuild(const TermEnv &env, const Particles &particl
   PetscCall(zone.Get(particles, field::kZone));
   for (PetscInt i = 0; i < n; ++i) zone_[i] = zone[i];
   PetscCall(zone.Restore());
-  PetscCall(env.nb->FillGhosts(zone_.data()));  // ghosted: outflow buffers read their neighbours' zones
+  PetscCall(
+      env.nb->FillGhosts(zone_.data()));  // ghosted: outflow buffers read their neighbours' zones
   PetscFunctionReturn(0);
 }
 
@@ -42,15 +43,18 @@ PetscErrorCode OutflowBuffer::SetFromOptions(const TermEnv &env) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(env.comm, nullptr, "Outflow buffer", "impactsph");
   PetscCall(OptionsReal("-outflow_impedance",
-                             "Outflow buffer pressure p_back + Z rho0 c u_n: Z in units of rho0 c [-] (1: non-reflecting for "
-                             "normal plane waves; 0: p = p_back, which reflects them)",
-                             "OutflowBuffer", impedance_, &impedance_, nullptr));
+                        "Outflow buffer pressure p_back + Z rho0 c u_n: Z in units of rho0 c [-] "
+                        "(1: non-reflecting for "
+                        "normal plane waves; 0: p = p_back, which reflects them)",
+                        "OutflowBuffer", impedance_, &impedance_, nullptr));
   PetscCall(OptionsBool("-outflow_characteristic",
-                             "Outflow buffer at p_back moving with the outgoing invariant: u_n = u_n,interior + (p_interior - p_back) / (rho0 c) "
-                             "(instead of the impedance pressure)",
-                             "OutflowBuffer", characteristic_, &characteristic_, nullptr));
+                        "Outflow buffer at p_back moving with the outgoing invariant: u_n = "
+                        "u_n,interior + (p_interior - p_back) / (rho0 c) "
+                        "(instead of the impedance pressure)",
+                        "OutflowBuffer", characteristic_, &characteristic_, nullptr));
   PetscOptionsEnd();
-  PetscCheck(std::isfinite(impedance_) && impedance_ >= 0 && impedance_ <= 10, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
+  PetscCheck(std::isfinite(impedance_) && impedance_ >= 0 && impedance_ <= 10, env.comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
              "-outflow_impedance must be in [0, 10] (units of rho0 c), got %g", (double)impedance_);
   RecordChoice("-outflow_impedance", impedance_);
   RecordChoice("-outflow_characteristic", characteristic_ ? "true" : "false");
@@ -69,11 +73,13 @@ PetscErrorCode OutflowBuffer::Apply(const TermEnv &env, Evaluation &e) {
   // their kernel values only (KeptKernelValues)
   const PetscInt nt = (PetscInt)zone_sorted.size();
   interior_.resize(nt);
-  for (PetscInt b = 0; b < nt; ++b) interior_[b] = zone_sorted[b] == kInterior && !mat.Get((int)e.s.phase[b]).IsWall();
+  for (PetscInt b = 0; b < nt; ++b)
+    interior_[b] = zone_sorted[b] == kInterior && !mat.Get((int)e.s.phase[b]).IsWall();
   PairWork work;
   KeptKernelValues interior;
   ForEachOwnedNeighbourhood<PairValues::kNone, false>(
-      env.nb->Cells(), kernel, kernel.Support(), work, [&](PetscInt, PetscInt i) { return zone[i] != kOutflowBuffer; },
+      env.nb->Cells(), kernel, kernel.Support(), work,
+      [&](PetscInt, PetscInt i) { return zone[i] != kOutflowBuffer; },
       [&](PetscInt, PetscInt i, const NeighbourList &nl, const Real *) {
         interior.Fill(kernel, nl, interior_.data());
         Real sw = 0, sp = 0, su[3] = {0, 0, 0};

@@ -31,12 +31,13 @@ PetscErrorCode Openings::RegisterFields(Particles &particles) {
 
 void Openings::MakeUnits(std::unique_ptr<Term> *buffers, std::unique_ptr<Term> *outflow) {
   auto zones = std::make_unique<BufferState>();
-  auto out = std::make_unique<OutflowBuffer>(zones.get(), [](const Real *x, Real *n) {  // radial, parallel to the plate
-    const Real r = std::hypot(x[0], x[1]);
-    n[0] = r > 0 ? x[0] / r : 0;
-    n[1] = r > 0 ? x[1] / r : 0;
-    n[2] = 0;
-  });
+  auto out = std::make_unique<OutflowBuffer>(
+      zones.get(), [](const Real *x, Real *n) {  // radial, parallel to the plate
+        const Real r = std::hypot(x[0], x[1]);
+        n[0] = r > 0 ? x[0] / r : 0;
+        n[1] = r > 0 ? x[1] / r : 0;
+        n[2] = 0;
+      });
   outflow_unit_ = out.get();
   *buffers = std::move(zones);
   *outflow = std::move(out);
@@ -52,7 +53,8 @@ PetscErrorCode Openings::Save(StateSection *s) const {
 PetscErrorCode Openings::Load(MPI_Comm comm, const StateSection &s) {
   PetscFunctionBeginUser;
   PetscCheck(s.reals.size() == 6 && s.ints.size() == 6, comm, PETSC_ERR_FILE_UNEXPECTED,
-             "checkpoint section openings: %d reals and %d integers, expected 6 and 6", (int)s.reals.size(), (int)s.ints.size());
+             "checkpoint section openings: %d reals and %d integers, expected 6 and 6",
+             (int)s.reals.size(), (int)s.ints.size());
   w_ = s.reals[0];
   z_last_ = s.reals[1];
   t_last_ = s.reals[2];
@@ -68,7 +70,8 @@ PetscErrorCode Openings::Load(MPI_Comm comm, const StateSection &s) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Openings::PreMigration(Particles &P, const Materials &mat, Real t, MassBookkeeping *book) {
+PetscErrorCode Openings::PreMigration(Particles &P, const Materials &mat, Real t,
+                                      MassBookkeeping *book) {
   PetscFunctionBeginUser;
   PetscCheck(outflow_unit_, P.Comm(), PETSC_ERR_ORDER, "Openings::PreMigration: MakeUnits first");
   PetscCall(UpdateZones(P, mat, t));
@@ -87,14 +90,18 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
   PetscCall(P.GetField(field::kVelocity, &u));
   PetscCall(P.GetField(field::kPhase, &phase));
   PetscCall(P.GetField(field::kZone, &zone));
-  long long entered = 0, outflow = 0, from_buffer = 0;  // net inlet crossings, net outflow crossings, buffer particles crossing z_in
-  const std::vector<Real> &bu = outflow_unit_->BufferVelocity();  // local order of the last evaluation: before migration
+  long long entered = 0, outflow = 0,
+            from_buffer =
+                0;  // net inlet crossings, net outflow crossings, buffer particles crossing z_in
+  const std::vector<Real> &bu =
+      outflow_unit_->BufferVelocity();  // local order of the last evaluation: before migration
   const Real Rw2 = layout_.outflow.radius * layout_.outflow.radius;
   for (PetscInt i = 0; i < n; ++i) {
     if (mat.Get((int)phase[i]).IsWall()) continue;
     const Real *xi = x + 3 * i;
     const Real r2 = xi[0] * xi[0] + xi[1] * xi[1];
-    if (zone[i] == kInterior && xi[2] >= layout_.inlet.plane && r2 < layout_.inlet.radius * layout_.inlet.radius) {
+    if (zone[i] == kInterior && xi[2] >= layout_.inlet.plane &&
+        r2 < layout_.inlet.radius * layout_.inlet.radius) {
       zone[i] = kInletBuffer;  // pushed back up into the inlet: it rejoins the plug
       --entered;
     }
@@ -111,10 +118,13 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
     } else if (xi[2] < layout_.outflow.below) {
       const PetscInt was = zone[i];
       zone[i] = r2 >= Rw2 ? kOutflowBuffer : kInterior;
-      if (phase[i] == gas_) outflow += (zone[i] == kOutflowBuffer) - (was == kOutflowBuffer);  // net gas crossings of the outflow cylinder
+      if (phase[i] == gas_)
+        outflow += (zone[i] == kOutflowBuffer) -
+                   (was == kOutflowBuffer);  // net gas crossings of the outflow cylinder
       // an outflow buffer particle moves with the flow next to it (when it has interior
       // neighbours), so the buffer drains and does not dam the outflow
-      if (was == kOutflowBuffer && zone[i] == kOutflowBuffer && (size_t)(3 * i + 2) < bu.size() && std::isfinite(bu[3 * i])) {
+      if (was == kOutflowBuffer && zone[i] == kOutflowBuffer && (size_t)(3 * i + 2) < bu.size() &&
+          std::isfinite(bu[3 * i])) {
         // no backflow: the buffer takes only the outward part of the normal velocity, so it
         // never recedes from the removal radius (which would empty its outer edge)
         const Real r = std::sqrt(r2), n0 = xi[0] / r, n1 = xi[1] / r;
@@ -152,7 +162,8 @@ PetscErrorCode Openings::UpdateZones(Particles &P, const Materials &mat, Real t)
 
 // New inlet layers whenever the top layer has moved down by dx, all created on rank 0 (they
 // migrate to their owners right after).
-PetscErrorCode Openings::CreateInletLayers(Particles &P, const Materials &mat, Real t, MassBookkeeping *book) {
+PetscErrorCode Openings::CreateInletLayers(Particles &P, const Materials &mat, Real t,
+                                           MassBookkeeping *book) {
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(P.Comm(), &rank));

@@ -8,8 +8,9 @@
 
 namespace impactsph {
 
-PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
-                                const SortedState &s, const Real *wall_u_owned, Real *p_owned, Real *rho_owned,
+PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kernel,
+                                const Materials &materials, const SortedState &s,
+                                const Real *wall_u_owned, Real *p_owned, Real *rho_owned,
                                 Real *nu_owned, Real *u_owned, const unsigned char *selected) {
   PetscFunctionBeginUser;
   const int dim = kernel.Dim();
@@ -26,7 +27,8 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
   // list's copies), so the same bits as the lists' displacements
   const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
   const PetscInt nt = cells.NumTotal();
-  std::vector<unsigned char> fluid_slot(nt);  // per sorted slot: a fluid particle (one load per entry below)
+  std::vector<unsigned char> fluid_slot(
+      nt);  // per sorted slot: a fluid particle (one load per entry below)
   for (PetscInt b = 0; b < nt; ++b) fluid_slot[b] = !materials.Get((int)s.phase[b]).IsWall();
   ForEachOwnedNeighbourhood<PairValues::kNone, false>(
       cells, kernel, kernel.Support(), work,
@@ -55,7 +57,8 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
           sp += s.p[b] * wj;
           srho += s.rho[b] * wj;
           snu += s.nu[b] * wj;
-          const Real gr = g[0] * (X[a] - X[b]) + g[1] * (Y[a] - Y[b]) + g[2] * (Z[a] - Z[b]);  // g . (r_w - r_f)
+          const Real gr = g[0] * (X[a] - X[b]) + g[1] * (Y[a] - Y[b]) +
+                          g[2] * (Z[a] - Z[b]);  // g . (r_w - r_f)
           sg += s.rho[b] * gr * wj;
           for (int d = 0; d < dim; ++d) su[d] += s.u[dim * b + d] * wj;
         }
@@ -65,7 +68,8 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
           rho_owned[i] = srho / sw;
           nu_owned[i] = snu / sw;
           for (int d = 0; d < dim; ++d)
-            u_owned[dim * i + d] = ph.wall == WallKind::NoSlip ? 2.0 * uw[d] - su[d] / sw : su[d] / sw;
+            u_owned[dim * i + d] =
+                ph.wall == WallKind::NoSlip ? 2.0 * uw[d] - su[d] / sw : su[d] / sw;
         } else {  // fluid in the list but none with a weight
           inert(i, ph);
         }
@@ -90,8 +94,8 @@ PetscErrorCode WallBoundary::Apply(const TermEnv &env, Evaluation &e) {
     PetscCall(UpdateImexReach(env, e, work_));
     selected = e.imex.wall_reach.data();
   }
-  PetscCall(ExtrapolateWalls(env.nb->Cells(), *env.kernel, *env.materials, e.s, e.u_given, e.p.data(), e.rho.data(), e.nu.data(),
-                             e.u.data(), selected));
+  PetscCall(ExtrapolateWalls(env.nb->Cells(), *env.kernel, *env.materials, e.s, e.u_given,
+                             e.p.data(), e.rho.data(), e.nu.data(), e.u.data(), selected));
   PetscFunctionReturn(0);
 }
 

@@ -7,24 +7,29 @@
 
 namespace impactsph {
 
-PetscErrorCode AddLattice(Particles &particles, const Domain &domain, const LatticeSpec &spec, long long *count) {
+PetscErrorCode AddLattice(Particles &particles, const Domain &domain, const LatticeSpec &spec,
+                          long long *count) {
   PetscFunctionBeginUser;
   const int dim = domain.Dim();
-  PetscCheck(spec.dx > 0, particles.Comm(), PETSC_ERR_ARG_OUTOFRANGE, "lattice spacing must be > 0 m, got %g", (double)spec.dx);
+  PetscCheck(spec.dx > 0, particles.Comm(), PETSC_ERR_ARG_OUTOFRANGE,
+             "lattice spacing must be > 0 m, got %g", (double)spec.dx);
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(particles.Comm(), &rank));
   long long n[3] = {1, 1, 1};
   for (int d = 0; d < dim; ++d) {
     n[d] = (long long)std::llround((spec.upper[d] - spec.lower[d]) / spec.dx);
-    PetscCheck(n[d] >= 1, particles.Comm(), PETSC_ERR_ARG_OUTOFRANGE, "lattice region on axis %d holds no point", d);
+    PetscCheck(n[d] >= 1, particles.Comm(), PETSC_ERR_ARG_OUTOFRANGE,
+               "lattice region on axis %d holds no point", d);
   }
   Real lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   domain.RankBox(rank, lo, hi);
   // Index range that can fall in this rank's box (one point of margin), checked exactly below.
   long long i0[3] = {0, 0, 0}, i1[3] = {1, 1, 1};
   for (int d = 0; d < dim; ++d) {
-    i0[d] = std::max<long long>(0, (long long)std::floor((lo[d] - spec.lower[d]) / spec.dx - 0.5) - 1);
-    i1[d] = std::min<long long>(n[d], (long long)std::ceil((hi[d] - spec.lower[d]) / spec.dx - 0.5) + 2);
+    i0[d] =
+        std::max<long long>(0, (long long)std::floor((lo[d] - spec.lower[d]) / spec.dx - 0.5) - 1);
+    i1[d] = std::min<long long>(n[d],
+                                (long long)std::ceil((hi[d] - spec.lower[d]) / spec.dx - 0.5) + 2);
   }
   std::vector<Real> xs;
   std::vector<GlobalId> ids;

@@ -9,15 +9,18 @@
 
 namespace impactsph {
 
-PetscErrorCode Simulation::Begin(MPI_Comm comm, const std::function<PetscErrorCode(Particles &)> &register_fields) {
+PetscErrorCode Simulation::Begin(
+    MPI_Comm comm, const std::function<PetscErrorCode(Particles &)> &register_fields) {
   PetscFunctionBeginUser;
   PetscCall(SphConfigFromOptions(comm, &cfg));
   PetscCall(materials.SetFromOptions(comm, cfg.dim));
   for (int a = 0; a < materials.NumPhases(); ++a)
     for (int b = 0; b < a; ++b)
       PetscCheck(materials.Get(a).name != materials.Get(b).name, comm, PETSC_ERR_ARG_WRONG,
-                 "-phases names the phase %s twice; each phase name must appear once", materials.Get(a).name.c_str());
-  SetRunDiscretisation(cfg.dim, cfg.dx, cfg.h_over_dx, materials);  // recorded in checkpoints (io/run_identity.hpp)
+                 "-phases names the phase %s twice; each phase name must appear once",
+                 materials.Get(a).name.c_str());
+  SetRunDiscretisation(cfg.dim, cfg.dx, cfg.h_over_dx,
+                       materials);  // recorded in checkpoints (io/run_identity.hpp)
   PetscCall(particles.Create(comm, cfg.dim));
   if (register_fields) PetscCall(register_fields(particles));
   PetscCall(time.SetFromOptions(comm));
@@ -32,7 +35,8 @@ PetscErrorCode Simulation::BeginCase(MPI_Comm comm, const char *case_name, int d
   cfg.dim = dim;
   cfg.dx = default_dx;
   PetscCall(Begin(comm));
-  PetscCheck(cfg.dim == dim, comm, PETSC_ERR_ARG_WRONG, "%s is %d-dimensional: -dim %d", case_name, dim, dim);
+  PetscCheck(cfg.dim == dim, comm, PETSC_ERR_ARG_WRONG, "%s is %d-dimensional: -dim %d", case_name,
+             dim, dim);
   for (const PhaseRequest &r : phases) PetscCall(RequirePhase(comm, materials, r.name, r.index));
   PetscFunctionReturn(0);
 }
@@ -49,7 +53,8 @@ PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
       for (const auto &c : u->Choices()) AddPhysicsOption(c.first, c.second);
   }
   PetscCall(BalanceAtStart());
-  PetscCall(integrator.Setup(particles, domain, scheme, time, default_max_time));  // migrates to the cut grid
+  PetscCall(integrator.Setup(particles, domain, scheme, time,
+                             default_max_time));  // migrates to the cut grid
   if (balance.Every() > 0) {
     PetscCall(integrator.AddProcess(StepStage::kBeforeMigration, "balance", [this](Integrator &I) {
       if (I.StepNumber() % balance.Every()) return PetscErrorCode(0);
@@ -65,7 +70,8 @@ PetscErrorCode Simulation::Prepare(Real default_max_time, Real u_max) {
   if (!restart_read) {
     PetscBool set = PETSC_FALSE;
     PetscCall(PetscOptionsHasName(nullptr, nullptr, "-restart", &set));
-    PetscCheck(!set, particles.Comm(), PETSC_ERR_SUP, "-restart: this case does not continue from checkpoints");
+    PetscCheck(!set, particles.Comm(), PETSC_ERR_SUP,
+               "-restart: this case does not continue from checkpoints");
   }
   PetscFunctionReturn(0);
 }
@@ -102,24 +108,32 @@ PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted) {
   char file[PETSC_MAX_PATH_LEN] = "";
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Restart", "impactsph");
-  PetscCall(OptionsString("-restart", "Continue the run from this checkpoint file (written by -checkpoint_every or "
-                               "-checkpoint_final), on any number of ranks; latest: the newest valid one of -checkpoint_file", "RestartIfRequested", file, file, sizeof file, &set));
+  PetscCall(
+      OptionsString("-restart",
+                    "Continue the run from this checkpoint file (written by -checkpoint_every or "
+                    "-checkpoint_final), on any number of ranks; latest: the newest valid one of "
+                    "-checkpoint_file",
+                    "RestartIfRequested", file, file, sizeof file, &set));
   PetscOptionsEnd();
   sim.restart_read = true;
   set = set && file[0] ? PETSC_TRUE : PETSC_FALSE;
   std::string path = file;
-  if (set && path == "latest") {  // the newest valid checkpoint of the -checkpoint_file set (-run_dir)
+  if (set &&
+      path == "latest") {  // the newest valid checkpoint of the -checkpoint_file set (-run_dir)
     std::string ck;
     PetscInt step;
     PetscCall(CheckpointFileOption(&ck));
     PetscCall(FindLatestCheckpoint(comm, ck, &path, &step));
-    PetscCheck(!path.empty(), comm, PETSC_ERR_FILE_OPEN,
-               "-restart latest: no valid checkpoint %s or %s.<N> (set by -checkpoint_file or -run_dir)", ck.c_str(), ck.c_str());
+    PetscCheck(
+        !path.empty(), comm, PETSC_ERR_FILE_OPEN,
+        "-restart latest: no valid checkpoint %s or %s.<N> (set by -checkpoint_file or -run_dir)",
+        ck.c_str(), ck.c_str());
     PetscCall(PetscPrintf(comm, "# restart latest: %s (step %d)\n", path.c_str(), (int)step));
   }
   if (set) {
     PetscCall(sim.balance.SetFromOptions(comm));
-    if (sim.balance.Every() > 0) PetscCall(RestoreBalanceCuts(path.c_str(), sim.domain));  // before the loading's migration
+    if (sim.balance.Every() > 0)
+      PetscCall(RestoreBalanceCuts(path.c_str(), sim.domain));  // before the loading's migration
     PetscCall(LoadCheckpoint(path.c_str(), sim.particles, sim.domain, &sim.restart));
   }
   if (restarted) *restarted = set;
@@ -128,7 +142,8 @@ PetscErrorCode RestartIfRequested(Simulation &sim, PetscBool *restarted) {
 
 PetscErrorCode AttachOutput(Simulation &sim) {
   PetscFunctionBeginUser;
-  PetscCheck(!sim.restart.pending, sim.particles.Comm(), PETSC_ERR_ORDER, "AttachOutput: call sim.Prepare first");
+  PetscCheck(!sim.restart.pending, sim.particles.Comm(), PETSC_ERR_ORDER,
+             "AttachOutput: call sim.Prepare first");
   if (sim.output_attached) PetscFunctionReturn(0);
   PetscCall(AttachSnapshots(sim.integrator));
   PetscCall(AttachCheckpoints(sim.integrator));
@@ -136,20 +151,22 @@ PetscErrorCode AttachOutput(Simulation &sim) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PeriodicTwoPhaseBox(Simulation &sim, const char *name, int dim, const Real side[3], PetscInt liquid, PetscInt gas,
-                                   Real *sigma, long long *ntotal) {
+PetscErrorCode PeriodicTwoPhaseBox(Simulation &sim, const char *name, int dim, const Real side[3],
+                                   PetscInt liquid, PetscInt gas, Real *sigma, long long *ntotal) {
   PetscFunctionBeginUser;
   const MPI_Comm comm = sim.particles.Comm();
   const Real dx = sim.cfg.dx;
   for (int d = 0; d < dim; ++d) {
     const Real ncell = side[d] / dx;
     PetscCheck(std::fabs(ncell - std::round(ncell)) < 1e-9 * ncell, comm, PETSC_ERR_ARG_WRONG,
-               "%s: the box side %g m must be a multiple of -dx %g m", name, (double)side[d], (double)dx);
+               "%s: the box side %g m must be a multiple of -dx %g m", name, (double)side[d],
+               (double)dx);
   }
   *sigma = sim.materials.Sigma((int)liquid, (int)gas);
   PetscCheck(*sigma > 0, comm, PETSC_ERR_ARG_WRONG, "%s needs -sigma_liquid_gas > 0 N/m", name);
   const Real lo[3] = {0, 0, 0}, hi[3] = {side[0], side[1], dim == 3 ? side[2] : side[1]};
-  const BoundaryKind bc[3] = {BoundaryKind::Periodic, BoundaryKind::Periodic, BoundaryKind::Periodic};
+  const BoundaryKind bc[3] = {BoundaryKind::Periodic, BoundaryKind::Periodic,
+                              BoundaryKind::Periodic};
   PetscCall(sim.domain.Setup(comm, dim, lo, hi, bc, sim.cfg.Radius(), sim.cfg.Skin()));
   LatticeSpec s;
   s.dx = dx;
@@ -160,8 +177,10 @@ PetscErrorCode PeriodicTwoPhaseBox(Simulation &sim, const char *name, int dim, c
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PaintPhase(Simulation &sim, PetscInt phase, const std::function<bool(const Real *)> &inside,
-                          const std::function<void(const Real *, Real *)> &velocity, long long *painted) {
+PetscErrorCode PaintPhase(Simulation &sim, PetscInt phase,
+                          const std::function<bool(const Real *)> &inside,
+                          const std::function<void(const Real *, Real *)> &velocity,
+                          long long *painted) {
   PetscFunctionBeginUser;
   const int dim = sim.domain.Dim();
   const Real dx = sim.cfg.dx, rho = sim.materials.Get((int)phase).rho0;
@@ -197,7 +216,8 @@ PetscErrorCode PaintPhase(Simulation &sim, PetscInt phase, const std::function<b
 PetscErrorCode RequirePhase(MPI_Comm comm, const Materials &m, const char *name, PetscInt *index) {
   PetscFunctionBeginUser;
   *index = m.Find(name);
-  PetscCheck(*index >= 0, comm, PETSC_ERR_ARG_WRONG, "this case needs a phase named %s in -phases", name);
+  PetscCheck(*index >= 0, comm, PETSC_ERR_ARG_WRONG, "this case needs a phase named %s in -phases",
+             name);
   PetscFunctionReturn(0);
 }
 

@@ -20,7 +20,7 @@ std::set<std::string> &ApplicationOptions() {
   return names;
 }
 
-std::string g_held;           // the help output PETSc printed so far (rank 0)
+std::string g_held;  // the help output PETSc printed so far (rank 0)
 bool g_holding = false, g_short = false;
 PetscErrorCode (*g_vfprintf)(FILE *, const char[], va_list) = nullptr;
 
@@ -80,7 +80,8 @@ void FlushAtExit() { FinishHelpListing(); }
 
 void NoteApplicationOption(const char *prefix, const char *name) {
   if (!g_holding || !name || name[0] != '-') return;
-  ApplicationOptions().insert(prefix && prefix[0] ? std::string("-") + prefix + (name + 1) : std::string(name));
+  ApplicationOptions().insert(prefix && prefix[0] ? std::string("-") + prefix + (name + 1)
+                                                  : std::string(name));
 }
 
 bool BeginHelpListing(int &argc, char **argv) {
@@ -89,12 +90,14 @@ bool BeginHelpListing(int &argc, char **argv) {
     if (a != "-help" && a != "--help") continue;
     const std::string v = i + 1 < argc ? argv[i + 1] : "";
     if (v == "intro") return false;  // PETSc prints the introduction and exits
-    for (const char *e : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "SLURM_PROCID"}) {  // rank 0 alone lists
+    for (const char *e :
+         {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "SLURM_PROCID"}) {  // rank 0 alone lists
       const char *r = std::getenv(e);
       if (r && std::string(r) != "0") return false;
     }
     g_short = v == "impactsph";
-    if (g_short) {  // PETSc reads -help's value as a switch: the word is the application's, not PETSc's
+    if (g_short) {  // PETSc reads -help's value as a switch: the word is the application's, not
+                    // PETSc's
       for (int j = i + 1; j + 1 < argc; ++j) argv[j] = argv[j + 1];
       --argc;
       argv[argc] = nullptr;
@@ -116,7 +119,8 @@ std::string OptionLines(const std::string &block) {
   bool first = true;
   while (std::getline(in, line)) {
     const bool rule = line + "\n" == kRule;
-    if (rule || (first && !line.empty() && line.back() == ':') || (!line.empty() && line[0] == ' ')) out += line + "\n";
+    if (rule || (first && !line.empty() && line.back() == ':') || (!line.empty() && line[0] == ' '))
+      out += line + "\n";
     if (!rule) first = false;
   }
   return out;
@@ -136,9 +140,12 @@ void FinishHelpListing() {
   std::string app, petsc;
   for (size_t k = 1; k < blocks.size(); ++k) {
     const bool version = k == 1;  // PETSc's version and addresses: not an option group
-    if (version) petsc += blocks[k];
-    else if (ApplicationBlock(blocks[k])) app += OptionLines(blocks[k]);
-    else petsc += OptionLines(blocks[k]);
+    if (version)
+      petsc += blocks[k];
+    else if (ApplicationBlock(blocks[k]))
+      app += OptionLines(blocks[k]);
+    else
+      petsc += OptionLines(blocks[k]);
   }
   std::fputs(blocks[0].c_str(), stdout);  // the application's introduction
   std::fputs(kRule, stdout);
@@ -148,7 +155,10 @@ void FinishHelpListing() {
   if (g_short) {
     std::fputs("PETSc's own options are left out (-help alone lists them after these).\n", stdout);
   } else {
-    std::fputs("PETSc's own options (its version, the generic ones, then those of the objects this case configures):\n", stdout);
+    std::fputs(
+        "PETSc's own options (its version, the generic ones, then those of the objects this case "
+        "configures):\n",
+        stdout);
     std::fputs(petsc.c_str(), stdout);
   }
   std::fflush(stdout);

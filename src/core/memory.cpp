@@ -20,7 +20,8 @@ double NodeMemoryAvailable() {
   return kb * 1024.0;
 }
 
-PetscErrorCode CheckMemoryFits(MPI_Comm comm, double particles, double bytes_per_particle, const char *options) {
+PetscErrorCode CheckMemoryFits(MPI_Comm comm, double particles, double bytes_per_particle,
+                               const char *options) {
   PetscFunctionBeginUser;
   MPI_Comm node;
   PetscMPIInt size, node_ranks, node_rank;
@@ -37,7 +38,8 @@ PetscErrorCode CheckMemoryFits(MPI_Comm comm, double particles, double bytes_per
     double worst[2] = {short_here ? need : 0, short_here ? have : 0}, g[2];
     PetscCallMPI(MPI_Allreduce(worst, g, 2, MPI_DOUBLE, MPI_MAX, comm));
     SETERRQ(comm, PETSC_ERR_MEM,
-            "the case holds about %.3g particles (%s): about %.3g GiB per node at %.0f bytes per particle, more than the %.3g GiB "
+            "the case holds about %.3g particles (%s): about %.3g GiB per node at %.0f bytes per "
+            "particle, more than the %.3g GiB "
             "available on a node of this run (MemAvailable); use more nodes or a coarser case",
             particles, options, g[0] / 1073741824.0, bytes_per_particle, g[1] / 1073741824.0);
   }

@@ -18,7 +18,8 @@ namespace {
 
 // PETSc's named values (PetscOptionsStringToInt/Real), left to PETSc to convert.
 bool PetscNamedValue(const std::string &v) {
-  static const char *names[] = {"PETSC_DEFAULT", "DEFAULT", "PETSC_DECIDE", "DECIDE", "PETSC_DETERMINE", "DETERMINE"};
+  static const char *names[] = {"PETSC_DEFAULT", "DEFAULT",         "PETSC_DECIDE",
+                                "DECIDE",        "PETSC_DETERMINE", "DETERMINE"};
   for (const char *n : names)
     if (v.size() == std::strlen(n) && strncasecmp(v.c_str(), n, v.size()) == 0) return true;
   return false;
@@ -44,33 +45,40 @@ int IntegerStatus(const std::string &v) {
 
 }  // namespace
 
-PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char *prefix, const char *name, OptionKind kind) {
+PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char *prefix,
+                                const char *name, OptionKind kind) {
   PetscFunctionBeginUser;
   const char *value = nullptr;
   PetscBool found = PETSC_FALSE;
   PetscCall(PetscOptionsFindPair(options, prefix, name, &value, &found));
   if (!found) PetscFunctionReturn(0);
-  const std::string full = prefix && prefix[0] ? std::string("-") + prefix + (name + 1) : std::string(name);
+  const std::string full =
+      prefix && prefix[0] ? std::string("-") + prefix + (name + 1) : std::string(name);
   if (kind == OptionKind::kBool) {  // alone it means true; else PETSc's logical words, any case
     static const char *words[] = {"true", "false", "yes", "no", "on", "off", "1", "0"};
     bool ok = !value || !value[0];
     for (const char *w : words) ok = ok || strcasecmp(value, w) == 0;
-    PetscCheck(ok, comm, PETSC_ERR_USER_INPUT, "%s is a switch: give it alone or with true/false (yes/no, on/off, 1/0), got '%s'",
+    PetscCheck(ok, comm, PETSC_ERR_USER_INPUT,
+               "%s is a switch: give it alone or with true/false (yes/no, on/off, 1/0), got '%s'",
                full.c_str(), value);
     PetscFunctionReturn(0);
   }
-  PetscCheck(value && value[0], comm, PETSC_ERR_USER_INPUT, "%s needs a value (given without one; see -help for its range and unit)",
+  PetscCheck(value && value[0], comm, PETSC_ERR_USER_INPUT,
+             "%s needs a value (given without one; see -help for its range and unit)",
              full.c_str());
   const std::string v = value;
   switch (kind) {
     case OptionKind::kReal:
-      PetscCheck(IsNumber(v) || PetscNamedValue(v), comm, PETSC_ERR_USER_INPUT, "%s needs a number, got '%s'", full.c_str(), value);
+      PetscCheck(IsNumber(v) || PetscNamedValue(v), comm, PETSC_ERR_USER_INPUT,
+                 "%s needs a number, got '%s'", full.c_str(), value);
       break;
     case OptionKind::kInt: {
       if (PetscNamedValue(v)) break;
       const int status = IntegerStatus(v);
-      PetscCheck(status != 1, comm, PETSC_ERR_USER_INPUT, "%s needs an integer, got '%s'", full.c_str(), value);
-      PetscCheck(status != 2, comm, PETSC_ERR_USER_INPUT, "%s %s is beyond the integers of this build ([%lld, %lld])", full.c_str(), value,
+      PetscCheck(status != 1, comm, PETSC_ERR_USER_INPUT, "%s needs an integer, got '%s'",
+                 full.c_str(), value);
+      PetscCheck(status != 2, comm, PETSC_ERR_USER_INPUT,
+                 "%s %s is beyond the integers of this build ([%lld, %lld])", full.c_str(), value,
                  (long long)PETSC_MIN_INT, (long long)PETSC_MAX_INT);
       break;
     }
@@ -79,11 +87,14 @@ PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char 
       int k = 0;
       while (true) {
         const size_t comma = v.find(',', start);
-        const std::string item = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        PetscCheck(IsNumber(item), comm, PETSC_ERR_USER_INPUT, "%s needs comma-separated numbers, got '%s' as value %d of '%s'",
-                   full.c_str(), item.c_str(), k + 1, value);
+        const std::string item =
+            v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        PetscCheck(IsNumber(item), comm, PETSC_ERR_USER_INPUT,
+                   "%s needs comma-separated numbers, got '%s' as value %d of '%s'", full.c_str(),
+                   item.c_str(), k + 1, value);
         PetscCheck(std::isfinite(std::strtod(item.c_str(), nullptr)), comm, PETSC_ERR_USER_INPUT,
-                   "%s needs finite values, got '%s' as value %d of '%s'", full.c_str(), item.c_str(), k + 1, value);
+                   "%s needs finite values, got '%s' as value %d of '%s'", full.c_str(),
+                   item.c_str(), k + 1, value);
         if (comma == std::string::npos) break;
         start = comma + 1;
         ++k;
@@ -91,16 +102,21 @@ PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char 
       break;
     }
     case OptionKind::kStringArray:
-    case OptionKind::kList: {  // names: none empty, none twice (a phase, unit or field counted twice)
+    case OptionKind::kList: {  // names: none empty, none twice (a phase, unit or field counted
+                               // twice)
       std::vector<std::string> seen;
       size_t start = 0;
       while (true) {
         const size_t comma = v.find(',', start);
-        const std::string item = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        PetscCheck(!item.empty() && item.find_first_not_of(" \t") != std::string::npos, comm, PETSC_ERR_USER_INPUT,
-                   "%s needs comma-separated names, got an empty entry as entry %d of '%s'", full.c_str(), (int)seen.size() + 1, value);
-        PetscCheck(std::find(seen.begin(), seen.end(), item) == seen.end(), comm, PETSC_ERR_USER_INPUT,
-                   "%s names '%s' twice ('%s'): each entry may appear once", full.c_str(), item.c_str(), value);
+        const std::string item =
+            v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        PetscCheck(!item.empty() && item.find_first_not_of(" \t") != std::string::npos, comm,
+                   PETSC_ERR_USER_INPUT,
+                   "%s needs comma-separated names, got an empty entry as entry %d of '%s'",
+                   full.c_str(), (int)seen.size() + 1, value);
+        PetscCheck(std::find(seen.begin(), seen.end(), item) == seen.end(), comm,
+                   PETSC_ERR_USER_INPUT, "%s names '%s' twice ('%s'): each entry may appear once",
+                   full.c_str(), item.c_str(), value);
         seen.push_back(item);
         if (comma == std::string::npos) break;
         start = comma + 1;

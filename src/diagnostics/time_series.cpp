@@ -21,7 +21,8 @@ std::vector<Real> BackwardDerivative(const std::vector<Real> &t, const std::vect
   return d;
 }
 
-std::vector<Real> SmoothedDerivative(const std::vector<Real> &t, const std::vector<Real> &q, Real W) {
+std::vector<Real> SmoothedDerivative(const std::vector<Real> &t, const std::vector<Real> &q,
+                                     Real W) {
   const size_t n = q.size();
   if (!(W > 0) || n < 2) return BackwardDerivative(t, q);
   std::vector<Real> s(n, 0.0);
@@ -46,7 +47,8 @@ Real Trapezoid(const std::vector<Real> &t, const std::vector<Real> &y, size_t i0
   return sum;
 }
 
-PulseValues AnalysePulse(const std::vector<Real> &t, const std::vector<Real> &phi, Real t_from, Real fraction) {
+PulseValues AnalysePulse(const std::vector<Real> &t, const std::vector<Real> &phi, Real t_from,
+                         Real fraction) {
   PulseValues v;
   const size_t n = phi.size();
   size_t i0 = 0;
@@ -65,9 +67,11 @@ PulseValues AnalysePulse(const std::vector<Real> &t, const std::vector<Real> &ph
       const Real f = a > b ? (a - level) / (a - b) : 1;
       v.t_5 = t[k - 1] + f * (t[k] - t[k - 1]);
       v.decayed = true;
-      // mean from the first sample at t >= t_from to T_5%: trapezoid over whole intervals, then the partial last one
+      // mean from the first sample at t >= t_from to T_5%: trapezoid over whole intervals, then the
+      // partial last one
       Real integral = 0;
-      for (size_t j = i0 + 1; j < k; ++j) integral += 0.5 * (phi[j] + phi[j - 1]) * (t[j] - t[j - 1]);
+      for (size_t j = i0 + 1; j < k; ++j)
+        integral += 0.5 * (phi[j] + phi[j - 1]) * (t[j] - t[j - 1]);
       integral += 0.5 * (a + level) * (v.t_5 - t[k - 1]);
       const Real span = v.t_5 - t[i0];
       v.mean = span > 0 ? integral / span : 0;
@@ -77,8 +81,8 @@ PulseValues AnalysePulse(const std::vector<Real> &t, const std::vector<Real> &ph
   return v;
 }
 
-bool TimeToFractionOfFinal(const std::vector<Real> &t, const std::vector<Real> &y, Real t_from, Real fraction,
-                           Real *t_reach) {
+bool TimeToFractionOfFinal(const std::vector<Real> &t, const std::vector<Real> &y, Real t_from,
+                           Real fraction, Real *t_reach) {
   if (y.empty() || !(y.back() > 0)) return false;
   const Real level = fraction * y.back();
   for (size_t k = 0; k < y.size(); ++k) {

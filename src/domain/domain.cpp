@@ -8,31 +8,42 @@
 
 namespace impactsph {
 
-const char *const kBoundaryKindNames[] = {"periodic", "closed", "open", "BoundaryKind", "BOUNDARY_", nullptr};
+const char *const kBoundaryKindNames[] = {"periodic",     "closed",    "open",
+                                          "BoundaryKind", "BOUNDARY_", nullptr};
 
 Domain::~Domain() {
   if (da_) DMDestroy(&da_);
 }
 
-PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin, Real default_length) {
+PetscErrorCode Domain::SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin,
+                                      Real default_length) {
   PetscFunctionBeginUser;
-  // room beyond the axis count, so that values too many are seen (PETSc stops reading at the array size)
+  // room beyond the axis count, so that values too many are seen (PETSc stops reading at the array
+  // size)
   Real lower[8] = {0, 0, 0}, upper[8] = {default_length, default_length, default_length};
   PetscInt bc[8] = {0, 0, 0};
   PetscInt n = 8, nb = 8;
   PetscBool set_lo = PETSC_FALSE, set_hi = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Domain (box) options", "impactsph");
   n = 8;
-  PetscCall(OptionsRealArray("-domain_lower", "Lower corner of the box [m]", "Domain", lower, &n, &set_lo));
-  if (set_lo) PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_lower needs %d values (one per axis), got %d", dim, (int)n);
+  PetscCall(OptionsRealArray("-domain_lower", "Lower corner of the box [m]", "Domain", lower, &n,
+                             &set_lo));
+  if (set_lo)
+    PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ,
+               "-domain_lower needs %d values (one per axis), got %d", dim, (int)n);
   n = 8;
-  PetscCall(OptionsRealArray("-domain_upper", "Upper corner of the box [m]", "Domain", upper, &n, &set_hi));
-  if (set_hi) PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_upper needs %d values (one per axis), got %d", dim, (int)n);
+  PetscCall(OptionsRealArray("-domain_upper", "Upper corner of the box [m]", "Domain", upper, &n,
+                             &set_hi));
+  if (set_hi)
+    PetscCheck(n == dim, comm, PETSC_ERR_ARG_SIZ,
+               "-domain_upper needs %d values (one per axis), got %d", dim, (int)n);
   nb = 8;
   PetscBool set_bc = PETSC_FALSE;
-  PetscCall(PetscOptionsEnumArray("-domain_bc", "Boundary kind per axis", "Domain", kBoundaryKindNames,
-                                  (PetscEnum *)bc, &nb, &set_bc));
-  if (set_bc) PetscCheck(nb == dim, comm, PETSC_ERR_ARG_SIZ, "-domain_bc needs %d values (periodic|closed|open per axis), got %d", dim, (int)nb);
+  PetscCall(PetscOptionsEnumArray("-domain_bc", "Boundary kind per axis", "Domain",
+                                  kBoundaryKindNames, (PetscEnum *)bc, &nb, &set_bc));
+  if (set_bc)
+    PetscCheck(nb == dim, comm, PETSC_ERR_ARG_SIZ,
+               "-domain_bc needs %d values (periodic|closed|open per axis), got %d", dim, (int)nb);
   PetscOptionsEnd();
   int cells_per_radius = 2;
   PetscCall(CellsPerRadiusFromOptions(comm, &cells_per_radius));
@@ -46,18 +57,22 @@ PetscErrorCode Domain::CellsPerRadiusFromOptions(MPI_Comm comm, int *cells_per_r
   PetscFunctionBeginUser;
   PetscInt cpr = 2;
   PetscOptionsBegin(comm, nullptr, "Neighbour grid options", "impactsph");
-  PetscCall(OptionsInt("-neighbour_cells_per_radius", "Cells of the neighbour grid per interaction radius [1, 8]", "Domain", cpr, &cpr,
-                       nullptr));
+  PetscCall(OptionsInt("-neighbour_cells_per_radius",
+                       "Cells of the neighbour grid per interaction radius [1, 8]", "Domain", cpr,
+                       &cpr, nullptr));
   PetscOptionsEnd();
-  PetscCheck(cpr >= 1 && cpr <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-neighbour_cells_per_radius must be in [1, 8], got %lld", (long long)cpr);
+  PetscCheck(cpr >= 1 && cpr <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-neighbour_cells_per_radius must be in [1, 8], got %lld", (long long)cpr);
   *cells_per_radius = (int)cpr;
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Domain::Setup(MPI_Comm comm, int dim, const Real lower[], const Real upper[], const BoundaryKind bc[],
-                             Real interaction_radius, Real skin, int cells_per_radius) {
+PetscErrorCode Domain::Setup(MPI_Comm comm, int dim, const Real lower[], const Real upper[],
+                             const BoundaryKind bc[], Real interaction_radius, Real skin,
+                             int cells_per_radius) {
   PetscFunctionBeginUser;
-  PetscCheck(dim == 2 || dim == 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dim must be 2 or 3, got %d", dim);
+  PetscCheck(dim == 2 || dim == 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dim must be 2 or 3, got %d",
+             dim);
   comm_ = comm;
   dim_ = dim;
   for (int d = 0; d < 3; ++d) {
@@ -75,19 +90,22 @@ PetscErrorCode Domain::Setup(MPI_Comm comm, int dim, const Real lower[], const R
 PetscErrorCode Domain::CheckAndBuild() {
   PetscFunctionBeginUser;
   PetscCheck(radius_ > 0 && std::isfinite(radius_), comm_, PETSC_ERR_ARG_OUTOFRANGE,
-             "interaction radius must be positive and finite (check -dx > 0), got %g m", (double)radius_);
-  PetscCheck(skin_ >= 0, comm_, PETSC_ERR_ARG_OUTOFRANGE, "halo skin must be >= 0, got %g m", (double)skin_);
+             "interaction radius must be positive and finite (check -dx > 0), got %g m",
+             (double)radius_);
+  PetscCheck(skin_ >= 0, comm_, PETSC_ERR_ARG_OUTOFRANGE, "halo skin must be >= 0, got %g m",
+             (double)skin_);
   PetscCheck(cells_per_radius_ >= 1 && cells_per_radius_ <= 8, comm_, PETSC_ERR_ARG_OUTOFRANGE,
              "-neighbour_cells_per_radius must be in [1, 8], got %d", cells_per_radius_);
   const char axis[] = "xyz";
   for (int d = 0; d < dim_; ++d) {
     const Real L = upper_[d] - lower_[d];
     PetscCheck(std::isfinite(L) && L > 0, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-               "-domain_upper must exceed -domain_lower on axis %c, got lower %g m, upper %g m", axis[d],
-               (double)lower_[d], (double)upper_[d]);
+               "-domain_upper must exceed -domain_lower on axis %c, got lower %g m, upper %g m",
+               axis[d], (double)lower_[d], (double)upper_[d]);
     const Real need = Periodic(d) ? radius_ + skin_ : radius_;
     PetscCheck(L >= need, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-               "domain length on axis %c (-domain_lower/-domain_upper) is %g m, smaller than the interaction radius "
+               "domain length on axis %c (-domain_lower/-domain_upper) is %g m, smaller than the "
+               "interaction radius "
                "3h%s = %g m; allowed: length >= %g m",
                axis[d], (double)L, Periodic(d) ? " + halo skin" : "", (double)need, (double)need);
     const Real target = radius_ / cells_per_radius_;
@@ -105,14 +123,15 @@ PetscErrorCode Domain::CheckAndBuild() {
   }
   if (da_) PetscCall(DMDestroy(&da_));
   if (dim_ == 2) {
-    PetscCall(DMDACreate2d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, ncell_[0], ncell_[1], PETSC_DECIDE,
-                           PETSC_DECIDE, 1, 0, nullptr, nullptr, &da_));
+    PetscCall(DMDACreate2d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, ncell_[0],
+                           ncell_[1], PETSC_DECIDE, PETSC_DECIDE, 1, 0, nullptr, nullptr, &da_));
   } else {
-    PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, ncell_[0],
-                           ncell_[1], ncell_[2], PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, 0, nullptr, nullptr,
-                           nullptr, &da_));
+    PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
+                           DMDA_STENCIL_BOX, ncell_[0], ncell_[1], ncell_[2], PETSC_DECIDE,
+                           PETSC_DECIDE, PETSC_DECIDE, 1, 0, nullptr, nullptr, nullptr, &da_));
   }
-  {  // -da_processors_x/y/z: whole numbers dividing the ranks (PETSc wraps an integer and names no option)
+  {  // -da_processors_x/y/z: whole numbers dividing the ranks (PETSc wraps an integer and names no
+     // option)
     PetscMPIInt size;
     PetscCallMPI(MPI_Comm_size(comm_, &size));
     for (const char *p : {"-da_processors_x", "-da_processors_y", "-da_processors_z"}) {
@@ -121,15 +140,19 @@ PetscErrorCode Domain::CheckAndBuild() {
       PetscBool set = PETSC_FALSE;
       PetscCall(PetscOptionsGetInt(nullptr, nullptr, p, &np, &set));
       PetscCheck(!set || (np >= 1 && np <= size && size % np == 0), comm_, PETSC_ERR_ARG_OUTOFRANGE,
-                 "%s must be a whole number in [1, %d] that divides the %d ranks, got %d", p, (int)size, (int)size, (int)np);
+                 "%s must be a whole number in [1, %d] that divides the %d ranks, got %d", p,
+                 (int)size, (int)size, (int)np);
     }
   }
   PetscCall(DMSetFromOptions(da_));  // honours -da_processors_x/y/z
   PetscCall(DMSetUp(da_));
   PetscInt M, N, P, m, n, p;
-  PetscCall(DMDAGetInfo(da_, nullptr, &M, &N, &P, &m, &n, &p, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
-  PetscCheck(M == ncell_[0] && N == ncell_[1] && (dim_ == 2 || P == ncell_[2]), comm_, PETSC_ERR_ARG_WRONG,
-             "the process grid is a DMDA over the neighbour cells; do not set -da_grid_x/y/z (use -dx and the domain)");
+  PetscCall(DMDAGetInfo(da_, nullptr, &M, &N, &P, &m, &n, &p, nullptr, nullptr, nullptr, nullptr,
+                        nullptr, nullptr));
+  PetscCheck(M == ncell_[0] && N == ncell_[1] && (dim_ == 2 || P == ncell_[2]), comm_,
+             PETSC_ERR_ARG_WRONG,
+             "the process grid is a DMDA over the neighbour cells; do not set -da_grid_x/y/z (use "
+             "-dx and the domain)");
   const PetscInt *l[3] = {nullptr, nullptr, nullptr};
   PetscCall(DMDAGetOwnershipRanges(da_, &l[0], &l[1], dim_ == 3 ? &l[2] : nullptr));
   nproc_[0] = (int)m;
@@ -137,22 +160,29 @@ PetscErrorCode Domain::CheckAndBuild() {
   nproc_[2] = dim_ == 3 ? (int)p : 1;
   for (int d = 0; d < 3; ++d) {
     proc_cell_start_[d].assign(nproc_[d] + 1, 0);
-    for (int i = 0; i < nproc_[d]; ++i) proc_cell_start_[d][i + 1] = proc_cell_start_[d][i] + (d < dim_ ? (int)l[d][i] : 1);
+    for (int i = 0; i < nproc_[d]; ++i)
+      proc_cell_start_[d][i + 1] = proc_cell_start_[d][i] + (d < dim_ ? (int)l[d][i] : 1);
   }
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode Domain::SetCellStarts(int d, const std::vector<int> &starts) {
   PetscFunctionBeginUser;
-  PetscCheck(d >= 0 && d < dim_, comm_, PETSC_ERR_ARG_OUTOFRANGE, "SetCellStarts: axis %d of a %dD domain", d, dim_);
-  bool ok = (int)starts.size() == nproc_[d] + 1 && starts.front() == 0 && starts.back() == ncell_[d];
+  PetscCheck(d >= 0 && d < dim_, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "SetCellStarts: axis %d of a %dD domain", d, dim_);
+  bool ok =
+      (int)starts.size() == nproc_[d] + 1 && starts.front() == 0 && starts.back() == ncell_[d];
   for (size_t i = 1; ok && i < starts.size(); ++i) ok = starts[i] > starts[i - 1];
-  PetscCheck(ok, comm_, PETSC_ERR_ARG_OUTOFRANGE, "SetCellStarts: axis %d needs %d increasing cell starts from 0 to %d", d, nproc_[d] + 1,
-             ncell_[d]);
+  PetscCheck(ok, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "SetCellStarts: axis %d needs %d increasing cell starts from 0 to %d", d,
+             nproc_[d] + 1, ncell_[d]);
   std::vector<int> lo(starts), hi(starts);
-  PetscCallMPI(MPI_Allreduce(starts.data(), lo.data(), (int)starts.size(), MPI_INT, MPI_MIN, comm_));
-  PetscCallMPI(MPI_Allreduce(starts.data(), hi.data(), (int)starts.size(), MPI_INT, MPI_MAX, comm_));
-  PetscCheck(lo == hi, comm_, PETSC_ERR_ARG_WRONG, "SetCellStarts: the ranks passed different cell starts for axis %d", d);
+  PetscCallMPI(
+      MPI_Allreduce(starts.data(), lo.data(), (int)starts.size(), MPI_INT, MPI_MIN, comm_));
+  PetscCallMPI(
+      MPI_Allreduce(starts.data(), hi.data(), (int)starts.size(), MPI_INT, MPI_MAX, comm_));
+  PetscCheck(lo == hi, comm_, PETSC_ERR_ARG_WRONG,
+             "SetCellStarts: the ranks passed different cell starts for axis %d", d);
   proc_cell_start_[d] = starts;
   PetscFunctionReturn(0);
 }
@@ -177,7 +207,8 @@ void Domain::RankBox(int rank, Real lo[], Real hi[]) const {
   p[2] = rank / (nproc_[0] * nproc_[1]);
   for (int d = 0; d < dim_; ++d) {
     lo[d] = lower_[d] + proc_cell_start_[d][p[d]] * cell_size_[d];
-    hi[d] = p[d] + 1 == nproc_[d] ? upper_[d] : lower_[d] + proc_cell_start_[d][p[d] + 1] * cell_size_[d];
+    hi[d] = p[d] + 1 == nproc_[d] ? upper_[d]
+                                  : lower_[d] + proc_cell_start_[d][p[d] + 1] * cell_size_[d];
   }
 }
 
@@ -214,7 +245,8 @@ void Domain::ApplyShift(int shift_code, Real x[]) const {
   }
 }
 
-void Domain::HaloDestinations(const Real x[], int my_rank, std::vector<std::pair<int, int>> &out) const {
+void Domain::HaloDestinations(const Real x[], int my_rank,
+                              std::vector<std::pair<int, int>> &out) const {
   // Per axis: the (shift, process index) pairs whose grown interval holds the shifted coordinate.
   const Real g = radius_ + skin_;
   auto &axis_list = axis_scratch_;
@@ -233,7 +265,8 @@ void Domain::HaloDestinations(const Real x[], int my_rank, std::vector<std::pair
       const int ilo = ProcIndex(d, CellCoord(d, y - g)), ihi = ProcIndex(d, CellCoord(d, y + g));
       for (int i = ilo; i <= ihi; ++i) {
         const Real lo = lower_[d] + proc_cell_start_[d][i] * cell_size_[d];
-        const Real hi = i + 1 == nproc_[d] ? upper_[d] : lower_[d] + proc_cell_start_[d][i + 1] * cell_size_[d];
+        const Real hi =
+            i + 1 == nproc_[d] ? upper_[d] : lower_[d] + proc_cell_start_[d][i + 1] * cell_size_[d];
         if (y >= lo - g && y <= hi + g) axis_list[d].push_back({s, i});
       }
     }

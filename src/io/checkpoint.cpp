@@ -30,8 +30,10 @@ namespace {
 constexpr const char *kGroup = "/particles";  // the particle fields
 constexpr const char *kRun = "/run";          // the run state (attributes, per-phase counts)
 constexpr const char *kState = "/state";      // the modules' sections
-constexpr const char *kFormat = "impactsph-checkpoint-2";         // with the record of the run (run_identity.hpp)
-constexpr const char *kLegacyFormat = "impactsph-checkpoint-1";  // without it: loaded unchecked, with a warning
+constexpr const char *kFormat =
+    "impactsph-checkpoint-2";  // with the record of the run (run_identity.hpp)
+constexpr const char *kLegacyFormat =
+    "impactsph-checkpoint-1";  // without it: loaded unchecked, with a warning
 // PETSc 3.18's HDF5 attributes have no PETSC_INT64: 64-bit counts go as PETSC_LONG.
 static_assert(sizeof(long) == 8, "64-bit long needed for the checkpoint's id and count attributes");
 
@@ -53,21 +55,26 @@ class QuietHDF5 {
 };
 
 template <typename T>
-PetscErrorCode ReadAttr(PetscViewer v, const char *path, const char *name, PetscDataType type, T *value) {
+PetscErrorCode ReadAttr(PetscViewer v, const char *path, const char *name, PetscDataType type,
+                        T *value) {
   PetscFunctionBeginUser;
   PetscBool has;
   PetscCall(PetscViewerHDF5HasAttribute(v, kRun, name, &has));
-  PetscCheck(has, PetscObjectComm((PetscObject)v), PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s lacks attribute %s/%s", path, kRun, name);
+  PetscCheck(has, PetscObjectComm((PetscObject)v), PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint %s lacks attribute %s/%s", path, kRun, name);
   PetscCall(PetscViewerHDF5ReadAttribute(v, kRun, name, type, nullptr, value));
   PetscFunctionReturn(0);
 }
 
-bool KeepsSetupValue(const std::string &name) { return name == field::kPosition || name == field::kVelocity; }
+bool KeepsSetupValue(const std::string &name) {
+  return name == field::kPosition || name == field::kVelocity;
+}
 
 // Testing (-checkpoint_kill_at_step): rank 0 kills itself in the middle of this step's write.
 PetscInt g_kill_at_step = -1;
 
-PetscErrorCode ReadStringAttr(PetscViewer v, const char *path, const char *name, std::string *value) {
+PetscErrorCode ReadStringAttr(PetscViewer v, const char *path, const char *name,
+                              std::string *value) {
   PetscFunctionBeginUser;
   char *text = nullptr;
   PetscCall(ReadAttr(v, path, name, PETSC_STRING, &text));
@@ -111,12 +118,15 @@ void ParseGeometry(const std::string &text, bool domain, std::vector<GeometryOpt
   }
 }
 
-bool SameReal(Real a, Real b) { return a == b || std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b)); }
+bool SameReal(Real a, Real b) {
+  return a == b || std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b));
+}
 
 const char *WallName(Real w) { return w == 1 ? "noslip" : w == 2 ? "slip" : "none (fluid)"; }
 
 // Particle count per phase over the swarm (nphase >= 1 + the largest phase index).
-PetscErrorCode CountPerPhase(const Particles &particles, int nphase, std::vector<long long> *count) {
+PetscErrorCode CountPerPhase(const Particles &particles, int nphase,
+                             std::vector<long long> *count) {
   PetscFunctionBeginUser;
   PetscInt n, *phase;
   PetscCall(particles.LocalSize(&n));
@@ -131,7 +141,8 @@ PetscErrorCode CountPerPhase(const Particles &particles, int nphase, std::vector
     if (phase[i] >= 0) loc[phase[i]]++;
   PetscCall(particles.RestoreField(field::kPhase, &phase));
   count->assign(nphase, 0);
-  PetscCallMPI(MPI_Allreduce(loc.data(), count->data(), nphase, MPI_LONG_LONG, MPI_SUM, particles.Comm()));
+  PetscCallMPI(
+      MPI_Allreduce(loc.data(), count->data(), nphase, MPI_LONG_LONG, MPI_SUM, particles.Comm()));
   PetscFunctionReturn(0);
 }
 
@@ -140,7 +151,9 @@ PetscErrorCode CountPerPhase(const Particles &particles, int nphase, std::vector
 // are. Written after the attributes; compared before any is used.
 PetscErrorCode RunRecordChecksum(PetscViewer v, const char *path, std::string *hex) {
   PetscFunctionBeginUser;
-  static const char *const strings[] = {"format", "kind", "case", "code_version", "phases", "geometry_domain", "geometry_droplet", "physics"};
+  static const char *const strings[] = {"format",           "kind",   "case",
+                                        "code_version",     "phases", "geometry_domain",
+                                        "geometry_droplet", "physics"};
   static const char *const reals[] = {"time", "dt", "removed_mass", "dx", "h_over_dx"};
   static const char *const ints[] = {"step", "dim", "ranks"};
   static const char *const longs[] = {"particles", "next_id", "removed_count"};
@@ -186,7 +199,8 @@ bool RunAttributesReadable(hid_t f) {
     const hid_t type = H5Aget_type(a), space = H5Aget_space(a);
     const hssize_t n = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
     const size_t size = type >= 0 ? H5Tget_size(type) : 0;
-    if (n < 0 || size == 0 || H5Tis_variable_str(type) > 0) ok = ok && n >= 0 && size > 0;
+    if (n < 0 || size == 0 || H5Tis_variable_str(type) > 0)
+      ok = ok && n >= 0 && size > 0;
     else {
       std::vector<char> buf(size * (size_t)std::max<hssize_t>(n, 1));
       ok = H5Aread(a, type, buf.data()) >= 0;
@@ -204,13 +218,16 @@ bool RunAttributesReadable(hid_t f) {
 int RunRecordIntact(const std::string &path) {
   PetscViewer v = nullptr;
   int result = -1;
-  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);  // a damaged candidate is skipped, not reported here
+  PetscPushErrorHandler(PetscReturnErrorHandler,
+                        nullptr);  // a damaged candidate is skipped, not reported here
   if (!OpenHDF5(PETSC_COMM_SELF, path, FILE_MODE_READ, &v)) {  // paths of any length (io/paths.hpp)
     PetscBool has = PETSC_FALSE;
     std::string want, got;
     if (!PetscViewerHDF5HasAttribute(v, kRun, "run_checksum", &has)) {
-      if (!has) result = 1;
-      else if (!ReadStringAttr(v, path.c_str(), "run_checksum", &want) && !RunRecordChecksum(v, path.c_str(), &got))
+      if (!has)
+        result = 1;
+      else if (!ReadStringAttr(v, path.c_str(), "run_checksum", &want) &&
+               !RunRecordChecksum(v, path.c_str(), &got))
         result = want == got ? 1 : 0;
     }
     PetscViewerDestroy(&v);
@@ -220,8 +237,9 @@ int RunRecordIntact(const std::string &path) {
 }
 
 // The record of the file against this run's (CurrentRun); an error naming the mismatch.
-PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, const char *option, StateKind expect, PetscInt step,
-                             Real t, std::vector<long long> *counts) {
+PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, const char *option,
+                             StateKind expect, PetscInt step, Real t,
+                             std::vector<long long> *counts) {
   PetscFunctionBeginUser;
   const RunIdentity &run = CurrentRun();
   std::string kind, case_name, version, phases_text, dom_text, drop_text;
@@ -239,18 +257,21 @@ PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, con
   PetscCall(ReadReplicatedReal(v, comm, "/run/materials", &mat, source.c_str()));
   PetscCall(ReadReplicatedInt64(v, comm, "/run/count_per_phase", counts, source.c_str()));
   const bool packed = kind == StateKindName(StateKind::PackedState);
-  PetscCheck(kind == StateKindName(StateKind::Checkpoint) || packed, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: unknown kind '%s'", option,
-             path, kind.c_str());
+  PetscCheck(kind == StateKindName(StateKind::Checkpoint) || packed, comm,
+             PETSC_ERR_FILE_UNEXPECTED, "%s %s: unknown kind '%s'", option, path, kind.c_str());
   PetscCheck(!(expect == StateKind::Checkpoint && packed), comm, PETSC_ERR_ARG_WRONG,
-             "%s %s is a packed state (written by -impact_stage pack), not a checkpoint: start a run from it with "
+             "%s %s is a packed state (written by -impact_stage pack), not a checkpoint: start a "
+             "run from it with "
              "-impact_packed_state %s",
              option, path, path);
   PetscCheck(!(expect == StateKind::PackedState && !packed), comm, PETSC_ERR_ARG_WRONG,
-             "%s %s is a checkpoint (step %d, t = %g s), not a packed state: continue that run with -restart %s, or write a "
+             "%s %s is a checkpoint (step %d, t = %g s), not a packed state: continue that run "
+             "with -restart %s, or write a "
              "packed state with -impact_stage pack",
              option, path, (int)step, (double)t, path);
   PetscCheck(run.case_name.empty() || case_name == run.case_name, comm, PETSC_ERR_ARG_WRONG,
-             "%s %s was written by -case %s; this run is -case %s", option, path, case_name.c_str(), run.case_name.c_str());
+             "%s %s was written by -case %s; this run is -case %s", option, path, case_name.c_str(),
+             run.case_name.c_str());
   // the options that shape the geometry (a packed state: those of the domain only)
   std::vector<GeometryOption> file_geometry;
   ParseGeometry(dom_text, true, &file_geometry);
@@ -258,48 +279,60 @@ PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, con
   for (const auto &fg : file_geometry)
     for (const auto &rg : run.geometry)
       PetscCheck(rg.option != fg.option || SameReal(rg.value, fg.value), comm, PETSC_ERR_ARG_WRONG,
-                 "%s %s was written with %s %s; this run has %s %s (a restart continues the same geometry and physics)", option, path,
-                 fg.option.c_str(), GeometryValueText(fg.value, rg.names).c_str(), rg.option.c_str(),
-                 GeometryValueText(rg.value, rg.names).c_str());
+                 "%s %s was written with %s %s; this run has %s %s (a restart continues the same "
+                 "geometry and physics)",
+                 option, path, fg.option.c_str(), GeometryValueText(fg.value, rg.names).c_str(),
+                 rg.option.c_str(), GeometryValueText(rg.value, rg.names).c_str());
   PetscCheck(run.dx <= 0 || SameReal(dx, run.dx), comm, PETSC_ERR_ARG_WRONG,
-             "%s %s has the particle spacing dx = %g m; this run has dx = %g m (another resolution: -impact_resolution or -dx)", option,
-             path, (double)dx, (double)run.dx);
+             "%s %s has the particle spacing dx = %g m; this run has dx = %g m (another "
+             "resolution: -impact_resolution or -dx)",
+             option, path, (double)dx, (double)run.dx);
   PetscCheck(run.h_over_dx <= 0 || SameReal(h_over_dx, run.h_over_dx), comm, PETSC_ERR_ARG_WRONG,
-             "%s %s was written with -sph_h_over_dx %g; this run has %g", option, path, (double)h_over_dx, (double)run.h_over_dx);
+             "%s %s was written with -sph_h_over_dx %g; this run has %g", option, path,
+             (double)h_over_dx, (double)run.h_over_dx);
   const std::vector<std::string> fp = Split(phases_text, ',');
   if (!run.phases.empty() && fp != run.phases) {
     std::vector<std::string> a = fp, b = run.phases;
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
     PetscCheck(a != b, comm, PETSC_ERR_ARG_WRONG,
-               "%s %s holds the phases %s in this order, -phases gives %s: each particle stores its phase number, so give "
+               "%s %s holds the phases %s in this order, -phases gives %s: each particle stores "
+               "its phase number, so give "
                "-phases %s",
                option, path, phases_text.c_str(), Join(run.phases).c_str(), phases_text.c_str());
-    SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s holds the phases %s; this run's -phases are %s", option, path, phases_text.c_str(),
-            Join(run.phases).c_str());
+    SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s holds the phases %s; this run's -phases are %s",
+            option, path, phases_text.c_str(), Join(run.phases).c_str());
   }
-  PetscCheck(fp.empty() || (mat.size() == 5 * fp.size() && counts->size() == fp.size()), comm, PETSC_ERR_FILE_UNEXPECTED,
-             "%s %s: the materials or counts of its %d phases are incomplete", option, path, (int)fp.size());
+  PetscCheck(fp.empty() || (mat.size() == 5 * fp.size() && counts->size() == fp.size()), comm,
+             PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: the materials or counts of its %d phases are incomplete", option, path,
+             (int)fp.size());
   if (!run.phases.empty())
     for (size_t i = 0; i < fp.size(); ++i) {
-      if (packed && (*counts)[i] == 0) continue;  // a phase without particles in a packed state (the droplet's)
+      if (packed && (*counts)[i] == 0)
+        continue;  // a phase without particles in a packed state (the droplet's)
       for (int k = 0; k < 5; ++k) {
         const Real f = mat[5 * i + k], r = run.materials[i][k];
         if (SameReal(f, r)) continue;
         if (k == 4)
-          SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s: phase %s is a wall of kind %s in the file; this run has -%s_wall %s", option, path,
-                  fp[i].c_str(), WallName(f), fp[i].c_str(), WallName(r));
-        SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s: phase %s has %s = %g in the file; this run has -%s_%s %g", option, path, fp[i].c_str(),
-                kMaterialOptionSuffix[k], (double)f, fp[i].c_str(), kMaterialOptionSuffix[k], (double)r);
+          SETERRQ(comm, PETSC_ERR_ARG_WRONG,
+                  "%s %s: phase %s is a wall of kind %s in the file; this run has -%s_wall %s",
+                  option, path, fp[i].c_str(), WallName(f), fp[i].c_str(), WallName(r));
+        SETERRQ(comm, PETSC_ERR_ARG_WRONG,
+                "%s %s: phase %s has %s = %g in the file; this run has -%s_%s %g", option, path,
+                fp[i].c_str(), kMaterialOptionSuffix[k], (double)f, fp[i].c_str(),
+                kMaterialOptionSuffix[k], (double)r);
       }
     }
-  PetscCall(PetscPrintf(comm, "# %s %s: %s of -case %s, dx = %g m, phases %s, written by impactsph %s\n", option, path, kind.c_str(),
-                        case_name.c_str(), (double)dx, phases_text.c_str(), version.c_str()));
+  PetscCall(PetscPrintf(
+      comm, "# %s %s: %s of -case %s, dx = %g m, phases %s, written by impactsph %s\n", option,
+      path, kind.c_str(), case_name.c_str(), (double)dx, phases_text.c_str(), version.c_str()));
   PetscFunctionReturn(0);
 }
 
 // The particle fields, the run record and the modules' sections (WriteCheckpoint).
-PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp, Integrator &integrator, StateKind kind) {
+PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp,
+                                       Integrator &integrator, StateKind kind) {
   PetscFunctionBeginUser;
   Particles &particles = integrator.GetParticles();
   MPI_Comm comm = particles.Comm();
@@ -307,7 +340,8 @@ PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp, In
   PetscMPIInt size, rank;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (integrator.StepNumber() == g_kill_at_step && kind == StateKind::Checkpoint) {  // testing: a crash in mid-write
+  if (integrator.StepNumber() == g_kill_at_step &&
+      kind == StateKind::Checkpoint) {  // testing: a crash in mid-write
     PetscCallMPI(MPI_Barrier(comm));
     if (rank == 0) raise(SIGKILL);
     PetscCallMPI(MPI_Barrier(comm));
@@ -330,20 +364,25 @@ PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp, In
   PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "next_id", PETSC_LONG, &next_id));
   PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "removed_count", PETSC_LONG, &removed));
   PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "removed_mass", PETSC_REAL, &removed_mass));
-  PetscCall(WriteReplicatedInt64(v, comm, "/run/removed_per_phase", integrator.Book().removed_per_phase));
-  PetscCall(WriteReplicatedInt64(v, comm, "/run/added_per_phase", integrator.Book().added_per_phase));
+  PetscCall(
+      WriteReplicatedInt64(v, comm, "/run/removed_per_phase", integrator.Book().removed_per_phase));
+  PetscCall(
+      WriteReplicatedInt64(v, comm, "/run/added_per_phase", integrator.Book().added_per_phase));
   {  // what the file is and which run wrote it (run_identity.hpp)
     const RunIdentity &run = CurrentRun();
-    const std::string phases = Join(run.phases), dom = GeometryText(run, true), drop = GeometryText(run, false);
+    const std::string phases = Join(run.phases), dom = GeometryText(run, true),
+                      drop = GeometryText(run, false);
     PetscReal rdx = run.dx, rh = run.h_over_dx;
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "kind", PETSC_STRING, StateKindName(kind)));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "case", PETSC_STRING, run.case_name.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "code_version", PETSC_STRING, CodeVersion()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "phases", PETSC_STRING, phases.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_domain", PETSC_STRING, dom.c_str()));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_droplet", PETSC_STRING, drop.c_str()));
+    PetscCall(
+        PetscViewerHDF5WriteAttribute(v, kRun, "geometry_droplet", PETSC_STRING, drop.c_str()));
     std::string physics;
-    for (const auto &t : run.physics) physics += (physics.empty() ? "" : ";") + t.option + "=" + t.text;
+    for (const auto &t : run.physics)
+      physics += (physics.empty() ? "" : ";") + t.option + "=" + t.text;
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "physics", PETSC_STRING, physics.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "dx", PETSC_REAL, &rdx));
     PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "h_over_dx", PETSC_REAL, &rh));
@@ -351,7 +390,8 @@ PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp, In
     for (const auto &m : run.materials) mat.insert(mat.end(), m.begin(), m.end());
     std::vector<long long> counts;
     PetscCall(CountPerPhase(particles, (int)run.phases.size(), &counts));
-    if (run.phases.empty()) mat.assign(5 * counts.size(), 0);  // no record of the materials (a unit test)
+    if (run.phases.empty())
+      mat.assign(5 * counts.size(), 0);  // no record of the materials (a unit test)
     PetscCall(WriteReplicatedReal(v, comm, "/run/materials", mat));
     PetscCall(WriteReplicatedInt64(v, comm, "/run/count_per_phase", counts));
   }
@@ -391,10 +431,12 @@ PetscErrorCode WriteCheckpointFile(const std::string &tmp, Integrator &integrato
 
 }  // namespace
 
-PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKind kind, PetscInt keep) {
+PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKind kind,
+                               PetscInt keep) {
   PetscFunctionBeginUser;
   if (ListingOnly()) PetscFunctionReturn(0);  // -help writes nothing
-  PetscCheck(keep >= 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "WriteCheckpoint: keep must be >= 1, got %d", (int)keep);
+  PetscCheck(keep >= 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "WriteCheckpoint: keep must be >= 1, got %d", (int)keep);
   Particles &particles = integrator.GetParticles();
   MPI_Comm comm = particles.Comm();
   const std::string tmp = std::string(path) + ".tmp";
@@ -421,33 +463,42 @@ PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKi
       std::string reason = any[1] ? std::strerror(any[1]) : "";
       if (rank == 0) {
         struct statvfs fs;
-        if (statvfs(DirName(tmp).c_str(), &fs) == 0 && fs.f_bavail == 0) reason = std::strerror(ENOSPC);
+        if (statvfs(DirName(tmp).c_str(), &fs) == 0 && fs.f_bavail == 0)
+          reason = std::strerror(ENOSPC);
         std::remove(tmp.c_str());
       }
       int len = (int)reason.size();
       PetscCallMPI(MPI_Bcast(&len, 1, MPI_INT, 0, comm));
       reason.resize(len);
       if (len) PetscCallMPI(MPI_Bcast(&reason[0], len, MPI_CHAR, 0, comm));
-      SETERRQ(comm, PETSC_ERR_FILE_WRITE, "cannot write the %s %s: %s (PETSc/HDF5 error %d); the temporary file is removed, the previous "
+      SETERRQ(comm, PETSC_ERR_FILE_WRITE,
+              "cannot write the %s %s: %s (PETSc/HDF5 error %d); the temporary file is removed, "
+              "the previous "
               "checkpoints and outputs are unchanged",
-              StateKindName(kind), tmp.c_str(), reason.empty() ? "the write failed" : reason.c_str(), (int)ierr);
+              StateKindName(kind), tmp.c_str(),
+              reason.empty() ? "the write failed" : reason.c_str(), (int)ierr);
     }
   }
-  // Rotation (keep > 1): <path>.<keep-2> -> <path>.<keep-1>, ..., <path> -> <path>.1, then the new file -> <path>. Each rename
-  // is atomic, so at any moment every file of the set is a complete checkpoint (-restart latest takes the newest).
+  // Rotation (keep > 1): <path>.<keep-2> -> <path>.<keep-1>, ..., <path> -> <path>.1, then the new
+  // file -> <path>. Each rename is atomic, so at any moment every file of the set is a complete
+  // checkpoint (-restart latest takes the newest).
   int status = 0;
   std::string failed;
   if (rank == 0) {
-    auto name = [&](PetscInt k) { return k == 0 ? std::string(path) : std::string(path) + "." + std::to_string((long long)k); };
+    auto name = [&](PetscInt k) {
+      return k == 0 ? std::string(path) : std::string(path) + "." + std::to_string((long long)k);
+    };
     for (PetscInt k = keep - 1; k >= 1 && !status; --k) {
       if (access(name(k - 1).c_str(), F_OK) != 0) continue;
-      if (std::rename(name(k - 1).c_str(), name(k).c_str()) != 0) status = errno, failed = name(k - 1) + " to " + name(k);
+      if (std::rename(name(k - 1).c_str(), name(k).c_str()) != 0)
+        status = errno, failed = name(k - 1) + " to " + name(k);
     }
-    if (!status && std::rename(tmp.c_str(), path) != 0) status = errno, failed = tmp + " to " + path;
+    if (!status && std::rename(tmp.c_str(), path) != 0)
+      status = errno, failed = tmp + " to " + path;
   }
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
-  PetscCheck(!status, comm, PETSC_ERR_FILE_WRITE, "cannot rename checkpoint %s: %s", rank == 0 ? failed.c_str() : path,
-             std::strerror(status));
+  PetscCheck(!status, comm, PETSC_ERR_FILE_WRITE, "cannot rename checkpoint %s: %s",
+             rank == 0 ? failed.c_str() : path, std::strerror(status));
   PetscCall(PetscLogEventEnd(ev->checkpoint, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -481,12 +532,15 @@ static PetscErrorCode CheckReadableHDF5(MPI_Comm comm, const char *path, const c
   PetscCallMPI(MPI_Bcast(&exists, 1, MPIU_BOOL, 0, comm));
   PetscCallMPI(MPI_Bcast(is_hdf5, 3, MPI_INT, 0, comm));
   PetscCheck(exists, comm, PETSC_ERR_FILE_OPEN, "%s: cannot read the file %s", option, path);
-  PetscCheck(is_hdf5[0], comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is not an HDF5 file (an impactsph checkpoint or packed state is)", option,
+  PetscCheck(is_hdf5[0], comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s is not an HDF5 file (an impactsph checkpoint or packed state is)", option,
              path);
-  PetscCheck(is_hdf5[1], comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is a damaged HDF5 file (truncated or overwritten): HDF5 cannot open it",
-             option, path);
+  PetscCheck(is_hdf5[1], comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s is a damaged HDF5 file (truncated or overwritten): HDF5 cannot open it", option,
+             path);
   PetscCheck(is_hdf5[2], comm, PETSC_ERR_FILE_UNEXPECTED,
-             "%s %s is a damaged HDF5 file (truncated, or its end overwritten): it opens but its datasets cannot be read; use an "
+             "%s %s is a damaged HDF5 file (truncated, or its end overwritten): it opens but its "
+             "datasets cannot be read; use an "
              "older checkpoint (-restart latest skips damaged ones)",
              option, path);
   PetscFunctionReturn(0);
@@ -494,19 +548,23 @@ static PetscErrorCode CheckReadableHDF5(MPI_Comm comm, const char *path, const c
 
 // The format of the run record (*legacy: written before the record existed) and, where
 // written, the checksum of the run's attributes. Collective.
-static PetscErrorCode CheckRunRecord(MPI_Comm comm, PetscViewer v, const char *path, const char *option, bool *legacy_out) {
+static PetscErrorCode CheckRunRecord(MPI_Comm comm, PetscViewer v, const char *path,
+                                     const char *option, bool *legacy_out) {
   PetscFunctionBeginUser;
   PetscBool has_format;
   PetscCall(PetscViewerHDF5HasAttribute(v, kRun, "format", &has_format));
-  PetscCheck(has_format, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is not an impactsph checkpoint or packed state (no %s/format)", option,
-             path, kRun);
+  PetscCheck(has_format, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s is not an impactsph checkpoint or packed state (no %s/format)", option, path,
+             kRun);
   std::string format;
   PetscCall(ReadStringAttr(v, path, "format", &format));
   const bool legacy = format == kLegacyFormat;
   *legacy_out = legacy;
-  PetscCheck(legacy || format == kFormat, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s has the format '%s'; this impactsph reads %s (and %s)",
-             option, path, format.c_str(), kFormat, kLegacyFormat);
-  if (!legacy) {  // the run record under its checksum (files of builds before it have none: said so)
+  PetscCheck(legacy || format == kFormat, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s has the format '%s'; this impactsph reads %s (and %s)", option, path,
+             format.c_str(), kFormat, kLegacyFormat);
+  if (!legacy) {  // the run record under its checksum (files of builds before it have none: said
+                  // so)
     PetscBool has_sum;
     PetscCall(PetscViewerHDF5HasAttribute(v, kRun, "run_checksum", &has_sum));
     if (has_sum) {
@@ -514,12 +572,15 @@ static PetscErrorCode CheckRunRecord(MPI_Comm comm, PetscViewer v, const char *p
       PetscCall(ReadStringAttr(v, path, "run_checksum", &want));
       PetscCall(RunRecordChecksum(v, path, &got));
       PetscCheck(want == got, comm, PETSC_ERR_FILE_UNEXPECTED,
-                 "%s %s is damaged: the attributes of %s (step, time, dt, counts, the record of the run) differ from the checksum "
+                 "%s %s is damaged: the attributes of %s (step, time, dt, counts, the record of "
+                 "the run) differ from the checksum "
                  "written with them",
                  option, path, kRun);
     } else {
-      PetscCall(PetscPrintf(comm, "# WARNING: %s %s has no checksum of its run record (%s: step, time, dt; written by an older "
-                                  "impactsph): not checked\n",
+      PetscCall(PetscPrintf(comm,
+                            "# WARNING: %s %s has no checksum of its run record (%s: step, time, "
+                            "dt; written by an older "
+                            "impactsph): not checked\n",
                             option, path, kRun));
     }
   }
@@ -528,7 +589,8 @@ static PetscErrorCode CheckRunRecord(MPI_Comm comm, PetscViewer v, const char *p
 
 // The loaded particles' field values sorted by id, into st (Setup recomputes some of them
 // and may reorder the particles; FinishRestart puts them back).
-static PetscErrorCode KeepFieldValuesById(Particles &particles, const char *path, RestartState *st) {
+static PetscErrorCode KeepFieldValuesById(Particles &particles, const char *path,
+                                          RestartState *st) {
   PetscFunctionBeginUser;
   PetscInt nl;
   PetscCall(particles.LocalSize(&nl));
@@ -541,8 +603,8 @@ static PetscErrorCode KeepFieldValuesById(Particles &particles, const char *path
   for (PetscInt k = 0; k < nl; ++k) st->ids[k] = id[order[k]];
   PetscCall(particles.RestoreField(field::kId, &id));
   for (PetscInt k = 1; k < nl; ++k)
-    PetscCheck(st->ids[k] != st->ids[k - 1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: particle id %lld appears twice",
-               path, (long long)st->ids[k]);
+    PetscCheck(st->ids[k] != st->ids[k - 1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "checkpoint %s: particle id %lld appears twice", path, (long long)st->ids[k]);
   st->values.assign(particles.Fields().size(), {});
   for (size_t f = 0; f < particles.Fields().size(); ++f) {
     const FieldSpec &spec = particles.Fields()[f];
@@ -552,17 +614,19 @@ static PetscErrorCode KeepFieldValuesById(Particles &particles, const char *path
     char *data;
     PetscCall(particles.GetField(spec.name.c_str(), &data));
     st->values[f].resize(row * (size_t)nl);
-    for (PetscInt k = 0; k < nl; ++k) std::memcpy(&st->values[f][row * k], data + row * order[k], row);
+    for (PetscInt k = 0; k < nl; ++k)
+      std::memcpy(&st->values[f][row * k], data + row * order[k], row);
     PetscCall(particles.RestoreField(spec.name.c_str(), &data));
   }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *st, StateKind expect,
-                              const char *option) {
+PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain,
+                              RestartState *st, StateKind expect, const char *option) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
-  PetscCheck(domain.Comm() != MPI_COMM_NULL, comm, PETSC_ERR_ORDER, "restart: set up the domain before loading %s", path);
+  PetscCheck(domain.Comm() != MPI_COMM_NULL, comm, PETSC_ERR_ORDER,
+             "restart: set up the domain before loading %s", path);
   PetscMPIInt size, rank;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -586,12 +650,14 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   PetscCall(ReadAttr(v, path, "time", PETSC_REAL, &t));
   PetscCall(ReadAttr(v, path, "dt", PETSC_REAL, &dt));
   PetscCall(ReadAttr(v, path, "removed_mass", PETSC_REAL, &removed_mass));
-  PetscCheck(dim == particles.Dim(), comm, PETSC_ERR_ARG_WRONG, "%s %s is %dD, this run is %dD (-dim)", option, path, (int)dim,
-             particles.Dim());
+  PetscCheck(dim == particles.Dim(), comm, PETSC_ERR_ARG_WRONG,
+             "%s %s is %dD, this run is %dD (-dim)", option, path, (int)dim, particles.Dim());
   std::vector<long long> counts;  // per phase, as recorded
   if (legacy)
-    PetscCall(PetscPrintf(comm, "# WARNING: %s %s was written by an older impactsph without a record of its run: its kind, case, phases, "
-                                "materials and geometry cannot be checked against this run\n",
+    PetscCall(PetscPrintf(comm,
+                          "# WARNING: %s %s was written by an older impactsph without a record of "
+                          "its run: its kind, case, phases, "
+                          "materials and geometry cannot be checked against this run\n",
                           option, path));
   else
     PetscCall(CheckIdentity(comm, v, path, option, expect, step, t, &counts));
@@ -602,29 +668,34 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
     st->physics.clear();
     if (st->has_physics) PetscCall(ReadStringAttr(v, path, "physics", &st->physics));
   }
-  PetscCheck(n64 >= 0 && n64 <= PETSC_MAX_INT, comm, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: bad particle count %lld", path,
-             (long long)n64);
+  PetscCheck(n64 >= 0 && n64 <= PETSC_MAX_INT, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint %s: bad particle count %lld", path, (long long)n64);
   // Even split in file order; Migrate below sends each particle to its owner.
   const PetscInt N = (PetscInt)n64, n = N / size + (rank < N % size ? 1 : 0);
   PetscCall(particles.SetLocalSize(0));
   PetscCall(particles.SetLocalSize(n));
   const std::string source = std::string(option) + " " + path;
   PetscCall(ReadParticleFields(v, kGroup, particles, source.c_str()));
-  PetscCall(ReadReplicatedInt64(v, comm, "/run/removed_per_phase", &st->book.removed_per_phase, source.c_str()));
-  PetscCall(ReadReplicatedInt64(v, comm, "/run/added_per_phase", &st->book.added_per_phase, source.c_str()));
+  PetscCall(ReadReplicatedInt64(v, comm, "/run/removed_per_phase", &st->book.removed_per_phase,
+                                source.c_str()));
+  PetscCall(ReadReplicatedInt64(v, comm, "/run/added_per_phase", &st->book.added_per_phase,
+                                source.c_str()));
   PetscCall(PetscViewerDestroy(&v));
   if (!legacy) {  // the particles read hold the recorded counts per phase
     std::vector<long long> read;
     PetscCall(CountPerPhase(particles, (int)counts.size(), &read));
-    PetscCheck(read == counts, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s is damaged: its particles' phases do not match its counts per phase",
-               option, path);
+    PetscCheck(read == counts, comm, PETSC_ERR_FILE_UNEXPECTED,
+               "%s %s is damaged: its particles' phases do not match its counts per phase", option,
+               path);
   }
   particles.SetNextId(next_id);
   MassBookkeeping scratch;
   PetscCall(Migrate(particles, domain, &scratch));
   PetscCall(PetscLogEventEnd(ev->restart, 0, 0, 0, 0));
   PetscCheck(scratch.removed_count == 0, comm, PETSC_ERR_ARG_WRONG,
-             "restart: %lld checkpointed particles lie outside this domain (is it the same case and options?)", scratch.removed_count);
+             "restart: %lld checkpointed particles lie outside this domain (is it the same case "
+             "and options?)",
+             scratch.removed_count);
 
   st->pending = true;
   st->file = path;
@@ -635,7 +706,9 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
   st->book.removed_mass = removed_mass;
   st->written_ranks = (int)ranks;
   PetscCall(KeepFieldValuesById(particles, path, st));
-  PetscCall(PetscPrintf(comm, "# restart: %s: %d particles, step %d, t = %.9e s, dt = %.6e s (written on %d ranks, read on %d)\n",
+  PetscCall(PetscPrintf(comm,
+                        "# restart: %s: %d particles, step %d, t = %.9e s, dt = %.6e s (written on "
+                        "%d ranks, read on %d)\n",
                         path, (int)N, (int)step, (double)t, (double)dt, (int)ranks, (int)size));
   PetscFunctionReturn(0);
 }
@@ -655,14 +728,17 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
     PetscCall(TSGetMaxTime(ts, &t_max));
     PetscCall(TSGetMaxSteps(ts, &max_steps));
     PetscCheck(st->time < t_max * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "-restart %s: the checkpoint is at t = %.9e s, at or after the end of the run t = %.9e s (-ts_max_time, "
+               "-restart %s: the checkpoint is at t = %.9e s, at or after the end of the run t = "
+               "%.9e s (-ts_max_time, "
                "-impact_t_star_end): nothing left to run",
                st->file.c_str(), (double)st->time, (double)t_max);
-    PetscCheck(st->step < max_steps, comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "-restart %s: the checkpoint is at step %d, -ts_max_steps is %d: nothing left to run", st->file.c_str(), (int)st->step,
-               (int)max_steps);
+    PetscCheck(
+        st->step < max_steps, comm, PETSC_ERR_ARG_OUTOFRANGE,
+        "-restart %s: the checkpoint is at step %d, -ts_max_steps is %d: nothing left to run",
+        st->file.c_str(), (int)st->step, (int)max_steps);
   }
-  if (st->has_physics) {  // the units and their choices (-sph_terms, -viscosity_K_mode, ...) as recorded by the run that wrote it
+  if (st->has_physics) {  // the units and their choices (-sph_terms, -viscosity_K_mode, ...) as
+                          // recorded by the run that wrote it
     std::vector<std::pair<std::string, std::string>> file;
     for (const auto &item : Split(st->physics, ';')) {
       const size_t eq = item.find('=');
@@ -675,8 +751,10 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
       for (const auto &m : mine)
         if (m.option == f.first) has = true, r = m.text;
       PetscCheck(has && r == f.second, comm, PETSC_ERR_ARG_WRONG,
-                 "-restart %s was written with %s %s; this run has %s %s (a restart continues the same geometry and physics)",
-                 st->file.c_str(), f.first.c_str(), f.second.c_str(), f.first.c_str(), has ? r.c_str() : "(no such unit or option)");
+                 "-restart %s was written with %s %s; this run has %s %s (a restart continues the "
+                 "same geometry and physics)",
+                 st->file.c_str(), f.first.c_str(), f.second.c_str(), f.first.c_str(),
+                 has ? r.c_str() : "(no such unit or option)");
     }
     // an option of this run the file does not record: a unit the file's -sph_terms lacks (its
     // mismatch is reported above) or a record added by a later version; not compared
@@ -684,8 +762,10 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
   integrator.Book() = st->book;
   PetscInt n;
   PetscCall(particles.LocalSize(&n));
-  PetscCheck(n == (PetscInt)st->ids.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
-             "restart: %d particles after Setup, %d after loading (Setup moved particles between ranks)", (int)n, (int)st->ids.size());
+  PetscCheck(
+      n == (PetscInt)st->ids.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
+      "restart: %d particles after Setup, %d after loading (Setup moved particles between ranks)",
+      (int)n, (int)st->ids.size());
   GlobalId *id;
   PetscCall(particles.GetField(field::kId, &id));
   std::vector<PetscInt> slot(n);
@@ -696,7 +776,8 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
     slot[i] = found ? (PetscInt)(it - st->ids.begin()) : 0;
   }
   PetscCall(particles.RestoreField(field::kId, &id));
-  PetscCheck(found, PETSC_COMM_SELF, PETSC_ERR_PLIB, "restart: a particle changed rank during Setup");
+  PetscCheck(found, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "restart: a particle changed rank during Setup");
   for (size_t f = 0; f < particles.Fields().size(); ++f) {
     const FieldSpec &spec = particles.Fields()[f];
     if (KeepsSetupValue(spec.name)) continue;  // the TS solution already holds them, bit for bit
@@ -705,17 +786,20 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
     const size_t row = tsize * (size_t)spec.bs;
     char *data;
     PetscCall(particles.GetField(spec.name.c_str(), &data));
-    for (PetscInt i = 0; i < n; ++i) std::memcpy(data + row * i, &st->values[f][row * slot[i]], row);
+    for (PetscInt i = 0; i < n; ++i)
+      std::memcpy(data + row * i, &st->values[f][row * slot[i]], row);
     PetscCall(particles.RestoreField(spec.name.c_str(), &data));
   }
   st->pending = false;
   st->ids.clear();
   st->values.clear();
-  PetscCall(PetscPrintf(comm, "# restart: continuing at step %d, t = %.9e s\n", (int)st->step, (double)st->time));
+  PetscCall(PetscPrintf(comm, "# restart: continuing at step %d, t = %.9e s\n", (int)st->step,
+                        (double)st->time));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name, StateSection *section, PetscBool *found) {
+PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name,
+                                   StateSection *section, PetscBool *found) {
   PetscFunctionBeginUser;
   PetscViewer v;
   PetscCall(OpenHDF5(comm, path, FILE_MODE_READ, &v));
@@ -726,14 +810,17 @@ PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *
   *found = rows >= 0 ? PETSC_TRUE : PETSC_FALSE;
   const std::string source = std::string("the checkpoint ") + path;
   // the file is closed also when a dataset fails its checksum: an error leaves no open HDF5 file
-  PetscErrorCode ierr = ReadReplicatedReal(v, comm, (base + ".reals").c_str(), &section->reals, source.c_str());
-  if (!ierr) ierr = ReadReplicatedInt64(v, comm, (base + ".ints").c_str(), &section->ints, source.c_str());
+  PetscErrorCode ierr =
+      ReadReplicatedReal(v, comm, (base + ".reals").c_str(), &section->reals, source.c_str());
+  if (!ierr)
+    ierr = ReadReplicatedInt64(v, comm, (base + ".ints").c_str(), &section->ints, source.c_str());
   PetscCall(PetscViewerDestroy(&v));
   PetscCall(ierr);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest, PetscInt *latest_step) {
+PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest,
+                                    PetscInt *latest_step) {
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -751,14 +838,16 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
     if (DIR *d = opendir(dir.c_str())) {
       while (struct dirent *e = readdir(d)) {
         const std::string name = e->d_name;
-        const bool rotated = name.size() > base.size() + 1 && name.compare(0, base.size() + 1, base + ".") == 0 &&
-                             name.find_first_not_of("0123456789", base.size() + 1) == std::string::npos;
+        const bool rotated =
+            name.size() > base.size() + 1 && name.compare(0, base.size() + 1, base + ".") == 0 &&
+            name.find_first_not_of("0123456789", base.size() + 1) == std::string::npos;
         if (name != base && !rotated) continue;
         const std::string path = dir + "/" + name;
         hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
         if (f < 0) continue;
         int step = -1;
-        if (H5Aexists_by_name(f, kRun, "format", H5P_DEFAULT) > 0 && H5Aexists_by_name(f, kRun, "step", H5P_DEFAULT) > 0) {
+        if (H5Aexists_by_name(f, kRun, "format", H5P_DEFAULT) > 0 &&
+            H5Aexists_by_name(f, kRun, "step", H5P_DEFAULT) > 0) {
           hid_t a = H5Aopen_by_name(f, kRun, "step", H5P_DEFAULT, H5P_DEFAULT);
           if (a >= 0) {
             if (H5Aread(a, H5T_NATIVE_INT, &step) < 0) step = -1;
@@ -780,16 +869,18 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
       std::string bad;
       int match = f >= 0 ? CompareChecksums(f, "/", &bad) : -1;
       if (f >= 0) H5Fclose(f);
-      if (match == 1 && RunRecordIntact(c.path) == 0) match = 0, bad = "/run's attributes (the run record)";
+      if (match == 1 && RunRecordIntact(c.path) == 0)
+        match = 0, bad = "/run's attributes (the run record)";
       if (match == 1) {
         best = c.path;
         best_step = c.step;
         break;
       }
-      skipped += "# restart latest: skipping " + c.path + " (step " + std::to_string(c.step) + "): " +
-                 (match == 0 ? "damaged, its dataset " + bad + " differs from the checksum written with it"
-                             : std::string("its datasets cannot be read")) +
-                 "\n";
+      skipped +=
+          "# restart latest: skipping " + c.path + " (step " + std::to_string(c.step) + "): " +
+          (match == 0 ? "damaged, its dataset " + bad + " differs from the checksum written with it"
+                      : std::string("its datasets cannot be read")) +
+          "\n";
     }
   }
   if (!skipped.empty()) PetscCall(PetscPrintf(comm, "%s", skipped.c_str()));  // rank 0's text
@@ -806,7 +897,8 @@ PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std:
 PetscErrorCode CheckpointFileOption(std::string *file) {
   PetscFunctionBeginUser;
   char buf[PETSC_MAX_PATH_LEN] = "checkpoint.h5";
-  PetscCall(CheckOptionValue(PETSC_COMM_WORLD, nullptr, nullptr, "-checkpoint_file", OptionKind::kString));
+  PetscCall(CheckOptionValue(PETSC_COMM_WORLD, nullptr, nullptr, "-checkpoint_file",
+                             OptionKind::kString));
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-checkpoint_file", buf, sizeof buf, nullptr));
   *file = buf;
   PetscFunctionReturn(0);
@@ -819,17 +911,27 @@ PetscErrorCode AttachCheckpoints(Integrator &integrator) {
   char file[PETSC_MAX_PATH_LEN] = "checkpoint.h5";
   PetscBool fin = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Checkpoint / restart", "impactsph");
-  PetscCall(OptionsInt("-checkpoint_every", "Steps between checkpoints [-] (0: never)", "AttachCheckpoints", every, &every, nullptr));
-  PetscCall(OptionsString("-checkpoint_file", "Checkpoint file (HDF5); continue with -restart <file> or -restart latest",
-                               "AttachCheckpoints", file, file, sizeof file, nullptr));
-  PetscCall(OptionsInt("-checkpoint_keep", "Checkpoints kept [-]: the newest is <file>, older ones <file>.1, <file>.2, ...",
-                            "AttachCheckpoints", keep, &keep, nullptr));
-  PetscCall(OptionsBool("-checkpoint_final", "Also write a checkpoint after the last step", "AttachCheckpoints", fin, &fin, nullptr));
-  PetscCall(OptionsInt("-checkpoint_kill_at_step", "Testing only: kill rank 0 (SIGKILL) in the middle of the checkpoint write of this step [-]",
-                            "AttachCheckpoints", kill, &kill, nullptr));
+  PetscCall(OptionsInt("-checkpoint_every", "Steps between checkpoints [-] (0: never)",
+                       "AttachCheckpoints", every, &every, nullptr));
+  PetscCall(
+      OptionsString("-checkpoint_file",
+                    "Checkpoint file (HDF5); continue with -restart <file> or -restart latest",
+                    "AttachCheckpoints", file, file, sizeof file, nullptr));
+  PetscCall(
+      OptionsInt("-checkpoint_keep",
+                 "Checkpoints kept [-]: the newest is <file>, older ones <file>.1, <file>.2, ...",
+                 "AttachCheckpoints", keep, &keep, nullptr));
+  PetscCall(OptionsBool("-checkpoint_final", "Also write a checkpoint after the last step",
+                        "AttachCheckpoints", fin, &fin, nullptr));
+  PetscCall(OptionsInt(
+      "-checkpoint_kill_at_step",
+      "Testing only: kill rank 0 (SIGKILL) in the middle of the checkpoint write of this step [-]",
+      "AttachCheckpoints", kill, &kill, nullptr));
   PetscOptionsEnd();
-  PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_every must be >= 0 steps, got %d", (int)every);
-  PetscCheck(keep >= 1 && keep <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_keep must be in [1, 1000], got %d", (int)keep);
+  PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-checkpoint_every must be >= 0 steps, got %d", (int)every);
+  PetscCheck(keep >= 1 && keep <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-checkpoint_keep must be in [1, 1000], got %d", (int)keep);
   PetscCheck(file[0], comm, PETSC_ERR_ARG_WRONG, "-checkpoint_file must not be empty");
   g_kill_at_step = kill;
   if (ListingOnly()) PetscFunctionReturn(0);  // -help writes nothing
@@ -838,24 +940,27 @@ PetscErrorCode AttachCheckpoints(Integrator &integrator) {
   // is stopped early (a signal, -max_wall_time: Integrator::StopRequested), so that it can go on.
   const bool planned = every > 0 || fin;
   if (planned) {
-    PetscCall(CheckPathLength(comm, "-checkpoint_file", path + "." + std::to_string((long long)keep)));
+    PetscCall(
+        CheckPathLength(comm, "-checkpoint_file", path + "." + std::to_string((long long)keep)));
     PetscCall(PrepareOutputFile(comm, "-checkpoint_file", path));
   }
-  PetscCall(integrator.AddProcess(StepStage::kOutput, "checkpoint", [every, fin, path, keep](Integrator &I) -> PetscErrorCode {
-    PetscFunctionBeginUser;
-    bool last;
-    PetscCall(IsLastStep(I, &last));
-    const PetscInt step = I.StepNumber();
-    if ((every > 0 && step % every == 0) || (fin && last) || I.StopRequested()) {
-      const double t0 = MPI_Wtime();
-      PetscCall(WriteCheckpoint(path.c_str(), I, StateKind::Checkpoint, keep));
-      PetscCall(PetscPrintf(I.GetParticles().Comm(), "# checkpoint: step %d, t = %.9e s -> %s (%.3f s)\n", (int)step, (double)I.Time(),
-                            path.c_str(), MPI_Wtime() - t0));
-      I.NoteOutputWall(MPI_Wtime() - t0);
-      PetscCall(I.RunCheckpointListeners());
-    }
-    PetscFunctionReturn(0);
-  }));
+  PetscCall(integrator.AddProcess(
+      StepStage::kOutput, "checkpoint", [every, fin, path, keep](Integrator &I) -> PetscErrorCode {
+        PetscFunctionBeginUser;
+        bool last;
+        PetscCall(IsLastStep(I, &last));
+        const PetscInt step = I.StepNumber();
+        if ((every > 0 && step % every == 0) || (fin && last) || I.StopRequested()) {
+          const double t0 = MPI_Wtime();
+          PetscCall(WriteCheckpoint(path.c_str(), I, StateKind::Checkpoint, keep));
+          PetscCall(PetscPrintf(I.GetParticles().Comm(),
+                                "# checkpoint: step %d, t = %.9e s -> %s (%.3f s)\n", (int)step,
+                                (double)I.Time(), path.c_str(), MPI_Wtime() - t0));
+          I.NoteOutputWall(MPI_Wtime() - t0);
+          PetscCall(I.RunCheckpointListeners());
+        }
+        PetscFunctionReturn(0);
+      }));
   PetscFunctionReturn(0);
 }
 

@@ -43,8 +43,8 @@ std::string ChecksumHex(std::uint64_t sum) {
 
 namespace {
 
-
-PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t bytes, std::string *hex) {
+PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t bytes,
+                             std::string *hex) {
   PetscFunctionBeginUser;
   const std::uint64_t sum = FieldHashSum(data, n, bytes);
   std::uint64_t total = 0;
@@ -55,8 +55,8 @@ PetscErrorCode FieldChecksum(MPI_Comm comm, const void *data, PetscInt n, size_t
 
 // The dataset's `checksum` attribute (when it has one: files of older builds have none)
 // against the hex of what was read; `what` names the kind of dataset in the error.
-PetscErrorCode CheckChecksum(PetscViewer viewer, MPI_Comm comm, const char *path, const std::string &got, const char *source,
-                             const char *what) {
+PetscErrorCode CheckChecksum(PetscViewer viewer, MPI_Comm comm, const char *path,
+                             const std::string &got, const char *source, const char *what) {
   PetscFunctionBeginUser;
   PetscBool has_sum;
   PetscCall(PetscViewerHDF5HasAttribute(viewer, path, "checksum", &has_sum));
@@ -65,31 +65,39 @@ PetscErrorCode CheckChecksum(PetscViewer viewer, MPI_Comm comm, const char *path
   PetscCall(PetscViewerHDF5ReadAttribute(viewer, path, "checksum", PETSC_STRING, nullptr, &want));
   const bool same = got == want;
   PetscCall(PetscFree(want));
-  PetscCheck(same, comm, PETSC_ERR_FILE_UNEXPECTED, "%s is damaged: its %s %s differs from the checksum written with it", source, what,
+  PetscCheck(same, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s is damaged: its %s %s differs from the checksum written with it", source, what,
              path);
   PetscFunctionReturn(0);
 }
 
 // HDF5 calls return a negative value on failure (HDF5 prints its own error stack).
-#define IMPACTSPH_H5(expr)                                                                      \
-  do {                                                                                          \
-    if ((expr) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #expr);     \
+#define IMPACTSPH_H5(expr)                                                                  \
+  do {                                                                                      \
+    if ((expr) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #expr); \
   } while (0)
 // A collective transfer whose failure every rank learns of at once (a full disk may fail the
 // write on one rank only: the others would go on into the next collective call and wait forever).
-#define IMPACTSPH_H5_ALL(comm, expr)                                                                          \
-  do {                                                                                                        \
-    int bad_ = (expr) < 0 ? 1 : 0, any_ = 0;                                                                  \
-    PetscCallMPI(MPI_Allreduce(&bad_, &any_, 1, MPI_INT, MPI_MAX, comm));                                     \
-    if (any_) SETERRQ(comm, PETSC_ERR_FILE_WRITE, "HDF5 call failed on %s: %s", bad_ ? "this rank" : "another rank", #expr); \
+#define IMPACTSPH_H5_ALL(comm, expr)                                      \
+  do {                                                                    \
+    int bad_ = (expr) < 0 ? 1 : 0, any_ = 0;                              \
+    PetscCallMPI(MPI_Allreduce(&bad_, &any_, 1, MPI_INT, MPI_MAX, comm)); \
+    if (any_)                                                             \
+      SETERRQ(comm, PETSC_ERR_FILE_WRITE, "HDF5 call failed on %s: %s",   \
+              bad_ ? "this rank" : "another rank", #expr);                \
   } while (0)
 
 PetscErrorCode NativeTypes(PetscDataType type, hid_t *mem) {
   PetscFunctionBeginUser;
-  if (type == PETSC_INT) *mem = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32;
-  else if (type == PETSC_INT64) *mem = H5T_NATIVE_INT64;
-  else if (type == PETSC_REAL && sizeof(PetscReal) == sizeof(double)) *mem = H5T_NATIVE_DOUBLE;  // small replicated arrays
-  else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "particle field type %s is not supported by the HDF5 output", PetscDataTypes[type]);
+  if (type == PETSC_INT)
+    *mem = sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32;
+  else if (type == PETSC_INT64)
+    *mem = H5T_NATIVE_INT64;
+  else if (type == PETSC_REAL && sizeof(PetscReal) == sizeof(double))
+    *mem = H5T_NATIVE_DOUBLE;  // small replicated arrays
+  else
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP,
+            "particle field type %s is not supported by the HDF5 output", PetscDataTypes[type]);
   PetscFunctionReturn(0);
 }
 
@@ -123,7 +131,8 @@ hid_t TransferList() {
 }
 
 // Selects rows [offset, offset + n) x all columns of a [total, bs] (or [total]) space.
-PetscErrorCode SelectRows(hid_t fspace, int rank, long long offset, PetscInt n, PetscInt bs, hid_t *mspace) {
+PetscErrorCode SelectRows(hid_t fspace, int rank, long long offset, PetscInt n, PetscInt bs,
+                          hid_t *mspace) {
   PetscFunctionBeginUser;
   hsize_t start[2] = {(hsize_t)offset, 0}, count[2] = {(hsize_t)n, (hsize_t)bs};
   *mspace = H5Screate_simple(rank, count, nullptr);
@@ -140,8 +149,8 @@ PetscErrorCode SelectRows(hid_t fspace, int rank, long long offset, PetscInt n, 
 // Rows [offset, offset + n) of an integer (or, for the small replicated arrays, real) dataset
 // through the HDF5 C API, offset = the rows of the lower ranks: write creates the dataset of
 // all ranks' rows, read opens it. Collective.
-PetscErrorCode TransferRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, void *data, PetscInt n,
-                            PetscInt bs, bool write) {
+PetscErrorCode TransferRows(PetscViewer viewer, MPI_Comm comm, const std::string &path,
+                            PetscDataType type, void *data, PetscInt n, PetscInt bs, bool write) {
   PetscFunctionBeginUser;
   hid_t file, mem = H5I_INVALID_HID;
   PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
@@ -155,7 +164,8 @@ PetscErrorCode TransferRows(PetscViewer viewer, MPI_Comm comm, const std::string
     fspace = H5Screate_simple(rank, dims, nullptr);
     IMPACTSPH_H5(fspace);
     dset = H5Dcreate2(file, path.c_str(), mem, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    PetscCheck(dset >= 0, comm, PETSC_ERR_FILE_WRITE, "cannot create HDF5 dataset %s (does it exist already?)", path.c_str());
+    PetscCheck(dset >= 0, comm, PETSC_ERR_FILE_WRITE,
+               "cannot create HDF5 dataset %s (does it exist already?)", path.c_str());
   } else {
     dset = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
     PetscCheck(dset >= 0, comm, PETSC_ERR_FILE_READ, "cannot open HDF5 dataset %s", path.c_str());
@@ -165,28 +175,35 @@ PetscErrorCode TransferRows(PetscViewer viewer, MPI_Comm comm, const std::string
   hid_t mspace;
   PetscCall(SelectRows(fspace, rank, offset, n, bs, &mspace));
   herr_t written = 0;
-  if (total > 0) {  // an empty contiguous dataset has no file address: a collective transfer of it fails
+  if (total >
+      0) {  // an empty contiguous dataset has no file address: a collective transfer of it fails
     hid_t dxpl = TransferList();
     IMPACTSPH_H5(dxpl);
-    if (write) written = H5Dwrite(dset, mem, mspace, fspace, dxpl, data);
-    else IMPACTSPH_H5(H5Dread(dset, mem, mspace, fspace, dxpl, data));  // HDF5 converts stored integer widths
+    if (write)
+      written = H5Dwrite(dset, mem, mspace, fspace, dxpl, data);
+    else
+      IMPACTSPH_H5(
+          H5Dread(dset, mem, mspace, fspace, dxpl, data));  // HDF5 converts stored integer widths
     IMPACTSPH_H5(H5Pclose(dxpl));
   }
   IMPACTSPH_H5(H5Sclose(mspace));
   IMPACTSPH_H5(H5Sclose(fspace));
   const herr_t closed = H5Dclose(dset);
-  if (write) IMPACTSPH_H5_ALL(comm, written < 0 ? written : closed);
-  else IMPACTSPH_H5(closed);
+  if (write)
+    IMPACTSPH_H5_ALL(comm, written < 0 ? written : closed);
+  else
+    IMPACTSPH_H5(closed);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WriteRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, const void *data, PetscInt n,
-                         PetscInt bs) {
-  return TransferRows(viewer, comm, path, type, const_cast<void *>(data), n, bs, true);  // only read from
+PetscErrorCode WriteRows(PetscViewer viewer, MPI_Comm comm, const std::string &path,
+                         PetscDataType type, const void *data, PetscInt n, PetscInt bs) {
+  return TransferRows(viewer, comm, path, type, const_cast<void *>(data), n, bs,
+                      true);  // only read from
 }
 
-PetscErrorCode ReadRows(PetscViewer viewer, MPI_Comm comm, const std::string &path, PetscDataType type, void *data, PetscInt n,
-                        PetscInt bs) {
+PetscErrorCode ReadRows(PetscViewer viewer, MPI_Comm comm, const std::string &path,
+                        PetscDataType type, void *data, PetscInt n, PetscInt bs) {
   return TransferRows(viewer, comm, path, type, data, n, bs, false);
 }
 
@@ -219,8 +236,8 @@ const char *FieldUnits(const std::string &name, int dim) {
   return "-";
 }
 
-PetscErrorCode DatasetShape(PetscViewer viewer, const char *group, const char *name, long long *rows, long long *cols,
-                            PetscBool *is_integer) {
+PetscErrorCode DatasetShape(PetscViewer viewer, const char *group, const char *name,
+                            long long *rows, long long *cols, PetscBool *is_integer) {
   PetscFunctionBeginUser;
   hid_t file;
   PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
@@ -252,8 +269,9 @@ PetscErrorCode DatasetShape(PetscViewer viewer, const char *group, const char *n
 namespace {
 // Reads a small 1D dataset on rank 0 and broadcasts it (empty when missing).
 template <typename T>
-PetscErrorCode ReadReplicated(PetscViewer viewer, MPI_Comm comm, const char *path, PetscDataType type, MPI_Datatype mpi_type,
-                              std::vector<T> *values, const char *source) {
+PetscErrorCode ReadReplicated(PetscViewer viewer, MPI_Comm comm, const char *path,
+                              PetscDataType type, MPI_Datatype mpi_type, std::vector<T> *values,
+                              const char *source) {
   PetscFunctionBeginUser;
   std::string p(path);
   const size_t slash = p.rfind('/');
@@ -264,46 +282,56 @@ PetscErrorCode ReadReplicated(PetscViewer viewer, MPI_Comm comm, const char *pat
   values->clear();
   if (rows < 0) PetscFunctionReturn(0);
   const bool want_int = type != PETSC_REAL;
-  PetscCheck((is_int == PETSC_TRUE) == want_int && cols == 1, comm, PETSC_ERR_FILE_UNEXPECTED, "dataset %s is not a 1D %s array", path,
-             want_int ? "integer" : "real");
+  PetscCheck((is_int == PETSC_TRUE) == want_int && cols == 1, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "dataset %s is not a 1D %s array", path, want_int ? "integer" : "real");
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   values->resize((size_t)rows);
   PetscCall(ReadRows(viewer, comm, path, type, values->data(), rank == 0 ? (PetscInt)rows : 0, 1));
   PetscCallMPI(MPI_Bcast(values->data(), (int)rows, mpi_type, 0, comm));
-  PetscCall(CheckChecksum(viewer, comm, path, ChecksumHex(FieldHashSum(values->data(), (PetscInt)rows, sizeof(T))), source, "dataset"));
+  PetscCall(CheckChecksum(viewer, comm, path,
+                          ChecksumHex(FieldHashSum(values->data(), (PetscInt)rows, sizeof(T))),
+                          source, "dataset"));
   PetscFunctionReturn(0);
 }
 
 // Writes rank 0's copy of a small array known on every rank.
 template <typename T>
-PetscErrorCode WriteReplicated(PetscViewer viewer, MPI_Comm comm, const char *path, PetscDataType type, const std::vector<T> &values) {
+PetscErrorCode WriteReplicated(PetscViewer viewer, MPI_Comm comm, const char *path,
+                               PetscDataType type, const std::vector<T> &values) {
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(WriteRows(viewer, comm, path, type, values.data(), rank == 0 ? (PetscInt)values.size() : 0, 1));
+  PetscCall(WriteRows(viewer, comm, path, type, values.data(),
+                      rank == 0 ? (PetscInt)values.size() : 0, 1));
   char sum[17];  // rank 0's, as its values are the ones written
-  std::snprintf(sum, sizeof sum, "%s", ChecksumHex(FieldHashSum(values.data(), (PetscInt)values.size(), sizeof(T))).c_str());
+  std::snprintf(
+      sum, sizeof sum, "%s",
+      ChecksumHex(FieldHashSum(values.data(), (PetscInt)values.size(), sizeof(T))).c_str());
   PetscCallMPI(MPI_Bcast(sum, sizeof sum, MPI_CHAR, 0, comm));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, path, "checksum", PETSC_STRING, sum));
   PetscFunctionReturn(0);
 }
 }  // namespace
 
-PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<long long> &values) {
+PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                    const std::vector<long long> &values) {
   static_assert(sizeof(long long) == sizeof(PetscInt64), "long long must be 64-bit");
   return WriteReplicated(viewer, comm, path, PETSC_INT64, values);
 }
 
-PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values, const char *source) {
+PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                   std::vector<long long> *values, const char *source) {
   return ReadReplicated(viewer, comm, path, PETSC_INT64, MPI_LONG_LONG, values, source);
 }
 
-PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values) {
+PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                   const std::vector<Real> &values) {
   return WriteReplicated(viewer, comm, path, PETSC_REAL, values);
 }
 
-PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values, const char *source) {
+PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                  std::vector<Real> *values, const char *source) {
   return ReadReplicated(viewer, comm, path, PETSC_REAL, MPIU_REAL, values, source);
 }
 
@@ -314,14 +342,16 @@ PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particl
   PetscCall(particles.LocalSize(&n));
   long long offset, total;
   PetscCall(RowRange(comm, n, &offset, &total));
-  PetscCheck(total <= PETSC_MAX_INT, comm, PETSC_ERR_SUP, "%lld particles: the row index of %s needs 64-bit PetscInt", total, path);
+  PetscCheck(total <= PETSC_MAX_INT, comm, PETSC_ERR_SUP,
+             "%lld particles: the row index of %s needs 64-bit PetscInt", total, path);
   std::vector<PetscInt> rows((size_t)n);
   for (PetscInt i = 0; i < n; ++i) rows[i] = (PetscInt)(offset + i);
   PetscCall(WriteRows(viewer, comm, path, PETSC_INT, rows.data(), n, 1));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const Particles &particles,
+PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group,
+                                   const Particles &particles,
                                    const std::vector<std::string> &names) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
@@ -349,7 +379,8 @@ PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const 
       PetscCall(WriteRows(viewer, comm, path, f.type, data, n, f.bs));
       PetscCall(particles.RestoreField(f.name.c_str(), &data));
     }
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, path.c_str(), "units", PETSC_STRING, FieldUnits(f.name, particles.Dim())));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, path.c_str(), "units", PETSC_STRING,
+                                            FieldUnits(f.name, particles.Dim())));
     size_t tsize;
     void *data;
     std::string sum;
@@ -357,13 +388,15 @@ PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const 
     PetscCall(particles.GetField(f.name.c_str(), &data));
     PetscCall(FieldChecksum(comm, data, n, tsize * f.bs, &sum));
     PetscCall(particles.RestoreField(f.name.c_str(), &data));
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, path.c_str(), "checksum", PETSC_STRING, sum.c_str()));
+    PetscCall(
+        PetscViewerHDF5WriteAttribute(viewer, path.c_str(), "checksum", PETSC_STRING, sum.c_str()));
   }
   PetscCall(PetscViewerHDF5PopGroup(viewer));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles, const char *source) {
+PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles,
+                                  const char *source) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
   PetscInt n, N;
@@ -374,7 +407,8 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
     long long rows, cols;
     PetscBool is_int;
     PetscCall(DatasetShape(viewer, group, f.name.c_str(), &rows, &cols, &is_int));
-    if (rows < 0 && f.optional) {  // e.g. the step rates of -ts_type kdk in a state written under rk
+    if (rows < 0 &&
+        f.optional) {  // e.g. the step rates of -ts_type kdk in a state written under rk
       size_t tsize;
       char *data;
       PetscCall(PetscDataTypeGetSize(f.type, &tsize));
@@ -383,10 +417,13 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
       PetscCall(particles.RestoreField(f.name.c_str(), &data));
       continue;
     }
-    PetscCheck(rows >= 0, comm, PETSC_ERR_FILE_UNEXPECTED, "particle field %s is missing from %s in the HDF5 file", f.name.c_str(), group);
-    PetscCheck(rows == N && cols == f.bs && (is_int == (f.type != PETSC_REAL)), comm, PETSC_ERR_FILE_UNEXPECTED,
-               "dataset %s/%s is %lld x %lld (%s), the swarm field needs %d x %d (%s)", group, f.name.c_str(), rows, cols,
-               is_int ? "integer" : "real", (int)N, (int)f.bs, f.type == PETSC_REAL ? "real" : "integer");
+    PetscCheck(rows >= 0, comm, PETSC_ERR_FILE_UNEXPECTED,
+               "particle field %s is missing from %s in the HDF5 file", f.name.c_str(), group);
+    PetscCheck(rows == N && cols == f.bs && (is_int == (f.type != PETSC_REAL)), comm,
+               PETSC_ERR_FILE_UNEXPECTED,
+               "dataset %s/%s is %lld x %lld (%s), the swarm field needs %d x %d (%s)", group,
+               f.name.c_str(), rows, cols, is_int ? "integer" : "real", (int)N, (int)f.bs,
+               f.type == PETSC_REAL ? "real" : "integer");
     if (f.type == PETSC_REAL) {
       Vec v;
       PetscCall(VecCreate(comm, &v));
@@ -415,7 +452,8 @@ PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particl
     std::string got;
     PetscCall(PetscDataTypeGetSize(f.type, &tsize));
     PetscCall(particles.GetField(f.name.c_str(), &data));
-    PetscCall(FieldChecksum(comm, data, n, tsize * f.bs, &got));  // collective: every rank hashes its rows
+    PetscCall(FieldChecksum(comm, data, n, tsize * f.bs,
+                            &got));  // collective: every rank hashes its rows
     PetscCall(particles.RestoreField(f.name.c_str(), &data));
     PetscCall(CheckChecksum(viewer, comm, path.c_str(), got, source, "particle field"));
   }
@@ -500,10 +538,12 @@ bool DatasetHashSum(hid_t d, std::uint64_t *sum) {
 H5O_type_t ObjectType(hid_t g, const char *name) {
 #if H5_VERSION_GE(1, 12, 0)
   H5O_info2_t info;
-  if (H5Oget_info_by_name3(g, name, &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return H5O_TYPE_UNKNOWN;
+  if (H5Oget_info_by_name3(g, name, &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    return H5O_TYPE_UNKNOWN;
 #else
   H5O_info_t info;
-  if (H5Oget_info_by_name2(g, name, &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return H5O_TYPE_UNKNOWN;
+  if (H5Oget_info_by_name2(g, name, &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    return H5O_TYPE_UNKNOWN;
 #endif
   return info.type;
 }
@@ -523,7 +563,8 @@ int CompareChecksums(hid_t file, const char *group, std::string *bad) {
       result = CompareChecksums(file, path.c_str(), bad);
       continue;
     }
-    if (type != H5O_TYPE_DATASET) {  // a named datatype holds no data; an unreadable header is damage
+    if (type !=
+        H5O_TYPE_DATASET) {  // a named datatype holds no data; an unreadable header is damage
       if (type == H5O_TYPE_UNKNOWN) result = -1;
       continue;
     }
@@ -535,9 +576,11 @@ int CompareChecksums(hid_t file, const char *group, std::string *bad) {
     std::string want;
     const int has = ReadChecksumAttribute(d, &want);
     std::uint64_t sum;
-    if (has < 0) result = -1;
+    if (has < 0)
+      result = -1;
     else if (has == 1) {
-      if (!DatasetHashSum(d, &sum)) result = -1;
+      if (!DatasetHashSum(d, &sum))
+        result = -1;
       else if (ChecksumHex(sum) != want) {
         result = 0;
         *bad = path;

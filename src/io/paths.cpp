@@ -77,11 +77,13 @@ PetscErrorCode CheckPathLength(MPI_Comm comm, const char *option, const std::str
   PetscFunctionBeginUser;
   PetscCheck(!path.empty(), comm, PETSC_ERR_ARG_WRONG, "%s must not be empty", option);
   PetscCheck(path.size() + 16 < (size_t)PATH_MAX, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "%s: the path has %zu characters; this system allows at most %d (PATH_MAX, with room for a temporary suffix): %.80s...",
+             "%s: the path has %zu characters; this system allows at most %d (PATH_MAX, with room "
+             "for a temporary suffix): %.80s...",
              option, path.size(), (int)PATH_MAX - 17, path.c_str());
   const std::string base = BaseName(path);
   PetscCheck(base.size() + 16 <= (size_t)NAME_MAX, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "%s: the file name '%.40s...' has %zu characters; at most %d are allowed (NAME_MAX, with room for a temporary suffix)",
+             "%s: the file name '%.40s...' has %zu characters; at most %d are allowed (NAME_MAX, "
+             "with room for a temporary suffix)",
              option, base.c_str(), base.size(), (int)NAME_MAX - 16);
   PetscFunctionReturn(0);
 }
@@ -94,12 +96,16 @@ PetscErrorCode PrepareOutputDir(MPI_Comm comm, const char *option, const std::st
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   int status[2] = {0, 0};  // stage (1: create, 2: write), errno
   if (rank == 0) {
-    if ((status[1] = MakeDirs(dir))) status[0] = 1;
-    else if ((status[1] = ProbeWritable(dir))) status[0] = 2;
+    if ((status[1] = MakeDirs(dir)))
+      status[0] = 1;
+    else if ((status[1] = ProbeWritable(dir)))
+      status[0] = 2;
   }
   PetscCallMPI(MPI_Bcast(status, 2, MPI_INT, 0, comm));
-  PetscCheck(status[0] != 1, comm, PETSC_ERR_FILE_OPEN, "%s: cannot create the directory %s: %s", option, dir.c_str(), std::strerror(status[1]));
-  PetscCheck(status[0] != 2, comm, PETSC_ERR_FILE_WRITE, "%s: cannot write into the directory %s: %s", option, dir.c_str(),
+  PetscCheck(status[0] != 1, comm, PETSC_ERR_FILE_OPEN, "%s: cannot create the directory %s: %s",
+             option, dir.c_str(), std::strerror(status[1]));
+  PetscCheck(status[0] != 2, comm, PETSC_ERR_FILE_WRITE,
+             "%s: cannot write into the directory %s: %s", option, dir.c_str(),
              std::strerror(status[1]));
   PetscFunctionReturn(0);
 }
@@ -107,7 +113,8 @@ PetscErrorCode PrepareOutputDir(MPI_Comm comm, const char *option, const std::st
 PetscErrorCode PrepareOutputFile(MPI_Comm comm, const char *option, const std::string &path) {
   PetscFunctionBeginUser;
   PetscCall(CheckPathLength(comm, option, path));
-  PetscCheck(path.back() != '/', comm, PETSC_ERR_ARG_WRONG, "%s %s names a directory, not a file", option, path.c_str());
+  PetscCheck(path.back() != '/', comm, PETSC_ERR_ARG_WRONG, "%s %s names a directory, not a file",
+             option, path.c_str());
   if (ListingOnly()) PetscFunctionReturn(0);
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -115,7 +122,8 @@ PetscErrorCode PrepareOutputFile(MPI_Comm comm, const char *option, const std::s
   struct stat st;
   if (rank == 0) is_dir = stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
   PetscCallMPI(MPI_Bcast(&is_dir, 1, MPI_INT, 0, comm));
-  PetscCheck(!is_dir, comm, PETSC_ERR_ARG_WRONG, "%s %s is a directory, not a file", option, path.c_str());
+  PetscCheck(!is_dir, comm, PETSC_ERR_ARG_WRONG, "%s %s is a directory, not a file", option,
+             path.c_str());
   PetscCall(PrepareOutputDir(comm, option, DirName(path)));
   PetscCall(ClaimOutputFile(comm, option, path));
   PetscFunctionReturn(0);
@@ -140,7 +148,9 @@ PetscErrorCode ClaimOutputFile(MPI_Comm comm, const char *option, const std::str
     struct stat st;
     if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) status = 1;
     char dir[PATH_MAX];
-    const std::string canonical = (realpath(DirName(path).c_str(), dir) ? std::string(dir) : DirName(path)) + "/" + BaseName(path);
+    const std::string canonical =
+        (realpath(DirName(path).c_str(), dir) ? std::string(dir) : DirName(path)) + "/" +
+        BaseName(path);
     auto it = Claims().find(canonical);
     if (!status && it != Claims().end() && it->second != option) {
       status = 2;
@@ -151,15 +161,19 @@ PetscErrorCode ClaimOutputFile(MPI_Comm comm, const char *option, const std::str
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
   PetscCallMPI(MPI_Bcast(other, (int)sizeof other, MPI_CHAR, 0, comm));
   PetscCheck(status != 1, comm, PETSC_ERR_ARG_WRONG,
-             "%s %s exists and is not a regular file (a device, pipe, socket or directory): an output is written to a temporary "
+             "%s %s exists and is not a regular file (a device, pipe, socket or directory): an "
+             "output is written to a temporary "
              "file and renamed over its name, which would replace it; name a regular file",
              option, path.c_str());
-  PetscCheck(status != 2, comm, PETSC_ERR_ARG_WRONG, "%s %s is also the output file of %s: one would overwrite the other; give them different names",
+  PetscCheck(status != 2, comm, PETSC_ERR_ARG_WRONG,
+             "%s %s is also the output file of %s: one would overwrite the other; give them "
+             "different names",
              option, path.c_str(), other);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mode, PetscViewer *viewer) {
+PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mode,
+                        PetscViewer *viewer) {
   PetscFunctionBeginUser;
   if (path.size() < kDirectOpen) {
     PetscCall(PetscViewerHDF5Open(comm, path.c_str(), mode, viewer));
@@ -174,13 +188,15 @@ PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mo
   if (any) {
     if (!err && cwd >= 0 && fchdir(cwd) != 0) err = errno;
     if (cwd >= 0) close(cwd);
-    SETERRQ(comm, PETSC_ERR_FILE_OPEN, "cannot enter the directory of %s to open it: %s", path.c_str(), std::strerror(any));
+    SETERRQ(comm, PETSC_ERR_FILE_OPEN, "cannot enter the directory of %s to open it: %s",
+            path.c_str(), std::strerror(any));
   }
   const PetscErrorCode ierr = PetscViewerHDF5Open(comm, base.c_str(), mode, viewer);
   const int back = fchdir(cwd) == 0 ? 0 : errno;
   close(cwd);
   PetscCall(ierr);
-  PetscCheck(!back, PETSC_COMM_SELF, PETSC_ERR_SYS, "cannot return to the working directory after opening %s: %s", path.c_str(),
+  PetscCheck(!back, PETSC_COMM_SELF, PETSC_ERR_SYS,
+             "cannot return to the working directory after opening %s: %s", path.c_str(),
              std::strerror(back));
   PetscFunctionReturn(0);
 }

@@ -28,14 +28,18 @@ std::vector<std::string> &DefaultsSet() {  // the options SetupRunDirectory inse
   return names;
 }
 
-bool ReadLate(const std::string &name) {  // options PETSc reads after the set-up (PetscFinalize, TSSolve's viewers)
-  static const char *const late[] = {"options_left", "malloc_dump", "malloc_view", "malloc_debug", "memory_view", "objects_dump",
-                                     "log_", "help", "h", "unused_options", "options_view", "check_pointer_intensity"};
+bool ReadLate(const std::string &name) {  // options PETSc reads after the set-up (PetscFinalize,
+                                          // TSSolve's viewers)
+  static const char *const late[] = {"options_left",   "malloc_dump",  "malloc_view",
+                                     "malloc_debug",   "memory_view",  "objects_dump",
+                                     "log_",           "help",         "h",
+                                     "unused_options", "options_view", "check_pointer_intensity"};
   for (const char *p : late) {
     const size_t n = std::strlen(p);
     if (name.compare(0, n, p) == 0 && (p[n - 1] == '_' || name.size() == n)) return true;
   }
-  return name.size() >= 4 && (name.find("_view") != std::string::npos || name.compare(name.size() - 4, 4, "view") == 0);
+  return name.size() >= 4 &&
+         (name.find("_view") != std::string::npos || name.compare(name.size() - 4, 4, "view") == 0);
 }
 
 }  // namespace
@@ -45,9 +49,11 @@ PetscErrorCode SetupRunDirectory(MPI_Comm comm) {
   char dir[PETSC_MAX_PATH_LEN] = "";
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Run directory", "impactsph");
-  PetscCall(OptionsString("-run_dir", "Directory of every output of the run (snapshots, impact.csv, summary.json, checkpoints, "
-                               "blow-up dumps; created); -restart latest resumes from its newest checkpoint",
-                               "SetupRunDirectory", dir, dir, sizeof dir, &set));
+  PetscCall(OptionsString(
+      "-run_dir",
+      "Directory of every output of the run (snapshots, impact.csv, summary.json, checkpoints, "
+      "blow-up dumps; created); -restart latest resumes from its newest checkpoint",
+      "SetupRunDirectory", dir, dir, sizeof dir, &set));
   PetscOptionsEnd();
   if (ListingOnly()) {  // a listing of the options sets the case up but never steps or writes
     PetscCall(PetscOptionsSetValue(nullptr, "-ts_max_steps", "0"));
@@ -59,11 +65,12 @@ PetscErrorCode SetupRunDirectory(MPI_Comm comm) {
   while (d.size() > 1 && d.back() == '/') d.pop_back();
   PetscCall(CheckPathLength(comm, "-run_dir", d + "/checkpoint.h5.1000"));
   PetscCall(PrepareOutputDir(comm, "-run_dir", d));
-  const std::pair<const char *, std::string> defaults[] = {{"-output_dir", d},
-                                                           {"-diag_output_dir", d},
-                                                           {"-checkpoint_file", d + "/checkpoint.h5"},
-                                                           {"-blowup_dump", d + "/blowup"},
-                                                           {"-impact_pack_output", d + "/packed.h5"}};
+  const std::pair<const char *, std::string> defaults[] = {
+      {"-output_dir", d},
+      {"-diag_output_dir", d},
+      {"-checkpoint_file", d + "/checkpoint.h5"},
+      {"-blowup_dump", d + "/blowup"},
+      {"-impact_pack_output", d + "/packed.h5"}};
   for (const auto &o : defaults) {
     PetscBool given;
     PetscCall(PetscOptionsHasName(nullptr, nullptr, o.first, &given));
@@ -82,10 +89,14 @@ PetscErrorCode CheckUnusedOptions(MPI_Comm comm) {
   const char *const modes[] = {"warn", "error", "ignore", "UnusedOptions", "UNUSED_", nullptr};
   PetscEnum mode = (PetscEnum)0;
   PetscOptionsBegin(comm, nullptr, "Unused options", "impactsph");
-  PetscCall(OptionsEnum("-unused_options", "Options given but never read (e.g. misspelt): warn, error (stop before the first step) "
-                             "or ignore", "CheckUnusedOptions", modes, mode, &mode, nullptr));
+  PetscCall(OptionsEnum(
+      "-unused_options",
+      "Options given but never read (e.g. misspelt): warn, error (stop before the first step) "
+      "or ignore",
+      "CheckUnusedOptions", modes, mode, &mode, nullptr));
   PetscOptionsEnd();
-  if (ListingOnly() || mode == (PetscEnum)2) PetscFunctionReturn(0);  // read first, so that -help lists it
+  if (ListingOnly() || mode == (PetscEnum)2)
+    PetscFunctionReturn(0);  // read first, so that -help lists it
   PetscInt n;
   char **names, **values;
   PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
@@ -96,14 +107,19 @@ PetscErrorCode CheckUnusedOptions(MPI_Comm comm) {
     bool ours = false;
     for (const auto &d : DefaultsSet()) ours = ours || d == name;
     if (ours) continue;
-    list += std::string(list.empty() ? "" : ", ") + "-" + name + (values[i] ? std::string(" ") + values[i] : std::string());
+    list += std::string(list.empty() ? "" : ", ") + "-" + name +
+            (values[i] ? std::string(" ") + values[i] : std::string());
     if (mode == (PetscEnum)0)
-      PetscCall(PetscPrintf(comm, "# WARNING: option -%s was given but is not used by this run (misspelt? not read by this case?)\n",
+      PetscCall(PetscPrintf(comm,
+                            "# WARNING: option -%s was given but is not used by this run "
+                            "(misspelt? not read by this case?)\n",
                             names[i]));
   }
   PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
   PetscCheck(mode != (PetscEnum)1 || list.empty(), comm, PETSC_ERR_ARG_WRONG,
-             "options given but not used by this run (misspelt? not read by this case?): %s (-unused_options error)", list.c_str());
+             "options given but not used by this run (misspelt? not read by this case?): %s "
+             "(-unused_options error)",
+             list.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -134,7 +150,8 @@ int TakeLock(const std::string &path, std::string *why, std::string *note) {
       const std::time_t now = std::time(nullptr);
       char when[64];
       std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%S", std::localtime(&now));
-      const int n = std::snprintf(text, sizeof text, "host %s\npid %ld\nstarted %s\n", HostName().c_str(), (long)getpid(), when);
+      const int n = std::snprintf(text, sizeof text, "host %s\npid %ld\nstarted %s\n",
+                                  HostName().c_str(), (long)getpid(), when);
       const bool ok = write(fd, text, (size_t)n) == n;
       const int err = errno;
       close(fd);
@@ -156,25 +173,34 @@ int TakeLock(const std::string &path, std::string *why, std::string *note) {
     std::string key, host, started;
     long pid = -1;
     while (in >> key) {
-      if (key == "host") in >> host;
-      else if (key == "pid") in >> pid;
-      else if (key == "started") in >> started;
+      if (key == "host")
+        in >> host;
+      else if (key == "pid")
+        in >> pid;
+      else if (key == "started")
+        in >> started;
     }
     const bool here = host == HostName();
     const bool gone = here && pid > 0 && kill((pid_t)pid, 0) != 0 && errno == ESRCH;
     if (!gone || attempt > 0) {
-      *why = "the run directory is in use by the run of pid " + std::to_string(pid) + " on host " + (host.empty() ? "?" : host) +
-             " started " + (started.empty() ? "?" : started) + " (lock file " + path + "); wait for that run to end" +
-             (here ? "" : ", or remove the lock file if it is gone (a lock of another host is not checked)");
+      *why =
+          "the run directory is in use by the run of pid " + std::to_string(pid) + " on host " +
+          (host.empty() ? "?" : host) + " started " + (started.empty() ? "?" : started) +
+          " (lock file " + path + "); wait for that run to end" +
+          (here
+               ? ""
+               : ", or remove the lock file if it is gone (a lock of another host is not checked)");
       return 2;
     }
-    *note = "# run directory: taking over the stale lock " + path + " of pid " + std::to_string(pid) + " (no such process on " + host + ")\n";
+    *note = "# run directory: taking over the stale lock " + path + " of pid " +
+            std::to_string(pid) + " (no such process on " + host + ")\n";
     unlink(path.c_str());
   }
   return 1;
 }
 
-bool IsRegularFile(const std::string &path) {  // results are files; a device or a pipe is not removed (ClaimOutputFile refuses it)
+bool IsRegularFile(const std::string &path) {  // results are files; a device or a pipe is not
+                                               // removed (ClaimOutputFile refuses it)
   struct stat st;
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
@@ -183,16 +209,19 @@ bool IsRegularFile(const std::string &path) {  // results are files; a device or
 
 void ReleaseRunDirectory() { ReleaseLock(); }
 
-PetscErrorCode ClaimRunDirectory(MPI_Comm comm, const std::string &dir, bool restart, const std::vector<std::string> &results) {
+PetscErrorCode ClaimRunDirectory(MPI_Comm comm, const std::string &dir, bool restart,
+                                 const std::vector<std::string> &results) {
   PetscFunctionBeginUser;
   PetscBool overwrite = PETSC_FALSE;
   // a title of its own: PETSc's -help prints a (prefix, title) block once, so under "Run directory"
   // (SetupRunDirectory's) this option was never listed
   PetscOptionsBegin(comm, nullptr, "Run directory: results of another run", "impactsph");
-  PetscCall(OptionsBool("-run_dir_overwrite",
-                        "Start a new run in a directory that holds the results of another, removing them (without it such a "
-                        "directory is refused: continue that run with -restart latest or choose another directory)",
-                        "ClaimRunDirectory", overwrite, &overwrite, nullptr));
+  PetscCall(OptionsBool(
+      "-run_dir_overwrite",
+      "Start a new run in a directory that holds the results of another, removing them (without it "
+      "such a "
+      "directory is refused: continue that run with -restart latest or choose another directory)",
+      "ClaimRunDirectory", overwrite, &overwrite, nullptr));
   PetscOptionsEnd();
   if (ListingOnly()) PetscFunctionReturn(0);
   PetscCall(PrepareOutputDir(comm, "-diag_output_dir", dir));
@@ -208,13 +237,15 @@ PetscErrorCode ClaimRunDirectory(MPI_Comm comm, const std::string &dir, bool res
       if (!found.empty() && !overwrite) {
         status = 3;
         why = "the run directory " + dir + " holds the results of another run (" + found +
-              "): continue that run with -restart latest, start again with -run_dir_overwrite (removes them), or choose another "
+              "): continue that run with -restart latest, start again with -run_dir_overwrite "
+              "(removes them), or choose another "
               "directory (-run_dir, -diag_output_dir)";
         ReleaseLock();
       } else if (!found.empty()) {
         for (const auto &f : results)
           if (IsRegularFile(f)) std::remove(f.c_str());
-        note += "# run directory: -run_dir_overwrite: removed the results of the previous run (" + found + ")\n";
+        note += "# run directory: -run_dir_overwrite: removed the results of the previous run (" +
+                found + ")\n";
       }
     }
   }

@@ -9,7 +9,9 @@ namespace impactsph {
 
 const char *const kMaterialOptionSuffix[5] = {"rho0", "c", "mu", "gamma", "wall"};
 
-const char *StateKindName(StateKind kind) { return kind == StateKind::Checkpoint ? "checkpoint" : "packed_state"; }
+const char *StateKindName(StateKind kind) {
+  return kind == StateKind::Checkpoint ? "checkpoint" : "packed_state";
+}
 
 RunIdentity &CurrentRun() {
   static RunIdentity run;
@@ -18,7 +20,9 @@ RunIdentity &CurrentRun() {
 
 void SetRunCase(const std::string &name) { CurrentRun().case_name = name; }
 
-std::vector<Real> MaterialRecord(const Phase &p) { return {p.rho0, p.c, p.mu, p.gamma, (Real)(int)p.wall}; }
+std::vector<Real> MaterialRecord(const Phase &p) {
+  return {p.rho0, p.c, p.mu, p.gamma, (Real)(int)p.wall};
+}
 
 void SetRunDiscretisation(int dim, Real dx, Real h_over_dx, const Materials &materials) {
   RunIdentity &r = CurrentRun();
@@ -35,7 +39,8 @@ void SetRunDiscretisation(int dim, Real dx, Real h_over_dx, const Materials &mat
   }
 }
 
-void AddGeometryOption(const std::string &option, Real value, bool domain, const char *const *names) {
+void AddGeometryOption(const std::string &option, Real value, bool domain,
+                       const char *const *names) {
   for (auto &g : CurrentRun().geometry)
     if (g.option == option) {
       g.value = value;
@@ -61,7 +66,8 @@ std::string GeometryValueText(Real value, const char *const *names) {
     while (names[n]) ++n;
   n -= 2;  // the names are followed by the type name and the prefix (then null)
   char buf[64];
-  if (names && n > 0 && value >= 0 && value < n && value == (Real)(int)value) return names[(int)value];
+  if (names && n > 0 && value >= 0 && value < n && value == (Real)(int)value)
+    return names[(int)value];
   std::snprintf(buf, sizeof buf, "%g", (double)value);
   return buf;
 }

@@ -20,7 +20,8 @@ namespace {
 
 constexpr const char *kStepPrefix = "step_";
 constexpr const char *kConnectivity = "connectivity";  // 0..N-1 per step: the XDMF vertex list
-constexpr const char *kPhaseNames = "phase_names";    // group attribute: the -phases list, phase index order
+constexpr const char *kPhaseNames =
+    "phase_names";  // group attribute: the -phases list, phase index order
 
 std::string StepGroup(PetscInt step) {
   char g[64];
@@ -37,7 +38,8 @@ PetscErrorCode OnRankZero(MPI_Comm comm, const char *what, F &&task) {
   int status = 0;
   if (rank == 0) status = (int)task();
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
-  PetscCheck(status == 0, comm, PETSC_ERR_FILE_WRITE, "%s failed (error %d on rank 0)", what, status);
+  PetscCheck(status == 0, comm, PETSC_ERR_FILE_WRITE, "%s failed (error %d on rank 0)", what,
+             status);
   PetscFunctionReturn(0);
 }
 
@@ -55,7 +57,9 @@ std::vector<std::string> LinkNames(hid_t group) {
   if (H5Gget_info(group, &info) < 0) return names;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     char buf[256];
-    if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT) < 0) continue;
+    if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, sizeof buf,
+                           H5P_DEFAULT) < 0)
+      continue;
     names.emplace_back(buf);
   }
   return names;
@@ -84,7 +88,8 @@ bool ReadRealAttribute(hid_t obj, const char *name, double *v) {
 
 std::string DimsText(const std::vector<hsize_t> &d) {
   std::string s;
-  for (size_t k = 0; k < d.size(); ++k) s += (k ? " " : "") + std::to_string((unsigned long long)d[k]);
+  for (size_t k = 0; k < d.size(); ++k)
+    s += (k ? " " : "") + std::to_string((unsigned long long)d[k]);
   return s;
 }
 
@@ -129,7 +134,8 @@ static std::vector<H5Dataset> StepDatasets(hid_t g) {
 }
 
 // The XDMF file's comment naming every field with its units, and the phases' names.
-static std::string XdmfHeader(hid_t f, const std::string &gname, const std::vector<H5Dataset> &sets, const H5Dataset *conn) {
+static std::string XdmfHeader(hid_t f, const std::string &gname, const std::vector<H5Dataset> &sets,
+                              const H5Dataset *conn) {
   std::ostringstream o;
   o << "  <!-- impactsph particle snapshots; fields [units]:";
   for (const auto &s : sets)
@@ -144,26 +150,31 @@ static std::string XdmfHeader(hid_t f, const std::string &gname, const std::vect
 
 // One step's Grid: its time, the particles as a Polyvertex with explicit connectivity, the
 // positions and every per-particle dataset as an attribute.
-static std::string XdmfGrid(const std::string &h5_name, const std::string &gname, double t, const std::vector<H5Dataset> &sets,
-                            const H5Dataset *pos, const H5Dataset *conn) {
+static std::string XdmfGrid(const std::string &h5_name, const std::string &gname, double t,
+                            const std::vector<H5Dataset> &sets, const H5Dataset *pos,
+                            const H5Dataset *conn) {
   const unsigned long long N = pos->dims[0];
   const int dim = pos->dims.size() == 2 ? (int)pos->dims[1] : 1;
   std::ostringstream o;
   auto item = [&](const H5Dataset &s) {
     std::ostringstream di;
-    di << "<DataItem Dimensions=\"" << DimsText(s.dims) << "\" NumberType=\"" << (s.integer ? "Int" : "Float")
-      << "\" Precision=\"" << s.bytes << "\" Format=\"HDF\">" << h5_name << ":/" << gname << "/" << s.name << "</DataItem>";
+    di << "<DataItem Dimensions=\"" << DimsText(s.dims) << "\" NumberType=\""
+       << (s.integer ? "Int" : "Float") << "\" Precision=\"" << s.bytes << "\" Format=\"HDF\">"
+       << h5_name << ":/" << gname << "/" << s.name << "</DataItem>";
     return di.str();
   };
   char tbuf[64];
   std::snprintf(tbuf, sizeof tbuf, "%.17g", t);
   o << "      <Grid Name=\"" << gname << "\" GridType=\"Uniform\">\n"
     << "        <Time Value=\"" << tbuf << "\"/>\n"
-    << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\"";
+    << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N
+    << "\" NodesPerElement=\"1\"";
   // ParaView's Xdmf3 readers make no cells from a Polyvertex without connectivity
   // (the Xdmf2 reader does): the explicit vertex list makes both show the particles.
-  if (conn && conn->dims[0] == N) o << ">\n          " << item(*conn) << "\n        </Topology>\n";
-  else o << "/>\n";
+  if (conn && conn->dims[0] == N)
+    o << ">\n          " << item(*conn) << "\n        </Topology>\n";
+  else
+    o << "/>\n";
   o << "        <Geometry GeometryType=\"" << (dim == 2 ? "XY" : "XYZ") << "\">\n"
     << "          " << item(*pos) << "\n"
     << "        </Geometry>\n";
@@ -171,7 +182,8 @@ static std::string XdmfGrid(const std::string &h5_name, const std::string &gname
     if (&s == pos || &s == conn || s.dims[0] != N) continue;
     const unsigned long long cols = s.dims.size() == 2 ? s.dims[1] : 1;
     const char *type = cols == 1 ? "Scalar" : cols == (unsigned long long)dim ? "Vector" : "Matrix";
-    o << "        <Attribute Name=\"" << s.name << "\" AttributeType=\"" << type << "\" Center=\"Node\">\n"
+    o << "        <Attribute Name=\"" << s.name << "\" AttributeType=\"" << type
+      << "\" Center=\"Node\">\n"
       << "          " << item(s) << "\n"
       << "        </Attribute>\n";
   }
@@ -179,10 +191,12 @@ static std::string XdmfGrid(const std::string &h5_name, const std::string &gname
   return o.str();
 }
 
-PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name, const std::string &xmf_path) {
+PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name,
+                         const std::string &xmf_path) {
   PetscFunctionBeginUser;
   hid_t f = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  PetscCheck(f >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s to index it for XDMF", h5_path.c_str());
+  PetscCheck(f >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s to index it for XDMF",
+             h5_path.c_str());
   std::ostringstream grids, header;
   bool have_header = false;
   for (const auto &gname : LinkNames(f)) {
@@ -205,19 +219,25 @@ PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name,
     }
     grids << XdmfGrid(h5_name, gname, t, sets, pos, conn);
   }
-  PetscCheck(H5Fclose(f) >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Fclose(%s) failed", h5_path.c_str());
+  PetscCheck(H5Fclose(f) >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Fclose(%s) failed",
+             h5_path.c_str());
   // Write to a temporary name and rename, so a reader never sees a half-written file.
   const std::string tmp = xmf_path + ".tmp";
   FILE *fp = std::fopen(tmp.c_str(), "w");
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", tmp.c_str());
-  std::fprintf(fp, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n");
+  std::fprintf(
+      fp,
+      "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n");
   std::fprintf(fp, "%s", header.str().c_str());
-  std::fprintf(fp, "  <Domain>\n    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  std::fprintf(fp,
+               "  <Domain>\n    <Grid Name=\"particles\" GridType=\"Collection\" "
+               "CollectionType=\"Temporal\">\n");
   std::fprintf(fp, "%s", grids.str().c_str());
   std::fprintf(fp, "    </Grid>\n  </Domain>\n</Xdmf>\n");
-  PetscCheck(std::fclose(fp) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "error writing %s", tmp.c_str());
-  PetscCheck(std::rename(tmp.c_str(), xmf_path.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s to %s",
-             tmp.c_str(), xmf_path.c_str());
+  PetscCheck(std::fclose(fp) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "error writing %s",
+             tmp.c_str());
+  PetscCheck(std::rename(tmp.c_str(), xmf_path.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
+             "cannot rename %s to %s", tmp.c_str(), xmf_path.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -228,25 +248,35 @@ PetscErrorCode SnapshotOptions::SetFromOptions(MPI_Comm comm, const Particles &p
   PetscCall(PetscStrncpy(basebuf, basename.c_str(), sizeof basebuf));
   std::string all;
   for (const auto &f : particles.Fields()) all += (all.empty() ? "" : ",") + f.name;
-  const std::string fields_help = "Comma-separated fields to write (position and id always), from: " + all;
+  const std::string fields_help =
+      "Comma-separated fields to write (position and id always), from: " + all;
   PetscBool fin = final ? PETSC_TRUE : PETSC_FALSE, fields_set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Particle snapshots (HDF5 + XDMF)", "impactsph");
-  PetscCall(OptionsReal("-output_interval", "Simulated time between particle snapshots [s] (0: off)", "AttachSnapshots", interval,
-                             &interval, nullptr));
-  PetscCall(OptionsInt("-output_every", "Steps between particle snapshots [-] (0: off)", "AttachSnapshots", every, &every, nullptr));
-  PetscCall(OptionsString("-output_dir", "Directory of the snapshot files (created if missing)", "AttachSnapshots", dirbuf, dirbuf,
-                               sizeof dirbuf, nullptr));
-  PetscCall(OptionsString("-output_basename", "Snapshot file name without extension: <dir>/<basename>.h5 and .xmf",
-                               "AttachSnapshots", basebuf, basebuf, sizeof basebuf, nullptr));
-  PetscCall(OptionsList("-output_fields", fields_help.c_str(), "AttachSnapshots", fieldbuf, fieldbuf, sizeof fieldbuf, &fields_set));
-  PetscCall(OptionsBool("-output_final", "Also write a snapshot of the last step", "AttachSnapshots", fin, &fin, nullptr));
+  PetscCall(OptionsReal("-output_interval",
+                        "Simulated time between particle snapshots [s] (0: off)", "AttachSnapshots",
+                        interval, &interval, nullptr));
+  PetscCall(OptionsInt("-output_every", "Steps between particle snapshots [-] (0: off)",
+                       "AttachSnapshots", every, &every, nullptr));
+  PetscCall(OptionsString("-output_dir", "Directory of the snapshot files (created if missing)",
+                          "AttachSnapshots", dirbuf, dirbuf, sizeof dirbuf, nullptr));
+  PetscCall(OptionsString("-output_basename",
+                          "Snapshot file name without extension: <dir>/<basename>.h5 and .xmf",
+                          "AttachSnapshots", basebuf, basebuf, sizeof basebuf, nullptr));
+  PetscCall(OptionsList("-output_fields", fields_help.c_str(), "AttachSnapshots", fieldbuf,
+                        fieldbuf, sizeof fieldbuf, &fields_set));
+  PetscCall(OptionsBool("-output_final", "Also write a snapshot of the last step",
+                        "AttachSnapshots", fin, &fin, nullptr));
   PetscOptionsEnd();
-  PetscCheck(std::isfinite(interval) && interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_interval must be >= 0 s, got %g",
-             (double)interval);
-  PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_every must be >= 0 steps, got %d", (int)every);
-  PetscCheck(!(interval > 0 && every > 0), comm, PETSC_ERR_ARG_INCOMP, "give -output_interval or -output_every, not both");
+  PetscCheck(std::isfinite(interval) && interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-output_interval must be >= 0 s, got %g", (double)interval);
+  PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_every must be >= 0 steps, got %d",
+             (int)every);
+  PetscCheck(!(interval > 0 && every > 0), comm, PETSC_ERR_ARG_INCOMP,
+             "give -output_interval or -output_every, not both");
   PetscCheck(basebuf[0] && !std::strchr(basebuf, '/'), comm, PETSC_ERR_ARG_WRONG,
-             "-output_basename must be a non-empty file name without '/', got '%s' (use -output_dir for the directory)", basebuf);
+             "-output_basename must be a non-empty file name without '/', got '%s' (use "
+             "-output_dir for the directory)",
+             basebuf);
   PetscCheck(dirbuf[0], comm, PETSC_ERR_ARG_WRONG, "-output_dir must not be empty");
   dir = dirbuf;
   basename = basebuf;
@@ -260,17 +290,20 @@ PetscErrorCode SnapshotOptions::SetFromOptions(MPI_Comm comm, const Particles &p
       if (name.empty()) continue;
       bool known = false;
       for (const auto &f : particles.Fields()) known = known || f.name == name;
-      PetscCheck(known, comm, PETSC_ERR_ARG_WRONG, "-output_fields: unknown field '%s'; allowed: %s", name.c_str(), all.c_str());
+      PetscCheck(known, comm, PETSC_ERR_ARG_WRONG,
+                 "-output_fields: unknown field '%s'; allowed: %s", name.c_str(), all.c_str());
       fields.push_back(name);
     }
     // position is the XDMF geometry; id is needed to follow particles between snapshots
     for (const char *required : {field::kId, field::kPosition})
-      if (std::find(fields.begin(), fields.end(), required) == fields.end()) fields.insert(fields.begin(), required);
+      if (std::find(fields.begin(), fields.end(), required) == fields.end())
+        fields.insert(fields.begin(), required);
   }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SnapshotWriter::Setup(const SnapshotOptions &opt, const Particles &particles, PetscInt first_step, Real first_time) {
+PetscErrorCode SnapshotWriter::Setup(const SnapshotOptions &opt, const Particles &particles,
+                                     PetscInt first_step, Real first_time) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
   opt_ = opt;
@@ -290,12 +323,16 @@ PetscErrorCode SnapshotWriter::Setup(const SnapshotOptions &opt, const Particles
     PetscCallMPI(MPI_Bcast(&exists, 1, MPIU_BOOL, 0, comm));
     file_exists_ = exists == PETSC_TRUE;
     if (file_exists_) {
-      PetscCall(OnRankZero(comm, "removing snapshots later than the restart step", [&]() { return PruneLaterSteps(h5_, first_step); }));
-      PetscCall(OnRankZero(comm, "writing the XDMF file", [&]() { return WriteXdmf(h5_, h5_name_, xmf_); }));
+      PetscCall(OnRankZero(comm, "removing snapshots later than the restart step",
+                           [&]() { return PruneLaterSteps(h5_, first_step); }));
+      PetscCall(OnRankZero(comm, "writing the XDMF file",
+                           [&]() { return WriteXdmf(h5_, h5_name_, xmf_); }));
     }
   }
   last_step_ = first_step > 0 ? first_step : -1;
-  next_time_ = opt_.interval > 0 && first_step > 0 ? (std::floor(first_time / opt_.interval + 1e-9) + 1) * opt_.interval : 0;
+  next_time_ = opt_.interval > 0 && first_step > 0
+                   ? (std::floor(first_time / opt_.interval + 1e-9) + 1) * opt_.interval
+                   : 0;
   PetscFunctionReturn(0);
 }
 
@@ -314,8 +351,8 @@ PetscErrorCode SnapshotWriter::Write(PetscInt step, Real t, Real dt) {
   if (has) {  // the same step written again (restart at an output step): replace it
     hid_t file;
     PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
-    PetscCheck(H5Ldelete(file, group.c_str(), H5P_DEFAULT) >= 0, comm, PETSC_ERR_LIB, "cannot replace group %s in %s", group.c_str(),
-               h5_.c_str());
+    PetscCheck(H5Ldelete(file, group.c_str(), H5P_DEFAULT) >= 0, comm, PETSC_ERR_LIB,
+               "cannot replace group %s in %s", group.c_str(), h5_.c_str());
   }
   PetscCall(WriteParticleFields(viewer, group.c_str(), *particles_, opt_.fields));
   PetscCall(WriteRowIndex(viewer, (group + "/" + kConnectivity).c_str(), *particles_));
@@ -325,10 +362,13 @@ PetscErrorCode SnapshotWriter::Write(PetscInt step, Real t, Real dt) {
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group.c_str(), "dt", PETSC_REAL, &dt));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group.c_str(), "step", PETSC_INT, &step));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group.c_str(), "particles", PETSC_INT, &N));
-  if (!phase_names_.empty()) PetscCall(PetscViewerHDF5WriteAttribute(viewer, group.c_str(), kPhaseNames, PETSC_STRING, phase_names_.c_str()));
+  if (!phase_names_.empty())
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, group.c_str(), kPhaseNames, PETSC_STRING,
+                                            phase_names_.c_str()));
   PetscCall(PetscViewerDestroy(&viewer));
   file_exists_ = true;
-  PetscCall(OnRankZero(comm, "writing the XDMF file", [&]() { return WriteXdmf(h5_, h5_name_, xmf_); }));
+  PetscCall(
+      OnRankZero(comm, "writing the XDMF file", [&]() { return WriteXdmf(h5_, h5_name_, xmf_); }));
   last_step_ = step;
   ++written_;
   if (opt_.interval > 0) next_time_ = (std::floor(t / opt_.interval + 1e-9) + 1) * opt_.interval;
@@ -345,7 +385,8 @@ PetscErrorCode IsLastStep(Integrator &integrator, bool *last) {
   PetscCall(TSGetMaxSteps(ts, &max_steps));
   PetscCall(TSGetMaxTime(ts, &max_time));
   // TS_EXACTFINALTIME_MATCHSTEP lands on max_time up to round-off.
-  *last = integrator.StepNumber() >= max_steps || integrator.Time() >= max_time - 1e-12 * std::fabs(max_time);
+  *last = integrator.StepNumber() >= max_steps ||
+          integrator.Time() >= max_time - 1e-12 * std::fabs(max_time);
   PetscFunctionReturn(0);
 }
 
@@ -377,26 +418,32 @@ PetscErrorCode AttachSnapshots(Integrator &integrator, std::shared_ptr<SnapshotW
   const PetscInt step0 = integrator.StepNumber();
   PetscCall(writer->Setup(opt, particles, step0, integrator.Time()));
   std::string phase_names;  // the value of phase k is the k-th name of -phases
-  for (const auto &ph : integrator.GetScheme().GetMaterials().Phases()) phase_names += (phase_names.empty() ? "" : ",") + ph.name;
+  for (const auto &ph : integrator.GetScheme().GetMaterials().Phases())
+    phase_names += (phase_names.empty() ? "" : ",") + ph.name;
   writer->SetPhaseNames(phase_names);
   std::string list;
   for (const auto &f : particles.Fields()) {
     bool wanted = opt.fields.empty();
     for (const auto &w : opt.fields) wanted = wanted || w == f.name;
-    if (wanted) list += (list.empty() ? "" : ", ") + f.name + " [" + FieldUnits(f.name, particles.Dim()) + "]";
+    if (wanted)
+      list +=
+          (list.empty() ? "" : ", ") + f.name + " [" + FieldUnits(f.name, particles.Dim()) + "]";
   }
   if (opt.interval > 0)
-    PetscCall(PetscPrintf(comm, "# snapshots: %s (+ .xmf) every %g s of simulated time; fields: %s\n", writer->H5Path().c_str(),
-                          (double)opt.interval, list.c_str()));
+    PetscCall(PetscPrintf(comm,
+                          "# snapshots: %s (+ .xmf) every %g s of simulated time; fields: %s\n",
+                          writer->H5Path().c_str(), (double)opt.interval, list.c_str()));
   else
-    PetscCall(PetscPrintf(comm, "# snapshots: %s (+ .xmf) every %d steps; fields: %s\n", writer->H5Path().c_str(), (int)opt.every,
-                          list.c_str()));
+    PetscCall(PetscPrintf(comm, "# snapshots: %s (+ .xmf) every %d steps; fields: %s\n",
+                          writer->H5Path().c_str(), (int)opt.every, list.c_str()));
   if (step0 == 0) {
     PetscReal dt;
     PetscCall(TSGetTimeStep(integrator.GetTS(), &dt));
     PetscCall(writer->Write(0, integrator.Time(), dt));
   }
-  PetscCall(integrator.AddProcess(StepStage::kOutput, "snapshots", [writer](Integrator &I) -> PetscErrorCode { return writer->MaybeWrite(I); }));
+  PetscCall(integrator.AddProcess(
+      StepStage::kOutput, "snapshots",
+      [writer](Integrator &I) -> PetscErrorCode { return writer->MaybeWrite(I); }));
   if (out) *out = writer;
   PetscFunctionReturn(0);
 }

@@ -28,8 +28,8 @@ bool CpuHasAVX512Lists() {
 }
 }  // namespace
 
-PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt n_total, const Real *x,
-                               const GlobalId *id) {
+PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt n_total,
+                               const Real *x, const GlobalId *id) {
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());
   PetscCall(PetscLogEventBegin(Events().neighbour_search, 0, 0, 0, 0));
@@ -82,7 +82,8 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
     sx_[d].resize(n_total + kRowPad);
     std::fill(sx_[d].end() - kRowPad, sx_[d].end(), 0.0);
   }
-  const bool records = CpuHasAVX512Lists();  // the AVX-512 list passes read them; no other CPU needs them
+  const bool records =
+      CpuHasAVX512Lists();  // the AVX-512 list passes read them; no other CPU needs them
   sxyz_.resize(records ? 4 * (size_t)n_total : 0);
   for (PetscInt k = 0; k < n_total; ++k) {
     const PetscInt i = order_[k];
@@ -103,8 +104,10 @@ PetscErrorCode CellList::Build(const Domain &domain, PetscInt n_owned, PetscInt 
 
 // Whether this Build's lists are filtered from the last gathering's candidates (the same
 // particles, none moved half the skin), and whether its scans gather new ones.
-void CellList::ChooseCandidates(PetscInt n_owned, PetscInt n_total, const Real *x, const GlobalId *id) {
-  const bool same = (PetscInt)set_ids_.size() == n_total && set_n_owned_ == n_owned && std::equal(id, id + n_total, set_ids_.begin());
+void CellList::ChooseCandidates(PetscInt n_owned, PetscInt n_total, const Real *x,
+                                const GlobalId *id) {
+  const bool same = (PetscInt)set_ids_.size() == n_total && set_n_owned_ == n_owned &&
+                    std::equal(id, id + n_total, set_ids_.begin());
   if (!same) {
     last_set_builds_ = same_set_builds_;
     same_set_builds_ = 0;
@@ -118,10 +121,13 @@ void CellList::ChooseCandidates(PetscInt n_owned, PetscInt n_total, const Real *
     Real d2 = 0;
     for (PetscInt k = 0; k < n_total * dim_; k += dim_) {
       Real s = 0;
-      for (int d = 0; d < dim_; ++d) s += (x[k + d] - verlet_x_[k + d]) * (x[k + d] - verlet_x_[k + d]);
+      for (int d = 0; d < dim_; ++d)
+        s += (x[k + d] - verlet_x_[k + d]) * (x[k + d] - verlet_x_[k + d]);
       d2 = std::max(d2, s);
     }
-    verlet_valid_ = 4 * d2 < 0.98 * skin * skin;  // |dr_a| + |dr_b| < skin: no pair outside R + skin came within R
+    verlet_valid_ =
+        4 * d2 <
+        0.98 * skin * skin;  // |dr_a| + |dr_b| < skin: no pair outside R + skin came within R
   }
   from_candidates_ = verlet_valid_;
   if (from_candidates_) {
@@ -136,8 +142,10 @@ void CellList::ChooseCandidates(PetscInt n_owned, PetscInt n_total, const Real *
   // plain one, a filter less, and one filter does not repay it (kdk on one rank: particles
   // stay, but the fastest gas moves half the skin in one or two steps).
   constexpr int kMinFilters = 2, kRetryAfter = 8;
-  const bool eligible = !verlet_valid_ && skin > 0 && keep_radius_ > 0 && (last_set_builds_ >= 2 || same_set_builds_ >= 2);
-  build_verlet_ = eligible && (last_gather_filters_ >= kMinFilters || refused_gathers_ >= kRetryAfter);
+  const bool eligible = !verlet_valid_ && skin > 0 && keep_radius_ > 0 &&
+                        (last_set_builds_ >= 2 || same_set_builds_ >= 2);
+  build_verlet_ =
+      eligible && (last_gather_filters_ >= kMinFilters || refused_gathers_ >= kRetryAfter);
   if (build_verlet_) {
     verlet_x_.assign(x, x + n_total * dim_);
     gathering_ = true;
@@ -156,8 +164,10 @@ size_t CellList::MemoryBytes() const {
   return order_.capacity() * sizeof(PetscInt) + owned_slots_.capacity() * sizeof(PetscInt) +
          (kept_.capacity() + kept_start_.capacity()) * sizeof(PetscInt) +
          cell_start_.capacity() * sizeof(PetscInt) + key_.capacity() * sizeof(PetscInt) +
-         (sx_[0].capacity() + sx_[1].capacity() + sx_[2].capacity() + sxyz_.capacity()) * sizeof(Real) +
-         (verlet_.capacity() + vstart_.capacity() + vlen_.capacity() + slot_of_.capacity()) * sizeof(PetscInt) +
+         (sx_[0].capacity() + sx_[1].capacity() + sx_[2].capacity() + sxyz_.capacity()) *
+             sizeof(Real) +
+         (verlet_.capacity() + vstart_.capacity() + vlen_.capacity() + slot_of_.capacity()) *
+             sizeof(PetscInt) +
          set_ids_.capacity() * sizeof(GlobalId) + verlet_x_.capacity() * sizeof(Real);
 }
 
@@ -172,8 +182,9 @@ constexpr int kMaxRows = 64;    // rows of cells per batch of the row setup (Sca
 
 // out[k] = |r_a - r_b|^2 for the contiguous slots b = begin + k: a pure streaming loop that
 // vectorises. Same expression (and so the same bits) as the displacement pass below.
-inline void RowDistances(Real xa, Real ya, Real za, const Real *__restrict X, const Real *__restrict Y,
-                         const Real *__restrict Z, PetscInt len, Real *__restrict out) {
+inline void RowDistances(Real xa, Real ya, Real za, const Real *__restrict X,
+                         const Real *__restrict Y, const Real *__restrict Z, PetscInt len,
+                         Real *__restrict out) {
   for (PetscInt k = 0; k < len; ++k) {
     const Real dx = xa - X[k], dy = ya - Y[k], dz = za - Z[k];
     out[k] = dx * dx + dy * dy + dz * dz;
@@ -182,8 +193,9 @@ inline void RowDistances(Real xa, Real ya, Real za, const Real *__restrict X, co
 
 // nl.dx, dy, dz = r_a - r_b for the entries [first, n) of a list of slots b: the one expression
 // of every list's displacements (scan, kept lists, candidates), so they agree bit for bit.
-inline void Displacements(Real xa, Real ya, Real za, const Real *__restrict X, const Real *__restrict Y, const Real *__restrict Z,
-                          PetscInt first, PetscInt n, NeighbourList &nl) {
+inline void Displacements(Real xa, Real ya, Real za, const Real *__restrict X,
+                          const Real *__restrict Y, const Real *__restrict Z, PetscInt first,
+                          PetscInt n, NeighbourList &nl) {
   const PetscInt *B = nl.b.data();
   Real *DX = nl.dx.data(), *DY = nl.dy.data(), *DZ = nl.dz.data();
   for (PetscInt j = first; j < n; ++j) {
@@ -199,12 +211,13 @@ inline void Displacements(Real xa, Real ya, Real za, const Real *__restrict X, c
 // IEEE operations in the same order, so the same bits), the accepted (slot, r2) compressed in
 // registers and stored whole: up to 8 entries past the returned count are overwritten (the
 // caller reserves them). Same list, order and values as the scalar compaction.
-__attribute__((target("avx512f,avx512vl"))) PetscInt RowAcceptAVX512(Real xa, Real ya, Real za, const Real *__restrict X,
-                                                                   const Real *__restrict Y, const Real *__restrict Z,
-                                                                   PetscInt begin, PetscInt len, Real R2, PetscInt *__restrict B,
-                                                                   Real *__restrict RR) {
+__attribute__((target("avx512f,avx512vl"))) PetscInt RowAcceptAVX512(
+    Real xa, Real ya, Real za, const Real *__restrict X, const Real *__restrict Y,
+    const Real *__restrict Z, PetscInt begin, PetscInt len, Real R2, PetscInt *__restrict B,
+    Real *__restrict RR) {
   static_assert(sizeof(PetscInt) == 4 || sizeof(PetscInt) == 8, "PetscInt of 32 or 64 bits");
-  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za), vR2 = _mm512_set1_pd(R2);
+  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za),
+                vR2 = _mm512_set1_pd(R2);
   PetscInt m = 0;
   for (PetscInt k = 0; k < len; k += 8) {
     const PetscInt left = len - k;
@@ -212,14 +225,17 @@ __attribute__((target("avx512f,avx512vl"))) PetscInt RowAcceptAVX512(Real xa, Re
     const __m512d dx = _mm512_sub_pd(vxa, _mm512_maskz_loadu_pd(lanes, X + k));
     const __m512d dy = _mm512_sub_pd(vya, _mm512_maskz_loadu_pd(lanes, Y + k));
     const __m512d dz = _mm512_sub_pd(vza, _mm512_maskz_loadu_pd(lanes, Z + k));
-    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                     _mm512_mul_pd(dz, dz));
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, vR2, _CMP_LT_OQ);
     _mm512_storeu_pd(RR + m, _mm512_maskz_compress_pd(keep, r2));
     if (sizeof(PetscInt) == 4) {
-      const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32((int)(begin + k)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+      const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32((int)(begin + k)),
+                                            _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
       _mm256_storeu_si256((__m256i *)(void *)(B + m), _mm256_maskz_compress_epi32(keep, slot));
     } else {
-      const __m512i slot = _mm512_add_epi64(_mm512_set1_epi64((long long)(begin + k)), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7));
+      const __m512i slot = _mm512_add_epi64(_mm512_set1_epi64((long long)(begin + k)),
+                                            _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7));
       _mm512_storeu_si512((void *)(B + m), _mm512_maskz_compress_epi64(keep, slot));
     }
     m += __builtin_popcount((unsigned)keep);
@@ -250,27 +266,36 @@ struct Avx2Compress {
 };
 const Avx2Compress g_avx2_compress;
 
-__attribute__((target("avx2"))) PetscInt RowAcceptAVX2(Real xa, Real ya, Real za, const Real *__restrict X, const Real *__restrict Y,
-                                                      const Real *__restrict Z, PetscInt begin, PetscInt len, Real R2,
-                                                      PetscInt *__restrict B, Real *__restrict RR) {
-  const __m256d vxa = _mm256_set1_pd(xa), vya = _mm256_set1_pd(ya), vza = _mm256_set1_pd(za), vR2 = _mm256_set1_pd(R2);
+__attribute__((target("avx2"))) PetscInt RowAcceptAVX2(
+    Real xa, Real ya, Real za, const Real *__restrict X, const Real *__restrict Y,
+    const Real *__restrict Z, PetscInt begin, PetscInt len, Real R2, PetscInt *__restrict B,
+    Real *__restrict RR) {
+  const __m256d vxa = _mm256_set1_pd(xa), vya = _mm256_set1_pd(ya), vza = _mm256_set1_pd(za),
+                vR2 = _mm256_set1_pd(R2);
   const __m256i lane = _mm256_setr_epi64x(0, 1, 2, 3);
   PetscInt m = 0;
   for (PetscInt k = 0; k < len; k += 4) {
-    const __m256i in = _mm256_cmpgt_epi64(_mm256_set1_epi64x((long long)(len - k)), lane);  // lanes < len - k
+    const __m256i in =
+        _mm256_cmpgt_epi64(_mm256_set1_epi64x((long long)(len - k)), lane);  // lanes < len - k
     // whole loads: past the row they read the next rows or the padding (CellList::Build), whose
     // lanes the mask drops
     const __m256d dx = _mm256_sub_pd(vxa, _mm256_loadu_pd(X + k));
     const __m256d dy = _mm256_sub_pd(vya, _mm256_loadu_pd(Y + k));
     const __m256d dz = _mm256_sub_pd(vza, _mm256_loadu_pd(Z + k));
-    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-    const int keep = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(r2, vR2, _CMP_LT_OQ), _mm256_castsi256_pd(in)));
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                     _mm256_mul_pd(dz, dz));
+    const int keep = _mm256_movemask_pd(
+        _mm256_and_pd(_mm256_cmp_pd(r2, vR2, _CMP_LT_OQ), _mm256_castsi256_pd(in)));
     const __m256i perm = _mm256_load_si256((const __m256i *)(const void *)g_avx2_compress.pd[keep]);
-    _mm256_storeu_pd(RR + m, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm)));
+    _mm256_storeu_pd(RR + m,
+                     _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm)));
     if (sizeof(PetscInt) == 4) {
-      const __m128i slot = _mm_add_epi32(_mm_set1_epi32((int)(begin + k)), _mm_setr_epi32(0, 1, 2, 3));
-      const __m128i ctrl = _mm_load_si128((const __m128i *)(const void *)g_avx2_compress.epi32[keep]);
-      _mm_storeu_si128((__m128i *)(void *)(B + m), _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(slot), ctrl)));
+      const __m128i slot =
+          _mm_add_epi32(_mm_set1_epi32((int)(begin + k)), _mm_setr_epi32(0, 1, 2, 3));
+      const __m128i ctrl =
+          _mm_load_si128((const __m128i *)(const void *)g_avx2_compress.epi32[keep]);
+      _mm_storeu_si128((__m128i *)(void *)(B + m),
+                       _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(slot), ctrl)));
     } else {
       const __m256i slot = _mm256_add_epi64(_mm256_set1_epi64x((long long)(begin + k)), lane);
       _mm256_storeu_si256((__m256i *)(void *)(B + m), _mm256_permutevar8x32_epi32(slot, perm));
@@ -281,22 +306,28 @@ __attribute__((target("avx2"))) PetscInt RowAcceptAVX2(Real xa, Real ya, Real za
 }
 
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12: the intrinsics' undefined pass-through operand
+#pragma GCC diagnostic ignored \
+    "-Wmaybe-uninitialized"  // GCC 12: the intrinsics' undefined pass-through operand
 // r_a - r_b of eight neighbours from their records q[k] = (x, y, z, 0): [q0 | q2], [q1 | q3],
 // [q4 | q6], [q5 | q7], whose unpacks pair neighbours 0-1, 2-3, ..., then the lanes in order;
 // and r2 as in RowDistances.
-__attribute__((target("avx512f,avx512vl"))) inline void Displacements8(const __m256d q[8], __m512d xa, __m512d ya, __m512d za,
-                                                                      __m512d *dx, __m512d *dy, __m512d *dz, __m512d *r2) {
+__attribute__((target("avx512f,avx512vl"))) inline void Displacements8(const __m256d q[8],
+                                                                       __m512d xa, __m512d ya,
+                                                                       __m512d za, __m512d *dx,
+                                                                       __m512d *dy, __m512d *dz,
+                                                                       __m512d *r2) {
   const __m512d zA = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[2], 1);
   const __m512d zB = _mm512_insertf64x4(_mm512_castpd256_pd512(q[1]), q[3], 1);
   const __m512d zC = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[6], 1);
   const __m512d zD = _mm512_insertf64x4(_mm512_castpd256_pd512(q[5]), q[7], 1);
-  const __m512d lo0 = _mm512_unpacklo_pd(zA, zB), hi0 = _mm512_unpackhi_pd(zA, zB);  // (x, z), (y, 0) of 0-3
+  const __m512d lo0 = _mm512_unpacklo_pd(zA, zB),
+                hi0 = _mm512_unpackhi_pd(zA, zB);  // (x, z), (y, 0) of 0-3
   const __m512d lo1 = _mm512_unpacklo_pd(zC, zD), hi1 = _mm512_unpackhi_pd(zC, zD);  // of 4-7
   *dx = _mm512_sub_pd(xa, _mm512_shuffle_f64x2(lo0, lo1, 0x88));
   *dy = _mm512_sub_pd(ya, _mm512_shuffle_f64x2(hi0, hi1, 0x88));
   *dz = _mm512_sub_pd(za, _mm512_shuffle_f64x2(lo0, lo1, 0xDD));
-  *r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(*dx, *dx), _mm512_mul_pd(*dy, *dy)), _mm512_mul_pd(*dz, *dz));
+  *r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(*dx, *dx), _mm512_mul_pd(*dy, *dy)),
+                      _mm512_mul_pd(*dz, *dz));
 }
 
 // A kept list's entries with AVX-512, eight per iteration: B = L, r_ab = r_a - r_b and r2 as in
@@ -305,23 +336,26 @@ __attribute__((target("avx512f,avx512vl"))) inline void Displacements8(const __m
 // single loads, and whole-vector stores (the scalar loop was bound by its five stores a pair).
 // Lanes past n are neither loaded from L nor stored.
 template <bool kDisplacements>
-__attribute__((target("avx512f,avx512vl"))) void KeptAVX512(Real xa, Real ya, Real za, const Real *__restrict xyz,
-                                                           const PetscInt *__restrict L, PetscInt n, PetscInt *__restrict B,
-                                                           Real *__restrict RR, Real *__restrict DX, Real *__restrict DY,
-                                                           Real *__restrict DZ) {
+__attribute__((target("avx512f,avx512vl"))) void KeptAVX512(
+    Real xa, Real ya, Real za, const Real *__restrict xyz, const PetscInt *__restrict L, PetscInt n,
+    PetscInt *__restrict B, Real *__restrict RR, Real *__restrict DX, Real *__restrict DY,
+    Real *__restrict DZ) {
   const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za);
   for (PetscInt j = 0; j < n; j += 8) {
     const PetscInt left = n - j;
     const __mmask8 lanes = left >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << left) - 1u);
     if constexpr (sizeof(PetscInt) == 4)
-      _mm256_mask_storeu_epi32((void *)(B + j), lanes, _mm256_maskz_loadu_epi32(lanes, (const void *)(L + j)));
+      _mm256_mask_storeu_epi32((void *)(B + j), lanes,
+                               _mm256_maskz_loadu_epi32(lanes, (const void *)(L + j)));
     else
-      _mm512_mask_storeu_epi64((void *)(B + j), lanes, _mm512_maskz_loadu_epi64(lanes, (const void *)(L + j)));
+      _mm512_mask_storeu_epi64((void *)(B + j), lanes,
+                               _mm512_maskz_loadu_epi64(lanes, (const void *)(L + j)));
     __m256d q[8];
     if (left >= 8)
       for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + k]);
     else
-      for (int k = 0; k < 8; ++k) q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + (k < left ? k : 0)]);
+      for (int k = 0; k < 8; ++k)
+        q[k] = _mm256_loadu_pd(xyz + 4 * (size_t)L[j + (k < left ? k : 0)]);
     __m512d dx, dy, dz, r2;
     Displacements8(q, vxa, vya, vza, &dx, &dy, &dz, &r2);
     _mm512_mask_storeu_pd(RR + j, lanes, r2);
@@ -337,11 +371,12 @@ __attribute__((target("avx512f,avx512vl"))) void KeptAVX512(Real xa, Real ya, Re
 // to 8 entries past the returned count are overwritten (the caller reserves them). The same
 // entries in the same order as the scalar filter (whose loop waited on its dependent loads).
 template <typename Int>
-__attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(Real xa, Real ya, Real za, const Real *__restrict xyz,
-                                                                     const PetscInt *__restrict slot_of, const Int *__restrict cand,
-                                                                     PetscInt len, Real R2, PetscInt *__restrict B,
-                                                                     Real *__restrict RR) {
-  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za), vR2 = _mm512_set1_pd(R2);
+__attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(
+    Real xa, Real ya, Real za, const Real *__restrict xyz, const PetscInt *__restrict slot_of,
+    const Int *__restrict cand, PetscInt len, Real R2, PetscInt *__restrict B,
+    Real *__restrict RR) {
+  const __m512d vxa = _mm512_set1_pd(xa), vya = _mm512_set1_pd(ya), vza = _mm512_set1_pd(za),
+                vR2 = _mm512_set1_pd(R2);
   PetscInt m = 0;
   alignas(32) PetscInt b[8];
   for (PetscInt j = 0; j < len; j += 8) {
@@ -356,9 +391,12 @@ __attribute__((target("avx512f,avx512vl"))) PetscInt CandidatesAVX512(Real xa, R
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, r2, vR2, _CMP_LT_OQ);
     _mm512_storeu_pd(RR + m, _mm512_maskz_compress_pd(keep, r2));
     if constexpr (sizeof(PetscInt) == 4)
-      _mm256_storeu_si256((__m256i *)(void *)(B + m), _mm256_maskz_compress_epi32(keep, _mm256_load_si256((const __m256i *)(const void *)b)));
+      _mm256_storeu_si256(
+          (__m256i *)(void *)(B + m),
+          _mm256_maskz_compress_epi32(keep, _mm256_load_si256((const __m256i *)(const void *)b)));
     else
-      _mm512_storeu_si512((void *)(B + m), _mm512_maskz_compress_epi64(keep, _mm512_load_si512((const void *)b)));
+      _mm512_storeu_si512((void *)(B + m),
+                          _mm512_maskz_compress_epi64(keep, _mm512_load_si512((const void *)b)));
     m += __builtin_popcount((unsigned)keep);
   }
   return m;
@@ -400,7 +438,8 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
   int nr = 0;
   PetscInt ncand = 0;
   auto flush = [&]() {
-    nl.Reserve((size_t)(n + ncand + 8));  // 8: the whole-vector stores of the AVX-512 / AVX2 row passes
+    nl.Reserve(
+        (size_t)(n + ncand + 8));  // 8: the whole-vector stores of the AVX-512 / AVX2 row passes
     PetscInt *B = nl.b.data();
     Real *RR = nl.r2.data();
     const PetscInt first = n;
@@ -409,28 +448,32 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
     if (HaveAVX512Rows()) {
       for (int r = 0; r < nr; ++r) {
         const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
-        n += RowAcceptAVX512(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n, RR + n);
+        n += RowAcceptAVX512(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n,
+                             RR + n);
       }
     } else if (HaveAVX2Rows()) {
       for (int r = 0; r < nr; ++r) {
         const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
-        n += RowAcceptAVX2(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n, RR + n);
+        n += RowAcceptAVX2(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n,
+                           RR + n);
       }
     } else
 #endif
-    for (int r = 0; r < nr; ++r) {
-      const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
-      Real *cand = RR + n;  // candidates' r2 at [n, n + len); compacted in place (write index <= read index)
-      RowDistances(xa, ya, za, X + begin, Y + begin, Z + begin, len, cand);
-      PetscInt m = n;
-      for (PetscInt k = 0; k < len; ++k) {
-        const Real r2 = cand[k];
-        B[m] = begin + k;
-        RR[m] = r2;
-        m += (r2 < R2);
+      for (int r = 0; r < nr; ++r) {
+        const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
+        Real *cand =
+            RR +
+            n;  // candidates' r2 at [n, n + len); compacted in place (write index <= read index)
+        RowDistances(xa, ya, za, X + begin, Y + begin, Z + begin, len, cand);
+        PetscInt m = n;
+        for (PetscInt k = 0; k < len; ++k) {
+          const Real r2 = cand[k];
+          B[m] = begin + k;
+          RR[m] = r2;
+          m += (r2 < R2);
+        }
+        n = m;
       }
-      n = m;
-    }
     if (kDisplacements) Displacements(xa, ya, za, X, Y, Z, first, n, nl);
     nr = 0;
     ncand = 0;
@@ -494,14 +537,20 @@ bool CellList::KeepThrough(PetscInt a, NeighbourList &nl) const {
     if (kept_next_owned_ < owned_slots_.size() && owned_slots_[kept_next_owned_] == s) {
       NeighbourList &into = s == a ? nl : kept_work_;  // the caller's list: into its own work space
       if (verlet_valid_) {
-        if (s == a) FromCandidates<kDisplacements>(s, into);
-        else FromCandidates<false>(s, into);
+        if (s == a)
+          FromCandidates<kDisplacements>(s, into);
+        else
+          FromCandidates<false>(s, into);
       } else if (build_verlet_) {
-        if (s == a) ScanKeepingCandidates<kDisplacements>(s, into);
-        else ScanKeepingCandidates<false>(s, into);
+        if (s == a)
+          ScanKeepingCandidates<kDisplacements>(s, into);
+        else
+          ScanKeepingCandidates<false>(s, into);
       } else {
-        if (s == a) Scan<kDisplacements>(s, keep_radius_, into);
-        else Scan<false>(s, keep_radius_, into);
+        if (s == a)
+          Scan<kDisplacements>(s, keep_radius_, into);
+        else
+          Scan<false>(s, keep_radius_, into);
       }
       kept_.insert(kept_.end(), into.b.begin(), into.b.begin() + into.n);
       scanned = s == a;
@@ -509,14 +558,16 @@ bool CellList::KeepThrough(PetscInt a, NeighbourList &nl) const {
     }
     kept_start_[s + 1] = (PetscInt)kept_.size();
     ++kept_through_;
-    if (kept_next_owned_ == owned_slots_.size()) {  // the rest are ghosts: empty lists, and the lists are complete
+    if (kept_next_owned_ ==
+        owned_slots_.size()) {  // the rest are ghosts: empty lists, and the lists are complete
       for (PetscInt g = kept_through_; g < nt; ++g) kept_start_[g + 1] = (PetscInt)kept_.size();
       kept_through_ = nt;
     }
   }
   if (kept_through_ == nt) {
     kept_valid_ = true;
-    if (build_verlet_) verlet_valid_ = true;  // the next Build of the same particles may filter them
+    if (build_verlet_)
+      verlet_valid_ = true;  // the next Build of the same particles may filter them
   }
   return scanned;
 }
@@ -542,7 +593,9 @@ void CellList::ScanKeepingCandidates(PetscInt a, NeighbourList &nl) const {
     m += verlet_work_.r2[j] < R2;
   }
   nl.n = m;
-  if (kDisplacements) Displacements(sx_[0][a], sx_[1][a], sx_[2][a], sx_[0].data(), sx_[1].data(), sx_[2].data(), 0, m, nl);
+  if (kDisplacements)
+    Displacements(sx_[0][a], sx_[1][a], sx_[2][a], sx_[0].data(), sx_[1].data(), sx_[2].data(), 0,
+                  m, nl);
 }
 
 // The list of owned slot a from its candidates: the current slots within R, r2 with the scan's
@@ -553,14 +606,16 @@ void CellList::FromCandidates(PetscInt a, NeighbourList &nl) const {
   const Real R2 = keep_radius_ * keep_radius_;
   const PetscInt i = order_[a], begin = vstart_[i], len = vlen_[i];
   nl.Reserve((size_t)len + 8);  // + 8: the AVX-512 filter's whole-vector stores
-  const Real *__restrict X = sx_[0].data(), *__restrict Y = sx_[1].data(), *__restrict Z = sx_[2].data();
+  const Real *__restrict X = sx_[0].data(), *__restrict Y = sx_[1].data(),
+                         *__restrict Z = sx_[2].data();
   const Real xa = X[a], ya = Y[a], za = Z[a];
   PetscInt *B = nl.b.data();
   Real *RR = nl.r2.data();
   PetscInt m = 0;
 #ifdef IMPACTSPH_AVX512_ROWS
   if (HaveAVX512Rows()) {
-    m = CandidatesAVX512(xa, ya, za, sxyz_.data(), slot_of_.data(), verlet_.data() + begin, len, R2, B, RR);
+    m = CandidatesAVX512(xa, ya, za, sxyz_.data(), slot_of_.data(), verlet_.data() + begin, len, R2,
+                         B, RR);
   } else
 #endif
   {
@@ -599,10 +654,12 @@ IMPACTSPH_SIMD_CLONES void CellList::FromKept(PetscInt a, NeighbourList &nl) con
   const PetscInt begin = kept_start_[a], n = kept_start_[a + 1] - begin;
   nl.Reserve((size_t)n);
   const PetscInt *__restrict L = kept_.data() + begin;
-  const Real *__restrict X = sx_[0].data(), *__restrict Y = sx_[1].data(), *__restrict Z = sx_[2].data();
+  const Real *__restrict X = sx_[0].data(), *__restrict Y = sx_[1].data(),
+                         *__restrict Z = sx_[2].data();
   const Real xa = X[a], ya = Y[a], za = Z[a];
   PetscInt *__restrict B = nl.b.data();
-  Real *__restrict RR = nl.r2.data(), *__restrict DX = nl.dx.data(), *__restrict DY = nl.dy.data(), *__restrict DZ = nl.dz.data();
+  Real *__restrict RR = nl.r2.data(), *__restrict DX = nl.dx.data(), *__restrict DY = nl.dy.data(),
+                   *__restrict DZ = nl.dz.data();
 #ifdef IMPACTSPH_AVX512_ROWS
   if (HaveAVX512Rows()) {
     KeptAVX512<kDisplacements>(xa, ya, za, sxyz_.data(), L, n, B, RR, DX, DY, DZ);
@@ -653,7 +710,9 @@ bool CellList::UseWideRows(bool on, bool avx2_only) {
 #endif
 }
 
-void CellList::ScanDistances(PetscInt a, Real radius, NeighbourList &nl) const { Scan<false>(a, radius, nl); }
+void CellList::ScanDistances(PetscInt a, Real radius, NeighbourList &nl) const {
+  Scan<false>(a, radius, nl);
+}
 
 void CellList::NeighbourDistances(PetscInt a, Real radius, NeighbourList &nl) const {
   if (radius == keep_radius_) {

@@ -52,12 +52,17 @@ PetscErrorCode Neighbourhood::CheckFinite(const Real *x_owned) const {
     PetscMPIInt rank;
     PetscCallMPI(MPI_Comm_rank(domain_->Comm(), &rank));
     const Real *x = x_owned + (size_t)bad * dim;
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%d] impactsph: particle id %lld has a non-finite position (%g, %g, %g) m in a stage of the time step\n",
-                          (int)rank, (long long)id_[bad], (double)x[0], (double)x[1], dim == 3 ? (double)x[2] : 0.0));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                          "[%d] impactsph: particle id %lld has a non-finite position (%g, %g, %g) "
+                          "m in a stage of the time step\n",
+                          (int)rank, (long long)id_[bad], (double)x[0], (double)x[1],
+                          dim == 3 ? (double)x[2] : 0.0));
     std::fflush(stdout);
   }
   PetscCallMPI(MPI_Barrier(domain_->Comm()));
-  SETERRQ(domain_->Comm(), PETSC_ERR_FP, "numerical blow-up: a non-finite particle position in a stage of the time step (see the message above)");
+  SETERRQ(domain_->Comm(), PETSC_ERR_FP,
+          "numerical blow-up: a non-finite particle position in a stage of the time step (see the "
+          "message above)");
 }
 
 PetscErrorCode Neighbourhood::UpdateFromSwarm(const Particles &particles) {

@@ -10,13 +10,13 @@ namespace impactsph {
 
 namespace {
 
-IMPACTSPH_SIMD_CLONES void KernelValuesLoop(const QuinticKernel k, PetscInt n, const Real *__restrict r2,
-                                            Real *__restrict W) {
+IMPACTSPH_SIMD_CLONES void KernelValuesLoop(const QuinticKernel k, PetscInt n,
+                                            const Real *__restrict r2, Real *__restrict W) {
   for (PetscInt j = 0; j < n; ++j) W[j] = k.W(std::sqrt(r2[j]));
 }
 
-IMPACTSPH_SIMD_CLONES void KernelDerivativesLoop(const QuinticKernel k, PetscInt n, const Real *__restrict r2,
-                                                 Real *__restrict F) {
+IMPACTSPH_SIMD_CLONES void KernelDerivativesLoop(const QuinticKernel k, PetscInt n,
+                                                 const Real *__restrict r2, Real *__restrict F) {
   for (PetscInt j = 0; j < n; ++j) {
     const Real r = std::sqrt(r2[j]);
     F[j] = k.dWdr(r) / std::max<Real>(r, 1e-300);  // self term: W'(0) = 0
@@ -30,7 +30,8 @@ void KernelValues(const QuinticKernel &k, const NeighbourList &nl, std::vector<R
   KernelValuesLoop(k, nl.n, nl.r2.data(), w.data());
 }
 
-void KeptKernelValues::Fill(const QuinticKernel &k, const NeighbourList &nl, const unsigned char *keep) {
+void KeptKernelValues::Fill(const QuinticKernel &k, const NeighbourList &nl,
+                            const unsigned char *keep) {
   if (b.size() < (size_t)nl.n) b.resize(nl.n), r2.resize(nl.n), w.resize(nl.n);
   PetscInt m = 0;
   for (PetscInt j = 0; j < nl.n; ++j) {  // branch-free compaction

@@ -23,8 +23,9 @@ std::vector<int> BalancedCuts(const std::vector<double> &weight, int nproc, int 
     int c;
     if (total > 0) {
       const double target = total * k / nproc;
-      c = (int)(std::lower_bound(prefix.begin(), prefix.end(), target) - prefix.begin());  // first prefix >= target
-      if (c > 0 && target - prefix[c - 1] <= prefix[c] - target) --c;                     // the nearer boundary
+      c = (int)(std::lower_bound(prefix.begin(), prefix.end(), target) -
+                prefix.begin());                                       // first prefix >= target
+      if (c > 0 && target - prefix[c - 1] <= prefix[c] - target) --c;  // the nearer boundary
     } else {
       c = (int)((long long)n * k / nproc);
     }
@@ -37,22 +38,27 @@ PetscErrorCode LoadBalance::SetFromOptions(MPI_Comm comm) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Load balance of the process grid", "impactsph");
   PetscCall(OptionsInt("-domain_balance_every",
-                       "Cut the process grid's cell ranges by the particles' weights at the start and every this many steps "
+                       "Cut the process grid's cell ranges by the particles' weights at the start "
+                       "and every this many steps "
                        "(0: PETSc's even cells) [steps]",
                        "LoadBalance", every_, &every_, nullptr));
   PetscCall(OptionsReal("-domain_balance_implicit_weight",
-                        "Extra weight of a particle with implicit terms (a row of the implicit kick), in explicit particle "
+                        "Extra weight of a particle with implicit terms (a row of the implicit "
+                        "kick), in explicit particle "
                         "evaluations [-] (measured: the kick's cost per row is about 7 of them)",
                         "LoadBalance", implicit_weight_, &implicit_weight_, nullptr));
   PetscOptionsEnd();
-  PetscCheck(every_ >= 0 && every_ <= 1000000000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-domain_balance_every must be in [0, 1e9] (steps), got %d",
-             (int)every_);
-  PetscCheck(std::isfinite(implicit_weight_) && implicit_weight_ >= 0 && implicit_weight_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-domain_balance_implicit_weight must be in [0, 1000], got %g", (double)implicit_weight_);
+  PetscCheck(every_ >= 0 && every_ <= 1000000000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-domain_balance_every must be in [0, 1e9] (steps), got %d", (int)every_);
+  PetscCheck(std::isfinite(implicit_weight_) && implicit_weight_ >= 0 && implicit_weight_ <= 1000,
+             comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-domain_balance_implicit_weight must be in [0, 1000], got %g",
+             (double)implicit_weight_);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode LoadBalance::Apply(Domain &domain, const Particles &particles, const std::vector<unsigned char> *rows) const {
+PetscErrorCode LoadBalance::Apply(Domain &domain, const Particles &particles,
+                                  const std::vector<unsigned char> *rows) const {
   PetscFunctionBeginUser;
   const int dim = domain.Dim();
   PetscInt n;
@@ -69,10 +75,12 @@ PetscErrorCode LoadBalance::Apply(Domain &domain, const Particles &particles, co
       count[c] += 1;
       if (rows && i < (PetscInt)rows->size() && (*rows)[i]) count[nc + c] += 1;
     }
-    PetscCallMPI(MPI_Allreduce(count.data(), all.data(), 2 * nc, MPI_LONG_LONG, MPI_SUM, domain.Comm()));
+    PetscCallMPI(
+        MPI_Allreduce(count.data(), all.data(), 2 * nc, MPI_LONG_LONG, MPI_SUM, domain.Comm()));
     std::vector<double> w(nc);
     for (int c = 0; c < nc; ++c) w[c] = (double)all[c] + implicit_weight_ * (double)all[nc + c];
-    PetscCall(domain.SetCellStarts(d, BalancedCuts(w, domain.ProcGrid(d), domain.CellsPerRadius())));
+    PetscCall(
+        domain.SetCellStarts(d, BalancedCuts(w, domain.ProcGrid(d), domain.CellsPerRadius())));
   }
   PetscCall(particles.RestoreField(field::kPosition, (Real **)&x));
   PetscFunctionReturn(0);
@@ -98,7 +106,9 @@ PetscErrorCode LoadBalance::RestoreCuts(const StateSection &st, Domain &domain, 
   std::vector<int> starts[3];
   size_t k = 0;
   for (int d = 0; d < 3; ++d) {
-    if (k + 2 > st.ints.size() || st.ints[k] != CellsAlong(domain, d) || st.ints[k + 1] != domain.ProcGrid(d)) PetscFunctionReturn(0);
+    if (k + 2 > st.ints.size() || st.ints[k] != CellsAlong(domain, d) ||
+        st.ints[k + 1] != domain.ProcGrid(d))
+      PetscFunctionReturn(0);
     const size_t np = (size_t)st.ints[k + 1];
     if (k + 2 + np + 1 > st.ints.size()) PetscFunctionReturn(0);
     starts[d].assign(st.ints.begin() + k + 2, st.ints.begin() + k + 2 + np + 1);

@@ -35,7 +35,8 @@ PetscErrorCode Halo::Unit(MPI_Datatype base, int bs, MPI_Datatype *unit) {
 // (About 90 lines: one collective sequence — send lists, the two-sided exchange of (rank, index)
 // pairs, the SF — whose steps share their arrays; split, each piece would take them all.)
 // 1. Per destination rank, the (owned index, shift code) pairs it needs, in index order.
-static std::map<int, std::vector<PetscInt>> HaloSendLists(const Domain &domain, PetscMPIInt rank, PetscInt n_owned, const Real *x_owned) {
+static std::map<int, std::vector<PetscInt>> HaloSendLists(const Domain &domain, PetscMPIInt rank,
+                                                          PetscInt n_owned, const Real *x_owned) {
   const int dim = domain.Dim();
   std::map<int, std::vector<PetscInt>> sends;  // rank -> [index, code, index, code, ...]
   std::vector<std::pair<int, int>> dest;
@@ -48,7 +49,8 @@ static std::map<int, std::vector<PetscInt>> HaloSendLists(const Domain &domain, 
     domain.RankBox(rank, blo, bhi);
     const Real g = domain.HaloReach();
     for (int d = 0; d < dim; ++d) {
-      const Real margin = 1e-6 * g + 1e-12 * (std::fabs(domain.Lower()[d]) + std::fabs(domain.Upper()[d]));
+      const Real margin =
+          1e-6 * g + 1e-12 * (std::fabs(domain.Lower()[d]) + std::fabs(domain.Upper()[d]));
       inner_lo[d] = blo[d] + g + margin;
       inner_hi[d] = bhi[d] - g - margin;
     }
@@ -56,7 +58,8 @@ static std::map<int, std::vector<PetscInt>> HaloSendLists(const Domain &domain, 
   for (PetscInt i = 0; i < n_owned; ++i) {
     const Real *xi = x_owned + dim * i;
     bool interior = true;
-    for (int d = 0; d < dim; ++d) interior = interior && xi[d] >= inner_lo[d] && xi[d] <= inner_hi[d];
+    for (int d = 0; d < dim; ++d)
+      interior = interior && xi[d] >= inner_lo[d] && xi[d] <= inner_hi[d];
     if (interior) continue;
     dest.clear();
     domain.HaloDestinations(x_owned + dim * i, rank, dest);
@@ -71,8 +74,10 @@ static std::map<int, std::vector<PetscInt>> HaloSendLists(const Domain &domain, 
 
 // 2-3. The pairs each source sends here, received in ascending source rank (a fixed ghost
 // layout): source k's pairs at recv[2 offset[k] ...], fromranks[k] its rank. Collective.
-static PetscErrorCode ExchangeHaloPairs(MPI_Comm comm, std::map<int, std::vector<PetscInt>> &sends, std::vector<PetscMPIInt> *sources,
-                                        std::vector<PetscInt> *offset_out, std::vector<PetscInt> *recv_out) {
+static PetscErrorCode ExchangeHaloPairs(MPI_Comm comm, std::map<int, std::vector<PetscInt>> &sends,
+                                        std::vector<PetscMPIInt> *sources,
+                                        std::vector<PetscInt> *offset_out,
+                                        std::vector<PetscInt> *recv_out) {
   PetscFunctionBeginUser;
   // how many pairs each destination gets (two-sided discovery)
   std::vector<PetscMPIInt> toranks, tocounts;
@@ -81,12 +86,13 @@ static PetscErrorCode ExchangeHaloPairs(MPI_Comm comm, std::map<int, std::vector
     tocounts.push_back((PetscMPIInt)(s.second.size() / 2));
   }
   PetscMPIInt nfrom = 0, *fromranks = nullptr, *fromcounts = nullptr;
-  PetscCall(PetscCommBuildTwoSided(comm, 1, MPI_INT, (PetscMPIInt)toranks.size(), toranks.data(), tocounts.data(),
-                                   &nfrom, &fromranks, &fromcounts));
+  PetscCall(PetscCommBuildTwoSided(comm, 1, MPI_INT, (PetscMPIInt)toranks.size(), toranks.data(),
+                                   tocounts.data(), &nfrom, &fromranks, &fromcounts));
   // the pair lists, received in ascending source rank
   std::vector<PetscMPIInt> order(nfrom);
   for (PetscMPIInt k = 0; k < nfrom; ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](PetscMPIInt a, PetscMPIInt b) { return fromranks[a] < fromranks[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](PetscMPIInt a, PetscMPIInt b) { return fromranks[a] < fromranks[b]; });
   std::vector<PetscInt> offset(nfrom + 1, 0);
   for (PetscMPIInt k = 0; k < nfrom; ++k) offset[k + 1] = offset[k] + fromcounts[order[k]];
   std::vector<PetscInt> recv(2 * offset[nfrom]);
@@ -94,12 +100,13 @@ static PetscErrorCode ExchangeHaloPairs(MPI_Comm comm, std::map<int, std::vector
   const int tag = 7301;
   for (PetscMPIInt k = 0; k < nfrom; ++k) {
     req.emplace_back();
-    PetscCallMPI(MPI_Irecv(recv.data() + 2 * offset[k], 2 * fromcounts[order[k]], MPIU_INT, fromranks[order[k]], tag,
-                           comm, &req.back()));
+    PetscCallMPI(MPI_Irecv(recv.data() + 2 * offset[k], 2 * fromcounts[order[k]], MPIU_INT,
+                           fromranks[order[k]], tag, comm, &req.back()));
   }
   for (auto &s : sends) {
     req.emplace_back();
-    PetscCallMPI(MPI_Isend(s.second.data(), (PetscMPIInt)s.second.size(), MPIU_INT, s.first, tag, comm, &req.back()));
+    PetscCallMPI(MPI_Isend(s.second.data(), (PetscMPIInt)s.second.size(), MPIU_INT, s.first, tag,
+                           comm, &req.back()));
   }
   PetscCallMPI(MPI_Waitall((PetscMPIInt)req.size(), req.data(), MPI_STATUSES_IGNORE));
   sources->resize(nfrom);
@@ -146,7 +153,8 @@ PetscErrorCode Halo::Build(const Domain &domain, PetscInt n_owned, const Real *x
   }
   if (sf_) PetscCall(PetscSFDestroy(&sf_));
   PetscCall(PetscSFCreate(comm_, &sf_));
-  PetscCall(PetscSFSetGraph(sf_, n_owned, nghost, nullptr, PETSC_COPY_VALUES, remote, PETSC_OWN_POINTER));
+  PetscCall(
+      PetscSFSetGraph(sf_, n_owned, nghost, nullptr, PETSC_COPY_VALUES, remote, PETSC_OWN_POINTER));
   PetscCall(PetscSFSetUp(sf_));
   PetscCall(PetscLogEventEnd(Events().ghost_build, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -175,8 +183,8 @@ HaloSubset::~HaloSubset() {
 PetscErrorCode Halo::Subset(const std::vector<unsigned char> &selected, HaloSubset *plan) {
   PetscFunctionBeginUser;
   PetscCheck(sf_, PETSC_COMM_SELF, PETSC_ERR_ORDER, "Halo::Subset before Halo::Build");
-  PetscCheck((PetscInt)selected.size() == n_owned_, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "Halo::Subset: %d flags for %d owned particles",
-             (int)selected.size(), (int)n_owned_);
+  PetscCheck((PetscInt)selected.size() == n_owned_, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
+             "Halo::Subset: %d flags for %d owned particles", (int)selected.size(), (int)n_owned_);
   const PetscInt nghost = NumGhosts();
   plan->root_of_owned.assign(n_owned_, -1);
   plan->num_roots = 0;
@@ -194,19 +202,22 @@ PetscErrorCode Halo::Subset(const std::vector<unsigned char> &selected, HaloSubs
   PetscCall(PetscMalloc1(plan->num_leaves, &sub));
   for (PetscInt g = 0; g < nghost; ++g)
     if (plan->leaf_of_ghost[g] >= 0) {
-      sub[plan->leaf_of_ghost[g]].rank = remote[g].rank;  // leaves contiguous: ghost g is leaf g of sf_
+      sub[plan->leaf_of_ghost[g]].rank =
+          remote[g].rank;  // leaves contiguous: ghost g is leaf g of sf_
       sub[plan->leaf_of_ghost[g]].index = root_of_ghost[g];
     }
   if (plan->sf) PetscCall(PetscSFDestroy(&plan->sf));
   PetscCall(PetscSFCreate(comm_, &plan->sf));
-  PetscCall(PetscSFSetGraph(plan->sf, plan->num_roots, plan->num_leaves, nullptr, PETSC_COPY_VALUES, sub, PETSC_OWN_POINTER));
+  PetscCall(PetscSFSetGraph(plan->sf, plan->num_roots, plan->num_leaves, nullptr, PETSC_COPY_VALUES,
+                            sub, PETSC_OWN_POINTER));
   PetscCall(PetscSFSetUp(plan->sf));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode Halo::Broadcast(const HaloSubset &plan, const Real *roots, Real *leaves, int bs) {
   PetscFunctionBeginUser;
-  PetscCheck(plan.sf, PETSC_COMM_SELF, PETSC_ERR_ORDER, "Halo::Broadcast of a subset before Halo::Subset");
+  PetscCheck(plan.sf, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+             "Halo::Broadcast of a subset before Halo::Subset");
   PetscCall(PetscLogEventBegin(Events().ghost_update, 0, 0, 0, 0));
   MPI_Datatype unit;
   PetscCall(Unit(MPIU_REAL, bs, &unit));

@@ -10,8 +10,8 @@ namespace impactsph {
 
 // (About 80 lines: one collective sequence — wrap, owner ranks, removal count, DMSwarmMigrate.)
 // The removals of one migration, summed over the ranks, into book (count, mass, per phase).
-static PetscErrorCode CountRemovals(MPI_Comm comm, long long count, Real mass, std::vector<long long> removed_phase,
-                                    MassBookkeeping *book) {
+static PetscErrorCode CountRemovals(MPI_Comm comm, long long count, Real mass,
+                                    std::vector<long long> removed_phase, MassBookkeeping *book) {
   PetscFunctionBeginUser;
   long long local = count, global = 0;
   PetscCallMPI(MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, comm));
@@ -23,13 +23,14 @@ static PetscErrorCode CountRemovals(MPI_Comm comm, long long count, Real mass, s
   PetscCallMPI(MPI_Allreduce(&nph, &gnph, 1, MPI_INT, MPI_MAX, comm));
   removed_phase.resize(gnph, 0);
   std::vector<long long> g(gnph, 0);
-  if (gnph) PetscCallMPI(MPI_Allreduce(removed_phase.data(), g.data(), gnph, MPI_LONG_LONG, MPI_SUM, comm));
+  if (gnph)
+    PetscCallMPI(MPI_Allreduce(removed_phase.data(), g.data(), gnph, MPI_LONG_LONG, MPI_SUM, comm));
   for (int k = 0; k < gnph; ++k) book->Count(book->removed_per_phase, k, g[k]);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeeping *book, const RemovalRegion &remove,
-                       bool *out_of_domain) {
+PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeeping *book,
+                       const RemovalRegion &remove, bool *out_of_domain) {
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());
   PetscCall(PetscLogEventBegin(Events().migrate, 0, 0, 0, 0));
@@ -75,9 +76,10 @@ PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeepi
   char msg[256] = "";
   if (bad) {
     const Real *xi = x + dim * bad_index;
-    PetscCall(PetscSNPrintf(msg, sizeof msg, "particle id %lld at (%g, %g, %g) m is %s", (long long)id[bad_index],
-                            (double)xi[0], (double)xi[1], dim == 3 ? (double)xi[2] : 0.0,
-                            bad == 1 ? "not finite (numerical blow-up)" : "beyond a closed boundary of the domain"));
+    PetscCall(PetscSNPrintf(
+        msg, sizeof msg, "particle id %lld at (%g, %g, %g) m is %s", (long long)id[bad_index],
+        (double)xi[0], (double)xi[1], dim == 3 ? (double)xi[2] : 0.0,
+        bad == 1 ? "not finite (numerical blow-up)" : "beyond a closed boundary of the domain"));
   }
   PetscCall(DMSwarmRestoreField(dm, DMSwarmField_rank, nullptr, nullptr, (void **)&owner));
   PetscCall(particles.RestoreField(field::kPhase, &phase));
@@ -89,12 +91,17 @@ PetscErrorCode Migrate(Particles &particles, const Domain &domain, MassBookkeepi
   if (gbad) {
     if (out_of_domain) *out_of_domain = true;
     if (bad) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%d] impactsph: %s\n", rank, msg));
-    SETERRQ(particles.Comm(), PETSC_ERR_FP, "migration stopped: a particle position is not finite or left a closed boundary (see above)");
+    SETERRQ(particles.Comm(), PETSC_ERR_FP,
+            "migration stopped: a particle position is not finite or left a closed boundary (see "
+            "above)");
   }
   // Remove from the back so that DMSwarm's move-last-into-slot never moves an unvisited point.
-  for (auto it = removed.rbegin(); it != removed.rend(); ++it) PetscCall(DMSwarmRemovePointAtIndex(dm, *it));
+  for (auto it = removed.rbegin(); it != removed.rend(); ++it)
+    PetscCall(DMSwarmRemovePointAtIndex(dm, *it));
   PetscCall(DMSwarmMigrate(dm, PETSC_TRUE));
-  if (book) PetscCall(CountRemovals(particles.Comm(), (long long)removed.size(), removed_mass, removed_phase, book));
+  if (book)
+    PetscCall(CountRemovals(particles.Comm(), (long long)removed.size(), removed_mass,
+                            removed_phase, book));
   PetscCall(PetscLogEventEnd(Events().migrate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -9,7 +9,8 @@ Particles::~Particles() {
 
 PetscErrorCode Particles::Create(MPI_Comm comm, int dim) {
   PetscFunctionBeginUser;
-  PetscCheck(dim == 2 || dim == 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dim must be 2 or 3, got %d", dim);
+  PetscCheck(dim == 2 || dim == 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dim must be 2 or 3, got %d",
+             dim);
   comm_ = comm;
   dim_ = dim;
   PetscCall(DMCreate(comm, &dm_));
@@ -28,11 +29,14 @@ PetscErrorCode Particles::Create(MPI_Comm comm, int dim) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Particles::RegisterField(const std::string &name, PetscDataType type, PetscInt bs, bool optional) {
+PetscErrorCode Particles::RegisterField(const std::string &name, PetscDataType type, PetscInt bs,
+                                        bool optional) {
   PetscFunctionBeginUser;
-  PetscCheck(!finalized_, comm_, PETSC_ERR_ORDER, "field %s registered after FinalizeFields()", name.c_str());
+  PetscCheck(!finalized_, comm_, PETSC_ERR_ORDER, "field %s registered after FinalizeFields()",
+             name.c_str());
   for (const auto &f : fields_)
-    PetscCheck(f.name != name, comm_, PETSC_ERR_ARG_WRONG, "particle field %s registered twice", name.c_str());
+    PetscCheck(f.name != name, comm_, PETSC_ERR_ARG_WRONG, "particle field %s registered twice",
+               name.c_str());
   PetscCall(DMSwarmRegisterPetscDatatypeField(dm_, name.c_str(), bs, type));
   fields_.push_back({name, type, bs, optional});
   PetscFunctionReturn(0);
@@ -108,7 +112,8 @@ PetscErrorCode Particles::AppendZeroed(PetscInt n, PetscInt *first) {
     PetscCall(DMSwarmGetField(dm_, f.name.c_str(), &bs, &type, &data));
     size_t size;
     PetscCall(PetscDataTypeGetSize(type, &size));
-    PetscCall(PetscMemzero(static_cast<char *>(data) + (size_t)old * bs * size, (size_t)n * bs * size));
+    PetscCall(
+        PetscMemzero(static_cast<char *>(data) + (size_t)old * bs * size, (size_t)n * bs * size));
     PetscCall(DMSwarmRestoreField(dm_, f.name.c_str(), &bs, &type, &data));
   }
   *first = old;
@@ -119,7 +124,8 @@ PetscErrorCode Particles::AssignIds(PetscInt first) {
   PetscFunctionBeginUser;
   PetscInt n;
   PetscCall(LocalSize(&n));
-  PetscCheck(first >= 0 && first <= n, comm_, PETSC_ERR_ARG_OUTOFRANGE, "AssignIds: first %d not in [0, %d]", (int)first, (int)n);
+  PetscCheck(first >= 0 && first <= n, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "AssignIds: first %d not in [0, %d]", (int)first, (int)n);
   long long local = n - first, offset = 0, total = 0;
   PetscCallMPI(MPI_Exscan(&local, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm_));
   PetscMPIInt rank;

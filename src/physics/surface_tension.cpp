@@ -9,8 +9,8 @@
 
 namespace impactsph {
 
-void SurfaceTension::Setup(const Materials &materials, const QuinticKernel &kernel, Real normal_threshold,
-                           CurvatureMode curvature) {
+void SurfaceTension::Setup(const Materials &materials, const QuinticKernel &kernel,
+                           Real normal_threshold, CurvatureMode curvature) {
   materials_ = &materials;
   curvature_ = curvature;
   kernel_ = kernel;
@@ -20,7 +20,8 @@ void SurfaceTension::Setup(const Materials &materials, const QuinticKernel &kern
   active_ = false;
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b)
-      if (a != b && materials.Sigma(a, b) > 0 && !materials.Get(a).IsWall() && !materials.Get(b).IsWall()) {
+      if (a != b && materials.Sigma(a, b) > 0 && !materials.Get(a).IsWall() &&
+          !materials.Get(b).IsWall()) {
         interacts_[a * n + b] = 1.0;
         active_ = true;
       }
@@ -30,7 +31,8 @@ namespace {
 
 // kappa from the moments A (normals) and B (positions) of pass 2: Adami's d tr(A) / tr(B), or
 // tr(A B^-1) (Corrected) where B is well conditioned.
-Real CurvatureFromMoments(const Real A[3][3], const Real B[3][3], int dim, CurvatureMode curvature_) {
+Real CurvatureFromMoments(const Real A[3][3], const Real B[3][3], int dim,
+                          CurvatureMode curvature_) {
   Real trA = 0, trB = 0;
   for (int k = 0; k < dim; ++k) {
     trA += A[k][k];
@@ -64,7 +66,8 @@ Real CurvatureFromMoments(const Real A[3][3], const Real B[3][3], int dim, Curva
 
 }  // namespace
 
-PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s, Real *force_owned) {
+PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s,
+                                        Real *force_owned) {
   PetscFunctionBeginUser;
   if (!active_) PetscFunctionReturn(0);
   const int dim = kernel_.Dim();
@@ -114,7 +117,8 @@ void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
   auto near_box = [&](PetscInt a, int q) {
     for (int d = 0; d < dim3; ++d) {
       const Real x = cells.X(d)[a];
-      if (x < box_[(q * 2 + 0) * dim3 + d] - reach || x > box_[(q * 2 + 1) * dim3 + d] + reach) return false;
+      if (x < box_[(q * 2 + 0) * dim3 + d] - reach || x > box_[(q * 2 + 1) * dim3 + d] + reach)
+        return false;
     }
     return true;
   };
@@ -132,31 +136,32 @@ void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
       if (on[s.phase[kept[j]]] != 0) return false;
     return true;
   };
-  ForEachOwnedNeighbourhood<PairValues::kF, true>(cells, kernel_, kernel_.Support(), work, no_sigma,
-                                                  [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
-    const PetscInt pa = s.phase[a];
-    const Real Va = s.V[a], rhoa = s.rho[a];
-    Real g[3] = {0, 0, 0}, q[3] = {0, 0, 0};
-    for (PetscInt j = 0; j < nl.n; ++j) {
-      const PetscInt b = nl.b[j];
-      const Real on = interacts_[pa * nph + s.phase[b]];
-      const Real c = on * (Va * Va + s.V[b] * s.V[b]) / Va * F[j];
-      const Real w = rhoa / (rhoa + s.rho[b]);
-      g[0] += w * c * nl.dx[j];
-      g[1] += w * c * nl.dy[j];
-      g[2] += w * c * nl.dz[j];
-      q[0] += 0.5 * c * nl.dx[j];
-      q[1] += 0.5 * c * nl.dy[j];
-      q[2] += 0.5 * c * nl.dz[j];
-    }
-    const Real mag = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-    for (int d = 0; d < dim; ++d) gradC_[dim * i + d] = g[d];
-    if (mag > threshold_ / h) {
-      flag_[i] = 1;
-      for (int d = 0; d < dim; ++d) normal_[(dim + 1) * i + d] = q[d] / mag;
-      normal_[(dim + 1) * i + dim] = 1.0;
-    }
-  });
+  ForEachOwnedNeighbourhood<PairValues::kF, true>(
+      cells, kernel_, kernel_.Support(), work, no_sigma,
+      [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
+        const PetscInt pa = s.phase[a];
+        const Real Va = s.V[a], rhoa = s.rho[a];
+        Real g[3] = {0, 0, 0}, q[3] = {0, 0, 0};
+        for (PetscInt j = 0; j < nl.n; ++j) {
+          const PetscInt b = nl.b[j];
+          const Real on = interacts_[pa * nph + s.phase[b]];
+          const Real c = on * (Va * Va + s.V[b] * s.V[b]) / Va * F[j];
+          const Real w = rhoa / (rhoa + s.rho[b]);
+          g[0] += w * c * nl.dx[j];
+          g[1] += w * c * nl.dy[j];
+          g[2] += w * c * nl.dz[j];
+          q[0] += 0.5 * c * nl.dx[j];
+          q[1] += 0.5 * c * nl.dy[j];
+          q[2] += 0.5 * c * nl.dz[j];
+        }
+        const Real mag = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        for (int d = 0; d < dim; ++d) gradC_[dim * i + d] = g[d];
+        if (mag > threshold_ / h) {
+          flag_[i] = 1;
+          for (int d = 0; d < dim; ++d) normal_[(dim + 1) * i + d] = q[d] / mag;
+          normal_[(dim + 1) * i + dim] = 1.0;
+        }
+      });
 }
 
 void SurfaceTension::CurvaturePass(const CellList &cells, const SortedState &s, Real *force_owned) {
@@ -170,33 +175,35 @@ void SurfaceTension::CurvaturePass(const CellList &cells, const SortedState &s, 
   // +4% (3D) at every resolution. Corrected (default): kappa = tr(A B^-1), exact for linear
   // fields on any neighbourhood; Adami's form where B is near-singular.
   const int dn = dim + 1;
-  ForEachOwnedNeighbourhood<PairValues::kF, true>(cells, kernel_, kernel_.Support(), work,
-                                                  [&](PetscInt, PetscInt i) { return !flag_[i]; },
-                                                  [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
-    const PetscInt pa = s.phase[a];
-    const Real *na = &nsorted_[dn * a];
-    Real A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    for (PetscInt j = 0; j < nl.n; ++j) {
-      const PetscInt b = nl.b[j];
-      const PetscInt pb = s.phase[b];
-      const Real phi = nsorted_[dn * b + dim] * (pb == pa ? 1.0 : interacts_[pa * nph + pb]);
-      const Real sgn = pb == pa ? 1.0 : -1.0;
-      const Real *nbv = &nsorted_[dn * b];
-      const Real r[3] = {nl.dx[j], nl.dy[j], nl.dz[j]};  // r_a - r_b
-      const Real w = phi * F[j] * s.V[b];               // grad_a W_ab V_b phi = w r
-      for (int k = 0; k < dim; ++k) {
-        const Real dn_k = sgn * nbv[k] - na[k], dr_k = -r[k];
-        for (int l = 0; l < dim; ++l) {
-          A[k][l] += dn_k * w * r[l];
-          B[k][l] += dr_k * w * r[l];
+  ForEachOwnedNeighbourhood<PairValues::kF, true>(
+      cells, kernel_, kernel_.Support(), work, [&](PetscInt, PetscInt i) { return !flag_[i]; },
+      [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
+        const PetscInt pa = s.phase[a];
+        const Real *na = &nsorted_[dn * a];
+        Real A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}},
+             B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        for (PetscInt j = 0; j < nl.n; ++j) {
+          const PetscInt b = nl.b[j];
+          const PetscInt pb = s.phase[b];
+          const Real phi = nsorted_[dn * b + dim] * (pb == pa ? 1.0 : interacts_[pa * nph + pb]);
+          const Real sgn = pb == pa ? 1.0 : -1.0;
+          const Real *nbv = &nsorted_[dn * b];
+          const Real r[3] = {nl.dx[j], nl.dy[j], nl.dz[j]};  // r_a - r_b
+          const Real w = phi * F[j] * s.V[b];                // grad_a W_ab V_b phi = w r
+          for (int k = 0; k < dim; ++k) {
+            const Real dn_k = sgn * nbv[k] - na[k], dr_k = -r[k];
+            for (int l = 0; l < dim; ++l) {
+              A[k][l] += dn_k * w * r[l];
+              B[k][l] += dr_k * w * r[l];
+            }
+          }
         }
-      }
-    }
-    const Real kappa = CurvatureFromMoments(A, B, dim, curvature_);
-    kappa_[i] = kappa;
-    const Real sigma = materials_->SigmaMax((int)pa);
-    for (int d = 0; d < dim; ++d) force_owned[dim * i + d] += -sigma * kappa * gradC_[dim * i + d];  // eq. (5c)
-  });
+        const Real kappa = CurvatureFromMoments(A, B, dim, curvature_);
+        kappa_[i] = kappa;
+        const Real sigma = materials_->SigmaMax((int)pa);
+        for (int d = 0; d < dim; ++d)
+          force_owned[dim * i + d] += -sigma * kappa * gradC_[dim * i + d];  // eq. (5c)
+      });
 }
 
 }  // namespace impactsph

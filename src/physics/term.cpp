@@ -27,7 +27,9 @@ std::string ExactDecimal(Real value) {
   return buf;
 }
 
-void Term::RecordChoice(const std::string &option, Real value) { RecordChoice(option, ExactDecimal(value)); }
+void Term::RecordChoice(const std::string &option, Real value) {
+  RecordChoice(option, ExactDecimal(value));
+}
 
 std::map<std::string, TermRegistry::Factory> &TermRegistry::Table() {
   static std::map<std::string, Factory> table;
@@ -36,8 +38,8 @@ std::map<std::string, TermRegistry::Factory> &TermRegistry::Table() {
 
 PetscErrorCode TermRegistry::Register(const std::string &name, Factory factory) {
   PetscFunctionBeginUser;
-  PetscCheck(!name.empty() && name.find(',') == std::string::npos, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
-             "scheme unit name '%s': non-empty, without commas", name.c_str());
+  PetscCheck(!name.empty() && name.find(',') == std::string::npos, PETSC_COMM_SELF,
+             PETSC_ERR_ARG_WRONG, "scheme unit name '%s': non-empty, without commas", name.c_str());
   Table()[name] = std::move(factory);
   PetscFunctionReturn(0);
 }
@@ -48,13 +50,15 @@ std::vector<std::string> TermRegistry::Names() {
   return names;
 }
 
-PetscErrorCode TermRegistry::Create(MPI_Comm comm, const std::string &name, std::unique_ptr<Term> *term) {
+PetscErrorCode TermRegistry::Create(MPI_Comm comm, const std::string &name,
+                                    std::unique_ptr<Term> *term) {
   PetscFunctionBeginUser;
   auto it = Table().find(name);
   if (it == Table().end()) {
     std::string known;
     for (const auto &n : Names()) known += (known.empty() ? "" : ", ") + n;
-    SETERRQ(comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "-sph_terms / -sph_terms_add: unknown unit '%s' (registered: %s)", name.c_str(),
+    SETERRQ(comm, PETSC_ERR_ARG_UNKNOWN_TYPE,
+            "-sph_terms / -sph_terms_add: unknown unit '%s' (registered: %s)", name.c_str(),
             known.c_str());
   }
   *term = it->second();
@@ -66,16 +70,26 @@ PetscErrorCode RegisterBuiltinTerms() {
   PetscFunctionBeginUser;
   if (done) PetscFunctionReturn(0);
   PetscCall(TermRegistry::Register("volume", [] { return std::unique_ptr<Term>(new VolumeTerm); }));
-  PetscCall(TermRegistry::Register("eos", [] { return std::unique_ptr<Term>(new EquationOfStateTerm); }));
-  PetscCall(TermRegistry::Register("pressure_viscous",
-                                   [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous)); }));
-  PetscCall(TermRegistry::Register("pressure", [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressure)); }));
-  PetscCall(TermRegistry::Register("viscosity", [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kViscous)); }));
-  PetscCall(TermRegistry::Register("pressure_viscous_explicit",
-                                   [] { return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous, true)); }));
-  PetscCall(TermRegistry::Register("surface_tension", [] { return std::unique_ptr<Term>(new SurfaceTensionTerm); }));
-  PetscCall(TermRegistry::Register("gravity", [] { return std::unique_ptr<Term>(new GravityTerm); }));
-  PetscCall(TermRegistry::Register("shifting", [] { return std::unique_ptr<Term>(new ShiftingTerm); }));
+  PetscCall(
+      TermRegistry::Register("eos", [] { return std::unique_ptr<Term>(new EquationOfStateTerm); }));
+  PetscCall(TermRegistry::Register("pressure_viscous", [] {
+    return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous));
+  }));
+  PetscCall(TermRegistry::Register("pressure", [] {
+    return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressure));
+  }));
+  PetscCall(TermRegistry::Register("viscosity", [] {
+    return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kViscous));
+  }));
+  PetscCall(TermRegistry::Register("pressure_viscous_explicit", [] {
+    return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous, true));
+  }));
+  PetscCall(TermRegistry::Register("surface_tension",
+                                   [] { return std::unique_ptr<Term>(new SurfaceTensionTerm); }));
+  PetscCall(
+      TermRegistry::Register("gravity", [] { return std::unique_ptr<Term>(new GravityTerm); }));
+  PetscCall(
+      TermRegistry::Register("shifting", [] { return std::unique_ptr<Term>(new ShiftingTerm); }));
   done = true;
   PetscFunctionReturn(0);
 }

@@ -12,16 +12,20 @@ namespace impactsph {
 PetscErrorCode CheckJacobianType(Mat J) {
   PetscFunctionBeginUser;
   PetscBool ok = PETSC_FALSE;
-  PetscCall(PetscObjectBaseTypeCompareAny((PetscObject)J, &ok, MATSEQAIJ, MATMPIAIJ, MATSEQBAIJ, MATMPIBAIJ, ""));
+  PetscCall(PetscObjectBaseTypeCompareAny((PetscObject)J, &ok, MATSEQAIJ, MATMPIAIJ, MATSEQBAIJ,
+                                          MATMPIBAIJ, ""));
   MatType type;
   PetscCall(MatGetType(J, &type));
   PetscCheck(ok, PetscObjectComm((PetscObject)J), PETSC_ERR_SUP,
-             "-mat_type %s is not supported for the implicit viscosity's Jacobian: use aij (the default) or baij (blocks of dim x dim)", type);
+             "-mat_type %s is not supported for the implicit viscosity's Jacobian: use aij (the "
+             "default) or baij (blocks of dim x dim)",
+             type);
   PetscFunctionReturn(0);
 }
 
-void JacobianRows::Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
-                         const unsigned char *prescribed, Real shift, Mat J, bool written_only, const GlobalId *id) {
+void JacobianRows::Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid,
+                         const Real *rho, const unsigned char *prescribed, Real shift, Mat J,
+                         bool written_only, const GlobalId *id) {
   dim_ = dim;
   id_ = id;
   written_only_ = written_only;
@@ -64,7 +68,8 @@ PetscErrorCode JacobianRows::EndRow() {
   PetscFunctionBeginUser;
   const PetscInt i = row_, self = first_ + i;
   const int bs2 = dim_ * dim_;
-  PetscCheck(i >= 0 && i < n_ && !written_[i], PETSC_COMM_SELF, PETSC_ERR_PLIB, "Jacobian row %d written twice", (int)i);
+  PetscCheck(i >= 0 && i < n_ && !written_[i], PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "Jacobian row %d written twice", (int)i);
   const PetscInt kself = ColumnOfGlobal(self);
   if (!touched_flag_[kself]) {  // the diagonal block, even if no term touched it
     touched_flag_[kself] = 1;
@@ -72,12 +77,15 @@ PetscErrorCode JacobianRows::EndRow() {
   }
   const size_t nc = touched_.size();
   order_.resize(nc);
-  if (sizeof(PetscInt) == 4) {  // one integer compare per step of the sort: (global index, column) packed
+  if (sizeof(PetscInt) ==
+      4) {  // one integer compare per step of the sort: (global index, column) packed
     order_keys_.resize(nc);
     for (size_t t = 0; t < nc; ++t)
-      order_keys_[t] = (unsigned long long)(std::uint32_t)col_gid_[touched_[t]] << 32 | (std::uint32_t)touched_[t];
+      order_keys_[t] = (unsigned long long)(std::uint32_t)col_gid_[touched_[t]] << 32 |
+                       (std::uint32_t)touched_[t];
     std::sort(order_keys_.begin(), order_keys_.end());
-    for (size_t t = 0; t < nc; ++t) order_[t] = {(PetscInt)(order_keys_[t] >> 32), (PetscInt)(order_keys_[t] & 0xffffffffu)};
+    for (size_t t = 0; t < nc; ++t)
+      order_[t] = {(PetscInt)(order_keys_[t] >> 32), (PetscInt)(order_keys_[t] & 0xffffffffu)};
   } else {
     for (size_t t = 0; t < nc; ++t) order_[t] = {col_gid_[touched_[t]], touched_[t]};
     std::sort(order_.begin(), order_.end());  // global indices are distinct
@@ -110,20 +118,23 @@ PetscErrorCode JacobianRows::EndRow() {
 }
 
 // Block row brow of M: nc block columns with dim x dim blocks (block k at vals + k dim^2).
-PetscErrorCode JacobianRows::SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc, const Real *vals) {
+PetscErrorCode JacobianRows::SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc,
+                                         const Real *vals) {
   PetscFunctionBeginUser;
   // MatSetValuesBlocked, row oriented: value (p, k, q) at p * nc * dim + k * dim + q
   const int bs = dim_;
   rowvals_.resize((size_t)bs * nc * bs);
   for (PetscInt k = 0; k < nc; ++k)
     for (int p = 0; p < bs; ++p)
-      for (int q = 0; q < bs; ++q) rowvals_[(size_t)p * nc * bs + k * bs + q] = vals[(size_t)k * bs * bs + p * bs + q];
+      for (int q = 0; q < bs; ++q)
+        rowvals_[(size_t)p * nc * bs + k * bs + q] = vals[(size_t)k * bs * bs + p * bs + q];
   PetscCall(MatSetValuesBlocked(M, 1, &brow, nc, bcols, rowvals_.data(), INSERT_VALUES));
   PetscFunctionReturn(0);
 }
 
 // The u row of particle i: nc particle columns (global indices) with dim x dim blocks.
-PetscErrorCode JacobianRows::InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals) {
+PetscErrorCode JacobianRows::InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc,
+                                       const Real *vals) {
   PetscFunctionBeginUser;
   bcols_.resize(nc);
   for (PetscInt k = 0; k < nc; ++k) bcols_[k] = 2 * cols[k] + 1;  // the u block of particle cols[k]
@@ -152,7 +163,8 @@ PetscErrorCode JacobianRows::End() {
   PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   for (size_t r = 0; r < kept_row_.size(); ++r) {
     const PetscInt b = kept_start_[r], nc = kept_start_[r + 1] - b;
-    PetscCall(InsertRow(kept_row_[r], kept_cols_.data() + b, nc, kept_vals_.data() + (size_t)b * bs * bs));
+    PetscCall(InsertRow(kept_row_[r], kept_cols_.data() + b, nc,
+                        kept_vals_.data() + (size_t)b * bs * bs));
   }
   for (PetscInt i = 0; i < n_ && !written_only_; ++i) {
     const PetscInt self = first_ + i, xb = 2 * self;
@@ -166,16 +178,19 @@ PetscErrorCode JacobianRows::End() {
 
 PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   PetscFunctionBeginUser;
-  PetscCheck(written_only_, comm, PETSC_ERR_ORDER, "JacobianRows::EndReduced: Begin without written_only");
+  PetscCheck(written_only_, comm, PETSC_ERR_ORDER,
+             "JacobianRows::EndReduced: Begin without written_only");
   const int bs = dim_, bs2 = dim_ * dim_;
   // the reduced index of each owned particle with a written row (-1: none), in id order
-  PetscCheck(id_, comm, PETSC_ERR_ORDER, "JacobianRows::EndReduced: Begin without the particles' ids");
+  PetscCheck(id_, comm, PETSC_ERR_ORDER,
+             "JacobianRows::EndReduced: Begin without the particles' ids");
   PetscInt m = 0, r0 = 0;
   red_of_local_.assign(n_, -1);
   reduced_rows_.clear();
   for (PetscInt i = 0; i < n_; ++i)
     if (written_[i]) reduced_rows_.push_back(i);
-  std::sort(reduced_rows_.begin(), reduced_rows_.end(), [&](PetscInt a, PetscInt b) { return id_[a] < id_[b]; });
+  std::sort(reduced_rows_.begin(), reduced_rows_.end(),
+            [&](PetscInt a, PetscInt b) { return id_[a] < id_[b]; });
   for (PetscInt i : reduced_rows_) red_of_local_[i] = m++;
   PetscCallMPI(MPI_Exscan(&m, &r0, 1, MPIU_INT, MPI_SUM, comm));
   PetscMPIInt rank;
@@ -186,7 +201,8 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   // ... and of the other ranks' particles among the columns, from their owners
   remote_gid_.clear();
   for (size_t k = 0; k < kept_used_; ++k)
-    if (kept_cols_[k] < first_ || kept_cols_[k] >= first_ + n_) remote_gid_.push_back(kept_cols_[k]);
+    if (kept_cols_[k] < first_ || kept_cols_[k] >= first_ + n_)
+      remote_gid_.push_back(kept_cols_[k]);
   std::sort(remote_gid_.begin(), remote_gid_.end());
   remote_gid_.erase(std::unique(remote_gid_.begin(), remote_gid_.end()), remote_gid_.end());
   remote_red_.assign(remote_gid_.size(), -1);
@@ -195,15 +211,18 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
     PetscSF sf;
     PetscCall(PetscLayoutCreateFromSizes(comm, n_, PETSC_DECIDE, 1, &layout));
     PetscCall(PetscSFCreate(comm, &sf));
-    PetscCall(PetscSFSetGraphLayout(sf, layout, (PetscInt)remote_gid_.size(), nullptr, PETSC_OWN_POINTER, remote_gid_.data()));
-    PetscCall(PetscSFBcastBegin(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
+    PetscCall(PetscSFSetGraphLayout(sf, layout, (PetscInt)remote_gid_.size(), nullptr,
+                                    PETSC_OWN_POINTER, remote_gid_.data()));
+    PetscCall(
+        PetscSFBcastBegin(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
     PetscCall(PetscSFBcastEnd(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
     PetscCall(PetscSFDestroy(&sf));
     PetscCall(PetscLayoutDestroy(&layout));
   }
   auto reduced = [&](PetscInt c) -> PetscInt {
     if (c >= first_ && c < first_ + n_) return red_of_local_[c - first_];
-    return remote_red_[std::lower_bound(remote_gid_.begin(), remote_gid_.end(), c) - remote_gid_.begin()];
+    return remote_red_[std::lower_bound(remote_gid_.begin(), remote_gid_.end(), c) -
+                       remote_gid_.begin()];
   };
   // kept columns -> reduced columns (in place; dropped: -1); rows counted for the preallocation
   std::vector<PetscInt> dnnz(m, 0), onnz(m, 0);
@@ -213,8 +232,10 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
       const PetscInt rc = reduced(kept_cols_[k]);
       kept_cols_[k] = rc;
       if (rc < 0) continue;
-      if (rc >= r0 && rc < r0 + m) dnnz[row]++;
-      else onnz[row]++;
+      if (rc >= r0 && rc < r0 + m)
+        dnnz[row]++;
+      else
+        onnz[row]++;
     }
   }
   PetscCall(MatCreate(comm, Jr));
@@ -237,15 +258,16 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
       }
       ++nc;
     }
-    PetscCall(SetBlockRow(*Jr, red_of_local_[kept_row_[r]], &kept_cols_[b], nc, &kept_vals_[(size_t)b * bs2]));
+    PetscCall(SetBlockRow(*Jr, red_of_local_[kept_row_[r]], &kept_cols_[b], nc,
+                          &kept_vals_[(size_t)b * bs2]));
   }
   PetscCall(MatAssemblyBegin(*Jr, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(*Jr, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows, WallChains *chains,
-                                  const unsigned char *reach) {
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows,
+                                  WallChains *chains, const unsigned char *reach) {
   PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
   const CellList &cells = env.nb->Cells();
@@ -253,31 +275,33 @@ PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, Jacob
   std::vector<Real> is_fluid(mat.NumPhases());
   for (int k = 0; k < mat.NumPhases(); ++k) is_fluid[k] = mat.Get(k).IsWall() ? 0.0 : 1.0;
   std::vector<unsigned char> selected(e.n, 0);
-  for (PetscInt i = 0; i < e.n; ++i) selected[i] = mat.Get((int)e.phase[i]).wall == WallKind::NoSlip && (!reach || reach[i]);
+  for (PetscInt i = 0; i < e.n; ++i)
+    selected[i] = mat.Get((int)e.phase[i]).wall == WallKind::NoSlip && (!reach || reach[i]);
   // The fluid neighbours of each selected owned wall (those of ExtrapolateWalls), in list order
   std::vector<PetscInt> offset(e.n, 0), count(e.n, 0), gids;
   std::vector<Real> weights, factor(e.n, 0.0);
   PairWork work;
-  ForEachOwnedNeighbourhood<PairValues::kW, false>(cells, *env.kernel, env.kernel->Support(), work,
-                                                   [&](PetscInt, PetscInt i) { return !selected[i]; },
-                                                   [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *W) {
-                                                     Real sw = 0;
-                                                     for (PetscInt j = 0; j < nl.n; ++j) sw += W[j] * is_fluid[s.phase[nl.b[j]]];
-                                                     offset[i] = (PetscInt)gids.size();
-                                                     if (sw > 0) {
-                                                       factor[i] = 2;  // u_w = 2 u_wall - sum_f W u_f / sum_f W
-                                                       for (PetscInt j = 0; j < nl.n; ++j) {
-                                                         const Real w = W[j] * is_fluid[s.phase[nl.b[j]]];
-                                                         if (w != 0) {
-                                                           gids.push_back(rows.GlobalIndex(nl.b[j]));
-                                                           weights.push_back(w / sw);
-                                                         }
-                                                       }
-                                                     } else {
-                                                       factor[i] = 1;  // no fluid in reach: u_w = u_wall
-                                                     }
-                                                     count[i] = (PetscInt)gids.size() - offset[i];
-                                                   });
+  ForEachOwnedNeighbourhood<PairValues::kW, false>(
+      cells, *env.kernel, env.kernel->Support(), work,
+      [&](PetscInt, PetscInt i) { return !selected[i]; },
+      [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *W) {
+        Real sw = 0;
+        for (PetscInt j = 0; j < nl.n; ++j) sw += W[j] * is_fluid[s.phase[nl.b[j]]];
+        offset[i] = (PetscInt)gids.size();
+        if (sw > 0) {
+          factor[i] = 2;  // u_w = 2 u_wall - sum_f W u_f / sum_f W
+          for (PetscInt j = 0; j < nl.n; ++j) {
+            const Real w = W[j] * is_fluid[s.phase[nl.b[j]]];
+            if (w != 0) {
+              gids.push_back(rows.GlobalIndex(nl.b[j]));
+              weights.push_back(w / sw);
+            }
+          }
+        } else {
+          factor[i] = 1;  // no fluid in reach: u_w = u_wall
+        }
+        count[i] = (PetscInt)gids.size() - offset[i];
+      });
   int m = 0, gm = 0;
   for (PetscInt i = 0; i < e.n; ++i) m = std::max(m, (int)count[i]);
   PetscCallMPI(MPI_Allreduce(&m, &gm, 1, MPI_INT, MPI_MAX, env.comm));
@@ -295,22 +319,28 @@ PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, Jacob
       o[2 + 2 * k] = k < count[i] ? weights[offset[i] + k] : 0.0;
     }
   }
-  PetscCall(env.nb->GetHalo().Broadcast(plan, chains->data.data(), chains->data.data() + (size_t)plan.num_roots * w, w));
+  PetscCall(env.nb->GetHalo().Broadcast(plan, chains->data.data(),
+                                        chains->data.data() + (size_t)plan.num_roots * w, w));
   const PetscInt n = e.n;
   chains->row.assign(e.n_total, -1);
   for (PetscInt k = 0; k < e.n_total; ++k) {
     const PetscInt l = cells.Order()[k];
-    chains->row[k] = l < n ? plan.root_of_owned[l] : (plan.leaf_of_ghost[l - n] < 0 ? -1 : plan.num_roots + plan.leaf_of_ghost[l - n]);
+    chains->row[k] =
+        l < n ? plan.root_of_owned[l]
+              : (plan.leaf_of_ghost[l - n] < 0 ? -1 : plan.num_roots + plan.leaf_of_ghost[l - n]);
   }
-  for (PetscInt r = 0; r < plan.num_roots + plan.num_leaves; ++r) {  // global index -> this rank's column
+  for (PetscInt r = 0; r < plan.num_roots + plan.num_leaves;
+       ++r) {  // global index -> this rank's column
     Real *o = &chains->data[(size_t)r * w];
-    for (int j = 0; j < gm && o[1 + 2 * j] >= 0; ++j) o[1 + 2 * j] = (Real)rows.ColumnOfGlobal((PetscInt)o[1 + 2 * j]);
+    for (int j = 0; j < gm && o[1 + 2 * j] >= 0; ++j)
+      o[1 + 2 * j] = (Real)rows.ColumnOfGlobal((PetscInt)o[1 + 2 * j]);
   }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const WallChains &chains, JacobianRows &rows,
-                                  const Real *nu, const unsigned char *active) {
+PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K,
+                                  const WallChains &chains, JacobianRows &rows, const Real *nu,
+                                  const unsigned char *active) {
   PetscFunctionBeginUser;
   const Materials &mat = *env.materials;
   const SortedState &s = e.s;
@@ -322,7 +352,10 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
   PairWork work;
   ForEachOwnedNeighbourhood<PairValues::kF, true>(
       env.nb->Cells(), *env.kernel, env.kernel->Support(), work,
-      [&](PetscInt a, PetscInt i) { return mat.Get((int)s.phase[a]).IsWall() || e.prescribed[i] || (active && !active[a]) || ierr; },
+      [&](PetscInt a, PetscInt i) {
+        return mat.Get((int)s.phase[a]).IsWall() || e.prescribed[i] || (active && !active[a]) ||
+               ierr;
+      },
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {
         const Real rhoa = rho[a], nua = nu[a];
         const PetscInt ka = rows.ColumnOfSlot(a);
@@ -330,7 +363,7 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
         for (PetscInt j = 0; j < nl.n; ++j) {
           const PetscInt b = nl.b[j];
           const Real mu_ab = InterParticleViscosity(rhoa, rho[b], nua, nu[b]) * visc[b];  // eq. (6)
-          const Real c = V[b] * F[j] * K * mu_ab / (nl.r2[j] + eta2);                   // eq. (5b)
+          const Real c = V[b] * F[j] * K * mu_ab / (nl.r2[j] + eta2);  // eq. (5b)
           if (c == 0) continue;
           const Real r[3] = {nl.dx[j], nl.dy[j], nl.dz[j]};
           const Phase &pb = mat.Get((int)s.phase[b]);
@@ -351,7 +384,8 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
         }
         ierr = rows.EndRow();
       });
-  PetscCheck(ierr != PETSC_ERR_PLIB, PETSC_COMM_SELF, PETSC_ERR_PLIB, "AddViscousJacobian: an implicit pair reaches a no-slip wall without a Shepard chain");
+  PetscCheck(ierr != PETSC_ERR_PLIB, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "AddViscousJacobian: an implicit pair reaches a no-slip wall without a Shepard chain");
   PetscCall(ierr);
   PetscCall(PetscLogFlops(20.0 * dim * dim));
   PetscFunctionReturn(0);

@@ -9,7 +9,6 @@
 #include "impactsph/boundary/walls.hpp"
 #include "impactsph/core/log.hpp"
 
-
 #include "impactsph/core/options.hpp"
 
 namespace impactsph {
@@ -32,7 +31,8 @@ PetscErrorCode RegisterBuiltinUnits() {
   PetscFunctionBeginUser;
   if (done) PetscFunctionReturn(0);
   PetscCall(RegisterBuiltinTerms());
-  PetscCall(TermRegistry::Register("walls", [] { return std::unique_ptr<Term>(new WallBoundary); }));
+  PetscCall(
+      TermRegistry::Register("walls", [] { return std::unique_ptr<Term>(new WallBoundary); }));
   done = true;
   PetscFunctionReturn(0);
 }
@@ -42,30 +42,41 @@ PetscErrorCode RegisterBuiltinUnits() {
 PetscErrorCode Scheme::ReadOptions(const SchemeNeeds &needs, std::vector<std::string> *names) {
   PetscFunctionBeginUser;
   MPI_Comm comm = domain_->Comm();
-  char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity", extra[PETSC_MAX_PATH_LEN] = "";
+  char list[PETSC_MAX_PATH_LEN] = "volume,eos,walls,pressure_viscous,surface_tension,gravity",
+       extra[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(comm, nullptr, "Scheme: the units of eq. (4)", "impactsph");
-  PetscCall(OptionsList("-sph_terms", "Comma-separated units of the right-hand side, run by group (state, boundary, force, acceleration)",
-                               "Scheme", list, list, sizeof list, nullptr));
-  PetscCall(OptionsList("-sph_terms_add", "Further registered units, appended to -sph_terms", "Scheme", extra, extra,
-                               sizeof extra, nullptr));
+  PetscCall(OptionsList("-sph_terms",
+                        "Comma-separated units of the right-hand side, run by group (state, "
+                        "boundary, force, acceleration)",
+                        "Scheme", list, list, sizeof list, nullptr));
+  PetscCall(OptionsList("-sph_terms_add", "Further registered units, appended to -sph_terms",
+                        "Scheme", extra, extra, sizeof extra, nullptr));
   // evaluated once per set of positions (kdk), a filter costs about a plain scan and a
   // gathering two, so the default there is a scan every evaluation
   if (!needs.positions_repeat) verlet_skin_ = 0;
   PetscCall(OptionsReal("-neighbour_verlet_skin",
-                        "Verlet candidates within (1 + skin) R, filtered while the same particles are evaluated again (the stages of a "
-                        "step) and none moved skin R / 2: fewer scans, the same lists and bits; 0: a scan every evaluation (the "
+                        "Verlet candidates within (1 + skin) R, filtered while the same particles "
+                        "are evaluated again (the stages of a "
+                        "step) and none moved skin R / 2: fewer scans, the same lists and bits; 0: "
+                        "a scan every evaluation (the "
                         "default under -ts_type kdk, 0.05 otherwise) [-]",
                         "Scheme", verlet_skin_, &verlet_skin_, nullptr));
-  PetscCall(OptionsBool("-sph_reuse_state", "Keep the cell list and the position-only state units (volume, eos) when an evaluation repeats the last positions (IMEX stages)",
-                             "Scheme", reuse_state_, &reuse_state_, nullptr));
+  PetscCall(OptionsBool("-sph_reuse_state",
+                        "Keep the cell list and the position-only state units (volume, eos) when "
+                        "an evaluation repeats the last positions (IMEX stages)",
+                        "Scheme", reuse_state_, &reuse_state_, nullptr));
   PetscOptionsEnd();
-  PetscCheck(std::isfinite(verlet_skin_) && verlet_skin_ >= 0 && verlet_skin_ <= 0.5, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-neighbour_verlet_skin must be in [0, 0.5] (a fraction of the interaction radius), got %g", (double)verlet_skin_);
+  PetscCheck(
+      std::isfinite(verlet_skin_) && verlet_skin_ >= 0 && verlet_skin_ <= 0.5, comm,
+      PETSC_ERR_ARG_OUTOFRANGE,
+      "-neighbour_verlet_skin must be in [0, 0.5] (a fraction of the interaction radius), got %g",
+      (double)verlet_skin_);
   nb_.SetVerletSkin(verlet_skin_);
   *names = SplitList(list);
   const std::vector<std::string> more = SplitList(extra);
   names->insert(names->end(), more.begin(), more.end());
-  PetscCheck(!names->empty(), comm, PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add name no unit (default: %s)",
+  PetscCheck(!names->empty(), comm, PETSC_ERR_ARG_WRONG,
+             "-sph_terms / -sph_terms_add name no unit (default: %s)",
              "volume,eos,walls,pressure_viscous,surface_tension,gravity");
   PetscFunctionReturn(0);
 }
@@ -84,11 +95,13 @@ PetscErrorCode Scheme::CreateUnits(const std::vector<std::string> &names, bool s
     PetscCall(TermRegistry::Create(comm, name, &unit));
     for (const auto &other : adds)
       PetscCheck(!(other.second & unit->Adds()) || other.first == name, comm, PETSC_ERR_ARG_WRONG,
-                 "-sph_terms / -sph_terms_add: '%s' adds a force that '%s' already adds (pressure_viscous is pressure + viscosity): it "
+                 "-sph_terms / -sph_terms_add: '%s' adds a force that '%s' already adds "
+                 "(pressure_viscous is pressure + viscosity): it "
                  "would count twice",
                  name.c_str(), other.first.c_str());
     adds.emplace_back(name, unit->Adds());
-    const std::vector<std::string> split = imex_ ? unit->ImexSplit(some_explicit) : std::vector<std::string>();
+    const std::vector<std::string> split =
+        imex_ ? unit->ImexSplit(some_explicit) : std::vector<std::string>();
     if (split.empty()) {
       expanded.push_back(name);
       made.push_back(std::move(unit));
@@ -103,8 +116,9 @@ PetscErrorCode Scheme::CreateUnits(const std::vector<std::string> &names, bool s
   }
   for (size_t k = 0; k < made.size(); ++k) {
     for (size_t l = 0; l < k; ++l)
-      PetscCheck(expanded[k] != expanded[l], comm, PETSC_ERR_ARG_WRONG, "-sph_terms / -sph_terms_add: unit '%s' given twice%s",
-                 expanded[k].c_str(), imex_ ? " (under -ts_type arkimex pressure_viscous is pressure + viscosity)" : "");
+      PetscCheck(expanded[k] != expanded[l], comm, PETSC_ERR_ARG_WRONG,
+                 "-sph_terms / -sph_terms_add: unit '%s' given twice%s", expanded[k].c_str(),
+                 imex_ ? " (under -ts_type arkimex pressure_viscous is pressure + viscosity)" : "");
     PetscCall(Insert(std::move(made[k])));
   }
   PetscFunctionReturn(0);
@@ -118,18 +132,22 @@ PetscErrorCode Scheme::CheckStateFields() const {
   for (const auto &u : units_)
     if (u->Group() == TermGroup::kState) state_writes |= u->Writes();
   for (const auto &u : units_) {
-    const unsigned missing = u->ReadsNeighbours() & (kFieldV | kFieldRho | kFieldP | kFieldNu) & ~state_writes;
+    const unsigned missing =
+        u->ReadsNeighbours() & (kFieldV | kFieldRho | kFieldP | kFieldNu) & ~state_writes;
     std::string fields;
-    for (const auto &f : {std::make_pair(kFieldV, "V"), std::make_pair(kFieldRho, "rho"), std::make_pair(kFieldP, "p"), std::make_pair(kFieldNu, "nu")})
+    for (const auto &f : {std::make_pair(kFieldV, "V"), std::make_pair(kFieldRho, "rho"),
+                          std::make_pair(kFieldP, "p"), std::make_pair(kFieldNu, "nu")})
       if (missing & f.first) fields += std::string(fields.empty() ? "" : ", ") + f.second;
     PetscCheck(!missing, domain_->Comm(), PETSC_ERR_ARG_WRONG,
-               "-sph_terms: unit '%s' reads %s of its neighbours, which no unit of the list computes (volume: V and rho, eq. 3; eos: p and nu, eq. 7)",
+               "-sph_terms: unit '%s' reads %s of its neighbours, which no unit of the list "
+               "computes (volume: V and rho, eq. 3; eos: p and nu, eq. 7)",
                u->Name(), fields.c_str());
   }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials, const SchemeNeeds &needs) {
+PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials,
+                             const SchemeNeeds &needs) {
   PetscFunctionBeginUser;
   PetscCall(RegisterLogEvents());
   PetscCall(RegisterBuiltinUnits());
@@ -139,7 +157,8 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   kernel_.Set(domain.Dim(), cfg.H());
   nb_.KeepListsAt(kernel_.Support());  // one neighbour scan per evaluation, shared by the units
   e_.dim = e_.s.dim = domain.Dim();
-  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_, false, {}, false};  // IMEX fields below
+  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_,
+                 &nb_,          false, {},      false};  // IMEX fields below
   std::vector<std::string> names;
   PetscCall(ReadOptions(needs, &names));
   listed_ = names;
@@ -149,7 +168,8 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   env_.implicit_phase.clear();
   if (imex_) {
     PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
-    PetscCall(NamedEvent("implicit_matrix", &matrix_event_));  // of the Jacobian: numbering, preallocation, insertion
+    PetscCall(NamedEvent("implicit_matrix",
+                         &matrix_event_));  // of the Jacobian: numbering, preallocation, insertion
     PetscCall(ReadImplicitPhases(domain.Comm(), materials, &env_.implicit_phase, &some_explicit));
   }
   env_.imex_split = some_explicit;
@@ -163,11 +183,12 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   PetscFunctionReturn(0);
 }
 
-
 PetscErrorCode Scheme::AddUnit(std::unique_ptr<Term> unit) {
   PetscFunctionBeginUser;
-  if (setup_) PetscCall(Insert(std::move(unit)));
-  else pending_.push_back(std::move(unit));
+  if (setup_)
+    PetscCall(Insert(std::move(unit)));
+  else
+    pending_.push_back(std::move(unit));
   PetscFunctionReturn(0);
 }
 
@@ -179,9 +200,11 @@ PetscErrorCode Scheme::Insert(std::unique_ptr<Term> unit) {
   unit->SetEvent(ev);
   if (imex_ && unit->ImplicitCapable()) implicit_reads_ |= unit->ReadsNeighbours();
   // stable: units of one group and priority keep the order in which they were added
-  auto pos = std::upper_bound(units_.begin(), units_.end(), unit, [](const std::unique_ptr<Term> &a, const std::unique_ptr<Term> &b) {
-    return std::make_pair((int)a->Group(), a->Priority()) < std::make_pair((int)b->Group(), b->Priority());
-  });
+  auto pos = std::upper_bound(units_.begin(), units_.end(), unit,
+                              [](const std::unique_ptr<Term> &a, const std::unique_ptr<Term> &b) {
+                                return std::make_pair((int)a->Group(), a->Priority()) <
+                                       std::make_pair((int)b->Group(), b->Priority());
+                              });
   units_.insert(pos, std::move(unit));
   PetscFunctionReturn(0);
 }
@@ -198,8 +221,9 @@ PetscErrorCode Scheme::Rebuild(const Particles &particles) {
   PetscCall(particles.GetField(field::kPhase, &phase));
   PetscCall(particles.GetField(field::kMass, &m));
   for (PetscInt i = 0; i < n; ++i) {
-    PetscCheck(phase[i] >= 0 && phase[i] < materials_->NumPhases(), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
-               "particle %d has phase %d; -phases defines %d phases", (int)i, (int)phase[i], materials_->NumPhases());
+    PetscCheck(phase[i] >= 0 && phase[i] < materials_->NumPhases(), PETSC_COMM_SELF,
+               PETSC_ERR_ARG_OUTOFRANGE, "particle %d has phase %d; -phases defines %d phases",
+               (int)i, (int)phase[i], materials_->NumPhases());
     e_.phase[i] = phase[i];
     e_.m[i] = m[i];
   }
@@ -268,7 +292,8 @@ bool Scheme::Runs(const Term &unit, EvalPart part) const {
   if (part == EvalPart::kAll || unit.Group() == TermGroup::kState) return true;
   // f_I needs of the boundary units only the fields the implicit units read (the walls'
   // mirrored velocities): an outflow that writes none of them is left out
-  if (unit.Group() == TermGroup::kBoundary) return part == EvalPart::kExplicit || (unit.Writes() & implicit_reads_) != 0;
+  if (unit.Group() == TermGroup::kBoundary)
+    return part == EvalPart::kExplicit || (unit.Writes() & implicit_reads_) != 0;
   return (part == EvalPart::kImplicit) == unit.ImplicitCapable();
 }
 
@@ -281,9 +306,11 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   const size_t nx = (size_t)n * dim;
   // A decision of all ranks: the neighbour update is collective (a rank whose particles did
   // not move, e.g. only walls and fluid at rest, must not skip it alone).
-  int same_local = reuse_state_ && positions_valid_ && positions_.size() == nx && (nx == 0 || std::memcmp(x, positions_.data(), nx * sizeof(Real)) == 0);
+  int same_local = reuse_state_ && positions_valid_ && positions_.size() == nx &&
+                   (nx == 0 || std::memcmp(x, positions_.data(), nx * sizeof(Real)) == 0);
   int same_all = same_local;
-  if (reuse_state_) PetscCallMPI(MPI_Allreduce(&same_local, &same_all, 1, MPI_INT, MPI_MIN, domain_->Comm()));
+  if (reuse_state_)
+    PetscCallMPI(MPI_Allreduce(&same_local, &same_all, 1, MPI_INT, MPI_MIN, domain_->Comm()));
   const bool same_x = same_all != 0;
   if (!same_x) {
     PetscCall(nb_.Update(x));
@@ -315,12 +342,14 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   bool accelerations = false;
   auto to_accelerations = [&]() {  // eq. (4): rho du/dt = sum of the force densities
     for (PetscInt i = 0; i < n; ++i)
-      for (int d = 0; d < dim; ++d) e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
+      for (int d = 0; d < dim; ++d)
+        e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
     accelerations = true;
   };
   for (auto &unit : units_) {
     if (!Runs(*unit, part)) continue;
-    if (same_x && unit->PositionsOnly()) continue;  // its owned output (e_.V, rho, p, nu) is that of these positions
+    if (same_x && unit->PositionsOnly())
+      continue;  // its owned output (e_.V, rho, p, nu) is that of these positions
     if (unit->Group() == TermGroup::kAcceleration && !accelerations) to_accelerations();
     if (unit->ReadsNeighbours() & stale) {
       PetscCall(RefreshGhosts(stale));
@@ -346,7 +375,8 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
     PetscFunctionReturn(0);
   }
   // IMEX: |a| for eq. (10) from the last evaluation of each part
-  std::vector<Real> &mine = accel_part_[part == EvalPart::kImplicit], &other = accel_part_[part != EvalPart::kImplicit];
+  std::vector<Real> &mine = accel_part_[part == EvalPart::kImplicit],
+                    &other = accel_part_[part != EvalPart::kImplicit];
   mine.assign(e_.accel.begin(), e_.accel.end());
   const bool both = other.size() == mine.size();
   for (PetscInt i = 0; i < n; ++i) {
@@ -363,7 +393,8 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
 
 PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {
   PetscFunctionBeginUser;
-  PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE, "AssembleImplicitJacobian: the scheme is not in IMEX mode (-ts_type arkimex)");
+  PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE,
+             "AssembleImplicitJacobian: the scheme is not in IMEX mode (-ts_type arkimex)");
   PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
   PetscCall(ImplicitRowsOf(shift, J, false));
   PetscCall(rows_.End());
@@ -373,7 +404,9 @@ PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {
 
 PetscErrorCode Scheme::AssembleImplicitSystem(Real shift, Mat *Jr) {
   PetscFunctionBeginUser;
-  PetscCheck(imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE, "AssembleImplicitSystem: the scheme has no implicit units (-ts_kdk_implicit_viscosity)");
+  PetscCheck(
+      imex_, domain_->Comm(), PETSC_ERR_ARG_WRONGSTATE,
+      "AssembleImplicitSystem: the scheme has no implicit units (-ts_kdk_implicit_viscosity)");
   PetscCall(PetscLogEventBegin(jacobian_event_, 0, 0, 0, 0));
   PetscCall(ImplicitRowsOf(shift, nullptr, true));
   PetscCall(PetscLogEventBegin(matrix_event_, 0, 0, 0, 0));
@@ -388,9 +421,11 @@ PetscErrorCode Scheme::ImplicitRowsOf(Real shift, Mat J, bool written_only) {
   PetscFunctionBeginUser;
   gid_sorted_.resize(e_.n_total);
   nb_.Cells().Gather(gid_local_.data(), gid_sorted_.data());
-  PetscCheck((PetscInt)id_local_.size() == e_.n, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImplicitRowsOf: %d ids for %d particles (Rebuild first)",
-             (int)id_local_.size(), (int)e_.n);
-  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J, written_only, id_local_.data());
+  PetscCheck((PetscInt)id_local_.size() == e_.n, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+             "ImplicitRowsOf: %d ids for %d particles (Rebuild first)", (int)id_local_.size(),
+             (int)e_.n);
+  rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J,
+              written_only, id_local_.data());
   for (auto &unit : units_)
     if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
   PetscFunctionReturn(0);
@@ -400,8 +435,8 @@ PetscErrorCode Scheme::StoreFields(Particles &particles) const {
   PetscFunctionBeginUser;
   PetscInt n;
   PetscCall(particles.LocalSize(&n));
-  PetscCheck(n == (PetscInt)e_.V.size(), PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "StoreFields: %d particles, %d evaluated", (int)n,
-             (int)e_.V.size());
+  PetscCheck(n == (PetscInt)e_.V.size(), PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
+             "StoreFields: %d particles, %d evaluated", (int)n, (int)e_.V.size());
   Real *V, *rho, *p;
   PetscCall(particles.GetField(field::kVolume, &V));
   PetscCall(particles.GetField(field::kDensity, &rho));
@@ -417,14 +452,17 @@ PetscErrorCode Scheme::StoreFields(Particles &particles) const {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Scheme::StableTimeStep(const Real *u, const TimeStepConstants &k, TimeStepLimit *limit) const {
+PetscErrorCode Scheme::StableTimeStep(const Real *u, const TimeStepConstants &k,
+                                      TimeStepLimit *limit) const {
   PetscFunctionBeginUser;
   TimeStepLimit lim;
   for (const auto &unit : units_)
-    if (!(imex_ && unit->ImplicitCapable())) unit->StepLimit(env_, e_, u, k, &lim);  // implicit units do not bound dt
+    if (!(imex_ && unit->ImplicitCapable()))
+      unit->StepLimit(env_, e_, u, k, &lim);  // implicit units do not bound dt
   const Real h = kernel_.H();
   for (PetscInt i = 0; i < e_.n; ++i)
-    if (!materials_->Get((int)e_.phase[i]).IsWall() && amag_[i] > 0) lim.Min(AccelerationStep(k, h, amag_[i]), kAcceleration);
+    if (!materials_->Get((int)e_.phase[i]).IsWall() && amag_[i] > 0)
+      lim.Min(AccelerationStep(k, h, amag_[i]), kAcceleration);
   // Global minimum, keeping which term bound it.
   struct {
     double dt;

@@ -19,10 +19,11 @@ namespace {
 
 const char *const kTermNames[] = {"convection", "viscosity", "surface_tension", "acceleration"};
 // The inputs behind each bound of eq. (10), named when the first step cannot advance.
-const char *const kTermInputs[] = {"C1 h / (|u| + c): the speeds of sound -<phase>_c and the velocities (-impact_U0)",
-                                   "C2 h^2 / nu: nu = -<phase>_mu / -<phase>_rho0",
-                                   "C3 sqrt(rho h^3 / (2 pi sigma)): -sigma_<phase>_<phase> and -<phase>_rho0",
-                                   "C4 sqrt(h / |a|): the forces (-gravity, the pressures from -<phase>_c, -p_back)"};
+const char *const kTermInputs[] = {
+    "C1 h / (|u| + c): the speeds of sound -<phase>_c and the velocities (-impact_U0)",
+    "C2 h^2 / nu: nu = -<phase>_mu / -<phase>_rho0",
+    "C3 sqrt(rho h^3 / (2 pi sigma)): -sigma_<phase>_<phase> and -<phase>_rho0",
+    "C4 sqrt(h / |a|): the forces (-gravity, the pressures from -<phase>_c, -p_back)"};
 
 PetscErrorCode RHSTrampoline(TS ts, PetscReal t, Vec X, Vec F, void *ctx) {
   return static_cast<Integrator *>(ctx)->RHS(X, F);
@@ -32,7 +33,8 @@ PetscErrorCode IFunctionTrampoline(TS ts, PetscReal t, Vec X, Vec Xdot, Vec F, v
   return static_cast<Integrator *>(ctx)->IFunction(X, Xdot, F);
 }
 
-PetscErrorCode IJacobianTrampoline(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal shift, Mat J, Mat P, void *ctx) {
+PetscErrorCode IJacobianTrampoline(TS ts, PetscReal t, Vec X, Vec Xdot, PetscReal shift, Mat J,
+                                   Mat P, void *ctx) {
   return static_cast<Integrator *>(ctx)->IJacobian(X, shift, J, P);
 }
 
@@ -58,12 +60,14 @@ PetscErrorCode MonitorTrampoline(TS ts, PetscInt step, PetscReal t, Vec X, void 
   return static_cast<Integrator *>(ctx)->Monitor(step, t);
 }
 
-PetscErrorCode TSAdaptChoose_SPH(TSAdapt adapt, TS ts, PetscReal h, PetscInt *next_sc, PetscReal *next_h,
-                                 PetscBool *accept, PetscReal *wlte, PetscReal *wltea, PetscReal *wlter) {
+PetscErrorCode TSAdaptChoose_SPH(TSAdapt adapt, TS ts, PetscReal h, PetscInt *next_sc,
+                                 PetscReal *next_h, PetscBool *accept, PetscReal *wlte,
+                                 PetscReal *wltea, PetscReal *wlter) {
   PetscFunctionBeginUser;
   void *ctx;
   PetscCall(TSGetApplicationContext(ts, &ctx));
-  PetscCheck(ctx, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_WRONGSTATE, "TSAdapt sph needs an impactsph Integrator");
+  PetscCheck(ctx, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_WRONGSTATE,
+             "TSAdapt sph needs an impactsph Integrator");
   Real dt;
   PetscCall(static_cast<Integrator *>(ctx)->ChooseStep(h, &dt));
   dt *= adapt->safety;
@@ -114,14 +118,16 @@ Real Integrator::Time() const {
   return t;
 }
 
-PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Scheme &scheme, const TimeScheme &time, Real default_max_time) {
+PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Scheme &scheme,
+                                 const TimeScheme &time, Real default_max_time) {
   PetscFunctionBeginUser;
   particles_ = &particles;
   domain_ = &domain;
   scheme_ = &scheme;
   MPI_Comm comm = particles.Comm();
   PetscCheck(scheme.Imex() == time.implicit_viscosity, comm, PETSC_ERR_ARG_WRONGSTATE,
-             "Integrator::Setup: the scheme was set up for another time integration (Scheme::Setup with TimeScheme::Needs())");
+             "Integrator::Setup: the scheme was set up for another time integration (Scheme::Setup "
+             "with TimeScheme::Needs())");
   PetscCall(CheckSolverOptions(comm));
   PetscCall(RegisterTSAdaptSPH());
   PetscCall(RegisterTSKDK());
@@ -134,7 +140,8 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(TSCreate(comm, &ts_));
   PetscCall(TSSetApplicationContext(ts_, this));
   PetscCall(TSSetType(ts_, TSRK));
-  PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes (tests/time/test_acoustic_stability.cpp)
+  PetscCall(TSRKSetType(ts_, TSRK3));  // rk 2b amplifies undamped particle-scale acoustic modes
+                                       // (tests/time/test_acoustic_stability.cpp)
   PetscCall(TSSetProblemType(ts_, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(ts_, nullptr, RHSTrampoline, this));
   if (scheme.Imex()) PetscCall(time.kdk ? SetupImplicitKick(comm) : SetupImexStages());
@@ -163,29 +170,44 @@ PetscErrorCode Integrator::ReadOptions(MPI_Comm comm) {
   Real blowup_factor = 10;
   char prefix[PETSC_MAX_PATH_LEN] = "blowup";
   PetscOptionsBegin(comm, nullptr, "Time integration", "impactsph");
-  PetscCall(OptionsReal("-ts_sph_C1", "C1 of eq. (10), convection [-]", "Integrator", constants_.C[0], &constants_.C[0], nullptr));
-  PetscCall(OptionsReal("-ts_sph_C2", "C2 of eq. (10), viscosity [-]", "Integrator", constants_.C[1], &constants_.C[1], nullptr));
-  PetscCall(OptionsReal("-ts_sph_C3", "C3 of eq. (10), surface tension [-]", "Integrator", constants_.C[2], &constants_.C[2], nullptr));
-  PetscCall(OptionsReal("-ts_sph_C4", "C4 of eq. (10), acceleration [-]", "Integrator", constants_.C[3], &constants_.C[3], nullptr));
-  PetscCall(OptionsReal("-blowup_speed_over_c", "Stop when any |u| exceeds this times the largest speed of sound [-]",
-                             "Integrator", blowup_factor, &blowup_factor, nullptr));
-  PetscCall(OptionsInt("-sph_monitor", "Print a monitor line every N steps [-] (0: never)", "Integrator", monitor_every_, &monitor_every_, nullptr));
-  PetscCall(OptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up", "Integrator", prefix, prefix, sizeof prefix, nullptr));
+  PetscCall(OptionsReal("-ts_sph_C1", "C1 of eq. (10), convection [-]", "Integrator",
+                        constants_.C[0], &constants_.C[0], nullptr));
+  PetscCall(OptionsReal("-ts_sph_C2", "C2 of eq. (10), viscosity [-]", "Integrator",
+                        constants_.C[1], &constants_.C[1], nullptr));
+  PetscCall(OptionsReal("-ts_sph_C3", "C3 of eq. (10), surface tension [-]", "Integrator",
+                        constants_.C[2], &constants_.C[2], nullptr));
+  PetscCall(OptionsReal("-ts_sph_C4", "C4 of eq. (10), acceleration [-]", "Integrator",
+                        constants_.C[3], &constants_.C[3], nullptr));
+  PetscCall(OptionsReal("-blowup_speed_over_c",
+                        "Stop when any |u| exceeds this times the largest speed of sound [-]",
+                        "Integrator", blowup_factor, &blowup_factor, nullptr));
+  PetscCall(OptionsInt("-sph_monitor", "Print a monitor line every N steps [-] (0: never)",
+                       "Integrator", monitor_every_, &monitor_every_, nullptr));
+  PetscCall(OptionsString("-blowup_dump", "Path prefix of the per-rank CSV dump written on blow-up",
+                          "Integrator", prefix, prefix, sizeof prefix, nullptr));
   if (scheme_->Imex()) {
-    PetscCall(OptionsBool("-imex_check_jacobian", "IMEX: check the assembled viscous Jacobian against differences at start (error above 1e-9)",
-                               "Integrator", check_jacobian_, &check_jacobian_, nullptr));
+    PetscCall(OptionsBool("-imex_check_jacobian",
+                          "IMEX: check the assembled viscous Jacobian against differences at start "
+                          "(error above 1e-9)",
+                          "Integrator", check_jacobian_, &check_jacobian_, nullptr));
     PetscCall(OptionsBool("-imex_jacobian_per_step",
-                               "IMEX: assemble the viscous Jacobian once per step (at the first stage's state) and only shift it "
-                               "for the later stages and Newton iterations",
-                               "Integrator", jacobian_per_step_, &jacobian_per_step_, nullptr));
+                          "IMEX: assemble the viscous Jacobian once per step (at the first stage's "
+                          "state) and only shift it "
+                          "for the later stages and Newton iterations",
+                          "Integrator", jacobian_per_step_, &jacobian_per_step_, nullptr));
   }
   PetscOptionsEnd();
   for (int k = 0; k < 4; ++k)
-    PetscCheck(std::isfinite(constants_.C[k]) && constants_.C[k] > 0 && constants_.C[k] <= 2, comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "-ts_sph_C%d must be in (0, 2], got %g", k + 1, (double)constants_.C[k]);
-  PetscCheck(IsFinitePositive(blowup_factor) && blowup_factor <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-blowup_speed_over_c must be in (0, 1000] (above it the check never fires in a weakly compressible flow), got %g", (double)blowup_factor);
-  PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_monitor must be >= 0, got %d", (int)monitor_every_);
+    PetscCheck(std::isfinite(constants_.C[k]) && constants_.C[k] > 0 && constants_.C[k] <= 2, comm,
+               PETSC_ERR_ARG_OUTOFRANGE, "-ts_sph_C%d must be in (0, 2], got %g", k + 1,
+               (double)constants_.C[k]);
+  PetscCheck(IsFinitePositive(blowup_factor) && blowup_factor <= 1000, comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
+             "-blowup_speed_over_c must be in (0, 1000] (above it the check never fires in a "
+             "weakly compressible flow), got %g",
+             (double)blowup_factor);
+  PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-sph_monitor must be >= 0, got %d", (int)monitor_every_);
   PetscCall(stops_.SetFromOptions(comm));
   blowup_speed_ = blowup_factor * cmax;
   dump_prefix_ = prefix;
@@ -243,18 +265,24 @@ PetscErrorCode Integrator::CheckTSType(MPI_Comm comm, bool kdk) {
     TSType type;
     PetscCall(TSGetType(ts_, &type));
     const std::string t = type;
-    const bool explicit_type = t == TSEULER || t == TSRK || t == TSSSP || t == TSGLEE || t == kTSKickDriftKick;
+    const bool explicit_type =
+        t == TSEULER || t == TSRK || t == TSSSP || t == TSGLEE || t == kTSKickDriftKick;
     PetscCheck(explicit_type || scheme_->Imex(), comm, PETSC_ERR_ARG_WRONG,
-               "-ts_type %s is not supported: the scheme gives PETSc an explicit right-hand side only (an implicit TS type would "
-               "difference a dense Jacobian); use rk (the default, -ts_rk_type), euler, ssp, glee, kdk, or arkimex (implicit viscosity)",
+               "-ts_type %s is not supported: the scheme gives PETSc an explicit right-hand side "
+               "only (an implicit TS type would "
+               "difference a dense Jacobian); use rk (the default, -ts_rk_type), euler, ssp, glee, "
+               "kdk, or arkimex (implicit viscosity)",
                type);
   }
   if (!scheme_->Imex()) PetscFunctionReturn(0);
   TSType type;
   PetscCall(TSGetType(ts_, &type));
-  PetscCheck(std::string(type) == (kdk ? kTSKickDriftKick : TSARKIMEX), comm, PETSC_ERR_ARG_WRONG,
-             "IMEX scheme but TS type %s (-ts_type arkimex, or kdk with -ts_kdk_implicit_viscosity)", type);
-  PetscCall(PetscPrintf(comm, kdk ? "kick-drift-kick, backward Euler for the implicit units:" : "IMEX (TS arkimex): implicit units:"));
+  PetscCheck(
+      std::string(type) == (kdk ? kTSKickDriftKick : TSARKIMEX), comm, PETSC_ERR_ARG_WRONG,
+      "IMEX scheme but TS type %s (-ts_type arkimex, or kdk with -ts_kdk_implicit_viscosity)",
+      type);
+  PetscCall(PetscPrintf(comm, kdk ? "kick-drift-kick, backward Euler for the implicit units:"
+                                  : "IMEX (TS arkimex): implicit units:"));
   for (const auto &u : scheme_->Units())
     if (u->ImplicitCapable()) PetscCall(PetscPrintf(comm, " %s", u->Name()));
   PetscCall(PetscPrintf(comm, "; their bound (C2 h^2/nu) is not part of eq. (10)\n"));
@@ -262,14 +290,22 @@ PetscErrorCode Integrator::CheckTSType(MPI_Comm comm, bool kdk) {
     Real err;
     PetscCall(CheckImplicitJacobian(&err));
     const Real tol = 1e-9;
-    PetscCall(PetscPrintf(comm, "IMEX Jacobian check: max|J v - (a_I(u + v) - a_I(u))| / max|a_I(u + v) - a_I(u)| = %.3e tolerance=%.1e %s\n",
+    PetscCall(PetscPrintf(comm,
+                          "IMEX Jacobian check: max|J v - (a_I(u + v) - a_I(u))| / max|a_I(u + v) "
+                          "- a_I(u)| = %.3e tolerance=%.1e %s\n",
                           (double)err, (double)tol, err <= tol ? "PASS" : "FAIL"));
-    PetscCheck(err <= tol, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the assembled Jacobian differs from the differences by %g", (double)err);
+    PetscCheck(err <= tol, comm, PETSC_ERR_PLIB,
+               "-imex_check_jacobian: the assembled Jacobian differs from the differences by %g",
+               (double)err);
     PetscBool same;
     PetscCall(CheckImplicitSystem(&same));
-    PetscCall(PetscPrintf(comm, "IMEX kick system check: the implicit rows' system (kdk's implicit kick) equal to the submatrix of J, entry for entry: %s\n",
+    PetscCall(PetscPrintf(comm,
+                          "IMEX kick system check: the implicit rows' system (kdk's implicit kick) "
+                          "equal to the submatrix of J, entry for entry: %s\n",
                           same ? "PASS" : "FAIL"));
-    PetscCheck(same, comm, PETSC_ERR_PLIB, "-imex_check_jacobian: the implicit rows' system differs from the submatrix of the Jacobian");
+    PetscCheck(same, comm, PETSC_ERR_PLIB,
+               "-imex_check_jacobian: the implicit rows' system differs from the submatrix of the "
+               "Jacobian");
   }
   PetscFunctionReturn(0);
 }
@@ -362,14 +398,16 @@ PetscErrorCode Integrator::RHS(Vec X, Vec F) {
   Real *f;
   PetscCall(Unpack(X));
   const PetscInt n = (PetscInt)(u_.size() / dim);
-  PetscCall(scheme_->Evaluate(x_.data(), u_.data(), dudt_.data(), scheme_->Imex() ? EvalPart::kExplicit : EvalPart::kAll));
+  PetscCall(scheme_->Evaluate(x_.data(), u_.data(), dudt_.data(),
+                              scheme_->Imex() ? EvalPart::kExplicit : EvalPart::kAll));
   PetscCall(VecGetArray(F, &f));
   for (PetscInt i = 0; i < n; ++i)
     for (int d = 0; d < dim; ++d) {
       f[2 * dim * i + d] = u_[dim * i + d];  // dx/dt = u
       f[2 * dim * i + dim + d] = dudt_[dim * i + d];
     }
-  const std::vector<Real> &drift = scheme_->LastEvaluation().drift;  // particle shifting: dx/dt = u + du_s
+  const std::vector<Real> &drift =
+      scheme_->LastEvaluation().drift;  // particle shifting: dx/dt = u + du_s
   if (!drift.empty())
     for (PetscInt i = 0; i < n; ++i)
       for (int d = 0; d < dim; ++d) f[2 * dim * i + d] += drift[dim * i + d];
@@ -418,13 +456,15 @@ PetscErrorCode Integrator::EvaluateImplicit(Vec X) {
 // (a few percent of the system in the impact).
 PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   PetscFunctionBeginUser;
-  PetscCheck(ksp_, particles_->Comm(), PETSC_ERR_ORDER, "ImplicitKick: no implicit units (-ts_kdk_implicit_viscosity)");
+  PetscCheck(ksp_, particles_->Comm(), PETSC_ERR_ORDER,
+             "ImplicitKick: no implicit units (-ts_kdk_implicit_viscosity)");
   PetscCall(PetscLogEventBegin(solve_event_, 0, 0, 0, 0));
   const int dim = domain_->Dim();
   PetscCall(EvaluateImplicit(X));  // the scheme's state at X; dudt_ = a_I(X)
   Mat Jr;  // the u rows and columns of the implicit particles, in id order within each rank
   PetscCall(scheme_->AssembleImplicitSystem(1.0 / dt, &Jr));
-  const std::vector<PetscInt> &rows = scheme_->ImplicitSystemRows();  // the system's rows, in its order
+  const std::vector<PetscInt> &rows =
+      scheme_->ImplicitSystemRows();  // the system's rows, in its order
   Vec B, D;
   PetscCall(MatCreateVecs(Jr, &D, &B));
   Real *b;
@@ -438,7 +478,8 @@ PetscErrorCode Integrator::ImplicitKick(Vec X, Real dt) {
   KSPConvergedReason reason;
   PetscCall(KSPGetConvergedReason(ksp_, &reason));
   PetscCheck(reason > 0, particles_->Comm(), PETSC_ERR_NOT_CONVERGED,
-             "implicit viscous kick at step %d, t = %g s: the linear solve did not converge (KSP reason %s; -ksp_type, -pc_type, -ksp_max_it)",
+             "implicit viscous kick at step %d, t = %g s: the linear solve did not converge (KSP "
+             "reason %s; -ksp_type, -pc_type, -ksp_max_it)",
              (int)StepNumber(), (double)Time(), KSPConvergedReasons[reason]);
   const Real *du;
   Real *x;
@@ -487,7 +528,8 @@ PetscErrorCode Integrator::IJacobian(Vec X, Real shift, Mat J, Mat P) {
   const Real *a;
   PetscCall(VecGetLocalSize(X, &nl));
   PetscCall(VecGetArrayRead(X, &a));
-  int same = (PetscInt)x_implicit_.size() == nl && std::equal(a, a + nl, x_implicit_.begin()), all = 0;
+  int same = (PetscInt)x_implicit_.size() == nl && std::equal(a, a + nl, x_implicit_.begin()),
+      all = 0;
   PetscCall(VecRestoreArrayRead(X, &a));
   PetscCallMPI(MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, particles_->Comm()));
   if (!all) PetscCall(EvaluateImplicit(X));  // the scheme's state must be that of X
@@ -585,9 +627,11 @@ PetscErrorCode Integrator::CheckImplicitSystem(PetscBool *same) {
   PetscInt lo;
   PetscCall(VecGetOwnershipRange(X, &lo, nullptr));
   std::vector<PetscInt> blocks;
-  for (PetscInt i : rows) blocks.push_back(2 * (lo / (2 * dim) + i) + 1);  // the u block of particle i
+  for (PetscInt i : rows)
+    blocks.push_back(2 * (lo / (2 * dim) + i) + 1);  // the u block of particle i
   IS is;
-  PetscCall(ISCreateBlock(particles_->Comm(), dim, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &is));
+  PetscCall(ISCreateBlock(particles_->Comm(), dim, (PetscInt)blocks.size(), blocks.data(),
+                          PETSC_COPY_VALUES, &is));
   PetscCall(MatCreateSubMatrix(J_, is, is, MAT_INITIAL_MATRIX, &sub));
   PetscCall(MatEqual(sub, Jr, same));
   PetscCall(ISDestroy(&is));
@@ -617,10 +661,15 @@ PetscErrorCode Integrator::ChooseStep(Real h, Real *next_h) {
   // the same instant for ever. +inf (no unit limits the step) is clipped by the TS adaptor.
   const Real t = Time(), dt = last_limit_.dt;
   const int bound = last_limit_.binding;
-  const std::string inputs = StepNumber() == 0 && bound >= 0 ? std::string("; at the first step it comes from the inputs: ") + kTermInputs[bound] : "";
+  const std::string inputs =
+      StepNumber() == 0 && bound >= 0
+          ? std::string("; at the first step it comes from the inputs: ") + kTermInputs[bound]
+          : "";
   PetscCheck(dt > 0 && (std::isinf(dt) || t + dt > t), domain_->Comm(), PETSC_ERR_FP,
-             "numerical blow-up at step %d, t = %.9e s: the time step of eq. (10) is %g s (bound by %s), which cannot advance the time%s",
-             (int)StepNumber(), (double)t, (double)dt, bound >= 0 ? kTermNames[bound] : "no term", inputs.c_str());
+             "numerical blow-up at step %d, t = %.9e s: the time step of eq. (10) is %g s (bound "
+             "by %s), which cannot advance the time%s",
+             (int)StepNumber(), (double)t, (double)dt, bound >= 0 ? kTermNames[bound] : "no term",
+             inputs.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -647,36 +696,42 @@ PetscErrorCode Integrator::VecToSwarm(Vec X) {
 
 // Every particle of this rank (id, x, u) to PATH.csv with its units sidecar; the note says
 // where it went or why it could not be written.
-static std::string DumpRankState(const std::string &prefix, int rank, int dim, PetscInt n, const GlobalId *id, const Real *xs,
-                                 const Real *us) {
+static std::string DumpRankState(const std::string &prefix, int rank, int dim, PetscInt n,
+                                 const GlobalId *id, const Real *xs, const Real *us) {
   char path[PETSC_MAX_PATH_LEN];
   std::snprintf(path, sizeof path, "%s-rank%d.csv", prefix.c_str(), rank);
   // the header of names, the units in the sidecar PATH-metadata.json (core/csv_table.hpp)
-  static const std::vector<CsvColumn> columns = {{"id", "-", "integer", "particle id"},
-                                                 {"x", "m", "double", "position, x"},
-                                                 {"y", "m", "double", "position, y (0 in 1D)"},
-                                                 {"z", "m", "double", "position, z (0 in 1D and 2D)"},
-                                                 {"ux", "m/s", "double", "velocity, x"},
-                                                 {"uy", "m/s", "double", "velocity, y (0 in 1D)"},
-                                                 {"uz", "m/s", "double", "velocity, z (0 in 1D and 2D)"}};
+  static const std::vector<CsvColumn> columns = {
+      {"id", "-", "integer", "particle id"},
+      {"x", "m", "double", "position, x"},
+      {"y", "m", "double", "position, y (0 in 1D)"},
+      {"z", "m", "double", "position, z (0 in 1D and 2D)"},
+      {"ux", "m/s", "double", "velocity, x"},
+      {"uy", "m/s", "double", "velocity, y (0 in 1D)"},
+      {"uz", "m/s", "double", "velocity, z (0 in 1D and 2D)"}};
   FILE *fp = std::fopen(path, "w");
   bool dumped = fp != nullptr;
   if (fp) {
     std::fputs(CsvHeader(columns).c_str(), fp);
     for (PetscInt i = 0; i < n; ++i) {
       std::fprintf(fp, "%lld", (long long)id[i]);
-      for (int d = 0; d < 3; ++d) std::fprintf(fp, ",%.17g", d < dim ? (double)xs[dim * i + d] : 0.0);
-      for (int d = 0; d < 3; ++d) std::fprintf(fp, ",%.17g", d < dim ? (double)us[dim * i + d] : 0.0);
+      for (int d = 0; d < 3; ++d)
+        std::fprintf(fp, ",%.17g", d < dim ? (double)xs[dim * i + d] : 0.0);
+      for (int d = 0; d < 3; ++d)
+        std::fprintf(fp, ",%.17g", d < dim ? (double)us[dim * i + d] : 0.0);
       std::fprintf(fp, "\n");
     }
     dumped = !std::ferror(fp);
     dumped = std::fclose(fp) == 0 && dumped;
   }
   std::string why;
-  if (dumped) dumped = WriteCsvMetadata(path, columns, "impactsph blow-up dump: every particle of one rank", &why);
+  if (dumped)
+    dumped =
+        WriteCsvMetadata(path, columns, "impactsph blow-up dump: every particle of one rank", &why);
   if (dumped) return std::string("state dumped to ") + path;
-  return why.empty() ? std::string("no state dump: cannot write ") + path + " (-blowup_dump, -run_dir)"
-                     : "no state dump: " + why + " (-blowup_dump, -run_dir)";
+  return why.empty()
+             ? std::string("no state dump: cannot write ") + path + " (-blowup_dump, -run_dir)"
+             : "no state dump: " + why + " (-blowup_dump, -run_dir)";
 }
 
 PetscErrorCode Integrator::CheckBlowUp() {
@@ -717,10 +772,12 @@ PetscErrorCode Integrator::CheckBlowUp() {
     const std::string dump_note = DumpRankState(dump_prefix_, (int)rank, dim, n, id, xs, us);
     if (bad >= 0)
       PetscCall(PetscPrintf(PETSC_COMM_SELF,
-                            "[%d] impactsph: blow-up at step %d, t = %.9e s: particle id %lld at (%g, %g, %g) m has |u| = %g m/s "
+                            "[%d] impactsph: blow-up at step %d, t = %.9e s: particle id %lld at "
+                            "(%g, %g, %g) m has |u| = %g m/s "
                             "(limit %g m/s = -blowup_speed_over_c x max c); %s\n",
-                            (int)rank, (int)StepNumber(), (double)Time(), (long long)id[bad], (double)xs[dim * bad],
-                            (double)xs[dim * bad + 1], dim == 3 ? (double)xs[dim * bad + 2] : 0.0, (double)worst,
+                            (int)rank, (int)StepNumber(), (double)Time(), (long long)id[bad],
+                            (double)xs[dim * bad], (double)xs[dim * bad + 1],
+                            dim == 3 ? (double)xs[dim * bad + 2] : 0.0, (double)worst,
                             (double)blowup_speed_, dump_note.c_str()));
     // The error below may abort all ranks: every rank's message and dump must be out first.
     std::fflush(stdout);
@@ -731,11 +788,13 @@ PetscErrorCode Integrator::CheckBlowUp() {
   PetscCall(particles_->RestoreField(field::kPosition, &xs));
   if (gbad) {
     char what[128];
-    PetscCall(PetscSNPrintf(what, sizeof what, "numerical blow-up at step %d, t = %.9e s", (int)StepNumber(), (double)Time()));
+    PetscCall(PetscSNPrintf(what, sizeof what, "numerical blow-up at step %d, t = %.9e s",
+                            (int)StepNumber(), (double)Time()));
     NoteCollectiveFailure(what);
   }
-  PetscCheck(!gbad, particles_->Comm(), PETSC_ERR_FP, "numerical blow-up at step %d, t = %g s (see the message above)",
-             (int)StepNumber(), (double)Time());
+  PetscCheck(!gbad, particles_->Comm(), PETSC_ERR_FP,
+             "numerical blow-up at step %d, t = %g s (see the message above)", (int)StepNumber(),
+             (double)Time());
   PetscFunctionReturn(0);
 }
 
@@ -744,15 +803,18 @@ PetscErrorCode Integrator::PostStep() {
   Vec X;
   PetscCall(TSGetSolution(ts_, &X));
   PetscCall(VecToSwarm(X));
-  PetscCall(scheme_->StoreFields(*particles_));  // V, rho, p of the last stage travel with the particles
+  PetscCall(
+      scheme_->StoreFields(*particles_));  // V, rho, p of the last stage travel with the particles
   PetscCall(CheckBlowUp());
   PetscCall(RunStage(StepStage::kBeforeMigration));
   bool out = false;
   PetscErrorCode ierr = Migrate(*particles_, *domain_, &book_, removal_, &out);
   if (ierr && out) {
     char what[160];
-    PetscCall(PetscSNPrintf(what, sizeof what, "a particle position not finite or beyond a closed boundary at step %d, t = %.9e s",
-                            (int)StepNumber(), (double)Time()));
+    PetscCall(PetscSNPrintf(
+        what, sizeof what,
+        "a particle position not finite or beyond a closed boundary at step %d, t = %.9e s",
+        (int)StepNumber(), (double)Time()));
     NoteCollectiveFailure(what);
   }
   PetscCall(ierr);
@@ -760,7 +822,8 @@ PetscErrorCode Integrator::PostStep() {
   PetscCall(NewSolution());
   PetscCall(RunStage(StepStage::kAfterMigration));
   const double now = MPI_Wtime();
-  PetscCall(stops_.Check(domain_->Comm(), last_step_wall_ < 0 ? 0 : now - last_step_wall_, StepNumber(), Time(), &stop_reason_));
+  PetscCall(stops_.Check(domain_->Comm(), last_step_wall_ < 0 ? 0 : now - last_step_wall_,
+                         StepNumber(), Time(), &stop_reason_));
   last_step_wall_ = now;
   if (StopRequested()) {  // every rank: the same decision; TSSolve ends after this step
     PetscCall(PetscPrintf(domain_->Comm(), "# stop: %s\n", stop_reason_.c_str()));
@@ -816,12 +879,16 @@ PetscErrorCode Integrator::Monitor(PetscInt step, Real t) {
   }
   PetscCall(particles_->RestoreField(field::kPhase, &ph));
   PetscCall(particles_->RestoreField(field::kDensity, &rho));
-  PetscCallMPI(MPI_Allreduce(dev.data(), gdev.data(), (int)dev.size(), MPIU_REAL, MPI_MAX, particles_->Comm()));
-  PetscCall(PetscPrintf(particles_->Comm(), "%6d SPH t=%.6e s dt=%.4e s (%s%s) N=%d", (int)step, (double)t, (double)dt,
+  PetscCallMPI(MPI_Allreduce(dev.data(), gdev.data(), (int)dev.size(), MPIU_REAL, MPI_MAX,
+                             particles_->Comm()));
+  PetscCall(PetscPrintf(particles_->Comm(), "%6d SPH t=%.6e s dt=%.4e s (%s%s) N=%d", (int)step,
+                        (double)t, (double)dt,
                         last_limit_.binding >= 0 ? kTermNames[last_limit_.binding] : "-",
                         scheme_->Imex() ? "; viscosity implicit, not in eq. 10" : "", (int)N));
   for (int k = 0; k < mat.NumPhases(); ++k)
-    if (!mat.Get(k).IsWall()) PetscCall(PetscPrintf(particles_->Comm(), " max|rho/rho0-1|_%s=%.2e", mat.Get(k).name.c_str(), (double)gdev[k]));
+    if (!mat.Get(k).IsWall())
+      PetscCall(PetscPrintf(particles_->Comm(), " max|rho/rho0-1|_%s=%.2e", mat.Get(k).name.c_str(),
+                            (double)gdev[k]));
   PetscCall(PetscPrintf(particles_->Comm(), "\n"));
   PetscFunctionReturn(0);
 }
@@ -836,9 +903,12 @@ PetscErrorCode Integrator::Solve() {
     PetscCall(TSGetMaxSteps(ts_, &max_steps));
     PetscCall(TSGetTimeStep(ts_, &dt));
     const double steps = (double)(t_max - Time()) / (double)dt, kMaxRunSteps = 1e9;
-    PetscCheck((double)(max_steps - StepNumber()) <= kMaxRunSteps || !(steps > kMaxRunSteps), domain_->Comm(), PETSC_ERR_ARG_OUTOFRANGE,
-               "the end time t = %g s (-ts_max_time, or the case's end such as -impact_t_star_end with -impact_D0 / -impact_U0) is "
-               "%.3g steps away at this step's dt = %g s of eq. (10): at most %g are allowed; give a nearer end or bound the run with -ts_max_steps",
+    PetscCheck((double)(max_steps - StepNumber()) <= kMaxRunSteps || !(steps > kMaxRunSteps),
+               domain_->Comm(), PETSC_ERR_ARG_OUTOFRANGE,
+               "the end time t = %g s (-ts_max_time, or the case's end such as -impact_t_star_end "
+               "with -impact_D0 / -impact_U0) is "
+               "%.3g steps away at this step's dt = %g s of eq. (10): at most %g are allowed; give "
+               "a nearer end or bound the run with -ts_max_steps",
                (double)t_max, steps, (double)dt, kMaxRunSteps);
   }
   PetscCall(TSSolve(ts_, nullptr));

@@ -136,13 +136,15 @@ PetscErrorCode TSStep_KDK(TS ts) {
     PetscCall(VecRestoreArrayRead(k->Y, &y));
   }
   PetscCall(StoreRates(I, k->F));
-  if (I.GetScheme().Imex()) PetscCall(I.ImplicitKick(ts->vec_sol, dt));  // F holds the explicit part only
+  if (I.GetScheme().Imex())
+    PetscCall(I.ImplicitKick(ts->vec_sol, dt));  // F holds the explicit part only
   PetscCall(TSPostStage(ts, t + dt, 0, &ts->vec_sol));
   // eq. (10) at the new velocities and the accelerations just evaluated (TSAdapt sph)
   PetscReal next = dt;
   PetscBool accept = PETSC_TRUE;
   PetscCall(TSAdaptChoose(ts->adapt, ts, dt, nullptr, &next, &accept));
-  PetscCheck(accept, PetscObjectComm((PetscObject)ts), PETSC_ERR_SUP, "-ts_type kdk cannot reject a step (use -ts_adapt_type sph or none)");
+  PetscCheck(accept, PetscObjectComm((PetscObject)ts), PETSC_ERR_SUP,
+             "-ts_type kdk cannot reject a step (use -ts_adapt_type sph or none)");
   ts->ptime += dt;
   ts->time_step = next;
   PetscFunctionReturn(0);
@@ -154,9 +156,12 @@ PetscErrorCode TSSetUp_KDK(TS ts) {
   PetscCall(TSCheckImplicitTerm(ts));
   void *ctx = nullptr;
   PetscCall(TSGetApplicationContext(ts, &ctx));
-  PetscCheck(ctx, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_WRONGSTATE, "TS type kdk needs an impactsph Integrator");
-  PetscCheck(Owner(ts).GetParticles().HasField(field::kStepRate), PetscObjectComm((PetscObject)ts), PETSC_ERR_ORDER,
-             "-ts_type kdk: the particle field %s was not registered (TimeScheme::RegisterFields before Particles::FinalizeFields)",
+  PetscCheck(ctx, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_WRONGSTATE,
+             "TS type kdk needs an impactsph Integrator");
+  PetscCheck(Owner(ts).GetParticles().HasField(field::kStepRate), PetscObjectComm((PetscObject)ts),
+             PETSC_ERR_ORDER,
+             "-ts_type kdk: the particle field %s was not registered (TimeScheme::RegisterFields "
+             "before Particles::FinalizeFields)",
              field::kStepRate);
   PetscCall(VecDuplicate(ts->vec_sol, &k->Y));
   PetscCall(VecDuplicate(ts->vec_sol, &k->F));
@@ -185,7 +190,9 @@ PetscErrorCode TSView_KDK(TS ts, PetscViewer viewer) {
   PetscFunctionBeginUser;
   PetscBool ascii;
   PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
-  if (ascii) PetscCall(PetscViewerASCIIPrintf(viewer, "  kick-drift-kick leapfrog, one evaluation per step at the half-step velocity\n"));
+  if (ascii)
+    PetscCall(PetscViewerASCIIPrintf(
+        viewer, "  kick-drift-kick leapfrog, one evaluation per step at the half-step velocity\n"));
   PetscFunctionReturn(0);
 }
 

@@ -17,11 +17,14 @@ PetscErrorCode TimeScheme::SetFromOptions(MPI_Comm comm) {
   PetscBool kdk_implicit = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Kick-drift-kick with implicit viscosity", "impactsph");
   PetscCall(OptionsBool("-ts_kdk_implicit_viscosity",
-                        "Under -ts_type kdk: the viscous force of the implicit phases (-imex_implicit_phases, default all) by backward Euler "
-                        "at the end of each step (one linear solve, -ksp_*, -pc_*, -mat_type); its bound C2 h^2/nu leaves eq. (10)",
+                        "Under -ts_type kdk: the viscous force of the implicit phases "
+                        "(-imex_implicit_phases, default all) by backward Euler "
+                        "at the end of each step (one linear solve, -ksp_*, -pc_*, -mat_type); its "
+                        "bound C2 h^2/nu leaves eq. (10)",
                         "Scheme", kdk_implicit, &kdk_implicit, nullptr));
   PetscOptionsEnd();
-  PetscCheck(!kdk_implicit || kdk, comm, PETSC_ERR_ARG_WRONG, "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type %s)",
+  PetscCheck(!kdk_implicit || kdk, comm, PETSC_ERR_ARG_WRONG,
+             "-ts_kdk_implicit_viscosity needs -ts_type kdk (got -ts_type %s)",
              has_type ? type : "rk, the default");
   implicit_viscosity = ts_type == TSARKIMEX || (kdk && kdk_implicit);
   PetscFunctionReturn(0);
@@ -36,7 +39,8 @@ SchemeNeeds TimeScheme::Needs() const {
 
 PetscErrorCode TimeScheme::RegisterFields(Particles &particles) const {
   PetscFunctionBeginUser;
-  if (kdk) PetscCall(particles.RegisterField(field::kStepRate, PETSC_REAL, 2 * particles.Dim() + 1, true));
+  if (kdk)
+    PetscCall(particles.RegisterField(field::kStepRate, PETSC_REAL, 2 * particles.Dim() + 1, true));
   PetscFunctionReturn(0);
 }
 

@@ -12,7 +12,8 @@ using cplx = std::complex<double>;
 
 double LambDropFrequency(int dim, int n, double R, double rho_i, double rho_o, double sigma) {
   if (dim == 2) return std::sqrt(n * (n * n - 1.0) * sigma / (R * R * R * (rho_i + rho_o)));
-  return std::sqrt(n * (n + 1.0) * (n - 1.0) * (n + 2.0) * sigma / (R * R * R * ((n + 1.0) * rho_i + n * rho_o)));
+  return std::sqrt(n * (n + 1.0) * (n - 1.0) * (n + 2.0) * sigma /
+                   (R * R * R * ((n + 1.0) * rho_i + n * rho_o)));
 }
 
 double LambWaveFrequency(double k, double rho_l, double rho_u, double sigma) {
@@ -84,7 +85,9 @@ cplx SphericalKPoly(int m, cplx z) {
 
 }  // namespace
 
-cplx SphericalBesselKRatio(int n, cplx z) { return SphericalKPoly(n - 1, z) / SphericalKPoly(n, z); }
+cplx SphericalBesselKRatio(int n, cplx z) {
+  return SphericalKPoly(n - 1, z) / SphericalKPoly(n, z);
+}
 
 namespace {
 
@@ -107,16 +110,19 @@ void DropBasis(int dim, int n, double R, cplx s, const Fluid &in, const Fluid &o
     r1 = BesselIRatio(n, z1) - (double)n / z1;   // I_n' / I_n = I_{n-1} / I_n - n / z
     r2 = -BesselKRatio(n, z2) - (double)n / z2;  // K_n' / K_n = -K_{n-1} / K_n - n / z
   } else {
-    r1 = BesselIRatio(n + 0.5, z1) - (n + 1.0) / z1;       // i_n' / i_n
+    r1 = BesselIRatio(n + 0.5, z1) - (n + 1.0) / z1;      // i_n' / i_n
     r2 = -SphericalBesselKRatio(n, z2) - (n + 1.0) / z2;  // k_n' / k_n
   }
   auto rot = [&](cplx q, cplx z, cplx r) {
     const double L = dim == 2 ? n * (double)n : n * (n + 1.0);
-    const cplx f = 1.0, fp = q * r, fpp = q * q * (-(dim - 1.0) * r / z + 1.0 + L / (z * z));  // Bessel's equation
+    const cplx f = 1.0, fp = q * r,
+               fpp = q * q * (-(dim - 1.0) * r / z + 1.0 + L / (z * z));  // Bessel's equation
     Basis x;
     x.U = N * f / R, x.dU = N * (fp / R - f / (R * R));
-    if (dim == 2) x.V = fp / (double)n, x.dV = fpp / (double)n;  // u_theta = -f' sin: V = f' / n
-    else x.V = fp + f / R, x.dV = fpp + fp / R - f / (R * R);    // u_theta = (r f)' / r dY/dtheta
+    if (dim == 2)
+      x.V = fp / (double)n, x.dV = fpp / (double)n;  // u_theta = -f' sin: V = f' / n
+    else
+      x.V = fp + f / R, x.dV = fpp + fp / R - f / (R * R);  // u_theta = (r f)' / r dY/dtheta
     x.g = 0;
     return x;
   };
@@ -140,8 +146,8 @@ void WaveBasis(double k, cplx s, const Fluid &lo, const Fluid &up, Basis b[4]) {
 
 // det M(s): rows continuity of U and V, of the shear stress, and the normal-stress jump
 // (times s, so that zeta = U / s does not divide) against sigma * stiffness * U_inner.
-cplx Determinant(const Basis b[4], cplx s, const Fluid &in, const Fluid &out, double sigma, double stiffness, bool plane,
-                 double R_or_k) {
+cplx Determinant(const Basis b[4], cplx s, const Fluid &in, const Fluid &out, double sigma,
+                 double stiffness, bool plane, double R_or_k) {
   const cplx I(0, 1);
   Eigen::Matrix4cd M;
   for (int j = 0; j < 4; ++j) {
@@ -170,7 +176,8 @@ PetscErrorCode FollowRoot(Eval eval, double omega0, double f0, const char *what,
     cplx x1 = x0 + cplx(-1e-3, 1e-3) * omega0;
     const cplx scale = eval(x0, f);
     if (!(std::abs(scale) > 0) || !std::isfinite(std::abs(scale))) {
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "%s: the determinant is %s at the start of stage %d", what,
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED,
+              "%s: the determinant is %s at the start of stage %d", what,
               std::abs(scale) > 0 ? "not finite" : "zero", st);
     }
     cplx F0 = 1.0, F1 = eval(x1, f) / scale;
@@ -186,8 +193,10 @@ PetscErrorCode FollowRoot(Eval eval, double omega0, double f0, const char *what,
       F1 = eval(x1, f) / scale;
     }
     char msg[256];
-    std::snprintf(msg, sizeof msg, "%s: the normal mode was lost at viscosity factor %.3e (stage %d)", what, f, st);
-    PetscCheck(ok && std::isfinite(std::abs(x1)) && x1.imag() >= 0, PETSC_COMM_SELF, PETSC_ERR_NOT_CONVERGED, "%s", msg);
+    std::snprintf(msg, sizeof msg,
+                  "%s: the normal mode was lost at viscosity factor %.3e (stage %d)", what, f, st);
+    PetscCheck(ok && std::isfinite(std::abs(x1)) && x1.imag() >= 0, PETSC_COMM_SELF,
+               PETSC_ERR_NOT_CONVERGED, "%s", msg);
     s_prev = s, s = x1;
   }
   mode->s = s;
@@ -198,10 +207,12 @@ PetscErrorCode FollowRoot(Eval eval, double omega0, double f0, const char *what,
 PetscErrorCode CheckFluid(const char *name, const Fluid &f) {
   PetscFunctionBeginUser;
   char msg[200];
-  std::snprintf(msg, sizeof msg, "capillary theory: the %s fluid needs rho > 0 kg/m^3 and mu > 0 Pa s, got rho %g, mu %g", name,
-                f.rho, f.mu);
-  PetscCheck(std::isfinite(f.rho) && std::isfinite(f.mu) && f.rho > 0 && f.mu > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%s",
-             msg);
+  std::snprintf(
+      msg, sizeof msg,
+      "capillary theory: the %s fluid needs rho > 0 kg/m^3 and mu > 0 Pa s, got rho %g, mu %g",
+      name, f.rho, f.mu);
+  PetscCheck(std::isfinite(f.rho) && std::isfinite(f.mu) && f.rho > 0 && f.mu > 0, PETSC_COMM_SELF,
+             PETSC_ERR_ARG_OUTOFRANGE, "%s", msg);
   PetscFunctionReturn(0);
 }
 
@@ -213,11 +224,15 @@ double StartFactor(double omega0, double length, const Fluid &a, const Fluid &b)
 
 }  // namespace
 
-PetscErrorCode DropMode(int dim, int n, double R, Fluid inner, Fluid outer, double sigma, Mode *mode) {
+PetscErrorCode DropMode(int dim, int n, double R, Fluid inner, Fluid outer, double sigma,
+                        Mode *mode) {
   PetscFunctionBeginUser;
-  PetscCheck(dim == 2 || dim == 3, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "capillary theory: dim must be 2 or 3, got %d", dim);
-  PetscCheck(n >= 2 && n <= 20, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "capillary theory: mode n must be in [2, 20], got %d", n);
-  PetscCheck(std::isfinite(R) && R > 0 && std::isfinite(sigma) && sigma > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+  PetscCheck(dim == 2 || dim == 3, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "capillary theory: dim must be 2 or 3, got %d", dim);
+  PetscCheck(n >= 2 && n <= 20, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "capillary theory: mode n must be in [2, 20], got %d", n);
+  PetscCheck(std::isfinite(R) && R > 0 && std::isfinite(sigma) && sigma > 0, PETSC_COMM_SELF,
+             PETSC_ERR_ARG_OUTOFRANGE,
              "capillary theory: R [m] and sigma [N/m] must be finite and > 0");
   PetscCall(CheckFluid("inner", inner));
   PetscCall(CheckFluid("outer", outer));
@@ -237,7 +252,8 @@ PetscErrorCode DropMode(int dim, int n, double R, Fluid inner, Fluid outer, doub
 
 PetscErrorCode WaveMode(double k, Fluid lower, Fluid upper, double sigma, Mode *mode) {
   PetscFunctionBeginUser;
-  PetscCheck(std::isfinite(k) && k > 0 && std::isfinite(sigma) && sigma > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+  PetscCheck(std::isfinite(k) && k > 0 && std::isfinite(sigma) && sigma > 0, PETSC_COMM_SELF,
+             PETSC_ERR_ARG_OUTOFRANGE,
              "capillary theory: k [1/m] and sigma [N/m] must be finite and > 0");
   PetscCall(CheckFluid("lower", lower));
   PetscCall(CheckFluid("upper", upper));
@@ -248,7 +264,8 @@ PetscErrorCode WaveMode(double k, Fluid lower, Fluid upper, double sigma, Mode *
     WaveBasis(k, s, a, b, basis);
     return Determinant(basis, s, a, b, sigma, k * k, true, k);
   };
-  PetscCall(FollowRoot(eval, omega0, StartFactor(omega0, 1.0 / k, lower, upper), "capillary theory (planar wave)", mode));
+  PetscCall(FollowRoot(eval, omega0, StartFactor(omega0, 1.0 / k, lower, upper),
+                       "capillary theory (planar wave)", mode));
   PetscFunctionReturn(0);
 }
 

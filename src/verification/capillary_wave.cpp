@@ -30,29 +30,44 @@ struct WaveOptions {
   PetscInt periods = 3;
 };
 
-PetscErrorCode ReadWaveOptions(MPI_Comm comm, const char *name, WaveOptions *o, char *series, size_t len, PetscBool *both) {
+PetscErrorCode ReadWaveOptions(MPI_Comm comm, const char *name, WaveOptions *o, char *series,
+                               size_t len, PetscBool *both) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Capillary wave", "impactsph");
-  PetscCall(OptionsReal("-wave_length", "Wavelength = box side Lx [m]", name, o->Lx, &o->Lx, nullptr));
-  PetscCall(OptionsReal("-wave_box_height", "Box side Ly: the slab of liquid is Ly/2 thick, the gas between its images Ly/2 [m]", name,
-                        o->Ly, &o->Ly, nullptr));
-  PetscCall(OptionsReal("-wave_amplitude", "Slope amplitude eps0 = k zeta0 the initial velocity gives [-]", name, o->eps, &o->eps,
-                        nullptr));
-  PetscCall(OptionsInt("-wave_periods", "Run this many periods of the viscous theory's mode [-]", name, o->periods, &o->periods,
-                       nullptr));
-  PetscCall(OptionsReal("-wave_fit_start", "The damped sine is fitted from this time on [s]", name, o->t_fit, &o->t_fit, nullptr));
-  PetscCall(OptionsBool("-wave_antisymmetric", "Run +u and -u and keep the odd part of eps(t) (the lattice's own motion cancels)",
-                        name, *both, both, nullptr));
-  PetscCall(OptionsString("-wave_series", "Write t, eps of the +u run, of the -u run and their odd part to this CSV file", name,
-                          series, series, len, nullptr));
+  PetscCall(
+      OptionsReal("-wave_length", "Wavelength = box side Lx [m]", name, o->Lx, &o->Lx, nullptr));
+  PetscCall(OptionsReal(
+      "-wave_box_height",
+      "Box side Ly: the slab of liquid is Ly/2 thick, the gas between its images Ly/2 [m]", name,
+      o->Ly, &o->Ly, nullptr));
+  PetscCall(OptionsReal("-wave_amplitude",
+                        "Slope amplitude eps0 = k zeta0 the initial velocity gives [-]", name,
+                        o->eps, &o->eps, nullptr));
+  PetscCall(OptionsInt("-wave_periods", "Run this many periods of the viscous theory's mode [-]",
+                       name, o->periods, &o->periods, nullptr));
+  PetscCall(OptionsReal("-wave_fit_start", "The damped sine is fitted from this time on [s]", name,
+                        o->t_fit, &o->t_fit, nullptr));
+  PetscCall(OptionsBool(
+      "-wave_antisymmetric",
+      "Run +u and -u and keep the odd part of eps(t) (the lattice's own motion cancels)", name,
+      *both, both, nullptr));
+  PetscCall(
+      OptionsString("-wave_series",
+                    "Write t, eps of the +u run, of the -u run and their odd part to this CSV file",
+                    name, series, series, len, nullptr));
   PetscOptionsEnd();
-  PetscCheck(IsFinitePositive(o->Lx), comm, PETSC_ERR_ARG_OUTOFRANGE, "-wave_length must be finite and > 0 m, got %g", (double)o->Lx);
-  PetscCheck(IsFinitePositive(o->Ly) && o->Ly >= 0.5 * o->Lx, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-wave_box_height must be >= -wave_length / 2 (the interfaces' fields overlap), got %g m", (double)o->Ly);
-  PetscCheck(o->eps > 0 && o->eps <= 0.3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wave_amplitude must be in (0, 0.3], got %g", (double)o->eps);
-  PetscCheck(o->periods >= 2 && o->periods <= 50, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wave_periods must be in [2, 50], got %d",
-             (int)o->periods);
-  PetscCheck(o->t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wave_fit_start must be >= 0 s, got %g", (double)o->t_fit);
+  PetscCheck(IsFinitePositive(o->Lx), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-wave_length must be finite and > 0 m, got %g", (double)o->Lx);
+  PetscCheck(
+      IsFinitePositive(o->Ly) && o->Ly >= 0.5 * o->Lx, comm, PETSC_ERR_ARG_OUTOFRANGE,
+      "-wave_box_height must be >= -wave_length / 2 (the interfaces' fields overlap), got %g m",
+      (double)o->Ly);
+  PetscCheck(o->eps > 0 && o->eps <= 0.3, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-wave_amplitude must be in (0, 0.3], got %g", (double)o->eps);
+  PetscCheck(o->periods >= 2 && o->periods <= 50, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-wave_periods must be in [2, 50], got %d", (int)o->periods);
+  PetscCheck(o->t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-wave_fit_start must be >= 0 s, got %g", (double)o->t_fit);
   PetscFunctionReturn(0);
 }
 
@@ -70,13 +85,15 @@ void ModeVelocity(Real k, Real Ly, Real U, Real x, Real y, Real *u) {
   const Real yi[2] = {0.25 * Ly, 0.75 * Ly}, Ui[2] = {-U, U};
   for (int i = 0; i < 2; ++i) {
     const Real d = PeriodicOffset(y, yi[i], Ly), e = std::exp(-k * std::fabs(d));
-    u[1] += Ui[i] * std::cos(k * x) * e;                                // continuous across y_i
-    u[0] += (d >= 0 ? 1.0 : -1.0) * Ui[i] * std::sin(k * x) * e;        // tangential: a jump of 2 U sin at y_i
+    u[1] += Ui[i] * std::cos(k * x) * e;  // continuous across y_i
+    u[0] += (d >= 0 ? 1.0 : -1.0) * Ui[i] * std::sin(k * x) *
+            e;  // tangential: a jump of 2 U sin at y_i
   }
 }
 
 // k zeta from the liquid's Fourier moment (see the head of the file).
-PetscErrorCode Amplitude(const Particles &particles, PetscInt liquid, Real k, Real Lx, Real dx, Real *eps) {
+PetscErrorCode Amplitude(const Particles &particles, PetscInt liquid, Real k, Real Lx, Real dx,
+                         Real *eps) {
   PetscFunctionBeginUser;
   PetscInt np;
   Real *x;
@@ -106,24 +123,29 @@ PetscErrorCode Simulate(MPI_Comm comm, const WaveOptions &o, Real sign, Oscillat
   PetscCall(PeriodicTwoPhaseBox(sim, name, 2, side, liquid, gas, &sigma, &ntotal));
   const Real q = 0.25 * o.Ly / dx;
   PetscCheck(std::fabs(q - std::round(q)) < 1e-9 * q, comm, PETSC_ERR_ARG_WRONG,
-             "%s: -wave_box_height / 4 (%g m) must be a multiple of -dx %g m, so that the interfaces lie between lattice rows", name,
-             (double)(0.25 * o.Ly), (double)dx);
+             "%s: -wave_box_height / 4 (%g m) must be a multiple of -dx %g m, so that the "
+             "interfaces lie between lattice rows",
+             name, (double)(0.25 * o.Ly), (double)dx);
   const Phase &pl = sim.materials.Get((int)liquid), &pg = sim.materials.Get((int)gas);
   const Real k = 2 * M_PI / o.Lx;
   PetscCall(capillary::WaveMode(k, {pl.rho0, pl.mu}, {pg.rho0, pg.mu}, sigma, &out->theory));
-  const Real omega0 = out->theory.omega_inviscid, U = sign * o.eps / k * omega0;  // zeta0 = U / omega, eps0 = k zeta0
+  const Real omega0 = out->theory.omega_inviscid,
+             U = sign * o.eps / k * omega0;  // zeta0 = U / omega, eps0 = k zeta0
   PetscCall(PaintPhase(
       sim, liquid, [&](const Real *x) { return x[1] >= 0.25 * o.Ly && x[1] < 0.75 * o.Ly; },
       [&](const Real *x, Real *u) { ModeVelocity(k, o.Ly, U, x[0], x[1], u); }, &nliq));
   const Real omega = out->theory.Omega();
   PetscCall(PetscPrintf(comm,
-                        "# %s: %lld particles (%lld liquid), dx = %.4e m, wavelength %.4e m = %.1f dx, box height %.4e m, eps0 = %+.3g "
-                        "(u = %.3e m/s); Lamb omega = %.6e rad/s; two-fluid viscous mode omega = %.6e rad/s (period %.6e s), "
+                        "# %s: %lld particles (%lld liquid), dx = %.4e m, wavelength %.4e m = %.1f "
+                        "dx, box height %.4e m, eps0 = %+.3g "
+                        "(u = %.3e m/s); Lamb omega = %.6e rad/s; two-fluid viscous mode omega = "
+                        "%.6e rad/s (period %.6e s), "
                         "gamma = %.4e 1/s\n",
-                        name, ntotal, nliq, (double)dx, (double)o.Lx, (double)(o.Lx / dx), (double)o.Ly, (double)(sign * o.eps),
-                        (double)std::fabs(U), (double)omega0, (double)omega, (double)(2 * M_PI / omega),
-                        (double)out->theory.Gamma()));
-  PetscCall(sim.Prepare(2 * M_PI / omega * o.periods, std::max<Real>(std::fabs(U), std::sqrt(sigma * k / pl.rho0))));
+                        name, ntotal, nliq, (double)dx, (double)o.Lx, (double)(o.Lx / dx),
+                        (double)o.Ly, (double)(sign * o.eps), (double)std::fabs(U), (double)omega0,
+                        (double)omega, (double)(2 * M_PI / omega), (double)out->theory.Gamma()));
+  PetscCall(sim.Prepare(2 * M_PI / omega * o.periods,
+                        std::max<Real>(std::fabs(U), std::sqrt(sigma * k / pl.rho0))));
   PetscCall(AttachOutput(sim));
   sim.integrator.AddPostStepHook([&](Integrator &in) -> PetscErrorCode {
     PetscFunctionBeginUser;
@@ -151,8 +173,9 @@ PetscErrorCode RunCapillaryWave2D(MPI_Comm comm, RunOutcome *) {
   OscillationVerdict v;
   PetscCall(ReadOscillationVerdict(comm, name, &v));
   v.name = name, v.prefix = "capillary_wave_", v.t_fit = o.t_fit;
-  PetscCall(RunOscillationCase(comm, v, both, "-wave_series", series,
-                               [&](Real sign, OscillationRun *run) { return Simulate(comm, o, sign, run); }));
+  PetscCall(RunOscillationCase(
+      comm, v, both, "-wave_series", series,
+      [&](Real sign, OscillationRun *run) { return Simulate(comm, o, sign, run); }));
   PetscFunctionReturn(0);
 }
 

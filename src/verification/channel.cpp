@@ -14,8 +14,10 @@ PetscErrorCode Channel::Setup(MPI_Comm comm, Simulation &sim, Real width, PetscI
   columns = ncolumns;
   nlayer = std::ceil(sim.cfg.Radius() / dx);
   PetscCheck(columns * dx >= sim.cfg.Radius() + sim.cfg.Skin(), comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-channel_columns %d too small: the periodic length must be >= 3h + skin", (int)columns);
-  PetscCheck(columns <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_columns must be at most 100000 (a periodic channel needs a few), got %d",
+             "-channel_columns %d too small: the periodic length must be >= 3h + skin",
+             (int)columns);
+  PetscCheck(columns <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-channel_columns must be at most 100000 (a periodic channel needs a few), got %d",
              (int)columns);
   const Real lo[2] = {0, -nlayer * dx}, hi[2] = {columns * dx, L + nlayer * dx};
   const BoundaryKind bc[2] = {BoundaryKind::Periodic, BoundaryKind::Closed};
@@ -23,8 +25,8 @@ PetscErrorCode Channel::Setup(MPI_Comm comm, Simulation &sim, Real width, PetscI
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Channel::AddLayer(Simulation &sim, PetscInt phase, Real y0, Real y1, long long first_id,
-                                 long long *count) const {
+PetscErrorCode Channel::AddLayer(Simulation &sim, PetscInt phase, Real y0, Real y1,
+                                 long long first_id, long long *count) const {
   PetscFunctionBeginUser;
   LatticeSpec s;
   s.dx = dx;
@@ -39,7 +41,8 @@ PetscErrorCode Channel::AddLayer(Simulation &sim, PetscInt phase, Real y0, Real 
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Channel::AddWalls(Simulation &sim, PetscInt wall, long long first_id, PetscInt *top_begin) const {
+PetscErrorCode Channel::AddWalls(Simulation &sim, PetscInt wall, long long first_id,
+                                 PetscInt *top_begin) const {
   PetscFunctionBeginUser;
   long long nw;
   PetscCall(AddLayer(sim, wall, -nlayer * dx, 0, first_id, &nw));
@@ -48,8 +51,10 @@ PetscErrorCode Channel::AddWalls(Simulation &sim, PetscInt wall, long long first
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ParticleMax(Simulation &sim, int nvalues, const std::function<bool(PetscInt phase)> &select,
-                           const std::function<PetscErrorCode(const Real *x, const Real *u, Real *v)> &values, Real *gmax) {
+PetscErrorCode ParticleMax(
+    Simulation &sim, int nvalues, const std::function<bool(PetscInt phase)> &select,
+    const std::function<PetscErrorCode(const Real *x, const Real *u, Real *v)> &values,
+    Real *gmax) {
   PetscFunctionBeginUser;
   const int dim = sim.cfg.dim;
   PetscInt n;

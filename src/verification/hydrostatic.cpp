@@ -73,30 +73,46 @@ class Hydrostatic {
 PetscErrorCode Hydrostatic::ReadOptions() {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Hydrostatic column", "impactsph");
-  PetscCall(OptionsReal("-tank_width", "Inner width W of the tank [m]", "hydrostatic", W, &W, nullptr));
+  PetscCall(
+      OptionsReal("-tank_width", "Inner width W of the tank [m]", "hydrostatic", W, &W, nullptr));
   PetscCall(OptionsReal("-column_height", "Fluid depth H [m]", "hydrostatic", H, &H, nullptr));
-  PetscCall(OptionsReal("-tank_headroom", "Height of the side walls above the fluid [m]", "hydrostatic", headroom, &headroom, nullptr));
-  PetscCall(OptionsString("-column_above", "Phase filling the tank above the column up to a top wall (not given: a free surface)",
-                               "hydrostatic", above, above, sizeof above, nullptr));
-  PetscCall(OptionsInt("-wall_layers", "Wall thickness in particle layers [-] (0: the 3h of the kernel support, the minimum)", "hydrostatic",
-                            wall_layers, &wall_layers, nullptr));
+  PetscCall(OptionsReal("-tank_headroom", "Height of the side walls above the fluid [m]",
+                        "hydrostatic", headroom, &headroom, nullptr));
+  PetscCall(OptionsString(
+      "-column_above",
+      "Phase filling the tank above the column up to a top wall (not given: a free surface)",
+      "hydrostatic", above, above, sizeof above, nullptr));
+  PetscCall(OptionsInt(
+      "-wall_layers",
+      "Wall thickness in particle layers [-] (0: the 3h of the kernel support, the minimum)",
+      "hydrostatic", wall_layers, &wall_layers, nullptr));
   PetscCall(OptionsBool("-initial_volume_masses",
-                             "Fluid masses rho0 V_a from the initial kernel volumes of eq. (3), so that rho = rho0 at the free "
-                             "surface too (false: rho0 times the lattice volume)", "hydrostatic", volume_masses, &volume_masses, nullptr));
-  PetscCall(OptionsReal("-gravity_ramp_time", "Time T over which g rises as (1 - cos(pi t / T)) / 2 (0: at once) [s]", "hydrostatic",
-                             T, &T, nullptr));
-  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|p - p_exact| / (rho0 g H) below the surface layer [-]", "hydrostatic",
-                             tol, &tol, nullptr));
-  PetscCall(OptionsReal("-verify_mean_tolerance", "Tolerance on |mean(p - p_exact)| / (rho0 g H) below the surface layer [-]",
-                             "hydrostatic", tol_mean, &tol_mean, nullptr));
+                        "Fluid masses rho0 V_a from the initial kernel volumes of eq. (3), so that "
+                        "rho = rho0 at the free "
+                        "surface too (false: rho0 times the lattice volume)",
+                        "hydrostatic", volume_masses, &volume_masses, nullptr));
+  PetscCall(OptionsReal("-gravity_ramp_time",
+                        "Time T over which g rises as (1 - cos(pi t / T)) / 2 (0: at once) [s]",
+                        "hydrostatic", T, &T, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance",
+                        "Tolerance on max|p - p_exact| / (rho0 g H) below the surface layer [-]",
+                        "hydrostatic", tol, &tol, nullptr));
+  PetscCall(OptionsReal("-verify_mean_tolerance",
+                        "Tolerance on |mean(p - p_exact)| / (rho0 g H) below the surface layer [-]",
+                        "hydrostatic", tol_mean, &tol_mean, nullptr));
   PetscOptionsEnd();
   PetscCheck(wall_layers >= 0 && wall_layers <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-wall_layers must be in [0, 1000] (0: the 3h of the kernel support), got %d", (int)wall_layers);
+             "-wall_layers must be in [0, 1000] (0: the 3h of the kernel support), got %d",
+             (int)wall_layers);
   PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
   PetscCall(CheckTolerance(comm, "-verify_mean_tolerance", tol_mean));
-  PetscCheck(IsFinitePositive(W) && IsFinitePositive(H) && IsFiniteNonNegative(headroom), comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-tank_width and -column_height must be finite and > 0 m and -tank_headroom finite and >= 0 m, got %g, %g, %g", (double)W, (double)H, (double)headroom);
-  PetscCheck(T >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-gravity_ramp_time must be >= 0 s, got %g", (double)T);
+  PetscCheck(IsFinitePositive(W) && IsFinitePositive(H) && IsFiniteNonNegative(headroom), comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
+             "-tank_width and -column_height must be finite and > 0 m and -tank_headroom finite "
+             "and >= 0 m, got %g, %g, %g",
+             (double)W, (double)H, (double)headroom);
+  PetscCheck(T >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-gravity_ramp_time must be >= 0 s, got %g",
+             (double)T);
   PetscFunctionReturn(0);
 }
 
@@ -107,19 +123,26 @@ PetscErrorCode Hydrostatic::Build() {
   PetscCall(sim.BeginCase(comm, "hydrostatic-2d", 2, H / 18, {{"fluid", &fluid}, {"wall", &wall}}));
   const Real dx = sim.cfg.dx;
   for (Real len : {W, H, headroom})
-    PetscCheck(std::fabs(len / dx - std::round(len / dx)) < 1e-9 * std::max<Real>(len / dx, 1), comm, PETSC_ERR_ARG_WRONG,
-               "-tank_width %g m, -column_height %g m and -tank_headroom %g m must be multiples of -dx %g m", (double)W, (double)H,
-               (double)headroom, (double)dx);
+    PetscCheck(std::fabs(len / dx - std::round(len / dx)) < 1e-9 * std::max<Real>(len / dx, 1),
+               comm, PETSC_ERR_ARG_WRONG,
+               "-tank_width %g m, -column_height %g m and -tank_headroom %g m must be multiples of "
+               "-dx %g m",
+               (double)W, (double)H, (double)headroom, (double)dx);
   const Real min_layers = std::ceil(sim.cfg.Radius() / dx);
   PetscCheck(wall_layers == 0 || wall_layers >= min_layers, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-wall_layers %d is thinner than the kernel support 3h: at least %d layers (or 0 for that minimum)", (int)wall_layers, (int)min_layers);
+             "-wall_layers %d is thinner than the kernel support 3h: at least %d layers (or 0 for "
+             "that minimum)",
+             (int)wall_layers, (int)min_layers);
   const Real t3 = std::max<Real>(wall_layers, min_layers) * dx;  // wall thickness >= 3h
   if (above[0]) PetscCall(RequirePhase(comm, sim.materials, above, &light));
-  PetscCheck(light < 0 || (!sim.materials.Get((int)light).IsWall() && light != fluid), comm, PETSC_ERR_ARG_WRONG,
-             "-column_above %s must name a fluid phase other than 'fluid'", above);
-  PetscCheck(sim.materials.Get((int)wall).IsWall(), comm, PETSC_ERR_ARG_WRONG, "hydrostatic-2d needs -wall_wall noslip (or slip)");
+  PetscCheck(light < 0 || (!sim.materials.Get((int)light).IsWall() && light != fluid), comm,
+             PETSC_ERR_ARG_WRONG, "-column_above %s must name a fluid phase other than 'fluid'",
+             above);
+  PetscCheck(sim.materials.Get((int)wall).IsWall(), comm, PETSC_ERR_ARG_WRONG,
+             "hydrostatic-2d needs -wall_wall noslip (or slip)");
   for (int d = 0; d < 2; ++d) g_full[d] = sim.materials.Gravity()[d];
-  PetscCheck(g_full[0] == 0 && g_full[1] < 0, comm, PETSC_ERR_ARG_WRONG, "hydrostatic-2d needs -gravity 0,-g with g > 0");
+  PetscCheck(g_full[0] == 0 && g_full[1] < 0, comm, PETSC_ERR_ARG_WRONG,
+             "hydrostatic-2d needs -gravity 0,-g with g > 0");
   g = -g_full[1];
   const Real top = H + headroom;
   const Real lo[2] = {-t3, -t3}, hi[2] = {W + t3, light >= 0 ? top + t3 : top};
@@ -143,12 +166,14 @@ PetscErrorCode Hydrostatic::Build() {
     PetscFunctionReturn(0);
   };
   const Real rw = sim.materials.Get((int)wall).rho0, unity = LatticeUnity(dx, sim.cfg.H());
-  PetscCall(add(0, W, 0, H, fluid, pf.rho0 / unity));  // masses that give rho0 exactly on the lattice
+  PetscCall(
+      add(0, W, 0, H, fluid, pf.rho0 / unity));   // masses that give rho0 exactly on the lattice
   PetscCall(add(-t3, W + t3, -t3, 0, wall, rw));  // bottom, with the corners
-  PetscCall(add(-t3, 0, 0, top, wall, rw));        // left
-  PetscCall(add(W, W + t3, 0, top, wall, rw));     // right
+  PetscCall(add(-t3, 0, 0, top, wall, rw));       // left
+  PetscCall(add(W, W + t3, 0, top, wall, rw));    // right
   if (light >= 0) {
-    PetscCheck(headroom > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-column_above needs -tank_headroom > 0");
+    PetscCheck(headroom > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-column_above needs -tank_headroom > 0");
     PetscCall(add(0, W, H, top, light, sim.materials.Get((int)light).rho0 / unity));
     PetscCall(add(-t3, W + t3, top, top + t3, wall, rw));  // lid
   }
@@ -169,7 +194,8 @@ PetscErrorCode Hydrostatic::Start() {
     PetscCall(sim.particles.GetField(field::kVolume, &V));
     PetscCall(sim.particles.GetField(field::kPhase, &phase));
     for (PetscInt i = 0; i < n; ++i)
-      if (!sim.materials.Get((int)phase[i]).IsWall()) m[i] = sim.materials.Get((int)phase[i]).rho0 * V[i];
+      if (!sim.materials.Get((int)phase[i]).IsWall())
+        m[i] = sim.materials.Get((int)phase[i]).rho0 * V[i];
     PetscCall(sim.particles.RestoreField(field::kPhase, &phase));
     PetscCall(sim.particles.RestoreField(field::kVolume, &V));
     PetscCall(sim.particles.RestoreField(field::kMass, &m));
@@ -210,17 +236,21 @@ PetscErrorCode Hydrostatic::Run() {
     SetGravity(in.Time());  // g for the next step, constant within it
     return 0;
   });
-  if (!ListingOnly()) {  // the checks need the full gravity: refuse a run that would end before the ramp does
+  if (!ListingOnly()) {  // the checks need the full gravity: refuse a run that would end before the
+                         // ramp does
     PetscReal t_max;
     PetscCall(TSGetMaxTime(sim.integrator.GetTS(), &t_max));
-    PetscCheck(Ramp(t_max) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time %g s must exceed -gravity_ramp_time %g s", (double)t_max,
-               (double)T);
+    PetscCheck(Ramp(t_max) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-ts_max_time %g s must exceed -gravity_ramp_time %g s", (double)t_max, (double)T);
   }
   PetscCall(sim.integrator.Solve());
-  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
+  if (ListingOnly())
+    PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
   PetscCheck(Ramp(t) == 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "the run stopped at t = %g s, before the gravity ramp (-gravity_ramp_time %g s) ended: raise -ts_max_steps", (double)t, (double)T);
+             "the run stopped at t = %g s, before the gravity ramp (-gravity_ramp_time %g s) "
+             "ended: raise -ts_max_steps",
+             (double)t, (double)T);
   PetscCall(Check());
   PetscFunctionReturn(0);
 }
@@ -239,7 +269,8 @@ PetscErrorCode Hydrostatic::Check() {
   PetscCall(sim.particles.GetField(field::kVelocity, &u));
   PetscCall(sim.particles.GetField(field::kPressure, &p));
   PetscCall(sim.particles.GetField(field::kPhase, &phase));
-  const Real pb = sim.materials.BackgroundPressure(), pscale = pf.rho0 * g * H, ysurf = H - sim.cfg.Radius();
+  const Real pb = sim.materials.BackgroundPressure(), pscale = pf.rho0 * g * H,
+             ysurf = H - sim.cfg.Radius();
   Real ps = pb;
   {  // pressure of the light phase at the interface
     Real l[2] = {0, 0}, gl[2];
@@ -251,10 +282,12 @@ PetscErrorCode Hydrostatic::Check() {
     PetscCallMPI(MPI_Allreduce(l, gl, 2, MPIU_REAL, MPI_SUM, comm));
     if (gl[1] > 0) ps = gl[0] / gl[1];
   }
-  Real mx[3] = {0, 0, 0}, sm[2] = {0, 0};  // max |p - p_exact|, max |u|, max surface height; sum(p - p_exact), count
+  Real mx[3] = {0, 0, 0},
+       sm[2] = {0, 0};  // max |p - p_exact|, max |u|, max surface height; sum(p - p_exact), count
   for (PetscInt i = 0; i < n; ++i) {
     if (phase[i] != fluid && phase[i] != light) continue;
-    mx[1] = std::max(mx[1], std::sqrt(u[2 * i] * u[2 * i] + u[2 * i + 1] * u[2 * i + 1]));  // both fluids
+    mx[1] = std::max(mx[1],
+                     std::sqrt(u[2 * i] * u[2 * i] + u[2 * i + 1] * u[2 * i + 1]));  // both fluids
     if (phase[i] != fluid) continue;
     const Real y = x[2 * i + 1];
     mx[2] = std::max(mx[2], y);
@@ -271,13 +304,17 @@ PetscErrorCode Hydrostatic::Check() {
   Real gmx[3], gsm[2];
   PetscCallMPI(MPI_Allreduce(mx, gmx, 3, MPIU_REAL, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(sm, gsm, 2, MPIU_REAL, MPI_SUM, comm));
-  PetscCheck(gsm[1] > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "no fluid particle below y = H - 3h: -column_height too small for -dx");
+  PetscCheck(gsm[1] > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "no fluid particle below y = H - 3h: -column_height too small for -dx");
   PetscCall(PetscPrintf(comm,
-                        "# hydrostatic-2d: t = %.4e s, %d steps, dx = %.3e m, H/dx = %g, %d particles checked (y < %.4g m), "
-                        "max|u| = %.3e m/s = %.3e sqrt(gH), top particle at y = %.5g m, H_m - H = %.4g dx, p_s - p_back = %.4g Pa = %.3e rho0 g H\n",
-                        (double)t, (int)sim.integrator.StepNumber(), (double)dx, (double)(H / dx), (int)gsm[1], (double)ysurf,
-                        (double)gmx[1], (double)(gmx[1] / std::sqrt(g * H)), (double)gmx[2], (double)((Hm - H) / dx),
-                        (double)(ps - pb), (double)((ps - pb) / pscale)));
+                        "# hydrostatic-2d: t = %.4e s, %d steps, dx = %.3e m, H/dx = %g, %d "
+                        "particles checked (y < %.4g m), "
+                        "max|u| = %.3e m/s = %.3e sqrt(gH), top particle at y = %.5g m, H_m - H = "
+                        "%.4g dx, p_s - p_back = %.4g Pa = %.3e rho0 g H\n",
+                        (double)t, (int)sim.integrator.StepNumber(), (double)dx, (double)(H / dx),
+                        (int)gsm[1], (double)ysurf, (double)gmx[1],
+                        (double)(gmx[1] / std::sqrt(g * H)), (double)gmx[2],
+                        (double)((Hm - H) / dx), (double)(ps - pb), (double)((ps - pb) / pscale)));
   VerifyReport report(comm, "hydrostatic-2d");
   PetscCall(report.Check("pressure_max_error_over_rho_g_H", gmx[0], 0, tol, pscale));
   PetscCall(report.Check("pressure_mean_error_over_rho_g_H", gsm[0] / gsm[1], 0, tol_mean, pscale));

@@ -15,7 +15,8 @@
 namespace impactsph {
 
 // (About 90 lines: the demo prints one table of operators and errors, row after row.)
-PetscErrorCode RunOperatorDemo(const SphConfig &cfg, const Domain &domain, OperatorDemoResult *res) {
+PetscErrorCode RunOperatorDemo(const SphConfig &cfg, const Domain &domain,
+                               OperatorDemoResult *res) {
   PetscFunctionBeginUser;
   MPI_Comm comm = domain.Comm();
   const int dim = domain.Dim();
@@ -30,9 +31,10 @@ PetscErrorCode RunOperatorDemo(const SphConfig &cfg, const Domain &domain, Opera
     spec.lower[d] = domain.Lower()[d];
     spec.upper[d] = domain.Upper()[d];
     const Real n = domain.Length(d) / cfg.dx;
-    PetscCheck(std::fabs(n - std::round(n)) < 1e-9 * n, comm, PETSC_ERR_ARG_WRONG,
-               "operator demonstration: domain length on axis %d (%g m) is not a multiple of -dx %g m", d,
-               (double)domain.Length(d), (double)cfg.dx);
+    PetscCheck(
+        std::fabs(n - std::round(n)) < 1e-9 * n, comm, PETSC_ERR_ARG_WRONG,
+        "operator demonstration: domain length on axis %d (%g m) is not a multiple of -dx %g m", d,
+        (double)domain.Length(d), (double)cfg.dx);
   }
   spec.dx = cfg.dx;
   PetscCall(AddLattice(particles, domain, spec, &res->particles));
@@ -113,10 +115,12 @@ PetscErrorCode RunOperatorDemoCase(MPI_Comm comm, RunOutcome *) {
   cfg.dx = 1.0 / 32;
   PetscCall(SphConfigFromOptions(comm, &cfg));
   Domain domain;
-  PetscCall(domain.SetFromOptions(comm, cfg.dim, cfg.Radius(), cfg.Skin(), 1.0));  // 32 particles per metre by default
+  PetscCall(domain.SetFromOptions(comm, cfg.dim, cfg.Radius(), cfg.Skin(),
+                                  1.0));  // 32 particles per metre by default
   OperatorDemoResult r;
   PetscCall(RunOperatorDemo(cfg, domain, &r));
-  PetscCall(PetscPrintf(comm, "# operator demonstration: f = prod sin(2 pi x_d / L_d) on a periodic lattice\n"));
+  PetscCall(PetscPrintf(
+      comm, "# operator demonstration: f = prod sin(2 pi x_d / L_d) on a periodic lattice\n"));
   PetscCall(PetscPrintf(comm, "particles %lld -\n", r.particles));
   PetscCall(PetscPrintf(comm, "dx %.6e m\n", (double)r.dx));
   PetscCall(PetscPrintf(comm, "partition_of_unity_error %.3e -\n", (double)r.unity_error));

@@ -33,28 +33,37 @@ struct OscillationOptions {
   PetscInt mode = 2, report_every = 0;
 };
 
-PetscErrorCode ReadOscillationOptions(MPI_Comm comm, const char *name, int dim, OscillationOptions *o) {
+PetscErrorCode ReadOscillationOptions(MPI_Comm comm, const char *name, int dim,
+                                      OscillationOptions *o) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Oscillating droplet", "impactsph");
   PetscCall(OptionsReal("-box_length", "Side of the periodic box [m]", name, o->L, &o->L, nullptr));
-  PetscCall(OptionsReal("-droplet_radius", "Radius R of the circle / sphere of liquid [m]", name, o->R, &o->R, nullptr));
-  PetscCall(OptionsInt("-droplet_mode", "Mode n of the oscillation [-] (2D: n >= 2; 3D: 2)", name, o->mode, &o->mode, nullptr));
-  PetscCall(OptionsReal("-droplet_amplitude", "Shape amplitude eps0 the initial velocity gives, relative to R [-]", name, o->eps,
-                        &o->eps, nullptr));
-  PetscCall(OptionsReal("-droplet_fit_start", "The damped sine is fitted to eps(t) from this time on [s]", name, o->t_fit,
+  PetscCall(OptionsReal("-droplet_radius", "Radius R of the circle / sphere of liquid [m]", name,
+                        o->R, &o->R, nullptr));
+  PetscCall(OptionsInt("-droplet_mode", "Mode n of the oscillation [-] (2D: n >= 2; 3D: 2)", name,
+                       o->mode, &o->mode, nullptr));
+  PetscCall(OptionsReal("-droplet_amplitude",
+                        "Shape amplitude eps0 the initial velocity gives, relative to R [-]", name,
+                        o->eps, &o->eps, nullptr));
+  PetscCall(OptionsReal("-droplet_fit_start",
+                        "The damped sine is fitted to eps(t) from this time on [s]", name, o->t_fit,
                         &o->t_fit, nullptr));
-  PetscCall(OptionsInt("-droplet_report_every", "Print t, eps every N steps (0: never)", name, o->report_every, &o->report_every,
-                       nullptr));
+  PetscCall(OptionsInt("-droplet_report_every", "Print t, eps every N steps (0: never)", name,
+                       o->report_every, &o->report_every, nullptr));
   PetscOptionsEnd();
-  PetscCheck(IsFinitePositive(o->L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-box_length must be finite and > 0 m, got %g", (double)o->L);
+  PetscCheck(IsFinitePositive(o->L), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-box_length must be finite and > 0 m, got %g", (double)o->L);
   PetscCheck(o->R > 0 && 2 * o->R < 0.8 * o->L, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-droplet_radius must be in (0, 0.4 -box_length), got %g m", (double)o->R);
-  PetscCheck(dim == 2 ? (o->mode >= 2 && o->mode <= 8) : o->mode == 2, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-droplet_mode must be %s, got %d", dim == 2 ? "in [2, 8]" : "2 in 3D", (int)o->mode);
-  PetscCheck(o->eps > 0 && o->eps <= 0.3, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_amplitude must be in (0, 0.3], got %g",
-             (double)o->eps);
-  PetscCheck(o->t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_fit_start must be >= 0 s, got %g", (double)o->t_fit);
-  PetscCheck(o->report_every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_report_every must be >= 0, got %d", (int)o->report_every);
+  PetscCheck(dim == 2 ? (o->mode >= 2 && o->mode <= 8) : o->mode == 2, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-droplet_mode must be %s, got %d",
+             dim == 2 ? "in [2, 8]" : "2 in 3D", (int)o->mode);
+  PetscCheck(o->eps > 0 && o->eps <= 0.3, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_amplitude must be in (0, 0.3], got %g", (double)o->eps);
+  PetscCheck(o->t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_fit_start must be >= 0 s, got %g", (double)o->t_fit);
+  PetscCheck(o->report_every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_report_every must be >= 0, got %d", (int)o->report_every);
   PetscFunctionReturn(0);
 }
 
@@ -66,8 +75,10 @@ void ModeVelocity(int dim, int n, Real R, Real U, const Real *r, Real *u) {
     const std::complex<double> z(r[0], r[1]);
     const double rr = std::abs(z);
     std::complex<double> g;  // d phi / dz: u_x - i u_y
-    if (rr < R) g = (double)U * std::pow(z / (double)R, n - 1);
-    else g = (double)U * std::pow((double)R / z, n + 1);
+    if (rr < R)
+      g = (double)U * std::pow(z / (double)R, n - 1);
+    else
+      g = (double)U * std::pow((double)R / z, n + 1);
     u[0] = g.real();
     u[1] = -g.imag();
     return;
@@ -78,8 +89,10 @@ void ModeVelocity(int dim, int n, Real R, Real U, const Real *r, Real *u) {
     u[0] = -k * x, u[1] = -k * y, u[2] = 2 * k * zc;
     return;
   }
-  // grad (r^-3 P_2) with r^2 P_2 = q = z^2 - (x^2 + y^2) / 2: grad (q r^-5) = grad q r^-5 - 5 q r^-7 r
-  const double q = zc * zc - 0.5 * (x * x + y * y), r5 = r2 * r2 * rr, r7 = r5 * r2, k = -U * R * R * R * R / 3.0;
+  // grad (r^-3 P_2) with r^2 P_2 = q = z^2 - (x^2 + y^2) / 2: grad (q r^-5) = grad q r^-5 - 5 q
+  // r^-7 r
+  const double q = zc * zc - 0.5 * (x * x + y * y), r5 = r2 * r2 * rr, r7 = r5 * r2,
+               k = -U * R * R * R * R / 3.0;
   u[0] = k * (-x / r5 - 5 * q * x / r7);
   u[1] = k * (-y / r5 - 5 * q * y / r7);
   u[2] = k * (2 * zc / r5 - 5 * q * zc / r7);
@@ -88,7 +101,8 @@ void ModeVelocity(int dim, int n, Real R, Real U, const Real *r, Real *u) {
 // eps of the liquid about its centre of mass (see the head of the file). Rank-independent sums
 // would need the fixed-point sums of the impact diagnostics; this is a measurement, not a
 // state: a last-digit difference between rank counts does not enter the run.
-PetscErrorCode Amplitude(const Particles &particles, int dim, PetscInt liquid, int n, Real R, Real *eps) {
+PetscErrorCode Amplitude(const Particles &particles, int dim, PetscInt liquid, int n, Real R,
+                         Real *eps) {
   PetscFunctionBeginUser;
   PetscInt np;
   Real *x;
@@ -123,12 +137,14 @@ PetscErrorCode Amplitude(const Particles &particles, int dim, PetscInt liquid, i
 }
 
 // One run started with sign * the mode's velocity; the theory at the liquid's radius.
-PetscErrorCode Simulate(MPI_Comm comm, int dim, const OscillationOptions &o, Real sign, OscillationRun *out) {
+PetscErrorCode Simulate(MPI_Comm comm, int dim, const OscillationOptions &o, Real sign,
+                        OscillationRun *out) {
   PetscFunctionBeginUser;
   const char *name = dim == 2 ? "oscillating-droplet-2d" : "oscillating-droplet-3d";
   Simulation sim;
   PetscInt liquid, gas;
-  PetscCall(sim.BeginCase(comm, name, dim, o.L / (dim == 2 ? 50 : 30), {{"liquid", &liquid}, {"gas", &gas}}));
+  PetscCall(sim.BeginCase(comm, name, dim, o.L / (dim == 2 ? 50 : 30),
+                          {{"liquid", &liquid}, {"gas", &gas}}));
   const Real dx = sim.cfg.dx, L = o.L;
   const Real side[3] = {L, L, L};
   Real sigma;
@@ -136,10 +152,12 @@ PetscErrorCode Simulate(MPI_Comm comm, int dim, const OscillationOptions &o, Rea
   PetscCall(PeriodicTwoPhaseBox(sim, name, dim, side, liquid, gas, &sigma, &ntotal));
   const Phase &pl = sim.materials.Get((int)liquid), &pg = sim.materials.Get((int)gas);
   const int n = (int)o.mode;
-  const Real c[3] = {0.5 * L + 0.25 * dx, 0.5 * L + 0.25 * dx, 0.5 * L + 0.25 * dx};  // off the lattice's symmetry lines
+  const Real c[3] = {0.5 * L + 0.25 * dx, 0.5 * L + 0.25 * dx,
+                     0.5 * L + 0.25 * dx};  // off the lattice's symmetry lines
   auto omega_of = [&](Real R) {
     return dim == 2 ? std::sqrt(n * (n * n - 1.0) * sigma / (R * R * R * (pl.rho0 + pg.rho0)))
-                    : std::sqrt(n * (n + 1.0) * (n - 1.0) * (n + 2.0) * sigma / (R * R * R * ((n + 1.0) * pl.rho0 + n * pg.rho0)));
+                    : std::sqrt(n * (n + 1.0) * (n - 1.0) * (n + 2.0) * sigma /
+                                (R * R * R * ((n + 1.0) * pl.rho0 + n * pg.rho0)));
   };
   const Real U = o.eps * o.R * omega_of(o.R);  // eps0 = U / (omega R)
   // the liquid (|r - c| < R), and the mode's velocity everywhere
@@ -161,14 +179,20 @@ PetscErrorCode Simulate(MPI_Comm comm, int dim, const OscillationOptions &o, Rea
       },
       &nliq));
   // R of the circle / sphere of the liquid's area / volume: the theory's radius
-  const Real R = dim == 2 ? std::sqrt(nliq * dx * dx / M_PI) : std::cbrt(3.0 * nliq * dx * dx * dx / (4.0 * M_PI));
+  const Real R = dim == 2 ? std::sqrt(nliq * dx * dx / M_PI)
+                          : std::cbrt(3.0 * nliq * dx * dx * dx / (4.0 * M_PI));
   const Real omega = omega_of(R);
-  PetscCall(capillary::DropMode(dim, n, R, {pl.rho0, pl.mu}, {pg.rho0, pg.mu}, sigma, &out->theory));
+  PetscCall(
+      capillary::DropMode(dim, n, R, {pl.rho0, pl.mu}, {pg.rho0, pg.mu}, sigma, &out->theory));
   PetscCall(PetscPrintf(comm,
-                        "# %s: %lld particles (%lld liquid), dx = %.4e m, R = %.4e m = %.2f dx, mode %d, eps0 = %+.3g (u = %.3e m/s); "
-                        "Lamb omega = %.6e rad/s; two-fluid viscous mode omega = %.6e rad/s (period %.6e s), gamma = %.4e 1/s; Oh = %.3e\n",
-                        name, ntotal, nliq, (double)dx, (double)R, (double)(R / dx), n, (double)(sign * o.eps), (double)U,
-                        (double)omega, (double)out->theory.Omega(), (double)(2 * M_PI / out->theory.Omega()), (double)out->theory.Gamma(),
+                        "# %s: %lld particles (%lld liquid), dx = %.4e m, R = %.4e m = %.2f dx, "
+                        "mode %d, eps0 = %+.3g (u = %.3e m/s); "
+                        "Lamb omega = %.6e rad/s; two-fluid viscous mode omega = %.6e rad/s "
+                        "(period %.6e s), gamma = %.4e 1/s; Oh = %.3e\n",
+                        name, ntotal, nliq, (double)dx, (double)R, (double)(R / dx), n,
+                        (double)(sign * o.eps), (double)U, (double)omega,
+                        (double)out->theory.Omega(), (double)(2 * M_PI / out->theory.Omega()),
+                        (double)out->theory.Gamma(),
                         (double)(pl.mu / std::sqrt(pl.rho0 * sigma * R))));
   PetscCall(sim.Prepare(2 * M_PI / omega * 3, std::max(U, std::sqrt(sigma / (pl.rho0 * R)))));
   PetscCall(AttachOutput(sim));
@@ -178,7 +202,8 @@ PetscErrorCode Simulate(MPI_Comm comm, int dim, const OscillationOptions &o, Rea
     PetscCall(Amplitude(in.GetParticles(), dim, liquid, n, R, &e));
     if (in.Time() >= o.t_fit) out->t.push_back(in.Time()), out->eps.push_back(e);
     if (o.report_every > 0 && in.StepNumber() % o.report_every == 0)
-      PetscCall(PetscPrintf(comm, "# %s step %d t = %.6e s eps = %.6e\n", name, (int)in.StepNumber(), (double)in.Time(), (double)e));
+      PetscCall(PetscPrintf(comm, "# %s step %d t = %.6e s eps = %.6e\n", name,
+                            (int)in.StepNumber(), (double)in.Time(), (double)e));
     PetscFunctionReturn(0);
   });
   const double w0 = MPI_Wtime();
@@ -200,22 +225,31 @@ PetscErrorCode RunOscillatingDroplet(MPI_Comm comm, int dim) {
   char series[PETSC_MAX_PATH_LEN] = "";
   PetscCall(ReadOscillationOptions(comm, name, dim, &o));
   PetscOptionsBegin(comm, nullptr, "Oscillating droplet", "impactsph");
-  PetscCall(OptionsBool("-droplet_antisymmetric", "Run +u and -u and keep the odd part of eps(t) (the lattice's own motion cancels)",
-                        name, both, &both, nullptr));
-  PetscCall(OptionsString("-droplet_series", "Write t, eps of the +u run, of the -u run and their odd part to this CSV file", name,
-                          series, series, sizeof series, nullptr));
+  PetscCall(OptionsBool(
+      "-droplet_antisymmetric",
+      "Run +u and -u and keep the odd part of eps(t) (the lattice's own motion cancels)", name,
+      both, &both, nullptr));
+  PetscCall(
+      OptionsString("-droplet_series",
+                    "Write t, eps of the +u run, of the -u run and their odd part to this CSV file",
+                    name, series, series, sizeof series, nullptr));
   PetscOptionsEnd();
   OscillationVerdict v;
   PetscCall(ReadOscillationVerdict(comm, name, &v));
   v.name = name, v.prefix = "capillary_", v.t_fit = o.t_fit;
-  PetscCall(RunOscillationCase(comm, v, both, "-droplet_series", series,
-                               [&](Real sign, OscillationRun *run) { return Simulate(comm, dim, o, sign, run); }));
+  PetscCall(RunOscillationCase(
+      comm, v, both, "-droplet_series", series,
+      [&](Real sign, OscillationRun *run) { return Simulate(comm, dim, o, sign, run); }));
   PetscFunctionReturn(0);
 }
 
 }  // namespace
 
-PetscErrorCode RunOscillatingDroplet2D(MPI_Comm comm, RunOutcome *) { return RunOscillatingDroplet(comm, 2); }
-PetscErrorCode RunOscillatingDroplet3D(MPI_Comm comm, RunOutcome *) { return RunOscillatingDroplet(comm, 3); }
+PetscErrorCode RunOscillatingDroplet2D(MPI_Comm comm, RunOutcome *) {
+  return RunOscillatingDroplet(comm, 2);
+}
+PetscErrorCode RunOscillatingDroplet3D(MPI_Comm comm, RunOutcome *) {
+  return RunOscillatingDroplet(comm, 3);
+}
 
 }  // namespace impactsph

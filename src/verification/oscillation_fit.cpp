@@ -30,8 +30,10 @@ DampedSine Guess(const std::vector<Real> &t, const std::vector<Real> &e, bool wi
   std::vector<double> cross, te, ae;
   for (size_t k = 1; k < t.size(); ++k) {
     const double a = e[k - 1] - mean, b = e[k] - mean;
-    if ((a < 0 && b >= 0) || (a > 0 && b <= 0)) cross.push_back(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a));
-    if (k + 1 < t.size() && ((e[k] > e[k - 1] && e[k] >= e[k + 1]) || (e[k] < e[k - 1] && e[k] <= e[k + 1])))
+    if ((a < 0 && b >= 0) || (a > 0 && b <= 0))
+      cross.push_back(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a));
+    if (k + 1 < t.size() &&
+        ((e[k] > e[k - 1] && e[k] >= e[k + 1]) || (e[k] < e[k - 1] && e[k] <= e[k + 1])))
       te.push_back(t[k]), ae.push_back(std::fabs(e[k] - mean));
   }
   g.half_periods = cross.size() >= 2 ? (int)cross.size() - 1 : 0;
@@ -40,10 +42,12 @@ DampedSine Guess(const std::vector<Real> &t, const std::vector<Real> &e, bool wi
   g.omega = 2 * M_PI / period;
   std::vector<double> ts, ls;  // extrema at least a third of a period apart
   for (size_t k = 0; k < te.size(); ++k)
-    if ((ts.empty() || te[k] - ts.back() > period / 3) && ae[k] > 0) ts.push_back(te[k]), ls.push_back(std::log(ae[k]));
+    if ((ts.empty() || te[k] - ts.back() > period / 3) && ae[k] > 0)
+      ts.push_back(te[k]), ls.push_back(std::log(ae[k]));
   if (ts.size() >= 2) {
     double st = 0, sl = 0, stt = 0, stl = 0;
-    for (size_t k = 0; k < ts.size(); ++k) st += ts[k], sl += ls[k], stt += ts[k] * ts[k], stl += ts[k] * ls[k];
+    for (size_t k = 0; k < ts.size(); ++k)
+      st += ts[k], sl += ls[k], stt += ts[k] * ts[k], stl += ts[k] * ls[k];
     const double m = (double)ts.size();
     g.gamma = -(m * stl - st * sl) / (m * stt - st * st);
   }
@@ -70,7 +74,8 @@ DampedSine FitDampedSine(const std::vector<Real> &t, const std::vector<Real> &e,
     r->resize(m);
     if (J) J->resize(m, np);
     for (size_t k = 0; k < m; ++k) {
-      const double tk = t[k], d = std::exp(-x[2] * tk), s = std::sin(x[1] * tk + x[3]), c = std::cos(x[1] * tk + x[3]);
+      const double tk = t[k], d = std::exp(-x[2] * tk), s = std::sin(x[1] * tk + x[3]),
+                   c = std::cos(x[1] * tk + x[3]);
       (*r)(k) = x[0] * d * s + (np == 5 ? x[4] : 0.0) - e[k];
       if (J) {
         (*J)(k, 0) = d * s;
@@ -119,8 +124,8 @@ DampedSine FitDampedSine(const std::vector<Real> &t, const std::vector<Real> &e,
   return p;
 }
 
-std::vector<Real> OddPart(const std::vector<Real> &tp, const std::vector<Real> &ep, const std::vector<Real> &tm,
-                          const std::vector<Real> &em) {
+std::vector<Real> OddPart(const std::vector<Real> &tp, const std::vector<Real> &ep,
+                          const std::vector<Real> &tm, const std::vector<Real> &em) {
   std::vector<Real> e = ep;
   size_t j = 0;
   for (size_t k = 0; k < e.size(); ++k) {
@@ -136,8 +141,9 @@ std::vector<Real> OddPart(const std::vector<Real> &tp, const std::vector<Real> &
   return e;
 }
 
-PetscErrorCode WriteOscillationSeries(MPI_Comm comm, const char *option, const char *path, const std::vector<Real> &t,
-                                      const std::vector<Real> &ep, const std::vector<Real> &e) {
+PetscErrorCode WriteOscillationSeries(MPI_Comm comm, const char *option, const char *path,
+                                      const std::vector<Real> &t, const std::vector<Real> &ep,
+                                      const std::vector<Real> &e) {
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -145,7 +151,8 @@ PetscErrorCode WriteOscillationSeries(MPI_Comm comm, const char *option, const c
   static const std::vector<CsvColumn> columns = {
       {"t", "s", "double", "time of the run started with +u"},
       {"eps_plus", "-", "double", "shape amplitude eps of the run started with +u"},
-      {"eps_minus_interpolated", "-", "double", "shape amplitude eps of the run started with -u, interpolated to t"},
+      {"eps_minus_interpolated", "-", "double",
+       "shape amplitude eps of the run started with -u, interpolated to t"},
       {"eps_odd", "-", "double", "odd part (eps_plus - eps_minus) / 2, the fitted series"}};
   int ok = 1;
   std::string error;
@@ -155,11 +162,15 @@ PetscErrorCode WriteOscillationSeries(MPI_Comm comm, const char *option, const c
     if (fp) {
       std::fputs(CsvHeader(columns).c_str(), fp);
       for (size_t k = 0; k < e.size(); ++k)
-        std::fprintf(fp, "%.9e,%.9e,%.9e,%.9e\n", (double)t[k], (double)ep[k], (double)(ep[k] - 2 * e[k]), (double)e[k]);
+        std::fprintf(fp, "%.9e,%.9e,%.9e,%.9e\n", (double)t[k], (double)ep[k],
+                     (double)(ep[k] - 2 * e[k]), (double)e[k]);
       ok = std::fclose(fp) == 0;
     }
     if (!ok) error = std::string("cannot write ") + path;
-    if (ok) ok = WriteCsvMetadata(path, columns, "impactsph oscillation series: the shape amplitude of the +u and -u runs", &error);
+    if (ok)
+      ok = WriteCsvMetadata(
+          path, columns, "impactsph oscillation series: the shape amplitude of the +u and -u runs",
+          &error);
   }
   PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
   char msg[PETSC_MAX_PATH_LEN + 128] = "";
@@ -171,16 +182,24 @@ PetscErrorCode WriteOscillationSeries(MPI_Comm comm, const char *option, const c
 
 PetscErrorCode ReadOscillationVerdict(MPI_Comm comm, const char *name, OscillationVerdict *v) {
   PetscFunctionBeginUser;
-  PetscBool check = v->check_damping ? PETSC_TRUE : PETSC_FALSE, check_f = v->check_frequency ? PETSC_TRUE : PETSC_FALSE;
-  PetscOptionsBegin(comm, nullptr, "Verification against the two-fluid viscous theory", "impactsph");
-  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on |omega / omega_theory - 1|, omega_theory the two-fluid viscous normal mode [-]",
-                        name, v->tol_omega, &v->tol_omega, nullptr));
-  PetscCall(OptionsReal("-verify_damping_tolerance", "Tolerance on |gamma / gamma_theory - 1| [-]", name, v->tol_gamma, &v->tol_gamma,
-                        nullptr));
-  PetscCall(OptionsBool("-verify_damping", "Assert the damping rate (false: report it only, see the surface-tension results)", name,
-                        check, &check, nullptr));
-  PetscCall(OptionsBool("-verify_frequency", "Assert the frequency (false: report it only, see the surface-tension results)", name,
-                        check_f, &check_f, nullptr));
+  PetscBool check = v->check_damping ? PETSC_TRUE : PETSC_FALSE,
+            check_f = v->check_frequency ? PETSC_TRUE : PETSC_FALSE;
+  PetscOptionsBegin(comm, nullptr, "Verification against the two-fluid viscous theory",
+                    "impactsph");
+  PetscCall(OptionsReal(
+      "-verify_tolerance",
+      "Tolerance on |omega / omega_theory - 1|, omega_theory the two-fluid viscous normal mode [-]",
+      name, v->tol_omega, &v->tol_omega, nullptr));
+  PetscCall(OptionsReal("-verify_damping_tolerance", "Tolerance on |gamma / gamma_theory - 1| [-]",
+                        name, v->tol_gamma, &v->tol_gamma, nullptr));
+  PetscCall(OptionsBool(
+      "-verify_damping",
+      "Assert the damping rate (false: report it only, see the surface-tension results)", name,
+      check, &check, nullptr));
+  PetscCall(
+      OptionsBool("-verify_frequency",
+                  "Assert the frequency (false: report it only, see the surface-tension results)",
+                  name, check_f, &check_f, nullptr));
   PetscOptionsEnd();
   v->check_damping = check;
   v->check_frequency = check_f;
@@ -189,30 +208,43 @@ PetscErrorCode ReadOscillationVerdict(MPI_Comm comm, const char *name, Oscillati
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode VerifyOscillation(MPI_Comm comm, const OscillationVerdict &v, const std::vector<Real> &t, const std::vector<Real> &e,
+PetscErrorCode VerifyOscillation(MPI_Comm comm, const OscillationVerdict &v,
+                                 const std::vector<Real> &t, const std::vector<Real> &e,
                                  const capillary::Mode &theory) {
   PetscFunctionBeginUser;
   const DampedSine fit = FitDampedSine(t, e, v.with_offset);
   const Real omega_t = theory.Omega(), gamma_t = theory.Gamma();
-  PetscCall(PetscPrintf(comm,
-                        "# %s: %d steps, %.2f s wall%s; fit from t = %g s over %d half periods (rms residual %.3f): omega %.6e rad/s "
-                        "(%.4f of the viscous theory's, %.4f of Lamb's), gamma %.4e 1/s (%.3f of the theory's)\n",
-                        v.name, v.steps, v.wall, v.runs, (double)v.t_fit, fit.half_periods, fit.rms, fit.omega, fit.omega / omega_t,
-                        fit.omega / theory.omega_inviscid, fit.gamma, fit.gamma / gamma_t));
+  PetscCall(PetscPrintf(
+      comm,
+      "# %s: %d steps, %.2f s wall%s; fit from t = %g s over %d half periods (rms residual %.3f): "
+      "omega %.6e rad/s "
+      "(%.4f of the viscous theory's, %.4f of Lamb's), gamma %.4e 1/s (%.3f of the theory's)\n",
+      v.name, v.steps, v.wall, v.runs, (double)v.t_fit, fit.half_periods, fit.rms, fit.omega,
+      fit.omega / omega_t, fit.omega / theory.omega_inviscid, fit.gamma, fit.gamma / gamma_t));
   VerifyReport report(comm, v.name);
   const Real nan = NAN;
   const std::string p = v.prefix;
-  if (v.check_frequency) PetscCall(report.Check((p + "frequency").c_str(), fit.ok ? fit.omega : nan, omega_t, v.tol_omega));
-  else PetscCall(report.Report((p + "frequency").c_str(), fit.ok ? fit.omega : nan, omega_t, v.tol_omega));
-  if (v.check_damping) PetscCall(report.Check((p + "damping").c_str(), fit.ok ? fit.gamma : nan, gamma_t, v.tol_gamma));
-  else PetscCall(report.Report((p + "damping").c_str(), fit.ok ? fit.gamma : nan, gamma_t, v.tol_gamma));
-  PetscCall(report.Report((p + "frequency_vs_inviscid_lamb").c_str(), fit.ok ? fit.omega : nan, theory.omega_inviscid, 1.0));
+  if (v.check_frequency)
+    PetscCall(
+        report.Check((p + "frequency").c_str(), fit.ok ? fit.omega : nan, omega_t, v.tol_omega));
+  else
+    PetscCall(
+        report.Report((p + "frequency").c_str(), fit.ok ? fit.omega : nan, omega_t, v.tol_omega));
+  if (v.check_damping)
+    PetscCall(
+        report.Check((p + "damping").c_str(), fit.ok ? fit.gamma : nan, gamma_t, v.tol_gamma));
+  else
+    PetscCall(
+        report.Report((p + "damping").c_str(), fit.ok ? fit.gamma : nan, gamma_t, v.tol_gamma));
+  PetscCall(report.Report((p + "frequency_vs_inviscid_lamb").c_str(), fit.ok ? fit.omega : nan,
+                          theory.omega_inviscid, 1.0));
   PetscCall(report.Finish());
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode RunOscillationCase(MPI_Comm comm, OscillationVerdict v, bool both, const char *series_option, const char *series,
-                                  const std::function<PetscErrorCode(Real, OscillationRun *)> &simulate) {
+PetscErrorCode RunOscillationCase(
+    MPI_Comm comm, OscillationVerdict v, bool both, const char *series_option, const char *series,
+    const std::function<PetscErrorCode(Real, OscillationRun *)> &simulate) {
   PetscFunctionBeginUser;
   OscillationRun plus, minus;
   PetscCall(simulate(1, &plus));
@@ -222,9 +254,11 @@ PetscErrorCode RunOscillationCase(MPI_Comm comm, OscillationVerdict v, bool both
     PetscCall(simulate(-1, &minus));
     e = OddPart(plus.t, plus.eps, minus.t, minus.eps);
   }
-  if (series && series[0]) PetscCall(WriteOscillationSeries(comm, series_option, series, plus.t, plus.eps, e));
+  if (series && series[0])
+    PetscCall(WriteOscillationSeries(comm, series_option, series, plus.t, plus.eps, e));
   v.with_offset = !both;
-  v.steps = plus.steps + minus.steps, v.wall = plus.wall + minus.wall, v.runs = both ? " (+u and -u runs)" : "";
+  v.steps = plus.steps + minus.steps, v.wall = plus.wall + minus.wall,
+  v.runs = both ? " (+u and -u runs)" : "";
   PetscCall(VerifyOscillation(comm, v, plus.t, e, plus.theory));
   PetscFunctionReturn(0);
 }

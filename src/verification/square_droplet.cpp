@@ -25,7 +25,8 @@ struct DropletStats {
 
 // Pressures of the liquid inside |r - c| < R - margin and of the gas outside R + margin,
 // c the liquid's centre of mass (the droplet does not cross the periodic boundary).
-PetscErrorCode Measure(const Particles &particles, int dim, PetscInt liquid, Real R, Real margin, DropletStats *st) {
+PetscErrorCode Measure(const Particles &particles, int dim, PetscInt liquid, Real R, Real margin,
+                       DropletStats *st) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
   PetscInt n;
@@ -75,7 +76,8 @@ PetscErrorCode Measure(const Particles &particles, int dim, PetscInt liquid, Rea
 }
 
 struct SquareOptions {
-  Real L = 1.0, a = 0.3, tol = 0.1, margin_over_h = 3.0, settle_fraction = 0.5;  // [m], [m], [-], [h], [-]
+  Real L = 1.0, a = 0.3, tol = 0.1, margin_over_h = 3.0,
+       settle_fraction = 0.5;  // [m], [m], [-], [h], [-]
   PetscInt report_every = 0;
 };
 
@@ -83,22 +85,31 @@ PetscErrorCode ReadSquareOptions(MPI_Comm comm, const char *name, SquareOptions 
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Square droplet", "impactsph");
   PetscCall(OptionsReal("-box_length", "Side of the periodic box [m]", name, o->L, &o->L, nullptr));
-  PetscCall(OptionsReal("-droplet_side", "Side a of the initial square / cube of liquid [m]", name, o->a, &o->a, nullptr));
-  PetscCall(OptionsReal("-droplet_margin_over_h", "Pressures are averaged farther than this from r = R, in h [-]", name,
-                             o->margin_over_h, &o->margin_over_h, nullptr));
-  PetscCall(OptionsReal("-droplet_settle_fraction", "dp is time-averaged (max|u| maximised) over this last fraction of the run [-]",
-                             name, o->settle_fraction, &o->settle_fraction, nullptr));
-  PetscCall(OptionsInt("-droplet_report_every", "Print t, dp, max|u| every N steps (0: never)", name, o->report_every,
-                            &o->report_every, nullptr));
-  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on |dp - dp_Laplace| / dp_Laplace [-]", name, o->tol, &o->tol, nullptr));
+  PetscCall(OptionsReal("-droplet_side", "Side a of the initial square / cube of liquid [m]", name,
+                        o->a, &o->a, nullptr));
+  PetscCall(OptionsReal("-droplet_margin_over_h",
+                        "Pressures are averaged farther than this from r = R, in h [-]", name,
+                        o->margin_over_h, &o->margin_over_h, nullptr));
+  PetscCall(
+      OptionsReal("-droplet_settle_fraction",
+                  "dp is time-averaged (max|u| maximised) over this last fraction of the run [-]",
+                  name, o->settle_fraction, &o->settle_fraction, nullptr));
+  PetscCall(OptionsInt("-droplet_report_every", "Print t, dp, max|u| every N steps (0: never)",
+                       name, o->report_every, &o->report_every, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on |dp - dp_Laplace| / dp_Laplace [-]",
+                        name, o->tol, &o->tol, nullptr));
   PetscOptionsEnd();
   PetscCall(CheckTolerance(comm, "-verify_tolerance", o->tol));
-  PetscCheck(IsFinitePositive(o->L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-box_length must be finite and > 0 m, got %g", (double)o->L);
-  PetscCheck(o->a > 0 && o->a < o->L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_side must be in (0, -box_length), got %g", (double)o->a);
-  PetscCheck(o->margin_over_h >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_margin_over_h must be >= 0, got %g", (double)o->margin_over_h);
+  PetscCheck(IsFinitePositive(o->L), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-box_length must be finite and > 0 m, got %g", (double)o->L);
+  PetscCheck(o->a > 0 && o->a < o->L, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_side must be in (0, -box_length), got %g", (double)o->a);
+  PetscCheck(o->margin_over_h >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_margin_over_h must be >= 0, got %g", (double)o->margin_over_h);
   PetscCheck(o->settle_fraction > 0 && o->settle_fraction <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-droplet_settle_fraction must be in (0, 1], got %g", (double)o->settle_fraction);
-  PetscCheck(o->report_every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_report_every must be >= 0, got %d", (int)o->report_every);
+  PetscCheck(o->report_every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_report_every must be >= 0, got %d", (int)o->report_every);
   PetscFunctionReturn(0);
 }
 
@@ -110,10 +121,12 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   Simulation sim;
   SquareOptions o;
   PetscCall(ReadSquareOptions(comm, name, &o));
-  const Real L = o.L, a = o.a, tol = o.tol, margin_over_h = o.margin_over_h, settle_fraction = o.settle_fraction;
+  const Real L = o.L, a = o.a, tol = o.tol, margin_over_h = o.margin_over_h,
+             settle_fraction = o.settle_fraction;
   const PetscInt report_every = o.report_every;
   PetscInt liquid, gas;
-  PetscCall(sim.BeginCase(comm, name, dim, L / (dim == 2 ? 50 : 30), {{"liquid", &liquid}, {"gas", &gas}}));
+  PetscCall(sim.BeginCase(comm, name, dim, L / (dim == 2 ? 50 : 30),
+                          {{"liquid", &liquid}, {"gas", &gas}}));
   const Real dx = sim.cfg.dx, h = sim.cfg.H();
   const Real side[3] = {L, L, L};
   Real sigma;
@@ -122,7 +135,8 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   // The square snapped to whole lattice cells near the box centre: its area (volume) is
   // exactly that of its particles, na^dim dx^dim.
   const long long na = std::llround(a / dx);
-  PetscCheck(na >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-droplet_side %g m holds fewer than 2 particles of -dx %g m", (double)a, (double)dx);
+  PetscCheck(na >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-droplet_side %g m holds fewer than 2 particles of -dx %g m", (double)a, (double)dx);
   const Real a_lat = na * dx, sq_lo = std::round((0.5 * L - 0.5 * a_lat) / dx) * dx;
   // the square (cube) of liquid: the lattice particles inside [sq_lo, sq_lo + a_lat)^dim
   PetscCall(PaintPhase(
@@ -139,10 +153,12 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   // Capillary velocity scale sqrt(sigma / (rho R)) for c >= 10 u_max (eqs. 8-9 report).
   const Phase &pl = sim.materials.Get((int)liquid), &pg = sim.materials.Get((int)gas);
   const Real u_cap = std::sqrt(sigma / (std::min(pl.rho0, pg.rho0) * R));
-  PetscCall(PetscPrintf(comm, "# %s: %lld particles, dx = %.4e m, square side %.4e m (%lld dx; -droplet_side %.4e m), "
-                              "R = %.4e m = %.2f dx, Laplace dp = %.4e Pa, capillary velocity %.3e m/s, Oh = %.3e\n",
-                        name, ntotal, (double)dx, (double)a_lat, na, (double)a, (double)R, (double)(R / dx),
-                        (double)dp_exact, (double)u_cap, (double)(pl.mu / std::sqrt(pl.rho0 * sigma * R))));
+  PetscCall(PetscPrintf(
+      comm,
+      "# %s: %lld particles, dx = %.4e m, square side %.4e m (%lld dx; -droplet_side %.4e m), "
+      "R = %.4e m = %.2f dx, Laplace dp = %.4e Pa, capillary velocity %.3e m/s, Oh = %.3e\n",
+      name, ntotal, (double)dx, (double)a_lat, na, (double)a, (double)R, (double)(R / dx),
+      (double)dp_exact, (double)u_cap, (double)(pl.mu / std::sqrt(pl.rho0 * sigma * R))));
   PetscCall(sim.Prepare(1.0, u_cap));
   PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   const Real margin = margin_over_h * h;
@@ -165,34 +181,43 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
         max_u_settled = std::max(max_u_settled, st.umax);
       }
       if (report)
-        PetscCall(PetscPrintf(comm, "# %s step %d t = %.4e s: dp = %.4e Pa (%.4f of Laplace), max|u| = %.3e m/s\n", name,
-                              (int)in.StepNumber(), (double)t, (double)(st.p_in - st.p_out),
-                              (double)((st.p_in - st.p_out) / dp_exact), (double)st.umax));
+        PetscCall(PetscPrintf(
+            comm, "# %s step %d t = %.4e s: dp = %.4e Pa (%.4f of Laplace), max|u| = %.3e m/s\n",
+            name, (int)in.StepNumber(), (double)t, (double)(st.p_in - st.p_out),
+            (double)((st.p_in - st.p_out) / dp_exact), (double)st.umax));
     }
     t_prev = t;
     PetscFunctionReturn(0);
   });
   const double w0 = MPI_Wtime();
   PetscCall(sim.integrator.Solve());
-  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
+  if (ListingOnly())
+    PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const double wall = MPI_Wtime() - w0;
   DropletStats st;
   PetscCall(Measure(sim.particles, dim, liquid, R, margin, &st));
   const Real dp = st.p_in - st.p_out;
   PetscCall(PetscPrintf(comm,
-                        "# %s: t = %.4e s, %d steps, %.2f s wall; inner liquid %lld particles (r < R - %.1f h), gas %lld "
+                        "# %s: t = %.4e s, %d steps, %.2f s wall; inner liquid %lld particles (r < "
+                        "R - %.1f h), gas %lld "
                         "(r > R + %.1f h); p_in = %.6e Pa, p_out = %.6e Pa\n",
-                        name, (double)sim.integrator.Time(), (int)sim.integrator.StepNumber(), wall, st.n_in,
-                        (double)margin_over_h, st.n_out, (double)margin_over_h, (double)st.p_in, (double)st.p_out));
-  PetscCall(PetscPrintf(comm,
-                        "# %s: spurious velocity max|u| = %.4e m/s at the end, %.4e m/s over the last %.0f%% of the run "
-                        "(%.3e and %.3e of the capillary velocity); time-averaged dp = %.6e Pa (%.4f of Laplace)\n",
-                        name, (double)st.umax, (double)max_u_settled, (double)(100 * settle_fraction), (double)(st.umax / u_cap),
-                        (double)(max_u_settled / u_cap), (double)(avg_t > 0 ? avg_dp / avg_t : NAN),
-                        (double)(avg_t > 0 ? avg_dp / avg_t / dp_exact : NAN)));
+                        name, (double)sim.integrator.Time(), (int)sim.integrator.StepNumber(), wall,
+                        st.n_in, (double)margin_over_h, st.n_out, (double)margin_over_h,
+                        (double)st.p_in, (double)st.p_out));
+  PetscCall(PetscPrintf(
+      comm,
+      "# %s: spurious velocity max|u| = %.4e m/s at the end, %.4e m/s over the last %.0f%% of the "
+      "run "
+      "(%.3e and %.3e of the capillary velocity); time-averaged dp = %.6e Pa (%.4f of Laplace)\n",
+      name, (double)st.umax, (double)max_u_settled, (double)(100 * settle_fraction),
+      (double)(st.umax / u_cap), (double)(max_u_settled / u_cap),
+      (double)(avg_t > 0 ? avg_dp / avg_t : NAN),
+      (double)(avg_t > 0 ? avg_dp / avg_t / dp_exact : NAN)));
   PetscCheck(st.n_in > 0 && st.n_out > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "%s: no particle farther than %g h from the interface inside (%lld) or outside (%lld): refine -dx or lower "
-             "-droplet_margin_over_h", name, (double)margin_over_h, st.n_in, st.n_out);
+             "%s: no particle farther than %g h from the interface inside (%lld) or outside "
+             "(%lld): refine -dx or lower "
+             "-droplet_margin_over_h",
+             name, (double)margin_over_h, st.n_in, st.n_out);
   // The check uses the time average: a box acoustic mode (period L/c) keeps the
   // instantaneous dp oscillating by ~15% long after the droplet has settled.
   VerifyReport report(comm, name);

@@ -88,31 +88,48 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm, RunOutcome *) {
   PetscBool init_p = PETSC_FALSE, assert_targets = PETSC_FALSE;
   PetscInt every = 0;
   PetscOptionsBegin(comm, nullptr, "Taylor-Green vortex", "impactsph");
-  PetscCall(OptionsReal("-tg_length", "Side L of the periodic box [m]", "taylor-green", L, &L, nullptr));
-  PetscCall(OptionsReal("-tg_velocity", "Velocity amplitude U [m/s]", "taylor-green", U, &U, nullptr));
+  PetscCall(
+      OptionsReal("-tg_length", "Side L of the periodic box [m]", "taylor-green", L, &L, nullptr));
+  PetscCall(
+      OptionsReal("-tg_velocity", "Velocity amplitude U [m/s]", "taylor-green", U, &U, nullptr));
   PetscCall(OptionsBool("-tg_initial_pressure",
-                             "Start from the exact pressure p_back - rho U^2/4 (cos 2kx + cos 2ky), put in the particle masses "
-                             "through the inverse of eq. (7)", "taylor-green", init_p, &init_p, nullptr));
-  PetscCall(OptionsInt("-tg_series_every", "Print t, max|v|, U e^{bt}, E / E_0, e^{2bt} every N steps [-] (0: never)", "taylor-green",
-                            every, &every, nullptr));
-  PetscCall(OptionsReal("-verify_fit_start", "Start of the decay-rate fit window [s]", "taylor-green", t_fit, &t_fit, nullptr));
-  PetscCall(OptionsReal("-verify_tolerance", "Target on the relative decay-rate error (reported, not asserted) [-]", "taylor-green", tol, &tol, nullptr));
-  PetscCall(OptionsReal("-verify_vmax_tolerance", "Target on max|v| at t_end relative to max|v|(0) e^{bt} (reported, not asserted) [-]", "taylor-green",
-                             tol_vmax, &tol_vmax, nullptr));
-  PetscCall(OptionsBool("-verify_assert", "Assert the targets (-verify_tolerance, -verify_vmax_tolerance) instead of reporting them",
-                             "taylor-green", assert_targets, &assert_targets, nullptr));
+                        "Start from the exact pressure p_back - rho U^2/4 (cos 2kx + cos 2ky), put "
+                        "in the particle masses "
+                        "through the inverse of eq. (7)",
+                        "taylor-green", init_p, &init_p, nullptr));
+  PetscCall(OptionsInt("-tg_series_every",
+                       "Print t, max|v|, U e^{bt}, E / E_0, e^{2bt} every N steps [-] (0: never)",
+                       "taylor-green", every, &every, nullptr));
+  PetscCall(OptionsReal("-verify_fit_start", "Start of the decay-rate fit window [s]",
+                        "taylor-green", t_fit, &t_fit, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance",
+                        "Target on the relative decay-rate error (reported, not asserted) [-]",
+                        "taylor-green", tol, &tol, nullptr));
+  PetscCall(OptionsReal(
+      "-verify_vmax_tolerance",
+      "Target on max|v| at t_end relative to max|v|(0) e^{bt} (reported, not asserted) [-]",
+      "taylor-green", tol_vmax, &tol_vmax, nullptr));
+  PetscCall(OptionsBool(
+      "-verify_assert",
+      "Assert the targets (-verify_tolerance, -verify_vmax_tolerance) instead of reporting them",
+      "taylor-green", assert_targets, &assert_targets, nullptr));
   PetscOptionsEnd();
-  PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_series_every must be >= 0 steps (0: never), got %d", (int)every);
+  PetscCheck(every >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-tg_series_every must be >= 0 steps (0: never), got %d", (int)every);
   PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
   PetscCall(CheckTolerance(comm, "-verify_vmax_tolerance", tol_vmax));
-  PetscCheck(IsFinitePositive(L) && IsFinitePositive(U), comm, PETSC_ERR_ARG_OUTOFRANGE, "-tg_length and -tg_velocity must be finite and > 0, got %g m, %g m/s", (double)L, (double)U);
-  PetscCheck(t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start must be >= 0 s, got %g", (double)t_fit);
+  PetscCheck(IsFinitePositive(L) && IsFinitePositive(U), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-tg_length and -tg_velocity must be finite and > 0, got %g m, %g m/s", (double)L,
+             (double)U);
+  PetscCheck(t_fit >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start must be >= 0 s, got %g",
+             (double)t_fit);
   PetscInt fluid;
   PetscCall(sim.BeginCase(comm, "taylor-green-2d", 2, L / 50, {{"fluid", &fluid}}));
   const Real dx = sim.cfg.dx;
   PetscCheck(std::fabs(L / dx - std::round(L / dx)) < 1e-9 * L / dx, comm, PETSC_ERR_ARG_WRONG,
              "-tg_length %g m must be a multiple of -dx %g m", (double)L, (double)dx);
-  PetscCheck(!sim.materials.AnyWall(), comm, PETSC_ERR_ARG_WRONG, "taylor-green-2d is wall-free: -phases fluid");
+  PetscCheck(!sim.materials.AnyWall(), comm, PETSC_ERR_ARG_WRONG,
+             "taylor-green-2d is wall-free: -phases fluid");
   const Real lo[2] = {0, 0}, hi[2] = {L, L};
   const BoundaryKind bc[2] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
   PetscCall(sim.domain.Setup(comm, 2, lo, hi, bc, sim.cfg.Radius(), sim.cfg.Skin()));
@@ -137,8 +154,9 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm, RunOutcome *) {
     Real v, e;
     PetscCall(Sample(sim, &v, &e));
     if (every > 0 && in.StepNumber() % every == 0)
-      PetscCall(PetscPrintf(comm, "# series t=%.5e max|v|=%.5e exact=%.5e E/E0=%.5e exact=%.5e\n", (double)in.Time(), (double)v,
-                            (double)(v0 * std::exp(b * in.Time())), (double)(e / e0), (double)std::exp(2 * b * in.Time())));
+      PetscCall(PetscPrintf(comm, "# series t=%.5e max|v|=%.5e exact=%.5e E/E0=%.5e exact=%.5e\n",
+                            (double)in.Time(), (double)v, (double)(v0 * std::exp(b * in.Time())),
+                            (double)(e / e0), (double)std::exp(2 * b * in.Time())));
     if (in.Time() >= t_fit) {
       ts.push_back(in.Time());
       vs.push_back(v);
@@ -147,15 +165,20 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm, RunOutcome *) {
     PetscFunctionReturn(0);
   });
   PetscCall(sim.integrator.Solve());
-  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
+  if (ListingOnly())
+    PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
-  PetscCheck(ts.size() >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-verify_fit_start %g s leaves fewer than 2 samples before t_end = %g s",
+  PetscCheck(ts.size() >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-verify_fit_start %g s leaves fewer than 2 samples before t_end = %g s",
              (double)t_fit, (double)t);
   const Real bv = LogSlope(ts, vs), be = 0.5 * LogSlope(ts, es);
-  PetscCall(PetscPrintf(comm, "# taylor-green-2d: t = %.4e s, %d steps, dx = %.3e m, Re = %.1f, b = %.5e 1/s, max|v|(0) = %.5e m/s, "
-                              "%d samples in [%.3g, %.4g] s, initial pressure %s\n",
-                        (double)t, (int)sim.integrator.StepNumber(), (double)dx, (double)(U * L / nu), (double)b, (double)v0,
-                        (int)ts.size(), (double)t_fit, (double)t, init_p ? "exact" : "p_back"));
+  PetscCall(PetscPrintf(comm,
+                        "# taylor-green-2d: t = %.4e s, %d steps, dx = %.3e m, Re = %.1f, b = %.5e "
+                        "1/s, max|v|(0) = %.5e m/s, "
+                        "%d samples in [%.3g, %.4g] s, initial pressure %s\n",
+                        (double)t, (int)sim.integrator.StepNumber(), (double)dx,
+                        (double)(U * L / nu), (double)b, (double)v0, (int)ts.size(), (double)t_fit,
+                        (double)t, init_p ? "exact" : "p_back"));
   VerifyReport report(comm, "taylor-green-2d");
   // The paper's scheme misses the 5% target by far (report only; see the options file): the
   // Cleary term (5b) with the lattice K over-damps this flow by ~40-50% (the lattice moment
@@ -163,7 +186,8 @@ PetscErrorCode RunTaylorGreen2D(MPI_Comm comm, RunOutcome *) {
   // the vortex breaks up between t = 0.1 and 0.25 s. With particle shifting (taylor-green-2d-
   // shifting.opts) it holds, and -verify_assert makes the targets checks.
   auto check = [&](const char *q, Real measured, Real expected, Real target) {
-    return assert_targets ? report.Check(q, measured, expected, target) : report.Report(q, measured, expected, target);
+    return assert_targets ? report.Check(q, measured, expected, target)
+                          : report.Report(q, measured, expected, target);
   };
   PetscCall(check("decay_rate_max_v", bv, b, tol));
   PetscCall(check("decay_rate_kinetic_energy", be, b, tol));

@@ -26,7 +26,8 @@ struct TwoLayer {
   TwoLayer(Real F_, Real L_, Real a_, Real rho1_, Real mu1_, Real rho2_, Real mu2_)
       : F(F_), L(L_), a(a_), rho1(rho1_), mu1(mu1_), rho2(rho2_), mu2(mu2_) {
     const Real b = L - a;
-    tau0 = (rho1 * F * a * a / (2 * mu1) + rho1 * F * a * b / mu2 + rho2 * F * b * b / (2 * mu2)) / (a / mu1 + b / mu2);
+    tau0 = (rho1 * F * a * a / (2 * mu1) + rho1 * F * a * b / mu2 + rho2 * F * b * b / (2 * mu2)) /
+           (a / mu1 + b / mu2);
   }
   Real U1(Real y) const { return (tau0 * y - rho1 * F * y * y / 2) / mu1; }
   Real operator()(Real y) const {
@@ -45,25 +46,37 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm, RunOutcome *) {
   PetscInt columns = 8;
   PetscBool print_profile = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Two-phase Poiseuille flow", "impactsph");
-  PetscCall(OptionsReal("-channel_width", "Distance L between the plates [m]", "two-phase-poiseuille", L, &L, nullptr));
-  PetscCall(OptionsReal("-interface_height", "Height a of the interface between the lower and upper fluid [m] (default L/2)",
-                             "two-phase-poiseuille", a, &a, &a_set));
-  PetscCall(OptionsInt("-channel_columns", "Periodic length along x in particles [-]", "two-phase-poiseuille", columns, &columns, nullptr));
-  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / max u_exact [-]", "two-phase-poiseuille", tol, &tol, nullptr));
-  PetscCall(OptionsBool("-verify_print_profile", "Print y, u, u_exact of every fluid particle at t_end (rank order)",
-                             "two-phase-poiseuille", print_profile, &print_profile, nullptr));
+  PetscCall(OptionsReal("-channel_width", "Distance L between the plates [m]",
+                        "two-phase-poiseuille", L, &L, nullptr));
+  PetscCall(
+      OptionsReal("-interface_height",
+                  "Height a of the interface between the lower and upper fluid [m] (default L/2)",
+                  "two-phase-poiseuille", a, &a, &a_set));
+  PetscCall(OptionsInt("-channel_columns", "Periodic length along x in particles [-]",
+                       "two-phase-poiseuille", columns, &columns, nullptr));
+  PetscCall(OptionsReal("-verify_tolerance", "Tolerance on max|u - u_exact| / max u_exact [-]",
+                        "two-phase-poiseuille", tol, &tol, nullptr));
+  PetscCall(OptionsBool("-verify_print_profile",
+                        "Print y, u, u_exact of every fluid particle at t_end (rank order)",
+                        "two-phase-poiseuille", print_profile, &print_profile, nullptr));
   PetscOptionsEnd();
   PetscCall(CheckTolerance(comm, "-verify_tolerance", tol));
-  PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE, "-channel_width must be finite and > 0 m, got %g", (double)L);
+  PetscCheck(IsFinitePositive(L), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-channel_width must be finite and > 0 m, got %g", (double)L);
   if (!a_set) a = L / 2;
-  PetscCheck(a > 0 && a < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-interface_height must be in (0, %g) m, got %g", (double)L, (double)a);
+  PetscCheck(a > 0 && a < L, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-interface_height must be in (0, %g) m, got %g", (double)L, (double)a);
   PetscInt lower, upper, wall;
-  PetscCall(sim.BeginCase(comm, "two-phase-poiseuille-2d", 2, L / 20, {{"lower", &lower}, {"upper", &upper}, {"wall", &wall}}));
+  PetscCall(sim.BeginCase(comm, "two-phase-poiseuille-2d", 2, L / 20,
+                          {{"lower", &lower}, {"upper", &upper}, {"wall", &wall}}));
   const Real dx = sim.cfg.dx;
   for (Real len : {L, a})
-    PetscCheck(std::fabs(len / dx - std::round(len / dx)) < 1e-9 * len / dx, comm, PETSC_ERR_ARG_WRONG,
-               "-channel_width %g m and -interface_height %g m must be multiples of -dx %g m", (double)L, (double)a, (double)dx);
-  PetscCheck(sim.materials.Get((int)wall).wall == WallKind::NoSlip, comm, PETSC_ERR_ARG_WRONG, "two-phase-poiseuille-2d needs -wall_wall noslip");
+    PetscCheck(std::fabs(len / dx - std::round(len / dx)) < 1e-9 * len / dx, comm,
+               PETSC_ERR_ARG_WRONG,
+               "-channel_width %g m and -interface_height %g m must be multiples of -dx %g m",
+               (double)L, (double)a, (double)dx);
+  PetscCheck(sim.materials.Get((int)wall).wall == WallKind::NoSlip, comm, PETSC_ERR_ARG_WRONG,
+             "two-phase-poiseuille-2d needs -wall_wall noslip");
   Channel ch;
   PetscCall(ch.Setup(comm, sim, L, columns));
   const Phase &p1 = sim.materials.Get((int)lower), &p2 = sim.materials.Get((int)upper);
@@ -72,15 +85,17 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm, RunOutcome *) {
   PetscCall(ch.AddLayer(sim, upper, a, L, n1, &n2));
   PetscCall(ch.AddWalls(sim, wall, n1 + n2, nullptr));
   const Real F = sim.materials.Gravity()[0];
-  PetscCheck(F > 0 && p1.mu > 0 && p2.mu > 0, comm, PETSC_ERR_ARG_WRONG,
-             "two-phase-poiseuille-2d needs -gravity F,0 with F > 0, -lower_mu > 0 and -upper_mu > 0");
+  PetscCheck(
+      F > 0 && p1.mu > 0 && p2.mu > 0, comm, PETSC_ERR_ARG_WRONG,
+      "two-phase-poiseuille-2d needs -gravity F,0 with F > 0, -lower_mu > 0 and -upper_mu > 0");
   const TwoLayer exact(F, L, a, p1.rho0, p1.mu, p2.rho0, p2.mu);
   Real umax = 0;
   for (int k = 0; k <= 1000; ++k) umax = std::max(umax, std::fabs(exact(L * k / 1000)));
   PetscCall(sim.Prepare(0.35, umax));
   PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
   PetscCall(sim.integrator.Solve());
-  if (ListingOnly()) PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
+  if (ListingOnly())
+    PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
   const Real t = sim.integrator.Time();
   Real glob[4];  // max |u - u_exact|, max u, max u_exact (at the particles), max |v|
   PetscCall(ParticleMax(
@@ -93,17 +108,20 @@ PetscErrorCode RunTwoPhasePoiseuille2D(MPI_Comm comm, RunOutcome *) {
         v[2] = ue;
         v[3] = std::fabs(u[1]);
         if (print_profile)
-          PetscCall(PetscSynchronizedPrintf(comm, "# profile y=%.6e u=%.6e exact=%.6e\n", (double)x[1], (double)u[0], (double)ue));
+          PetscCall(PetscSynchronizedPrintf(comm, "# profile y=%.6e u=%.6e exact=%.6e\n",
+                                            (double)x[1], (double)u[0], (double)ue));
         PetscFunctionReturn(0);
       },
       glob));
   if (print_profile) PetscCall(PetscSynchronizedFlush(comm, PETSC_STDOUT));
   const Real nu_min = std::min(p1.Nu(), p2.Nu());
   PetscCall(PetscPrintf(comm,
-                        "# two-phase-poiseuille-2d: t = %.4e s (L^2/(pi^2 nu_min) = %.3e s), %d steps, dx = %.3e m, mu2/mu1 = %g, "
+                        "# two-phase-poiseuille-2d: t = %.4e s (L^2/(pi^2 nu_min) = %.3e s), %d "
+                        "steps, dx = %.3e m, mu2/mu1 = %g, "
                         "u(a) = %.5e m/s, max|v| = %.3e m/s\n",
-                        (double)t, (double)(L * L / (M_PI * M_PI * nu_min)), (int)sim.integrator.StepNumber(), (double)dx,
-                        (double)(p2.mu / p1.mu), (double)exact(a), (double)glob[3]));
+                        (double)t, (double)(L * L / (M_PI * M_PI * nu_min)),
+                        (int)sim.integrator.StepNumber(), (double)dx, (double)(p2.mu / p1.mu),
+                        (double)exact(a), (double)glob[3]));
   VerifyReport report(comm, "two-phase-poiseuille-2d");
   PetscCall(report.Check("velocity_profile_max_error_over_umax", glob[0], 0, tol, glob[2]));
   PetscCall(report.Check("max_velocity", glob[1], glob[2], tol));

@@ -33,12 +33,15 @@ PetscErrorCode Run() {
   g.dx = 1e-3;
   g.inlet.plane = 2e-3 + 2e-3;  // H_out + H_in
   g.inlet.radius = 0.5 * 4e-3;
-  g.inlet.top = g.inlet.plane + 2e-3;  // z_in + 2 dx: the top layer (z_in + 1.5 dx) is renewed once the plug moved dx (at t2)
+  g.inlet.top =
+      g.inlet.plane +
+      2e-3;  // z_in + 2 dx: the top layer (z_in + 1.5 dx) is renewed once the plug moved dx (at t2)
   g.outflow.radius = 0.5 * 8e-3;
   g.outflow.below = 2e-3;
   g.outflow.removal = g.outflow.radius + 1e-5;
   const Real zin = g.inlet.plane, dx = g.dx, w = 1.0, m = 1e-9;
-  std::vector<std::array<Real, 2>> layer = {{{-0.5e-3, -0.5e-3}}, {{0.5e-3, -0.5e-3}}, {{-0.5e-3, 0.5e-3}}, {{0.5e-3, 0.5e-3}}};
+  std::vector<std::array<Real, 2>> layer = {
+      {{-0.5e-3, -0.5e-3}}, {{0.5e-3, -0.5e-3}}, {{-0.5e-3, 0.5e-3}}, {{0.5e-3, 0.5e-3}}};
   Materials mat;
   Phase gas;
   gas.name = "gas";
@@ -48,7 +51,8 @@ PetscErrorCode Run() {
   PetscCall(P.Create(comm, 3));
   PetscCall(Openings::RegisterFields(P));
   PetscCall(P.FinalizeFields());
-  // local: my half of two plug layers (at zin + dx/2, zin + 3dx/2) and, on rank 0, one interior particle
+  // local: my half of two plug layers (at zin + dx/2, zin + 3dx/2) and, on rank 0, one interior
+  // particle
   std::vector<std::array<Real, 3>> mine;
   std::vector<PetscInt> zones;
   for (int k = 0; k < 2; ++k)
@@ -109,14 +113,15 @@ PetscErrorCode Run() {
   CheckTrue("openings: drifted-up gas rejoins the plug (3 entered)", o.Entered() == 3);
   PetscCall(step(t1 + 0.02 * dx / w, z_low));  // and crosses again
   CheckTrue("openings: re-crossing counted (4 entered)", o.Entered() == 4);
-  CheckTrue("openings: one layer crossing and a re-crossing: flux not measured", !o.InletFluxMeasured());
+  CheckTrue("openings: one layer crossing and a re-crossing: flux not measured",
+            !o.InletFluxMeasured());
   CheckTrue("openings: not measured is NaN, not 0", std::isnan(o.MeasuredInletMassFlux()));
   const Real t2 = 1.6 * dx / w;  // the second layer (zin + 3dx/2) has crossed
   PetscCall(step(t2, z_low));
   CheckTrue("openings: second layer crossed (8 entered)", o.Entered() == 8);
   CheckTrue("openings: two layer crossings: flux measured", o.InletFluxMeasured());
-  CheckClose("openings: one layer (4 m) per interval between the crossings [kg/s]", o.MeasuredInletMassFlux(), 4 * m / (t2 - t1),
-             1e-12 * 4 * m / (t2 - t1));
+  CheckClose("openings: one layer (4 m) per interval between the crossings [kg/s]",
+             o.MeasuredInletMassFlux(), 4 * m / (t2 - t1), 1e-12 * 4 * m / (t2 - t1));
   PetscFunctionReturn(0);
 }
 

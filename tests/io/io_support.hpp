@@ -28,8 +28,11 @@ using Options = std::vector<std::pair<std::string, std::string>>;
 inline PetscErrorCode SetOptions(const Options &opts, bool set) {
   PetscFunctionBeginUser;
   for (const auto &o : opts) {
-    if (set) PetscCall(PetscOptionsSetValue(nullptr, o.first.c_str(), o.second.empty() ? nullptr : o.second.c_str()));
-    else PetscCall(PetscOptionsClearValue(nullptr, o.first.c_str()));
+    if (set)
+      PetscCall(PetscOptionsSetValue(nullptr, o.first.c_str(),
+                                     o.second.empty() ? nullptr : o.second.c_str()));
+    else
+      PetscCall(PetscOptionsClearValue(nullptr, o.first.c_str()));
   }
   PetscFunctionReturn(0);
 }
@@ -40,9 +43,9 @@ inline PetscErrorCode SetOptions(const Options &opts, bool set) {
 // cross rank boundaries within a few tens of steps.
 struct Channel {
   int dim = 2;
-  int n = 16;        // fluid particles per axis
-  Real L = 1e-3;     // periodic length = fluid height H [m]
-  Real U = 1e-2;     // [m/s]
+  int n = 16;                          // fluid particles per axis
+  Real L = 1e-3;                       // periodic length = fluid height H [m]
+  Real U = 1e-2;                       // [m/s]
   bool shuffle_after_restart = false;  // permute the local particle order after loading
 };
 
@@ -70,7 +73,8 @@ inline PetscErrorCode ShuffleLocal(Particles &p, unsigned seed) {
 
 // Builds the channel on comm; -restart (if set) replaces the initial particles. Reads the
 // TS, -output_* and -checkpoint_* options present now. Collective.
-inline PetscErrorCode SetupChannel(MPI_Comm comm, const Channel &c, Simulation *sim, PetscBool *restarted) {
+inline PetscErrorCode SetupChannel(MPI_Comm comm, const Channel &c, Simulation *sim,
+                                   PetscBool *restarted) {
   PetscFunctionBeginUser;
   namespace f = impactsph::field;
   const int dim = c.dim, last = dim - 1;
@@ -173,7 +177,8 @@ inline PetscErrorCode GatherFields(const Particles &p, FieldTable *t) {
   for (size_t k = 0; k < t->names.size(); ++k) {
     char *d;
     PetscCall(p.GetField(t->names[k].c_str(), &d));
-    for (PetscInt i = 0; i < n; ++i) std::memcpy(&mine[rec * i + off], d + t->row_bytes[k] * i, t->row_bytes[k]);
+    for (PetscInt i = 0; i < n; ++i)
+      std::memcpy(&mine[rec * i + off], d + t->row_bytes[k] * i, t->row_bytes[k]);
     PetscCall(p.RestoreField(t->names[k].c_str(), &d));
     off += t->row_bytes[k];
   }
@@ -183,7 +188,8 @@ inline PetscErrorCode GatherFields(const Particles &p, FieldTable *t) {
   PetscCallMPI(MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm));
   for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
   std::vector<char> all(rank == 0 ? (size_t)displs[size - 1] + counts[size - 1] : 0);
-  PetscCallMPI(MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0, comm));
+  PetscCallMPI(MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(),
+                           MPI_BYTE, 0, comm));
   if (rank != 0) {
     t->names.clear();
     PetscFunctionReturn(0);
@@ -228,7 +234,9 @@ inline std::vector<std::string> H5Links(hid_t g) {
   if (H5Gget_info(g, &info) < 0) return out;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     char buf[256];
-    if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT) >= 0) out.emplace_back(buf);
+    if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT) >=
+        0)
+      out.emplace_back(buf);
   }
   return out;
 }
@@ -243,7 +251,8 @@ inline bool H5ReadDoubleAttr(hid_t obj, const char *name, double *v) {
 
 // Serial read of a particle group (every dataset) into a table sorted by the "id" dataset.
 // Returns false (with *why) when the group, a dataset or the id is missing or malformed.
-inline bool ReadH5Group(hid_t file, const std::string &group, FieldTable *t, std::vector<H5Set> *sets, std::string *why) {
+inline bool ReadH5Group(hid_t file, const std::string &group, FieldTable *t,
+                        std::vector<H5Set> *sets, std::string *why) {
   *t = FieldTable();
   sets->clear();
   if (H5Lexists(file, group.c_str(), H5P_DEFAULT) <= 0) {
@@ -264,7 +273,8 @@ inline bool ReadH5Group(hid_t file, const std::string &group, FieldTable *t, std
     H5Sget_simple_extent_dims(sp, s.dims.data(), nullptr);
     s.integer = H5Tget_class(ty) == H5T_INTEGER;
     s.bytes = H5Tget_size(ty);
-    hid_t mem = s.integer ? (s.bytes == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32) : H5T_NATIVE_DOUBLE;
+    hid_t mem =
+        s.integer ? (s.bytes == 8 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32) : H5T_NATIVE_DOUBLE;
     size_t count = 1;
     for (auto v : s.dims) count *= v;
     std::vector<char> buf(count * (s.integer ? s.bytes : sizeof(double)));
@@ -307,7 +317,8 @@ inline bool ReadH5Group(hid_t file, const std::string &group, FieldTable *t, std
     t->row_bytes.push_back(row);
     t->real.push_back(!s.integer);
     t->rows.emplace_back(row * N);
-    for (size_t j = 0; j < N; ++j) std::memcpy(&t->rows.back()[row * j], &raw[k][row * perm[j]], row);
+    for (size_t j = 0; j < N; ++j)
+      std::memcpy(&t->rows.back()[row * j], &raw[k][row * perm[j]], row);
   }
   return true;
 }
@@ -320,7 +331,8 @@ struct Diff {
   std::string worst_field;
 };
 
-inline Diff Compare(const FieldTable &a, const FieldTable &b, const std::vector<std::string> &only = {}) {
+inline Diff Compare(const FieldTable &a, const FieldTable &b,
+                    const std::vector<std::string> &only = {}) {
   Diff d;
   d.same_ids = a.id == b.id;
   d.same_fields = true;

@@ -40,8 +40,9 @@ std::string Attr(const std::string &tag, const char *name) {
 }
 
 // Minimal XDMF check: grid times, DataItem targets exist with the stated dimensions.
-void CheckXdmf(const std::string &xmf, const std::string &h5_name, hid_t file, const std::vector<double> &times,
-               size_t items_per_grid, const char *geometry, const char *label) {
+void CheckXdmf(const std::string &xmf, const std::string &h5_name, hid_t file,
+               const std::vector<double> &times, size_t items_per_grid, const char *geometry,
+               const char *label) {
   std::ifstream in(xmf);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -50,10 +51,13 @@ void CheckXdmf(const std::string &xmf, const std::string &h5_name, hid_t file, c
             !text.empty() && text.find("CollectionType=\"Temporal\"") != std::string::npos);
   std::vector<double> xt;
   for (size_t p = text.find("<Time "); p != std::string::npos; p = text.find("<Time ", p + 1))
-    xt.push_back(std::strtod(Attr(text.substr(p, text.find('>', p) - p), "Value").c_str(), nullptr));
-  CheckTrue((std::string(label) + ": XDMF grid times equal the snapshot times (in order)").c_str(), xt == times);
+    xt.push_back(
+        std::strtod(Attr(text.substr(p, text.find('>', p) - p), "Value").c_str(), nullptr));
+  CheckTrue((std::string(label) + ": XDMF grid times equal the snapshot times (in order)").c_str(),
+            xt == times);
   size_t items = 0, good = 0, polyvertex = 0, geom = 0;
-  for (size_t p = text.find("<DataItem"); p != std::string::npos; p = text.find("<DataItem", p + 1)) {
+  for (size_t p = text.find("<DataItem"); p != std::string::npos;
+       p = text.find("<DataItem", p + 1)) {
     const size_t gt = text.find('>', p), end = text.find("</DataItem>", gt);
     const std::string tag = text.substr(p, gt - p), body = text.substr(gt + 1, end - gt - 1);
     ++items;
@@ -61,7 +65,9 @@ void CheckXdmf(const std::string &xmf, const std::string &h5_name, hid_t file, c
     if (colon == std::string::npos || body.substr(0, colon) != h5_name) continue;
     const std::string path = body.substr(colon + 1);
     const size_t slash = path.find('/', 1);
-    if (H5Lexists(file, path.substr(0, slash).c_str(), H5P_DEFAULT) <= 0 || H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) continue;
+    if (H5Lexists(file, path.substr(0, slash).c_str(), H5P_DEFAULT) <= 0 ||
+        H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0)
+      continue;
     hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT), sp = H5Dget_space(d);
     hsize_t dims[2] = {0, 0};
     const int nd = H5Sget_simple_extent_dims(sp, dims, nullptr);
@@ -71,16 +77,21 @@ void CheckXdmf(const std::string &xmf, const std::string &h5_name, hid_t file, c
     if (nd == 2) ds += " " + std::to_string((unsigned long long)dims[1]);
     if (Attr(tag, "Dimensions") == ds && Attr(tag, "Format") == "HDF") ++good;
   }
-  for (size_t p = text.find("TopologyType=\"Polyvertex\""); p != std::string::npos; p = text.find("TopologyType=\"Polyvertex\"", p + 1))
+  for (size_t p = text.find("TopologyType=\"Polyvertex\""); p != std::string::npos;
+       p = text.find("TopologyType=\"Polyvertex\"", p + 1))
     ++polyvertex;
   const std::string g = std::string("GeometryType=\"") + geometry + "\"";
   for (size_t p = text.find(g); p != std::string::npos; p = text.find(g, p + 1)) ++geom;
   char what[256];
-  std::snprintf(what, sizeof what, "%s: XDMF has %zu DataItems (expected %zu), %zu point at existing datasets of that shape", label, items,
-                items_per_grid * times.size(), good);
+  std::snprintf(
+      what, sizeof what,
+      "%s: XDMF has %zu DataItems (expected %zu), %zu point at existing datasets of that shape",
+      label, items, items_per_grid * times.size(), good);
   CheckTrue(what, items == items_per_grid * times.size() && good == items);
-  CheckTrue((std::string(label) + ": one Polyvertex grid with " + geometry + " geometry per snapshot").c_str(),
-            polyvertex == times.size() && geom == times.size());
+  CheckTrue(
+      (std::string(label) + ": one Polyvertex grid with " + geometry + " geometry per snapshot")
+          .c_str(),
+      polyvertex == times.size() && geom == times.size());
 }
 
 // The Polyvertex vertex list of a snapshot: PetscInt [N] holding 0..N-1.
@@ -89,9 +100,11 @@ bool ConnectivityIsRowIndex(hid_t file, const std::string &path, size_t N) {
   hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT), sp = H5Dget_space(d), ty = H5Dget_type(d);
   hsize_t dims[2] = {0, 0};
   const int nd = H5Sget_simple_extent_dims(sp, dims, nullptr);
-  const bool shape = nd == 1 && dims[0] == N && H5Tget_class(ty) == H5T_INTEGER && H5Tget_size(ty) == sizeof(PetscInt);
+  const bool shape = nd == 1 && dims[0] == N && H5Tget_class(ty) == H5T_INTEGER &&
+                     H5Tget_size(ty) == sizeof(PetscInt);
   std::vector<long long> v(shape ? N : 0);  // read as int64 whatever the stored width
-  const bool read = shape && (N == 0 || H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
+  const bool read = shape && (N == 0 || H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                                                v.data()) >= 0);
   H5Tclose(ty);
   H5Sclose(sp);
   H5Dclose(d);
@@ -102,7 +115,8 @@ bool ConnectivityIsRowIndex(hid_t file, const std::string &path, size_t N) {
 
 // Reads every group of the file and compares it with the recorded swarm (rank 0).
 void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscInt> &expected_steps,
-               const std::vector<std::string> &expected_fields, const Particles &particles, const char *label) {
+               const std::vector<std::string> &expected_fields, const Particles &particles,
+               const char *label) {
   hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   CheckTrue((std::string(label) + ": HDF5 file opens").c_str(), file >= 0);
   if (file < 0) return;
@@ -111,7 +125,8 @@ void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscI
     if (name.rfind("step_", 0) == 0) steps.insert(std::atoi(name.c_str() + 5));
   std::string list;
   for (auto s : steps) list += " " + std::to_string(s);
-  CheckTrue((std::string(label) + ": groups are exactly the expected steps:" + list).c_str(), steps == expected_steps);
+  CheckTrue((std::string(label) + ": groups are exactly the expected steps:" + list).c_str(),
+            steps == expected_steps);
   std::vector<double> times;
   int bad_shape = 0, bad_values = 0, bad_attr = 0;
   for (PetscInt s : steps) {
@@ -139,10 +154,13 @@ void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscI
       const FieldSpec *spec = nullptr;
       for (const auto &f : particles.Fields())
         if (f.name == x.name) spec = &f;
-      const size_t want_bytes = spec && spec->type == PETSC_REAL ? 8 : spec && spec->type == PETSC_INT64 ? 8 : 4;
-      const bool ok = spec && x.dims.size() == (spec->bs > 1 ? 2u : 1u) && x.dims[0] == swarm.id.size() &&
-                      (spec->bs == 1 || x.dims[1] == (hsize_t)spec->bs) && x.integer == (spec->type != PETSC_REAL) &&
-                      x.bytes == want_bytes;
+      const size_t want_bytes = spec && spec->type == PETSC_REAL    ? 8
+                                : spec && spec->type == PETSC_INT64 ? 8
+                                                                    : 4;
+      const bool ok = spec && x.dims.size() == (spec->bs > 1 ? 2u : 1u) &&
+                      x.dims[0] == swarm.id.size() &&
+                      (spec->bs == 1 || x.dims[1] == (hsize_t)spec->bs) &&
+                      x.integer == (spec->type != PETSC_REAL) && x.bytes == want_bytes;
       if (!ok) {
         ++bad_shape;
         std::printf("  %s %s/%s: bad shape or type\n", label, group, x.name.c_str());
@@ -151,8 +169,8 @@ void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscI
     const Diff d = Compare(swarm, t, expected_fields);
     if (!(d.same_ids && d.same_fields && d.bitwise)) {
       ++bad_values;
-      std::printf("  %s %s: ids %d fields %d bitwise %d (max rel %.3e in %s)\n", label, group, d.same_ids, d.same_fields, d.bitwise,
-                  d.max_rel, d.worst_field.c_str());
+      std::printf("  %s %s: ids %d fields %d bitwise %d (max rel %.3e in %s)\n", label, group,
+                  d.same_ids, d.same_fields, d.bitwise, d.max_rel, d.worst_field.c_str());
     }
     hid_t g = H5Gopen2(file, group, H5P_DEFAULT);
     double t_attr = -1, step_attr = -1;
@@ -162,12 +180,20 @@ void CheckFile(const std::string &h5, const Recorded &rec, const std::set<PetscI
     if (t_attr != rec.times.at(s) || step_attr != (double)s) ++bad_attr;
     times.push_back(t_attr);
   }
-  CheckTrue((std::string(label) + ": every snapshot has exactly the expected fields with the right shape and type").c_str(), bad_shape == 0);
-  CheckTrue((std::string(label) + ": every field of every snapshot equals the swarm at that step, bitwise by id").c_str(), bad_values == 0);
-  CheckTrue((std::string(label) + ": time and step attributes equal the run's (exactly)").c_str(), bad_attr == 0);
+  CheckTrue((std::string(label) +
+             ": every snapshot has exactly the expected fields with the right shape and type")
+                .c_str(),
+            bad_shape == 0);
+  CheckTrue((std::string(label) +
+             ": every field of every snapshot equals the swarm at that step, bitwise by id")
+                .c_str(),
+            bad_values == 0);
+  CheckTrue((std::string(label) + ": time and step attributes equal the run's (exactly)").c_str(),
+            bad_attr == 0);
   const std::string xmf = h5.substr(0, h5.size() - 3) + ".xmf";
   const std::string h5_name = h5.substr(h5.rfind('/') + 1);
-  CheckXdmf(xmf, h5_name, file, times, expected_fields.size() + 1, particles.Dim() == 2 ? "XY" : "XYZ", label);
+  CheckXdmf(xmf, h5_name, file, times, expected_fields.size() + 1,
+            particles.Dim() == 2 ? "XY" : "XYZ", label);
   H5Fclose(file);
 }
 
@@ -185,7 +211,10 @@ long long FileSize(const std::string &path) {
 
 PetscErrorCode Run2D(const std::string &dir) {
   PetscFunctionBeginUser;
-  const Options opts = {{"-ts_max_steps", "40"}, {"-output_every", "10"}, {"-output_dir", dir}, {"-output_basename", "chan2d"}};
+  const Options opts = {{"-ts_max_steps", "40"},
+                        {"-output_every", "10"},
+                        {"-output_dir", dir},
+                        {"-output_basename", "chan2d"}};
   PetscCall(SetOptions(opts, true));
   Simulation sim;
   Channel c;
@@ -199,7 +228,8 @@ PetscErrorCode Run2D(const std::string &dir) {
   PetscCall(SetOptions(opts, false));
   CheckTrue("2D: -output_every enables the snapshot writer", writer != nullptr);
   if (!writer) PetscFunctionReturn(0);
-  sim.integrator.AddPostStepHook([&rec](Integrator &I) { return Record(I, &rec, I.StepNumber() % 10 == 0); });
+  sim.integrator.AddPostStepHook(
+      [&rec](Integrator &I) { return Record(I, &rec, I.StepNumber() % 10 == 0); });
   PetscCall(sim.integrator.Solve());
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
@@ -209,15 +239,19 @@ PetscErrorCode Run2D(const std::string &dir) {
     std::vector<std::string> all;
     for (const auto &f : sim.particles.Fields()) all.push_back(f.name);
     CheckFile(writer->H5Path(), rec, {0, 10, 20, 30, 40}, all, sim.particles, "2D every 10");
-    std::printf("# 2D: %d particles, %d snapshots, %s = %lld bytes, %.3f s writing (rank 0)\n", (int)N, (int)writer->Written(),
-                writer->H5Path().c_str(), FileSize(writer->H5Path()), writer->Seconds());
+    std::printf("# 2D: %d particles, %d snapshots, %s = %lld bytes, %.3f s writing (rank 0)\n",
+                (int)N, (int)writer->Written(), writer->H5Path().c_str(),
+                FileSize(writer->H5Path()), writer->Seconds());
   }
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode Run3D(const std::string &dir) {
   PetscFunctionBeginUser;
-  const Options opts = {{"-ts_max_steps", "30"}, {"-output_dir", dir}, {"-output_basename", "chan3d"}, {"-output_fields", "velocity,pressure"}};
+  const Options opts = {{"-ts_max_steps", "30"},
+                        {"-output_dir", dir},
+                        {"-output_basename", "chan3d"},
+                        {"-output_fields", "velocity,pressure"}};
   PetscCall(SetOptions(opts, true));
   Simulation sim;
   Channel c;
@@ -255,13 +289,15 @@ PetscErrorCode Run3D(const std::string &dir) {
       if (std::floor(b / interval) > std::floor(a / interval)) expected.insert(kv.first);
     }
     expected.insert(last);
-    std::printf("# 3D: interval %.6e s = 3.7 dt0, %d steps, %zu snapshots expected\n", interval, (int)last, expected.size());
-    CheckFile(writer->H5Path(), rec, expected, {field::kPosition, field::kVelocity, field::kPressure, field::kId}, sim.particles,
+    std::printf("# 3D: interval %.6e s = 3.7 dt0, %d steps, %zu snapshots expected\n", interval,
+                (int)last, expected.size());
+    CheckFile(writer->H5Path(), rec, expected,
+              {field::kPosition, field::kVelocity, field::kPressure, field::kId}, sim.particles,
               "3D interval + -output_fields");
     PetscInt N;
     PetscCall(sim.particles.GlobalSize(&N));
-    std::printf("# 3D: %d particles, %d snapshots, %lld bytes, %.3f s writing (rank 0)\n", (int)N, (int)writer->Written(),
-                FileSize(writer->H5Path()), writer->Seconds());
+    std::printf("# 3D: %d particles, %d snapshots, %lld bytes, %.3f s writing (rank 0)\n", (int)N,
+                (int)writer->Written(), FileSize(writer->H5Path()), writer->Seconds());
   } else {
     PetscInt N;
     PetscCall(sim.particles.GlobalSize(&N));
@@ -291,8 +327,10 @@ PetscErrorCode OptionErrors() {
     PetscCall(SetOptions(opts, true));
     PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
     PetscErrorCode ierr;
-    if (opts[0].first == "-checkpoint_every") ierr = AttachCheckpoints(sim.integrator);
-    else if (opts[0].first == "-restart") ierr = RestartIfRequested(sim, nullptr);
+    if (opts[0].first == "-checkpoint_every")
+      ierr = AttachCheckpoints(sim.integrator);
+    else if (opts[0].first == "-restart")
+      ierr = RestartIfRequested(sim, nullptr);
     else {
       SnapshotOptions o;
       ierr = o.SetFromOptions(PETSC_COMM_WORLD, sim.particles);

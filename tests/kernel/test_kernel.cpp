@@ -22,10 +22,12 @@ using impactsph_test::CheckTrue;
 namespace {
 
 // 8-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree <= 15.
-const double kGaussX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-                           0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-const double kGaussW[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-                           0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+const double kGaussX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                           -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                           0.7966664774136267,  0.9602898564975363};
+const double kGaussW[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                           0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                           0.2223810344533745, 0.1012285362903763};
 
 // Radial integral of W over the plane/space: W is a polynomial of degree 5 on each of
 // [0,h], [h,2h], [2h,3h], so Gauss-Legendre per piece is exact up to round-off.
@@ -83,7 +85,8 @@ void CheckKernelFunction(int dim, double h) {
   std::snprintf(what, sizeof what, "%dD h=%g: radial Gauss integral of W = 1", dim, h);
   CheckClose(what, RadialIntegral(k), 1.0, 1e-13);
   const int m = dim == 3 ? 120 : 600;
-  std::snprintf(what, sizeof what, "%dD h=%g: Cartesian midpoint integral of W (%d^%d cells) = 1", dim, h, m, dim);
+  std::snprintf(what, sizeof what, "%dD h=%g: Cartesian midpoint integral of W (%d^%d cells) = 1",
+                dim, h, m, dim);
   CheckClose(what, CartesianIntegral(k, m), 1.0, 1e-12);
 
   // Compact support: zero beyond 3h, positive inside. At r = Support() itself q = r/h may
@@ -96,7 +99,8 @@ void CheckKernelFunction(int dim, double h) {
   }
   zero_outside = zero_outside && k.W(k.Support()) <= 1e-70 * sigma;
   for (int i = 0; i < 3000; ++i) positive_inside = positive_inside && k.W(3 * h * i / 3000.0) > 0;
-  std::snprintf(what, sizeof what, "%dD h=%g: W = dW/dr = F = 0 for r > 3h, W(3h) < 1e-70 sigma", dim, h);
+  std::snprintf(what, sizeof what, "%dD h=%g: W = dW/dr = F = 0 for r > 3h, W(3h) < 1e-70 sigma",
+                dim, h);
   CheckTrue(what, zero_outside);
   std::snprintf(what, sizeof what, "%dD h=%g: W > 0 for 0 <= r < 3h", dim, h);
   CheckTrue(what, positive_inside);
@@ -111,7 +115,8 @@ void CheckKernelFunction(int dim, double h) {
   for (int i = 1; i < 3000; ++i) {
     const double r = 3 * h * i / 3000.0 + 1e-4 * h;  // avoid sampling exactly at the knots
     if (r - 2 * e <= 0 || r + 2 * e >= 3 * h) continue;
-    const double fd = (-k.W(r + 2 * e) + 8 * k.W(r + e) - 8 * k.W(r - e) + k.W(r - 2 * e)) / (12 * e);
+    const double fd =
+        (-k.W(r + 2 * e) + 8 * k.W(r + e) - 8 * k.W(r - e) + k.W(r - 2 * e)) / (12 * e);
     max_err = std::max(max_err, std::fabs(fd - k.dWdr(r)));
     max_dw = std::max(max_dw, std::fabs(k.dWdr(r)));
     max_ferr = std::max(max_ferr, std::fabs(k.F(r) * r - k.dWdr(r)) / std::fabs(k.dWdr(r)));
@@ -232,11 +237,13 @@ PetscErrorCode CheckLatticeIdentities(int dim) {
   // Diagonal of the direct lattice second moment with V = dx^dim (isotropic by symmetry).
   const double m_lat = ref.moment[0][0] * dxd;
   char what[200];
-  PetscCall(PetscPrintf(comm,
-                        "# %dD lattice h = dx = %g, %lld particles, %d neighbours each: sum_b W_ab dx^dim = %.17g, "
-                        "second moment diagonal (V = dx^dim) = %.17g, (V eq. 3) = %.17g\n",
-                        dim, dx, total, ref.count, ref.sumW * dxd, m_lat, m_lat / (ref.sumW * dxd)));
-  std::snprintf(what, sizeof what, "%dD lattice: neighbours found = lattice points within 3h (%d)", dim, ref.count);
+  PetscCall(PetscPrintf(
+      comm,
+      "# %dD lattice h = dx = %g, %lld particles, %d neighbours each: sum_b W_ab dx^dim = %.17g, "
+      "second moment diagonal (V = dx^dim) = %.17g, (V eq. 3) = %.17g\n",
+      dim, dx, total, ref.count, ref.sumW * dxd, m_lat, m_lat / (ref.sumW * dxd)));
+  std::snprintf(what, sizeof what, "%dD lattice: neighbours found = lattice points within 3h (%d)",
+                dim, ref.count);
   CheckClose(what, gerr[0], 0.0, 0.0);
   std::snprintf(what, sizeof what, "%dD lattice: max |V_a (eq. 3) / (1/sum W) - 1|", dim);
   CheckClose(what, gerr[1], 0.0, 1e-15);
@@ -244,21 +251,26 @@ PetscErrorCode CheckLatticeIdentities(int dim) {
   CheckClose(what, gerr[2], 0.0, 1e-14);
   std::snprintf(what, sizeof what, "%dD lattice, V eq. 3: max |sum_b V_b grad_a W_ab| h", dim);
   CheckClose(what, gerr[3], 0.0, 1e-14);
-  std::snprintf(what, sizeof what, "%dD lattice, V eq. 3: max off-diagonal |sum_b V_b (r_b-r_a)(x)grad_a W_ab|", dim);
+  std::snprintf(what, sizeof what,
+                "%dD lattice, V eq. 3: max off-diagonal |sum_b V_b (r_b-r_a)(x)grad_a W_ab|", dim);
   CheckClose(what, gerr[9], 0.0, 1e-14);
-  std::snprintf(what, sizeof what, "%dD lattice, V eq. 3: library second moment = direct lattice sum / sum W", dim);
+  std::snprintf(what, sizeof what,
+                "%dD lattice, V eq. 3: library second moment = direct lattice sum / sum W", dim);
   CheckClose(what, gerr[8], 0.0, 1e-14);
   // The deviation of the second moment from I at h = dx is the lattice quadrature error of the
   // moment integral, not round-off (it falls to ~1e-6 at h = 2 dx, see LatticeResolution):
   // measured 7.32e-4 (2D, eq. 3), 7.95e-4 (2D, dx^2), 1.021e-3 (3D, eq. 3), 1.001e-3 (3D, dx^3).
   const double tol_m3 = dim == 3 ? 1.1e-3 : 8e-4, tol_md = dim == 3 ? 1.1e-3 : 8.5e-4;
-  std::snprintf(what, sizeof what, "%dD lattice, V eq. 3: max |sum_b V_b (r_b-r_a)(x)grad_a W_ab - I|", dim);
+  std::snprintf(what, sizeof what,
+                "%dD lattice, V eq. 3: max |sum_b V_b (r_b-r_a)(x)grad_a W_ab - I|", dim);
   CheckClose(what, gerr[4], 0.0, tol_m3);
-  std::snprintf(what, sizeof what, "%dD lattice, V = dx^dim: max |sum_b V_b W_ab - 1| (= |sum W dx^dim - 1|)", dim);
+  std::snprintf(what, sizeof what,
+                "%dD lattice, V = dx^dim: max |sum_b V_b W_ab - 1| (= |sum W dx^dim - 1|)", dim);
   CheckClose(what, gerr[5], quad_dev, 1e-14);
   std::snprintf(what, sizeof what, "%dD lattice, V = dx^dim: max |sum_b V_b grad_a W_ab| h", dim);
   CheckClose(what, gerr[6], 0.0, 1e-14);
-  std::snprintf(what, sizeof what, "%dD lattice, V = dx^dim: max |sum_b V_b (r_b-r_a)(x)grad_a W_ab - I|", dim);
+  std::snprintf(what, sizeof what,
+                "%dD lattice, V = dx^dim: max |sum_b V_b (r_b-r_a)(x)grad_a W_ab - I|", dim);
   CheckClose(what, gerr[7], 0.0, tol_md);
   PetscFunctionReturn(0);
 }
@@ -292,10 +304,11 @@ PetscErrorCode LatticeResolution(int dim) {
         dev_eq3 = std::max(dev_eq3, std::fabs(s.moment[i][j] / s.sumW - (i == j)));
         dev_lat = std::max(dev_lat, std::fabs(s.moment[i][j] * dxd - (i == j)));
       }
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                          "# %dD direct lattice sums, h/dx = %g (%d neighbours): |sum W dx^dim - 1| = %.3e, "
-                          "max|M - I| with V eq. 3 = %.3e, with V = dx^dim = %.3e\n",
-                          dim, hdx, s.count, std::fabs(s.sumW * dxd - 1), dev_eq3, dev_lat));
+    PetscCall(PetscPrintf(
+        PETSC_COMM_WORLD,
+        "# %dD direct lattice sums, h/dx = %g (%d neighbours): |sum W dx^dim - 1| = %.3e, "
+        "max|M - I| with V eq. 3 = %.3e, with V = dx^dim = %.3e\n",
+        dim, hdx, s.count, std::fabs(s.sumW * dxd - 1), dev_eq3, dev_lat));
     if (hdx == 2.0) {
       const double tol = dim == 3 ? 1e-6 : 1e-5;
       std::snprintf(what, sizeof what, "%dD lattice h = 2dx: max |M - I|, V eq. 3", dim);

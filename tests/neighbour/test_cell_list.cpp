@@ -49,15 +49,17 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       const GlobalId idx[3] = {q % n[0], (q / n[0]) % n[1], q / ((GlobalId)n[0] * n[1])};
       std::vector<Real> p(dim);
       for (int d = 0; d < dim; ++d)
-        p[d] = std::min(upper[d], std::max(lower[d], lower[d] + (idx[d] + 0.5) * dx +
-                                                         0.45 * dx * impactsph_test::Symmetric(q, d)));
+        p[d] =
+            std::min(upper[d], std::max(lower[d], lower[d] + (idx[d] + 0.5) * dx +
+                                                      0.45 * dx * impactsph_test::Symmetric(q, d)));
       const int copies = q % 4 == 0 ? 2 : 1;
       for (int k = 0; k < copies; ++k) {
         ids.push_back((GlobalId)((q * 2 + k) * 7919 % (4 * N + 1)));
         x.insert(x.end(), p.begin(), p.end());
       }
     }
-    PetscCall(impactsph_test::AppendParticles(particles, ids, x, std::vector<Real>(ids.size(), 1.0)));
+    PetscCall(
+        impactsph_test::AppendParticles(particles, ids, x, std::vector<Real>(ids.size(), 1.0)));
   }
   PetscCall(Migrate(particles, dom, nullptr));
   Neighbourhood nb;
@@ -83,8 +85,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   const bool slots_ok = perm && owned == cl.OwnedSlots() && (PetscInt)owned.size() == nown;
   auto key = [&](PetscInt k) {
     const Real *p = &lx[(size_t)dim * order[k]];
-    return std::make_tuple(dim == 3 ? dom.CellCoord(2, p[2]) : 0, dom.CellCoord(1, p[1]), dom.CellCoord(0, p[0]),
-                           lid[order[k]]);
+    return std::make_tuple(dim == 3 ? dom.CellCoord(2, p[2]) : 0, dom.CellCoord(1, p[1]),
+                           dom.CellCoord(0, p[0]), lid[order[k]]);
   };
   for (PetscInt k = 0; k < ntot && perm; ++k) {
     for (int d = 0; d < dim; ++d) coords = coords && cl.X(d)[k] == lx[(size_t)dim * order[k] + d];
@@ -104,7 +106,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   // Neighbour lists: order, self term, exact displacements, radius, and every slot within the
   // radius listed (against all slots), by the scan's row pass in each form (AVX-512 where the
   // CPU has it, AVX2, and the portable one) and from the kept lists.
-  long long bad_order = 0, bad_self = 0, bad_values = 0, bad_radius = 0, bad_set = 0, bad_forms = 0, pairs = 0;
+  long long bad_order = 0, bad_self = 0, bad_values = 0, bad_radius = 0, bad_set = 0, bad_forms = 0,
+            pairs = 0;
   NeighbourList nl, nl_portable, nl_avx2;
   const Real *X = cl.X(0), *Y = cl.X(1), *Z = cl.X(2);
   for (const Real radius : {R, 0.4 * R}) {
@@ -123,7 +126,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
       if (std::vector<PetscInt>(nl.b.begin(), nl.b.begin() + nl.n) != all) ++bad_set;
       bool same = nl_portable.n == nl.n && nl_avx2.n == nl.n;
       for (PetscInt j = 0; j < nl.n && same; ++j)
-        same = nl_portable.b[j] == nl.b[j] && nl_portable.r2[j] == nl.r2[j] && nl_avx2.b[j] == nl.b[j] && nl_avx2.r2[j] == nl.r2[j];
+        same = nl_portable.b[j] == nl.b[j] && nl_portable.r2[j] == nl.r2[j] &&
+               nl_avx2.b[j] == nl.b[j] && nl_avx2.r2[j] == nl.r2[j];
       if (!same) ++bad_forms;
       pairs += nl.n;
       int self = 0;
@@ -131,8 +135,10 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
         const PetscInt b = nl.b[j];
         if (j > 0 && !(nl.b[j - 1] < b)) ++bad_order;
         if (b == a) ++self;
-        const Real ddx = cl.X(0)[a] - cl.X(0)[b], ddy = cl.X(1)[a] - cl.X(1)[b], ddz = cl.X(2)[a] - cl.X(2)[b];
-        if (nl.dx[j] != ddx || nl.dy[j] != ddy || nl.dz[j] != ddz || nl.r2[j] != ddx * ddx + ddy * ddy + ddz * ddz)
+        const Real ddx = cl.X(0)[a] - cl.X(0)[b], ddy = cl.X(1)[a] - cl.X(1)[b],
+                   ddz = cl.X(2)[a] - cl.X(2)[b];
+        if (nl.dx[j] != ddx || nl.dy[j] != ddy || nl.dz[j] != ddz ||
+            nl.r2[j] != ddx * ddx + ddy * ddy + ddz * ddz)
           ++bad_values;
         if (!(nl.r2[j] < radius * radius)) ++bad_radius;
       }
@@ -142,7 +148,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   // Kept lists at R (what the sums read), against all slots within R.
   long long bad_kept = 0, kept_pairs = 0;
   nb.KeepListsAt(R);
-  PetscCall(nb.UpdateFromSwarm(particles));  // a new cell list: the kept lists are built on first use
+  PetscCall(
+      nb.UpdateFromSwarm(particles));  // a new cell list: the kept lists are built on first use
   for (PetscInt a : cl.OwnedSlots()) {
     std::vector<PetscInt> all;
     for (PetscInt b = 0; b < ntot; ++b) {
@@ -169,7 +176,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
     for (PetscInt j = 0; j < nl.n && ok; ++j) {
       const PetscInt b = nl.b[j];
       const Real ddx = X[a] - X[b], ddy = Y[a] - Y[b], ddz = Z[a] - Z[b];
-      ok = nl.r2[j] == ddx * ddx + ddy * ddy + ddz * ddz && (!displacements || (nl.dx[j] == ddx && nl.dy[j] == ddy && nl.dz[j] == ddz));
+      ok = nl.r2[j] == ddx * ddx + ddy * ddy + ddz * ddz &&
+           (!displacements || (nl.dx[j] == ddx && nl.dy[j] == ddy && nl.dz[j] == ddz));
     }
     if (!ok) ++bad_walk;
   };
@@ -180,7 +188,8 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
     NeighbourList nl;
     for (size_t k = 0; k < slots.size(); ++k) {
       if (order == 0 && k % 3 == 2) continue;
-      if (order == 0 && k == slots.size() / 3 && ntot > cl.NumOwned()) {  // a ghost's request: an empty kept list
+      if (order == 0 && k == slots.size() / 3 &&
+          ntot > cl.NumOwned()) {  // a ghost's request: an empty kept list
         PetscInt ghost = 0;
         while (ghost < ntot && cl.Order()[ghost] < cl.NumOwned()) ++ghost;
         cl.NeighbourDistances(ghost, R, nl);
@@ -191,12 +200,16 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
         if (!cl.KeptSlots(slots.back(), R, &m) || m == 0) ++bad_walk;
       }
       const bool displacements = k % 2 == 0;
-      if (displacements) cl.Neighbours(slots[k], R, nl);
-      else cl.NeighbourDistances(slots[k], R, nl);
+      if (displacements)
+        cl.Neighbours(slots[k], R, nl);
+      else
+        cl.NeighbourDistances(slots[k], R, nl);
       check_list(slots[k], nl, displacements);
     }
-    for (int form = 0; form < 3; ++form) {  // what the later units read: every kept list, by the kept
-      CellList::UseWideRows(form < 2, form == 1);  // lists' pass in each form (widest; AVX2 rows: portable)
+    for (int form = 0; form < 3;
+         ++form) {  // what the later units read: every kept list, by the kept
+      CellList::UseWideRows(form < 2,
+                            form == 1);  // lists' pass in each form (widest; AVX2 rows: portable)
       for (PetscInt a : cl.OwnedSlots()) {
         cl.Neighbours(a, R, nl);
         check_list(a, nl, true);
@@ -227,20 +240,22 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
     // without gathering (small moves along round 6's directions), round 14 gathers again (eight
     // builds refused), round 15 filters.
     const int rounds = 16;
-    const Real amplitude[rounds] = {0, 0.02, 0.05, 0.09, 0.3, 0.32, 0.9, 0.91, 0.92, 0.93, 0.94, 0.95, 0.96, 0.97, 0.98, 0.99};
+    const Real amplitude[rounds] = {0,    0.02, 0.05, 0.09, 0.3,  0.32, 0.9,  0.91,
+                                    0.92, 0.93, 0.94, 0.95, 0.96, 0.97, 0.98, 0.99};
     const int direction[rounds] = {0, 1, 2, 3, 4, 4, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6};
     for (int round = 0; round < rounds; ++round) {
       PetscCall(particles.GetField(field::kPosition, &xs));
       PetscCall(particles.GetField(field::kId, &gid));
       for (PetscInt i = 0; i < nloc; ++i)
         for (int d = 0; d < dim; ++d) {  // a move per particle, direction from its id
-          const double u = std::sin(12.9898 * (double)(gid[i] + 1) + 78.233 * (d + 1) + 3.7 * direction[round]);
+          const double u =
+              std::sin(12.9898 * (double)(gid[i] + 1) + 78.233 * (d + 1) + 3.7 * direction[round]);
           xs[dim * i + d] = x0[dim * i + d] + amplitude[round] * R * u / std::sqrt((double)dim);
         }
       PetscCall(particles.RestoreField(field::kId, &gid));
       PetscCall(particles.RestoreField(field::kPosition, &xs));
-      // the widest passes (rows, kept lists, candidates), the AVX2 row pass with the portable others,
-      // and the portable ones in turn
+      // the widest passes (rows, kept lists, candidates), the AVX2 row pass with the portable
+      // others, and the portable ones in turn
       CellList::UseWideRows(round % 3 != 2, round % 3 == 1);
       PetscCall(nb.UpdateFromSwarm(particles));
       NeighbourList nl;
@@ -260,58 +275,84 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
   }
   int flags[4] = {slots_ok ? 0 : 1, coords ? 0 : 1, sorted ? 0 : 1, gather_ok ? 0 : 1}, gflags[4];
   PetscCallMPI(MPI_Allreduce(flags, gflags, 4, MPI_INT, MPI_MAX, comm));
-  long long loc[7] = {bad_order, bad_self, bad_values, bad_radius, pairs, bad_set, bad_forms}, glob[7];
+  long long loc[7] = {bad_order, bad_self, bad_values, bad_radius, pairs, bad_set, bad_forms},
+            glob[7];
   PetscCallMPI(MPI_Allreduce(loc, glob, 7, MPI_LONG_LONG, MPI_SUM, comm));
   char what[200];
   long long kl[5] = {bad_kept, kept_pairs, bad_walk, bad_verlet, from_candidates}, kg[5];
   PetscCallMPI(MPI_Allreduce(kl, kg, 5, MPI_LONG_LONG, MPI_SUM, comm));
   PetscMPIInt nranks;
   PetscCallMPI(MPI_Comm_size(comm, &nranks));
-  PetscCall(PetscPrintf(comm, "# %dD, %d cells per R: %lld neighbour pairs checked, %lld in kept lists\n", dim, cells_per_radius, glob[4], kg[1]));
-  std::snprintf(what, sizeof what, "%dD cpr %d: Order() a permutation, OwnedSlots() = slots of owned particles, ascending",
-                dim, cells_per_radius);
+  PetscCall(PetscPrintf(comm,
+                        "# %dD, %d cells per R: %lld neighbour pairs checked, %lld in kept lists\n",
+                        dim, cells_per_radius, glob[4], kg[1]));
+  std::snprintf(
+      what, sizeof what,
+      "%dD cpr %d: Order() a permutation, OwnedSlots() = slots of owned particles, ascending", dim,
+      cells_per_radius);
   CheckTrue(what, gflags[0] == 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: X(d)[slot] = position of Order()[slot]", dim, cells_per_radius);
+  std::snprintf(what, sizeof what, "%dD cpr %d: X(d)[slot] = position of Order()[slot]", dim,
+                cells_per_radius);
   CheckTrue(what, gflags[1] == 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: slots sorted by (cell z, y, x, id), strictly", dim, cells_per_radius);
+  std::snprintf(what, sizeof what, "%dD cpr %d: slots sorted by (cell z, y, x, id), strictly", dim,
+                cells_per_radius);
   CheckTrue(what, gflags[2] == 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: Gather (bs = 2) = local[Order()[k]]", dim, cells_per_radius);
+  std::snprintf(what, sizeof what, "%dD cpr %d: Gather (bs = 2) = local[Order()[k]]", dim,
+                cells_per_radius);
   CheckTrue(what, gflags[3] == 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: neighbour slots not strictly increasing", dim, cells_per_radius);
+  std::snprintf(what, sizeof what, "%dD cpr %d: neighbour slots not strictly increasing", dim,
+                cells_per_radius);
   CheckClose(what, (double)glob[0], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: lists without exactly one self entry", dim, cells_per_radius);
+  std::snprintf(what, sizeof what, "%dD cpr %d: lists without exactly one self entry", dim,
+                cells_per_radius);
   CheckClose(what, (double)glob[1], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: entries whose dx, dy, dz, r2 differ from r_a - r_b", dim,
-                cells_per_radius);
+  std::snprintf(what, sizeof what, "%dD cpr %d: entries whose dx, dy, dz, r2 differ from r_a - r_b",
+                dim, cells_per_radius);
   CheckClose(what, (double)glob[2], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: entries with r2 >= radius^2", dim, cells_per_radius);
-  CheckClose(what, (double)glob[3], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: lists that are not all slots within the radius, ascending", dim, cells_per_radius);
-  CheckClose(what, (double)glob[5], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: lists where the AVX-512 and the portable row pass differ (slots, r2 bits)", dim,
+  std::snprintf(what, sizeof what, "%dD cpr %d: entries with r2 >= radius^2", dim,
                 cells_per_radius);
+  CheckClose(what, (double)glob[3], 0, 0);
+  std::snprintf(what, sizeof what,
+                "%dD cpr %d: lists that are not all slots within the radius, ascending", dim,
+                cells_per_radius);
+  CheckClose(what, (double)glob[5], 0, 0);
+  std::snprintf(
+      what, sizeof what,
+      "%dD cpr %d: lists where the AVX-512 and the portable row pass differ (slots, r2 bits)", dim,
+      cells_per_radius);
   CheckClose(what, (double)glob[6], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: kept lists (radius R) that are not all slots within R, ascending", dim,
+  std::snprintf(what, sizeof what,
+                "%dD cpr %d: kept lists (radius R) that are not all slots within R, ascending", dim,
                 cells_per_radius);
   CheckClose(what, (double)kg[0], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: lists built on first use (ascending with gaps, a ghost, descending) that differ from a scan",
+  std::snprintf(what, sizeof what,
+                "%dD cpr %d: lists built on first use (ascending with gaps, a ghost, descending) "
+                "that differ from a scan",
                 dim, cells_per_radius);
   CheckClose(what, (double)kg[2], 0, 0);
-  std::snprintf(what, sizeof what, "%dD cpr %d: lists from Verlet candidates (moves of 0.02-0.3 R, skin 0.4 R) that differ from a scan", dim,
-                cells_per_radius);
+  std::snprintf(what, sizeof what,
+                "%dD cpr %d: lists from Verlet candidates (moves of 0.02-0.3 R, skin 0.4 R) that "
+                "differ from a scan",
+                dim, cells_per_radius);
   CheckClose(what, (double)kg[3], 0, 0);
   // rounds 1-3, 5 and 15 filter (5 on every rank), rounds 0, 4 and 14 gather
-  std::snprintf(what, sizeof what, "%dD cpr %d: builds served by candidates, summed over ranks (%lld builds per rank)", dim, cells_per_radius,
-                builds);
+  std::snprintf(what, sizeof what,
+                "%dD cpr %d: builds served by candidates, summed over ranks (%lld builds per rank)",
+                dim, cells_per_radius, builds);
   CheckClose(what, (double)kg[4], 5.0 * nranks, 0);
   long masks[2] = {filtered_rounds, gathering_rounds}, lo[2], hi[2];
   PetscCallMPI(MPI_Allreduce(masks, lo, 2, MPI_LONG, MPI_BAND, comm));
   PetscCallMPI(MPI_Allreduce(masks, hi, 2, MPI_LONG, MPI_BOR, comm));
-  const long filtered_expected = 1L << 1 | 1L << 2 | 1L << 3 | 1L << 5 | 1L << 15, gathering_expected = 1L << 0 | 1L << 4 | 1L << 14;
-  std::snprintf(what, sizeof what, "%dD cpr %d: the rounds served by candidates are 1-3, 5, 15 on every rank (bits %#lx..%#lx)", dim,
-                cells_per_radius, (unsigned long)lo[0], (unsigned long)hi[0]);
+  const long filtered_expected = 1L << 1 | 1L << 2 | 1L << 3 | 1L << 5 | 1L << 15,
+             gathering_expected = 1L << 0 | 1L << 4 | 1L << 14;
+  std::snprintf(
+      what, sizeof what,
+      "%dD cpr %d: the rounds served by candidates are 1-3, 5, 15 on every rank (bits %#lx..%#lx)",
+      dim, cells_per_radius, (unsigned long)lo[0], (unsigned long)hi[0]);
   CheckTrue(what, lo[0] == filtered_expected && hi[0] == filtered_expected);
-  std::snprintf(what, sizeof what, "%dD cpr %d: the rounds that gather are 0, 4 and 14 (one filter does not repay a gathering; bits %#lx..%#lx)",
+  std::snprintf(what, sizeof what,
+                "%dD cpr %d: the rounds that gather are 0, 4 and 14 (one filter does not repay a "
+                "gathering; bits %#lx..%#lx)",
                 dim, cells_per_radius, (unsigned long)lo[1], (unsigned long)hi[1]);
   CheckTrue(what, lo[1] == gathering_expected && hi[1] == gathering_expected);
   PetscFunctionReturn(0);
@@ -321,7 +362,9 @@ PetscErrorCode Run(int dim, int cells_per_radius) {
 
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# scan row pass: %s\n", CellList::UseWideRows(true) ? "wide (AVX-512 or AVX2) and portable" : "portable only"));
+  PetscCall(PetscPrintf(
+      PETSC_COMM_WORLD, "# scan row pass: %s\n",
+      CellList::UseWideRows(true) ? "wide (AVX-512 or AVX2) and portable" : "portable only"));
   for (int dim = 2; dim <= 3; ++dim)
     for (int cpr : {1, 2, 4}) PetscCall(Run(dim, cpr));
   const int verdict = impactsph_test::Verdict();

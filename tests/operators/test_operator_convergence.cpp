@@ -21,7 +21,8 @@ namespace {
 // Exact errors of the lattice operators for this field. On a regular lattice, with
 // r_a - r_b = o dx (o integer) and W radial, the terms odd in any o_d cancel, so
 //   f_h = G f,          G  = V sum_o W(|o| dx) prod_d cos(k o_d dx),
-//   grad_h f = (G'/k) grad f,  G' = -V sum_o F(|o| dx) o_x dx sin(k o_x dx) prod_{d>0} cos(k o_d dx),
+//   grad_h f = (G'/k) grad f,  G' = -V sum_o F(|o| dx) o_x dx sin(k o_x dx) prod_{d>0} cos(k o_d
+//   dx),
 // with V = 1 / sum_o W (eq. 3). The demo's errors are then |1 - G| max_a |f(x_a)| and
 // |G'/k - 1| max_a |grad f(x_a)| / k, maxima over the lattice points (cell centres).
 struct Predicted {
@@ -81,8 +82,11 @@ PetscErrorCode Study(int dim, const std::vector<int> &ns, double min_order, doub
   PetscFunctionBeginUser;
   MPI_Comm comm = PETSC_COMM_WORLD;
   std::vector<OperatorDemoResult> res(ns.size());
-  PetscCall(PetscPrintf(comm, "# %dD: n dx particles unity_err vol_spread interp_err grad_diff_err grad_summed_err "
-                              "order_interp order_grad seconds\n", dim));
+  PetscCall(PetscPrintf(
+      comm,
+      "# %dD: n dx particles unity_err vol_spread interp_err grad_diff_err grad_summed_err "
+      "order_interp order_grad seconds\n",
+      dim));
   for (size_t i = 0; i < ns.size(); ++i) {
     SphConfig cfg;
     cfg.dim = dim;
@@ -100,9 +104,10 @@ PetscErrorCode Study(int dim, const std::vector<int> &ns, double min_order, doub
       oi = std::log(res[i - 1].interp_error / res[i].interp_error) / ratio;
       og = std::log(res[i - 1].grad_diff_error / res[i].grad_diff_error) / ratio;
     }
-    PetscCall(PetscPrintf(comm, "%dD %3d %.5e %7lld %.2e %.2e %.6e %.6e %.6e %6.3f %6.3f %.2f\n", dim, ns[i],
-                          (double)res[i].dx, res[i].particles, (double)res[i].unity_error,
-                          (double)res[i].volume_spread, (double)res[i].interp_error, (double)res[i].grad_diff_error,
+    PetscCall(PetscPrintf(comm, "%dD %3d %.5e %7lld %.2e %.2e %.6e %.6e %.6e %6.3f %6.3f %.2f\n",
+                          dim, ns[i], (double)res[i].dx, res[i].particles,
+                          (double)res[i].unity_error, (double)res[i].volume_spread,
+                          (double)res[i].interp_error, (double)res[i].grad_diff_error,
                           (double)res[i].grad_summed_error, oi, og, t1 - t0));
   }
   char what[200];
@@ -114,18 +119,23 @@ PetscErrorCode Study(int dim, const std::vector<int> &ns, double min_order, doub
     // Regular lattice: V from eq. (3) is uniform and sum_b V_b W_ab = 1 to round-off.
     std::snprintf(what, sizeof what, "%dD n=%d: max |sum_b V_b W_ab - 1|", dim, ns[i]);
     CheckClose(what, res[i].unity_error, 0.0, 1e-14);
-    std::snprintf(what, sizeof what, "%dD n=%d: volume spread (max V - min V) / mean V", dim, ns[i]);
+    std::snprintf(what, sizeof what, "%dD n=%d: volume spread (max V - min V) / mean V", dim,
+                  ns[i]);
     CheckClose(what, res[i].volume_spread, 0.0, 1e-14);
     // On a regular lattice sum_b V_b grad W_ab = 0, so the summed form (1b) equals the
     // differenced one up to f_a times that round-off.
-    std::snprintf(what, sizeof what, "%dD n=%d: |summed - differenced gradient error| / differenced", dim, ns[i]);
-    CheckClose(what, std::fabs(res[i].grad_summed_error - res[i].grad_diff_error) / res[i].grad_diff_error, 0.0,
-               1e-9);
+    std::snprintf(what, sizeof what,
+                  "%dD n=%d: |summed - differenced gradient error| / differenced", dim, ns[i]);
+    CheckClose(
+        what, std::fabs(res[i].grad_summed_error - res[i].grad_diff_error) / res[i].grad_diff_error,
+        0.0, 1e-9);
     // The library's errors against the exact lattice multipliers (independent summation).
     const Predicted p = Predict(dim, ns[i]);
-    std::snprintf(what, sizeof what, "%dD n=%d: interpolation error / exact lattice value (%.6e)", dim, ns[i], p.interp);
+    std::snprintf(what, sizeof what, "%dD n=%d: interpolation error / exact lattice value (%.6e)",
+                  dim, ns[i], p.interp);
     CheckClose(what, res[i].interp_error / p.interp, 1.0, 1e-11);
-    std::snprintf(what, sizeof what, "%dD n=%d: differenced gradient error / exact lattice value (%.6e)", dim, ns[i],
+    std::snprintf(what, sizeof what,
+                  "%dD n=%d: differenced gradient error / exact lattice value (%.6e)", dim, ns[i],
                   p.grad);
     CheckClose(what, res[i].grad_diff_error / p.grad, 1.0, 1e-11);
     if (i == 0) continue;
@@ -133,15 +143,19 @@ PetscErrorCode Study(int dim, const std::vector<int> &ns, double min_order, doub
     const double oi = std::log(res[i - 1].interp_error / res[i].interp_error) / ratio;
     const double og = std::log(res[i - 1].grad_diff_error / res[i].grad_diff_error) / ratio;
     const double want = i + 1 == ns.size() ? final_order : min_order;
-    std::snprintf(what, sizeof what, "%dD n=%d->%d: observed order of the interpolation error %.4f >= %.2f", dim,
+    std::snprintf(what, sizeof what,
+                  "%dD n=%d->%d: observed order of the interpolation error %.4f >= %.2f", dim,
                   ns[i - 1], ns[i], oi, want);
     CheckTrue(what, oi >= want);
-    std::snprintf(what, sizeof what, "%dD n=%d->%d: observed order of the differenced gradient error %.4f >= %.2f",
+    std::snprintf(what, sizeof what,
+                  "%dD n=%d->%d: observed order of the differenced gradient error %.4f >= %.2f",
                   dim, ns[i - 1], ns[i], og, want);
     CheckTrue(what, og >= want);
     if (i >= 2) {
-      const double oi0 = std::log(res[i - 2].interp_error / res[i - 1].interp_error) / std::log(res[i - 2].dx / res[i - 1].dx);
-      std::snprintf(what, sizeof what, "%dD n=%d->%d: interpolation order rises towards 2 (%.4f > %.4f)", dim,
+      const double oi0 = std::log(res[i - 2].interp_error / res[i - 1].interp_error) /
+                         std::log(res[i - 2].dx / res[i - 1].dx);
+      std::snprintf(what, sizeof what,
+                    "%dD n=%d->%d: interpolation order rises towards 2 (%.4f > %.4f)", dim,
                     ns[i - 1], ns[i], oi, oi0);
       CheckTrue(what, oi > oi0 && oi < 2.05);
     }

@@ -2,9 +2,9 @@
 // Load balance of the process grid (src/parallel/balance.cpp): the cuts of one axis on
 // weights worked out by hand and on random weights (every range within the heaviest cell of
 // an even share), the minimum width, Domain::SetCellStarts (its checks, the owners it
-// implies), the cuts through a checkpoint section, and LoadBalance::Apply on particles crowded into one end of the box and a
-// weighted cluster: after the migration each rank owns an even share of the weight, within
-// what the cells allow.
+// implies), the cuts through a checkpoint section, and LoadBalance::Apply on particles crowded into
+// one end of the box and a weighted cluster: after the migration each rank owns an even share of
+// the weight, within what the cells allow.
 #include <petscsys.h>
 
 #include <algorithm>
@@ -33,21 +33,26 @@ std::string Str(const std::vector<int> &v) {
 }
 
 void CheckCuts(const char *what, const std::vector<int> &got, const std::vector<int> &want) {
-  const std::string text = std::string(what) + ": cuts " + Str(got) + " (expected " + Str(want) + ")";
+  const std::string text =
+      std::string(what) + ": cuts " + Str(got) + " (expected " + Str(want) + ")";
   CheckTrue(text.c_str(), Same(got, want));
 }
 
 void TestCuts() {
   CheckCuts("12 even cells on 3", BalancedCuts(std::vector<double>(12, 1.0), 3, 1), {0, 4, 8, 12});
   // total 28, half 14 = the weight of cells 0-4 exactly
-  CheckCuts("two heavy cells on 2", BalancedCuts({1, 1, 1, 1, 10, 10, 1, 1, 1, 1}, 2, 1), {0, 5, 10});
+  CheckCuts("two heavy cells on 2", BalancedCuts({1, 1, 1, 1, 10, 10, 1, 1, 1, 1}, 2, 1),
+            {0, 5, 10});
   // all weight in cell 0: the cuts go as far left as two cells per range allow
-  CheckCuts("one heavy cell, min 2 cells", BalancedCuts({100, 0, 0, 0, 0, 0, 0, 0, 0, 0}, 3, 2), {0, 2, 4, 10});
-  CheckCuts("no weight: even widths", BalancedCuts(std::vector<double>(10, 0.0), 3, 1), {0, 3, 6, 10});
+  CheckCuts("one heavy cell, min 2 cells", BalancedCuts({100, 0, 0, 0, 0, 0, 0, 0, 0, 0}, 3, 2),
+            {0, 2, 4, 10});
+  CheckCuts("no weight: even widths", BalancedCuts(std::vector<double>(10, 0.0), 3, 1),
+            {0, 3, 6, 10});
   CheckCuts("1 range", BalancedCuts({3, 4, 5}, 1, 1), {0, 3});
   // 5 cells on 2 ranks cannot give 4 each: 2 each at least
   const std::vector<int> narrow = BalancedCuts({0, 0, 0, 0, 9}, 2, 4);
-  CheckTrue("5 cells, 2 ranks, min 4 (as wide as the cells allow)", narrow.size() == 3 && narrow[1] >= 2 && narrow[1] <= 3);
+  CheckTrue("5 cells, 2 ranks, min 4 (as wide as the cells allow)",
+            narrow.size() == 3 && narrow[1] >= 2 && narrow[1] <= 3);
   // random weights: every range within the heaviest cell of an even share (each cut is the
   // nearer boundary to its target), the same cuts for the same weights
   for (int trial = 0; trial < 20; ++trial) {
@@ -55,7 +60,8 @@ void TestCuts() {
     std::vector<double> w(n);
     double total = 0, wmax = 0;
     for (int c = 0; c < n; ++c) {
-      w[c] = std::floor(50 * (1 + impactsph_test::Symmetric((std::uint64_t)c, (std::uint64_t)trial)));
+      w[c] =
+          std::floor(50 * (1 + impactsph_test::Symmetric((std::uint64_t)c, (std::uint64_t)trial)));
       if (c % 11 == 3) w[c] *= 20;  // clusters
       total += w[c];
       wmax = std::max(wmax, w[c]);
@@ -70,7 +76,9 @@ void TestCuts() {
       worst = std::max(worst, std::fabs(sum - total / P));
     }
     char what[160];
-    std::snprintf(what, sizeof what, "random weights, %d cells on %d: increasing cuts, every range within the heaviest cell (%.0f) of %.1f",
+    std::snprintf(what, sizeof what,
+                  "random weights, %d cells on %d: increasing cuts, every range within the "
+                  "heaviest cell (%.0f) of %.1f",
                   n, P, wmax, total / P);
     CheckTrue(what, increasing && worst <= wmax);
     CheckTrue("the same weights give the same cuts", Same(s, BalancedCuts(w, P, 1)));
@@ -105,7 +113,8 @@ PetscErrorCode TestDomainAndApply() {
   CheckTrue("SetCellStarts refuses the wrong number of starts", e2 != 0);
   if (size > 1) CheckTrue("SetCellStarts refuses empty ranges", e3 != 0);
   std::vector<int> starts(size + 1);
-  for (int i = 0; i <= size; ++i) starts[i] = i == size ? nc : i;  // ranks 0 .. size-2 one cell wide
+  for (int i = 0; i <= size; ++i)
+    starts[i] = i == size ? nc : i;  // ranks 0 .. size-2 one cell wide
   PetscCall(dom.SetCellStarts(0, starts));
   bool owners = true;
   for (int c = 0; c < nc; ++c) {
@@ -113,7 +122,8 @@ PetscErrorCode TestDomainAndApply() {
     const int want = c < size - 1 ? c : size - 1;
     owners = owners && dom.OwnerRank(x) == want;
   }
-  CheckTrue("after SetCellStarts every cell's position is owned by its range's rank", owners && dom.CellStarts(0) == starts);
+  CheckTrue("after SetCellStarts every cell's position is owned by its range's rank",
+            owners && dom.CellStarts(0) == starts);
   // the cuts through a checkpoint section: restored on the same grid, refused on another
   StateSection saved;
   LoadBalance::SaveCuts(dom, &saved);
@@ -122,12 +132,14 @@ PetscErrorCode TestDomainAndApply() {
   PetscCall(dom.SetCellStarts(0, even));
   bool restored = false;
   PetscCall(LoadBalance::RestoreCuts(saved, dom, &restored));
-  CheckTrue("SaveCuts then RestoreCuts gives the saved cuts back", restored && dom.CellStarts(0) == starts);
+  CheckTrue("SaveCuts then RestoreCuts gives the saved cuts back",
+            restored && dom.CellStarts(0) == starts);
   StateSection other = saved;
   other.ints[0] += 1;  // another cell count along x
   PetscCall(dom.SetCellStarts(0, even));
   PetscCall(LoadBalance::RestoreCuts(other, dom, &restored));
-  CheckTrue("RestoreCuts leaves the cuts of another grid alone", !restored && dom.CellStarts(0) == even);
+  CheckTrue("RestoreCuts leaves the cuts of another grid alone",
+            !restored && dom.CellStarts(0) == even);
   PetscCall(dom.SetCellStarts(0, starts));
 
   // Apply: a lattice of spacing dx, twice as dense in x < 1 (the crowd), with a cluster of
@@ -153,7 +165,9 @@ PetscErrorCode TestDomainAndApply() {
   PetscCall(impactsph_test::AppendParticles(particles, ids, x, m));
   const Real w_implicit = 4;
   // a particle's weight in round 0 (counts) and round 1 (the cluster's rows weigh 1 + 4)
-  auto weight = [&](int round, Real x0) { return 1 + (round == 1 && x0 > 3.0 && x0 < 3.5 ? w_implicit : 0.0); };
+  auto weight = [&](int round, Real x0) {
+    return 1 + (round == 1 && x0 > 3.0 && x0 < 3.5 ? w_implicit : 0.0);
+  };
   PetscCall(PetscOptionsSetValue(nullptr, "-domain_balance_every", "1"));
   PetscCall(PetscOptionsSetValue(nullptr, "-domain_balance_implicit_weight", "4"));
   LoadBalance balance;
@@ -204,10 +218,14 @@ PetscErrorCode TestDomainAndApply() {
     double worst = 0, local = std::fabs(mine - total / size);
     PetscCallMPI(MPI_Allreduce(&local, &worst, 1, MPI_DOUBLE, MPI_MAX, comm));
     char what[200];
-    std::snprintf(what, sizeof what, "Apply (%s) on %d ranks: each rank's weight within a column of cells (%.0f) of the even share %.1f",
+    std::snprintf(what, sizeof what,
+                  "Apply (%s) on %d ranks: each rank's weight within a column of cells (%.0f) of "
+                  "the even share %.1f",
                   round ? "counts and implicit rows" : "counts", (int)size, cmax, total / size);
     CheckTrue(what, worst <= cmax);
-    if (size == 1) CheckTrue("1 rank: the cut is the whole axis", dom.CellStarts(0) == std::vector<int>({0, nc}));
+    if (size == 1)
+      CheckTrue("1 rank: the cut is the whole axis",
+                dom.CellStarts(0) == std::vector<int>({0, nc}));
   }
   PetscCall(PetscOptionsClearValue(nullptr, "-domain_balance_every"));
   PetscCall(PetscOptionsClearValue(nullptr, "-domain_balance_implicit_weight"));

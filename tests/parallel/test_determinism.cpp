@@ -40,8 +40,8 @@ struct Case {
 // the in-skin move.
 int RecordSize(int dim) { return 3 + 2 * dim; }
 
-PetscErrorCode Compute(MPI_Comm comm, const Case &c, const int grid[3], std::vector<GlobalId> *ids_out,
-                       std::vector<Real> *rec_out, int *grid_out) {
+PetscErrorCode Compute(MPI_Comm comm, const Case &c, const int grid[3],
+                       std::vector<GlobalId> *ids_out, std::vector<Real> *rec_out, int *grid_out) {
   PetscFunctionBeginUser;
   PetscMPIInt rank, size;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -68,7 +68,8 @@ PetscErrorCode Compute(MPI_Comm comm, const Case &c, const int grid[3], std::vec
       const GlobalId idx[3] = {id % n[0], (id / n[0]) % n[1], id / ((GlobalId)n[0] * n[1])};
       ids[id] = id;
       for (int d = 0; d < dim; ++d) {
-        Real v = c.lower[d] + (idx[d] + 0.5) * c.dx + 0.25 * c.dx * impactsph_test::Symmetric(id, d);
+        Real v =
+            c.lower[d] + (idx[d] + 0.5) * c.dx + 0.25 * c.dx * impactsph_test::Symmetric(id, d);
         if (c.bc[d] == C) v = std::min(std::max(v, c.lower[d]), c.upper[d]);
         x[(size_t)dim * id + d] = v;  // periodic axes: wrapped by Migrate
       }
@@ -88,7 +89,8 @@ PetscErrorCode Compute(MPI_Comm comm, const Case &c, const int grid[3], std::vec
   for (PetscInt a = 0; a < n; ++a) {
     const Real *xa = &xo[(size_t)dim * a];
     Real v = 0.1 * xa[1];
-    Real p = std::sin(2 * M_PI * xa[0] / (c.upper[0] - c.lower[0])) * std::cos(2 * M_PI * xa[1] / (c.upper[1] - c.lower[1]));
+    Real p = std::sin(2 * M_PI * xa[0] / (c.upper[0] - c.lower[0])) *
+             std::cos(2 * M_PI * xa[1] / (c.upper[1] - c.lower[1]));
     if (dim == 3) p *= std::cos(2 * M_PI * xa[2] / (c.upper[2] - c.lower[2]));
     f[a] = p + v;
   }
@@ -135,9 +137,10 @@ PetscErrorCode Compute(MPI_Comm comm, const Case &c, const int grid[3], std::vec
   }
   std::vector<GlobalId> gid(rank == 0 ? displs[size] : 0);
   std::vector<Real> grec(rank == 0 ? (size_t)displs[size] * rs : 0);
-  PetscCallMPI(MPI_Gatherv(idv.data(), ln, MPI_INT64_T, gid.data(), counts.data(), displs.data(), MPI_INT64_T, 0, comm));
-  PetscCallMPI(MPI_Gatherv(rec.data(), ln * rs, MPI_DOUBLE, grec.data(), rcounts.data(), rdispls.data(), MPI_DOUBLE, 0,
-                           comm));
+  PetscCallMPI(MPI_Gatherv(idv.data(), ln, MPI_INT64_T, gid.data(), counts.data(), displs.data(),
+                           MPI_INT64_T, 0, comm));
+  PetscCallMPI(MPI_Gatherv(rec.data(), ln * rs, MPI_DOUBLE, grec.data(), rcounts.data(),
+                           rdispls.data(), MPI_DOUBLE, 0, comm));
   if (rank == 0) {  // sorted by id
     std::vector<int> perm(gid.size());
     for (size_t k = 0; k < perm.size(); ++k) perm[k] = (int)k;
@@ -146,7 +149,8 @@ PetscErrorCode Compute(MPI_Comm comm, const Case &c, const int grid[3], std::vec
     rec_out->resize(grec.size());
     for (size_t k = 0; k < perm.size(); ++k) {
       (*ids_out)[k] = gid[perm[k]];
-      std::copy(&grec[(size_t)rs * perm[k]], &grec[(size_t)rs * perm[k]] + rs, &(*rec_out)[(size_t)rs * k]);
+      std::copy(&grec[(size_t)rs * perm[k]], &grec[(size_t)rs * perm[k]] + rs,
+                &(*rec_out)[(size_t)rs * k]);
     }
   }
   PetscFunctionReturn(0);
@@ -180,7 +184,8 @@ int main(int argc, char **argv) {
       grids.push_back(dim == 3 ? std::vector<int>{2, 2, 2} : std::vector<int>{4, 2, 0});
       grids.push_back(dim == 3 ? std::vector<int>{1, 2, 4} : std::vector<int>{2, 4, 0});
     }
-    if (size == 2) grids.push_back(dim == 3 ? std::vector<int>{2, 1, 1} : std::vector<int>{1, 2, 0});
+    if (size == 2)
+      grids.push_back(dim == 3 ? std::vector<int>{2, 1, 1} : std::vector<int>{1, 2, 0});
     std::vector<std::vector<GlobalId>> pids(grids.size());
     std::vector<std::vector<Real>> precs(grids.size());
     std::vector<std::vector<int>> used(grids.size(), std::vector<int>(3));
@@ -195,8 +200,8 @@ int main(int argc, char **argv) {
       int sgrid[3];
       const int decide[3] = {0, 0, 0};
       PetscCall(Compute(PETSC_COMM_SELF, c, decide, &sid, &srec, sgrid));
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "# %s: %zu particles, serial fingerprint %016llx\n", c.name.c_str(),
-                            sid.size(), Fingerprint(srec)));
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "# %s: %zu particles, serial fingerprint %016llx\n",
+                            c.name.c_str(), sid.size(), Fingerprint(srec)));
       for (size_t g = 0; g < grids.size(); ++g) {
         long long differ = 0;
         double maxdiff = 0;
@@ -209,13 +214,15 @@ int main(int argc, char **argv) {
               maxdiff = std::max(maxdiff, (double)std::fabs(a - b));
             }
         char what[256];
-        std::snprintf(what, sizeof what, "%s, %d ranks, grid %dx%dx%d: same particle ids as serial", c.name.c_str(),
-                      (int)size, used[g][0], used[g][1], used[g][2]);
+        std::snprintf(what, sizeof what, "%s, %d ranks, grid %dx%dx%d: same particle ids as serial",
+                      c.name.c_str(), (int)size, used[g][0], used[g][1], used[g][2]);
         CheckTrue(what, same_ids && !sid.empty());
         std::snprintf(what, sizeof what,
-                      "%s, %d ranks, grid %dx%dx%d: number of values (V, f_h, grad diff, grad summed, V after "
+                      "%s, %d ranks, grid %dx%dx%d: number of values (V, f_h, grad diff, grad "
+                      "summed, V after "
                       "move) differing bitwise from serial (fingerprint %016llx, max |diff| %.1e)",
-                      c.name.c_str(), (int)size, used[g][0], used[g][1], used[g][2], Fingerprint(precs[g]), maxdiff);
+                      c.name.c_str(), (int)size, used[g][0], used[g][1], used[g][2],
+                      Fingerprint(precs[g]), maxdiff);
         CheckClose(what, (double)differ, 0, 0);
       }
       // The values are not trivial: volumes near dx^dim, a gradient of order one.
@@ -223,13 +230,16 @@ int main(int argc, char **argv) {
       for (size_t k = 0; k < sid.size(); ++k) {
         vmin = std::min(vmin, (double)srec[(size_t)rs * k]);
         vmax = std::max(vmax, (double)srec[(size_t)rs * k]);
-        for (int d = 0; d < dim; ++d) gmax = std::max(gmax, (double)std::fabs(srec[(size_t)rs * k + 2 + d]));
+        for (int d = 0; d < dim; ++d)
+          gmax = std::max(gmax, (double)std::fabs(srec[(size_t)rs * k + 2 + d]));
       }
       const double vlat = std::pow(c.dx, dim);
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "# %s: V / dx^dim in [%.4f, %.4f], max |grad f| %.3f, %.2f s\n",
+      PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                            "# %s: V / dx^dim in [%.4f, %.4f], max |grad f| %.3f, %.2f s\n",
                             c.name.c_str(), vmin / vlat, vmax / vlat, gmax, MPI_Wtime() - t0));
       char what[256];
-      std::snprintf(what, sizeof what, "%s: perturbed lattice gives non-uniform volumes near dx^dim", c.name.c_str());
+      std::snprintf(what, sizeof what,
+                    "%s: perturbed lattice gives non-uniform volumes near dx^dim", c.name.c_str());
       CheckTrue(what, vmin > 0.5 * vlat && vmax < 2 * vlat && vmax - vmin > 0.01 * vlat);
     }
   }

@@ -50,7 +50,8 @@ Real Clamp(const Case &c, int d, Real x) {
 // The particle set: a lattice perturbed by up to 0.3 dx per axis (every 5th id unperturbed,
 // so some sit exactly on x = lower + i dx), then 3^dim points at and 1e-10 dx around each
 // rank's lower corner and the domain's upper corner. Same on every rank.
-void MakeParticles(const Case &c, const Domain &domain, int nranks, std::vector<GlobalId> &ids, std::vector<Real> &x) {
+void MakeParticles(const Case &c, const Domain &domain, int nranks, std::vector<GlobalId> &ids,
+                   std::vector<Real> &x) {
   const int dim = c.dim;
   int n[3] = {1, 1, 1};
   for (int d = 0; d < dim; ++d) n[d] = (int)std::lround((c.upper[d] - c.lower[d]) / c.dx);
@@ -78,7 +79,8 @@ void MakeParticles(const Case &c, const Domain &domain, int nranks, std::vector<
     for (int m = 0; m < nn; ++m) {
       ids.push_back(id++);
       int code = m;
-      for (int d = 0; d < dim; ++d, code /= 3) x.push_back(Clamp(c, d, corner[d] + (code % 3 - 1) * eps));
+      for (int d = 0; d < dim; ++d, code /= 3)
+        x.push_back(Clamp(c, d, corner[d] + (code % 3 - 1) * eps));
     }
 }
 
@@ -89,8 +91,8 @@ struct Pair {
 };
 
 struct Stats {
-  long long owned = 0, pairs = 0, mismatched_lists = 0, borderline = 0, ghosts = 0, bad_ghosts = 0, dup_ghosts = 0,
-            mismatched_moved = 0;
+  long long owned = 0, pairs = 0, mismatched_lists = 0, borderline = 0, ghosts = 0, bad_ghosts = 0,
+            dup_ghosts = 0, mismatched_moved = 0;
   double max_dr = 0;
 };
 
@@ -115,7 +117,9 @@ PetscErrorCode RunCase(const Case &c, const int grid[3], Stats *st) {
   Particles particles;
   PetscCall(particles.Create(comm, dim));
   PetscCall(particles.FinalizeFields());
-  if (rank == 0) PetscCall(impactsph_test::AppendParticles(particles, ids, x, std::vector<Real>(ids.size(), 1.0)));
+  if (rank == 0)
+    PetscCall(
+        impactsph_test::AppendParticles(particles, ids, x, std::vector<Real>(ids.size(), 1.0)));
   PetscCall(Migrate(particles, domain, nullptr));  // distributes from rank 0 and wraps
 
   char what[256];
@@ -124,7 +128,8 @@ PetscErrorCode RunCase(const Case &c, const int grid[3], Stats *st) {
   PetscCall(impactsph_test::AllGatherParticles(particles, &all));
   bool ids_ok = (GlobalId)all.id.size() == N;
   for (GlobalId i = 0; ids_ok && i < N; ++i) ids_ok = all.id[i] == i;
-  std::snprintf(what, sizeof what, "%s grid %dx%dx%d: after Migrate every id 0..%lld owned exactly once", tag,
+  std::snprintf(what, sizeof what,
+                "%s grid %dx%dx%d: after Migrate every id 0..%lld owned exactly once", tag,
                 domain.ProcGrid(0), domain.ProcGrid(1), domain.ProcGrid(2), (long long)N - 1);
   CheckTrue(what, ids_ok);
   if (!ids_ok) PetscFunctionReturn(0);
@@ -133,16 +138,18 @@ PetscErrorCode RunCase(const Case &c, const int grid[3], Stats *st) {
     const Real *xi = &all.x[(size_t)dim * i];
     owner_ok = owner_ok && domain.OwnerRank(xi) == all.owner[i];
     for (int d = 0; d < dim; ++d) {
-      const bool in = xi[d] >= c.lower[d] && (c.bc[d] == C ? xi[d] <= c.upper[d] : xi[d] < c.upper[d]);
+      const bool in =
+          xi[d] >= c.lower[d] && (c.bc[d] == C ? xi[d] <= c.upper[d] : xi[d] < c.upper[d]);
       if (!in && rank == 0)
-        std::printf("# %s: particle id %lld axis %d at %.17g outside [%.17g, %.17g)\n", tag, (long long)i, d,
-                    (double)xi[d], (double)c.lower[d], (double)c.upper[d]);
+        std::printf("# %s: particle id %lld axis %d at %.17g outside [%.17g, %.17g)\n", tag,
+                    (long long)i, d, (double)xi[d], (double)c.lower[d], (double)c.upper[d]);
       inside_ok = inside_ok && in;
     }
   }
   std::snprintf(what, sizeof what, "%s: each particle is on the rank Domain::OwnerRank names", tag);
   CheckTrue(what, owner_ok);
-  std::snprintf(what, sizeof what, "%s: every position inside the box (periodic axes wrapped to [lower, upper))", tag);
+  std::snprintf(what, sizeof what,
+                "%s: every position inside the box (periodic axes wrapped to [lower, upper))", tag);
   CheckTrue(what, inside_ok);
 
   Neighbourhood nb;
@@ -237,8 +244,9 @@ PetscErrorCode RunCase(const Case &c, const int grid[3], Stats *st) {
       }
       if (!same) {
         if (*mismatched < 3)
-          std::printf("[%d] %s: particle id %lld: library %zu neighbours, brute force %zu (radius %g)\n", rank, tag,
-                      (long long)lid[la], lib.size(), ref.size(), (double)radius);
+          std::printf(
+              "[%d] %s: particle id %lld: library %zu neighbours, brute force %zu (radius %g)\n",
+              rank, tag, (long long)lid[la], lib.size(), ref.size(), (double)radius);
         ++*mismatched;
       }
       st->pairs += (long long)lib.size();
@@ -254,7 +262,8 @@ PetscErrorCode RunCase(const Case &c, const int grid[3], Stats *st) {
   std::vector<Real> moved = all.x;
   const Real amp = 0.5 * domain.Skin() * (1 - 1e-9);
   for (GlobalId b = 0; b < N; ++b)
-    for (int d = 0; d < dim; ++d) moved[(size_t)dim * b + d] += amp * impactsph_test::Symmetric(b, 20 + d);
+    for (int d = 0; d < dim; ++d)
+      moved[(size_t)dim * b + d] += amp * impactsph_test::Symmetric(b, 20 + d);
   std::vector<Real> xo((size_t)nown * dim);
   for (PetscInt i = 0; i < nown; ++i)
     for (int d = 0; d < dim; ++d) xo[(size_t)dim * i + d] = moved[(size_t)dim * lid[i] + d];
@@ -273,11 +282,39 @@ int main(int argc, char **argv) {
   const std::vector<Case> cases = {
       {"3D periodic", 3, {-0.3, 0.1, 0.25}, {0.9, 1.3, 1.45}, {P, P, P}, 0.1, 2, {1, 4, 2}},
       {"3D periodic, 1 cell per R", 3, {0, 0, 0}, {1.2, 1.2, 1.2}, {P, P, P}, 0.1, 1, {2, 2, 2}},
-      {"3D periodic x / closed y / open z", 3, {0, -0.5, 0.2}, {1.2, 0.5, 1.3}, {P, C, O}, 0.1, 3, {4, 2, 1}},
-      {"3D thin periodic z (L_z = 0.4 < 2R)", 3, {0, 0, 0}, {1.2, 0.8, 0.4}, {P, C, P}, 0.1, 2, {4, 2, 1}},
-      {"2D periodic, 1 cell per R", 2, {0.05, -0.4, 0}, {1.55, 0.8, 0}, {P, P, C}, 0.1, 1, {4, 2, 0}},
+      {"3D periodic x / closed y / open z",
+       3,
+       {0, -0.5, 0.2},
+       {1.2, 0.5, 1.3},
+       {P, C, O},
+       0.1,
+       3,
+       {4, 2, 1}},
+      {"3D thin periodic z (L_z = 0.4 < 2R)",
+       3,
+       {0, 0, 0},
+       {1.2, 0.8, 0.4},
+       {P, C, P},
+       0.1,
+       2,
+       {4, 2, 1}},
+      {"2D periodic, 1 cell per R",
+       2,
+       {0.05, -0.4, 0},
+       {1.55, 0.8, 0},
+       {P, P, C},
+       0.1,
+       1,
+       {4, 2, 0}},
       {"2D open x / periodic y", 2, {0, 0, 0}, {1.2, 0.9, 0}, {O, P, C}, 0.1, 2, {2, 4, 0}},
-      {"2D closed x / thin periodic y (L_y = 0.4)", 2, {0, 0, 0}, {1.5, 0.4, 0}, {C, P, C}, 0.1, 2, {8, 1, 0}},
+      {"2D closed x / thin periodic y (L_y = 0.4)",
+       2,
+       {0, 0, 0},
+       {1.5, 0.4, 0},
+       {C, P, C},
+       0.1,
+       2,
+       {8, 1, 0}},
   };
   // Process grids: PETSc's choice, and explicit ones (x fastest in the rank numbering).
   for (const Case &c : cases) {
@@ -303,19 +340,25 @@ int main(int argc, char **argv) {
       double gdr;
       PetscCallMPI(MPI_Allreduce(&st.max_dr, &gdr, 1, MPI_DOUBLE, MPI_MAX, comm));
       char what[256];
-      std::snprintf(what, sizeof what, "%s grid %d,%d,%d", c.name.c_str(), grid[0], grid[1], grid[2]);
-      PetscCall(PetscPrintf(comm,
-                            "# %s: %lld owned particles, %lld neighbour pairs (R, 0.55R, R after the move), %lld ghosts, %lld "
-                            "pairs within round-off of the radius (compared too), max |dr| %.2e, %.2f s\n",
-                            what, glob[0], glob[1], glob[4], glob[3], gdr, MPI_Wtime() - t0));
+      std::snprintf(what, sizeof what, "%s grid %d,%d,%d", c.name.c_str(), grid[0], grid[1],
+                    grid[2]);
+      PetscCall(PetscPrintf(
+          comm,
+          "# %s: %lld owned particles, %lld neighbour pairs (R, 0.55R, R after the move), %lld "
+          "ghosts, %lld "
+          "pairs within round-off of the radius (compared too), max |dr| %.2e, %.2f s\n",
+          what, glob[0], glob[1], glob[4], glob[3], gdr, MPI_Wtime() - t0));
       std::string w(what);
-      CheckClose((w + ": owned particles with a wrong neighbour set (at R and 0.55R)").c_str(), (double)glob[2], 0, 0);
-      CheckClose((w + ": same after moving up to skin/2 per axis and Update without Rebuild").c_str(), (double)glob[7],
-                 0, 0);
+      CheckClose((w + ": owned particles with a wrong neighbour set (at R and 0.55R)").c_str(),
+                 (double)glob[2], 0, 0);
+      CheckClose(
+          (w + ": same after moving up to skin/2 per axis and Update without Rebuild").c_str(),
+          (double)glob[7], 0, 0);
       CheckClose((w + ": max |r_library - r_bruteforce| [m]").c_str(), gdr, 0, 1e-12);
-      CheckClose((w + ": ghosts that are not an exact periodic image of their particle").c_str(), (double)glob[5], 0,
-                 0);
-      CheckClose((w + ": ghosts duplicated (same id and shift) on one rank").c_str(), (double)glob[6], 0, 0);
+      CheckClose((w + ": ghosts that are not an exact periodic image of their particle").c_str(),
+                 (double)glob[5], 0, 0);
+      CheckClose((w + ": ghosts duplicated (same id and shift) on one rank").c_str(),
+                 (double)glob[6], 0, 0);
       CheckTrue((w + ": neighbour pairs were compared").c_str(), glob[1] > 0 && glob[0] > 0);
     }
   }

@@ -55,7 +55,8 @@ struct Reference {
 void Move(const Setup &c, const Domain &dom, GlobalId id, int step, Real *x) {
   const Real scale = c.dx / std::sqrt((Real)c.dim);
   for (int d = 0; d < c.dim; ++d) {
-    const Real dd = scale * impactsph_test::Symmetric((std::uint64_t)id, (std::uint64_t)step * 3 + d);
+    const Real dd =
+        scale * impactsph_test::Symmetric((std::uint64_t)id, (std::uint64_t)step * 3 + d);
     Real y = x[d] + dd;
     if (dom.Boundary(d) == C && (y < c.lower[d] || y > c.upper[d])) y = x[d] - dd;
     x[d] = y;
@@ -69,22 +70,22 @@ bool BeyondOpenRef(const Setup &c, const Real *x) {
 }
 
 struct Tally {
-  long long failures_ids = 0, failures_book = 0, failures_fields = 0, failures_owner = 0, failures_pos = 0,
-            failures_mass = 0;
+  long long failures_ids = 0, failures_book = 0, failures_fields = 0, failures_owner = 0,
+            failures_pos = 0, failures_mass = 0;
   int first_bad_step = -1;
   double max_periodic_dev = 0;
 };
 
 // All invariants after one Migrate; returns the number of violated ones.
-PetscErrorCode CheckState(const Setup &c, const Domain &dom, Particles &particles, const Reference &ref,
-                          const MassBookkeeping &book, int step, Tally *t) {
+PetscErrorCode CheckState(const Setup &c, const Domain &dom, Particles &particles,
+                          const Reference &ref, const MassBookkeeping &book, int step, Tally *t) {
   PetscFunctionBeginUser;
   MPI_Comm comm = particles.Comm();
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   const int dim = c.dim;
-  long long before = t->failures_ids + t->failures_book + t->failures_fields + t->failures_owner + t->failures_pos +
-                     t->failures_mass;
+  long long before = t->failures_ids + t->failures_book + t->failures_fields + t->failures_owner +
+                     t->failures_pos + t->failures_mass;
   // (1) the set of ids is exactly the replayed alive set
   impactsph_test::GatheredParticles all;
   PetscCall(impactsph_test::AllGatherParticles(particles, &all));
@@ -93,7 +94,8 @@ PetscErrorCode CheckState(const Setup &c, const Domain &dom, Particles &particle
     if (ref.alive[i]) expect.push_back((GlobalId)i);
   if (all.id != expect) ++t->failures_ids;
   // (2) bookkeeping: counts and (integer, hence exact) masses
-  if (book.removed_count != ref.removed || book.removed_mass != ref.removed_mass) ++t->failures_book;
+  if (book.removed_count != ref.removed || book.removed_mass != ref.removed_mass)
+    ++t->failures_book;
   Real total = 0, expect_total = 0;
   PetscCall(TotalMass(particles, &total));
   for (GlobalId id : expect) expect_total += MassOf(id);
@@ -112,8 +114,10 @@ PetscErrorCode CheckState(const Setup &c, const Domain &dom, Particles &particle
   for (PetscInt i = 0; i < n; ++i) {
     const Real *xi = x + dim * i;
     const GlobalId pid = id[i];
-    if (pid < 0 || pid >= (GlobalId)ref.alive.size() || !ref.alive[pid]) continue;  // counted in (1)
-    if (m[i] != MassOf(pid) || phase[i] != PhaseOf(pid) || u[dim * i] != MarkOf(pid)) ++t->failures_fields;
+    if (pid < 0 || pid >= (GlobalId)ref.alive.size() || !ref.alive[pid])
+      continue;  // counted in (1)
+    if (m[i] != MassOf(pid) || phase[i] != PhaseOf(pid) || u[dim * i] != MarkOf(pid))
+      ++t->failures_fields;
     if (dom.OwnerRank(xi) != rank) ++t->failures_owner;
     bool ok = true;
     for (int d = 0; d < dim; ++d) {
@@ -134,14 +138,15 @@ PetscErrorCode CheckState(const Setup &c, const Domain &dom, Particles &particle
   PetscCall(particles.RestoreField(field::kVelocity, &u));
   PetscCall(particles.RestoreField(field::kMass, &m));
   PetscCall(particles.RestoreField(field::kPosition, &x));
-  const long long after = t->failures_ids + t->failures_book + t->failures_fields + t->failures_owner +
-                          t->failures_pos + t->failures_mass;
+  const long long after = t->failures_ids + t->failures_book + t->failures_fields +
+                          t->failures_owner + t->failures_pos + t->failures_mass;
   if (after > before && t->first_bad_step < 0) t->first_bad_step = step;
   PetscFunctionReturn(0);
 }
 
 // Sets the position of particle id (on whichever rank holds it) and in the reference.
-PetscErrorCode Place(Particles &particles, Reference &ref, int dim, GlobalId pid, const Real *xnew) {
+PetscErrorCode Place(Particles &particles, Reference &ref, int dim, GlobalId pid,
+                     const Real *xnew) {
   PetscFunctionBeginUser;
   for (int d = 0; d < dim; ++d) ref.x[(size_t)dim * pid + d] = xnew[d];
   PetscInt n;
@@ -239,7 +244,8 @@ PetscErrorCode RunSetup(const Setup &c) {
   for (int d = 0; d < dim; ++d) mid[d] = 0.5 * (c.lower[d] + c.upper[d]);
   for (int d = 0; d < dim; ++d) {
     const Real lo = c.lower[d], hi = c.upper[d], L = hi - lo;
-    std::vector<Real> vals = {lo, hi, std::nextafter(lo, lo - 1), std::nextafter(hi, hi + 1), std::nextafter(hi, lo)};
+    std::vector<Real> vals = {lo, hi, std::nextafter(lo, lo - 1), std::nextafter(hi, hi + 1),
+                              std::nextafter(hi, lo)};
     if (c.bc[d] == P) vals.insert(vals.end(), {lo - 3.5 * L, hi + 4.25 * L, lo - L, hi + L});
     for (Real v : vals) {
       if (c.bc[d] == C && (v < lo || v > hi)) continue;  // an error, tested below
@@ -260,18 +266,20 @@ PetscErrorCode RunSetup(const Setup &c) {
   const char *tag = c.name.c_str();
   PetscInt gsize;
   PetscCall(particles.GlobalSize(&gsize));
-  PetscCall(PetscPrintf(comm,
-                        "# %s: %lld particles, %d steps: %lld removed by the walk, %lld by the edge step, %d left; "
-                        "process grid %dx%dx%d; max periodic deviation %.2e m; %.2f s\n",
-                        tag, (long long)N, c.steps, walk_removed, ref.removed - walk_removed, (int)gsize,
-                        dom.ProcGrid(0), dom.ProcGrid(1), dom.ProcGrid(2), t.max_periodic_dev, MPI_Wtime() - t0));
-  long long loc[6] = {t.failures_ids, t.failures_book, t.failures_fields, t.failures_owner, t.failures_pos,
-                      t.failures_mass},
+  PetscCall(PetscPrintf(
+      comm,
+      "# %s: %lld particles, %d steps: %lld removed by the walk, %lld by the edge step, %d left; "
+      "process grid %dx%dx%d; max periodic deviation %.2e m; %.2f s\n",
+      tag, (long long)N, c.steps, walk_removed, ref.removed - walk_removed, (int)gsize,
+      dom.ProcGrid(0), dom.ProcGrid(1), dom.ProcGrid(2), t.max_periodic_dev, MPI_Wtime() - t0));
+  long long loc[6] = {t.failures_ids,   t.failures_book, t.failures_fields,
+                      t.failures_owner, t.failures_pos,  t.failures_mass},
             glob[6];
   PetscCallMPI(MPI_Allreduce(loc, glob, 6, MPI_LONG_LONG, MPI_SUM, comm));
   int first_bad = t.first_bad_step < 0 ? 1 << 30 : t.first_bad_step, gfirst;
   PetscCallMPI(MPI_Allreduce(&first_bad, &gfirst, 1, MPI_INT, MPI_MIN, comm));
-  if (gfirst < (1 << 30)) PetscCall(PetscPrintf(comm, "# %s: first failing step %d\n", tag, gfirst));
+  if (gfirst < (1 << 30))
+    PetscCall(PetscPrintf(comm, "# %s: first failing step %d\n", tag, gfirst));
   auto chk = [&](const char *s, long long v) {
     std::snprintf(what, sizeof what, "%s: migrations where %s", tag, s);
     CheckClose(what, (double)v, 0, 0);
@@ -282,7 +290,8 @@ PetscErrorCode RunSetup(const Setup &c) {
   chk("a particle's mass/phase/velocity are not its own", glob[2]);
   chk("a particle is not on its owner rank", glob[3]);
   chk("a position is outside the box or not the replayed one", glob[4]);
-  std::snprintf(what, sizeof what, "%s: the walk removed some but not all particles (the test has teeth)", tag);
+  std::snprintf(what, sizeof what,
+                "%s: the walk removed some but not all particles (the test has teeth)", tag);
   CheckTrue(what, walk_removed > N / 20 && walk_removed < N - N / 20);
   std::snprintf(what, sizeof what, "%s: removed count = %lld (replayed)", tag, ref.removed);
   CheckClose(what, (double)book.removed_count, (double)ref.removed, 0);
@@ -299,8 +308,10 @@ PetscErrorCode RunSetup(const Setup &c) {
   for (int trial = 0; trial < 2; ++trial) {
     if (trial == 0 && closed_axis < 0) continue;
     std::vector<Real> bad = keep;
-    if (trial == 0) bad[closed_axis] = c.upper[closed_axis] + 0.25 * c.dx;
-    else bad[0] = NAN;
+    if (trial == 0)
+      bad[closed_axis] = c.upper[closed_axis] + 0.25 * c.dx;
+    else
+      bad[0] = NAN;
     PetscCall(Place(particles, ref, dim, victim, bad.data()));
     PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
     const PetscErrorCode ierr = Migrate(particles, dom, &book);
@@ -314,10 +325,11 @@ PetscErrorCode RunSetup(const Setup &c) {
     PetscCall(Migrate(particles, dom, &book));
     Tally t2;
     PetscCall(CheckState(c, dom, particles, ref, book, -1, &t2));
-    std::snprintf(what, sizeof what, "%s: after the failed Migrate (%s) the swarm migrates correctly again", tag,
+    std::snprintf(what, sizeof what,
+                  "%s: after the failed Migrate (%s) the swarm migrates correctly again", tag,
                   trial == 0 ? "closed" : "NaN");
-    long long l2 = t2.failures_ids + t2.failures_book + t2.failures_fields + t2.failures_owner + t2.failures_pos +
-                   t2.failures_mass,
+    long long l2 = t2.failures_ids + t2.failures_book + t2.failures_fields + t2.failures_owner +
+                   t2.failures_pos + t2.failures_mass,
               g2;
     PetscCallMPI(MPI_Allreduce(&l2, &g2, 1, MPI_LONG_LONG, MPI_SUM, comm));
     CheckClose(what, (double)g2, 0, 0);
@@ -330,7 +342,13 @@ PetscErrorCode RunSetup(const Setup &c) {
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
   const std::vector<Setup> setups = {
-      {"3D periodic x / closed y / open z", 3, {0.1, -0.2, 0.0}, {1.3, 0.8, 1.5}, {P, C, O}, 0.1, 120},
+      {"3D periodic x / closed y / open z",
+       3,
+       {0.1, -0.2, 0.0},
+       {1.3, 0.8, 1.5},
+       {P, C, O},
+       0.1,
+       120},
       {"3D open x / periodic y, z", 3, {-0.35, 0.0, 0.05}, {0.85, 0.9, 0.85}, {O, P, P}, 0.1, 120},
       {"2D open x / periodic y", 2, {0.0, -0.4, 0}, {1.0, 0.8, 0}, {O, P, C}, 0.05, 150},
   };

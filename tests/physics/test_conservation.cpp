@@ -25,10 +25,10 @@ using impactsph_test::CheckTrue;
 namespace {
 
 struct Drift {
-  double max_rel = 0;       // max over steps of |P(t) - P(0) - J_st(t)| / sum m |u|(0)
-  double max_raw = 0;       // max over steps of |P(t) - P(0)| / sum m |u|(0)
-  Real J[3] = {0, 0, 0};    // net surface-tension impulse sum_steps dt sum_a V_a f_st,a [kg m/s]
-  double J_abs = 0;         // sum_steps dt sum_a V_a |f_st,a| [kg m/s]
+  double max_rel = 0;     // max over steps of |P(t) - P(0) - J_st(t)| / sum m |u|(0)
+  double max_raw = 0;     // max over steps of |P(t) - P(0)| / sum m |u|(0)
+  Real J[3] = {0, 0, 0};  // net surface-tension impulse sum_steps dt sum_a V_a f_st,a [kg m/s]
+  double J_abs = 0;       // sum_steps dt sum_a V_a |f_st,a| [kg m/s]
   Real t_prev = 0;
 };
 
@@ -103,34 +103,43 @@ PetscErrorCode Run(Real sigma, int steps, double tol) {
   const PetscInt nsteps = sim.integrator.StepNumber();
   PetscInt nheavy = 0;
   for (PetscInt p : s0.phase) nheavy += p == 0;
-  PetscCall(PetscPrintf(comm,
-                        "# sigma = %g N/m: %d particles (%d heavy, %d light), %d steps to t = %.4e s in %.2f s; "
-                        "|P(0)| / sum m|u| = %.3e, sum m|u| (end / start) = %.4f; over the steps, / sum m|u|(0): "
-                        "max |P(t) - P(0)| = %.3e, surface-tension impulse: net |J_st| = %.3e, sum |f_st| dt = %.3e; "
-                        "max |P(t) - P(0) - J_st(t)| = %.3e\n",
-                        (double)sigma, (int)s0.id.size(), (int)nheavy, (int)(s0.id.size() - nheavy), (int)nsteps,
-                        (double)sim.integrator.Time(), t1 - t0, std::sqrt(P0[0] * P0[0] + P0[1] * P0[1]) / scale0,
-                        scale1 / scale0, drift.max_raw,
-                        std::sqrt(drift.J[0] * drift.J[0] + drift.J[1] * drift.J[1]) / scale0, drift.J_abs / scale0,
-                        drift.max_rel));
+  PetscCall(PetscPrintf(
+      comm,
+      "# sigma = %g N/m: %d particles (%d heavy, %d light), %d steps to t = %.4e s in %.2f s; "
+      "|P(0)| / sum m|u| = %.3e, sum m|u| (end / start) = %.4f; over the steps, / sum m|u|(0): "
+      "max |P(t) - P(0)| = %.3e, surface-tension impulse: net |J_st| = %.3e, sum |f_st| dt = %.3e; "
+      "max |P(t) - P(0) - J_st(t)| = %.3e\n",
+      (double)sigma, (int)s0.id.size(), (int)nheavy, (int)(s0.id.size() - nheavy), (int)nsteps,
+      (double)sim.integrator.Time(), t1 - t0, std::sqrt(P0[0] * P0[0] + P0[1] * P0[1]) / scale0,
+      scale1 / scale0, drift.max_raw,
+      std::sqrt(drift.J[0] * drift.J[0] + drift.J[1] * drift.J[1]) / scale0, drift.J_abs / scale0,
+      drift.max_rel));
   char what[200];
   std::snprintf(what, sizeof what, "sigma=%g: %d steps taken", (double)sigma, steps);
   CheckTrue(what, nsteps == steps);
   // The flow must be doing something: viscosity and pressure waves change sum m|u|.
-  std::snprintf(what, sizeof what, "sigma=%g: the flow evolved (sum m|u| changed by > 1%%)", (double)sigma);
+  std::snprintf(what, sizeof what, "sigma=%g: the flow evolved (sum m|u| changed by > 1%%)",
+                (double)sigma);
   CheckTrue(what, std::fabs(scale1 / scale0 - 1) > 0.01);
-  std::snprintf(what, sizeof what, "sigma=%g: max_t |P(t) - P(0) - J_st(t)| / sum m|u|(0)", (double)sigma);
+  std::snprintf(what, sizeof what, "sigma=%g: max_t |P(t) - P(0) - J_st(t)| / sum m|u|(0)",
+                (double)sigma);
   CheckClose(what, drift.max_rel, 0.0, tol);
   if (sigma > 0) {  // the surface-tension force acted: the prediction is not trivially zero
-    std::snprintf(what, sizeof what, "sigma=%g: surface tension changed the momentum (|J_st| > 1e6 x tolerance)", (double)sigma);
-    CheckTrue(what, std::sqrt(drift.J[0] * drift.J[0] + drift.J[1] * drift.J[1]) / scale0 > 1e6 * tol);
+    std::snprintf(what, sizeof what,
+                  "sigma=%g: surface tension changed the momentum (|J_st| > 1e6 x tolerance)",
+                  (double)sigma);
+    CheckTrue(what,
+              std::sqrt(drift.J[0] * drift.J[0] + drift.J[1] * drift.J[1]) / scale0 > 1e6 * tol);
   }
   // Mass: same particles, each with its mass bitwise; per-phase sums in id order therefore equal.
-  std::snprintf(what, sizeof what, "sigma=%g: particle count unchanged (%d)", (double)sigma, (int)s0.id.size());
+  std::snprintf(what, sizeof what, "sigma=%g: particle count unchanged (%d)", (double)sigma,
+                (int)s0.id.size());
   CheckTrue(what, s0.id.size() == s1.id.size() && s0.id == s1.id);
-  bool same_mass = s0.m.size() == s1.m.size() && std::memcmp(s0.m.data(), s1.m.data(), s0.m.size() * sizeof(Real)) == 0;
+  bool same_mass = s0.m.size() == s1.m.size() &&
+                   std::memcmp(s0.m.data(), s1.m.data(), s0.m.size() * sizeof(Real)) == 0;
   bool same_phase = s0.phase == s1.phase;
-  std::snprintf(what, sizeof what, "sigma=%g: every particle keeps its mass and phase (bitwise)", (double)sigma);
+  std::snprintf(what, sizeof what, "sigma=%g: every particle keeps its mass and phase (bitwise)",
+                (double)sigma);
   CheckTrue(what, same_mass && same_phase);
   for (int ph = 0; ph < 2; ++ph) {
     Real m0 = 0, m1 = 0;
@@ -138,7 +147,8 @@ PetscErrorCode Run(Real sigma, int steps, double tol) {
       if (s0.phase[k] == ph) m0 += s0.m[k];
     for (size_t k = 0; k < s1.m.size(); ++k)
       if (s1.phase[k] == ph) m1 += s1.m[k];
-    std::snprintf(what, sizeof what, "sigma=%g: phase %d mass %.17g kg unchanged bitwise", (double)sigma, ph, (double)m0);
+    std::snprintf(what, sizeof what, "sigma=%g: phase %d mass %.17g kg unchanged bitwise",
+                  (double)sigma, ph, (double)m0);
     CheckTrue(what, std::memcmp(&m0, &m1, sizeof(Real)) == 0);
   }
   PetscFunctionReturn(0);

@@ -58,14 +58,18 @@ void Compare(const Result &a, const Result &b, const char *label) {
   int differ = 0;
   double maxdx = 0, maxdu = 0;
   for (size_t k = 0; k < a.s.id.size(); ++k) {
-    const Real *xa = &a.s.x[dim * k], *xb = &b.s.x[dim * k], *ua = &a.s.u[dim * k], *ub = &b.s.u[dim * k];
-    if (std::memcmp(xa, xb, dim * sizeof(Real)) || std::memcmp(ua, ub, dim * sizeof(Real))) ++differ;
+    const Real *xa = &a.s.x[dim * k], *xb = &b.s.x[dim * k], *ua = &a.s.u[dim * k],
+               *ub = &b.s.u[dim * k];
+    if (std::memcmp(xa, xb, dim * sizeof(Real)) || std::memcmp(ua, ub, dim * sizeof(Real)))
+      ++differ;
     for (int d = 0; d < dim; ++d) {
       maxdx = std::max(maxdx, (double)std::fabs(xa[d] - xb[d]));
       maxdu = std::max(maxdu, (double)std::fabs(ua[d] - ub[d]));
     }
   }
-  PetscPrintf(PETSC_COMM_SELF, "# %s: %d particles differ in any bit; max |dx| = %.3e m, max |du| = %.3e m/s; t = %.17g / %.17g s\n",
+  PetscPrintf(PETSC_COMM_SELF,
+              "# %s: %d particles differ in any bit; max |dx| = %.3e m, max |du| = %.3e m/s; t = "
+              "%.17g / %.17g s\n",
               label, differ, maxdx, maxdu, (double)a.t, (double)b.t);
   std::snprintf(what, sizeof what, "%s: positions and velocities bitwise identical", label);
   CheckTrue(what, differ == 0);
@@ -88,9 +92,11 @@ int main(int argc, char **argv) {
   PetscCall(Run(PETSC_COMM_WORLD, gy, sigma, steps, &ry));
   if (rank == 0) {
     PetscCall(Run(PETSC_COMM_SELF, g1, sigma, steps, &r1));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "# %d steps: %d ranks %dx1 %.2f s, %d ranks 1x%d %.2f s, 1 rank %.2f s\n", steps, size, size,
-                          rx.seconds, size, size, ry.seconds, r1.seconds));
-    CheckTrue("the runs took the requested steps", rx.steps == steps && ry.steps == steps && r1.steps == steps);
+    PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                          "# %d steps: %d ranks %dx1 %.2f s, %d ranks 1x%d %.2f s, 1 rank %.2f s\n",
+                          steps, size, size, rx.seconds, size, size, ry.seconds, r1.seconds));
+    CheckTrue("the runs took the requested steps",
+              rx.steps == steps && ry.steps == steps && r1.steps == steps);
     char label[64];
     std::snprintf(label, sizeof label, "%d ranks (%dx1) vs 1 rank", size, size);
     Compare(rx, r1, label);
@@ -100,8 +106,11 @@ int main(int argc, char **argv) {
     double change = 0;
     for (size_t k = 0; k < r1.s.id.size(); ++k)
       for (int d = 0; d < 2; ++d)
-        change = std::max(change, std::fabs(r1.s.u[2 * k + d] - impactsph_test::Symmetric((std::uint64_t)r1.s.id[k], d)));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "# max |u(t) - u(0)| = %.3f m/s (U = 1 m/s), t = %.4e s\n", change, (double)r1.t));
+        change = std::max(change, std::fabs(r1.s.u[2 * k + d] - impactsph_test::Symmetric(
+                                                                    (std::uint64_t)r1.s.id[k], d)));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                          "# max |u(t) - u(0)| = %.3f m/s (U = 1 m/s), t = %.4e s\n", change,
+                          (double)r1.t));
     CheckTrue("the velocities changed by > 0.1 m/s", change > 0.1);
   }
   const int rc = impactsph_test::Verdict();

@@ -41,15 +41,19 @@ int main(int argc, char **argv) {
     const Real dx = b.L / b.n;
     std::vector<Real> X(xs, xs + 3 * n), U(us, us + 3 * n), m(ms, ms + n);
     for (PetscInt i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) X[3 * i + d] += 0.1 * dx * impactsph_test::Symmetric((std::uint64_t)id[i], (std::uint64_t)(d + 3));
+      for (int d = 0; d < 3; ++d)
+        X[3 * i + d] +=
+            0.1 * dx * impactsph_test::Symmetric((std::uint64_t)id[i], (std::uint64_t)(d + 3));
     PetscCall(sim.particles.RestoreField(field::kId, &id));
     PetscCall(sim.particles.RestoreField(field::kMass, &ms));
     PetscCall(sim.particles.RestoreField(field::kVelocity, &us));
     PetscCall(sim.particles.RestoreField(field::kPosition, &xs));
 
-    const bool avx2_pairs = UseWidePairScale(true, true), wide_pairs = UseWidePairScale(true), wide_rows = CellList::UseWideRows(true);
+    const bool avx2_pairs = UseWidePairScale(true, true), wide_pairs = UseWidePairScale(true),
+               wide_rows = CellList::UseWideRows(true);
     PetscCall(PetscPrintf(comm, "# wide pair pass: %s (AVX2 form: %s); wide list passes: %s\n",
-                          wide_pairs ? "present" : "absent on this CPU", avx2_pairs ? "present" : "absent",
+                          wide_pairs ? "present" : "absent on this CPU",
+                          avx2_pairs ? "present" : "absent",
                           wide_rows ? "present" : "absent on this CPU"));
     std::vector<Real> ref(3 * n), A(3 * n);
     PetscCall(sim.scheme.Evaluate(X.data(), U.data(), ref.data()));
@@ -63,7 +67,9 @@ int main(int argc, char **argv) {
         int same = std::memcmp(A.data(), ref.data(), sizeof(Real) * A.size()) == 0, all = 0;
         PetscCallMPI(MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, comm));
         char what[160];
-        std::snprintf(what, sizeof what, "du/dt with the pair pass %s and the list passes %s equals the widest forms' bit for bit",
+        std::snprintf(what, sizeof what,
+                      "du/dt with the pair pass %s and the list passes %s equals the widest forms' "
+                      "bit for bit",
                       pair_names[pairs], rows == 1 ? "wide" : "portable");
         CheckTrue(what, all == 1);
       }
@@ -79,7 +85,8 @@ int main(int argc, char **argv) {
     PetscCallMPI(MPI_Allreduce(loc, glob, 4, MPI_DOUBLE, MPI_SUM, comm));
     PetscCall(PetscPrintf(comm, "# sum |m du/dt| = %.6e N\n", glob[3]));
     CheckTrue("the forces are not zero", glob[3] > 0 && std::isfinite(glob[3]));
-    const double drift = std::sqrt(glob[0] * glob[0] + glob[1] * glob[1] + glob[2] * glob[2]) / glob[3];
+    const double drift =
+        std::sqrt(glob[0] * glob[0] + glob[1] * glob[1] + glob[2] * glob[2]) / glob[3];
     CheckClose("|sum m du/dt| / sum |m du/dt| (pairwise antisymmetric 5a, 5b)", drift, 0.0, 1e-13);
   }
   const int rc = impactsph_test::Verdict();

@@ -33,12 +33,15 @@ void TestEquationOfState() {
   const Real p_back = 5000;
   // At rho0 the bracket of eq. (7) vanishes: p = p_back exactly.
   CheckTrue("eos(7): p(rho0) == p_back bitwise", EquationOfState(w, p_back, 1000.0) == p_back);
-  // rho = 1.01 rho0: 1.01^7 = 1.07213535210701 (exact decimal), p = 1e5/7 * 0.07213535210701 + 5000.
-  CheckClose("eos(7): p(1.01 rho0), gamma 7 [Pa]", EquationOfState(w, p_back, 1010.0), 6030.505030100143, 1e-12 * 6030.5);
+  // rho = 1.01 rho0: 1.01^7 = 1.07213535210701 (exact decimal), p = 1e5/7 * 0.07213535210701 +
+  // 5000.
+  CheckClose("eos(7): p(1.01 rho0), gamma 7 [Pa]", EquationOfState(w, p_back, 1010.0),
+             6030.505030100143, 1e-12 * 6030.5);
   // gamma = 1: p = c^2 (rho - rho0) + p_back = 100 * (-10) + 5000.
   Phase lin = w;
   lin.gamma = 1;
-  CheckClose("eos(7): gamma 1 is linear [Pa]", EquationOfState(lin, p_back, 990.0), 4000.0, 1e-12 * 4000);
+  CheckClose("eos(7): gamma 1 is linear [Pa]", EquationOfState(lin, p_back, 990.0), 4000.0,
+             1e-12 * 4000);
   // Inverse: rho(p(rho)) = rho over compression and expansion.
   double worst = 0;
   for (Real rho : {900.0, 950.0, 999.0, 1000.0, 1000.5, 1020.0, 1100.0}) {
@@ -46,16 +49,20 @@ void TestEquationOfState() {
     worst = std::max(worst, std::fabs(back / rho - 1));
   }
   CheckClose("eos(7): max |rho(p(rho))/rho - 1| over [900, 1100] kg/m^3", worst, 0.0, 1e-14);
-  CheckTrue("eos(7): rho(p_back) == rho0 bitwise", DensityFromPressure(w, p_back, p_back) == 1000.0);
+  CheckTrue("eos(7): rho(p_back) == rho0 bitwise",
+            DensityFromPressure(w, p_back, p_back) == 1000.0);
 }
 
 void TestInterParticleViscosity() {
   // Equal phases: 2 rho rho/(2 rho) (nu + nu)/2 = rho nu = mu.
-  CheckClose("visc(6): equal phases give mu [Pa s]", InterParticleViscosity(1000, 1000, 1e-6, 1e-6), 1e-3, 1e-18);
-  // Water (1000, nu 1e-6) / air (1.2, nu 1.5e-5): 2*1000*1.2/1001.2 * 8e-6 = 1.9176987614862e-5 Pa s.
+  CheckClose("visc(6): equal phases give mu [Pa s]", InterParticleViscosity(1000, 1000, 1e-6, 1e-6),
+             1e-3, 1e-18);
+  // Water (1000, nu 1e-6) / air (1.2, nu 1.5e-5): 2*1000*1.2/1001.2 * 8e-6 = 1.9176987614862e-5 Pa
+  // s.
   const Real wa = InterParticleViscosity(1000, 1.2, 1e-6, 1.5e-5);
   CheckClose("visc(6): water/air [Pa s]", wa, 1.9176987614862166e-05, 1e-12 * 1.9e-5);
-  CheckTrue("visc(6): symmetric in (a, b) bitwise", wa == InterParticleViscosity(1.2, 1000, 1.5e-5, 1e-6));
+  CheckTrue("visc(6): symmetric in (a, b) bitwise",
+            wa == InterParticleViscosity(1.2, 1000, 1.5e-5, 1e-6));
 }
 
 // du/dt of the periodic shear u = (U sin(2 pi y), 0[, 0]) on an n^dim lattice of the unit box,
@@ -67,7 +74,8 @@ struct ShearResult {
 };
 
 // The ratio the lattice must give: on a regular lattice with offsets o (units dx), the
-// x-row sums of eq. (5b) reduce to du_x/dt = sin(k y) K nu V sum_o F o_x^2 dx^2 (1 - cos(k o_y dx)) / (r^2 + eta^2).
+// x-row sums of eq. (5b) reduce to du_x/dt = sin(k y) K nu V sum_o F o_x^2 dx^2 (1 - cos(k o_y dx))
+// / (r^2 + eta^2).
 double PredictedShearRatio(int dim, int n, double K, double eta_over_h) {
   const double dx = 1.0 / n, k = 2 * M_PI, eta2 = eta_over_h * eta_over_h * dx * dx;
   const QuinticKernel kern(dim, dx);
@@ -112,7 +120,8 @@ PetscErrorCode ShearOnLattice(int dim, int n, const char *mode, ShearResult *res
   Real *x, *u;
   PetscCall(sim.particles.GetField(field::kPosition, &x));
   PetscCall(sim.particles.GetField(field::kVelocity, &u));
-  std::vector<Real> xs(x, x + (size_t)np * dim), us(u, u + (size_t)np * dim), dudt((size_t)np * dim);
+  std::vector<Real> xs(x, x + (size_t)np * dim), us(u, u + (size_t)np * dim),
+      dudt((size_t)np * dim);
   PetscCall(sim.particles.RestoreField(field::kVelocity, &u));
   PetscCall(sim.particles.RestoreField(field::kPosition, &x));
   PetscCall(sim.scheme.Evaluate(xs.data(), us.data(), dudt.data()));
@@ -139,7 +148,8 @@ PetscErrorCode TestClearyFactor() {
   // Lattice K exceeds the continuum one by the lattice shortfall of the moment A
   // (0.83 / 0.88 of -1/(d+2) at h = dx, eta = 0.1 h).
   const double k2 = ClearyFactorLattice(2, 1.0, 0.1), k3 = ClearyFactorLattice(3, 1.0, 0.1);
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# K lattice 2D = %.6f (continuum 8), 3D = %.6f (continuum 10)\n", k2, k3));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "# K lattice 2D = %.6f (continuum 8), 3D = %.6f (continuum 10)\n", k2, k3));
   CheckTrue("K(5b) lattice 2D in (8/0.86, 8/0.80)", k2 > 8 / 0.86 && k2 < 8 / 0.80);
   CheckTrue("K(5b) lattice 3D in (10/0.91, 10/0.85)", k3 > 10 / 0.91 && k3 < 10 / 0.85);
 
@@ -155,38 +165,48 @@ PetscErrorCode TestClearyFactor() {
     PetscCall(ShearOnLattice(r.dim, r.n, "continuum", &con));
     char what[160];
     PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                          "# shear %dD n = %d: du/dt / (nu lap u) lattice K %.6f -> %.6f (predicted %.6f), continuum K %.1f -> %.6f; "
+                          "# shear %dD n = %d: du/dt / (nu lap u) lattice K %.6f -> %.6f "
+                          "(predicted %.6f), continuum K %.1f -> %.6f; "
                           "max|du_y/dt| / max|nu lap u| = %.2e\n",
-                          r.dim, r.n, lat.K, lat.ratio, lat.predicted, con.K, con.ratio, lat.cross));
+                          r.dim, r.n, lat.K, lat.ratio, lat.predicted, con.K, con.ratio,
+                          lat.cross));
     // The measured operator is the lattice sum predicted by hand (catches any stray term).
-    std::snprintf(what, sizeof what, "shear %dD n=%d: measured ratio == lattice-sum prediction", r.dim, r.n);
+    std::snprintf(what, sizeof what, "shear %dD n=%d: measured ratio == lattice-sum prediction",
+                  r.dim, r.n);
     CheckClose(what, lat.ratio, lat.predicted, 1e-11);
     // Cross-stream: zero by symmetry up to the round-off of the pressure force, where the EOS
-    // turns a density round-off eps rho0 into eps rho0 c^2 of pressure: scale eps c^2 / (h nu k^2 U).
+    // turns a density round-off eps rho0 into eps rho0 c^2 of pressure: scale eps c^2 / (h nu k^2
+    // U).
     const double roundoff = 2.2e-16 * 100.0 / ((1.0 / r.n) * 1e-6 * 4 * M_PI * M_PI);
-    std::snprintf(what, sizeof what, "shear %dD n=%d: cross-stream du/dt = %.1f x round-off scale %.2e, < 50", r.dim, r.n,
-                  lat.cross / roundoff, roundoff);
+    std::snprintf(what, sizeof what,
+                  "shear %dD n=%d: cross-stream du/dt = %.1f x round-off scale %.2e, < 50", r.dim,
+                  r.n, lat.cross / roundoff, roundoff);
     CheckTrue(what, lat.cross < 50 * roundoff);
     // Lattice K: exact up to the O((k dx)^2) truncation: 1 - ratio < 0.125 (k dx)^2.
     const double kdx2 = std::pow(2 * M_PI / r.n, 2);
-    std::snprintf(what, sizeof what, "shear %dD n=%d lattice K: |1 - ratio| < 0.125 (k dx)^2 = %.4f", r.dim, r.n, 0.125 * kdx2);
+    std::snprintf(what, sizeof what,
+                  "shear %dD n=%d lattice K: |1 - ratio| < 0.125 (k dx)^2 = %.4f", r.dim, r.n,
+                  0.125 * kdx2);
     CheckTrue(what, std::fabs(1 - lat.ratio) < 0.125 * kdx2);
     // Continuum K: the same operator scaled by K_cont / K_lat, i.e. 17% (2D) / 12% (3D) weak.
-    std::snprintf(what, sizeof what, "shear %dD n=%d: continuum ratio / lattice ratio == K_cont / K_lat", r.dim, r.n);
+    std::snprintf(what, sizeof what,
+                  "shear %dD n=%d: continuum ratio / lattice ratio == K_cont / K_lat", r.dim, r.n);
     CheckClose(what, con.ratio / lat.ratio, con.K / lat.K, 1e-9);
     // At the finer n of each dimension the truncation error is < 1%: the continuum K is then
     // the 17% / 12% shortfall of the lattice moment.
     if (r.n == 40 || r.n == 24) {
       const double weak = 1 - con.ratio;
-      std::snprintf(what, sizeof what, "shear %dD n=%d continuum K: too weak by %.1f%%, in %s", r.dim, r.n, 100 * weak,
-                    r.dim == 2 ? "[15%, 19%]" : "[10%, 14%]");
+      std::snprintf(what, sizeof what, "shear %dD n=%d continuum K: too weak by %.1f%%, in %s",
+                    r.dim, r.n, 100 * weak, r.dim == 2 ? "[15%, 19%]" : "[10%, 14%]");
       CheckTrue(what, r.dim == 2 ? weak > 0.15 && weak < 0.19 : weak > 0.10 && weak < 0.14);
     }
     // Order of the lattice-K truncation error between n and 2n.
     if (n_prev && r.n == 2 * n_prev) {
       const double order = std::log2(err_prev / std::fabs(1 - lat.ratio));
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# shear %dD: observed order of |1 - ratio| between n = %d and %d: %.3f\n", r.dim,
-                            n_prev, r.n, order));
+      PetscCall(
+          PetscPrintf(PETSC_COMM_WORLD,
+                      "# shear %dD: observed order of |1 - ratio| between n = %d and %d: %.3f\n",
+                      r.dim, n_prev, r.n, order));
       std::snprintf(what, sizeof what, "shear %dD: |1 - ratio| falls at order 2 (+-0.1)", r.dim);
       CheckClose(what, order, 2.0, 0.1);
     }
@@ -211,15 +231,20 @@ void TestTimeStep() {
   const Real h = 1e-3, rho = 1000;
   // Convection: 0.5 h / (|u| + c) = 0.5e-3 / (2 + 8) = 5e-5 s; the others: nu 1e-6 -> 0.125 s,
   // sigma 1/(2 pi) -> 0.25 sqrt(rho h^3) = 2.5e-4 s, |a| 1 -> 0.5 sqrt(1e-3) = 0.0158 s.
-  CheckStep("convection binds", ParticleTimeStep(k, h, 2, 8, 1e-6, rho, 1 / (2 * M_PI), 1), 5e-5, kConvection);
+  CheckStep("convection binds", ParticleTimeStep(k, h, 2, 8, 1e-6, rho, 1 / (2 * M_PI), 1), 5e-5,
+            kConvection);
   // Viscosity: nu = 1 m^2/s -> 0.125 h^2 / nu = 1.25e-7 s.
-  CheckStep("viscosity binds", ParticleTimeStep(k, h, 2, 8, 1.0, rho, 1 / (2 * M_PI), 1), 1.25e-7, kViscosity);
+  CheckStep("viscosity binds", ParticleTimeStep(k, h, 2, 8, 1.0, rho, 1 / (2 * M_PI), 1), 1.25e-7,
+            kViscosity);
   // Surface tension: slow sound (c = 1e-3 -> 0.5 s), sigma = 1/(2 pi) -> 2.5e-4 s.
-  CheckStep("surface tension binds", ParticleTimeStep(k, h, 0, 1e-3, 1e-6, rho, 1 / (2 * M_PI), 1), 2.5e-4, kSurfaceTension);
+  CheckStep("surface tension binds", ParticleTimeStep(k, h, 0, 1e-3, 1e-6, rho, 1 / (2 * M_PI), 1),
+            2.5e-4, kSurfaceTension);
   // Acceleration: |a| = 1e5 -> 0.5 sqrt(1e-3 / 1e5) = 5e-5 s.
-  CheckStep("acceleration binds", ParticleTimeStep(k, h, 0, 1e-3, 1e-6, rho, 0, 1e5), 5e-5, kAcceleration);
+  CheckStep("acceleration binds", ParticleTimeStep(k, h, 0, 1e-3, 1e-6, rho, 0, 1e5), 5e-5,
+            kAcceleration);
   // Absent terms (nu = sigma = |a| = 0) are skipped: convection alone.
-  CheckStep("only convection when nu = sigma = a = 0", ParticleTimeStep(k, h, 0, 1e-3, 0, rho, 0, 0), 0.5, kConvection);
+  CheckStep("only convection when nu = sigma = a = 0",
+            ParticleTimeStep(k, h, 0, 1e-3, 0, rho, 0, 0), 0.5, kConvection);
   // The constants scale their own term: C1 = 0.25 halves the convective step.
   TimeStepConstants k2 = k;
   k2.C[0] = 0.25;
@@ -228,8 +253,8 @@ void TestTimeStep() {
 
 // Runs Materials::SetFromOptions with the given options set (and cleared afterwards);
 // returns the error code and PETSc's message of the first error.
-PetscErrorCode TryMaterials(const std::vector<std::pair<const char *, const char *>> &opts, PetscErrorCode *ierr,
-                            std::string *message, Materials *out = nullptr) {
+PetscErrorCode TryMaterials(const std::vector<std::pair<const char *, const char *>> &opts,
+                            PetscErrorCode *ierr, std::string *message, Materials *out = nullptr) {
   PetscFunctionBeginUser;
   for (const auto &o : opts) PetscCall(PetscOptionsSetValue(nullptr, o.first, o.second));
   Materials m;
@@ -275,7 +300,8 @@ PetscErrorCode TestMaterialErrors() {
     PetscCall(TryMaterials(b.opts, &ierr, &msg));
     std::string what = "Materials: ";
     for (const auto &o : b.opts) what += std::string(o.first) + " " + o.second + " ";
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# %s-> error %d: \"%s\"\n", what.c_str(), (int)ierr, msg.c_str()));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# %s-> error %d: \"%s\"\n", what.c_str(), (int)ierr,
+                          msg.c_str()));
     CheckTrue((what + "is an error").c_str(), ierr != 0);
     CheckTrue((what + "message names " + b.names).c_str(), msg.find(b.names) != std::string::npos);
   }
@@ -283,11 +309,18 @@ PetscErrorCode TestMaterialErrors() {
   PetscErrorCode ierr;
   std::string msg;
   Materials m;
-  PetscCall(TryMaterials({{"-phases", "gas,liquid"}, {"-liquid_rho0", "998"}, {"-liquid_mu", "1e-3"}, {"-gas_rho0", "1.2"},
-                          {"-gas_gamma", "1.4"}, {"-sigma_liquid_gas", "0.072"}, {"-p_back", "100"}, {"-gravity", "0,-9.81"}},
+  PetscCall(TryMaterials({{"-phases", "gas,liquid"},
+                          {"-liquid_rho0", "998"},
+                          {"-liquid_mu", "1e-3"},
+                          {"-gas_rho0", "1.2"},
+                          {"-gas_gamma", "1.4"},
+                          {"-sigma_liquid_gas", "0.072"},
+                          {"-p_back", "100"},
+                          {"-gravity", "0,-9.81"}},
                          &ierr, &msg, &m));
   CheckTrue("Materials: valid options accepted", ierr == 0);
-  CheckTrue("Materials: two phases in -phases order", m.NumPhases() == 2 && m.Get(0).name == "gas" && m.Get(1).name == "liquid");
+  CheckTrue("Materials: two phases in -phases order",
+            m.NumPhases() == 2 && m.Get(0).name == "gas" && m.Get(1).name == "liquid");
   if (m.NumPhases() == 2) {
     CheckClose("Materials: -liquid_rho0", m.Get(1).rho0, 998, 0);
     CheckClose("Materials: -gas_gamma", m.Get(0).gamma, 1.4, 0);

@@ -40,7 +40,8 @@ class LinearDrag : public Term {
 };
 
 // du/dt of the two-phase box (random velocities) with the scheme of the current options.
-PetscErrorCode Evaluate(std::vector<Real> *x, std::vector<Real> *u, std::vector<Real> *dudt, Scheme **used, impactsph::Simulation *sim) {
+PetscErrorCode Evaluate(std::vector<Real> *x, std::vector<Real> *u, std::vector<Real> *dudt,
+                        Scheme **used, impactsph::Simulation *sim) {
   PetscFunctionBeginUser;
   impactsph_test::BoxProblem b = impactsph_test::TwoPhaseBox(0.0);
   b.n = 16;
@@ -64,7 +65,8 @@ PetscErrorCode Evaluate(std::vector<Real> *x, std::vector<Real> *u, std::vector<
 
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
-  PetscCall(TermRegistry::Register("linear_drag", [] { return std::unique_ptr<Term>(new LinearDrag); }));
+  PetscCall(
+      TermRegistry::Register("linear_drag", [] { return std::unique_ptr<Term>(new LinearDrag); }));
   const Real k = 3.25;  // [1/s]
   std::vector<Real> x0, u0, a0, x1, u1, a1;
   Scheme *s0, *s1;
@@ -92,9 +94,12 @@ int main(int argc, char **argv) {
     }
     int loc[2] = {(int)exact, (int)(a1.size() - exact)}, glob[2];
     MPI_Allreduce(loc, glob, 2, MPI_INT, MPI_SUM, PETSC_COMM_WORLD);
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# drag: %d components equal du/dt + (-k u) bitwise, %d differ; %zu changed on rank 0\n",
-                          glob[0], glob[1], moved));
-    CheckTrue("du/dt with the drag == du/dt without + (-k u), every component bitwise", glob[1] == 0 && glob[0] > 0);
+    PetscCall(PetscPrintf(
+        PETSC_COMM_WORLD,
+        "# drag: %d components equal du/dt + (-k u) bitwise, %d differ; %zu changed on rank 0\n",
+        glob[0], glob[1], moved));
+    CheckTrue("du/dt with the drag == du/dt without + (-k u), every component bitwise",
+              glob[1] == 0 && glob[0] > 0);
     CheckTrue("the drag changed du/dt", moved > 0);
   }
   // An unknown and a repeated unit are errors that name the option.
@@ -106,7 +111,9 @@ int main(int argc, char **argv) {
     PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
     PetscErrorCode ierr = Evaluate(&x, &u, &a, &s, &sim);
     PetscCall(PetscPopErrorHandler());
-    CheckTrue(bad[0] == 'n' ? "-sph_terms_add no_such_term is an error" : "a unit given twice is an error", ierr != 0);
+    CheckTrue(bad[0] == 'n' ? "-sph_terms_add no_such_term is an error"
+                            : "a unit given twice is an error",
+              ierr != 0);
   }
   PetscCall(PetscOptionsClearValue(nullptr, "-sph_terms_add"));
   const int rc = impactsph_test::Verdict();

@@ -41,11 +41,13 @@ int main(int argc, char **argv) {
   while (fgets(line, sizeof line, fp)) {
     char run[256], q[64];
     double U, D, mu, rho, sigma, th, sim, fit, t4;
-    if (sscanf(line, "%255[^,],%63[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", run, q, &U, &D, &mu, &rho, &sigma, &th, &sim, &fit, &t4) != 11) {
+    if (sscanf(line, "%255[^,],%63[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", run, q, &U, &D, &mu,
+               &rho, &sigma, &th, &sim, &fit, &t4) != 11) {
       printf("FAIL: cannot parse: %s", line);
       return 1;
     }
-    impactsph_model_input in = {U, D, mu, rho, sigma, 0 /* eq. (18): normal impact */, IMPACTSPH_SHAPE_SPHERE};
+    impactsph_model_input in = {
+        U, D, mu, rho, sigma, 0 /* eq. (18): normal impact */, IMPACTSPH_SHAPE_SPHERE};
     impactsph_model_output o;
     if (impactsph_model_evaluate(m, &in, &o) != IMPACTSPH_MODEL_OK) {
       printf("FAIL: %s: %s\n", run, impactsph_model_last_error());
@@ -56,12 +58,15 @@ int main(int argc, char **argv) {
       if (!strcmp(q, impactsph_model_quantity_name(j))) k = j;
     const double v = impactsph_model_quantity_value(&o, k), rel = fabs(v / fit - 1);
     if (k < 0 || !(rel <= 1e-12) || o.out_of_range) {
-      if (bad < 10) printf("FAIL: %s %s: model %.17g, fit %.17g (rel %.3g), out_of_range %d\n", run, q, v, fit, rel, o.out_of_range);
+      if (bad < 10)
+        printf("FAIL: %s %s: model %.17g, fit %.17g (rel %.3g), out_of_range %d\n", run, q, v, fit,
+               rel, o.out_of_range);
       ++bad;
     }
     if (rel > worst) worst = rel;
     impactsph_model_uncertainty u;
-    if (k >= 0 && (impactsph_model_evaluate_uncertainty(m, &in, k, IMPACTSPH_UNCERTAINTY_CONFIDENCE, &u) != IMPACTSPH_MODEL_OK ||
+    if (k >= 0 && (impactsph_model_evaluate_uncertainty(m, &in, k, IMPACTSPH_UNCERTAINTY_CONFIDENCE,
+                                                        &u) != IMPACTSPH_MODEL_OK ||
                    !isfinite(u.u_rel) || u.value != v)) {
       if (bad < 10) printf("FAIL: %s %s: uncertainty %g (value %.17g)\n", run, q, u.u_rel, u.value);
       ++bad;
@@ -71,7 +76,8 @@ int main(int argc, char **argv) {
   }
   fclose(fp);
 
-  /* the reference point of the file: the ref line; var(ln a): the first number of each cov18 line */
+  /* the reference point of the file: the ref line;
+     var(ln a): the first number of each cov18 line */
   snprintf(path, sizeof path, "%s/coefficients.txt", argv[1]);
   fp = fopen(path, "r");
   double ref[5] = {NAN, NAN, NAN, NAN, NAN}, var_lna[IMPACTSPH_MODEL_NQ];
@@ -80,7 +86,8 @@ int main(int argc, char **argv) {
     char q[64];
     double c00;
     if (!strncmp(line, "ref ", 4))
-      sscanf(line, "ref U0 %lf D0 %lf mu %lf rho %lf sigma %lf", &ref[0], &ref[1], &ref[2], &ref[3], &ref[4]);
+      sscanf(line, "ref U0 %lf D0 %lf mu %lf rho %lf sigma %lf", &ref[0], &ref[1], &ref[2], &ref[3],
+             &ref[4]);
     else if (sscanf(line, "cov18 %63s %lf", q, &c00) == 2)
       for (int k = 0; k < IMPACTSPH_MODEL_NQ; ++k)
         if (!strcmp(q, impactsph_model_quantity_name(k))) var_lna[k] = c00;
@@ -97,29 +104,37 @@ int main(int argc, char **argv) {
     int k = -1;
     for (int j = 0; j < IMPACTSPH_MODEL_NQ; ++j)
       if (!strcmp(q, impactsph_model_quantity_name(j))) k = j;
-    const impactsph_model_input at = {ref[0], ref[1], ref[2], ref[3], ref[4], 0, IMPACTSPH_SHAPE_SPHERE};
+    const impactsph_model_input at = {
+        ref[0], ref[1], ref[2], ref[3], ref[4], 0, IMPACTSPH_SHAPE_SPHERE};
     impactsph_model_uncertainty u;
-    if (k < 0 || impactsph_model_evaluate_uncertainty(m, &at, k, IMPACTSPH_UNCERTAINTY_CONFIDENCE, &u) != IMPACTSPH_MODEL_OK) {
+    if (k < 0 || impactsph_model_evaluate_uncertainty(m, &at, k, IMPACTSPH_UNCERTAINTY_CONFIDENCE,
+                                                      &u) != IMPACTSPH_MODEL_OK) {
       printf("FAIL: reference point, %s: %s\n", q, impactsph_model_last_error());
       ++bad;
       continue;
     }
     const double se_ln_a = se_a / a;
-    if (!(fabs(u.u_ln_fit / sqrt(var_lna[k]) - 1) <= 1e-15) || !(fabs(u.u_ln_fit / se_ln_a - 1) <= 1e-5) || !(fabs(u.value / a - 1) <= 1e-9)) {
-      printf("FAIL: reference point, %s: u(ln phi) %.17g, sqrt(var ln a) %.17g, se_a / a of table4.csv %.17g; value %.17g, a %.17g\n", q,
-             u.u_ln_fit, sqrt(var_lna[k]), se_ln_a, u.value, a);
+    if (!(fabs(u.u_ln_fit / sqrt(var_lna[k]) - 1) <= 1e-15) ||
+        !(fabs(u.u_ln_fit / se_ln_a - 1) <= 1e-5) || !(fabs(u.value / a - 1) <= 1e-9)) {
+      printf(
+          "FAIL: reference point, %s: u(ln phi) %.17g, sqrt(var ln a) %.17g, se_a / a of "
+          "table4.csv %.17g; value %.17g, a %.17g\n",
+          q, u.u_ln_fit, sqrt(var_lna[k]), se_ln_a, u.value, a);
       ++bad;
     }
     ++checked;
   }
   if (fp) fclose(fp);
   impactsph_model_destroy(m);
-  printf("model vs fit: %d (run, quantity) pairs, largest relative difference %.3g, largest relative uncertainty %.3g; "
-         "at the reference point u(ln phi) = se(ln a) for %d quantities\n",
-         rows, worst, worst_u, checked);
+  printf(
+      "model vs fit: %d (run, quantity) pairs, largest relative difference %.3g, largest relative "
+      "uncertainty %.3g; "
+      "at the reference point u(ln phi) = se(ln a) for %d quantities\n",
+      rows, worst, worst_u, checked);
   if (bad) printf("FAIL: %d failures\n", bad);
   if (checked == 0) {
-    printf("FAIL: no quantity of table4.csv with a standard error to check at the reference point\n");
+    printf(
+        "FAIL: no quantity of table4.csv with a standard error to check at the reference point\n");
     return 1;
   }
   if (rows < min_rows) {

@@ -50,7 +50,8 @@ inline int Verdict() {
     if (rank == 0) std::printf("FAIL: the test made no check\n");
     return 1;
   }
-  if (rank == 0) std::printf("%s: %d check(s), %d failure(s)\n", global ? "FAIL" : "OK", gchecks, global);
+  if (rank == 0)
+    std::printf("%s: %d check(s), %d failure(s)\n", global ? "FAIL" : "OK", gchecks, global);
   return global ? 1 : 0;
 }
 

@@ -129,9 +129,10 @@ inline PetscErrorCode AllGatherParticles(const impactsph::Particles &p, Gathered
   const int total = displs[size];
   std::vector<GlobalId> aid(total);
   std::vector<Real> ax((size_t)total * dim);
-  PetscCallMPI(MPI_Allgatherv(lid.data(), ln, MPI_INT64_T, aid.data(), counts.data(), displs.data(), MPI_INT64_T, comm));
-  PetscCallMPI(MPI_Allgatherv(lx.data(), ln * dim, MPI_DOUBLE, ax.data(), xcounts.data(), xdispls.data(), MPI_DOUBLE,
-                              comm));
+  PetscCallMPI(MPI_Allgatherv(lid.data(), ln, MPI_INT64_T, aid.data(), counts.data(), displs.data(),
+                              MPI_INT64_T, comm));
+  PetscCallMPI(MPI_Allgatherv(lx.data(), ln * dim, MPI_DOUBLE, ax.data(), xcounts.data(),
+                              xdispls.data(), MPI_DOUBLE, comm));
   std::vector<int> perm(total);
   std::iota(perm.begin(), perm.end(), 0);
   std::sort(perm.begin(), perm.end(), [&](int a, int b) { return aid[a] < aid[b]; });

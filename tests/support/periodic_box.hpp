@@ -23,14 +23,14 @@ enum class InitialVelocity { Random, Shear, TaylorGreen };
 
 struct BoxProblem {
   int dim = 2;
-  int n = 24;            // particles per axis
-  Real L = 1.0;          // box side [m]
+  int n = 24;    // particles per axis
+  Real L = 1.0;  // box side [m]
   std::vector<Phase> phases;
   Real p_back = 0;       // [Pa]
   Real sigma = 0;        // surface tension between phases 0 and 1 [N/m]
   Real disc_radius = 0;  // phase 1 inside |x - centre| < disc_radius [m] (0: one phase)
   InitialVelocity init = InitialVelocity::Random;
-  Real U = 1.0;          // velocity amplitude [m/s]
+  Real U = 1.0;                    // velocity amplitude [m/s]
   const int *proc_grid = nullptr;  // -da_processors_x/y/z for this run (null: PETSc decides)
 };
 
@@ -71,7 +71,8 @@ inline PetscErrorCode SetupBox(MPI_Comm comm, const BoxProblem &b, Simulation *s
     PetscCall(SetProcessGrid(dim, none));
   }
   const Real lo[3] = {0, 0, 0}, hi[3] = {b.L, b.L, b.L};
-  const impactsph::BoundaryKind bc[3] = {impactsph::BoundaryKind::Periodic, impactsph::BoundaryKind::Periodic,
+  const impactsph::BoundaryKind bc[3] = {impactsph::BoundaryKind::Periodic,
+                                         impactsph::BoundaryKind::Periodic,
                                          impactsph::BoundaryKind::Periodic};
   PetscCall(sim->domain.Setup(comm, dim, lo, hi, bc, sim->cfg.Radius(), sim->cfg.Skin()));
   sim->materials.SetPhases(b.phases, b.p_back, dim);
@@ -116,7 +117,9 @@ inline PetscErrorCode SetupBox(MPI_Comm comm, const BoxProblem &b, Simulation *s
       else if (b.init == InitialVelocity::Shear)
         u[dim * i + d] = d == 0 ? b.U * std::sin(k * Y) : 0.0;
       else  // Taylor-Green: u = -U cos(kx) sin(ky), v = U sin(kx) cos(ky) (w = 0)
-        u[dim * i + d] = d == 0 ? -b.U * std::cos(k * X) * std::sin(k * Y) : d == 1 ? b.U * std::sin(k * X) * std::cos(k * Y) : 0.0;
+        u[dim * i + d] = d == 0   ? -b.U * std::cos(k * X) * std::sin(k * Y)
+                         : d == 1 ? b.U * std::sin(k * X) * std::cos(k * Y)
+                                  : 0.0;
     }
   }
   PetscCall(sim->particles.RestoreField(f::kId, &id));
@@ -181,10 +184,12 @@ inline PetscErrorCode GatherState(const impactsph::Particles &p, State *s) {
   for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
   const int total = (displs[size - 1] + counts[size - 1]) / w;
   std::vector<double> all((size_t)total * w);
-  PetscCallMPI(MPI_Allgatherv(rec.data(), ln, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm));
+  PetscCallMPI(MPI_Allgatherv(rec.data(), ln, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                              MPI_DOUBLE, comm));
   std::vector<int> perm(total);
   std::iota(perm.begin(), perm.end(), 0);
-  std::sort(perm.begin(), perm.end(), [&](int a, int b) { return all[(size_t)a * w] < all[(size_t)b * w]; });
+  std::sort(perm.begin(), perm.end(),
+            [&](int a, int b) { return all[(size_t)a * w] < all[(size_t)b * w]; });
   s->dim = dim;
   s->id.resize(total);
   s->phase.resize(total);

@@ -29,7 +29,8 @@ struct DropletResult {
   long long flagged = 0;
   // Signed curvature s kappa (s = +1 liquid, -1 gas: both phases' normals point out of
   // their own phase, so the gas sees -(d-1)/r) relative to the exact div of the radial field.
-  double local_mean = 0, local_rms = 0, local_max = 0;  // (s kappa r/(d-1) - 1) over flagged particles
+  double local_mean = 0, local_rms = 0,
+         local_max = 0;  // (s kappa r/(d-1) - 1) over flagged particles
   // Near-interface band | |r - c| - R | < dx: s kappa R/(d-1) - 1.
   long long band = 0;
   double band_mean = 0, band_std = 0, band_max = 0;
@@ -44,10 +45,11 @@ struct DropletResult {
   std::map<GlobalId, double> kappa;  // per-particle curvature by id (filled on request)
 };
 
-PetscErrorCode RunDroplet(MPI_Comm comm, int dim, int R_over_dx, Real rho_gas, bool keep, DropletResult *res,
-                          CurvatureMode mode = CurvatureMode::Corrected) {
+PetscErrorCode RunDroplet(MPI_Comm comm, int dim, int R_over_dx, Real rho_gas, bool keep,
+                          DropletResult *res, CurvatureMode mode = CurvatureMode::Corrected) {
   PetscFunctionBeginUser;
-  PetscCall(PetscOptionsSetValue(nullptr, "-surface_tension_curvature", mode == CurvatureMode::Adami ? "adami" : "corrected"));
+  PetscCall(PetscOptionsSetValue(nullptr, "-surface_tension_curvature",
+                                 mode == CurvatureMode::Adami ? "adami" : "corrected"));
   const Real dx = 1e-3, R = R_over_dx * dx, sigma = 0.07;
   const int ncell = 2 * R_over_dx + 12;  // box: droplet + 6 dx each side (> 3h + one kernel of gas)
   const Real L = ncell * dx;
@@ -61,7 +63,8 @@ PetscErrorCode RunDroplet(MPI_Comm comm, int dim, int R_over_dx, Real rho_gas, b
   cfg.dx = dx;
   Domain domain;
   const Real lo[3] = {0, 0, 0}, hi[3] = {L, L, L};
-  const BoundaryKind bc[3] = {BoundaryKind::Periodic, BoundaryKind::Periodic, BoundaryKind::Periodic};
+  const BoundaryKind bc[3] = {BoundaryKind::Periodic, BoundaryKind::Periodic,
+                              BoundaryKind::Periodic};
   PetscCall(domain.Setup(comm, dim, lo, hi, bc, cfg.Radius(), cfg.Skin()));
   Materials mat;
   Phase gas, liquid;
@@ -212,37 +215,50 @@ PetscErrorCode Study(int dim, const std::vector<int> &Rs, const Tolerances &t, C
   PetscFunctionBeginUser;
   MPI_Comm comm = PETSC_COMM_WORLD;
   const char *mname = mode == CurvatureMode::Adami ? "adami" : "corrected";
-  PetscCall(PetscPrintf(comm,
-                        "# %dD, -surface_tension_curvature %s, rho_gas = rho_liq. Relative curvature errors e = s kappa / exact - 1 "
-                        "(s = +1 liquid, -1 gas):\n"
-                        "#   flagged: e vs (d-1)/r over all InterfaceFlag particles (mean rms max);\n"
-                        "#   band |r - R| < dx: e vs (d-1)/R (mean std max) and std(kappa) dx;\n"
-                        "#   weighted: |grad C|-weighted mean of e vs (d-1)/R; normal angle vs radial (mean max) [deg];\n"
-                        "#   force: -sum V f_st . r_hat / (S_d R^(d-1)) vs sigma (d-1)/R - 1\n"
-                        "# %dD R/dx | flagged mean rms max | band mean std max std*dx | weighted | angle | force | s\n",
-                        dim, mname, dim));
+  PetscCall(
+      PetscPrintf(comm,
+                  "# %dD, -surface_tension_curvature %s, rho_gas = rho_liq. Relative curvature "
+                  "errors e = s kappa / exact - 1 "
+                  "(s = +1 liquid, -1 gas):\n"
+                  "#   flagged: e vs (d-1)/r over all InterfaceFlag particles (mean rms max);\n"
+                  "#   band |r - R| < dx: e vs (d-1)/R (mean std max) and std(kappa) dx;\n"
+                  "#   weighted: |grad C|-weighted mean of e vs (d-1)/R; normal angle vs radial "
+                  "(mean max) [deg];\n"
+                  "#   force: -sum V f_st . r_hat / (S_d R^(d-1)) vs sigma (d-1)/R - 1\n"
+                  "# %dD R/dx | flagged mean rms max | band mean std max std*dx | weighted | angle "
+                  "| force | s\n",
+                  dim, mname, dim));
   char what[256];
   for (int R : Rs) {
     DropletResult r;
     const double t0 = MPI_Wtime();
     PetscCall(RunDroplet(PETSC_COMM_WORLD, dim, R, 1000, false, &r, mode));
     const double t1 = MPI_Wtime();
-    PetscCall(PetscPrintf(comm, "%dD %3d | %6lld %+.4f %.4f %.4f | %5lld %+.4f %.4f %.4f %.4f | %+.4f | %.2f %.2f | %+.4f | %.2f\n",
-                          dim, R, r.flagged, r.local_mean, r.local_rms, r.local_max, r.band, r.band_mean, r.band_std,
-                          r.band_max, r.band_std_dx, r.weighted, r.angle_mean * 180 / M_PI, r.angle_max * 180 / M_PI,
-                          r.force_jump, t1 - t0));
+    PetscCall(PetscPrintf(comm,
+                          "%dD %3d | %6lld %+.4f %.4f %.4f | %5lld %+.4f %.4f %.4f %.4f | %+.4f | "
+                          "%.2f %.2f | %+.4f | %.2f\n",
+                          dim, R, r.flagged, r.local_mean, r.local_rms, r.local_max, r.band,
+                          r.band_mean, r.band_std, r.band_max, r.band_std_dx, r.weighted,
+                          r.angle_mean * 180 / M_PI, r.angle_max * 180 / M_PI, r.force_jump,
+                          t1 - t0));
     const double scale = 8.0 / R;
-    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: |grad C|-weighted curvature / ((d-1)/R) - 1", dim, mname, R);
+    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: |grad C|-weighted curvature / ((d-1)/R) - 1",
+                  dim, mname, R);
     CheckClose(what, r.weighted, 0.0, t.weighted * std::pow(scale, t.weighted_order));
-    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: integrated force (5c) / Laplace jump - 1", dim, mname, R);
+    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: integrated force (5c) / Laplace jump - 1",
+                  dim, mname, R);
     CheckClose(what, r.force_jump, 0.0, t.force * std::pow(scale, t.force_order));
-    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: band |r-R|<dx mean curvature / ((d-1)/R) - 1", dim, mname, R);
+    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: band |r-R|<dx mean curvature / ((d-1)/R) - 1",
+                  dim, mname, R);
     CheckClose(what, r.band_mean, 0.0, t.band_mean);
-    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: band curvature noise std(kappa) dx", dim, mname, R);
+    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: band curvature noise std(kappa) dx", dim,
+                  mname, R);
     CheckClose(what, r.band_std_dx, 0.0, t.band_std_dx);
-    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: mean normal angle error in the band [rad]", dim, mname, R);
+    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: mean normal angle error in the band [rad]",
+                  dim, mname, R);
     CheckClose(what, r.angle_mean, 0.0, t.angle_mean);
-    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: max normal angle error in the band [rad]", dim, mname, R);
+    std::snprintf(what, sizeof what, "%dD %s R/dx=%d: max normal angle error in the band [rad]",
+                  dim, mname, R);
     CheckClose(what, r.angle_max, 0.0, t.angle_max);
   }
   PetscFunctionReturn(0);
@@ -268,14 +284,19 @@ PetscErrorCode DensityIndependence(int dim, int R_over_dx) {
   }
   PetscCallMPI(MPI_Allreduce(&same, &gsame, 1, MPI_INT, MPI_MIN, PETSC_COMM_WORLD));
   PetscCallMPI(MPI_Allreduce(&maxdiff, &gmax, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                        "# %dD R/dx=%d rho_gas/rho_liq = 1e-3: %lld flagged (equal densities: %lld), weighted curvature "
-                        "%+.4f, integrated force / Laplace jump - 1 = %+.4f (equal densities %+.4f)\n",
-                        dim, R_over_dx, ratio.flagged, eq.flagged, ratio.weighted, ratio.force_jump, eq.force_jump));
+  PetscCall(PetscPrintf(
+      PETSC_COMM_WORLD,
+      "# %dD R/dx=%d rho_gas/rho_liq = 1e-3: %lld flagged (equal densities: %lld), weighted "
+      "curvature "
+      "%+.4f, integrated force / Laplace jump - 1 = %+.4f (equal densities %+.4f)\n",
+      dim, R_over_dx, ratio.flagged, eq.flagged, ratio.weighted, ratio.force_jump, eq.force_jump));
   char what[200];
-  std::snprintf(what, sizeof what, "%dD R/dx=%d: same interface particles at density ratio 1000 and 1", dim, R_over_dx);
+  std::snprintf(what, sizeof what,
+                "%dD R/dx=%d: same interface particles at density ratio 1000 and 1", dim,
+                R_over_dx);
   CheckTrue(what, gsame == 1 && ratio.flagged == eq.flagged);
-  std::snprintf(what, sizeof what, "%dD R/dx=%d: max |kappa(ratio 1000) - kappa(ratio 1)| [1/m]", dim, R_over_dx);
+  std::snprintf(what, sizeof what, "%dD R/dx=%d: max |kappa(ratio 1000) - kappa(ratio 1)| [1/m]",
+                dim, R_over_dx);
   CheckClose(what, gmax, 0.0, 0.0);
   PetscFunctionReturn(0);
 }
@@ -303,10 +324,10 @@ PetscErrorCode RankIndependence(int dim, int R_over_dx) {
   const int total = rank == 0 ? displs[size - 1] + counts[size - 1] : 0;
   std::vector<long long> aid(total);
   std::vector<double> aval(total);
-  PetscCallMPI(MPI_Gatherv(ids.data(), ln, MPI_LONG_LONG, aid.data(), counts.data(), displs.data(), MPI_LONG_LONG, 0,
-                           PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Gatherv(vals.data(), ln, MPI_DOUBLE, aval.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
-                           PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Gatherv(ids.data(), ln, MPI_LONG_LONG, aid.data(), counts.data(), displs.data(),
+                           MPI_LONG_LONG, 0, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Gatherv(vals.data(), ln, MPI_DOUBLE, aval.data(), counts.data(), displs.data(),
+                           MPI_DOUBLE, 0, PETSC_COMM_WORLD));
   int same = 1;
   long long nser = 0;
   double maxdiff = 0;
@@ -326,9 +347,11 @@ PetscErrorCode RankIndependence(int dim, int R_over_dx) {
   PetscCallMPI(MPI_Bcast(&same, 1, MPI_INT, 0, PETSC_COMM_WORLD));
   PetscCallMPI(MPI_Bcast(&maxdiff, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD));
   char what[200];
-  std::snprintf(what, sizeof what, "%dD R/dx=%d: same interface particles on %d ranks and on 1", dim, R_over_dx, (int)size);
+  std::snprintf(what, sizeof what, "%dD R/dx=%d: same interface particles on %d ranks and on 1",
+                dim, R_over_dx, (int)size);
   CheckTrue(what, same == 1);
-  std::snprintf(what, sizeof what, "%dD R/dx=%d: max |kappa(%d ranks) - kappa(1 rank)| [1/m]", dim, R_over_dx, (int)size);
+  std::snprintf(what, sizeof what, "%dD R/dx=%d: max |kappa(%d ranks) - kappa(1 rank)| [1/m]", dim,
+                R_over_dx, (int)size);
   CheckClose(what, maxdiff, 0.0, 0.0);
   PetscFunctionReturn(0);
 }
@@ -342,7 +365,8 @@ int main(int argc, char **argv) {
   const CurvatureMode corrected = CurvatureMode::Corrected, adami = CurvatureMode::Adami;
   // Corrected (default): measured 2D weighted +0.99%, +0.21%, +0.11% and force +0.41%, +0.32%,
   // +0.09% at R/dx = 8, 16, 32; 3D -0.22%, -0.58% and -1.14%, -0.89% at R/dx = 8, 16.
-  PetscCall(Study(2, {8, 16, 32}, {0.012, 1, 0.008, 1, 0.04, 0.16, 9.5 * deg, 34 * deg}, corrected));
+  PetscCall(
+      Study(2, {8, 16, 32}, {0.012, 1, 0.008, 1, 0.04, 0.16, 9.5 * deg, 34 * deg}, corrected));
   PetscCall(Study(3, {8, 16}, {0.01, 0, 0.015, 0, 0.02, 0.13, 8.5 * deg, 34 * deg}, corrected));
   // Adami's scalar form: the band bias, 2D +7.2%, +6.5% and 3D +3.9%, +3.7% (weighted).
   PetscCall(Study(2, {8, 16}, {0.085, 0, 0.08, 0, 0.09, 0.17, 9.5 * deg, 34 * deg}, adami));

@@ -34,7 +34,9 @@ enum Zone : PetscInt { kInterior = 0, kInletBuffer = 1, kOutflowBuffer = 2 };
 class BufferState : public Term {
  public:
   const char *Name() const override { return "buffers"; }
-  TermGroup Group() const override { return TermGroup::kState; }  // not PositionsOnly: sets e.prescribed every evaluation
+  TermGroup Group() const override {
+    return TermGroup::kState;
+  }  // not PositionsOnly: sets e.prescribed every evaluation
   int Priority() const override { return 10; }
   unsigned Writes() const override { return kFieldRho | kFieldP | kFieldNu; }
   PetscErrorCode Rebuild(const TermEnv &env, const Particles &particles) override;
@@ -73,7 +75,8 @@ class OutflowBuffer : public Term {
   Real impedance_ = 1;
   PetscBool characteristic_ = PETSC_FALSE;
   std::vector<Real> buffer_u_, buffer_p_;
-  std::vector<unsigned char> interior_;  // per sorted slot: interior fluid (the Shepard means' neighbours)
+  std::vector<unsigned char>
+      interior_;  // per sorted slot: interior fluid (the Shepard means' neighbours)
 };
 
 // Where the openings are (lengths [m], about the z axis).
@@ -89,7 +92,9 @@ struct OpeningsLayout {
   struct Cylinder {
     Real radius = 0, below = 0, removal = 0;
   } outflow;
-  bool Removed(const Real x[3]) const { return x[0] * x[0] + x[1] * x[1] > outflow.removal * outflow.removal; }
+  bool Removed(const Real x[3]) const {
+    return x[0] * x[0] + x[1] * x[1] > outflow.removal * outflow.removal;
+  }
 };
 
 class Openings {
@@ -113,11 +118,14 @@ class Openings {
   bool Removed(const Real *x) const { return layout_.Removed(x); }
   // After a step, before migration, at time t [s]: zone transitions and new inlet layers
   // (created particles counted in book). Collective.
-  PetscErrorCode PreMigration(Particles &particles, const Materials &materials, Real t, MassBookkeeping *book);
+  PetscErrorCode PreMigration(Particles &particles, const Materials &materials, Real t,
+                              MassBookkeeping *book);
 
-  long long Created() const { return created_; }    // particles created in the inlet buffer
-  long long Entered() const { return entered_; }    // buffer particles that crossed the inlet plane
-  long long OutflowCrossings() const { return outflow_; }  // net gas crossings of the outflow cylinder into its buffer
+  long long Created() const { return created_; }  // particles created in the inlet buffer
+  long long Entered() const { return entered_; }  // buffer particles that crossed the inlet plane
+  long long OutflowCrossings() const {
+    return outflow_;
+  }  // net gas crossings of the outflow cylinder into its buffer
   Real GasMass() const { return gas_mass_; }
   // Mass flux through the inlet plane [kg/s]: the net count of gas through it between the first
   // and the last step at which a layer of buffer particles crossed it (whole layers cross
@@ -125,7 +133,9 @@ class Openings {
   // crossing again is counted, but its steps are no layer crossing); NaN before two layer
   // crossings (InletFluxMeasured false).
   Real MeasuredInletMassFlux() const {
-    return InletFluxMeasured() ? (n_last_entry_ - n_first_entry_) * gas_mass_ / (t_last_entry_ - t_first_entry_) : NAN;
+    return InletFluxMeasured()
+               ? (n_last_entry_ - n_first_entry_) * gas_mass_ / (t_last_entry_ - t_first_entry_)
+               : NAN;
   }
   bool InletFluxMeasured() const { return t_last_entry_ > t_first_entry_; }
   GlobalId NextId() const { return next_id_; }
@@ -135,7 +145,8 @@ class Openings {
 
  private:
   PetscErrorCode UpdateZones(Particles &particles, const Materials &materials, Real t);
-  PetscErrorCode CreateInletLayers(Particles &particles, const Materials &materials, Real t, MassBookkeeping *book);
+  PetscErrorCode CreateInletLayers(Particles &particles, const Materials &materials, Real t,
+                                   MassBookkeeping *book);
   OpeningsLayout layout_;
   PetscInt gas_ = 0;
   Real gas_mass_ = 0, gas_rho_ = 1;

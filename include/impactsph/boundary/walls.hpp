@@ -16,9 +16,11 @@ namespace impactsph {
 // wall_u_owned: prescribed wall velocity per owned particle (dim). Outputs, owned local
 // order, written only for wall particles: p, rho, nu, u (dim). selected (per owned particle,
 // nullptr: all): only these walls.
-PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
-                                const SortedState &s, const Real *wall_u_owned, Real *p_owned, Real *rho_owned,
-                                Real *nu_owned, Real *u_owned, const unsigned char *selected = nullptr);
+PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kernel,
+                                const Materials &materials, const SortedState &s,
+                                const Real *wall_u_owned, Real *p_owned, Real *rho_owned,
+                                Real *nu_owned, Real *u_owned,
+                                const unsigned char *selected = nullptr);
 
 // The unit "walls": the extrapolation above in every evaluation, when -phases has walls.
 // Runs after the openings (priority 10) so that buffer particles hold their values.
@@ -27,8 +29,12 @@ class WallBoundary : public Term {
   const char *Name() const override { return "walls"; }
   TermGroup Group() const override { return TermGroup::kBoundary; }
   int Priority() const override { return 10; }
-  unsigned Writes() const override { return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u; }
-  unsigned ReadsNeighbours() const override { return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u; }
+  unsigned Writes() const override {
+    return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u;
+  }
+  unsigned ReadsNeighbours() const override {
+    return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u;
+  }
   PetscErrorCode SetFromOptions(const TermEnv &env) override;
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
 

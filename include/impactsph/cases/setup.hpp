@@ -27,20 +27,22 @@ struct Simulation {
   // Reads the SPH config (defaults in cfg), materials and particle fields; the domain is
   // set by the case. register_fields (optional) adds the case's own particle fields before
   // FinalizeFields, e.g. RegisterImpactFields. Collective.
-  PetscErrorCode Begin(MPI_Comm comm, const std::function<PetscErrorCode(Particles &)> &register_fields = nullptr);
+  PetscErrorCode Begin(MPI_Comm comm,
+                       const std::function<PetscErrorCode(Particles &)> &register_fields = nullptr);
   // The common opening of a case: the case's dim and default dx [m], Begin, a check that
   // -dim was not changed, and the phases it needs by name (an error names -phases).
   struct PhaseRequest {
     const char *name;
     PetscInt *index;
   };
-  PetscErrorCode BeginCase(MPI_Comm comm, const char *case_name, int dim, Real default_dx, std::initializer_list<PhaseRequest> phases);
+  PetscErrorCode BeginCase(MPI_Comm comm, const char *case_name, int dim, Real default_dx,
+                           std::initializer_list<PhaseRequest> phases);
   // After the particles are placed: migrate, scheme, TS set-up, stability report; then a
   // pending restart's time, step, dt and field values. A -restart that the case did not
   // read (RestartIfRequested) is an error.
   PetscErrorCode Prepare(Real default_max_time, Real u_max);
   PetscErrorCode BalanceAtStart();
-  bool restart_read = false;   // RestartIfRequested was called
+  bool restart_read = false;  // RestartIfRequested was called
   bool output_attached = false;
 };
 
@@ -65,14 +67,17 @@ PetscErrorCode AttachOutput(Simulation &sim);
 // capillary wave): a periodic box [0, side_d)^dim filled with a lattice of phase 'gas'
 // (dx must divide every side), and sigma between 'liquid' and 'gas', which must be > 0.
 // After BeginCase. Collective.
-PetscErrorCode PeriodicTwoPhaseBox(Simulation &sim, const char *case_name, int dim, const Real side[3], PetscInt liquid, PetscInt gas,
-                                   Real *sigma, long long *ntotal);
+PetscErrorCode PeriodicTwoPhaseBox(Simulation &sim, const char *case_name, int dim,
+                                   const Real side[3], PetscInt liquid, PetscInt gas, Real *sigma,
+                                   long long *ntotal);
 
 // Gives the particles where inside(x) holds (x: the particle's position) the phase 'phase',
 // its rho0 and the mass rho0 dx^dim, and every particle, when velocity is set, the velocity
 // velocity(x, u). *painted: the painted particles on all ranks (may be null). Collective.
-PetscErrorCode PaintPhase(Simulation &sim, PetscInt phase, const std::function<bool(const Real *x)> &inside,
-                          const std::function<void(const Real *x, Real *u)> &velocity, long long *painted);
+PetscErrorCode PaintPhase(Simulation &sim, PetscInt phase,
+                          const std::function<bool(const Real *x)> &inside,
+                          const std::function<void(const Real *x, Real *u)> &velocity,
+                          long long *painted);
 
 // Phase index by name, or an error naming the -phases option.
 PetscErrorCode RequirePhase(MPI_Comm comm, const Materials &m, const char *name, PetscInt *index);

@@ -7,9 +7,9 @@ namespace impactsph {
 
 struct SphConfig {
   int dim = 3;
-  Real dx = 1e-5;         // initial particle spacing [m]
-  Real h_over_dx = 1.0;   // h = dx in the paper (Section 2.1)
-  Real skin_over_h = 0.5; // halo skin, covers the motion within one step
+  Real dx = 1e-5;          // initial particle spacing [m]
+  Real h_over_dx = 1.0;    // h = dx in the paper (Section 2.1)
+  Real skin_over_h = 0.5;  // halo skin, covers the motion within one step
   Real H() const { return h_over_dx * dx; }
   Real Radius() const { return 3.0 * H(); }  // R = 3h, eq. (2)
   Real Skin() const { return skin_over_h * H(); }

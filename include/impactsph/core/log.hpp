@@ -3,7 +3,6 @@
 #pragma once
 #include <petscsys.h>
 
-
 namespace impactsph {
 
 struct LogEvents {

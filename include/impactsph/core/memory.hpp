@@ -14,6 +14,7 @@ double NodeMemoryAvailable();
 // particles (the whole case, spread evenly over the ranks) at bytes_per_particle must fit the
 // available memory of every node (its ranks' share); else an error naming options, the
 // estimate and what is available. Collective.
-PetscErrorCode CheckMemoryFits(MPI_Comm comm, double particles, double bytes_per_particle, const char *options);
+PetscErrorCode CheckMemoryFits(MPI_Comm comm, double particles, double bytes_per_particle,
+                               const char *options);
 
 }  // namespace impactsph

@@ -19,7 +19,8 @@ PetscErrorCode CheckOptionValue(const PetscOptionItems *items, const char *name,
 
 // The same check for an option read with PetscOptionsGet* (no block): options database and
 // prefix as given to that call.
-PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char *prefix, const char *name, OptionKind kind);
+PetscErrorCode CheckOptionValue(MPI_Comm comm, PetscOptions options, const char *prefix,
+                                const char *name, OptionKind kind);
 
 template <typename Read>
 inline PetscErrorCode CheckedOption(PetscErrorCode check, Read read) {
@@ -28,16 +29,32 @@ inline PetscErrorCode CheckedOption(PetscErrorCode check, Read read) {
 
 }  // namespace impactsph
 
-#define IMPACTSPH_CHECKED_OPTION(kind, name, call) \
-  ::impactsph::CheckedOption(::impactsph::CheckOptionValue(PetscOptionsObject, name, kind), [&]() -> PetscErrorCode { return call; })
-#define OptionsReal(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kReal, name, PetscOptionsReal(name, __VA_ARGS__))
-#define OptionsInt(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kInt, name, PetscOptionsInt(name, __VA_ARGS__))
-#define OptionsString(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kString, name, PetscOptionsString(name, __VA_ARGS__))
-#define OptionsRealArray(name, ...) \
-  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kRealArray, name, PetscOptionsRealArray(name, __VA_ARGS__))
-#define OptionsStringArray(name, ...) \
-  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kStringArray, name, PetscOptionsStringArray(name, __VA_ARGS__))
-#define OptionsList(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kList, name, PetscOptionsString(name, __VA_ARGS__))
-#define OptionsEList(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, PetscOptionsEList(name, __VA_ARGS__))
-#define OptionsBool(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kBool, name, PetscOptionsBool(name, __VA_ARGS__))
-#define OptionsEnum(name, ...) IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, PetscOptionsEnum(name, __VA_ARGS__))
+#define IMPACTSPH_CHECKED_OPTION(kind, name, call)                                          \
+  ::impactsph::CheckedOption(::impactsph::CheckOptionValue(PetscOptionsObject, name, kind), \
+                             [&]() -> PetscErrorCode { return call; })
+#define OptionsReal(name, ...)                                   \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kReal, name, \
+                           PetscOptionsReal(name, __VA_ARGS__))
+#define OptionsInt(name, ...) \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kInt, name, PetscOptionsInt(name, __VA_ARGS__))
+#define OptionsString(name, ...)                                   \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kString, name, \
+                           PetscOptionsString(name, __VA_ARGS__))
+#define OptionsRealArray(name, ...)                                   \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kRealArray, name, \
+                           PetscOptionsRealArray(name, __VA_ARGS__))
+#define OptionsStringArray(name, ...)                                   \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kStringArray, name, \
+                           PetscOptionsStringArray(name, __VA_ARGS__))
+#define OptionsList(name, ...)                                   \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kList, name, \
+                           PetscOptionsString(name, __VA_ARGS__))
+#define OptionsEList(name, ...)                                    \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, \
+                           PetscOptionsEList(name, __VA_ARGS__))
+#define OptionsBool(name, ...)                                   \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kBool, name, \
+                           PetscOptionsBool(name, __VA_ARGS__))
+#define OptionsEnum(name, ...)                                     \
+  IMPACTSPH_CHECKED_OPTION(::impactsph::OptionKind::kChoice, name, \
+                           PetscOptionsEnum(name, __VA_ARGS__))

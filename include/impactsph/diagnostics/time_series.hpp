@@ -23,7 +23,8 @@ std::vector<Real> BackwardDerivative(const std::vector<Real> &t, const std::vect
 // [t_0, t_last] q is held constant (zero derivative): a derivative that has not decayed within
 // W of either end is biased towards zero there. Exact for linear q inside the record.
 // W <= 0 returns the raw derivative. t must be strictly increasing.
-std::vector<Real> SmoothedDerivative(const std::vector<Real> &t, const std::vector<Real> &q, Real W);
+std::vector<Real> SmoothedDerivative(const std::vector<Real> &t, const std::vector<Real> &q,
+                                     Real W);
 
 // Trapezoid rule of y over t from index i0 to the end.
 Real Trapezoid(const std::vector<Real> &t, const std::vector<Real> &y, size_t i0 = 0);
@@ -31,19 +32,20 @@ Real Trapezoid(const std::vector<Real> &t, const std::vector<Real> &y, size_t i0
 // Characteristic values of a pulse phi(t) (Section 4.2), all times as given (pass t measured
 // from the impact). Samples with t < t_from are ignored.
 struct PulseValues {
-  bool found = false;   // a positive peak exists at t >= t_from
-  Real peak = 0;        // phi_max
-  Real t_peak = 0;      // T_max,phi: the sample of the maximum
-  bool decayed = false; // phi fell to 5% of the peak after it
-  Real t_5 = 0;         // T_5%,phi: first crossing of 0.05 phi_max after the peak (linear interpolation)
-  Real mean = 0;        // phi_mean: (1/(T_5% - t_from)) int_{t_from}^{T_5%} phi dt (trapezoid)
+  bool found = false;    // a positive peak exists at t >= t_from
+  Real peak = 0;         // phi_max
+  Real t_peak = 0;       // T_max,phi: the sample of the maximum
+  bool decayed = false;  // phi fell to 5% of the peak after it
+  Real t_5 = 0;   // T_5%,phi: first crossing of 0.05 phi_max after the peak (linear interpolation)
+  Real mean = 0;  // phi_mean: (1/(T_5% - t_from)) int_{t_from}^{T_5%} phi dt (trapezoid)
 };
-PulseValues AnalysePulse(const std::vector<Real> &t, const std::vector<Real> &phi, Real t_from, Real fraction = 0.05);
+PulseValues AnalysePulse(const std::vector<Real> &t, const std::vector<Real> &phi, Real t_from,
+                         Real fraction = 0.05);
 
 // First time at which y reaches `fraction` of its final value y.back() (linear interpolation
 // between samples), for t >= t_from: T_95%,D* with fraction 0.95. Returns false when y.back() <= 0.
-bool TimeToFractionOfFinal(const std::vector<Real> &t, const std::vector<Real> &y, Real t_from, Real fraction,
-                           Real *t_reach);
+bool TimeToFractionOfFinal(const std::vector<Real> &t, const std::vector<Real> &y, Real t_from,
+                           Real fraction, Real *t_reach);
 
 // Dips of y deeper than `prominence` (hysteresis: y falls `prominence` below its running
 // maximum, then rises `prominence` above the minimum): the tipping count of a rolling cube

@@ -27,7 +27,8 @@ class Domain {
   // Reads -domain_lower, -domain_upper [m], -domain_bc, -neighbour_cells_per_radius.
   // interaction_radius R = 3h [m] and skin [m] set the cell size and the halo reach.
   // default_length [m]: the box edge when -domain_upper is not given (lower corner 0).
-  PetscErrorCode SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin, Real default_length = 1e-3);
+  PetscErrorCode SetFromOptions(MPI_Comm comm, int dim, Real interaction_radius, Real skin,
+                                Real default_length = 1e-3);
   // -neighbour_cells_per_radius alone (default 2; range checked by Setup): for cases that set
   // up their box themselves.
   static PetscErrorCode CellsPerRadiusFromOptions(MPI_Comm comm, int *cells_per_radius);
@@ -86,7 +87,8 @@ class Domain {
   MPI_Comm comm_ = MPI_COMM_NULL;
   int dim_ = 3;
   std::array<Real, 3> lower_{{0, 0, 0}}, upper_{{1, 1, 1}};
-  std::array<BoundaryKind, 3> bc_{{BoundaryKind::Periodic, BoundaryKind::Periodic, BoundaryKind::Periodic}};
+  std::array<BoundaryKind, 3> bc_{
+      {BoundaryKind::Periodic, BoundaryKind::Periodic, BoundaryKind::Periodic}};
   Real radius_ = 0, skin_ = 0;
   int cells_per_radius_ = 2;
   std::array<int, 3> ncell_{{1, 1, 1}};
@@ -94,7 +96,8 @@ class Domain {
   std::array<int, 3> nproc_{{1, 1, 1}};
   std::array<std::vector<int>, 3> proc_cell_start_;  // size nproc+1 per axis
   DM da_ = nullptr;
-  mutable std::array<std::vector<std::pair<int, int>>, 3> axis_scratch_;  // HaloDestinations work space
+  mutable std::array<std::vector<std::pair<int, int>>, 3>
+      axis_scratch_;  // HaloDestinations work space
 };
 
 }  // namespace impactsph

@@ -62,20 +62,23 @@ struct RestartState {
 // post-step hook) or before Solve. Collective.
 // kind is recorded in the file (a packed state is written by the packing stage); keep > 1
 // rotates the older files as described above. Writes nothing when ListingOnly() (-help).
-PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator, StateKind kind = StateKind::Checkpoint, PetscInt keep = 1);
+PetscErrorCode WriteCheckpoint(const char *path, Integrator &integrator,
+                               StateKind kind = StateKind::Checkpoint, PetscInt keep = 1);
 
 // Replaces the swarm's particles (any present are discarded) by those of the checkpoint,
 // split evenly over the ranks and migrated on domain (which must be set up); fills *state
 // (pending = true). The file must be of kind expect and match the current run's record
 // (CurrentRun); errors name the option (e.g. -restart), the file and the mismatch. Collective.
-PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain, RestartState *state,
-                              StateKind expect = StateKind::Checkpoint, const char *option = "-restart");
+PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain,
+                              RestartState *state, StateKind expect = StateKind::Checkpoint,
+                              const char *option = "-restart");
 
 // The newest valid checkpoint (largest step) among <file> and its rotated copies <file>.N:
 // one that opens, has a step and whose datasets match their checksums (a newest one
 // damaged in place is skipped, with a line saying so, for the one before); empty when there
 // is none. Collective.
-PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest, PetscInt *step);
+PetscErrorCode FindLatestCheckpoint(MPI_Comm comm, const std::string &file, std::string *latest,
+                                    PetscInt *step);
 // The value of -checkpoint_file (default checkpoint.h5).
 PetscErrorCode CheckpointFileOption(std::string *file);
 
@@ -85,7 +88,8 @@ PetscErrorCode FinishRestart(RestartState *state, Integrator &integrator);
 
 // Reads the section `name` written from Integrator::AddCheckpointState; *found = false when
 // the checkpoint has none (e.g. written by a case without that module). Collective.
-PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name, StateSection *section, PetscBool *found);
+PetscErrorCode ReadCheckpointState(MPI_Comm comm, const char *path, const char *name,
+                                   StateSection *section, PetscBool *found);
 
 // Reads -checkpoint_every, -checkpoint_file, -checkpoint_keep, -checkpoint_final and, when
 // checkpoints are enabled, checks the path, creates its directory and adds a post-step hook.

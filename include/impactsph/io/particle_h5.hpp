@@ -30,7 +30,8 @@ const char *FieldUnits(const std::string &name, int dim);
 // Writes the fields named in names (every registered field when empty) of the owned
 // particles into the absolute group path (created) of a viewer opened for writing; each
 // dataset gets a "units" attribute. Collective.
-PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group, const Particles &particles,
+PetscErrorCode WriteParticleFields(PetscViewer viewer, const char *group,
+                                   const Particles &particles,
                                    const std::vector<std::string> &names);
 
 // The global row numbers 0..N-1 of the owned particles as an integer dataset at path (the
@@ -42,19 +43,23 @@ PetscErrorCode WriteRowIndex(PetscViewer viewer, const char *path, const Particl
 // the local size must already be set. Errors name a missing field, a type/shape mismatch, or a
 // field whose checksum (written with it) differs: `source` ("-restart FILE") starts them.
 // Collective.
-PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles, const char *source = "the HDF5 file");
+PetscErrorCode ReadParticleFields(PetscViewer viewer, const char *group, Particles &particles,
+                                  const char *source = "the HDF5 file");
 
 // A small int64 array known on every rank (e.g. per-phase counts), as dataset path [n];
 // rank 0's values are written, with a checksum attribute (FieldHashSum, 8-byte rows). Read:
 // every rank gets the whole array (empty when the dataset is missing); a checksum that
 // differs is an error that `source` starts. Collective.
-PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<long long> &values);
-PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<long long> *values,
+PetscErrorCode WriteReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                    const std::vector<long long> &values);
+PetscErrorCode ReadReplicatedInt64(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                   std::vector<long long> *values,
                                    const char *source = "the HDF5 file");
 // The same for a small real array (stored as native double: values round-trip bit for bit).
-PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, const std::vector<Real> &values);
-PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path, std::vector<Real> *values,
-                                  const char *source = "the HDF5 file");
+PetscErrorCode WriteReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                   const std::vector<Real> &values);
+PetscErrorCode ReadReplicatedReal(PetscViewer viewer, MPI_Comm comm, const char *path,
+                                  std::vector<Real> *values, const char *source = "the HDF5 file");
 
 // The checksum written with each field: the sum (mod 2^64) of a hash of each row's `bytes`
 // bytes, so neither the particles' order nor their ranks change it (a file overwritten in
@@ -72,7 +77,7 @@ int CompareChecksums(hid_t file, const char *group, std::string *bad);
 
 // Shape of dataset group/name: *rows = -1 when it does not exist, *cols = 1 for a 1D
 // dataset; *is_integer tells the HDF5 type class. Collective (every rank gets the answer).
-PetscErrorCode DatasetShape(PetscViewer viewer, const char *group, const char *name, long long *rows, long long *cols,
-                            PetscBool *is_integer);
+PetscErrorCode DatasetShape(PetscViewer viewer, const char *group, const char *name,
+                            long long *rows, long long *cols, PetscBool *is_integer);
 
 }  // namespace impactsph

@@ -50,6 +50,7 @@ PetscErrorCode PrepareOutputFile(MPI_Comm comm, const char *option, const std::s
 PetscErrorCode ClaimOutputFile(MPI_Comm comm, const char *option, const std::string &path);
 
 // PetscViewerHDF5Open for a path of any length (see above). Collective.
-PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mode, PetscViewer *viewer);
+PetscErrorCode OpenHDF5(MPI_Comm comm, const std::string &path, PetscFileMode mode,
+                        PetscViewer *viewer);
 
 }  // namespace impactsph

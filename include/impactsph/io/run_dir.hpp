@@ -41,7 +41,8 @@ namespace impactsph {
 //   it would write, e.g. impact.csv, summary.json, the checkpoints, the snapshots) unless
 //   -run_dir_overwrite is given, which removes them first (named).
 // Nothing under -help. Collective.
-PetscErrorCode ClaimRunDirectory(MPI_Comm comm, const std::string &dir, bool restart, const std::vector<std::string> &results);
+PetscErrorCode ClaimRunDirectory(MPI_Comm comm, const std::string &dir, bool restart,
+                                 const std::vector<std::string> &results);
 // Removes this process's lock file, if any (also done at exit). Not collective.
 void ReleaseRunDirectory();
 

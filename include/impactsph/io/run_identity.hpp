@@ -48,7 +48,8 @@ void SetRunCase(const std::string &name);
 void SetRunDiscretisation(int dim, Real dx, Real h_over_dx, const Materials &materials);
 // Records an option that shapes the geometry (replaces an earlier value of the same option);
 // names: the value names of an enumeration option (PETSc's list: names, type, prefix, null).
-void AddGeometryOption(const std::string &option, Real value, bool domain, const char *const *names = nullptr);
+void AddGeometryOption(const std::string &option, Real value, bool domain,
+                       const char *const *names = nullptr);
 // Records an option of the scheme (a restart must keep it; a packed state does not record it):
 // the text as the option reads it, or a number's shortest exact decimal (ExactDecimal).
 void AddPhysicsOption(const std::string &option, const std::string &text);

@@ -47,7 +47,8 @@ class SnapshotWriter {
  public:
   // Prepares the directory and file. first_step > 0 (a restart) appends to an existing file
   // and removes its groups later than first_step. Collective.
-  PetscErrorCode Setup(const SnapshotOptions &opt, const Particles &particles, PetscInt first_step, Real first_time);
+  PetscErrorCode Setup(const SnapshotOptions &opt, const Particles &particles, PetscInt first_step,
+                       Real first_time);
   // Writes group /step_<step> and refreshes the XDMF file. Collective.
   PetscErrorCode Write(PetscInt step, Real t, Real dt);
   // Comma-separated phase names written with every later step (empty: none written).
@@ -72,13 +73,15 @@ class SnapshotWriter {
 // Reads the -output_* options and, when snapshots are enabled, writes the current state
 // (at step 0) and adds a post-step hook. Call after Integrator::Setup (and after a restart
 // has been applied). *writer (may be null) gives access to the writer. Collective.
-PetscErrorCode AttachSnapshots(Integrator &integrator, std::shared_ptr<SnapshotWriter> *writer = nullptr);
+PetscErrorCode AttachSnapshots(Integrator &integrator,
+                               std::shared_ptr<SnapshotWriter> *writer = nullptr);
 
 // True in a post-step hook after the last step of the TS (max steps or max time reached).
 PetscErrorCode IsLastStep(Integrator &integrator, bool *last);
 
 // Rank 0 only (serial HDF5): rewrites the XDMF file xmf_path listing every /step_* group of
 // h5_path (referenced by h5_name, relative to the XDMF file's directory).
-PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name, const std::string &xmf_path);
+PetscErrorCode WriteXdmf(const std::string &h5_path, const std::string &h5_name,
+                         const std::string &xmf_path);
 
 }  // namespace impactsph

@@ -58,9 +58,9 @@ class QuinticKernel {
 };
 
 // Volume of eq. (3) of a particle inside an infinite regular lattice of spacing dx with
-// h = h_over_dx dx: V = 1 / sum_b W_ab = dx^dim / (1 + eps), |eps| = 6.3e-5 (2D), 2.0e-5 (3D) at h = dx.
-// Giving lattice particles the mass rho0 V (not rho0 dx^dim) starts every phase exactly
-// at rho0, so phases of different rho0 c^2 start without a pressure jump between them.
+// h = h_over_dx dx: V = 1 / sum_b W_ab = dx^dim / (1 + eps), |eps| = 6.3e-5 (2D), 2.0e-5 (3D) at h
+// = dx. Giving lattice particles the mass rho0 V (not rho0 dx^dim) starts every phase exactly at
+// rho0, so phases of different rho0 c^2 start without a pressure jump between them.
 inline Real LatticeParticleVolume(int dim, Real h_over_dx, Real dx) {
   const QuinticKernel k(dim, h_over_dx);  // in units of dx
   const int m = (int)std::ceil(3.0 * h_over_dx) + 1, mz = dim == 3 ? m : 0;

@@ -21,7 +21,8 @@ extern "C" {
 #define IMPACTSPH_MODEL_ERR_FILE 1   /* coefficient file cannot be read */
 #define IMPACTSPH_MODEL_ERR_FORMAT 2 /* coefficient file malformed */
 #define IMPACTSPH_MODEL_ERR_INPUT 3  /* input out of its physical range (e.g. U <= 0) */
-#define IMPACTSPH_MODEL_ERR_NAME 4   /* no coefficient set of that name (impactsph_model_create_named) */
+#define IMPACTSPH_MODEL_ERR_NAME \
+  4 /* no coefficient set of that name (impactsph_model_create_named) */
 
 /* Shapes (Figure 12): a cube is given by the diameter of the sphere of equal volume. */
 #define IMPACTSPH_SHAPE_SPHERE 0
@@ -56,19 +57,20 @@ typedef struct {
 
 typedef struct {
   /* non-dimensional, times in t* from the impact (Section 4.2) */
-  double D_star_end, T95_D;                      /* final spread (eq. 11), time to 95% of it */
-  double F_N_max, F_N_T_max, F_N_T_5, F_N_mean;  /* normal force (eq. 13): peak, its time, back to 5%, mean */
-  double p_N_max, p_N_T_max, p_N_T_5, p_N_mean;  /* normal contact pressure (eq. 17) */
-  double tau_max;                                /* peak shear stress p_T* (eqs. 20-21); NaN: no correlation */
-  double L_star_end;                             /* slip (eq. 19); NaN at theta_i = 0 */
+  double D_star_end, T95_D; /* final spread (eq. 11), time to 95% of it */
+  double F_N_max, F_N_T_max, F_N_T_5,
+      F_N_mean; /* normal force (eq. 13): peak, its time, back to 5%, mean */
+  double p_N_max, p_N_T_max, p_N_T_5, p_N_mean; /* normal contact pressure (eq. 17) */
+  double tau_max;    /* peak shear stress p_T* (eqs. 20-21); NaN: no correlation */
+  double L_star_end; /* slip (eq. 19); NaN at theta_i = 0 */
   /* dimensional */
-  double contact_diameter;           /* D*_end D0 [m] */
-  double F_N_max_N, F_N_mean_N;      /* [N] */
-  double p_N_max_Pa, p_N_mean_Pa;    /* [Pa] */
-  double tau_max_Pa;                 /* [Pa] */
-  double slip;                       /* L = L* D0 tan(theta_i) [m] */
+  double contact_diameter;                                        /* D*_end D0 [m] */
+  double F_N_max_N, F_N_mean_N;                                   /* [N] */
+  double p_N_max_Pa, p_N_mean_Pa;                                 /* [Pa] */
+  double tau_max_Pa;                                              /* [Pa] */
+  double slip;                                                    /* L = L* D0 tan(theta_i) [m] */
   double T95_D_s, F_N_T_max_s, F_N_T_5_s, p_N_T_max_s, p_N_T_5_s; /* [s] from the impact */
-  int out_of_range;                  /* IMPACTSPH_RANGE_* bits */
+  int out_of_range;                                               /* IMPACTSPH_RANGE_* bits */
 } impactsph_model_output;
 
 /* file == NULL (or ""): the paper's Table 4 and eqs. (19)-(21). Otherwise a coefficient file of
@@ -93,16 +95,19 @@ size_t impactsph_model_list_coefficients(char *buf, size_t n);
 /* Where the model's coefficients came from: "built-in" or the file read. */
 const char *impactsph_model_source(const impactsph_model *model);
 void impactsph_model_destroy(impactsph_model *model);
-int impactsph_model_evaluate(const impactsph_model *model, const impactsph_model_input *in, impactsph_model_output *out);
+int impactsph_model_evaluate(const impactsph_model *model, const impactsph_model_input *in,
+                             impactsph_model_output *out);
 
 /* The k-th characteristic value of eq. (18) (0 <= k < IMPACTSPH_MODEL_NQ): its name as in
- * summary.json / the collected CSV (e.g. "F_N_max") and its value in out. NULL / NaN if k is out of range. */
+ * summary.json / the collected CSV (e.g. "F_N_max") and its value in out. NULL / NaN if k is out of
+ * range. */
 const char *impactsph_model_quantity_name(int k);
 double impactsph_model_quantity_value(const impactsph_model_output *out, int k);
 
 /* Text of the last error (this thread) and of the range warnings of one evaluation. */
 const char *impactsph_model_last_error(void);
-size_t impactsph_model_range_message(const impactsph_model *model, const impactsph_model_input *in, char *buf, size_t n);
+size_t impactsph_model_range_message(const impactsph_model *model, const impactsph_model_input *in,
+                                     char *buf, size_t n);
 
 /* The paper's Table 4 row k: a, b, c, d, e; the normalising values U0, D0, mu0, rho0. */
 int impactsph_model_table4(int k, double coef[5]);
@@ -117,14 +122,16 @@ void impactsph_model_table4_reference(double ref[4]);
  * factor 1), on ln phi, i.e. relative to phi to first order. NaN: the set gives none (Table 4
  * and eqs. (19)-(21) of the paper give none). */
 
-/* Output indices beyond the ten of eq. (18) (0 .. IMPACTSPH_MODEL_NQ - 1, impactsph_model_quantity_name). */
+/* Output indices beyond the ten of eq. (18) (0 .. IMPACTSPH_MODEL_NQ - 1,
+ * impactsph_model_quantity_name). */
 #define IMPACTSPH_MODEL_TAU_MAX 10    /* tau*,max (eqs. 20-21); dimensional tau_max_Pa */
 #define IMPACTSPH_MODEL_L_STAR_END 11 /* L*_end (eq. 19); dimensional slip */
 #define IMPACTSPH_MODEL_NQ_ALL 12
 
 /* kind: what the combined u_rel describes. */
 #define IMPACTSPH_UNCERTAINTY_CONFIDENCE 0 /* the fitted mean: u_fit (+ resolution) */
-#define IMPACTSPH_UNCERTAINTY_PREDICTION 1 /* a new simulation at this input: u_fit, the residual scatter s (+ resolution) */
+#define IMPACTSPH_UNCERTAINTY_PREDICTION \
+  1 /* a new simulation at this input: u_fit, the residual scatter s (+ resolution) */
 
 /* Bits of impactsph_model_uncertainty.included: the parts combined in quadrature in u_rel. */
 #define IMPACTSPH_UNCERTAINTY_FIT 1
@@ -132,16 +139,27 @@ void impactsph_model_table4_reference(double ref[4]);
 #define IMPACTSPH_UNCERTAINTY_RESOLUTION 4
 
 typedef struct {
-  double value;            /* the output, non-dimensional (as in impactsph_model_output) */
-  double value_si;         /* its dimensional counterpart, unit impactsph_model_quantity_unit(k) */
-  double u_ln_fit;         /* sqrt(g^T Cov g): standard uncertainty of ln of the fitted mean; NaN: no covariance */
-  double s_ln_residual;    /* residual standard deviation of ln phi about the fit (resid18); NaN: not given */
-  double u_rel_resolution; /* the set's relative discretisation uncertainty (resolution18); NaN: not given */
-  double u_rel;            /* combined relative standard uncertainty of kind (u_fit, [s,] [resolution] in quadrature); NaN: not given */
-  double u;                /* u_rel |value| [-] */
-  double u_si;             /* u_rel |value_si| [impactsph_model_quantity_unit(k)] */
-  int dof;                 /* degrees of freedom of the fit's residuals; -1: not given */
-  int included;            /* IMPACTSPH_UNCERTAINTY_* bits in u_rel (0 when u_rel is NaN) */
+  /* the output, non-dimensional (as in impactsph_model_output) */
+  double value;
+  /* its dimensional counterpart, unit impactsph_model_quantity_unit(k) */
+  double value_si;
+  /* sqrt(g^T Cov g): standard uncertainty of ln of the fitted mean; NaN: no covariance */
+  double u_ln_fit;
+  /* residual standard deviation of ln phi about the fit (resid18); NaN: not given */
+  double s_ln_residual;
+  /* the set's relative discretisation uncertainty (resolution18); NaN: not given */
+  double u_rel_resolution;
+  /* combined relative standard uncertainty of kind (u_fit, [s,] [resolution] in quadrature);
+     NaN: not given */
+  double u_rel;
+  /* u_rel |value| [-] */
+  double u;
+  /* u_rel |value_si| [impactsph_model_quantity_unit(k)] */
+  double u_si;
+  /* degrees of freedom of the fit's residuals; -1: not given */
+  int dof;
+  /* IMPACTSPH_UNCERTAINTY_* bits in u_rel (0 when u_rel is NaN) */
+  int included;
 } impactsph_model_uncertainty;
 
 /* The uncertainty of output k (0 <= k < IMPACTSPH_MODEL_NQ_ALL) at input in: for kind
@@ -150,7 +168,8 @@ typedef struct {
  * NaN when u_fit is (no covariance, or an input away from the reference in a variable the fit
  * did not vary) or, for PREDICTION, s is. Returns IMPACTSPH_MODEL_OK or the error of
  * impactsph_model_evaluate (or IMPACTSPH_MODEL_ERR_INPUT for a bad k or kind). */
-int impactsph_model_evaluate_uncertainty(const impactsph_model *model, const impactsph_model_input *in, int k, int kind,
+int impactsph_model_evaluate_uncertainty(const impactsph_model *model,
+                                         const impactsph_model_input *in, int k, int kind,
                                          impactsph_model_uncertainty *u);
 
 /* The unit of value_si of output k: "m", "s", "N" or "Pa"; NULL if k is out of range. */

@@ -14,8 +14,8 @@ namespace impactsph {
 // Neighbours of one particle, in deterministic order. Filled by CellList::Neighbours.
 struct NeighbourList {
   PetscInt n = 0;
-  std::vector<PetscInt> b;             // sorted slot of each neighbour
-  std::vector<Real> r2, dx, dy, dz;    // r_a - r_b and its squared length
+  std::vector<PetscInt> b;           // sorted slot of each neighbour
+  std::vector<Real> r2, dx, dy, dz;  // r_a - r_b and its squared length
   void Reserve(size_t cap) {
     if (b.size() < cap) {
       b.resize(cap);
@@ -30,7 +30,8 @@ struct NeighbourList {
 class CellList {
  public:
   // x: n_total * dim positions (owned first, then ghosts), id: n_total ids.
-  PetscErrorCode Build(const Domain &domain, PetscInt n_owned, PetscInt n_total, const Real *x, const GlobalId *id);
+  PetscErrorCode Build(const Domain &domain, PetscInt n_owned, PetscInt n_total, const Real *x,
+                       const GlobalId *id);
 
   PetscInt NumOwned() const { return n_owned_; }
   PetscInt NumTotal() const { return (PetscInt)order_.size(); }
@@ -97,21 +98,23 @@ class CellList {
   PetscInt n_owned_ = 0;
   int c0_[3] = {0, 0, 0}, nc_[3] = {1, 1, 1};
   std::vector<PetscInt> order_, owned_slots_, cell_start_;
-  static constexpr PetscInt kRowPad = 4;  // sx_ entries past NumTotal() (0): whole-vector loads of a row's end
+  static constexpr PetscInt kRowPad =
+      4;  // sx_ entries past NumTotal() (0): whole-vector loads of a row's end
   std::vector<Real> sx_[3];
-  std::vector<Real> sxyz_;  // x, y, z, 0 per slot (the same values): one load per neighbour in the AVX-512 list pass
+  std::vector<Real> sxyz_;  // x, y, z, 0 per slot (the same values): one load per neighbour in the
+                            // AVX-512 list pass
   std::vector<PetscInt> key_;  // work space
   Real keep_radius_ = -1;
   mutable bool kept_valid_ = false;
   mutable std::vector<PetscInt> kept_start_, kept_;  // per sorted slot: [start, start+1) into kept_
-  mutable PetscInt kept_through_ = 0;                // kept_start_ set for the slots < kept_through_
-  mutable size_t kept_next_owned_ = 0;               // owned_slots_ index of the next list to build
+  mutable PetscInt kept_through_ = 0;   // kept_start_ set for the slots < kept_through_
+  mutable size_t kept_next_owned_ = 0;  // owned_slots_ index of the next list to build
   mutable NeighbourList kept_work_;
   // Verlet candidates (local indices, per owned local index: [vstart, vstart + vlen)), the ids
   // and positions of the build that found them.
   Real verlet_skin_ = 0;
-  bool build_verlet_ = false;       // this Build's scans gather candidates
-  bool from_candidates_ = false;    // this Build's lists are filtered from candidates
+  bool build_verlet_ = false;          // this Build's scans gather candidates
+  bool from_candidates_ = false;       // this Build's lists are filtered from candidates
   mutable bool verlet_valid_ = false;  // the kept lists are filtered from the candidates
   int same_set_builds_ = 0, last_set_builds_ = 0;
   // whether gathering pays: builds served by the last gathering's candidates, and eligible

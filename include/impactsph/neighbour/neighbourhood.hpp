@@ -67,10 +67,16 @@ class Neighbourhood {
 };
 
 template <>
-inline std::vector<Real> &Neighbourhood::Scratch<Real>() { return scratch_real_; }
+inline std::vector<Real> &Neighbourhood::Scratch<Real>() {
+  return scratch_real_;
+}
 template <>
-inline std::vector<PetscInt> &Neighbourhood::Scratch<PetscInt>() { return scratch_int_; }
+inline std::vector<PetscInt> &Neighbourhood::Scratch<PetscInt>() {
+  return scratch_int_;
+}
 template <>
-inline std::vector<GlobalId> &Neighbourhood::Scratch<GlobalId>() { return scratch_id_; }
+inline std::vector<GlobalId> &Neighbourhood::Scratch<GlobalId>() {
+  return scratch_id_;
+}
 
 }  // namespace impactsph

@@ -27,26 +27,31 @@ struct PairWork {
 // skip(a, i) -> bool: owned particle at sorted slot a (local index i) takes no part.
 // body(a, i, nl, k): the physics of particle a over its list; k[j] = W or F of neighbour j.
 template <PairValues kValues, bool kDisplacements, typename Skip, typename Body>
-void ForEachOwnedNeighbourhood(const CellList &cells, const QuinticKernel &kernel, Real radius, PairWork &work, Skip &&skip,
-                               Body &&body) {
+void ForEachOwnedNeighbourhood(const CellList &cells, const QuinticKernel &kernel, Real radius,
+                               PairWork &work, Skip &&skip, Body &&body) {
   const auto &order = cells.Order();
   NeighbourList &nl = work.nl;
   for (PetscInt a : cells.OwnedSlots()) {
     const PetscInt i = order[a];
     if (skip(a, i)) continue;
-    if (kDisplacements) cells.Neighbours(a, radius, nl);
-    else cells.NeighbourDistances(a, radius, nl);
-    if (kValues == PairValues::kW) KernelValues(kernel, nl, work.k);
-    else if (kValues == PairValues::kF) KernelDerivatives(kernel, nl, work.k);
+    if (kDisplacements)
+      cells.Neighbours(a, radius, nl);
+    else
+      cells.NeighbourDistances(a, radius, nl);
+    if (kValues == PairValues::kW)
+      KernelValues(kernel, nl, work.k);
+    else if (kValues == PairValues::kF)
+      KernelDerivatives(kernel, nl, work.k);
     body(a, i, (const NeighbourList &)nl, (const Real *)work.k.data());
   }
 }
 
 // The common case: every owned particle, kernel support radius.
 template <PairValues kValues, bool kDisplacements, typename Body>
-void ForEachOwnedNeighbourhood(const CellList &cells, const QuinticKernel &kernel, PairWork &work, Body &&body) {
-  ForEachOwnedNeighbourhood<kValues, kDisplacements>(cells, kernel, kernel.Support(), work,
-                                                     [](PetscInt, PetscInt) { return false; }, body);
+void ForEachOwnedNeighbourhood(const CellList &cells, const QuinticKernel &kernel, PairWork &work,
+                               Body &&body) {
+  ForEachOwnedNeighbourhood<kValues, kDisplacements>(
+      cells, kernel, kernel.Support(), work, [](PetscInt, PetscInt) { return false; }, body);
 }
 
 }  // namespace impactsph

@@ -28,7 +28,8 @@ class LoadBalance {
   PetscInt Every() const { return every_; }
   // Cuts every split axis of domain by the particles' weights: 1 each, 1 + w with implicit
   // terms (rows[i] != 0 for owned particle i; rows may be null or shorter). Collective.
-  PetscErrorCode Apply(Domain &domain, const Particles &particles, const std::vector<unsigned char> *rows) const;
+  PetscErrorCode Apply(Domain &domain, const Particles &particles,
+                       const std::vector<unsigned char> *rows) const;
   // The domain's cuts for a checkpoint (per axis: cells, ranks, the starts), and back: Restore
   // sets them when they fit the domain's grid (same cells and ranks per axis), else leaves
   // PETSc's even cells (*restored false). Restore is collective.

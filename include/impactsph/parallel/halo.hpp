@@ -95,7 +95,8 @@ struct MpiTypeOf<long> {
 
 template <typename T>
 PetscErrorCode Halo::Broadcast(const T *owned, T *ghost, int bs) {
-  return Broadcast(static_cast<const void *>(owned), static_cast<void *>(ghost), MpiTypeOf<T>::Get(), bs);
+  return Broadcast(static_cast<const void *>(owned), static_cast<void *>(ghost),
+                   MpiTypeOf<T>::Get(), bs);
 }
 
 }  // namespace impactsph

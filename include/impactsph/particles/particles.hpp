@@ -51,7 +51,8 @@ class Particles {
   PetscErrorCode Create(MPI_Comm comm, int dim);
   // Extra per-particle field; bs components of type (PETSC_REAL, PETSC_INT, PETSC_INT64).
   // optional: a file without the field reads as zeros (io/particle_h5.hpp).
-  PetscErrorCode RegisterField(const std::string &name, PetscDataType type, PetscInt bs, bool optional = false);
+  PetscErrorCode RegisterField(const std::string &name, PetscDataType type, PetscInt bs,
+                               bool optional = false);
   bool HasField(const std::string &name) const;
   PetscErrorCode FinalizeFields();
 

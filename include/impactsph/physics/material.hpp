@@ -14,10 +14,10 @@ enum class WallKind { None = 0, NoSlip = 1, Slip = 2 };
 
 struct Phase {
   std::string name;
-  Real rho0 = 1000;   // reference density [kg/m^3]
-  Real mu = 1e-3;     // dynamic viscosity [Pa s]
-  Real c = 10;        // artificial speed of sound [m/s]
-  Real gamma = 7;     // polytropic ratio [-]
+  Real rho0 = 1000;  // reference density [kg/m^3]
+  Real mu = 1e-3;    // dynamic viscosity [Pa s]
+  Real c = 10;       // artificial speed of sound [m/s]
+  Real gamma = 7;    // polytropic ratio [-]
   WallKind wall = WallKind::None;
   bool IsWall() const { return wall != WallKind::None; }
   Real Nu() const { return mu / rho0; }

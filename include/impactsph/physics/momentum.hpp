@@ -21,17 +21,20 @@ enum class MomentumParts { kPressureViscous, kPressure, kViscous };
 // it for an additive split of (5b) (IMEX with -imex_implicit_phases); active: per sorted
 // slot, 0 skips the row (nullptr: every fluid row). records: work space of the AVX-512 pair
 // pass, kept by the caller between calls (nullptr: one for this call).
-PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells, const QuinticKernel &kernel,
-                                 const Materials &materials, const SortedState &s, Real eta2, Real K, Real *force_owned,
+PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells,
+                                 const QuinticKernel &kernel, const Materials &materials,
+                                 const SortedState &s, Real eta2, Real K, Real *force_owned,
                                  const Real *nu = nullptr, const unsigned char *active = nullptr,
                                  std::vector<Real> *records = nullptr);
 // The 3D pressure-viscous pair pass: AVX-512 or else AVX2 where the CPU has it (the default;
 // avx2_only: AVX2 even where AVX-512 exists), or the portable one (same forces, bit for bit).
 // Returns whether the asked wide form exists. For tests and benchmarks.
 bool UseWidePairScale(bool on, bool avx2_only = false);
-inline PetscErrorCode AddPressureViscousForces(const CellList &cells, const QuinticKernel &kernel, const Materials &materials,
-                                               const SortedState &s, Real eta2, Real K, Real *force_owned) {
-  return AddMomentumForces(MomentumParts::kPressureViscous, cells, kernel, materials, s, eta2, K, force_owned);
+inline PetscErrorCode AddPressureViscousForces(const CellList &cells, const QuinticKernel &kernel,
+                                               const Materials &materials, const SortedState &s,
+                                               Real eta2, Real K, Real *force_owned) {
+  return AddMomentumForces(MomentumParts::kPressureViscous, cells, kernel, materials, s, eta2, K,
+                           force_owned);
 }
 
 }  // namespace impactsph

@@ -31,13 +31,17 @@ class SurfaceTension {
   PetscErrorCode AddForce(Neighbourhood &nb, const SortedState &s, Real *force_owned);
 
   // Results of the last AddForce, owned local order.
-  const std::vector<Real> &ColourGradient() const { return gradC_; }  // density-weighted, dim per particle [1/m]
-  const std::vector<Real> &Curvature() const { return kappa_; }       // div n [1/m]
+  const std::vector<Real> &ColourGradient() const {
+    return gradC_;
+  }  // density-weighted, dim per particle [1/m]
+  const std::vector<Real> &Curvature() const { return kappa_; }  // div n [1/m]
   const std::vector<PetscInt> &InterfaceFlag() const { return flag_; }
 
  private:
-  void NormalsPass(const CellList &cells, const SortedState &s);  // grad C, normals, interface flags
-  void CurvaturePass(const CellList &cells, const SortedState &s, Real *force_owned);  // kappa, eq. (5c)
+  void NormalsPass(const CellList &cells,
+                   const SortedState &s);  // grad C, normals, interface flags
+  void CurvaturePass(const CellList &cells, const SortedState &s,
+                     Real *force_owned);  // kappa, eq. (5c)
   const Materials *materials_ = nullptr;
   QuinticKernel kernel_;
   bool active_ = false;

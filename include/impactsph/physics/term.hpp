@@ -26,7 +26,13 @@ namespace impactsph {
 
 // Fields of one evaluation with ghost copies (SortedState): a unit that writes one (owned
 // part) marks it stale; a later unit reading it from neighbours gets it refreshed first.
-enum EvalField : unsigned { kFieldV = 1u, kFieldRho = 2u, kFieldP = 4u, kFieldNu = 8u, kFieldU = 16u };
+enum EvalField : unsigned {
+  kFieldV = 1u,
+  kFieldRho = 2u,
+  kFieldP = 4u,
+  kFieldNu = 8u,
+  kFieldU = 16u
+};
 
 // Order of the groups in one evaluation: per-particle state (eqs. 3, 7), boundary values
 // (openings, walls), force densities summed into force (eq. 4: 5a-5c), then accelerations
@@ -43,11 +49,13 @@ enum class EvalPart { kAll, kExplicit, kImplicit };
 // by the explicit and the implicit viscous unit, the walls and the Jacobian, computed once per
 // positions_version (physics/terms.hpp, UpdateImexReach and MomentumTerm).
 struct ImexSplitState {
-  PetscInt version = -1;                  // positions_version it belongs to (-1: none)
-  PetscInt reach_version = -1;            // that of wall_reach (made first, by the walls)
-  std::vector<Real> implicit_nu;          // per sorted slot: the implicit part of nu [m^2/s]
-  std::vector<unsigned char> wall_reach;  // per owned particle: a no-slip wall with implicit-phase fluid in reach
-  std::vector<unsigned char> active;      // per sorted slot (owned ones set): the row has a pair with an implicit part
+  PetscInt version = -1;          // positions_version it belongs to (-1: none)
+  PetscInt reach_version = -1;    // that of wall_reach (made first, by the walls)
+  std::vector<Real> implicit_nu;  // per sorted slot: the implicit part of nu [m^2/s]
+  std::vector<unsigned char>
+      wall_reach;  // per owned particle: a no-slip wall with implicit-phase fluid in reach
+  std::vector<unsigned char>
+      active;  // per sorted slot (owned ones set): the row has a pair with an implicit part
 };
 
 // One evaluation's data. Owned arrays in local order, n = owned particles; sorted arrays
@@ -55,17 +63,19 @@ struct ImexSplitState {
 struct Evaluation {
   int dim = 3;
   PetscInt n = 0, n_total = 0;
-  const Real *x = nullptr;       // owned positions [m], dim each
-  const Real *u_given = nullptr;  // owned velocities given to Evaluate [m/s] (walls: their prescribed motion)
-  std::vector<PetscInt> phase;   // owned + ghost tail (local order), constant between migrations
-  std::vector<Real> m;           // owned + ghost tail [kg]
+  const Real *x = nullptr;  // owned positions [m], dim each
+  const Real *u_given =
+      nullptr;  // owned velocities given to Evaluate [m/s] (walls: their prescribed motion)
+  std::vector<PetscInt> phase;      // owned + ghost tail (local order), constant between migrations
+  std::vector<Real> m;              // owned + ghost tail [kg]
   std::vector<Real> V, rho, p, nu;  // owned: eq. (3) [m^3], [kg/m^3], eq. (7) [Pa], [m^2/s]
-  std::vector<Real> u;           // owned velocity as neighbours see it [m/s] (no-slip walls: mirrored)
-  std::vector<Real> force;       // owned force density [N/m^3], dim each
-  std::vector<Real> accel;       // owned du/dt [m/s^2], dim each
-  std::vector<unsigned char> prescribed;  // owned: 1 where the motion is prescribed (walls, buffers): du/dt = 0
-  std::vector<Real> drift;       // owned dx/dt - u [m/s], dim each (particle shifting); empty: dx/dt = u
-  SortedState s;                 // sorted slots
+  std::vector<Real> u;      // owned velocity as neighbours see it [m/s] (no-slip walls: mirrored)
+  std::vector<Real> force;  // owned force density [N/m^3], dim each
+  std::vector<Real> accel;  // owned du/dt [m/s^2], dim each
+  std::vector<unsigned char>
+      prescribed;           // owned: 1 where the motion is prescribed (walls, buffers): du/dt = 0
+  std::vector<Real> drift;  // owned dx/dt - u [m/s], dim each (particle shifting); empty: dx/dt = u
+  SortedState s;            // sorted slots
   EvalPart part = EvalPart::kAll;  // the part being evaluated
   PetscInt positions_version = 0;  // changes whenever the positions change (cache key)
   ImexSplitState imex;
@@ -91,7 +101,13 @@ class JacobianRows;
 
 // Contributions to eq. (4): pressure (5a), viscosity (5b), surface tension (5c), gravity (5d),
 // the shifting velocity.
-enum AddsBits : unsigned { kAddsPressure = 1u << 0, kAddsViscosity = 1u << 1, kAddsSurfaceTension = 1u << 2, kAddsGravity = 1u << 3, kAddsShifting = 1u << 4 };
+enum AddsBits : unsigned {
+  kAddsPressure = 1u << 0,
+  kAddsViscosity = 1u << 1,
+  kAddsSurfaceTension = 1u << 2,
+  kAddsGravity = 1u << 3,
+  kAddsShifting = 1u << 4
+};
 
 // A number as the shortest decimal that reads back to the same double (records, messages).
 std::string ExactDecimal(Real value);
@@ -122,7 +138,9 @@ class Term {
   virtual std::vector<std::string> ImexSplit(bool some_explicit) const { return {}; }
   // An implicit-capable unit: adds d(force density)/du of the owned particles at the state
   // of the last evaluation e (fixed positions, V, rho, nu) to rows. Collective.
-  virtual PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) { return 0; }
+  virtual PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) {
+    return 0;
+  }
   // Options and constants; after the materials and the kernel are known. Collective.
   virtual PetscErrorCode SetFromOptions(const TermEnv &env) { return 0; }
   // After each migration (new local particles and halo). Collective.
@@ -131,8 +149,8 @@ class Term {
   virtual PetscErrorCode Apply(const TermEnv &env, Evaluation &e) = 0;
   // Its bound of eq. (10) on the owned particles at velocities u (the new state) with the
   // fields of the last evaluation; lim->Min(dt, TimeStepTerm).
-  virtual void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
-                         TimeStepLimit *lim) const {}
+  virtual void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u,
+                         const TimeStepConstants &k, TimeStepLimit *lim) const {}
   PetscLogEvent Event() const { return event_; }
   void SetEvent(PetscLogEvent ev) { event_ = ev; }
   // The options that shape this unit's physics, with the values it was set up with (option,

@@ -48,11 +48,14 @@ class EquationOfStateTerm : public Term {
 // (5a + the explicit part in one loop) the rest; only the explicit phases bound dt by C2 h^2/nu.
 class MomentumTerm : public Term {
  public:
-  explicit MomentumTerm(MomentumParts parts, bool explicit_part = false) : parts_(parts), explicit_part_(explicit_part) {}
+  explicit MomentumTerm(MomentumParts parts, bool explicit_part = false)
+      : parts_(parts), explicit_part_(explicit_part) {}
   const char *Name() const override;
   TermGroup Group() const override { return TermGroup::kForce; }
   unsigned Adds() const override {
-    return parts_ == MomentumParts::kPressure ? kAddsPressure : parts_ == MomentumParts::kViscous ? kAddsViscosity : kAddsPressure | kAddsViscosity;
+    return parts_ == MomentumParts::kPressure  ? kAddsPressure
+           : parts_ == MomentumParts::kViscous ? kAddsViscosity
+                                               : kAddsPressure | kAddsViscosity;
   }
   unsigned ReadsNeighbours() const override;
   bool ImplicitCapable() const override { return parts_ == MomentumParts::kViscous; }
@@ -73,11 +76,12 @@ class MomentumTerm : public Term {
   PetscErrorCode UpdateImexSplit(const TermEnv &env, Evaluation &e);
   PetscErrorCode SplitViscosity(const TermEnv &env, Evaluation &e);
   MomentumParts parts_;
-  bool explicit_part_;    // the explicit part of the split (5b)
-  bool split_ = false;    // -imex_implicit_phases leaves some fluid phases explicit
-  std::vector<Real> nu_part_;         // this unit's part of nu per sorted slot
-  std::vector<Real> pair_records_;    // work space of the AVX-512 pair pass (AddMomentumForces)
-  std::vector<Real> wall_nu_owned_, wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
+  bool explicit_part_;              // the explicit part of the split (5b)
+  bool split_ = false;              // -imex_implicit_phases leaves some fluid phases explicit
+  std::vector<Real> nu_part_;       // this unit's part of nu per sorted slot
+  std::vector<Real> pair_records_;  // work space of the AVX-512 pair pass (AddMomentumForces)
+  std::vector<Real> wall_nu_owned_,
+      wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
   Real K_ = 8;
   WallChains chains_;  // walls' Shepard chains of the Jacobian being assembled
   NeighbourList ghost_list_;
@@ -85,7 +89,8 @@ class MomentumTerm : public Term {
 
 // -imex_implicit_phases: per phase, whether its viscosity is implicit (default: every fluid
 // phase); *some_explicit when a fluid phase is left explicit. Errors name the option.
-PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std::vector<char> *implicit, bool *some_explicit);
+PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials,
+                                  std::vector<char> *implicit, bool *some_explicit);
 // e.imex.wall_reach at e.positions_version: the owned no-slip walls with fluid of an implicit
 // phase (env.implicit_phase) in reach. Found from the implicit particles' own lists: the
 // neighbour relation is symmetric to the bit (r2 the same both ways); a ghost's list is scanned.

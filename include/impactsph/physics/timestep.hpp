@@ -31,16 +31,20 @@ struct TimeStepLimit {
 
 // The four bounds of eq. (10), each owned by the unit whose physics it limits (physics/
 // terms.hpp): h [m], |u| [m/s], c [m/s], nu [m^2/s], rho [kg/m^3], sigma [N/m], |a| [m/s^2].
-inline Real ConvectionStep(const TimeStepConstants &k, Real h, Real speed, Real c) { return k.C[0] * h / (speed + c); }
+inline Real ConvectionStep(const TimeStepConstants &k, Real h, Real speed, Real c) {
+  return k.C[0] * h / (speed + c);
+}
 inline Real ViscousStep(const TimeStepConstants &k, Real h, Real nu) { return k.C[1] * h * h / nu; }
 inline Real SurfaceTensionStep(const TimeStepConstants &k, Real h, Real rho, Real sigma) {
   return k.C[2] * std::sqrt(rho * h * h * h / (2.0 * M_PI * sigma));
 }
-inline Real AccelerationStep(const TimeStepConstants &k, Real h, Real accel) { return k.C[3] * std::sqrt(h / accel); }
+inline Real AccelerationStep(const TimeStepConstants &k, Real h, Real accel) {
+  return k.C[3] * std::sqrt(h / accel);
+}
 
 // eq. (10) for one particle (sigma = 0: no surface tension).
-inline TimeStepLimit ParticleTimeStep(const TimeStepConstants &k, Real h, Real speed, Real c, Real nu, Real rho,
-                                      Real sigma, Real accel) {
+inline TimeStepLimit ParticleTimeStep(const TimeStepConstants &k, Real h, Real speed, Real c,
+                                      Real nu, Real rho, Real sigma, Real accel) {
   TimeStepLimit lim;
   lim.Min(ConvectionStep(k, h, speed, c), kConvection);
   if (nu > 0) lim.Min(ViscousStep(k, h, nu), kViscosity);

@@ -23,16 +23,17 @@ namespace impactsph {
 PetscErrorCode CheckJacobianType(Mat J);
 
 // Rows of J for the owned particles in one pass over the loops: each row is counted (distinct
-// block columns, for the preallocation) and kept; End preallocates and inserts. Row order does not matter;
-// within a row, contributions to one column are summed in the order given (the neighbour
+// block columns, for the preallocation) and kept; End preallocates and inserts. Row order does not
+// matter; within a row, contributions to one column are summed in the order given (the neighbour
 // order of pair_loop.hpp), so J is the same on any number of ranks.
 class JacobianRows {
  public:
   // gid: global particle index per sorted slot (owned + ghosts); rho, prescribed: owned.
   // written_only: End leaves the x rows and the rows no unit wrote empty (not shift I).
   // id: owned particles' ids (EndReduced numbers its rows in id order; may be null for End).
-  void Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid, const Real *rho,
-             const unsigned char *prescribed, Real shift, Mat J, bool written_only = false, const GlobalId *id = nullptr);
+  void Begin(int dim, PetscInt n, PetscInt first_gid, const std::vector<PetscInt> *gid,
+             const Real *rho, const unsigned char *prescribed, Real shift, Mat J,
+             bool written_only = false, const GlobalId *id = nullptr);
   int Dim() const { return dim_; }
   PetscInt GlobalIndex(PetscInt slot) const { return (*gid_)[slot]; }
   // Column index of this rank's accumulator: of a sorted slot; of a global particle index
@@ -47,7 +48,8 @@ class JacobianRows {
   PetscInt ColumnOfGlobal(PetscInt gid);
   // Row of the owned particle i (local order): BeginRow, Add..., EndRow. A row is written once.
   void BeginRow(PetscInt i);
-  // d(force density of the row's particle) / d(u of column k's particle) += c r r^T (r: dim values).
+  // d(force density of the row's particle) / d(u of column k's particle) += c r r^T (r: dim
+  // values).
   void AddOuter(PetscInt k, Real c, const Real *r) {
     Touch(k);
     if (dim_ == 3) return Outer<3>(&acc_[(size_t)k * 9], nullptr, c, r);
@@ -118,30 +120,36 @@ class JacobianRows {
   bool written_only_ = false;
   Mat J_ = nullptr;
   std::vector<unsigned char> written_;
-  std::vector<PetscInt> dnnz_, onnz_;  // per block row: 2 per particle
+  std::vector<PetscInt> dnnz_, onnz_;                   // per block row: 2 per particle
   std::vector<PetscInt> slot_col_, col_gid_, touched_;  // column k: its global index col_gid_[k]
   std::vector<unsigned char> touched_flag_;
   std::vector<Real> acc_, rowvals_;  // acc_: dim x dim per column, zero outside the row being built
   std::unordered_map<PetscInt, PetscInt> col_of_gid_;  // global index -> column
   // the rows counted so far (particle, global particle columns, dim x dim blocks), inserted by End
-  std::vector<PetscInt> kept_row_, kept_start_, kept_cols_, bcols_, remote_gid_, remote_red_, red_of_local_;
+  std::vector<PetscInt> kept_row_, kept_start_, kept_cols_, bcols_, remote_gid_, remote_red_,
+      red_of_local_;
   std::vector<Real> kept_vals_;
-  size_t kept_used_ = 0;                                 // blocks in kept_cols_ / kept_vals_ in use
-  std::vector<std::pair<PetscInt, PetscInt>> order_;    // (global index, column) of the row being ended
-  std::vector<unsigned long long> order_keys_;         // the same as global index << 32 | column (32-bit PetscInt)
+  size_t kept_used_ = 0;  // blocks in kept_cols_ / kept_vals_ in use
+  std::vector<std::pair<PetscInt, PetscInt>>
+      order_;  // (global index, column) of the row being ended
+  std::vector<unsigned long long>
+      order_keys_;  // the same as global index << 32 | column (32-bit PetscInt)
   PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);
-  PetscErrorCode SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc, const Real *vals);
+  PetscErrorCode SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc,
+                             const Real *vals);
 };
 
 // The walls' Shepard chains of the Jacobian: for a no-slip wall particle b, the factor of its
 // prescribed velocity (2; 1 without fluid in reach), then pairs (column of rows, W_bf / sum_f
 // W_bf) over its fluid neighbours f (those of ExtrapolateWalls; column -1: padding).
 struct WallChains {
-  int width = 0;                // 1 + 2 x the global maximum count of fluid neighbours
-  std::vector<PetscInt> row;    // per sorted slot: its row in data, -1 without a chain
-  std::vector<Real> data;       // width values per row
-  HaloSubset plan;              // the walls with a chain and their ghost copies
-  const Real *Of(PetscInt slot) const { return row[slot] < 0 ? nullptr : &data[(size_t)row[slot] * width]; }
+  int width = 0;              // 1 + 2 x the global maximum count of fluid neighbours
+  std::vector<PetscInt> row;  // per sorted slot: its row in data, -1 without a chain
+  std::vector<Real> data;     // width values per row
+  HaloSubset plan;            // the walls with a chain and their ghost copies
+  const Real *Of(PetscInt slot) const {
+    return row[slot] < 0 ? nullptr : &data[(size_t)row[slot] * width];
+  }
 };
 
 // d(viscous force density, eq. 5b with eq. 6)/du for the owned fluid particles: for a pair
@@ -151,13 +159,14 @@ struct WallChains {
 // fluid neighbours f (chains). Slip walls take no part. nu: the nu per sorted slot that
 // eq. (6) averages (nullptr: e.s.nu; the implicit part under -imex_implicit_phases); active:
 // per sorted slot, 0 leaves the row to End (shift I). Collective.
-PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K, const WallChains &chains, JacobianRows &rows,
+PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real K,
+                                  const WallChains &chains, JacobianRows &rows,
                                   const Real *nu = nullptr, const unsigned char *active = nullptr);
 
 // The chains of the owned no-slip walls and of their ghost copies (sent by global index, only
 // for the walls that have one). reach (per owned particle, nullptr: every no-slip wall): the
 // walls an implicit pair can reach (the IMEX split); the others get none. Collective.
-PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows, WallChains *chains,
-                                  const unsigned char *reach = nullptr);
+PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows,
+                                  WallChains *chains, const unsigned char *reach = nullptr);
 
 }  // namespace impactsph

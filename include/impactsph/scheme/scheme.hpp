@@ -32,7 +32,8 @@ class Scheme {
   // runs their SetFromOptions. With needs.implicit_split (IMEX, kdk's implicit kick) a fused
   // unit is replaced by its ImexSplit() units (pressure_viscous -> pressure, viscosity).
   // Collective.
-  PetscErrorCode Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials, const SchemeNeeds &needs);
+  PetscErrorCode Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials,
+                       const SchemeNeeds &needs);
   // A unit made by the caller (the openings' buffers), before or after Setup; its
   // SetFromOptions runs once the scheme is set up. Collective.
   PetscErrorCode AddUnit(std::unique_ptr<Term> unit);
@@ -65,7 +66,8 @@ class Scheme {
   // Global eq. (10) limit: every unit's bound from the last evaluation at velocities u, and
   // the acceleration bound C4 sqrt(h / |a|) (IMEX: |a| of the last explicit plus implicit
   // evaluation); units treated implicitly (IMEX) do not bound the step. Collective.
-  PetscErrorCode StableTimeStep(const Real *u, const TimeStepConstants &k, TimeStepLimit *limit) const;
+  PetscErrorCode StableTimeStep(const Real *u, const TimeStepConstants &k,
+                                TimeStepLimit *limit) const;
 
   const QuinticKernel &Kernel() const { return kernel_; }
   const Materials &GetMaterials() const { return *materials_; }
@@ -106,8 +108,9 @@ class Scheme {
   bool imex_ = false;
   unsigned implicit_reads_ = 0;  // EvalField bits the implicit units read from neighbours
   PetscLogEvent jacobian_event_ = 0, matrix_event_ = 0;
-  std::vector<PetscInt> gid_local_, gid_sorted_;  // global particle index, local order / sorted slots
-  std::vector<GlobalId> id_local_;                  // owned particles' ids (the implicit system's row order)
+  std::vector<PetscInt> gid_local_,
+      gid_sorted_;                  // global particle index, local order / sorted slots
+  std::vector<GlobalId> id_local_;  // owned particles' ids (the implicit system's row order)
   PetscInt first_gid_ = 0;
   JacobianRows rows_;
   std::vector<Real> accel_part_[2];  // IMEX: du/dt of the last explicit / implicit evaluation
@@ -120,7 +123,7 @@ class Scheme {
   TermEnv env_;
   std::vector<std::unique_ptr<Term>> units_;
   std::vector<std::string> listed_;  // in run order (group, priority, order added)
-  Real verlet_skin_ = 0.05;           // -neighbour_verlet_skin
+  Real verlet_skin_ = 0.05;          // -neighbour_verlet_skin
   Evaluation e_;
   std::vector<Real> amag_, ghost_values_;
   std::vector<Real> positions_;  // owned positions of the last evaluation (local order)

@@ -31,9 +31,10 @@ namespace impactsph {
 
 // When a process runs after a step, in this order; within a stage, in the order added.
 enum class StepStage {
-  kBeforeMigration = 0,  // on the swarm state of the step: may change zones and velocities, add particles
-  kAfterMigration = 1,   // once the swarm holds the migrated state: the case's logic, diagnostics
-  kOutput = 2            // last: snapshots and checkpoints see the step's final state
+  kBeforeMigration =
+      0,  // on the swarm state of the step: may change zones and velocities, add particles
+  kAfterMigration = 1,  // once the swarm holds the migrated state: the case's logic, diagnostics
+  kOutput = 2           // last: snapshots and checkpoints see the step's final state
 };
 
 class Integrator {
@@ -47,7 +48,8 @@ class Integrator {
   // Creates and configures the TS of time (TimeScheme::SetFromOptions; TSSetFromOptions:
   // -ts_max_time, -ts_monitor, ...) over the scheme set up with time.Needs().
   // default_max_time [s] is used unless -ts_max_time is given. Collective.
-  PetscErrorCode Setup(Particles &particles, const Domain &domain, Scheme &scheme, const TimeScheme &time, Real default_max_time);
+  PetscErrorCode Setup(Particles &particles, const Domain &domain, Scheme &scheme,
+                       const TimeScheme &time, Real default_max_time);
   PetscErrorCode Solve();
 
   TS GetTS() const { return ts_; }
@@ -82,13 +84,21 @@ class Integrator {
   // A process run after each step at its stage, with its own -log_view event "SPH_<name>".
   PetscErrorCode AddProcess(StepStage stage, const std::string &name, Hook hook);
   // Shorthands: an unnamed process after migration / before migration.
-  void AddPostStepHook(Hook hook) { processes_[(int)StepStage::kAfterMigration].push_back({"", 0, std::move(hook)}); }
-  void AddPreMigrationHook(Hook hook) { processes_[(int)StepStage::kBeforeMigration].push_back({"", 0, std::move(hook)}); }
+  void AddPostStepHook(Hook hook) {
+    processes_[(int)StepStage::kAfterMigration].push_back({"", 0, std::move(hook)});
+  }
+  void AddPreMigrationHook(Hook hook) {
+    processes_[(int)StepStage::kBeforeMigration].push_back({"", 0, std::move(hook)});
+  }
   // A module's state for the checkpoints (io/checkpoint.hpp writes every registered one
   // under /state/<name>; the module reads it back with ReadCheckpointState on restart).
   using StateSaver = std::function<PetscErrorCode(StateSection *)>;
-  void AddCheckpointState(const std::string &name, StateSaver save) { states_.emplace_back(name, std::move(save)); }
-  const std::vector<std::pair<std::string, StateSaver>> &CheckpointStates() const { return states_; }
+  void AddCheckpointState(const std::string &name, StateSaver save) {
+    states_.emplace_back(name, std::move(save));
+  }
+  const std::vector<std::pair<std::string, StateSaver>> &CheckpointStates() const {
+    return states_;
+  }
   // Called after each checkpoint written by the checkpoint process (the case's outputs that
   // must match the checkpoint's step, e.g. impact.csv so far). Collective.
   void AddCheckpointListener(Hook hook) { checkpoint_listeners_.push_back(std::move(hook)); }
@@ -131,7 +141,7 @@ class Integrator {
   PetscLogEvent solve_event_ = 0;
   PetscBool check_jacobian_ = PETSC_FALSE;
   PetscBool jacobian_per_step_ = PETSC_TRUE;  // -imex_jacobian_per_step
-  Mat jacobian_mat_ = nullptr;                 // the matrix of the last assembly, its step and shift
+  Mat jacobian_mat_ = nullptr;                // the matrix of the last assembly, its step and shift
   PetscInt jacobian_step_ = -1;
   Real jacobian_shift_ = 0;
   PetscErrorCode VecToSwarm(Vec X);

@@ -37,7 +37,9 @@ class StopRequests {
   // the margin of the limit (twice the longest step so far plus the longest checkpoint
   // write), gives the reason to stop; empty otherwise. step_wall: this step's wall time [s].
   PetscErrorCode Check(MPI_Comm comm, double step_wall, PetscInt step, Real t, std::string *reason);
-  void NoteOutputWall(double seconds) { output_wall_ = seconds > output_wall_ ? seconds : output_wall_; }
+  void NoteOutputWall(double seconds) {
+    output_wall_ = seconds > output_wall_ ? seconds : output_wall_;
+  }
   double MaxWallTime() const { return max_wall_; }
 
  private:

@@ -36,14 +36,16 @@ struct Mode {
 
 // Lamb's inviscid frequency [rad/s] of a drop of radius R [m] (dim 2: n (n^2 - 1) sigma /
 // (R^3 (rho_i + rho_o)); dim 3: n (n+1)(n-1)(n+2) sigma / (R^3 ((n+1) rho_i + n rho_o))).
-double LambDropFrequency(int dim, int n, double R, double rho_inner, double rho_outer, double sigma);
+double LambDropFrequency(int dim, int n, double R, double rho_inner, double rho_outer,
+                         double sigma);
 // omega^2 = sigma k^3 / (rho_1 + rho_2) [rad/s].
 double LambWaveFrequency(double k, double rho_lower, double rho_upper, double sigma);
 
 // Normal mode n >= 2 of a drop of radius R [m] with surface tension sigma [N/m]. Errors
 // (naming the argument and its range) on bad input, and PETSC_ERR_NOT_CONVERGED when the
 // root is lost. Not collective.
-PetscErrorCode DropMode(int dim, int n, double R, Fluid inner, Fluid outer, double sigma, Mode *mode);
+PetscErrorCode DropMode(int dim, int n, double R, Fluid inner, Fluid outer, double sigma,
+                        Mode *mode);
 // Normal mode of a planar interface, wavenumber k [1/m], fluid 'lower' below.
 PetscErrorCode WaveMode(double k, Fluid lower, Fluid upper, double sigma, Mode *mode);
 

@@ -17,16 +17,19 @@ struct Channel {
   PetscErrorCode Setup(MPI_Comm comm, Simulation &sim, Real width, PetscInt ncolumns);
   // Lattice of `phase` (at its rho0) over the columns and y0 <= y < y1, ids from first_id;
   // the global count in *count (may be null). Collective.
-  PetscErrorCode AddLayer(Simulation &sim, PetscInt phase, Real y0, Real y1, long long first_id, long long *count) const;
+  PetscErrorCode AddLayer(Simulation &sim, PetscInt phase, Real y0, Real y1, long long first_id,
+                          long long *count) const;
   // The wall layers below y = 0 and above y = L, ids from first_id; *top_begin (may be null)
   // is the local index of the first top-wall particle. Collective.
-  PetscErrorCode AddWalls(Simulation &sim, PetscInt wall, long long first_id, PetscInt *top_begin) const;
+  PetscErrorCode AddWalls(Simulation &sim, PetscInt wall, long long first_id,
+                          PetscInt *top_begin) const;
 };
 
 // gmax[k] = max(0, max over the particles with select(phase) of v[k]), k < nvalues, where
 // values(x, u, v) fills v from the particle's position and velocity (dim entries each),
 // called in local order. Collective (MPI_MAX).
-PetscErrorCode ParticleMax(Simulation &sim, int nvalues, const std::function<bool(PetscInt phase)> &select,
-                           const std::function<PetscErrorCode(const Real *x, const Real *u, Real *v)> &values, Real *gmax);
+PetscErrorCode ParticleMax(
+    Simulation &sim, int nvalues, const std::function<bool(PetscInt phase)> &select,
+    const std::function<PetscErrorCode(const Real *x, const Real *u, Real *v)> &values, Real *gmax);
 
 }  // namespace impactsph

@@ -16,9 +16,11 @@ class VerifyReport {
  public:
   VerifyReport(MPI_Comm comm, std::string case_name) : comm_(comm), case_(std::move(case_name)) {}
   // rel_error = |measured - expected| / scale (scale = |expected| unless given).
-  PetscErrorCode Check(const char *quantity, Real measured, Real expected, Real tolerance, Real scale = 0);
+  PetscErrorCode Check(const char *quantity, Real measured, Real expected, Real tolerance,
+                       Real scale = 0);
   // A quantity reported without a pass/fail verdict (e.g. a target that is informative only).
-  PetscErrorCode Report(const char *quantity, Real measured, Real expected, Real target, Real scale = 0);
+  PetscErrorCode Report(const char *quantity, Real measured, Real expected, Real target,
+                        Real scale = 0);
   bool AllPassed() const { return failures_ == 0; }
   // Error (non-zero exit) when any check failed.
   PetscErrorCode Finish() const;

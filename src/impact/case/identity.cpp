@@ -27,10 +27,12 @@ void RecordImpactIdentity(const ImpactParams &P, const Materials &mat) {
   AddGeometryOption("-impact_U0", P.U0, false);
   AddGeometryOption("-impact_inlet_ratio", P.inlet_ratio, false);
   AddGeometryOption("-p_back", mat.BackgroundPressure(), false);
-  for (int d = 0; d < 3; ++d) AddGeometryOption("-gravity[" + std::to_string(d) + "]", mat.Gravity()[d], false);
+  for (int d = 0; d < 3; ++d)
+    AddGeometryOption("-gravity[" + std::to_string(d) + "]", mat.Gravity()[d], false);
   for (int a = 0; a < mat.NumPhases(); ++a)
     for (int b = a + 1; b < mat.NumPhases(); ++b)
-      AddGeometryOption("-sigma_" + mat.Get(a).name + "_" + mat.Get(b).name, mat.Sigma(a, b), false);
+      AddGeometryOption("-sigma_" + mat.Get(a).name + "_" + mat.Get(b).name, mat.Sigma(a, b),
+                        false);
 }
 
 }  // namespace impactsph

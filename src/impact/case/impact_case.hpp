@@ -29,17 +29,19 @@ struct ImpactParams {
   Real D0 = 25e-6, U0 = 250, theta_deg = 0, resolution = 10, gap_over_dx = 1.0, t_star_end = 2.0;
   Real inlet_ratio = 0.1;  // inlet air speed / U0 (Section 2.2)
   PetscEnum shape = (PetscEnum)ShapeKind::Sphere;
-  Real angles[2] = {0, 0};  // cube rotation about x then y [deg]
+  Real angles[2] = {0, 0};           // cube rotation about x then y [deg]
   Real centre_shift[3] = {0, 0, 0};  // [dx]: the droplet centre's offset on the lattice when given
-  bool centre_shift_given = false;   // else the offset of best lattice volume (DropletShape::BestCentreShift)
+  bool centre_shift_given =
+      false;  // else the offset of best lattice volume (DropletShape::BestCentreShift)
   PetscEnum centre_search = (PetscEnum)0;  // its axes (kCentreSearchNames): xy, xyz
   PetscEnum lattice = (PetscEnum)LatticeKind::Cartesian;
   ImpactGeometry g;
   // Packing procedure of Section 2.3
   PetscEnum stage = (PetscEnum)0;
   PetscEnum wall_penetration = (PetscEnum)2;  // stop, remove, warn (kWallPenetrationNames)
-  Real wall_penetration_depth = 1.0;           // [dx] below a wall surface
-  Real pack_flush_ratio = 1.0, pack_flush_t = 2.0, pack_relax_t = 1.0;  // U_flush / U0, durations in D0/U0
+  Real wall_penetration_depth = 1.0;          // [dx] below a wall surface
+  Real pack_flush_ratio = 1.0, pack_flush_t = 2.0,
+       pack_relax_t = 1.0;  // U_flush / U0, durations in D0/U0
   char packed[PETSC_MAX_PATH_LEN] = "";
   char pack_out[PETSC_MAX_PATH_LEN] = "packed.h5";
   char droplet_phase[64] = "sand";
@@ -101,8 +103,9 @@ class ImpactCase {
   // Fluxes over the second half of the run: net gas counts through z_in and r = D_w/2.
   Real t_half_ = NAN;
   long long entered_half_ = 0, outflow_half_ = 0;
-  long long removed_in_walls_ = 0, penetrations_ = 0;  // fluid particles deeper than the watch's depth (wall_watch.cpp)
-  Real deepest_in_walls_ = 0;                           // [m] the deepest fluid excursion into a wall so far
+  long long removed_in_walls_ = 0,
+            penetrations_ = 0;  // fluid particles deeper than the watch's depth (wall_watch.cpp)
+  Real deepest_in_walls_ = 0;   // [m] the deepest fluid excursion into a wall so far
 };
 
 // Records for checkpoints and packed states (identity.cpp) the options of the domain

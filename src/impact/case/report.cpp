@@ -47,7 +47,8 @@ PetscErrorCode ImpactCase::ReportDisorder(const char *label) {
       [&](PetscInt, PetscInt, const NeighbourList &nl, const Real *) {
         for (PetscInt j = 0; j < nl.n; ++j) {
           if (nl.r2[j] <= 0 || nl.r2[j] >= rmax * rmax) continue;
-          const Real inv2 = 1 / nl.r2[j], x2 = nl.dx[j] * nl.dx[j] * inv2, y2 = nl.dy[j] * nl.dy[j] * inv2, z2 = nl.dz[j] * nl.dz[j] * inv2;
+          const Real inv2 = 1 / nl.r2[j], x2 = nl.dx[j] * nl.dx[j] * inv2,
+                     y2 = nl.dy[j] * nl.dy[j] * inv2, z2 = nl.dz[j] * nl.dz[j] * inv2;
           order_loc[0] += x2 * x2 + y2 * y2 + z2 * z2;
           order_loc[1] += 1;
         }
@@ -72,11 +73,15 @@ PetscErrorCode ImpactCase::ReportDisorder(const char *label) {
   const Real meanV = g[1] / g[0], sdV = std::sqrt(std::max<Real>(g[2] / g[0] - meanV * meanV, 0));
   const Real meanp = g[3] / g[0], sdp = std::sqrt(std::max<Real>(g[4] / g[0] - meanp * meanp, 0));
   PetscCall(PetscPrintf(comm_, "%s_volume_spread %.4e -\n", label, (double)(sdV / meanV)));
-  PetscCall(PetscPrintf(comm_, "%s_pressure_spread %.4e (std of (p - p_back) / (rho0 c^2))\n", label, (double)sdp));
-  PetscCall(PetscPrintf(comm_, "%s_pressure_mean %.4e (mean of (p - p_back) / (rho0 c^2))\n", label, (double)meanp));
+  PetscCall(PetscPrintf(comm_, "%s_pressure_spread %.4e (std of (p - p_back) / (rho0 c^2))\n",
+                        label, (double)sdp));
+  PetscCall(PetscPrintf(comm_, "%s_pressure_mean %.4e (mean of (p - p_back) / (rho0 c^2))\n", label,
+                        (double)meanp));
   const Real S = order_glob[1] > 0 ? (order_glob[0] / order_glob[1] - 0.6) / 0.4 : NAN;
-  PetscCall(PetscPrintf(comm_, "%s_cubic_order %.4e (1: Cartesian lattice, 0: no preferred axis; %.0f pairs < 1.25 dx)\n", label,
-                        (double)S, (double)order_glob[1]));
+  PetscCall(PetscPrintf(
+      comm_,
+      "%s_cubic_order %.4e (1: Cartesian lattice, 0: no preferred axis; %.0f pairs < 1.25 dx)\n",
+      label, (double)S, (double)order_glob[1]));
   PetscFunctionReturn(0);
 }
 
@@ -90,7 +95,8 @@ PetscErrorCode ImpactCase::ReportDisorder(const char *label) {
 PetscErrorCode ImpactCase::MeasureEndState(EndState *e) {
   PetscFunctionBeginUser;
   const ImpactGeometry &g = P_.g;
-  PetscCall(sim_.integrator.EvaluateSwarmState());  // V, rho, p and the cell list at the final positions
+  PetscCall(
+      sim_.integrator.EvaluateSwarmState());  // V, rho, p and the cell list at the final positions
   PetscInt n;
   PetscCall(sim_.particles.LocalSize(&n));
   FieldView<Real> x, rho;
@@ -106,9 +112,11 @@ PetscErrorCode ImpactCase::MeasureEndState(EndState *e) {
     if (sim_.materials.Get((int)phase[i]).IsWall()) continue;
     const Real *xi = x.Data() + 3 * i;
     const Role role = g.Classify(xi);
-    const bool in_top = role == Role::TopWall && xi[2] >= top;  // between H_out and the discrete surface: air layer
+    const bool in_top =
+        role == Role::TopWall && xi[2] >= top;  // between H_out and the discrete surface: air layer
     if (role == Role::Plate || in_top) {
-      const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - top, std::hypot(xi[0], xi[1]) - g.Rin());
+      const Real d =
+          role == Role::Plate ? -xi[2] : std::min(xi[2] - top, std::hypot(xi[0], xi[1]) - g.Rin());
       ++cnt[0];
       cnt[1] += d > 0.5 * g.dx;
       mx[0] = std::max(mx[0], d);
@@ -143,8 +151,11 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   std::vector<long long> count1;
   PetscCall(CountPhases(&count1));
   const MassBookkeeping &book = sim_.integrator.Book();
-  auto at = [](const std::vector<long long> &v, PetscInt k) { return (size_t)k < v.size() ? v[k] : 0LL; };
-  const long long balance = count1[gas] - count0_[gas] - at(book.added_per_phase, gas) + at(book.removed_per_phase, gas);
+  auto at = [](const std::vector<long long> &v, PetscInt k) {
+    return (size_t)k < v.size() ? v[k] : 0LL;
+  };
+  const long long balance =
+      count1[gas] - count0_[gas] - at(book.added_per_phase, gas) + at(book.removed_per_phase, gas);
   const long long balance_drop = count1[drop] - count0_[drop] + at(book.removed_per_phase, drop);
   EndState end;
   PetscCall(MeasureEndState(&end));
@@ -155,44 +166,68 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
     PetscCallMPI(MPI_Comm_size(comm_, &size));
     results.push_back({"ranks", (Real)size, "-", ""});
   }
-  PetscCall(diag_->Report(&results, "steps", "%.0f", (double)sim_.integrator.StepNumber(), "-", "-"));
+  PetscCall(
+      diag_->Report(&results, "steps", "%.0f", (double)sim_.integrator.StepNumber(), "-", "-"));
   PetscCall(diag_->Report(&results, "t_end", "%.6e", (double)sim_.integrator.Time(), "s", "s"));
-  PetscCall(diag_->Report(&results, "gas_created_at_inlet", "%.0f", (double)openings_.Created(), "-", "particles"));
-  PetscCall(diag_->Report(&results, "gas_entered_through_inlet", "%.0f", (double)openings_.Entered(), "-", "particles"));
-  PetscCall(diag_->Report(&results, "gas_removed_at_outflow", "%.0f", (double)at(book.removed_per_phase, gas), "-", "particles"));
+  PetscCall(diag_->Report(&results, "gas_created_at_inlet", "%.0f", (double)openings_.Created(),
+                          "-", "particles"));
+  PetscCall(diag_->Report(&results, "gas_entered_through_inlet", "%.0f",
+                          (double)openings_.Entered(), "-", "particles"));
+  PetscCall(diag_->Report(&results, "gas_removed_at_outflow", "%.0f",
+                          (double)at(book.removed_per_phase, gas), "-", "particles"));
   {  // Section 2.2: the inlet delivers rho_gas w pi (D_in/2)^2 (measured between layer crossings)
-    const Real w = packing ? w_start_ : w_, prescribed = roles_.rho_gas * w * M_PI * g.Rin() * g.Rin();
+    const Real w = packing ? w_start_ : w_,
+               prescribed = roles_.rho_gas * w * M_PI * g.Rin() * g.Rin();
     const Real measured = openings_.MeasuredInletMassFlux();  // NaN before two layer crossings
     char why_in[160];
-    PetscCall(PetscSNPrintf(why_in, sizeof why_in, "fewer than two inlet layer crossings in the run, one every dx / w = %.3e s",
-                            (double)(w > 0 ? g.dx / w : INFINITY)));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_prescribed", "%.6e", (double)prescribed, "kg/s", "kg/s"));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_measured", "%.6e", (double)measured, "kg/s", "kg/s", why_in));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_rel_error", "%.4e", (double)(std::fabs(measured - prescribed) / prescribed), "-", "-",
+    PetscCall(
+        PetscSNPrintf(why_in, sizeof why_in,
+                      "fewer than two inlet layer crossings in the run, one every dx / w = %.3e s",
+                      (double)(w > 0 ? g.dx / w : INFINITY)));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_prescribed", "%.6e", (double)prescribed,
+                            "kg/s", "kg/s"));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_measured", "%.6e", (double)measured, "kg/s",
+                            "kg/s", why_in));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_rel_error", "%.4e",
+                            (double)(std::fabs(measured - prescribed) / prescribed), "-", "-",
                             prescribed > 0 ? why_in : "no prescribed inflow (inlet speed 0)"));
     const Real span = sim_.integrator.Time() - t_half_, m = openings_.GasMass();
     const bool half = span > 0;  // false also when the run stopped before t_end / 2 (t_half_ nan)
     const Real in2 = half ? (openings_.Entered() - entered_half_) * m / span : (Real)NAN;
     const Real out2 = half ? (openings_.OutflowCrossings() - outflow_half_) * m / span : (Real)NAN;
     const char *why_half = "the run has no second half: it ended at or before t_end / 2";
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_second_half", "%.6e", (double)in2, "kg/s", "kg/s", why_half));
-    PetscCall(diag_->Report(&results, "outflow_mass_flux_second_half", "%.6e", (double)out2, "kg/s", "kg/s", why_half));
-    PetscCall(diag_->Report(&results, "outflow_over_inflow_second_half", "%.4f", (double)(half && in2 > 0 ? out2 / in2 : NAN), "-", "-",
-                            half ? "no net gas inflow through the inlet plane in the second half" : why_half));
+    PetscCall(diag_->Report(&results, "inlet_mass_flux_second_half", "%.6e", (double)in2, "kg/s",
+                            "kg/s", why_half));
+    PetscCall(diag_->Report(&results, "outflow_mass_flux_second_half", "%.6e", (double)out2, "kg/s",
+                            "kg/s", why_half));
+    PetscCall(diag_->Report(
+        &results, "outflow_over_inflow_second_half", "%.4f",
+        (double)(half && in2 > 0 ? out2 / in2 : NAN), "-", "-",
+        half ? "no net gas inflow through the inlet plane in the second half" : why_half));
   }
-  PetscCall(diag_->Report(&results, "gas_density_mean_deviation", "%.4e", (double)end.rho_mean_dev, "- (interior gas, mean of rho/rho0 - 1)", "-"));
-  PetscCall(diag_->Report(&results, "gas_density_max_deviation", "%.4e", (double)end.rho_max_dev, "- (max |rho/rho0 - 1|)", "-"));
-  PetscCall(diag_->Report(&results, "gas_mass_balance", "%.0f", (double)balance, "particles", "particles"));
-  PetscCall(diag_->Report(&results, "droplet_mass_balance", "%.0f", (double)balance_drop, "particles", "particles"));
-  PetscCall(diag_->Report(&results, "fluid_particles_in_walls", "%.0f", (double)end.in_walls, "-", "particles"));
-  PetscCall(diag_->Report(&results, "deepest_wall_penetration", "%.3e", (double)end.depth, "m (past the nominal wall surface)", "m"));
-  PetscCall(diag_->Report(&results, "fluid_particles_past_first_wall_layer", "%.0f", (double)end.past_layer, "- (deeper than dx/2)", "particles"));
-  PetscCall(diag_->Report(&results, "deepest_wall_penetration_run", "%.3e", (double)deepest_in_walls_,
+  PetscCall(diag_->Report(&results, "gas_density_mean_deviation", "%.4e", (double)end.rho_mean_dev,
+                          "- (interior gas, mean of rho/rho0 - 1)", "-"));
+  PetscCall(diag_->Report(&results, "gas_density_max_deviation", "%.4e", (double)end.rho_max_dev,
+                          "- (max |rho/rho0 - 1|)", "-"));
+  PetscCall(diag_->Report(&results, "gas_mass_balance", "%.0f", (double)balance, "particles",
+                          "particles"));
+  PetscCall(diag_->Report(&results, "droplet_mass_balance", "%.0f", (double)balance_drop,
+                          "particles", "particles"));
+  PetscCall(diag_->Report(&results, "fluid_particles_in_walls", "%.0f", (double)end.in_walls, "-",
+                          "particles"));
+  PetscCall(diag_->Report(&results, "deepest_wall_penetration", "%.3e", (double)end.depth,
+                          "m (past the nominal wall surface)", "m"));
+  PetscCall(diag_->Report(&results, "fluid_particles_past_first_wall_layer", "%.0f",
+                          (double)end.past_layer, "- (deeper than dx/2)", "particles"));
+  PetscCall(diag_->Report(&results, "deepest_wall_penetration_run", "%.3e",
+                          (double)deepest_in_walls_,
                           "m (the deepest fluid excursion into a wall at any step)", "m"));
   PetscCall(diag_->Report(&results, "wall_penetration_events", "%.0f", (double)penetrations_,
-                          "- (particle-steps deeper than -impact_wall_penetration_depth)", "particles"));
-  PetscCall(diag_->Report(&results, "fluid_particles_removed_in_walls", "%.0f", (double)removed_in_walls_,
-                          "- (-impact_wall_penetration remove)", "particles"));
+                          "- (particle-steps deeper than -impact_wall_penetration_depth)",
+                          "particles"));
+  PetscCall(diag_->Report(&results, "fluid_particles_removed_in_walls", "%.0f",
+                          (double)removed_in_walls_, "- (-impact_wall_penetration remove)",
+                          "particles"));
   if (packing) {
     PetscCall(ReportDisorder("packed"));
     PetscCall(WriteCheckpoint(P_.pack_out, sim_.integrator, StateKind::PackedState));
@@ -200,7 +235,8 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   }
   PetscCall(diag_->Report(&results, "wall_time", "%.2f", wall, "s", "s"));
   const Real run_t_star = P_.U0 * (sim_.integrator.Time() - t_start) / P_.D0;
-  PetscCall(diag_->Report(&results, "wall_time_per_t_star", "%.2f", run_t_star > 0 ? wall / run_t_star : (double)NAN, "s", "s",
+  PetscCall(diag_->Report(&results, "wall_time_per_t_star", "%.2f",
+                          run_t_star > 0 ? wall / run_t_star : (double)NAN, "s", "s",
                           "the run advanced no simulated time"));
   PetscCall(diag_->WriteRunResults(results));  // summary.json with the results above
   PetscFunctionReturn(0);

@@ -36,7 +36,8 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
       const Role role = g.Classify(xi);
       const bool in_top = role == Role::TopWall && xi[2] >= top;
       if (role != Role::Plate && !in_top) continue;
-      const Real d = role == Role::Plate ? -xi[2] : std::min(xi[2] - top, std::hypot(xi[0], xi[1]) - g.Rin());
+      const Real d =
+          role == Role::Plate ? -xi[2] : std::min(xi[2] - top, std::hypot(xi[0], xi[1]) - g.Rin());
       deepest = std::max(deepest, d);
       if (d > limit) {
         deep.push_back(i);
@@ -67,13 +68,16 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
     for (size_t k = 0; k < deep.size() && k < 5 && !quiet; ++k) {
       const PetscInt i = deep[k];
       const Real *xi = x.Data() + 3 * i, *ui = u.Data() + 3 * i;
-      PetscCall(PetscPrintf(PETSC_COMM_SELF,
-                            "[%d] impactsph: wall penetration at step %d, t = %.9e s: %s particle id %lld at (%g, %g, %g) m, %.3f dx "
-                            "past the wall surface, u = (%g, %g, %g) m/s (-impact_wall_penetration %s%s)\n",
-                            (int)rank, (int)in.StepNumber(), (double)in.Time(), sim_.materials.Get((int)phase[i]).name.c_str(),
-                            (long long)id[i], (double)xi[0], (double)xi[1], (double)xi[2], (double)(depth[k] / g.dx), (double)ui[0],
-                            (double)ui[1], (double)ui[2], actions[action],
-                            action == 2 && penetrations_ >= 10 ? "; further ones only counted" : ""));
+      PetscCall(PetscPrintf(
+          PETSC_COMM_SELF,
+          "[%d] impactsph: wall penetration at step %d, t = %.9e s: %s particle id %lld at (%g, "
+          "%g, %g) m, %.3f dx "
+          "past the wall surface, u = (%g, %g, %g) m/s (-impact_wall_penetration %s%s)\n",
+          (int)rank, (int)in.StepNumber(), (double)in.Time(),
+          sim_.materials.Get((int)phase[i]).name.c_str(), (long long)id[i], (double)xi[0],
+          (double)xi[1], (double)xi[2], (double)(depth[k] / g.dx), (double)ui[0], (double)ui[1],
+          (double)ui[2], actions[action],
+          action == 2 && penetrations_ >= 10 ? "; further ones only counted" : ""));
     }
   }
   if (!quiet) {
@@ -82,14 +86,18 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
   }
   if (action == 0) {
     char what[160];
-    PetscCall(PetscSNPrintf(what, sizeof what, "%lld fluid particle(s) deeper than %g dx in a wall at step %d, t = %.9e s", global,
-                            (double)P_.wall_penetration_depth, (int)in.StepNumber(), (double)in.Time()));
+    PetscCall(PetscSNPrintf(
+        what, sizeof what,
+        "%lld fluid particle(s) deeper than %g dx in a wall at step %d, t = %.9e s", global,
+        (double)P_.wall_penetration_depth, (int)in.StepNumber(), (double)in.Time()));
     in.NoteCollectiveFailure(what);
   }
-  PetscCheck(action != 0, comm_, PETSC_ERR_NOT_CONVERGED,
-             "wall penetration at step %d, t = %g s: %lld fluid particle(s) deeper than %g dx in a wall (see above; "
-             "-impact_wall_penetration_depth); -impact_wall_penetration remove or warn lets the run go on",
-             (int)in.StepNumber(), (double)in.Time(), global, (double)P_.wall_penetration_depth);
+  PetscCheck(
+      action != 0, comm_, PETSC_ERR_NOT_CONVERGED,
+      "wall penetration at step %d, t = %g s: %lld fluid particle(s) deeper than %g dx in a wall "
+      "(see above; "
+      "-impact_wall_penetration_depth); -impact_wall_penetration remove or warn lets the run go on",
+      (int)in.StepNumber(), (double)in.Time(), global, (double)P_.wall_penetration_depth);
   if (action == 2) PetscFunctionReturn(0);
   // remove: from the back (DMSwarm moves the last point into the freed slot), counted per phase
   const int np = sim_.materials.NumPhases();
@@ -105,7 +113,8 @@ PetscErrorCode ImpactCase::WatchWalls(Integrator &in) {
       mass += m[i];
     }
   }
-  for (auto it = deep.rbegin(); it != deep.rend(); ++it) PetscCall(DMSwarmRemovePointAtIndex(particles.Swarm(), *it));
+  for (auto it = deep.rbegin(); it != deep.rend(); ++it)
+    PetscCall(DMSwarmRemovePointAtIndex(particles.Swarm(), *it));
   PetscCallMPI(MPI_Allreduce(per_phase.data(), gper.data(), np, MPI_LONG_LONG, MPI_SUM, comm_));
   PetscCallMPI(MPI_Allreduce(&mass, &gmass, 1, MPIU_REAL, MPI_SUM, comm_));
   MassBookkeeping &book = in.Book();

@@ -29,23 +29,30 @@ PetscErrorCode CostMeter::SetFromOptions(MPI_Comm comm, Real default_from_t_star
   PetscBool on = PETSC_FALSE, from_set = PETSC_FALSE;
   from_t_star_ = default_from_t_star;
   PetscOptionsBegin(comm, nullptr, "Cost of the run (benchmark of the impact)", "impactsph");
-  PetscCall(OptionsBool("-cost_report", "Print the cost of the window (cost_* lines): steps, evaluations, core-seconds per t*, "
-                             "event split, ghosts, projection", "CostMeter", on, &on, nullptr));
-  PetscCall(OptionsReal("-cost_from_t_star", "Start of the measured window in t* = U0 t / D0 [-] (default: first contact)",
-                             "CostMeter", from_t_star_, &from_t_star_, &from_set));
-  PetscCall(OptionsReal("-cost_project_resolution", "Resolution D0/dx of the projected cost [-]", "CostMeter", project_to_,
-                             &project_to_, nullptr));
-  PetscCall(OptionsReal("-cost_kick_weight",
-                        "Cost of an implicit kick's row in explicit particle evaluations, for the ranks' loads "
-                        "(cost_implicit_weighted_load_imbalance) [-] (measured 7.0 at D0/dx 10, 1 rank)",
-                        "CostMeter", kick_weight_, &kick_weight_, nullptr));
+  PetscCall(OptionsBool(
+      "-cost_report",
+      "Print the cost of the window (cost_* lines): steps, evaluations, core-seconds per t*, "
+      "event split, ghosts, projection",
+      "CostMeter", on, &on, nullptr));
+  PetscCall(
+      OptionsReal("-cost_from_t_star",
+                  "Start of the measured window in t* = U0 t / D0 [-] (default: first contact)",
+                  "CostMeter", from_t_star_, &from_t_star_, &from_set));
+  PetscCall(OptionsReal("-cost_project_resolution", "Resolution D0/dx of the projected cost [-]",
+                        "CostMeter", project_to_, &project_to_, nullptr));
+  PetscCall(OptionsReal(
+      "-cost_kick_weight",
+      "Cost of an implicit kick's row in explicit particle evaluations, for the ranks' loads "
+      "(cost_implicit_weighted_load_imbalance) [-] (measured 7.0 at D0/dx 10, 1 rank)",
+      "CostMeter", kick_weight_, &kick_weight_, nullptr));
   PetscOptionsEnd();
-  PetscCheck(std::isfinite(kick_weight_) && kick_weight_ >= 0 && kick_weight_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-cost_kick_weight must be in [0, 1000], got %g", (double)kick_weight_);
+  PetscCheck(std::isfinite(kick_weight_) && kick_weight_ >= 0 && kick_weight_ <= 1000, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-cost_kick_weight must be in [0, 1000], got %g",
+             (double)kick_weight_);
   PetscCheck(!from_set || IsFiniteNonNegative(from_t_star_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-cost_from_t_star must be finite and >= 0, got %g", (double)from_t_star_);
-  PetscCheck(IsFinitePositive(project_to_) && project_to_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-cost_project_resolution must be in (0, 1000] (D0/dx), got %g",
-             (double)project_to_);
+  PetscCheck(IsFinitePositive(project_to_) && project_to_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-cost_project_resolution must be in (0, 1000] (D0/dx), got %g", (double)project_to_);
   enabled_ = on;
   if (enabled_) PetscCall(PetscLogDefaultBegin());  // the event split needs logging (as -log_view)
   PetscFunctionReturn(0);
@@ -75,12 +82,19 @@ PetscErrorCode CostMeter::Sample(Simulation &sim) {
   PetscFunctionBeginUser;
   if (!started_) {
     if (sim.integrator.Time() < from_t_star_ * t_unit_) PetscFunctionReturn(0);
-    // Events: PETSc's step and right-hand side, the engine's, the scheme's units, the step processes.
-    event_names_ = {"TSStep", "TSFunctionEval", "SPHNeighbours", "SPHGhostUpdate", "SPHGhostBuild", "SPHMigrate"};
-    for (const auto &u : sim.scheme.Units()) event_names_.push_back(std::string("SPH_") + u->Name());
-    for (const char *p : {"SPH_openings", "SPH_impact_diagnostics", "SPH_snapshots", "SPH_checkpoint"}) event_names_.push_back(p);
+    // Events: PETSc's step and right-hand side, the engine's, the scheme's units, the step
+    // processes.
+    event_names_ = {"TSStep",         "TSFunctionEval", "SPHNeighbours",
+                    "SPHGhostUpdate", "SPHGhostBuild",  "SPHMigrate"};
+    for (const auto &u : sim.scheme.Units())
+      event_names_.push_back(std::string("SPH_") + u->Name());
+    for (const char *p :
+         {"SPH_openings", "SPH_impact_diagnostics", "SPH_snapshots", "SPH_checkpoint"})
+      event_names_.push_back(p);
     // the implicit paths: kdk's kick (its Jacobian and Krylov solve inside), IMEX's stages
-    for (const char *p : {"SPH_implicit_viscous_kick", "SPH_implicit_stage", "SPH_implicit_jacobian", "SPH_implicit_matrix", "KSPSolve"}) event_names_.push_back(p);
+    for (const char *p : {"SPH_implicit_viscous_kick", "SPH_implicit_stage",
+                          "SPH_implicit_jacobian", "SPH_implicit_matrix", "KSPSolve"})
+      event_names_.push_back(p);
     events_.clear();
     std::vector<std::string> found;
     for (const auto &name : event_names_) {
@@ -126,7 +140,8 @@ PetscErrorCode CostMeter::Attach(Simulation &sim, Real t_unit) {
   PetscFunctionBeginUser;
   t_unit_ = t_unit;
   if (!enabled_) PetscFunctionReturn(0);
-  PetscCall(sim.integrator.AddProcess(StepStage::kAfterMigration, "", [this, &sim](Integrator &) { return Sample(sim); }));
+  PetscCall(sim.integrator.AddProcess(StepStage::kAfterMigration, "",
+                                      [this, &sim](Integrator &) { return Sample(sim); }));
   PetscFunctionReturn(0);
 }
 
@@ -142,17 +157,27 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   MPI_Comm comm = sim.domain.Comm();
   PetscMPIInt P;
   PetscCallMPI(MPI_Comm_size(comm, &P));
-  auto line = [&](const char *name, double v, const char *unit) { return PetscPrintf(comm, "cost_%s %.6e %s\n", name, v, unit); };
+  auto line = [&](const char *name, double v, const char *unit) {
+    return PetscPrintf(comm, "cost_%s %.6e %s\n", name, v, unit);
+  };
   if (!started_) {
-    PetscCall(PetscPrintf(comm, "# cost: the run ended before the window (t* >= %g)\n", (double)from_t_star_));
+    PetscCall(PetscPrintf(comm, "# cost: the run ended before the window (t* >= %g)\n",
+                          (double)from_t_star_));
     PetscFunctionReturn(0);
   }
   const Snapshot &end = end_;
   // Sums and maxima over ranks.
-  double loc[6] = {owned_sum_, ghost_sum_, remote_sum_, end.cpu - start_.cpu, end.bytes - start_.bytes, end.wall - start_.wall};
+  double loc[6] = {owned_sum_,
+                   ghost_sum_,
+                   remote_sum_,
+                   end.cpu - start_.cpu,
+                   end.bytes - start_.bytes,
+                   end.wall - start_.wall};
   double sum[6], mx[6];
   PetscCallMPI(MPI_Allreduce(loc, sum, 6, MPI_DOUBLE, MPI_SUM, comm));
-  double lmx[5] = {ghost_max_, remote_max_, (double)sources_max_, end.bytes - start_.bytes, owned_sum_}, gmx[5];
+  double lmx[5] = {ghost_max_, remote_max_, (double)sources_max_, end.bytes - start_.bytes,
+                   owned_sum_},
+         gmx[5];
   PetscCallMPI(MPI_Allreduce(lmx, gmx, 5, MPI_DOUBLE, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(loc, mx, 6, MPI_DOUBLE, MPI_MAX, comm));
   const double wall = mx[5], cpu = sum[3];
@@ -163,8 +188,9 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
     if (event_names_[k] == "TSFunctionEval") fe = (int)k;
   const double evals = fe >= 0 ? end.event_count[fe] - start_.event_count[fe] : 3 * steps;
   const double core_s = wall * P;
-  PetscCall(PetscPrintf(comm, "# cost: window t* %.4f .. %.4f (%d steps) on %d ranks; core-seconds = wall x ranks\n",
-                        (double)(start_.t / t_unit_), (double)(end.t / t_unit_), (int)steps, (int)P));
+  PetscCall(PetscPrintf(
+      comm, "# cost: window t* %.4f .. %.4f (%d steps) on %d ranks; core-seconds = wall x ranks\n",
+      (double)(start_.t / t_unit_), (double)(end.t / t_unit_), (int)steps, (int)P));
   PetscCall(line("resolution", r, "D0/dx"));
   PetscCall(line("ranks", P, "-"));
   {
@@ -190,7 +216,9 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   int bind = 0;
   for (int k = 1; k < 4; ++k)
     if (binding_[k] > binding_[bind]) bind = k;
-  PetscCall(PetscPrintf(comm, "cost_binding_term %s (eq. 10, most steps; rank 0's view of the global minimum)\n", kBindingNames[bind]));
+  PetscCall(PetscPrintf(
+      comm, "cost_binding_term %s (eq. 10, most steps; rank 0's view of the global minimum)\n",
+      kBindingNames[bind]));
   for (int k = 0; k < 4; ++k) {
     char name[64];
     PetscCall(PetscSNPrintf(name, sizeof name, "binding_share_%s", kBindingNames[k]));
@@ -207,18 +235,20 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   // Halo: ghosts per rank, messages, bytes received from other ranks per evaluation.
   const double bcasts = (double)(end.broadcasts - start_.broadcasts);
   PetscCall(line("owned_per_rank_max", gmx[4] / std::max(steps, 1.0), "-"));
-  PetscCall(line("load_imbalance", N > 0 ? gmx[4] / std::max(steps, 1.0) / (N / P) : 1.0, "max/mean"));
+  PetscCall(
+      line("load_imbalance", N > 0 ? gmx[4] / std::max(steps, 1.0) / (N / P) : 1.0, "max/mean"));
   PetscCall(line("ghosts_per_rank_mean", sum[1] / std::max(steps, 1.0) / P, "-"));
   PetscCall(line("ghosts_per_rank_max", gmx[0], "-"));
   PetscCall(line("remote_ghosts_per_rank_mean", sum[2] / std::max(steps, 1.0) / P, "-"));
   PetscCall(line("remote_ghosts_per_rank_max", gmx[1], "-"));
   PetscCall(line("source_ranks_max", gmx[2], "-"));
   PetscCall(line("halo_broadcasts_per_evaluation", bcasts / std::max(evals, 1.0), "-"));
-  PetscCall(line("halo_bytes_per_evaluation_per_rank_mean", sum[4] / std::max(evals, 1.0) / P, "B"));
+  PetscCall(
+      line("halo_bytes_per_evaluation_per_rank_mean", sum[4] / std::max(evals, 1.0) / P, "B"));
   PetscCall(line("halo_bytes_per_evaluation_per_rank_max", gmx[3] / std::max(evals, 1.0), "B"));
   // Implicit kicks: rows per kick (all ranks, the most loaded rank), the rows' bounding box
-  // (extent and centre, means over the kicks), Krylov iterations per kick. The kick's rows sit where the droplet is,
-  // so on many ranks a few do its work (bench/scaling-model).
+  // (extent and centre, means over the kicks), Krylov iterations per kick. The kick's rows sit
+  // where the droplet is, so on many ranks a few do its work (bench/scaling-model).
   if (kicks_ > 0) {
     double rows_tot = 0, rows_max = 0;
     PetscCallMPI(MPI_Allreduce(&kick_rows_sum_, &rows_tot, 1, MPI_DOUBLE, MPI_SUM, comm));
@@ -240,17 +270,23 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
     PetscCall(line("implicit_kicks_per_step", kicks_ / std::max(steps, 1.0), "-"));
     PetscCall(line("implicit_rows_mean", rows_tot / kicks_, "-"));
     PetscCall(line("implicit_rows_per_rank_max", rows_max / kicks_, "-"));
-    PetscCall(line("implicit_rows_imbalance", rows_tot > 0 ? rows_max / (rows_tot / P) : 1.0, "max/mean"));
+    PetscCall(line("implicit_rows_imbalance", rows_tot > 0 ? rows_max / (rows_tot / P) : 1.0,
+                   "max/mean"));
     // the load of a rank in explicit particle evaluations, owned + w rows (w: -cost_kick_weight),
     // most loaded over the mean
-    double load = owned_sum_ / std::max(steps, 1.0) + kick_weight_ * kick_rows_sum_ / kicks_, load_max = 0, load_sum = 0;
+    double load = owned_sum_ / std::max(steps, 1.0) + kick_weight_ * kick_rows_sum_ / kicks_,
+           load_max = 0, load_sum = 0;
     PetscCallMPI(MPI_Allreduce(&load, &load_max, 1, MPI_DOUBLE, MPI_MAX, comm));
     PetscCallMPI(MPI_Allreduce(&load, &load_sum, 1, MPI_DOUBLE, MPI_SUM, comm));
-    PetscCall(line("implicit_weighted_load_imbalance", load_sum > 0 ? load_max / (load_sum / P) : 1.0, "max/mean"));
+    PetscCall(line("implicit_weighted_load_imbalance",
+                   load_sum > 0 ? load_max / (load_sum / P) : 1.0, "max/mean"));
     const char *names[3] = {"implicit_extent_x", "implicit_extent_y", "implicit_extent_z"};
-    const char *centres[3] = {"implicit_centre_x", "implicit_centre_y", "implicit_centre_z"};  // from the domain's lower corner
-    for (int d = 0; d < 3; ++d) PetscCall(line(names[d], with_rows > 0 ? ext[d] / with_rows : 0.0, "m"));
-    for (int d = 0; d < 3; ++d) PetscCall(line(centres[d], with_rows > 0 ? mid[d] / with_rows : 0.0, "m"));
+    const char *centres[3] = {"implicit_centre_x", "implicit_centre_y",
+                              "implicit_centre_z"};  // from the domain's lower corner
+    for (int d = 0; d < 3; ++d)
+      PetscCall(line(names[d], with_rows > 0 ? ext[d] / with_rows : 0.0, "m"));
+    for (int d = 0; d < 3; ++d)
+      PetscCall(line(centres[d], with_rows > 0 ? mid[d] / with_rows : 0.0, "m"));
     PetscCall(line("implicit_ksp_iterations_per_kick", kick_iterations_ / kicks_, "-"));
   }
   // Projection. Step bounds of eq. (10) at rest: acoustic C1 h/(c + U0) ~ dx, viscous
@@ -259,7 +295,8 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   const Real h = sim.scheme.Kernel().H(), U0 = sim.cfg.dx * r / t_unit_;
   Real dta = INFINITY, dtv = INFINITY, dts = INFINITY;
   const auto &phases = sim.materials.Phases();
-  std::vector<char> implicit(phases.size(), 0);  // IMEX: the implicit phases' viscosity leaves eq. (10)
+  std::vector<char> implicit(phases.size(),
+                             0);  // IMEX: the implicit phases' viscosity leaves eq. (10)
   if (sim.scheme.Imex()) {
     bool some_explicit = false;
     PetscCall(ReadImplicitPhases(comm, sim.materials, &implicit, &some_explicit));
@@ -273,24 +310,31 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
     if (sigma > 0) dts = std::min(dts, SurfaceTensionStep(k, h, ph.rho0, sigma));
   }
   const Real s = r / project_to_;
-  const Real dt_r = std::min({dta, dtv, dts}), dt_p = std::min({dta * s, dtv * s * s, dts * s * std::sqrt(s)});
+  const Real dt_r = std::min({dta, dtv, dts}),
+             dt_p = std::min({dta * s, dtv * s * s, dts * s * std::sqrt(s)});
   PetscCall(line("dt_bound_acoustic", dta, "s"));
   PetscCall(line("dt_bound_viscous", dtv, "s"));
   PetscCall(line("dt_bound_surface_tension", dts, "s"));
   const double q = project_to_ / r;
-  const double N_p = N * q * q * q, steps_p = steps / span * dt_r / dt_p, evals_p = steps_p * evals / std::max(steps, 1.0);
-  PetscCall(PetscPrintf(comm,
-                        "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5) (implicit viscosity, IMEX or kdk: dt_visc of the explicit phases only), s = r/%g; "
-                        "steps/t* = steps_r/t* x dt_r/dt; core-h/t* = N x evaluations/t* / job_rhs_rate / 3600\n",
-                        (double)project_to_, (double)project_to_, (double)project_to_));
+  const double N_p = N * q * q * q, steps_p = steps / span * dt_r / dt_p,
+               evals_p = steps_p * evals / std::max(steps, 1.0);
+  PetscCall(PetscPrintf(
+      comm,
+      "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5) "
+      "(implicit viscosity, IMEX or kdk: dt_visc of the explicit phases only), s = r/%g; "
+      "steps/t* = steps_r/t* x dt_r/dt; core-h/t* = N x evaluations/t* / job_rhs_rate / 3600\n",
+      (double)project_to_, (double)project_to_, (double)project_to_));
   PetscCall(line("projected_resolution", project_to_, "D0/dx"));
   PetscCall(line("projected_particles", N_p, "-"));
   PetscCall(line("projected_steps_per_t_star", steps_p, "1/t*"));
   PetscCall(line("projected_evaluations_per_t_star", evals_p, "1/t*"));
   PetscCall(PetscPrintf(comm, "cost_projected_binding_term %s -\n",
-                        dt_p == dta * s ? "convection" : dt_p == dtv * s * s ? "viscosity" : "surface_tension"));
+                        dt_p == dta * s       ? "convection"
+                        : dt_p == dtv * s * s ? "viscosity"
+                                              : "surface_tension"));
   PetscCall(line("projected_core_hours_per_t_star", N_p * evals_p / rate / 3600, "core-h/t*"));
-  PetscCall(line("projected_core_hours_per_t_star_cpu", N_p * evals_p / rate_cpu / 3600, "core-h/t*"));
+  PetscCall(
+      line("projected_core_hours_per_t_star_cpu", N_p * evals_p / rate_cpu / 3600, "core-h/t*"));
   PetscFunctionReturn(0);
 }
 

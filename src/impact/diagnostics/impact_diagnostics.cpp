@@ -30,87 +30,133 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscFunctionBeginUser;
   comm_ = comm;
   const ImpactReference &r = ref_;
-  PetscCheck(r.D0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "impact diagnostics: D0 must be > 0 m, got %g", (double)r.D0);
-  PetscCheck(r.U0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "impact diagnostics: U0 must be > 0 m/s, got %g", (double)r.U0);
-  PetscCheck(r.dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "impact diagnostics: dx must be > 0 m, got %g", (double)r.dx);
-  PetscCheck(r.rho > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "impact diagnostics: liquid rho must be > 0 kg/m^3, got %g", (double)r.rho);
+  PetscCheck(r.D0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "impact diagnostics: D0 must be > 0 m, got %g", (double)r.D0);
+  PetscCheck(r.U0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "impact diagnostics: U0 must be > 0 m/s, got %g", (double)r.U0);
+  PetscCheck(r.dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "impact diagnostics: dx must be > 0 m, got %g", (double)r.dx);
+  PetscCheck(r.rho > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "impact diagnostics: liquid rho must be > 0 kg/m^3, got %g", (double)r.rho);
   PetscCheck(r.theta_deg >= 0 && r.theta_deg < 90, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "impact diagnostics: theta_i must be in [0, 90) deg, got %g", (double)r.theta_deg);
-  PetscCheck(r.droplet_phase >= 0, comm, PETSC_ERR_ARG_WRONG, "impact diagnostics: droplet phase index not set");
+  PetscCheck(r.droplet_phase >= 0, comm, PETSC_ERR_ARG_WRONG,
+             "impact diagnostics: droplet phase index not set");
   const Real tn = std::hypot(r.tangent[0], r.tangent[1]);
-  PetscCheck(std::fabs(tn - 1) < 1e-12, comm, PETSC_ERR_ARG_OUTOFRANGE, "impact diagnostics: tangent must be a unit vector, |t| = %g",
-             (double)tn);
+  PetscCheck(std::fabs(tn - 1) < 1e-12, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "impact diagnostics: tangent must be a unit vector, |t| = %g", (double)tn);
 
   char dir[PETSC_MAX_PATH_LEN], csv[PETSC_MAX_PATH_LEN];
   PetscCall(PetscStrncpy(dir, output_dir_.c_str(), sizeof dir));
   PetscCall(PetscStrncpy(csv, csv_name_.c_str(), sizeof csv));
-  Real point[8] = {r.impact_point[0], r.impact_point[1]};  // room beyond 2: extra values are seen, not dropped
-  PetscInt npoint = 8, ntimes = 65;  // at most 64 times; the 65th slot shows one too many
+  Real point[8] = {r.impact_point[0],
+                   r.impact_point[1]};  // room beyond 2: extra values are seen, not dropped
+  PetscInt npoint = 8, ntimes = 65;     // at most 64 times; the 65th slot shows one too many
   PetscBool point_set = PETSC_FALSE;
   std::vector<Real> times(ntimes);
   PetscOptionsBegin(comm, "diag_", "Impact diagnostics (Sections 3.2, 4.1-4.4)", "impactsph");
-  PetscCall(OptionsString("-output_dir", "Directory of the time series, summary.json and pressure maps", "impact",
-                               dir, dir, sizeof dir, nullptr));
-  PetscCall(OptionsString("-csv", "Time series file name inside -diag_output_dir", "impact", csv, csv, sizeof csv, nullptr));
-  PetscCall(OptionsInt("-monitor", "Progress line every N samples (0: none) [-]", "impact", monitor_every_, &monitor_every_, nullptr));
-  PetscCall(OptionsReal("-smooth_window", "Half-width W of the least-squares slope window for F* and p*, in t* (0: raw) [-]",
-                             "impact", smooth_window_, &smooth_window_, nullptr));
-  PetscCall(OptionsReal("-impact_distance", "Time of impact: first droplet particle closer than this to the wall, in dx [-]",
-                             "impact", impact_distance_, &impact_distance_, nullptr));
-  PetscCall(OptionsReal("-contact_layer", "Contact layer thickness dz of Method 2, in dx [-]", "impact", contact_layer_,
-                             &contact_layer_, nullptr));
-  PetscCall(OptionsInt("-sectors", "Azimuthal sectors of Method 1 [-]", "impact", sectors_, &sectors_, nullptr));
-  PetscCall(OptionsInt("-flush_every", "Write impact.csv and summary.json (status running) every N samples as well as at each "
-                       "checkpoint [-] (0: at checkpoints only)", "impact", flush_every_, &flush_every_, nullptr));
-  PetscCall(OptionsInt("-pressure_min_contact", "p* only when the contact layer holds at least this many particles [-]",
-                            "impact", min_contact_, &min_contact_, nullptr));
-  PetscCall(OptionsReal("-pressure_area_diameter", "Fixed-area pressure p_Nf* = F_N* D0^2 / max(S_c4, pi D_f^2/4): "
-                        "the diameter D_f of the smallest contact area, in D0 [-]", "impact", area_diameter_, &area_diameter_, nullptr));
-  PetscCall(OptionsRealArray("-impact_point", "Impact point x,y [m] (default: centroid of the first particles in contact)",
-                                  "impact", point, &npoint, &point_set));
-  PetscCall(OptionsReal("-tip_prominence", "Depth of a dip of D* counted as a tip of a rolling cube [-]", "impact",
-                             tip_prominence_, &tip_prominence_, nullptr));
-  PetscCall(OptionsRealArray("-axisymmetric_pressure_times", "t* after the impact at which to write the (r, z) mean pressure [-]",
-                                  "impact", times.data(), &ntimes, nullptr));
-  PetscCall(OptionsReal("-axisymmetric_dr", "Radial bin of the pressure map, in dx [-]", "impact", map_dr_, &map_dr_, nullptr));
-  PetscCall(OptionsReal("-axisymmetric_dz", "Axial bin of the pressure map, in dx [-]", "impact", map_dz_, &map_dz_, nullptr));
-  PetscCall(OptionsReal("-axisymmetric_rmax", "Radial extent of the pressure map, in D0 [-]", "impact", map_rmax_, &map_rmax_, nullptr));
-  PetscCall(OptionsReal("-axisymmetric_zmax", "Height of the pressure map above the wall, in D0 [-]", "impact", map_zmax_,
-                             &map_zmax_, nullptr));
+  PetscCall(OptionsString("-output_dir",
+                          "Directory of the time series, summary.json and pressure maps", "impact",
+                          dir, dir, sizeof dir, nullptr));
+  PetscCall(OptionsString("-csv", "Time series file name inside -diag_output_dir", "impact", csv,
+                          csv, sizeof csv, nullptr));
+  PetscCall(OptionsInt("-monitor", "Progress line every N samples (0: none) [-]", "impact",
+                       monitor_every_, &monitor_every_, nullptr));
+  PetscCall(OptionsReal(
+      "-smooth_window",
+      "Half-width W of the least-squares slope window for F* and p*, in t* (0: raw) [-]", "impact",
+      smooth_window_, &smooth_window_, nullptr));
+  PetscCall(
+      OptionsReal("-impact_distance",
+                  "Time of impact: first droplet particle closer than this to the wall, in dx [-]",
+                  "impact", impact_distance_, &impact_distance_, nullptr));
+  PetscCall(OptionsReal("-contact_layer", "Contact layer thickness dz of Method 2, in dx [-]",
+                        "impact", contact_layer_, &contact_layer_, nullptr));
+  PetscCall(OptionsInt("-sectors", "Azimuthal sectors of Method 1 [-]", "impact", sectors_,
+                       &sectors_, nullptr));
+  PetscCall(OptionsInt(
+      "-flush_every",
+      "Write impact.csv and summary.json (status running) every N samples as well as at each "
+      "checkpoint [-] (0: at checkpoints only)",
+      "impact", flush_every_, &flush_every_, nullptr));
+  PetscCall(OptionsInt("-pressure_min_contact",
+                       "p* only when the contact layer holds at least this many particles [-]",
+                       "impact", min_contact_, &min_contact_, nullptr));
+  PetscCall(OptionsReal("-pressure_area_diameter",
+                        "Fixed-area pressure p_Nf* = F_N* D0^2 / max(S_c4, pi D_f^2/4): "
+                        "the diameter D_f of the smallest contact area, in D0 [-]",
+                        "impact", area_diameter_, &area_diameter_, nullptr));
+  PetscCall(OptionsRealArray(
+      "-impact_point", "Impact point x,y [m] (default: centroid of the first particles in contact)",
+      "impact", point, &npoint, &point_set));
+  PetscCall(OptionsReal("-tip_prominence",
+                        "Depth of a dip of D* counted as a tip of a rolling cube [-]", "impact",
+                        tip_prominence_, &tip_prominence_, nullptr));
+  PetscCall(OptionsRealArray("-axisymmetric_pressure_times",
+                             "t* after the impact at which to write the (r, z) mean pressure [-]",
+                             "impact", times.data(), &ntimes, nullptr));
+  PetscCall(OptionsReal("-axisymmetric_dr", "Radial bin of the pressure map, in dx [-]", "impact",
+                        map_dr_, &map_dr_, nullptr));
+  PetscCall(OptionsReal("-axisymmetric_dz", "Axial bin of the pressure map, in dx [-]", "impact",
+                        map_dz_, &map_dz_, nullptr));
+  PetscCall(OptionsReal("-axisymmetric_rmax", "Radial extent of the pressure map, in D0 [-]",
+                        "impact", map_rmax_, &map_rmax_, nullptr));
+  PetscCall(OptionsReal("-axisymmetric_zmax",
+                        "Height of the pressure map above the wall, in D0 [-]", "impact", map_zmax_,
+                        &map_zmax_, nullptr));
   PetscOptionsEnd();
   output_dir_ = dir;
   csv_name_ = csv;
   PetscCheck(csv[0] && !std::strchr(csv, '/'), comm, PETSC_ERR_ARG_WRONG,
-             "-diag_csv must be a file name without '/', got '%s' (use -diag_output_dir for the directory)", csv);
+             "-diag_csv must be a file name without '/', got '%s' (use -diag_output_dir for the "
+             "directory)",
+             csv);
   PetscCall(CheckPathLength(comm, "-diag_output_dir, -diag_csv", OutputPath(csv_name_)));
-  PetscCall(CheckPathLength(comm, "-diag_output_dir, -diag_csv (its units: FILE-metadata.json)", CsvMetadataPath(OutputPath(csv_name_))));
-  PetscCall(PrepareOutputDir(comm, "-diag_output_dir", output_dir_));  // before the first step, not after the run
+  PetscCall(CheckPathLength(comm, "-diag_output_dir, -diag_csv (its units: FILE-metadata.json)",
+                            CsvMetadataPath(OutputPath(csv_name_))));
+  PetscCall(PrepareOutputDir(comm, "-diag_output_dir",
+                             output_dir_));  // before the first step, not after the run
   PetscCallMPI(MPI_Comm_size(comm, &ranks_));
-  PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_monitor must be >= 0, got %d", (int)monitor_every_);
+  PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_monitor must be >= 0, got %d", (int)monitor_every_);
   PetscCheck(smooth_window_ >= 0 && std::isfinite(smooth_window_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_smooth_window must be >= 0 (t*), got %g", (double)smooth_window_);
-  PetscCheck(IsFinitePositive(impact_distance_) && impact_distance_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-diag_impact_distance must be in (0, 10] (dx), got %g", (double)impact_distance_);
-  PetscCheck(IsFinitePositive(contact_layer_) && contact_layer_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_contact_layer must be in (0, 10] (dx), got %g",
+  PetscCheck(IsFinitePositive(impact_distance_) && impact_distance_ <= 10, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-diag_impact_distance must be in (0, 10] (dx), got %g",
+             (double)impact_distance_);
+  PetscCheck(IsFinitePositive(contact_layer_) && contact_layer_ <= 10, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-diag_contact_layer must be in (0, 10] (dx), got %g",
              (double)contact_layer_);
-  PetscCheck(sectors_ >= 1 && sectors_ <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_sectors must be in [1, 100000], got %d",
-             (int)sectors_);
-  PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
-  PetscCheck(IsFinitePositive(area_diameter_) && area_diameter_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-diag_pressure_area_diameter must be in (0, 10] (D0), got %g", (double)area_diameter_);
-  PetscCheck(flush_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_flush_every must be >= 0 samples (0: at checkpoints only), got %d",
+  PetscCheck(sectors_ >= 1 && sectors_ <= 100000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_sectors must be in [1, 100000], got %d", (int)sectors_);
+  PetscCheck(min_contact_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_pressure_min_contact must be >= 1, got %d", (int)min_contact_);
+  PetscCheck(
+      IsFinitePositive(area_diameter_) && area_diameter_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE,
+      "-diag_pressure_area_diameter must be in (0, 10] (D0), got %g", (double)area_diameter_);
+  PetscCheck(flush_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_flush_every must be >= 0 samples (0: at checkpoints only), got %d",
              (int)flush_every_);
-  PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ, "-diag_axisymmetric_pressure_times takes at most 64 times");
+  PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ,
+             "-diag_axisymmetric_pressure_times takes at most 64 times");
   for (PetscInt k = 0; k < ntimes; ++k)
-    PetscCheck(times[k] >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_axisymmetric_pressure_times must be >= 0 (t* after the impact), got %g",
+    PetscCheck(times[k] >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-diag_axisymmetric_pressure_times must be >= 0 (t* after the impact), got %g",
                (double)times[k]);
-  PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG, "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
-  PetscCheck(!point_set || std::hypot(point[0], point[1]) <= 10 * ref_.D0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-diag_impact_point (%g, %g) m must lie within 10 D0 = %g m of the droplet's axis (x = y = 0)", (double)point[0], (double)point[1],
-             (double)(10 * ref_.D0));
-  PetscCheck(IsFinitePositive(tip_prominence_), comm, PETSC_ERR_ARG_OUTOFRANGE, "-diag_tip_prominence must be finite and > 0, got %g", (double)tip_prominence_);
-  PetscCheck(IsFinitePositive(map_dr_) && IsFinitePositive(map_dz_) && IsFinitePositive(map_rmax_) && IsFinitePositive(map_zmax_), comm,
-             PETSC_ERR_ARG_OUTOFRANGE, "-diag_axisymmetric_dr, _dz (dx), _rmax, _zmax (D0) must be finite and > 0, got %g, %g, %g, %g",
+  PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG,
+             "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
+  PetscCheck(!point_set || std::hypot(point[0], point[1]) <= 10 * ref_.D0, comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_impact_point (%g, %g) m must lie within 10 D0 = %g m of the droplet's axis (x "
+             "= y = 0)",
+             (double)point[0], (double)point[1], (double)(10 * ref_.D0));
+  PetscCheck(IsFinitePositive(tip_prominence_), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_tip_prominence must be finite and > 0, got %g", (double)tip_prominence_);
+  PetscCheck(IsFinitePositive(map_dr_) && IsFinitePositive(map_dz_) &&
+                 IsFinitePositive(map_rmax_) && IsFinitePositive(map_zmax_),
+             comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-diag_axisymmetric_dr, _dz (dx), _rmax, _zmax (D0) must be finite and > 0, got %g, "
+             "%g, %g, %g",
              (double)map_dr_, (double)map_dz_, (double)map_rmax_, (double)map_zmax_);
   if (point_set) {
     ref_.has_impact_point = true;
@@ -130,42 +176,56 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
 PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator, const StateSection *restored) {
   PetscFunctionBeginUser;
   if (!map_times_.empty()) {  // the maps' bins, before the first step rather than at the first map
-    const double nr = std::ceil(map_rmax_ * ref_.D0 / (map_dr_ * ref_.dx)), nz = std::ceil(map_zmax_ * ref_.D0 / (map_dz_ * ref_.dx));
+    const double nr = std::ceil(map_rmax_ * ref_.D0 / (map_dr_ * ref_.dx)),
+                 nz = std::ceil(map_zmax_ * ref_.D0 / (map_dz_ * ref_.dx));
     PetscCheck(nr * nz <= 1e7, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-               "-diag_axisymmetric_rmax / -diag_axisymmetric_dr and -diag_axisymmetric_zmax / -diag_axisymmetric_dz give %.3g x %.3g bins "
+               "-diag_axisymmetric_rmax / -diag_axisymmetric_dr and -diag_axisymmetric_zmax / "
+               "-diag_axisymmetric_dz give %.3g x %.3g bins "
                "for the pressure maps (D0/dx = %.4g); at most 1e7 bins are allowed",
                nr, nz, (double)(ref_.D0 / ref_.dx));
     for (size_t k = 0; k < map_times_.size(); ++k) {
       char name[64];
       std::snprintf(name, sizeof name, "pressure_rz_%02d.csv", (int)k);
-      PetscCall(ClaimOutputFile(comm_, "-diag_axisymmetric_pressure_times (pressure_rz_NN.csv in -diag_output_dir)", OutputPath(name)));
-      PetscCall(ClaimOutputFile(comm_, "-diag_axisymmetric_pressure_times (pressure_rz_NN.csv in -diag_output_dir)",
-                                CsvMetadataPath(OutputPath(name))));
+      PetscCall(ClaimOutputFile(
+          comm_, "-diag_axisymmetric_pressure_times (pressure_rz_NN.csv in -diag_output_dir)",
+          OutputPath(name)));
+      PetscCall(ClaimOutputFile(
+          comm_, "-diag_axisymmetric_pressure_times (pressure_rz_NN.csv in -diag_output_dir)",
+          CsvMetadataPath(OutputPath(name))));
     }
   }
   PetscCall(ClaimOutputFile(comm_, "-diag_output_dir, -diag_csv", OutputPath(csv_name_)));
-  PetscCall(ClaimOutputFile(comm_, "-diag_output_dir, -diag_csv", CsvMetadataPath(OutputPath(csv_name_))));
+  PetscCall(ClaimOutputFile(comm_, "-diag_output_dir, -diag_csv",
+                            CsvMetadataPath(OutputPath(csv_name_))));
   PetscCall(ClaimOutputFile(comm_, "-diag_output_dir (summary.json)", OutputPath("summary.json")));
   if (restored) {  // the checkpoint holds every sample up to and including the restart step
     PetscCall(Load(*restored));
-    PetscCheck(!samples_.empty() && samples_.back().step == integrator.StepNumber(), comm_, PETSC_ERR_FILE_UNEXPECTED,
-               "restart: the impact diagnostics of the checkpoint end at step %d, the run restarts at step %d",
+    PetscCheck(!samples_.empty() && samples_.back().step == integrator.StepNumber(), comm_,
+               PETSC_ERR_FILE_UNEXPECTED,
+               "restart: the impact diagnostics of the checkpoint end at step %d, the run restarts "
+               "at step %d",
                samples_.empty() ? -1 : (int)samples_.back().step, (int)integrator.StepNumber());
     wall_start_ = MPI_Wtime();
     wall_start_t_ = integrator.Time();
   } else {
     PetscCall(Sample(integrator.GetParticles(), integrator.Time(), integrator.StepNumber()));
   }
-  PetscCall(integrator.AddProcess(StepStage::kAfterMigration, "impact_diagnostics", [this](Integrator &I) -> PetscErrorCode {
-    PetscFunctionBeginUser;
-    PetscCall(Sample(I.GetParticles(), I.Time(), I.StepNumber()));
-    if (flush_every_ > 0 && samples_.size() % (size_t)flush_every_ == 0) PetscCall(WritePartial(I.StepNumber(), I.Time()));
-    PetscFunctionReturn(0);
-  }));
-  integrator.AddCheckpointState("impact_diagnostics", [this](StateSection *st) { return Save(st); });
-  integrator.AddCheckpointState("impact_diagnostics_settings", [this](StateSection *st) { return SaveSettings(st); });
-  // the series on disk always matches a checkpoint or a later flush; on restart it is cut back to the checkpoint's step
-  integrator.AddCheckpointListener([this](Integrator &I) { return WritePartial(I.StepNumber(), I.Time()); });
+  PetscCall(integrator.AddProcess(
+      StepStage::kAfterMigration, "impact_diagnostics", [this](Integrator &I) -> PetscErrorCode {
+        PetscFunctionBeginUser;
+        PetscCall(Sample(I.GetParticles(), I.Time(), I.StepNumber()));
+        if (flush_every_ > 0 && samples_.size() % (size_t)flush_every_ == 0)
+          PetscCall(WritePartial(I.StepNumber(), I.Time()));
+        PetscFunctionReturn(0);
+      }));
+  integrator.AddCheckpointState("impact_diagnostics",
+                                [this](StateSection *st) { return Save(st); });
+  integrator.AddCheckpointState("impact_diagnostics_settings",
+                                [this](StateSection *st) { return SaveSettings(st); });
+  // the series on disk always matches a checkpoint or a later flush; on restart it is cut back to
+  // the checkpoint's step
+  integrator.AddCheckpointListener(
+      [this](Integrator &I) { return WritePartial(I.StepNumber(), I.Time()); });
   if (restored) PetscCall(WritePartial(integrator.StepNumber(), integrator.Time()));
   PetscFunctionReturn(0);
 }
@@ -173,12 +233,15 @@ PetscErrorCode ImpactDiagnostics::Attach(Integrator &integrator, const StateSect
 namespace {
 // Checkpoint layout of one sample: its reals, then its integers, in this order.
 constexpr size_t kSampleReals = 25, kSampleInts = 5, kHeadReals = 2, kHeadInts = 3;
-constexpr size_t kSampleRealsV1 = 22;  // checkpoints written before Method 4: its values read as NaN
+constexpr size_t kSampleRealsV1 =
+    22;  // checkpoints written before Method 4: its values read as NaN
 
 void PackSample(const ImpactSample &s, std::vector<Real> *r, std::vector<long long> *n) {
-  const Real v[kSampleReals] = {s.t,      s.mass,   s.x_cm[0], s.x_cm[1],   s.x_cm[2], s.u_cm[0],         s.u_cm[1],
-                                s.u_cm[2], s.q_N,   s.q_T,     s.z_min,     s.V_c,     s.S_c,             s.D_star,
-                                s.D_star_m1, s.contact_xy[0], s.contact_xy[1], s.slip, s.omega_roll, s.V_c3, s.S_c3, s.D_star3, s.V_c4, s.S_c4, s.D_star4};
+  const Real v[kSampleReals] = {
+      s.t,         s.mass,          s.x_cm[0],       s.x_cm[1], s.x_cm[2],    s.u_cm[0], s.u_cm[1],
+      s.u_cm[2],   s.q_N,           s.q_T,           s.z_min,   s.V_c,        s.S_c,     s.D_star,
+      s.D_star_m1, s.contact_xy[0], s.contact_xy[1], s.slip,    s.omega_roll, s.V_c3,    s.S_c3,
+      s.D_star3,   s.V_c4,          s.S_c4,          s.D_star4};
   r->insert(r->end(), v, v + kSampleReals);
   const long long c[kSampleInts] = {s.step, s.droplet, s.contact, s.below_wall, s.sectors};
   n->insert(n->end(), c, c + kSampleInts);
@@ -236,20 +299,23 @@ PetscErrorCode ImpactDiagnostics::SaveSettings(StateSection *st) const {
 PetscErrorCode ImpactDiagnostics::CheckSettings(const StateSection &st, const char *file) const {
   PetscFunctionBeginUser;
   PetscCheck(st.reals.size() == 2 && st.ints.size() == 2, comm_, PETSC_ERR_FILE_UNEXPECTED,
-             "-restart %s: checkpoint section impact_diagnostics_settings holds %d reals and %d integers, not 2 and 2", file,
-             (int)st.reals.size(), (int)st.ints.size());
+             "-restart %s: checkpoint section impact_diagnostics_settings holds %d reals and %d "
+             "integers, not 2 and 2",
+             file, (int)st.reals.size(), (int)st.ints.size());
   const char *const real_names[] = {"-diag_impact_distance", "-diag_contact_layer"};
   const Real mine_r[] = {impact_distance_, contact_layer_};
   for (int k = 0; k < 2; ++k)
     PetscCheck(st.reals[k] == mine_r[k], comm_, PETSC_ERR_ARG_WRONG,
-               "-restart %s was written with %s %.17g; this run has %s %.17g: the columns of impact.csv before and after the restart "
+               "-restart %s was written with %s %.17g; this run has %s %.17g: the columns of "
+               "impact.csv before and after the restart "
                "would mean different things (start a new run to change it)",
                file, real_names[k], (double)st.reals[k], real_names[k], (double)mine_r[k]);
   const char *const int_names[] = {"-diag_sectors", "-diag_pressure_min_contact"};
   const long long mine_i[] = {(long long)sectors_, (long long)min_contact_};
   for (int k = 0; k < 2; ++k)
     PetscCheck(st.ints[k] == mine_i[k], comm_, PETSC_ERR_ARG_WRONG,
-               "-restart %s was written with %s %lld; this run has %s %lld: the columns of impact.csv before and after the restart "
+               "-restart %s was written with %s %lld; this run has %s %lld: the columns of "
+               "impact.csv before and after the restart "
                "would mean different things (start a new run to change it)",
                file, int_names[k], st.ints[k], int_names[k], mine_i[k]);
   PetscFunctionReturn(0);
@@ -259,10 +325,12 @@ PetscErrorCode ImpactDiagnostics::Load(const StateSection &st) {
   PetscFunctionBeginUser;
   const size_t ns = st.ints.size() >= kHeadInts ? (st.ints.size() - kHeadInts) / kSampleInts : 0;
   const bool ints_whole = st.ints.size() == kHeadInts + ns * kSampleInts;
-  const size_t per = st.reals.size() == kHeadReals + ns * kSampleRealsV1 ? kSampleRealsV1 : kSampleReals;
-  PetscCheck(ints_whole && st.reals.size() == kHeadReals + ns * per, comm_, PETSC_ERR_FILE_UNEXPECTED,
-             "checkpoint section impact_diagnostics: %d reals and %d integers do not make whole samples", (int)st.reals.size(),
-             (int)st.ints.size());
+  const size_t per =
+      st.reals.size() == kHeadReals + ns * kSampleRealsV1 ? kSampleRealsV1 : kSampleReals;
+  PetscCheck(
+      ints_whole && st.reals.size() == kHeadReals + ns * per, comm_, PETSC_ERR_FILE_UNEXPECTED,
+      "checkpoint section impact_diagnostics: %d reals and %d integers do not make whole samples",
+      (int)st.reals.size(), (int)st.ints.size());
   impact_xy_[0] = st.reals[0];
   impact_xy_[1] = st.reals[1];
   impact_index_ = (long)st.ints[0];
@@ -270,23 +338,24 @@ PetscErrorCode ImpactDiagnostics::Load(const StateSection &st) {
   total_particles_ = (PetscInt)st.ints[2];
   samples_.clear();
   for (size_t k = 0; k < ns; ++k)
-    samples_.push_back(UnpackSample(&st.reals[kHeadReals + k * per], &st.ints[kHeadInts + k * kSampleInts], per));
+    samples_.push_back(
+        UnpackSample(&st.reals[kHeadReals + k * per], &st.ints[kHeadInts + k * kSampleInts], per));
   PetscFunctionReturn(0);
 }
 
 namespace {
 // Slots of the exact sums; positions are taken relative to o = (0, 0, z_wall).
 enum Slot {
-  kM = 0,         // sum m                       [m_u]
-  kMU = 1,        // sum m u (3)                 [m_u U0]
-  kMR = 4,        // sum m r (3)                 [m_u dx]
-  kMRxU = 7,      // sum m r x u (3)             [m_u dx U0]
-  kMRR = 10,      // sum m r_i r_j: xx yy zz xy xz yz [m_u dx^2]
-  kVc = 16,       // sum V over the contact layer [dx^3]
-  kVcR = 17,      // sum V x, V y (2)            [dx^4]
-  kTrig = 19,     // sum x, y of particles within impact_distance (2) [dx]
-  kVc3 = 21,      // sum V w of Method 3 (hat-weighted layer) [dx^3]
-  kVc4 = 22,      // sum V w(s - 1) of Method 4 (the hat one layer higher) [dx^3]
+  kM = 0,      // sum m                       [m_u]
+  kMU = 1,     // sum m u (3)                 [m_u U0]
+  kMR = 4,     // sum m r (3)                 [m_u dx]
+  kMRxU = 7,   // sum m r x u (3)             [m_u dx U0]
+  kMRR = 10,   // sum m r_i r_j: xx yy zz xy xz yz [m_u dx^2]
+  kVc = 16,    // sum V over the contact layer [dx^3]
+  kVcR = 17,   // sum V x, V y (2)            [dx^4]
+  kTrig = 19,  // sum x, y of particles within impact_distance (2) [dx]
+  kVc3 = 21,   // sum V w of Method 3 (hat-weighted layer) [dx^3]
+  kVc4 = 22,   // sum V w(s - 1) of Method 4 (the hat one layer higher) [dx^3]
   kNumSlots = 23
 };
 enum Count { kNDrop = 0, kNContact, kNBelow, kNTrig, kNumCounts };
@@ -300,7 +369,8 @@ bool HasField(const Particles &p, const char *name) {
 // Solves the symmetric 3x3 system A w = b by Cramer's rule; w = 0 when singular.
 void Solve3(const Real A[3][3], const Real b[3], Real w[3]) {
   auto det3 = [](const Real M[3][3]) {
-    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+           M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
            M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
   };
   const Real d = det3(A);
@@ -320,9 +390,10 @@ void Solve3(const Real A[3][3], const Real b[3], Real w[3]) {
 // One pass over the local droplet particles: the fixed-point sums of mass, momentum, first and
 // second moments, angular momentum, the particles closer than trig to the wall and the
 // contact layer [0, dz) (listed in in_layer; the contact field set when registered).
-void AccumulateDroplet(PetscInt n, const Real *x, const Real *u, const Real *m, const Real *V, const PetscInt *phase, PetscInt *contact,
-                       PetscInt drop, Real zw, Real dx, Real dz, Real trig, Real mu_, Real U0, ExactSums &S, long long *cnt, Real *zmin,
-                       std::vector<PetscInt> *in_layer) {
+void AccumulateDroplet(PetscInt n, const Real *x, const Real *u, const Real *m, const Real *V,
+                       const PetscInt *phase, PetscInt *contact, PetscInt drop, Real zw, Real dx,
+                       Real dz, Real trig, Real mu_, Real U0, ExactSums &S, long long *cnt,
+                       Real *zmin, std::vector<PetscInt> *in_layer) {
   const Real dx3 = dx * dx * dx, dx4 = dx3 * dx;
   for (PetscInt i = 0; i < n; ++i) {
     if (contact) contact[i] = 0;
@@ -350,10 +421,12 @@ void AccumulateDroplet(PetscInt n, const Real *x, const Real *u, const Real *m, 
       S.Add(kTrig + 0, r[0], dx);
       S.Add(kTrig + 1, r[1], dx);
     }
-    const Real sh = r[2] / dz;  // Method 3: the hat 1 - |s - 1| on s = z / dz in [0, 2], of unit area in s
+    const Real sh =
+        r[2] / dz;  // Method 3: the hat 1 - |s - 1| on s = z / dz in [0, 2], of unit area in s
     if (sh > 0 && sh < 2) S.Add(kVc3, V[i] * (1 - std::fabs(sh - 1)), dx3);
-    if (sh > 1 && sh < 3) S.Add(kVc4, V[i] * (1 - std::fabs(sh - 2)), dx3);  // Method 4's second section
-    if (r[2] >= 0 && r[2] < dz) {  // contact layer of Method 2
+    if (sh > 1 && sh < 3)
+      S.Add(kVc4, V[i] * (1 - std::fabs(sh - 2)), dx3);  // Method 4's second section
+    if (r[2] >= 0 && r[2] < dz) {                        // contact layer of Method 2
       ++cnt[kNContact];
       S.Add(kVc, V[i], dx3);
       S.Add(kVcR + 0, V[i] * r[0], dx4);
@@ -366,7 +439,8 @@ void AccumulateDroplet(PetscInt n, const Real *x, const Real *u, const Real *m, 
 
 // Centre of mass, velocity, roll-over rate about n x t (angular momentum and inertia about
 // the centre of mass) and q_N, q_T of eq. (15), from the droplet's fixed-point sums.
-void RigidBodyMotion(const ExactSums &S, const ImpactReference &ref_, Real mu_, Real zw, ImpactSample *sp) {
+void RigidBodyMotion(const ExactSums &S, const ImpactReference &ref_, Real mu_, Real zw,
+                     ImpactSample *sp) {
   ImpactSample &s = *sp;
   const Real dx = ref_.dx, U0 = ref_.U0;
   const Real M = S.Value(kM, mu_);
@@ -381,8 +455,10 @@ void RigidBodyMotion(const ExactSums &S, const ImpactReference &ref_, Real mu_, 
     s.x_cm[1] = c[1];
     s.x_cm[2] = c[2] + zw;
     // angular momentum and inertia about the centre of mass (parallel-axis shift)
-    const Real Lo[3] = {S.Value(kMRxU, mu_ * dx * U0), S.Value(kMRxU + 1, mu_ * dx * U0), S.Value(kMRxU + 2, mu_ * dx * U0)};
-    const Real H[3] = {Lo[0] - M * (c[1] * s.u_cm[2] - c[2] * s.u_cm[1]), Lo[1] - M * (c[2] * s.u_cm[0] - c[0] * s.u_cm[2]),
+    const Real Lo[3] = {S.Value(kMRxU, mu_ * dx * U0), S.Value(kMRxU + 1, mu_ * dx * U0),
+                        S.Value(kMRxU + 2, mu_ * dx * U0)};
+    const Real H[3] = {Lo[0] - M * (c[1] * s.u_cm[2] - c[2] * s.u_cm[1]),
+                       Lo[1] - M * (c[2] * s.u_cm[0] - c[0] * s.u_cm[2]),
                        Lo[2] - M * (c[0] * s.u_cm[1] - c[1] * s.u_cm[0])};
     const Real u2 = mu_ * dx * dx;
     Real P[3][3];  // sum m r_i r_j about the centre of mass
@@ -400,7 +476,9 @@ void RigidBodyMotion(const ExactSums &S, const ImpactReference &ref_, Real mu_, 
     const Real a[3] = {-ref_.tangent[1], ref_.tangent[0], 0};  // roll axis n x t
     s.omega_roll = w[0] * a[0] + w[1] * a[1] + w[2] * a[2];
     s.q_N = -s.u_cm[2] / ref_.UN0();  // eq. (15), normal component towards the plate
-    s.q_T = ref_.UT0() > 0 ? (s.u_cm[0] * ref_.tangent[0] + s.u_cm[1] * ref_.tangent[1]) / ref_.UT0() : NAN;
+    s.q_T = ref_.UT0() > 0
+                ? (s.u_cm[0] * ref_.tangent[0] + s.u_cm[1] * ref_.tangent[1]) / ref_.UT0()
+                : NAN;
   } else {
     for (int d = 0; d < 3; ++d) s.x_cm[d] = s.u_cm[d] = NAN;
     s.q_N = s.q_T = NAN;
@@ -409,7 +487,8 @@ void RigidBodyMotion(const ExactSums &S, const ImpactReference &ref_, Real mu_, 
 
 // Method 1 (Section 3.2): cylindrical coordinates about (cx, cy), the largest radius per
 // sector of the contact-layer particles; empty sectors are left out of the mean. Collective.
-PetscErrorCode ContactDiameterMethod1(MPI_Comm comm_, const Real *x, const std::vector<PetscInt> &in_layer, Real cx, Real cy,
+PetscErrorCode ContactDiameterMethod1(MPI_Comm comm_, const Real *x,
+                                      const std::vector<PetscInt> &in_layer, Real cx, Real cy,
                                       PetscInt sectors_, Real D0, ImpactSample *sp) {
   PetscFunctionBeginUser;
   ImpactSample &s = *sp;
@@ -440,11 +519,14 @@ PetscErrorCode ContactDiameterMethod1(MPI_Comm comm_, const Real *x, const std::
 // derived values in order; the per-particle pass and the rigid-body and Method 1 parts are apart.)
 PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, PetscInt step) {
   PetscFunctionBeginUser;
-  PetscCheck(comm_ != MPI_COMM_NULL, particles.Comm(), PETSC_ERR_ORDER, "ImpactDiagnostics::SetFromOptions must come before Sample");
-  PetscCheck(particles.Dim() == 3, comm_, PETSC_ERR_ARG_WRONG, "impact diagnostics are three-dimensional, got dim %d", particles.Dim());
+  PetscCheck(comm_ != MPI_COMM_NULL, particles.Comm(), PETSC_ERR_ORDER,
+             "ImpactDiagnostics::SetFromOptions must come before Sample");
+  PetscCheck(particles.Dim() == 3, comm_, PETSC_ERR_ARG_WRONG,
+             "impact diagnostics are three-dimensional, got dim %d", particles.Dim());
   PetscCheck(!finished_, comm_, PETSC_ERR_ORDER, "ImpactDiagnostics::Sample after Finish");
   PetscCheck(samples_.empty() || t > samples_.back().t, comm_, PETSC_ERR_ARG_WRONG,
-             "impact diagnostics: sample times must increase (t = %g s after %g s)", (double)t, (double)samples_.back().t);
+             "impact diagnostics: sample times must increase (t = %g s after %g s)", (double)t,
+             (double)samples_.back().t);
   if (samples_.empty()) {
     wall_start_ = MPI_Wtime();
     wall_start_t_ = t;
@@ -468,7 +550,8 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   long long cnt[kNumCounts] = {0, 0, 0, 0}, gcnt[kNumCounts];
   Real zmin = INFINITY;
   std::vector<PetscInt> in_layer;
-  AccumulateDroplet(n, x, u, m, V, phase, contact, ref_.droplet_phase, zw, dx, dz, trig, mu_, U0, S, cnt, &zmin, &in_layer);
+  AccumulateDroplet(n, x, u, m, V, phase, contact, ref_.droplet_phase, zw, dx, dz, trig, mu_, U0, S,
+                    cnt, &zmin, &in_layer);
   PetscCall(S.Reduce(comm_));
   PetscCallMPI(MPI_Allreduce(cnt, gcnt, kNumCounts, MPI_LONG_LONG, MPI_SUM, comm_));
   Real gzmin;
@@ -486,10 +569,11 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   s.S_c = s.V_c / dz;                                  // Method 2
   s.D_star = 2.0 / ref_.D0 * std::sqrt(s.S_c / M_PI);  // eq. (11)
   s.V_c3 = S.Value(kVc3, dx3);
-  s.S_c3 = s.V_c3 / dz;                                  // Method 3
+  s.S_c3 = s.V_c3 / dz;  // Method 3
   s.D_star3 = 2.0 / ref_.D0 * std::sqrt(s.S_c3 / M_PI);
   s.V_c4 = S.Value(kVc4, dx3);
-  s.S_c4 = std::max<Real>(2 * s.S_c3 - s.V_c4 / dz, 0.0);  // Method 4: extrapolated to the wall plane
+  s.S_c4 =
+      std::max<Real>(2 * s.S_c3 - s.V_c4 / dz, 0.0);  // Method 4: extrapolated to the wall plane
   s.D_star4 = 2.0 / ref_.D0 * std::sqrt(s.S_c4 / M_PI);
   if (s.V_c > 0) {
     s.contact_xy[0] = S.Value(kVcR, dx4) / s.V_c;
@@ -510,11 +594,15 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   if (impact_index_ < 0)
     s.slip = 0;
   else
-    s.slip = s.V_c > 0 ? std::hypot(s.contact_xy[0] - impact_xy_[0], s.contact_xy[1] - impact_xy_[1]) : NAN;
+    s.slip = s.V_c > 0
+                 ? std::hypot(s.contact_xy[0] - impact_xy_[0], s.contact_xy[1] - impact_xy_[1])
+                 : NAN;
 
   {  // Method 1 about the impact point (before it is known: about the contact centroid)
-    const Real cx = impact_index_ >= 0 ? impact_xy_[0] : (s.V_c > 0 ? s.contact_xy[0] : ref_.impact_point[0]);
-    const Real cy = impact_index_ >= 0 ? impact_xy_[1] : (s.V_c > 0 ? s.contact_xy[1] : ref_.impact_point[1]);
+    const Real cx =
+        impact_index_ >= 0 ? impact_xy_[0] : (s.V_c > 0 ? s.contact_xy[0] : ref_.impact_point[0]);
+    const Real cy =
+        impact_index_ >= 0 ? impact_xy_[1] : (s.V_c > 0 ? s.contact_xy[1] : ref_.impact_point[1]);
     PetscCall(ContactDiameterMethod1(comm_, x, in_layer, cx, cy, sectors_, ref_.D0, &s));
   }
   if (flag) PetscCall(particles.RestoreField(field::kContact, &contact));
@@ -534,7 +622,8 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
       ++next_map_;
     }
   }
-  if (monitor_every_ > 0 && (samples_.size() - 1) % monitor_every_ == 0) PetscCall(Monitor(particles));
+  if (monitor_every_ > 0 && (samples_.size() - 1) % monitor_every_ == 0)
+    PetscCall(Monitor(particles));
   PetscFunctionReturn(0);
 }
 
@@ -543,31 +632,39 @@ PetscErrorCode ImpactDiagnostics::Monitor(const Particles &particles) {
   const ImpactSample &s = samples_.back();
   const size_t k = samples_.size() - 1;
   const Real dt = k > 0 ? s.t - samples_[k - 1].t : 0;
-  const Real F = k > 0 ? -(s.q_N - samples_[k - 1].q_N) / (ref_.U0 * dt / ref_.D0) : 0;  // raw eq. (13)
+  const Real F =
+      k > 0 ? -(s.q_N - samples_[k - 1].q_N) / (ref_.U0 * dt / ref_.D0) : 0;  // raw eq. (13)
   PetscInt N;
   PetscCall(particles.GlobalSize(&N));
   char left[64] = "-";
   const double elapsed = MPI_Wtime() - wall_start_;
   if (ref_.t_end > 0 && s.t > wall_start_t_ && elapsed > 0) {
-    const double rate = elapsed / (double)(s.t - wall_start_t_);  // wall seconds per simulated second
+    const double rate =
+        elapsed / (double)(s.t - wall_start_t_);  // wall seconds per simulated second
     const double rem = std::max(0.0, (double)(ref_.t_end - s.t)) * rate;
     std::snprintf(left, sizeof left, "%.0f s", rem);
   }
   char F_raw[32] = "-";  // a packing run has no droplet: no momentum, no force
   if (std::isfinite((double)F)) std::snprintf(F_raw, sizeof F_raw, "%.3f", (double)F);
   char ts_imp[32] = "-";
-  if (impact_index_ >= 0) std::snprintf(ts_imp, sizeof ts_imp, "%.4f", (double)(ref_.U0 * (s.t - samples_[impact_index_].t) / ref_.D0));
+  if (impact_index_ >= 0)
+    std::snprintf(ts_imp, sizeof ts_imp, "%.4f",
+                  (double)(ref_.U0 * (s.t - samples_[impact_index_].t) / ref_.D0));
   PetscCall(PetscPrintf(comm_,
-                        "impact step %d t=%.6e s t*=%.4f t*_imp=%s dt=%.3e s D*=%.4f F_N*raw=%s droplet=%d contact=%d particles=%d "
+                        "impact step %d t=%.6e s t*=%.4f t*_imp=%s dt=%.3e s D*=%.4f F_N*raw=%s "
+                        "droplet=%d contact=%d particles=%d "
                         "left=%s\n",
-                        (int)s.step, (double)s.t, (double)(ref_.U0 * s.t / ref_.D0), ts_imp, (double)dt, (double)s.D_star,
-                        F_raw, (int)s.droplet, (int)s.contact, (int)N, left));
+                        (int)s.step, (double)s.t, (double)(ref_.U0 * s.t / ref_.D0), ts_imp,
+                        (double)dt, (double)s.D_star, F_raw, (int)s.droplet, (int)s.contact, (int)N,
+                        left));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t_star_impact, int request) {
+PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t_star_impact,
+                                              int request) {
   PetscFunctionBeginUser;
-  const Real dr = map_dr_ * ref_.dx, dzb = map_dz_ * ref_.dx, rmax = map_rmax_ * ref_.D0, zmax = map_zmax_ * ref_.D0;
+  const Real dr = map_dr_ * ref_.dx, dzb = map_dz_ * ref_.dx, rmax = map_rmax_ * ref_.D0,
+             zmax = map_zmax_ * ref_.D0;
   const int nr = (int)std::ceil(rmax / dr - 1e-9), nz = (int)std::ceil(zmax / dzb - 1e-9);
   const Real punit = ref_.rho * ref_.U0 * ref_.U0;
   std::vector<PetscInt> phases = ref_.pressure_phases;
@@ -583,7 +680,8 @@ PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t
   PetscCall(particles.GetField(field::kPhase, &phase));
   for (PetscInt i = 0; i < n; ++i) {
     if (std::find(phases.begin(), phases.end(), phase[i]) == phases.end()) continue;
-    const Real r = std::hypot(x[3 * i] - impact_xy_[0], x[3 * i + 1] - impact_xy_[1]), z = x[3 * i + 2] - ref_.z_wall;
+    const Real r = std::hypot(x[3 * i] - impact_xy_[0], x[3 * i + 1] - impact_xy_[1]),
+               z = x[3 * i + 2] - ref_.z_wall;
     if (r >= rmax || z < 0 || z >= zmax) continue;
     const int ir = std::min(nr - 1, (int)(r / dr)), iz = std::min(nz - 1, (int)(z / dzb));
     S.Add(ir * nz + iz, p[i], punit);
@@ -612,31 +710,39 @@ PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t
   }
   if (fp) {
     // axisymmetric mean: particle average of p over the annulus [r, r + dr) x [z, z + dz)
-    // the header of names, the units in the sidecar pressure_rz_NN.csv-metadata.json (core/csv_table.hpp)
+    // the header of names, the units in the sidecar pressure_rz_NN.csv-metadata.json
+    // (core/csv_table.hpp)
     static const std::vector<CsvColumn> columns = {
         {"t_star_impact", "-", "double", "t* after the impact of the sample the map is taken at"},
-        {"t_star_requested", "-", "double", "the t* after the impact asked for (-diag_axisymmetric_pressure_times)"},
+        {"t_star_requested", "-", "double",
+         "the t* after the impact asked for (-diag_axisymmetric_pressure_times)"},
         {"r", "m", "double", "radius of the annulus' centre from the impact point"},
         {"z", "m", "double", "height of the bin's centre above the plate surface z_wall"},
         {"particles", "-", "integer", "particles of the map's phases in the bin"},
-        {"p_mean", "Pa", "double", "particle mean of the pressure p over the bin (nan: no particle)"}};
+        {"p_mean", "Pa", "double",
+         "particle mean of the pressure p over the bin (nan: no particle)"}};
     std::fputs(CsvHeader(columns).c_str(), fp);
     for (int ir = 0; ir < nr; ++ir)
       for (int iz = 0; iz < nz; ++iz) {
         const long long c = gcnt[(size_t)ir * nz + iz];
         const double pm = c > 0 ? (double)(S.Value(ir * nz + iz, punit) / (Real)c) : NAN;
-        std::fprintf(fp, "%.6e,%.6e,%.6e,%.6e,%lld,%.9e\n", (double)t_star_impact, (double)map_times_[request],
-                     (double)((ir + 0.5) * dr), (double)((iz + 0.5) * dzb), c, pm);
+        std::fprintf(fp, "%.6e,%.6e,%.6e,%.6e,%lld,%.9e\n", (double)t_star_impact,
+                     (double)map_times_[request], (double)((ir + 0.5) * dr),
+                     (double)((iz + 0.5) * dzb), c, pm);
       }
     if (std::fclose(fp) != 0) {
       ok = 0;
       error = "cannot write " + path + " (-diag_output_dir): " + std::strerror(errno);
     }
     if (ok)
-      ok = WriteCsvMetadata(path, columns, "impactsph axisymmetric pressure map: one row per (r, z) bin about the impact point", &error);
+      ok = WriteCsvMetadata(
+          path, columns,
+          "impactsph axisymmetric pressure map: one row per (r, z) bin about the impact point",
+          &error);
   }
   PetscCall(RootCheck(ok, error));
-  PetscCall(PetscPrintf(comm_, "impact: wrote %s (t* after impact %.4f)\n", path.c_str(), (double)t_star_impact));
+  PetscCall(PetscPrintf(comm_, "impact: wrote %s (t* after impact %.4f)\n", path.c_str(),
+                        (double)t_star_impact));
   PetscFunctionReturn(0);
 }
 

@@ -7,7 +7,8 @@
 
 namespace impactsph {
 
-const char *const kLatticeKindNames[] = {"cartesian", "cylindrical", "LatticeKind", "LATTICE_", nullptr};
+const char *const kLatticeKindNames[] = {"cartesian", "cylindrical", "LatticeKind", "LATTICE_",
+                                         nullptr};
 
 std::vector<std::array<Real, 2>> LayerPattern(LatticeKind kind, Real dx, Real radius) {
   std::vector<std::array<Real, 2>> pts;
@@ -38,8 +39,9 @@ void SetLayerPatterns(LatticeKind kind, const ImpactGeometry &g, Placement *pl) 
     if (p[0] * p[0] + p[1] * p[1] < g.Rin() * g.Rin()) pl->inlet.push_back(p);
 }
 
-PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, const ImpactGeometry &g, LatticeKind kind,
-                                const PhaseRoles &roles, Real inlet_speed, Real particle_volume, Placement *pl) {
+PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, const ImpactGeometry &g,
+                                LatticeKind kind, const PhaseRoles &roles, Real inlet_speed,
+                                Real particle_volume, Placement *pl) {
   PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(particles.Comm(), &rank));
@@ -81,11 +83,23 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
     f.phase[a] = roles.gas;
     zone[a] = kInterior;
     switch (np.role) {
-      case Role::Plate: f.phase[a] = roles.plate; density = roles.rho_plate; break;
-      case Role::TopWall: f.phase[a] = roles.top; density = roles.rho_top; break;
-      case Role::InletBuffer: zone[a] = kInletBuffer; f.u[3 * a + 2] = -inlet_speed; break;
-      case Role::OutflowBuffer: zone[a] = kOutflowBuffer; break;
-      default: break;
+      case Role::Plate:
+        f.phase[a] = roles.plate;
+        density = roles.rho_plate;
+        break;
+      case Role::TopWall:
+        f.phase[a] = roles.top;
+        density = roles.rho_top;
+        break;
+      case Role::InletBuffer:
+        zone[a] = kInletBuffer;
+        f.u[3 * a + 2] = -inlet_speed;
+        break;
+      case Role::OutflowBuffer:
+        zone[a] = kOutflowBuffer;
+        break;
+      default:
+        break;
     }
     f.m[a] = density * vol;
     f.V[a] = vol;
@@ -99,8 +113,9 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop, Real rho_d, const Real u0[3],
-                            Real dx, const Real *given_shift, bool search_z, Real shift_dx[3], Real *volume_error) {
+PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop,
+                            Real rho_d, const Real u0[3], Real dx, const Real *given_shift,
+                            bool search_z, Real shift_dx[3], Real *volume_error) {
   PetscFunctionBeginUser;
   PetscInt n;
   PetscCall(particles.LocalSize(&n));
@@ -116,10 +131,11 @@ PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt 
   Real shift[3];
   if (given_shift) {  // a placement of a study: its lattice volume is counted, not chosen
     for (int d = 0; d < 3; ++d) shift[d] = given_shift[d] * dx;
-    PetscCall(shape.LatticeVolumeError(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3), dx * dx * dx, shift, volume_error));
+    PetscCall(shape.LatticeVolumeError(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3),
+                                       dx * dx * dx, shift, volume_error));
   } else
-    PetscCall(shape.BestCentreShift(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx, search_z, shift,
-                                   volume_error));
+    PetscCall(shape.BestCentreShift(particles.Comm(), pts.data(), (PetscInt)(pts.size() / 3), dx,
+                                    dx * dx * dx, search_z, shift, volume_error));
   for (int d = 0; d < 3; ++d) shift_dx[d] = shift[d] / dx;
   const Real *c = shape.Centre();
   const Real c2[3] = {c[0] + shift[0], c[1] + shift[1], c[2] + shift[2]};

@@ -6,10 +6,12 @@
 
 namespace impactsph {
 
-PetscErrorCode CheckDropletFits(MPI_Comm comm, const ImpactGeometry &g, const DropletShape &shape, Real D0) {
+PetscErrorCode CheckDropletFits(MPI_Comm comm, const ImpactGeometry &g, const DropletShape &shape,
+                                Real D0) {
   PetscFunctionBeginUser;
   const Real dx = g.dx, r_tube = g.Rin() - dx;
-  Real r_max = 0, z_outside = -INFINITY;  // largest distance from the axis; highest point beyond r_tube
+  Real r_max = 0,
+       z_outside = -INFINITY;  // largest distance from the axis; highest point beyond r_tube
   if (shape.Kind() == ShapeKind::Sphere) {
     const Real *c = shape.Centre(), R = 0.5 * D0, rc = std::hypot(c[0], c[1]);
     r_max = rc + R;
@@ -25,12 +27,15 @@ PetscErrorCode CheckDropletFits(MPI_Comm comm, const ImpactGeometry &g, const Dr
     }
   }
   PetscCheck(r_max <= g.Rw() - dx, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "the droplet (%g m from the axis) does not fit the plate: need -impact_D_w >= %g m (droplet + dx each side), got %g m",
+             "the droplet (%g m from the axis) does not fit the plate: need -impact_D_w >= %g m "
+             "(droplet + dx each side), got %g m",
              (double)r_max, (double)(2 * (r_max + dx)), (double)g.D_w);
-  PetscCheck(z_outside <= g.H_out - dx, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "the droplet does not fit the air layer and the inlet tube: outside r = -impact_D_in/2 - dx = %g m it reaches z = %g m, "
-             "above -impact_H_out - dx = %g m; raise -impact_H_out or widen -impact_D_in (now %g m, %g m)",
-             (double)r_tube, (double)z_outside, (double)(g.H_out - dx), (double)g.H_out, (double)g.D_in);
+  PetscCheck(
+      z_outside <= g.H_out - dx, comm, PETSC_ERR_ARG_OUTOFRANGE,
+      "the droplet does not fit the air layer and the inlet tube: outside r = -impact_D_in/2 - dx "
+      "= %g m it reaches z = %g m, "
+      "above -impact_H_out - dx = %g m; raise -impact_H_out or widen -impact_D_in (now %g m, %g m)",
+      (double)r_tube, (double)z_outside, (double)(g.H_out - dx), (double)g.H_out, (double)g.D_in);
   PetscFunctionReturn(0);
 }
 

@@ -27,7 +27,8 @@ Real DropletShape::Volume() const { return M_PI * D0_ * D0_ * D0_ / 6.0; }
 
 bool DropletShape::Contains(const Real x[3]) const {
   const Real r[3] = {x[0] - centre_[0], x[1] - centre_[1], x[2] - centre_[2]};
-  if (kind_ == ShapeKind::Sphere) return r[0] * r[0] + r[1] * r[1] + r[2] * r[2] <= 0.25 * D0_ * D0_;
+  if (kind_ == ShapeKind::Sphere)
+    return r[0] * r[0] + r[1] * r[1] + r[2] * r[2] <= 0.25 * D0_ * D0_;
   // body coordinates: R^T r
   for (int j = 0; j < 3; ++j) {
     const Real s = R_[0][j] * r[0] + R_[1][j] * r[1] + R_[2][j] * r[2];
@@ -39,14 +40,17 @@ bool DropletShape::Contains(const Real x[3]) const {
 std::array<std::array<Real, 3>, 8> DropletShape::Vertices() const {
   std::array<std::array<Real, 3>, 8> v;
   for (int k = 0; k < 8; ++k) {
-    const Real b[3] = {(k & 1 ? 0.5 : -0.5) * side_, (k & 2 ? 0.5 : -0.5) * side_, (k & 4 ? 0.5 : -0.5) * side_};
-    for (int i = 0; i < 3; ++i) v[k][i] = centre_[i] + R_[i][0] * b[0] + R_[i][1] * b[1] + R_[i][2] * b[2];
+    const Real b[3] = {(k & 1 ? 0.5 : -0.5) * side_, (k & 2 ? 0.5 : -0.5) * side_,
+                       (k & 4 ? 0.5 : -0.5) * side_};
+    for (int i = 0; i < 3; ++i)
+      v[k][i] = centre_[i] + R_[i][0] * b[0] + R_[i][1] * b[1] + R_[i][2] * b[2];
   }
   return v;
 }
 
-PetscErrorCode DropletShape::BestCentreShift(MPI_Comm comm, const Real *xyz, PetscInt n, Real dx, Real volume_per_point,
-                                             bool search_z, Real shift[3], Real *rel_error) const {
+PetscErrorCode DropletShape::BestCentreShift(MPI_Comm comm, const Real *xyz, PetscInt n, Real dx,
+                                             Real volume_per_point, bool search_z, Real shift[3],
+                                             Real *rel_error) const {
   PetscFunctionBeginUser;
   const int m = 4, nc = search_z ? m * m * m : m * m;  // z offset (c / m^2) 0 unless searched
   std::vector<long long> count(nc, 0), gcount(nc);
@@ -74,7 +78,8 @@ PetscErrorCode DropletShape::BestCentreShift(MPI_Comm comm, const Real *xyz, Pet
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode DropletShape::LatticeVolumeError(MPI_Comm comm, const Real *xyz, PetscInt n, Real volume_per_point, const Real shift[3],
+PetscErrorCode DropletShape::LatticeVolumeError(MPI_Comm comm, const Real *xyz, PetscInt n,
+                                                Real volume_per_point, const Real shift[3],
                                                 Real *rel_error) const {
   PetscFunctionBeginUser;
   DropletShape s = *this;

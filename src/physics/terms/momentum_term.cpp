@@ -13,15 +13,20 @@ namespace impactsph {
 const char *MomentumTerm::Name() const {
   if (explicit_part_) return "pressure_viscous_explicit";
   switch (parts_) {
-    case MomentumParts::kPressure: return "pressure";
-    case MomentumParts::kViscous: return "viscosity";
-    default: return "pressure_viscous";
+    case MomentumParts::kPressure:
+      return "pressure";
+    case MomentumParts::kViscous:
+      return "viscosity";
+    default:
+      return "pressure_viscous";
   }
 }
 
 unsigned MomentumTerm::ReadsNeighbours() const {
   const unsigned pressure = kFieldV | kFieldP, viscous = kFieldV | kFieldRho | kFieldNu | kFieldU;
-  return parts_ == MomentumParts::kPressure ? pressure : parts_ == MomentumParts::kViscous ? viscous : pressure | viscous;
+  return parts_ == MomentumParts::kPressure  ? pressure
+         : parts_ == MomentumParts::kViscous ? viscous
+                                             : pressure | viscous;
 }
 
 PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
@@ -31,20 +36,26 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
   Real K = -1;
   PetscBool K_set = PETSC_FALSE;
   PetscOptionsBegin(env.comm, nullptr, "Viscous term (5b)", "impactsph");
-  PetscCall(OptionsEnum("-viscosity_K_mode", "K of eq. (5b): lattice (exact shear on the initial lattice) or continuum (2(d+2))",
-                             "MomentumTerm", modes, mode, &mode, nullptr));
-  PetscCall(OptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, &K_set));
+  PetscCall(OptionsEnum(
+      "-viscosity_K_mode",
+      "K of eq. (5b): lattice (exact shear on the initial lattice) or continuum (2(d+2))",
+      "MomentumTerm", modes, mode, &mode, nullptr));
+  PetscCall(
+      OptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, &K_set));
   PetscOptionsEnd();
   if (parts_ == MomentumParts::kViscous || explicit_part_) {
     split_ = env.imex_split;
     PetscCheck(split_ || !explicit_part_, env.comm, PETSC_ERR_ARG_WRONG,
-               "unit pressure_viscous_explicit is the explicit part of the IMEX split of eq. (5b): it needs -ts_type arkimex with "
+               "unit pressure_viscous_explicit is the explicit part of the IMEX split of eq. (5b): "
+               "it needs -ts_type arkimex with "
                "-imex_implicit_phases naming some, not all, of the fluid phases");
   }
   const int dim = env.domain->Dim();
-  K_ = mode == 0 ? ClearyFactorLattice(dim, env.cfg->h_over_dx, env.materials->EtaOverH()) : ClearyFactorContinuum(dim);
+  K_ = mode == 0 ? ClearyFactorLattice(dim, env.cfg->h_over_dx, env.materials->EtaOverH())
+                 : ClearyFactorContinuum(dim);
   if (K_set) {
-    PetscCheck(IsFinitePositive(K), env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-viscosity_K must be finite and > 0, got %g", (double)K);
+    PetscCheck(IsFinitePositive(K), env.comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-viscosity_K must be finite and > 0, got %g", (double)K);
     K_ = K;
   }
   if (parts_ != MomentumParts::kPressure) {
@@ -59,16 +70,18 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
   const Materials &mat = *env.materials;
   if (parts_ != MomentumParts::kPressure) {  // slip walls take no part in the viscous term
     e.s.visc.resize(e.n_total);
-    for (PetscInt k = 0; k < e.n_total; ++k) e.s.visc[k] = mat.Get((int)e.s.phase[k]).wall == WallKind::Slip ? 0.0 : 1.0;
+    for (PetscInt k = 0; k < e.n_total; ++k)
+      e.s.visc[k] = mat.Get((int)e.s.phase[k]).wall == WallKind::Slip ? 0.0 : 1.0;
   }
   const Real eta = mat.EtaOverH() * env.kernel->H();
   if (split_) {
     PetscCall(SplitViscosity(env, e));
-    PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data(), nu_part_.data(),
+    PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_,
+                                e.force.data(), nu_part_.data(),
                                 explicit_part_ ? nullptr : e.imex.active.data(), &pair_records_));
   } else {
-    PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data(), nullptr, nullptr,
-                                &pair_records_));
+    PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_,
+                                e.force.data(), nullptr, nullptr, &pair_records_));
   }
   PetscFunctionReturn(0);
 }
@@ -76,7 +89,8 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
 namespace {
 // The neighbour slots of slot k at the kernel support: an owned slot's kept list, a ghost's
 // scanned into work (same slots and order as a kept list would hold).
-const PetscInt *SlotNeighbours(const CellList &cells, Real R, PetscInt k, PetscInt n_owned, NeighbourList &work, PetscInt *m) {
+const PetscInt *SlotNeighbours(const CellList &cells, Real R, PetscInt k, PetscInt n_owned,
+                               NeighbourList &work, PetscInt *m) {
   if (cells.Order()[k] < n_owned) return cells.KeptSlots(k, R, m);
   cells.ScanDistances(k, R, work);
   *m = work.n;
@@ -98,10 +112,12 @@ PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, NeighbourList 
     if (!env.implicit_phase[e.s.phase[k]]) continue;  // walls are never implicit phases
     PetscInt m = 0;
     const PetscInt *list = SlotNeighbours(cells, R, k, n, work, &m);
-    PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB, "UpdateImexReach: no neighbour lists at the kernel support");
+    PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+               "UpdateImexReach: no neighbour lists at the kernel support");
     for (PetscInt j = 0; j < m; ++j) {
       const PetscInt b = list[j];
-      if (order[b] < n && mat.Get((int)e.s.phase[b]).wall == WallKind::NoSlip) sp.wall_reach[order[b]] = 1;
+      if (order[b] < n && mat.Get((int)e.s.phase[b]).wall == WallKind::NoSlip)
+        sp.wall_reach[order[b]] = 1;
     }
   }
   sp.reach_version = e.positions_version;
@@ -149,9 +165,12 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
   for (PetscInt k = 0; k < nt; ++k) {
     const int ph = (int)e.s.phase[k];
     const Phase &p = mat.Get(ph);
-    if (p.wall == WallKind::NoSlip) sp.implicit_nu[k] = std::min(wall_nu_sorted_[k], e.s.nu[k]);
-    else if (p.IsWall()) sp.implicit_nu[k] = 0;  // slip walls take no part in (5b)
-    else sp.implicit_nu[k] = env.implicit_phase[ph] ? e.s.nu[k] : 0.0;
+    if (p.wall == WallKind::NoSlip)
+      sp.implicit_nu[k] = std::min(wall_nu_sorted_[k], e.s.nu[k]);
+    else if (p.IsWall())
+      sp.implicit_nu[k] = 0;  // slip walls take no part in (5b)
+    else
+      sp.implicit_nu[k] = env.implicit_phase[ph] ? e.s.nu[k] : 0.0;
   }
   // rows with an implicit pair: their own part or a neighbour's is nonzero (self is in its list)
   sp.active.assign(nt, 0);
@@ -172,19 +191,22 @@ PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, Evaluation &e) {
   PetscCall(UpdateImexSplit(env, e));
   const std::vector<Real> &implicit_nu = e.imex.implicit_nu;
   nu_part_.resize(e.n_total);
-  for (PetscInt k = 0; k < e.n_total; ++k) nu_part_[k] = explicit_part_ ? e.s.nu[k] - implicit_nu[k] : implicit_nu[k];
+  for (PetscInt k = 0; k < e.n_total; ++k)
+    nu_part_[k] = explicit_part_ ? e.s.nu[k] - implicit_nu[k] : implicit_nu[k];
   PetscFunctionReturn(0);
 }
 
 // d f_v / du (physics/viscous_operator.hpp); the walls' chains once per assembly.
-PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) {
+PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e,
+                                         JacobianRows &rows) {
   PetscFunctionBeginUser;
   if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
   if (split_) {
     // the split of the last evaluation's positions (its Apply made it)
     PetscCheck(e.imex.version == e.positions_version, PETSC_COMM_SELF, PETSC_ERR_ORDER,
                "MomentumTerm::AddJacobian: the IMEX split is not that of the last evaluation");
-    PetscCall(WallShepardWeights(env, e, rows, &chains_, e.imex.wall_reach.data()));  // walls an implicit pair reaches
+    PetscCall(WallShepardWeights(env, e, rows, &chains_,
+                                 e.imex.wall_reach.data()));  // walls an implicit pair reaches
     PetscCall(AddViscousJacobian(env, e, K_, chains_, rows, nu_part_.data(), e.imex.active.data()));
   } else {
     PetscCall(WallShepardWeights(env, e, rows, &chains_));
@@ -193,20 +215,22 @@ PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e
   PetscFunctionReturn(0);
 }
 
-void MomentumTerm::StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
-                             TimeStepLimit *lim) const {
+void MomentumTerm::StepLimit(const TermEnv &env, const Evaluation &e, const Real *u,
+                             const TimeStepConstants &k, TimeStepLimit *lim) const {
   if (parts_ == MomentumParts::kPressure) return;
   const Materials &mat = *env.materials;
   const Real h = env.kernel->H();
   for (PetscInt i = 0; i < e.n; ++i) {
     const Phase &ph = mat.Get((int)e.phase[i]);
-    if (ph.IsWall() || (split_ && env.implicit_phase[e.phase[i]])) continue;  // split: only the explicit phases bound dt
+    if (ph.IsWall() || (split_ && env.implicit_phase[e.phase[i]]))
+      continue;  // split: only the explicit phases bound dt
     const Real nu = ph.mu / e.rho[i];
     if (nu > 0) lim->Min(ViscousStep(k, h, nu), kViscosity);
   }
 }
 
-PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std::vector<char> *implicit, bool *some_explicit) {
+PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials,
+                                  std::vector<char> *implicit, bool *some_explicit) {
   PetscFunctionBeginUser;
   const int np = materials.NumPhases();
   char *names[16];
@@ -214,8 +238,9 @@ PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "IMEX split of the viscous term (5b)", "impactsph");
   PetscCall(OptionsStringArray("-imex_implicit_phases",
-                                    "IMEX: fluid phases whose viscosity (5b) is implicit (default: all); the others stay explicit and bound dt by C2 h^2/nu",
-                                    "MomentumTerm", names, &count, &set));
+                               "IMEX: fluid phases whose viscosity (5b) is implicit (default: "
+                               "all); the others stay explicit and bound dt by C2 h^2/nu",
+                               "MomentumTerm", names, &count, &set));
   PetscOptionsEnd();
   implicit->assign(np, 0);
   std::string fluids;
@@ -231,13 +256,17 @@ PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials, std
     int found = -1;
     for (int k = 0; k < np; ++k)
       if (materials.Get(k).name == names[c] && !materials.Get(k).IsWall()) found = k;
-    if (found < 0 && unknown.empty()) unknown = names[c];
-    else if (found >= 0) (*implicit)[found] = 1;
+    if (found < 0 && unknown.empty())
+      unknown = names[c];
+    else if (found >= 0)
+      (*implicit)[found] = 1;
     PetscCall(PetscFree(names[c]));
   }
-  PetscCheck(unknown.empty(), comm, PETSC_ERR_ARG_OUTOFRANGE, "-imex_implicit_phases: '%s' is not a fluid phase (fluid phases: %s)",
-             unknown.c_str(), fluids.c_str());
-  PetscCheck(count > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-imex_implicit_phases: give at least one of the fluid phases %s", fluids.c_str());
+  PetscCheck(unknown.empty(), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-imex_implicit_phases: '%s' is not a fluid phase (fluid phases: %s)", unknown.c_str(),
+             fluids.c_str());
+  PetscCheck(count > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-imex_implicit_phases: give at least one of the fluid phases %s", fluids.c_str());
   *some_explicit = false;
   for (int k = 0; k < np; ++k)
     if (!materials.Get(k).IsWall() && !(*implicit)[k]) *some_explicit = true;

@@ -19,19 +19,28 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
   PetscInt nnames = 16;
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(env.comm, nullptr, "Particle shifting", "impactsph");
-  PetscCall(OptionsReal("-shifting_A", "Shifting coefficient A of du_s = -A h U grad C [-] (Skillen et al. 2013: 1-6)",
-                             "ShiftingTerm", A_, &A_, nullptr));
-  PetscCall(OptionsReal("-shifting_R", "Anti-pairing weight R of (1 + R (W/W(dx))^n) [-]", "ShiftingTerm", R_, &R_, nullptr));
-  PetscCall(OptionsReal("-shifting_n", "Anti-pairing exponent n [-]", "ShiftingTerm", n_, &n_, nullptr));
-  PetscCall(OptionsReal("-shifting_speed", "Reference speed U [m/s]; 0: the largest fluid speed of each evaluation",
-                             "ShiftingTerm", speed_, &speed_, nullptr));
-  PetscCall(OptionsBool("-shifting_speed_of_sound", "Reference speed U = the largest speed of sound of the shifted phases "
-                        "(the transport-velocity form of Adami et al. 2013 in rate form, with -p_back 0: examples/transport-velocity.opts)",
+  PetscCall(
+      OptionsReal("-shifting_A",
+                  "Shifting coefficient A of du_s = -A h U grad C [-] (Skillen et al. 2013: 1-6)",
+                  "ShiftingTerm", A_, &A_, nullptr));
+  PetscCall(OptionsReal("-shifting_R", "Anti-pairing weight R of (1 + R (W/W(dx))^n) [-]",
+                        "ShiftingTerm", R_, &R_, nullptr));
+  PetscCall(
+      OptionsReal("-shifting_n", "Anti-pairing exponent n [-]", "ShiftingTerm", n_, &n_, nullptr));
+  PetscCall(OptionsReal("-shifting_speed",
+                        "Reference speed U [m/s]; 0: the largest fluid speed of each evaluation",
+                        "ShiftingTerm", speed_, &speed_, nullptr));
+  PetscCall(OptionsBool("-shifting_speed_of_sound",
+                        "Reference speed U = the largest speed of sound of the shifted phases "
+                        "(the transport-velocity form of Adami et al. 2013 in rate form, with "
+                        "-p_back 0: examples/transport-velocity.opts)",
                         "ShiftingTerm", sound_, &sound_, nullptr));
-  PetscCall(OptionsBool("-shifting_velocity_correction", "Carry u to the shifted position: du/dt += (du_s . grad) u",
-                             "ShiftingTerm", correct_, &correct_, nullptr));
-  PetscCall(OptionsStringArray("-shifting_phases", "Phases whose particles are shifted (default: every fluid phase)", "ShiftingTerm",
-                                    names, &nnames, &set));
+  PetscCall(OptionsBool("-shifting_velocity_correction",
+                        "Carry u to the shifted position: du/dt += (du_s . grad) u", "ShiftingTerm",
+                        correct_, &correct_, nullptr));
+  PetscCall(OptionsStringArray("-shifting_phases",
+                               "Phases whose particles are shifted (default: every fluid phase)",
+                               "ShiftingTerm", names, &nnames, &set));
   PetscOptionsEnd();
   shifted_.assign(mat.NumPhases(), 0);
   for (int k = 0; k < mat.NumPhases(); ++k) shifted_[k] = !set && !mat.Get(k).IsWall();
@@ -43,18 +52,21 @@ PetscErrorCode ShiftingTerm::SetFromOptions(const TermEnv &env) {
                "-shifting_phases: %s is not a fluid phase of -phases", given.c_str());
     shifted_[k] = 1;
   }
-  PetscCheck(std::isfinite(A_) && A_ >= 0 && A_ <= 20, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_A must be in [0, 20], got %g",
-             (double)A_);
-  PetscCheck(std::isfinite(R_) && R_ >= 0 && R_ <= 1, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_R must be in [0, 1], got %g",
-             (double)R_);
-  PetscCheck(std::isfinite(n_) && n_ >= 1 && n_ <= 8, env.comm, PETSC_ERR_ARG_OUTOFRANGE, "-shifting_n must be in [1, 8], got %g",
-             (double)n_);
+  PetscCheck(std::isfinite(A_) && A_ >= 0 && A_ <= 20, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-shifting_A must be in [0, 20], got %g", (double)A_);
+  PetscCheck(std::isfinite(R_) && R_ >= 0 && R_ <= 1, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-shifting_R must be in [0, 1], got %g", (double)R_);
+  PetscCheck(std::isfinite(n_) && n_ >= 1 && n_ <= 8, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-shifting_n must be in [1, 8], got %g", (double)n_);
   PetscCheck(std::isfinite(speed_) && speed_ >= 0, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-shifting_speed must be >= 0 m/s (0: the largest fluid speed), got %g", (double)speed_);
+             "-shifting_speed must be >= 0 m/s (0: the largest fluid speed), got %g",
+             (double)speed_);
   char given[32];
   std::snprintf(given, sizeof given, "%g", (double)speed_);  // PETSc's %g prints 2 as "2."
   PetscCheck(!(sound_ && speed_ > 0), env.comm, PETSC_ERR_ARG_INCOMP,
-             "-shifting_speed_of_sound and -shifting_speed %s m/s both set the reference speed U: give one", given);
+             "-shifting_speed_of_sound and -shifting_speed %s m/s both set the reference speed U: "
+             "give one",
+             given);
   if (sound_) {  // a constant: D = A h c
     speed_ = 0;
     for (int k = 0; k < mat.NumPhases(); ++k)

@@ -14,13 +14,16 @@ PetscErrorCode SurfaceTensionTerm::SetFromOptions(const TermEnv &env) {
   Real threshold = 0.01;
   PetscOptionsBegin(env.comm, nullptr, "Surface tension (5c)", "impactsph");
   PetscCall(OptionsEnum("-surface_tension_curvature",
-                             "Curvature div n: corrected (full renormalisation matrix) or adami (Adami et al. 2010, scalar)",
-                             "SurfaceTensionTerm", curvatures, curvature, &curvature, nullptr));
-  PetscCall(OptionsReal("-surface_tension_normal_threshold",
-                             "A particle is on the interface where |grad C| > threshold / h (C_ab = 1/2) [-]", "SurfaceTensionTerm",
-                             threshold, &threshold, nullptr));
+                        "Curvature div n: corrected (full renormalisation matrix) or adami (Adami "
+                        "et al. 2010, scalar)",
+                        "SurfaceTensionTerm", curvatures, curvature, &curvature, nullptr));
+  PetscCall(
+      OptionsReal("-surface_tension_normal_threshold",
+                  "A particle is on the interface where |grad C| > threshold / h (C_ab = 1/2) [-]",
+                  "SurfaceTensionTerm", threshold, &threshold, nullptr));
   PetscOptionsEnd();
-  PetscCheck(std::isfinite(threshold) && threshold > 0 && threshold < 1, env.comm, PETSC_ERR_ARG_OUTOFRANGE,
+  PetscCheck(std::isfinite(threshold) && threshold > 0 && threshold < 1, env.comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
              "-surface_tension_normal_threshold must be in (0, 1), got %g", (double)threshold);
   st_.Setup(*env.materials, *env.kernel, threshold, (CurvatureMode)curvature);
   RecordChoice("-surface_tension_curvature", curvatures[curvature]);
@@ -34,8 +37,8 @@ PetscErrorCode SurfaceTensionTerm::Apply(const TermEnv &env, Evaluation &e) {
   PetscFunctionReturn(0);
 }
 
-void SurfaceTensionTerm::StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
-                                   TimeStepLimit *lim) const {
+void SurfaceTensionTerm::StepLimit(const TermEnv &env, const Evaluation &e, const Real *u,
+                                   const TimeStepConstants &k, TimeStepLimit *lim) const {
   const Materials &mat = *env.materials;
   const Real h = env.kernel->H();
   for (PetscInt i = 0; i < e.n; ++i) {

@@ -138,7 +138,10 @@ void AddDisc(std::vector<Part> *v, Real cx, Real cy, int M, bool half_plane = fa
   const Real dz = dx;
   for (int mring = 1; mring <= M; ++mring) {
     const Real r = mring * dx, r0 = (mring - 1) * dx;
-    const int nm = mring == M ? 360 : 2 * std::max(3, (int)std::lround(M_PI * mring));  // even: a half plane holds half
+    const int nm =
+        mring == M
+            ? 360
+            : 2 * std::max(3, (int)std::lround(M_PI * mring));  // even: a half plane holds half
     const Real Vp = M_PI * (r * r - r0 * r0) * dz / nm;
     for (int j = 0; j < nm; ++j) {
       const Real phi = -M_PI + (j + 0.5) * 2 * M_PI / nm;
@@ -178,11 +181,18 @@ void AddBlockAndGas(std::vector<Part> *v, Real cx, Real cy) {
 // Bitwise comparison of two samples.
 bool SameBits(const ImpactSample &a, const ImpactSample &b) {
   auto same = [](Real x, Real y) { return std::memcmp(&x, &y, sizeof x) == 0; };
-  bool ok = a.droplet == b.droplet && a.contact == b.contact && a.below_wall == b.below_wall && a.sectors == b.sectors;
-  const Real va[] = {a.mass, a.q_N, a.q_T, a.z_min, a.V_c, a.S_c, a.D_star, a.D_star_m1, a.contact_xy[0], a.contact_xy[1], a.slip,
-                     a.omega_roll, a.x_cm[0], a.x_cm[1], a.x_cm[2], a.u_cm[0], a.u_cm[1], a.u_cm[2], a.V_c3, a.S_c3, a.D_star3, a.V_c4, a.S_c4, a.D_star4};
-  const Real vb[] = {b.mass, b.q_N, b.q_T, b.z_min, b.V_c, b.S_c, b.D_star, b.D_star_m1, b.contact_xy[0], b.contact_xy[1], b.slip,
-                     b.omega_roll, b.x_cm[0], b.x_cm[1], b.x_cm[2], b.u_cm[0], b.u_cm[1], b.u_cm[2], b.V_c3, b.S_c3, b.D_star3, b.V_c4, b.S_c4, b.D_star4};
+  bool ok = a.droplet == b.droplet && a.contact == b.contact && a.below_wall == b.below_wall &&
+            a.sectors == b.sectors;
+  const Real va[] = {a.mass,    a.q_N,        a.q_T,       a.z_min,         a.V_c,
+                     a.S_c,     a.D_star,     a.D_star_m1, a.contact_xy[0], a.contact_xy[1],
+                     a.slip,    a.omega_roll, a.x_cm[0],   a.x_cm[1],       a.x_cm[2],
+                     a.u_cm[0], a.u_cm[1],    a.u_cm[2],   a.V_c3,          a.S_c3,
+                     a.D_star3, a.V_c4,       a.S_c4,      a.D_star4};
+  const Real vb[] = {b.mass,    b.q_N,        b.q_T,       b.z_min,         b.V_c,
+                     b.S_c,     b.D_star,     b.D_star_m1, b.contact_xy[0], b.contact_xy[1],
+                     b.slip,    b.omega_roll, b.x_cm[0],   b.x_cm[1],       b.x_cm[2],
+                     b.u_cm[0], b.u_cm[1],    b.u_cm[2],   b.V_c3,          b.S_c3,
+                     b.D_star3, b.V_c4,       b.S_c4,      b.D_star4};
   for (size_t k = 0; k < sizeof va / sizeof va[0]; ++k) ok = ok && same(va[k], vb[k]);
   return ok;
 }
@@ -221,7 +231,8 @@ struct Pair {
 // Non-uniform sample times in t*: steps 0.0025 (1 + 0.6 sin(1.7 j)).
 std::vector<Real> TimesStar(Real t_end) {
   std::vector<Real> ts = {0};
-  for (int j = 1; ts.back() < t_end; ++j) ts.push_back(ts.back() + 0.0025 * (1 + 0.6 * std::sin(1.7 * j)));
+  for (int j = 1; ts.back() < t_end; ++j)
+    ts.push_back(ts.back() + 0.0025 * (1 + 0.6 * std::sin(1.7 * j)));
   return ts;
 }
 
@@ -263,7 +274,8 @@ PetscErrorCode TestDisc() {
   CheckClose("disc sectors filled", s.sectors, 360, 0);
   CheckClose("disc V_c = pi R^2 dz [m^3]", s.V_c / (M_PI * R * R * dx), 1.0, 1e-13);
   // Method 3: the disc at dz/2 and the 8 x 8 block's first layer at 3 dz/2 weigh 1/2 each.
-  CheckClose("disc S_c3 = (pi R^2 + 64 dx^2) / 2 [m^2]", s.S_c3 / (0.5 * (M_PI * R * R + 64 * dx * dx)), 1.0, 1e-13);
+  CheckClose("disc S_c3 = (pi R^2 + 64 dx^2) / 2 [m^2]",
+             s.S_c3 / (0.5 * (M_PI * R * R + 64 * dx * dx)), 1.0, 1e-13);
   // Method 4: the section at 2 dz is the block's (its layers at 3/2 and 5/2 dz weigh 1/2 each),
   // so 2 S_c3 - S(2 dz) is the disc alone: the area on the wall plane.
   CheckClose("disc S_c4 = 2 S_c3 - 64 dx^2 = pi R^2 [m^2]", s.S_c4 / (M_PI * R * R), 1.0, 1e-12);
@@ -293,8 +305,10 @@ PetscErrorCode TestDisc() {
   PetscCall(ph.Sample(half, 0.0, 0));
   const ImpactSample &h = ph.d0.Samples().back();
   CheckClose("half disc sectors filled", h.sectors, 180, 0);
-  CheckClose("half disc D* Method 1 = 2R/D0 (empty sectors excluded)", h.D_star_m1, 2 * R / D0, 1e-13);
-  CheckClose("half disc D* Method 2 = 2 sqrt(R^2/2)/D0", h.D_star, 2 * R / std::sqrt(2.0) / D0, 1e-13);
+  CheckClose("half disc D* Method 1 = 2R/D0 (empty sectors excluded)", h.D_star_m1, 2 * R / D0,
+             1e-13);
+  CheckClose("half disc D* Method 2 = 2 sqrt(R^2/2)/D0", h.D_star, 2 * R / std::sqrt(2.0) / D0,
+             1e-13);
   PetscFunctionReturn(0);
 }
 
@@ -326,12 +340,14 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res, Real
     for (int j = -N; j < N; ++j)
       for (int k = -N; k < N; ++k) {
         const Real p[3] = {(i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h};
-        if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < 0.25 * D0 * D0) rel.push_back({p[0], p[1], p[2]});
+        if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < 0.25 * D0 * D0)
+          rel.push_back({p[0], p[1], p[2]});
       }
   Real prev2 = NAN, prev3 = NAN, prev4 = NAN;
   const int nsteps = (int)std::lround(0.7 / dts);
   std::vector<Real> pen;  // d* per sample
-  PetscCall(PetscOptionsSetValue(nullptr, "-diag_smooth_window", "0.02"));  // the derivative of a linear q* is exact under it
+  PetscCall(PetscOptionsSetValue(nullptr, "-diag_smooth_window",
+                                 "0.02"));  // the derivative of a linear q* is exact under it
   for (int step = 0; step <= nsteps; ++step) {
     // d* from 0.15 to 0.85 in steps dts; under deceleration the time t* of that penetration
     const Real ts = 0.15 + step * dts, zc = zw + 0.5 * D0 - ts * D0;
@@ -351,7 +367,8 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res, Real
     }
     PetscCall(pr.Sample(all, tt * D0 / U0, step));
     const ImpactSample &s = pr.d0.Samples().back();
-    const Real exact = 2 * std::sqrt(ts - ts * ts), section = 2 * std::sqrt((ts + e) * (1 - ts - e));
+    const Real exact = 2 * std::sqrt(ts - ts * ts),
+               section = 2 * std::sqrt((ts + e) * (1 - ts - e));
     res->err2 = std::max(res->err2, std::fabs(s.D_star - exact));
     res->err3 = std::max(res->err3, std::fabs(s.D_star3 - exact));
     res->err3_section = std::max(res->err3_section, std::fabs(s.D_star3 - section));
@@ -365,8 +382,12 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res, Real
     prev3 = s.D_star3;
     prev4 = s.D_star4;
   }
-  CheckTrue(("truncated sphere D0/dx " + std::to_string(N) + ": samples bitwise equal on both distributions").c_str(), pr.bitwise);
-  if (decel > 0) {  // eq. (17) against the exact section, away from the ends of the record (the smoothing window)
+  CheckTrue(("truncated sphere D0/dx " + std::to_string(N) +
+             ": samples bitwise equal on both distributions")
+                .c_str(),
+            pr.bitwise);
+  if (decel > 0) {  // eq. (17) against the exact section, away from the ends of the record (the
+                    // smoothing window)
     PetscCall(pr.d0.Finish());
     const ImpactSeries &S = pr.d0.Series();
     for (size_t k = 0; k < pen.size(); ++k) {
@@ -378,13 +399,16 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res, Real
     }
   }
   PetscCall(PetscOptionsClearValue(nullptr, "-diag_smooth_window"));
-  if (N == 10 && decel == 0) {  // a checkpoint written before Method 4 (22 reals per sample) still loads: Method 4 reads NaN
+  if (N == 10 && decel == 0) {  // a checkpoint written before Method 4 (22 reals per sample) still
+                                // loads: Method 4 reads NaN
     StateSection st, old;
     PetscCall(pr.d0.Save(&st));
     const size_t ns = pr.d0.Samples().size();
     old.ints = st.ints;
     old.reals.assign(st.reals.begin(), st.reals.begin() + 2);
-    for (size_t k = 0; k < ns; ++k) old.reals.insert(old.reals.end(), st.reals.begin() + 2 + 25 * k, st.reals.begin() + 2 + 25 * k + 22);
+    for (size_t k = 0; k < ns; ++k)
+      old.reals.insert(old.reals.end(), st.reals.begin() + 2 + 25 * k,
+                       st.reals.begin() + 2 + 25 * k + 22);
     ImpactDiagnostics back(pr.d0.Reference()), back_old(pr.d0.Reference());
     PetscCall(back.Load(st));
     PetscCall(back_old.Load(old));
@@ -398,7 +422,10 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res, Real
       a.D_star4 = pr.d0.Samples()[k].D_star4;
       same = same && SameBits(a, pr.d0.Samples()[k]);
     }
-    CheckTrue("checkpoint section saved and loaded: samples bitwise equal; the pre-Method-4 layout loads with Method 4 as NaN", same && nan4);
+    CheckTrue(
+        "checkpoint section saved and loaded: samples bitwise equal; the pre-Method-4 layout loads "
+        "with Method 4 as NaN",
+        same && nan4);
   }
   PetscFunctionReturn(0);
 }
@@ -409,53 +436,80 @@ PetscErrorCode TruncatedSphere(int N, Real dts, TruncatedSphereResult *res, Real
 // errors about 3x below Method 3's (a lattice-sum estimate gives 0.091, 0.034, 0.017).
 PetscErrorCode TestContactConvergence() {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- truncated sphere through the plate: D*(t*) = 2 sqrt(t* - t*^2), Methods 2 and 3\n"));
+  PetscCall(PetscPrintf(
+      PETSC_COMM_WORLD,
+      "--- truncated sphere through the plate: D*(t*) = 2 sqrt(t* - t*^2), Methods 2 and 3\n"));
   const int Ns[3] = {10, 20, 40};
   TruncatedSphereResult R[3], Rh[3];
   for (int k = 0; k < 3; ++k) {  // the halved sampling at D0/dx 10 and 20 only (the cost of 40)
     PetscCall(TruncatedSphere(Ns[k], 1.0 / (4 * Ns[k]), &R[k]));
-    if (k < 2) PetscCall(TruncatedSphere(Ns[k], 1.0 / (8 * Ns[k]), &Rh[k]));
-    else Rh[k].jump2 = Rh[k].jump3 = Rh[k].jump4 = NAN;
+    if (k < 2)
+      PetscCall(TruncatedSphere(Ns[k], 1.0 / (8 * Ns[k]), &Rh[k]));
+    else
+      Rh[k].jump2 = Rh[k].jump3 = Rh[k].jump4 = NAN;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                          "# D0/dx %d: max|D* - exact| Method 2 %.4f, Method 3 %.4f (vs its section dz above: %.4f), Method 4 %.4f; "
-                          "largest step between samples dt* = 1/(4 N) and 1/(8 N): Method 2 %.4f, %.4f; Method 3 %.4f, %.4f; "
+                          "# D0/dx %d: max|D* - exact| Method 2 %.4f, Method 3 %.4f (vs its "
+                          "section dz above: %.4f), Method 4 %.4f; "
+                          "largest step between samples dt* = 1/(4 N) and 1/(8 N): Method 2 %.4f, "
+                          "%.4f; Method 3 %.4f, %.4f; "
                           "Method 4 %.4f, %.4f\n",
-                          Ns[k], (double)R[k].err2, (double)R[k].err3, (double)R[k].err3_section, (double)R[k].err4,
-                          (double)R[k].jump2, (double)Rh[k].jump2, (double)R[k].jump3, (double)Rh[k].jump3, (double)R[k].jump4,
+                          Ns[k], (double)R[k].err2, (double)R[k].err3, (double)R[k].err3_section,
+                          (double)R[k].err4, (double)R[k].jump2, (double)Rh[k].jump2,
+                          (double)R[k].jump3, (double)Rh[k].jump3, (double)R[k].jump4,
                           (double)Rh[k].jump4));
   }
-  // eq. (17) under a uniform deceleration F* = 0.5 (the sphere keeps moving: d* reaches 0.85 at t* 1.09)
+  // eq. (17) under a uniform deceleration F* = 0.5 (the sphere keeps moving: d* reaches 0.85 at
+  // t* 1.09)
   TruncatedSphereResult P[3];
   for (int k = 0; k < 3; ++k) {
     PetscCall(TruncatedSphere(Ns[k], 1.0 / (4 * Ns[k]), &P[k], 0.5));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# D0/dx %d, F* = 0.5: max |p_N*/exact - 1| over d* in [0.2, 0.8]: Method 2 %.4f, Method 3 %.4f, Method 4 %.4f\n",
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "# D0/dx %d, F* = 0.5: max |p_N*/exact - 1| over d* in [0.2, 0.8]: "
+                          "Method 2 %.4f, Method 3 %.4f, Method 4 %.4f\n",
                           Ns[k], (double)P[k].perr2, (double)P[k].perr3, (double)P[k].perr4));
   }
-  CheckTrue("p_N* of Method 4 (eq. 17): relative error falls with dx: 10 > 20 > 40", P[0].perr4 > P[1].perr4 && P[1].perr4 > P[2].perr4);
+  CheckTrue("p_N* of Method 4 (eq. 17): relative error falls with dx: 10 > 20 > 40",
+            P[0].perr4 > P[1].perr4 && P[1].perr4 > P[2].perr4);
   CheckTrue("p_N* of Method 4 at D0/dx 40 within 5% of F* D0^2 / S_c", P[2].perr4 < 0.05);
-  CheckTrue("p_N* of Method 4 at least 2x closer than Method 3's at D0/dx 20 and 40", P[1].perr4 < 0.5 * P[1].perr3 && P[2].perr4 < 0.5 * P[2].perr3);
+  CheckTrue("p_N* of Method 4 at least 2x closer than Method 3's at D0/dx 20 and 40",
+            P[1].perr4 < 0.5 * P[1].perr3 && P[2].perr4 < 0.5 * P[2].perr3);
   const Real order4 = std::log2(R[0].err4 / R[2].err4) / 2;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# Method 4 observed order 10 -> 40: %.2f\n", (double)order4));
-  CheckTrue("Method 4 error against the plane falls with dx: 10 > 20 > 40", R[0].err4 > R[1].err4 && R[1].err4 > R[2].err4);
-  CheckTrue("Method 4 converges at first order or better (observed order 10 -> 40 >= 1)", order4 >= 1.0);
+  PetscCall(
+      PetscPrintf(PETSC_COMM_WORLD, "# Method 4 observed order 10 -> 40: %.2f\n", (double)order4));
+  CheckTrue("Method 4 error against the plane falls with dx: 10 > 20 > 40",
+            R[0].err4 > R[1].err4 && R[1].err4 > R[2].err4);
+  CheckTrue("Method 4 converges at first order or better (observed order 10 -> 40 >= 1)",
+            order4 >= 1.0);
   for (int k = 0; k < 3; ++k)
-    CheckTrue(("Method 4 at most half Method 3's error (D0/dx " + std::to_string(Ns[k]) + ")").c_str(), R[k].err4 < 0.5 * R[k].err3);
+    CheckTrue(
+        ("Method 4 at most half Method 3's error (D0/dx " + std::to_string(Ns[k]) + ")").c_str(),
+        R[k].err4 < 0.5 * R[k].err3);
   CheckTrue("Method 4 at D0/dx 40 within 0.02 of the exact contact diameter", R[2].err4 < 0.02);
   for (int k = 0; k < 2; ++k)
-    CheckTrue(("Method 4 is continuous: halving dt* at least 1.7x smaller largest step (D0/dx " + std::to_string(Ns[k]) + ")").c_str(),
+    CheckTrue(("Method 4 is continuous: halving dt* at least 1.7x smaller largest step (D0/dx " +
+               std::to_string(Ns[k]) + ")")
+                  .c_str(),
               R[k].jump4 > 1.7 * Rh[k].jump4);
-  const Real order3 = std::log2(R[1].err3 / R[2].err3), order3s = std::log2(R[1].err3_section / R[2].err3_section);
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# Method 3 observed order 20 -> 40: %.2f against the plane, %.2f against its section\n",
-                        (double)order3, (double)order3s));
-  CheckTrue("Method 3 error against the plane falls with dx: 10 > 20 > 40", R[0].err3 > R[1].err3 && R[1].err3 > R[2].err3);
+  const Real order3 = std::log2(R[1].err3 / R[2].err3),
+             order3s = std::log2(R[1].err3_section / R[2].err3_section);
+  PetscCall(PetscPrintf(
+      PETSC_COMM_WORLD,
+      "# Method 3 observed order 20 -> 40: %.2f against the plane, %.2f against its section\n",
+      (double)order3, (double)order3s));
+  CheckTrue("Method 3 error against the plane falls with dx: 10 > 20 > 40",
+            R[0].err3 > R[1].err3 && R[1].err3 > R[2].err3);
   CheckTrue("Method 3 converges at first order (observed order 20 -> 40 >= 0.9)", order3 >= 0.9);
-  CheckTrue("Method 3 against its section dz above the plane: error falls with dx", R[0].err3_section > R[1].err3_section &&
-                                                                                        R[1].err3_section > R[2].err3_section);
-  CheckTrue("Method 3 against its section at D0/dx 40 below 0.01 (the lattice count of the circle)", R[2].err3_section < 0.01);
+  CheckTrue("Method 3 against its section dz above the plane: error falls with dx",
+            R[0].err3_section > R[1].err3_section && R[1].err3_section > R[2].err3_section);
+  CheckTrue("Method 3 against its section at D0/dx 40 below 0.01 (the lattice count of the circle)",
+            R[2].err3_section < 0.01);
   for (int k = 0; k < 2; ++k) {
     const std::string n = " (D0/dx " + std::to_string(Ns[k]) + ")";
-    CheckTrue(("Method 3 is continuous: halving dt* at least 1.7x smaller largest step" + n).c_str(), R[k].jump3 > 1.7 * Rh[k].jump3);
-    CheckTrue(("Method 2 staircases: halving dt* leaves its largest step within 30%" + n).c_str(), R[k].jump2 < 1.3 * Rh[k].jump2);
+    CheckTrue(
+        ("Method 3 is continuous: halving dt* at least 1.7x smaller largest step" + n).c_str(),
+        R[k].jump3 > 1.7 * Rh[k].jump3);
+    CheckTrue(("Method 2 staircases: halving dt* leaves its largest step within 30%" + n).c_str(),
+              R[k].jump2 < 1.3 * Rh[k].jump2);
   }
   PetscFunctionReturn(0);
 }
@@ -468,15 +522,17 @@ PetscErrorCode TestContactConvergence() {
 // F* / max(pi (d* - d*^2), pi Df^2 / 4). With A 0.5, T 0.2, Df 0.5 its maximum lies just after the
 // area leaves the floor (t* ~ 0.07), where the measure depends on both F* and S_c4 (here F* ~ t*^2
 // at first contact, so p_N4* has the same maximum; in the impact F* is finite there and only the
-// floor keeps the maximum finite). Errors of the maximum, its time and the pulse mean against the exact
-// series analysed the same way (AnalysePulse on 20,001 points).
+// floor keeps the maximum finite). Errors of the maximum, its time and the pulse mean against the
+// exact series analysed the same way (AnalysePulse on 20,001 points).
 struct FixedAreaResult {
-  Real max = 0, t_max = 0, mean = 0;          // measured
-  Real e_max = 0, e_t_max = 0, e_mean = 0;    // relative, absolute (t*), relative
+  Real max = 0, t_max = 0, mean = 0;        // measured
+  Real e_max = 0, e_t_max = 0, e_mean = 0;  // relative, absolute (t*), relative
   bool bitwise = false;
 };
 
-Real PulseIntegral(Real x) { return x <= 0 ? 0 : x >= 1 ? 0.5 + (x - 1) : x * x * x * x * (2.5 - 3 * x + x * x); }
+Real PulseIntegral(Real x) {
+  return x <= 0 ? 0 : x >= 1 ? 0.5 + (x - 1) : x * x * x * x * (2.5 - 3 * x + x * x);
+}
 
 PetscErrorCode FixedAreaPressure(int N, FixedAreaResult *res) {
   PetscFunctionBeginUser;
@@ -493,7 +549,8 @@ PetscErrorCode FixedAreaPressure(int N, FixedAreaResult *res) {
     for (int j = -N; j < N; ++j)
       for (int k = -N; k < N; ++k) {
         const Real p[3] = {(i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h};
-        if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < 0.25 * D0 * D0) rel.push_back({p[0], p[1], p[2]});
+        if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < 0.25 * D0 * D0)
+          rel.push_back({p[0], p[1], p[2]});
       }
   auto q = [&](Real ts) { return 1 - A * Step(ts / T); };
   auto pen = [&](Real ts) { return ts - A * T * PulseIntegral(ts / T); };
@@ -518,8 +575,9 @@ PetscErrorCode FixedAreaPressure(int N, FixedAreaResult *res) {
   PetscCall(pr.d1.Finish());
   const ImpactSummary &R = pr.d0.Summary(), &R1 = pr.d1.Summary();
   auto same = [](Real x, Real y) { return std::memcmp(&x, &y, sizeof x) == 0; };
-  res->bitwise = pr.bitwise && R.p_Nf.found == R1.p_Nf.found && R.p_Nf.decayed == R1.p_Nf.decayed && same(R.p_Nf.peak, R1.p_Nf.peak) &&
-                 same(R.p_Nf.t_peak, R1.p_Nf.t_peak) && same(R.p_Nf.t_5, R1.p_Nf.t_5) && same(R.p_Nf.mean, R1.p_Nf.mean);
+  res->bitwise = pr.bitwise && R.p_Nf.found == R1.p_Nf.found && R.p_Nf.decayed == R1.p_Nf.decayed &&
+                 same(R.p_Nf.peak, R1.p_Nf.peak) && same(R.p_Nf.t_peak, R1.p_Nf.t_peak) &&
+                 same(R.p_Nf.t_5, R1.p_Nf.t_5) && same(R.p_Nf.mean, R1.p_Nf.mean);
   // the exact series, analysed by the same rule
   std::vector<Real> te, pe;
   for (int k = 0; k <= 20000; ++k) {
@@ -535,10 +593,12 @@ PetscErrorCode FixedAreaPressure(int N, FixedAreaResult *res) {
   res->e_t_max = std::fabs(R.p_Nf.t_peak - ex.t_peak);
   res->e_mean = std::fabs(R.p_Nf.mean / ex.mean - 1);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                        "# D0/dx %d: p_Nf* max %.4f at t* %.4f, mean %.4f (exact %.4f at %.4f, mean %.4f): errors %.2e, %.4f t*, %.2e "
+                        "# D0/dx %d: p_Nf* max %.4f at t* %.4f, mean %.4f (exact %.4f at %.4f, "
+                        "mean %.4f): errors %.2e, %.4f t*, %.2e "
                         "(p_N4* max %.1f)\n",
-                        N, (double)R.p_Nf.peak, (double)R.p_Nf.t_peak, (double)R.p_Nf.mean, (double)ex.peak, (double)ex.t_peak,
-                        (double)ex.mean, (double)res->e_max, (double)res->e_t_max, (double)res->e_mean, (double)R.m4.p_N.peak));
+                        N, (double)R.p_Nf.peak, (double)R.p_Nf.t_peak, (double)R.p_Nf.mean,
+                        (double)ex.peak, (double)ex.t_peak, (double)ex.mean, (double)res->e_max,
+                        (double)res->e_t_max, (double)res->e_mean, (double)R.m4.p_N.peak));
   PetscCall(PetscOptionsClearValue(nullptr, "-diag_smooth_window"));
   PetscCall(PetscOptionsClearValue(nullptr, "-diag_pressure_area_diameter"));
   PetscFunctionReturn(0);
@@ -546,22 +606,32 @@ PetscErrorCode FixedAreaPressure(int N, FixedAreaResult *res) {
 
 PetscErrorCode TestFixedAreaPressure() {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- fixed-area pressure p_Nf* (eq. 17 over max(S_c4, pi D_f^2/4)): a decelerated truncated sphere\n"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "--- fixed-area pressure p_Nf* (eq. 17 over max(S_c4, pi D_f^2/4)): a "
+                        "decelerated truncated sphere\n"));
   const int Ns[3] = {10, 20, 40};
   FixedAreaResult R[3];
   for (int k = 0; k < 3; ++k) PetscCall(FixedAreaPressure(Ns[k], &R[k]));
   for (int k = 0; k < 3; ++k)
-    CheckTrue(("p_Nf* summary and samples bitwise equal on both distributions (D0/dx " + std::to_string(Ns[k]) + ")").c_str(),
+    CheckTrue(("p_Nf* summary and samples bitwise equal on both distributions (D0/dx " +
+               std::to_string(Ns[k]) + ")")
+                  .c_str(),
               R[k].bitwise);
   const Real order = std::log2(R[0].e_max / R[2].e_max) / 2;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# p_Nf* max: observed order 10 -> 40 %.2f\n", (double)order));
-  CheckTrue("p_Nf* max error falls with dx: 10 > 20 > 40", R[0].e_max > R[1].e_max && R[1].e_max > R[2].e_max);
-  CheckTrue("p_Nf* mean error falls with dx: 10 > 20 > 40", R[0].e_mean > R[1].e_mean && R[1].e_mean > R[2].e_mean);
-  // measured: max 30%, 13%, 3.3%; mean 24%, 6.9%, 0.21%; T_max 0.016, 0.0012, 0.0012 t* (the sample spacing 0.0025)
-  CheckTrue("p_Nf* max converges at better than first order (observed order 10 -> 40 >= 1.2)", order >= 1.2);
+  PetscCall(
+      PetscPrintf(PETSC_COMM_WORLD, "# p_Nf* max: observed order 10 -> 40 %.2f\n", (double)order));
+  CheckTrue("p_Nf* max error falls with dx: 10 > 20 > 40",
+            R[0].e_max > R[1].e_max && R[1].e_max > R[2].e_max);
+  CheckTrue("p_Nf* mean error falls with dx: 10 > 20 > 40",
+            R[0].e_mean > R[1].e_mean && R[1].e_mean > R[2].e_mean);
+  // measured: max 30%, 13%, 3.3%; mean 24%, 6.9%, 0.21%; T_max 0.016, 0.0012, 0.0012 t* (the sample
+  // spacing 0.0025)
+  CheckTrue("p_Nf* max converges at better than first order (observed order 10 -> 40 >= 1.2)",
+            order >= 1.2);
   CheckTrue("p_Nf* max at D0/dx 40 within 5% of the exact maximum", R[2].e_max < 0.05);
   CheckTrue("p_Nf* mean at D0/dx 40 within 1% of the exact mean", R[2].e_mean < 0.01);
-  CheckTrue("T_max of p_Nf* at D0/dx 20 and 40 within one sample (0.0025 t*) of the exact time", R[1].e_t_max <= 0.0025 && R[2].e_t_max <= 0.0025);
+  CheckTrue("T_max of p_Nf* at D0/dx 20 and 40 within one sample (0.0025 t*) of the exact time",
+            R[1].e_t_max <= 0.0025 && R[2].e_t_max <= 0.0025);
   PetscFunctionReturn(0);
 }
 
@@ -599,7 +669,7 @@ PetscErrorCode TestDeceleration() {
   PetscCall(pr.d0.Finish());
   const ImpactSeries &S = pr.d0.Series();
   const Real FN = D0 * a / (UN0 * U0), FT = D0 * b / (UT0 * U0);  // eq. (16) [-]
-  const Real pN = FN * D0 * D0 / Sc, pT = FT * D0 * D0 / Sc;       // eq. (17) [-]
+  const Real pN = FN * D0 * D0 / Sc, pT = FT * D0 * D0 / Sc;      // eq. (17) [-]
   double eFNraw = 0, eFTraw = 0, eFN = 0, eFT = 0, epN = 0, epT = 0;
   int inner = 0;
   for (size_t k = 1; k < ts.size(); ++k) {
@@ -613,8 +683,10 @@ PetscErrorCode TestDeceleration() {
       epT = std::max(epT, std::fabs(S.p_T[k] / pT - 1));
     }
   }
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "F_N* = %.6f, F_T* = %.6f, p_N* = %.6f, tau* = %.6f expected; %d samples, %d inside W\n",
-                        (double)FN, (double)FT, (double)pN, (double)pT, (int)ts.size(), inner));
+  PetscCall(PetscPrintf(
+      PETSC_COMM_WORLD,
+      "F_N* = %.6f, F_T* = %.6f, p_N* = %.6f, tau* = %.6f expected; %d samples, %d inside W\n",
+      (double)FN, (double)FT, (double)pN, (double)pT, (int)ts.size(), inner));
   CheckClose("raw F_N*: max relative error", eFNraw, 0, 1e-10);
   CheckClose("raw F_T*: max relative error", eFTraw, 0, 1e-10);
   CheckClose("smoothed F_N* (window inside the record): max relative error", eFN, 0, 1e-10);
@@ -630,8 +702,8 @@ PetscErrorCode TestDeceleration() {
   const Real T_star = ts.back() - ts.front();
   const Real h = MaxStep(ts);
   // trapezoid error of the two end ramps F C(s/W): <= h^2/12 * 2 int |F C''| = h^2 F / (8 W)
-  CheckClose("smoothed impulse = F_N* (T* - 3W/8) (zero force outside the record)", R.impulse_N, FN * (T_star - 3 * W / 8),
-             FN * h * h / (8 * W));
+  CheckClose("smoothed impulse = F_N* (T* - 3W/8) (zero force outside the record)", R.impulse_N,
+             FN * (T_star - 3 * W / 8), FN * h * h / (8 * W));
   CheckTrue("deceleration samples bitwise equal on both distributions", pr.bitwise);
   PetscCall(PetscOptionsClearValue(nullptr, "-diag_smooth_window"));
   PetscFunctionReturn(0);
@@ -642,7 +714,8 @@ PetscErrorCode TestDeceleration() {
 // contact disc translated along t by L(t) = 0.4 D0 S((t* - 0.05)/0.4).
 PetscErrorCode TestPulse() {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- oblique pulse: impulse, smoothed peak, slip L* (eq. 19)\n"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "--- oblique pulse: impulse, smoothed peak, slip L* (eq. 19)\n"));
   const Real theta = 30, U0 = 2.0, W = 0.02;
   ImpactReference r = ObliqueReference(theta, U0);
   const Real UN0 = r.UN0(), UT0 = r.UT0();
@@ -688,10 +761,14 @@ PetscErrorCode TestPulse() {
   // impulse: the force has decayed more than W inside both ends, so the smoothed derivative
   // integrates to the change of q up to the trapezoid rule: |E| <= h^2/12 int |F''| dt*.
   const Real h = MaxStep(ts);
-  const Real intS3 = 4 * 60 * (std::sqrt(3.0) / 3) * (0.5 + std::sqrt(3.0) / 6) * (0.5 - std::sqrt(3.0) / 6);  // int_0^1 |S'''| = 4 S''(x1)
-  const Real boundN = h * h / 12 * 0.8 / (0.3 * 0.3) * intS3, boundT = h * h / 12 * 0.9 / (0.4 * 0.4) * intS3;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "int_0^1 |S'''| = %.6f, h_max = %.5f, trapezoid bounds %.3e (N), %.3e (T)\n",
-                        (double)intS3, (double)h, (double)boundN, (double)boundT));
+  const Real intS3 = 4 * 60 * (std::sqrt(3.0) / 3) * (0.5 + std::sqrt(3.0) / 6) *
+                     (0.5 - std::sqrt(3.0) / 6);  // int_0^1 |S'''| = 4 S''(x1)
+  const Real boundN = h * h / 12 * 0.8 / (0.3 * 0.3) * intS3,
+             boundT = h * h / 12 * 0.9 / (0.4 * 0.4) * intS3;
+  PetscCall(
+      PetscPrintf(PETSC_COMM_WORLD,
+                  "int_0^1 |S'''| = %.6f, h_max = %.5f, trapezoid bounds %.3e (N), %.3e (T)\n",
+                  (double)intS3, (double)h, (double)boundN, (double)boundT));
   CheckClose("int F_N* dt* = q_N*(0) - q_N*(end) = 0.8 (smoothed)", R.impulse_N, 0.8, boundN);
   CheckClose("int F_N* dt* (raw rule) = 0.8", R.impulse_N_raw, 0.8, 1e-13);
   CheckClose("int F_T* dt* = q_T*(0) - q_T*(end) = 0.9 (smoothed)", R.impulse_T, 0.9, boundT);
@@ -699,14 +776,19 @@ PetscErrorCode TestPulse() {
   // smoothed peak: Epanechnikov moments on the degree-4 polynomial F = A S'(x), x = (t*-0.05)/0.3:
   // F_s = F + W^2/10 F'' + W^4/280 F'''' with S'''(1/2) = -30, S'''''= 720.
   const Real A = 0.8 / 0.3, c = 0.3;
-  const Real peak = A * (1.875 + W * W / 10 * (-30) / (c * c) + std::pow(W, 4) / 280 * 720 / std::pow(c, 4));
+  const Real peak =
+      A * (1.875 + W * W / 10 * (-30) / (c * c) + std::pow(W, 4) / 280 * 720 / std::pow(c, 4));
   const Real Fpp = A * 30 / (c * c);  // |F''| at the peak
-  // discretisation (piecewise-linear q) <= h^2/12 |F''|, peak sample off t* = 0.2 by <= h/2: h^2/8 |F''|
-  CheckClose("smoothed F_N* peak (t* = 0.2, analytic smoothing of the pulse)", R.F_N.peak, peak, h * h / 4 * Fpp);
+  // discretisation (piecewise-linear q) <= h^2/12 |F''|, peak sample off t* = 0.2 by <= h/2: h^2/8
+  // |F''|
+  CheckClose("smoothed F_N* peak (t* = 0.2, analytic smoothing of the pulse)", R.F_N.peak, peak,
+             h * h / 4 * Fpp);
   CheckClose("T_max,F_N = 0.2 (one of the two nearest samples)", R.F_N.t_peak, 0.2, h);
-  CheckClose("p_N* peak = F_N* peak D0^2 / S_c", R.p_N.peak, R.F_N.peak * D0 * D0 / Sc, 1e-12 * R.p_N.peak);
+  CheckClose("p_N* peak = F_N* peak D0^2 / S_c", R.p_N.peak, R.F_N.peak * D0 * D0 / Sc,
+             1e-12 * R.p_N.peak);
   CheckTrue("F_N* decays to 5% after the peak", R.F_N.decayed);
-  // the raw F_N* is the mean of F over each interval: the best interval is below the peak by <= |F''| h^2/6
+  // the raw F_N* is the mean of F over each interval: the best interval is below the peak by <=
+  // |F''| h^2/6
   Real rawmax = 0;
   for (Real f : S.F_N_raw) rawmax = std::max(rawmax, f);
   CheckClose("raw F_N* peak = 0.8/0.3 S'(1/2) = 5", rawmax, A * 1.875, Fpp * h * h / 6);
@@ -716,30 +798,39 @@ PetscErrorCode TestPulse() {
   std::string s0((std::istreambuf_iterator<char>(f0)), std::istreambuf_iterator<char>());
   std::string s1((std::istreambuf_iterator<char>(f1)), std::istreambuf_iterator<char>());
   CheckTrue("pulse CSV written and byte-identical on both distributions", !s0.empty() && s0 == s1);
-  // a header row of names, one per value of a row; the units in the sidecar impact.csv-metadata.json
+  // a header row of names, one per value of a row; the units in the sidecar
+  // impact.csv-metadata.json
   const size_t eol = s0.find('\n');
-  const std::string header = s0.substr(0, eol), row = s0.substr(eol + 1, s0.find('\n', eol + 1) - eol - 1);
+  const std::string header = s0.substr(0, eol),
+                    row = s0.substr(eol + 1, s0.find('\n', eol + 1) - eol - 1);
   const std::string last = ",p_Nf_star";
   CheckTrue("impact.csv header of names: step,t,t_star,...,p_Nf_star",
             header.rfind("step,t,t_star,t_N_star,", 0) == 0 && header.size() > last.size() &&
-                header.compare(header.size() - last.size(), last.size(), last) == 0 && header.find('[') == std::string::npos);
-  CheckClose("impact.csv: as many names as values in a row", (double)std::count(header.begin(), header.end(), ','),
+                header.compare(header.size() - last.size(), last.size(), last) == 0 &&
+                header.find('[') == std::string::npos);
+  CheckClose("impact.csv: as many names as values in a row",
+             (double)std::count(header.begin(), header.end(), ','),
              (double)std::count(row.begin(), row.end(), ','), 0);
   std::ifstream fm(pr.d0.OutputPath("impact.csv-metadata.json"));
   const std::string meta((std::istreambuf_iterator<char>(fm)), std::istreambuf_iterator<char>());
   auto has = [&](const std::string &text) { return meta.find(text) != std::string::npos; };
   CheckTrue("impact.csv-metadata.json: CSVW, url impact.csv, t in s and V_c in m^3",
             has("\"@context\": \"http://www.w3.org/ns/csvw\"") && has("\"url\": \"impact.csv\"") &&
-                has("{\"name\": \"t\", \"titles\": [\"t[s]\", \"t\"], \"datatype\": \"double\", \"schema:unitText\": \"s\"") &&
-                has("{\"name\": \"V_c\", \"titles\": [\"V_c[m^3]\", \"V_c\"], \"datatype\": \"double\", \"schema:unitText\": \"m^3\""));
+                has("{\"name\": \"t\", \"titles\": [\"t[s]\", \"t\"], \"datatype\": \"double\", "
+                    "\"schema:unitText\": \"s\"") &&
+                has("{\"name\": \"V_c\", \"titles\": [\"V_c[m^3]\", \"V_c\"], \"datatype\": "
+                    "\"double\", \"schema:unitText\": \"m^3\""));
   size_t described = 0;
-  for (size_t at = meta.find("{\"name\": "); at != std::string::npos; at = meta.find("{\"name\": ", at + 1)) ++described;
+  for (size_t at = meta.find("{\"name\": "); at != std::string::npos;
+       at = meta.find("{\"name\": ", at + 1))
+    ++described;
   CheckClose("impact.csv-metadata.json: one column per name of the header", (double)described,
              (double)std::count(header.begin(), header.end(), ',') + 1, 0);
   std::ifstream fj(pr.d0.OutputPath("summary.json"));
   std::string js((std::istreambuf_iterator<char>(fj)), std::istreambuf_iterator<char>());
   CheckTrue("summary.json has the characteristic values and the PETSc options",
-            js.find("\"D_star_end\"") != std::string::npos && js.find("\"petsc_options\"") != std::string::npos &&
+            js.find("\"D_star_end\"") != std::string::npos &&
+                js.find("\"petsc_options\"") != std::string::npos &&
                 js.find("-diag_smooth_window") != std::string::npos);
   PetscCall(PetscOptionsClearValue(nullptr, "-diag_smooth_window"));
   PetscFunctionReturn(0);
@@ -748,7 +839,8 @@ PetscErrorCode TestPulse() {
 // ---------------------------------------------------------------------------------------------
 PetscErrorCode TestRoll() {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- rigidly rolling cube: angular velocity about n x t and roll angle\n"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "--- rigidly rolling cube: angular velocity about n x t and roll angle\n"));
   const Real U0 = 2.0, omega = 2000;  // [rad/s]
   ImpactReference r = ObliqueReference(45, U0);
   const Real ax[3] = {-r.tangent[1], r.tangent[0], 0};
@@ -777,7 +869,8 @@ PetscErrorCode TestRoll() {
       Real d[3] = {q.x[0] - c0[0], q.x[1] - c0[1], q.x[2] - c0[2]};
       // Rodrigues rotation about ax by al
       const Real kd = ax[0] * d[0] + ax[1] * d[1] + ax[2] * d[2];
-      const Real kx[3] = {ax[1] * d[2] - ax[2] * d[1], ax[2] * d[0] - ax[0] * d[2], ax[0] * d[1] - ax[1] * d[0]};
+      const Real kx[3] = {ax[1] * d[2] - ax[2] * d[1], ax[2] * d[0] - ax[0] * d[2],
+                          ax[0] * d[1] - ax[1] * d[0]};
       Real rd[3];
       for (int e = 0; e < 3; ++e) rd[e] = d[e] * ca + kx[e] * sa + ax[e] * kd * (1 - ca);
       const Real w[3] = {omega * ax[0], omega * ax[1], omega * ax[2]};
@@ -792,7 +885,8 @@ PetscErrorCode TestRoll() {
   PetscCall(pr.d0.Finish());
   const Real t_end = pr.d0.Samples().back().t;
   CheckClose("omega about n x t: max relative error", ew, 0, 1e-9);
-  CheckClose("roll angle = omega t_end [deg]", pr.d0.Summary().roll_angle_end, omega * t_end * 180 / M_PI, 1e-7);
+  CheckClose("roll angle = omega t_end [deg]", pr.d0.Summary().roll_angle_end,
+             omega * t_end * 180 / M_PI, 1e-7);
   CheckTrue("roll samples bitwise equal on both distributions", pr.bitwise);
   PetscFunctionReturn(0);
 }
@@ -800,7 +894,8 @@ PetscErrorCode TestRoll() {
 // ---------------------------------------------------------------------------------------------
 PetscErrorCode TestTimeOfImpact() {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- approaching droplet: time of impact (0.75 dx, Section 3.2)\n"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "--- approaching droplet: time of impact (0.75 dx, Section 3.2)\n"));
   const Real U0 = 2.0;
   ImpactReference r = Reference(0, U0);
   std::vector<Part> drop;
@@ -817,7 +912,8 @@ PetscErrorCode TestTimeOfImpact() {
       }
   Pair pr(r);
   PetscCall(pr.Setup("time_of_impact"));
-  const Real dt = 0.1 * dx / U0;  // the lowest particle crosses 0.75 dx at t = 1.32 dx / U0: sample 14
+  const Real dt =
+      0.1 * dx / U0;  // the lowest particle crosses 0.75 dx at t = 1.32 dx / U0: sample 14
   long expect = -1;
   for (int s = 0; s < 30; ++s) {
     const Real t = s * dt;
@@ -831,7 +927,8 @@ PetscErrorCode TestTimeOfImpact() {
   CheckTrue("impact detected", R.impacted);
   CheckClose("time of impact = first sample within 0.75 dx [s]", R.t_impact, expect * dt, 1e-20);
   CheckClose("t*_impact at the impact sample", pr.d0.Series().t_star_impact[expect], 0, 1e-15);
-  CheckClose("t*_impact one sample before", pr.d0.Series().t_star_impact[expect - 1], -U0 * dt / D0, 1e-15);
+  CheckClose("t*_impact one sample before", pr.d0.Series().t_star_impact[expect - 1], -U0 * dt / D0,
+             1e-15);
   CheckClose("impact point x (centroid of the lowest particle)", R.impact_point[0], 0, 1e-18);
   CheckTrue("approach samples bitwise equal on both distributions", pr.bitwise);
   PetscFunctionReturn(0);
@@ -874,15 +971,20 @@ PetscErrorCode TestPressureMap() {
   std::ifstream f(pr.d0.OutputPath("pressure_rz_00.csv"));
   std::string line;
   std::getline(f, line);
-  CheckTrue("pressure map header of names", line == "t_star_impact,t_star_requested,r,z,particles,p_mean");
+  CheckTrue("pressure map header of names",
+            line == "t_star_impact,t_star_requested,r,z,particles,p_mean");
   std::ifstream fm(pr.d0.OutputPath("pressure_rz_00.csv-metadata.json"));
   const std::string meta((std::istreambuf_iterator<char>(fm)), std::istreambuf_iterator<char>());
   auto has = [&](const std::string &text) { return meta.find(text) != std::string::npos; };
-  CheckTrue("pressure map sidecar: url pressure_rz_00.csv, r in m, particles an integer, p_mean in Pa",
-            has("\"url\": \"pressure_rz_00.csv\"") &&
-                has("{\"name\": \"r\", \"titles\": [\"r[m]\", \"r\"], \"datatype\": \"double\", \"schema:unitText\": \"m\"") &&
-                has("{\"name\": \"particles\", \"titles\": [\"particles[-]\", \"particles\"], \"datatype\": \"integer\"") &&
-                has("{\"name\": \"p_mean\", \"titles\": [\"p_mean[Pa]\", \"p_mean\"], \"datatype\": \"double\", \"schema:unitText\": \"Pa\""));
+  CheckTrue(
+      "pressure map sidecar: url pressure_rz_00.csv, r in m, particles an integer, p_mean in Pa",
+      has("\"url\": \"pressure_rz_00.csv\"") &&
+          has("{\"name\": \"r\", \"titles\": [\"r[m]\", \"r\"], \"datatype\": \"double\", "
+              "\"schema:unitText\": \"m\"") &&
+          has("{\"name\": \"particles\", \"titles\": [\"particles[-]\", \"particles\"], "
+              "\"datatype\": \"integer\"") &&
+          has("{\"name\": \"p_mean\", \"titles\": [\"p_mean[Pa]\", \"p_mean\"], \"datatype\": "
+              "\"double\", \"schema:unitText\": \"Pa\""));
   int rows = 0, checked = 0, wrong = 0;
   while (std::getline(f, line)) {
     double tsi, tsr, rr, z, p;
@@ -912,7 +1014,8 @@ PetscErrorCode TestPressureMap() {
 // ---------------------------------------------------------------------------------------------
 PetscErrorCode TestSeriesFunctions() {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "--- characteristic values (Section 4.2) of analytic series\n"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "--- characteristic values (Section 4.2) of analytic series\n"));
   // pulse F = 5 S'(x)/1.875, x = (t - 0.05)/0.3: peak 5 at t = 0.2; 5% where S'(x) = 0.09375
   std::vector<Real> t, F, D;
   for (int k = 0; k <= 5000; ++k) {

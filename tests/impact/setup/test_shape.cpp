@@ -21,8 +21,11 @@ static double LatticeVolume(DropletShape s, double D0, double dx, bool search_z 
   Real shift[3], err;
   const Real zero[3] = {0, 0, 0};
   s.SetCentre(zero);
-  if (s.BestCentreShift(PETSC_COMM_WORLD, pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx, search_z, shift, &err)) return -1;
-  if (!search_z) impactsph_test::CheckClose("centre search in x, y only: z shift", shift[2], 0.0, 0.0);
+  if (s.BestCentreShift(PETSC_COMM_WORLD, pts.data(), (PetscInt)(pts.size() / 3), dx, dx * dx * dx,
+                        search_z, shift, &err))
+    return -1;
+  if (!search_z)
+    impactsph_test::CheckClose("centre search in x, y only: z shift", shift[2], 0.0, 0.0);
   s.SetCentre(shift);
   long long n = 0;
   for (size_t q = 0; q < pts.size() / 3; ++q) n += s.Contains(&pts[3 * q]);
@@ -63,13 +66,16 @@ int main(int argc, char **argv) {
                 bestv = v;
               }
             }
-        std::snprintf(what, sizeof what, "cube (0,0) volume at D0/dx = %g equals the lattice-plane optimum", res);
+        std::snprintf(what, sizeof what,
+                      "cube (0,0) volume at D0/dx = %g equals the lattice-plane optimum", res);
         impactsph_test::CheckClose(what, vc, bestv, 1e-12);
       } else if (res >= 14) {
-        std::snprintf(what, sizeof what, "cube (%g,%g) volume / (pi D0^3/6) at D0/dx = %g", a[0], a[1], res);
+        std::snprintf(what, sizeof what, "cube (%g,%g) volume / (pi D0^3/6) at D0/dx = %g", a[0],
+                      a[1], res);
         impactsph_test::CheckClose(what, vc, 1.0, 0.02);
       } else {
-        std::printf("[0] INFO cube (%g,%g) volume / (pi D0^3/6) at D0/dx = %g: %.6f\n", a[0], a[1], res, vc);
+        std::printf("[0] INFO cube (%g,%g) volume / (pi D0^3/6) at D0/dx = %g: %.6f\n", a[0], a[1],
+                    res, vc);
       }
     }
   }
@@ -83,7 +89,8 @@ int main(int argc, char **argv) {
   impactsph_test::CheckClose("(45,0) vertex +++ x", v[7][0], a / 2, 1e-15 * a);
   impactsph_test::CheckClose("(45,0) vertex +++ y", v[7][1], 0.0, 1e-15 * a);
   impactsph_test::CheckClose("(45,0) vertex +++ z", v[7][2], a / std::sqrt(2.0), 1e-15 * a);
-  impactsph_test::CheckClose("(45,0) lowest point: the edge at -a/sqrt2", c.LowestOffset(), -a / std::sqrt(2.0), 1e-15 * a);
+  impactsph_test::CheckClose("(45,0) lowest point: the edge at -a/sqrt2", c.LowestOffset(),
+                             -a / std::sqrt(2.0), 1e-15 * a);
   c.Set(ShapeKind::Cube, D0, 45, 45);
   v = c.Vertices();
   const double r2 = 1 / std::sqrt(2.0);
@@ -100,13 +107,16 @@ int main(int argc, char **argv) {
     int count = 0;
     for (const auto &p : v) count += std::fabs(p[2] - zmin) < 1e-12 * a;
     char what[96];
-    std::snprintf(what, sizeof what, "(%g,%g) presents %d lowest vertices (face 4, edge 2, corner 1)", ang[k][0], ang[k][1], expect[k]);
+    std::snprintf(what, sizeof what,
+                  "(%g,%g) presents %d lowest vertices (face 4, edge 2, corner 1)", ang[k][0],
+                  ang[k][1], expect[k]);
     impactsph_test::CheckTrue(what, count == expect[k]);
   }
   // Edge-to-edge distances stay a (rigid rotation).
   c.Set(ShapeKind::Cube, D0, 30, 45);
   v = c.Vertices();
-  const double d01 = std::sqrt(std::pow(v[1][0] - v[0][0], 2) + std::pow(v[1][1] - v[0][1], 2) + std::pow(v[1][2] - v[0][2], 2));
+  const double d01 = std::sqrt(std::pow(v[1][0] - v[0][0], 2) + std::pow(v[1][1] - v[0][1], 2) +
+                               std::pow(v[1][2] - v[0][2], 2));
   impactsph_test::CheckClose("(30,45) edge length", d01, a, 1e-15 * a);
   const int rc = impactsph_test::Verdict();
   PetscCall(PetscFinalize());

@@ -15,8 +15,9 @@ namespace impactsph {
 
 class CostMeter {
  public:
-  // Reads -cost_report, -cost_from_t_star, -cost_project_resolution, -cost_kick_weight; turns PETSc's event
-  // logging on when enabled (before any event of the run is open). default_from_t_star [-].
+  // Reads -cost_report, -cost_from_t_star, -cost_project_resolution, -cost_kick_weight; turns
+  // PETSc's event logging on when enabled (before any event of the run is open).
+  // default_from_t_star [-].
   PetscErrorCode SetFromOptions(MPI_Comm comm, Real default_from_t_star);
   bool Enabled() const { return enabled_; }
   // Adds the per-step sampling to the integrator (after migration).
@@ -40,11 +41,12 @@ class CostMeter {
   PetscErrorCode Sample(Simulation &sim);
   bool enabled_ = false, started_ = false;
   Real from_t_star_ = 0, project_to_ = 41.7, t_unit_ = 1;  // t_unit_: D0/U0 [s]
-  Real kick_weight_ = 7;                                  // -cost_kick_weight [-]
+  Real kick_weight_ = 7;                                   // -cost_kick_weight [-]
   std::vector<std::string> event_names_;
   std::vector<PetscLogEvent> events_;
   Snapshot start_, end_;
-  double steps_ = 0, owned_sum_ = 0, ghost_sum_ = 0, remote_sum_ = 0, ghost_max_ = 0, remote_max_ = 0;
+  double steps_ = 0, owned_sum_ = 0, ghost_sum_ = 0, remote_sum_ = 0, ghost_max_ = 0,
+         remote_max_ = 0;
   int sources_max_ = 0;
   double binding_[4] = {0, 0, 0, 0};
   // the implicit kicks of the window: this rank's rows summed, the Krylov iterations, and per

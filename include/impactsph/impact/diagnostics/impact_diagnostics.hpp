@@ -32,7 +32,8 @@ class Integrator;
 struct StateSection;
 
 namespace field {
-constexpr const char *kContact = "contact";  // 1 for droplet particles in the contact layer (PetscInt)
+constexpr const char *kContact =
+    "contact";  // 1 for droplet particles in the contact layer (PetscInt)
 }
 
 // Registers the per-particle field "contact" (before Particles::FinalizeFields). Optional:
@@ -49,30 +50,32 @@ struct ImpactReference {
   bool has_impact_point = false;  // else the centroid of the first particles within 0.75 dx
   Real impact_point[2] = {0, 0};  // (x, y) [m]
   PetscInt droplet_phase = -1;    // material index of the droplet
-  Real rho = 0, mu = 0, sigma = 0;  // liquid density [kg/m^3], viscosity [Pa s], surface tension [N/m]
-  Real rho_gas = 0, mu_gas = 0;     // gas density [kg/m^3], viscosity [Pa s] (summary only)
-  Real t_end = 0;                   // planned end of the run [s], for the time-left estimate (0: none)
-  std::vector<PetscInt> pressure_phases;  // phases averaged in the (r, z) pressure map (empty: droplet)
-  std::string label;                      // free text for summary.json (shape, orientation)
-  Real UN0() const;                       // U0 cos(theta_i) [m/s]
-  Real UT0() const;                       // U0 sin(theta_i) [m/s]
+  Real rho = 0, mu = 0,
+       sigma = 0;                // liquid density [kg/m^3], viscosity [Pa s], surface tension [N/m]
+  Real rho_gas = 0, mu_gas = 0;  // gas density [kg/m^3], viscosity [Pa s] (summary only)
+  Real t_end = 0;                // planned end of the run [s], for the time-left estimate (0: none)
+  std::vector<PetscInt>
+      pressure_phases;  // phases averaged in the (r, z) pressure map (empty: droplet)
+  std::string label;    // free text for summary.json (shape, orientation)
+  Real UN0() const;     // U0 cos(theta_i) [m/s]
+  Real UT0() const;     // U0 sin(theta_i) [m/s]
 };
 
 // One sample, as measured (all ranks hold the same values).
 struct ImpactSample {
   PetscInt step = -1;
-  Real t = 0;                        // [s]
-  PetscInt droplet = 0;              // droplet particles [-]
-  Real mass = 0;                     // droplet mass [kg]
-  Real x_cm[3] = {0, 0, 0};          // centre of mass [m]
-  Real u_cm[3] = {0, 0, 0};          // mass-weighted mean velocity [m/s]
-  Real q_N = 0, q_T = 0;             // eq. (15): <u>.(-n) / U_N0, <u>.t / U_T0 (NaN when theta_i = 0) [-]
-  Real z_min = 0;                    // lowest droplet particle above the wall, z - z_wall [m]
-  PetscInt contact = 0;              // droplet particles with z_wall <= z < z_wall + dz
-  PetscInt below_wall = 0;           // droplet particles with z < z_wall
-  Real V_c = 0, S_c = 0;             // contact volume [m^3], S_c = V_c / dz [m^2] (Method 2)
-  Real D_star = 0;                   // eq. (11) with S_c of Method 2 [-]
-  Real D_star_m1 = 0;                // Method 1: 2 <R_i> / D0 over the filled sectors [-]
+  Real t = 0;                // [s]
+  PetscInt droplet = 0;      // droplet particles [-]
+  Real mass = 0;             // droplet mass [kg]
+  Real x_cm[3] = {0, 0, 0};  // centre of mass [m]
+  Real u_cm[3] = {0, 0, 0};  // mass-weighted mean velocity [m/s]
+  Real q_N = 0, q_T = 0;     // eq. (15): <u>.(-n) / U_N0, <u>.t / U_T0 (NaN when theta_i = 0) [-]
+  Real z_min = 0;            // lowest droplet particle above the wall, z - z_wall [m]
+  PetscInt contact = 0;      // droplet particles with z_wall <= z < z_wall + dz
+  PetscInt below_wall = 0;   // droplet particles with z < z_wall
+  Real V_c = 0, S_c = 0;     // contact volume [m^3], S_c = V_c / dz [m^2] (Method 2)
+  Real D_star = 0;           // eq. (11) with S_c of Method 2 [-]
+  Real D_star_m1 = 0;        // Method 1: 2 <R_i> / D0 over the filled sectors [-]
   // Method 3 (not in the paper): the contact layer of Method 2 with its box indicator in z
   // replaced by the hat w(s) = 1 - |s - 1|, s = (z - z_wall) / dz in [0, 2]: V_c3 = sum V w.
   // The hats of lattice layers dz apart sum to 1 (a resting column gives its cross-section
@@ -80,35 +83,36 @@ struct ImpactSample {
   // changes continuously as particles move: no staircase in whole particles. S_c3 is the
   // cross-section dz above the wall, interpolated linearly between the particle layers on
   // either side (a single layer at dz/2 counts half).
-  Real V_c3 = 0, S_c3 = 0;           // [m^3], S_c3 = V_c3 / dz [m^2]
-  Real D_star3 = 0;                  // eq. (11) with S_c3 [-]
+  Real V_c3 = 0, S_c3 = 0;  // [m^3], S_c3 = V_c3 / dz [m^2]
+  Real D_star3 = 0;         // eq. (11) with S_c3 [-]
   // Method 4 (not in the paper): the cross-section at the wall plane itself, extrapolated
   // linearly from the hat-weighted sections dz and 2 dz above it: S_c4 = 2 S_c3 - S(2 dz),
   // S(2 dz) = V_c4 / dz with V_c4 = sum V w(s - 1) (the hat on [1, 3]); clipped at 0. Where the
   // cross-section varies smoothly with height (the truncated sphere: exactly quadratic) the
   // extrapolation removes Method 3's O(dz) offset of the measuring height.
-  Real V_c4 = 0, S_c4 = 0;           // [m^3], [m^2]
-  Real D_star4 = 0;                  // eq. (11) with S_c4 [-]
-  PetscInt sectors = 0;              // filled sectors of Method 1
-  Real contact_xy[2] = {NAN, NAN};   // volume centroid of the contact layer [m]
-  Real slip = 0;                     // L: in-plane distance impact point -> contact centroid [m]
-  Real omega_roll = 0;               // angular velocity about the centre of mass along n x t [rad/s]
+  Real V_c4 = 0, S_c4 = 0;          // [m^3], [m^2]
+  Real D_star4 = 0;                 // eq. (11) with S_c4 [-]
+  PetscInt sectors = 0;             // filled sectors of Method 1
+  Real contact_xy[2] = {NAN, NAN};  // volume centroid of the contact layer [m]
+  Real slip = 0;                    // L: in-plane distance impact point -> contact centroid [m]
+  Real omega_roll = 0;              // angular velocity about the centre of mass along n x t [rad/s]
 };
 
 // Series derived at Finish(), one entry per sample.
 struct ImpactSeries {
-  std::vector<Real> t_star, t_N_star;                 // eq. (12) from t = 0 [-]
-  std::vector<Real> t_star_impact, t_N_star_impact;   // eq. (12) from the time of impact [-]
-  std::vector<Real> F_N_raw, F_T_raw, F_N, F_T;       // eq. (13)/(16), raw and smoothed [-]
-  std::vector<Real> p_N_raw, p_T_raw, p_N, p_T;       // eq. (17), p_T* = tau* [-]
-  std::vector<Real> p_N3;                             // eq. (17) with S_c3 of Method 3 [-]
-  std::vector<Real> p_N4;                             // eq. (17) with S_c4 of Method 4 [-]
-  // eq. (17) over a contact area of at least a fixed physical disc: F_N* D0^2 / max(S_c4, pi D_f^2 / 4)
+  std::vector<Real> t_star, t_N_star;                // eq. (12) from t = 0 [-]
+  std::vector<Real> t_star_impact, t_N_star_impact;  // eq. (12) from the time of impact [-]
+  std::vector<Real> F_N_raw, F_T_raw, F_N, F_T;      // eq. (13)/(16), raw and smoothed [-]
+  std::vector<Real> p_N_raw, p_T_raw, p_N, p_T;      // eq. (17), p_T* = tau* [-]
+  std::vector<Real> p_N3;                            // eq. (17) with S_c3 of Method 3 [-]
+  std::vector<Real> p_N4;                            // eq. (17) with S_c4 of Method 4 [-]
+  // eq. (17) over a contact area of at least a fixed physical disc: F_N* D0^2 / max(S_c4, pi D_f^2
+  // / 4)
   // (-diag_pressure_area_diameter D_f / D0). Its maximum stays finite as dx -> 0 where p_N*'s
   // grows without bound (the contact area of the first particles goes to zero with dx) [-]
   std::vector<Real> p_Nf;
-  std::vector<Real> L_star;                           // eq. (19) [-]
-  std::vector<Real> roll_angle;                       // int omega_roll dt [deg]
+  std::vector<Real> L_star;      // eq. (19) [-]
+  std::vector<Real> roll_angle;  // int omega_roll dt [deg]
 };
 
 // The characteristic values of a contact measure beside the paper's (Methods 3 and 4): its
@@ -123,19 +127,20 @@ struct ContactMeasureSummary {
 // Characteristic values (Section 4.2; times in t* from the impact).
 struct ImpactSummary {
   bool impacted = false;
-  Real t_impact = NAN;                 // [s]
-  Real impact_point[2] = {NAN, NAN};   // [m]
+  Real t_impact = NAN;                // [s]
+  Real impact_point[2] = {NAN, NAN};  // [m]
   Real D_star_end = NAN, D_star_m1_end = NAN;
   bool T95_found = false;
   Real T95_D = NAN;
-  PulseValues F_N, p_N, tau;           // peak, T_max, T_5%, mean
-  ContactMeasureSummary m3, m4;        // Methods 3 and 4
-  PulseValues p_Nf;                    // the fixed-area pressure (ImpactSeries::p_Nf)
+  PulseValues F_N, p_N, tau;     // peak, T_max, T_5%, mean
+  ContactMeasureSummary m3, m4;  // Methods 3 and 4
+  PulseValues p_Nf;              // the fixed-area pressure (ImpactSeries::p_Nf)
   Real L_star_end = NAN, slip_end_over_D0 = NAN;
-  Real roll_angle_end = 0;             // [deg]
-  int tips = 0;                        // dips of D* deeper than -diag_tip_prominence
+  Real roll_angle_end = 0;  // [deg]
+  int tips = 0;             // dips of D* deeper than -diag_tip_prominence
   Real q_N_start = NAN, q_N_end = NAN;
-  Real impulse_N = NAN, impulse_N_raw = NAN;  // int F_N* dt* over the record (trapezoid / exact raw rule)
+  Real impulse_N = NAN,
+       impulse_N_raw = NAN;  // int F_N* dt* over the record (trapezoid / exact raw rule)
   Real q_T_start = NAN, q_T_end = NAN, impulse_T = NAN;
 };
 
@@ -194,8 +199,9 @@ class ImpactDiagnostics {
   // records the result with its unit for WriteRunResults. A value that is not finite is not
   // defined in this run: printed "<name> - <rest> (not measured: <why>)" (never nan or inf)
   // and recorded with that note. Collective.
-  PetscErrorCode Report(std::vector<RunResult> *results, const char *name, const char *fmt, double value, const char *rest,
-                        const char *unit, const char *why = nullptr);
+  PetscErrorCode Report(std::vector<RunResult> *results, const char *name, const char *fmt,
+                        double value, const char *rest, const char *unit,
+                        const char *why = nullptr);
 
   const ImpactReference &Reference() const { return ref_; }
   const std::vector<ImpactSample> &Samples() const { return samples_; }
@@ -212,7 +218,8 @@ class ImpactDiagnostics {
   // rank 0 only: false with a message on failure; RootCheck makes it a collective error
   bool MakeOutputDir(std::string *error) const;
   bool WriteCSV(std::string *error) const;
-  bool WriteJSON(const std::string &options, const std::vector<RunResult> &results, std::string *error) const;
+  bool WriteJSON(const std::string &options, const std::vector<RunResult> &results,
+                 std::string *error) const;
   PetscErrorCode RootCheck(int ok, const std::string &error) const;
   PetscErrorCode Print() const;
 
@@ -221,15 +228,15 @@ class ImpactDiagnostics {
   // options
   std::string output_dir_ = ".", csv_name_ = "impact.csv";
   PetscInt monitor_every_ = 0, sectors_ = 360, min_contact_ = 4;
-  Real smooth_window_ = 0.02;       // half-width W in t* [-]
-  Real impact_distance_ = 0.75;     // [dx], Section 3.2
-  Real contact_layer_ = 1.0;        // dz [dx]
-  Real tip_prominence_ = 0.15;      // [-] (D*): above the particle-count noise of D* at D0/dx ~ 6-10
-  Real area_diameter_ = 0.5;        // D_f of the fixed-area pressure p_Nf* [D0]
-  std::string options_;             // PetscOptionsGetAll at SetFromOptions
-  int ranks_ = 1;                   // MPI ranks of the run
-  std::vector<Real> map_times_;     // t* from the impact
-  Real map_dr_ = 1, map_dz_ = 1;    // [dx]
+  Real smooth_window_ = 0.02;     // half-width W in t* [-]
+  Real impact_distance_ = 0.75;   // [dx], Section 3.2
+  Real contact_layer_ = 1.0;      // dz [dx]
+  Real tip_prominence_ = 0.15;    // [-] (D*): above the particle-count noise of D* at D0/dx ~ 6-10
+  Real area_diameter_ = 0.5;      // D_f of the fixed-area pressure p_Nf* [D0]
+  std::string options_;           // PetscOptionsGetAll at SetFromOptions
+  int ranks_ = 1;                 // MPI ranks of the run
+  std::vector<Real> map_times_;   // t* from the impact
+  Real map_dr_ = 1, map_dz_ = 1;  // [dx]
   Real map_rmax_ = 1, map_zmax_ = 1.5;  // [D0]
   size_t next_map_ = 0;
   // state
@@ -237,8 +244,8 @@ class ImpactDiagnostics {
   long impact_index_ = -1;
   Real impact_xy_[2] = {0, 0};
   PetscInt total_particles_ = 0;
-  double wall_start_ = 0;           // wall clock at the first sample of this process [s]
-  Real wall_start_t_ = 0;           // simulated time then [s]
+  double wall_start_ = 0;  // wall clock at the first sample of this process [s]
+  Real wall_start_t_ = 0;  // simulated time then [s]
   ImpactSeries series_;
   ImpactSummary summary_;
   bool finished_ = false;

@@ -39,8 +39,9 @@ void SetLayerPatterns(LatticeKind kind, const ImpactGeometry &g, Placement *plac
 // Appends this rank's particles of every role (collective); inlet buffer particles move
 // with velocity (0, 0, -inlet_speed). Walls are phases plate/top, the rest gas. Masses are
 // rho0 * particle_volume (LatticeParticleVolume in kernel/quintic.hpp for the Cartesian lattice).
-PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, const ImpactGeometry &g, LatticeKind kind,
-                                const PhaseRoles &roles, Real inlet_speed, Real particle_volume, Placement *placement);
+PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, const ImpactGeometry &g,
+                                LatticeKind kind, const PhaseRoles &roles, Real inlet_speed,
+                                Real particle_volume, Placement *placement);
 
 // Section 2.3, last step: the droplet painted into the placed gas. The centre moves by the
 // quarter-dx search that keeps the lattice volume nearest nominal (shape's centre is
@@ -49,7 +50,8 @@ PetscErrorCode FillImpactDomain(Particles &particles, const Domain &domain, cons
 // The centre moves by given_shift [dx] when not null, else by the best-volume offset
 // (DropletShape::BestCentreShift) in x, y and, if search_z, z; shift [dx] returns the one
 // used. *volume_error: |lattice volume / nominal - 1|. Collective.
-PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop, Real rho_d, const Real u0[3],
-                            Real dx, const Real *given_shift, bool search_z, Real shift[3], Real *volume_error);
+PetscErrorCode PlaceDroplet(Particles &particles, DropletShape &shape, PetscInt gas, PetscInt drop,
+                            Real rho_d, const Real u0[3], Real dx, const Real *given_shift,
+                            bool search_z, Real shift[3], Real *volume_error);
 
 }  // namespace impactsph

@@ -11,6 +11,7 @@ namespace impactsph {
 // the outflow buffer cuts it), from the top wall z = H_out outside the tube (r > D_in/2) and
 // from the tube wall r = D_in/2 where it reaches into the tube. An error naming the options
 // and the size they need otherwise. Collective (same values on every rank).
-PetscErrorCode CheckDropletFits(MPI_Comm comm, const ImpactGeometry &g, const DropletShape &shape, Real D0);
+PetscErrorCode CheckDropletFits(MPI_Comm comm, const ImpactGeometry &g, const DropletShape &shape,
+                                Real D0);
 
 }  // namespace impactsph

@@ -35,11 +35,13 @@ class DropletShape {
   // keeps its volume (hence its mass and momentum) nearest the nominal one. Without search_z
   // the height, and so the gap to the plate, stays as set. xyz: n local points (3 each);
   // collective over comm. Returns the shift [m] and the relative volume error.
-  PetscErrorCode BestCentreShift(MPI_Comm comm, const Real *xyz, PetscInt n, Real dx, Real volume_per_point, bool search_z,
-                                 Real shift[3], Real *rel_error) const;
+  PetscErrorCode BestCentreShift(MPI_Comm comm, const Real *xyz, PetscInt n, Real dx,
+                                 Real volume_per_point, bool search_z, Real shift[3],
+                                 Real *rel_error) const;
   // |lattice volume / nominal - 1| with the centre moved by shift [m]: the points of xyz
   // inside, each of volume_per_point [m^3], summed over comm. Collective.
-  PetscErrorCode LatticeVolumeError(MPI_Comm comm, const Real *xyz, PetscInt n, Real volume_per_point, const Real shift[3],
+  PetscErrorCode LatticeVolumeError(MPI_Comm comm, const Real *xyz, PetscInt n,
+                                    Real volume_per_point, const Real shift[3],
                                     Real *rel_error) const;
   // Rotation matrix R = Ry(beta) Rx(alpha): columns are the cube's axes.
   const Real (*Rotation() const)[3] { return R_; }
