@@ -24,3 +24,11 @@ set_tests_properties(docs_layering PROPERTIES TIMEOUT 60 LABELS docs)
 add_test(NAME docs_layering_self_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py --self-test ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_layering_self_test PROPERTIES TIMEOUT 60 LABELS docs)
+# style_clang_format: every C and C++ file of the project matches .clang-format (clang-format 14,
+# Debian 12; another version skips, exit 77); style_clang_format_self_test: the check fails on a
+# mis-formatted file and passes after --fix.
+add_test(NAME style_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format-check ${PROJECT_SOURCE_DIR})
+set_tests_properties(style_clang_format PROPERTIES TIMEOUT 120 LABELS docs SKIP_RETURN_CODE 77)
+add_test(NAME style_clang_format_self_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_self_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(style_clang_format_self_test PROPERTIES TIMEOUT 60 LABELS docs SKIP_RETURN_CODE 77)
