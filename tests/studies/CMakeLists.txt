@@ -32,6 +32,9 @@ set_tests_properties(studies_model_vs_fit PROPERTIES FIXTURES_REQUIRED studies_p
 # 1e-12 and, at the reference point, u(ln phi) = se(ln a) of its table4.csv
 add_test(NAME studies_model_sweep_d10 COMMAND test_model_vs_fit ${PROJECT_SOURCE_DIR}/examples/studies/results/parametric-sweep 210 sweep-d10)
 set_tests_properties(studies_model_sweep_d10 PROPERTIES ENVIRONMENT IMPACTSPH_COEFFICIENTS_PATH=)
+# the same for sweep-d20 (the sweep at D0/dx 20), whose resolution18 lines leave u_ln_fit alone
+add_test(NAME studies_model_sweep_d20 COMMAND test_model_vs_fit ${PROJECT_SOURCE_DIR}/examples/studies/results/parametric-sweep-20 210 sweep-d20)
+set_tests_properties(studies_model_sweep_d20 PROPERTIES ENVIRONMENT IMPACTSPH_COEFFICIENTS_PATH=)
 # named coefficient sets: the search path, the list, unknown names (library and command line)
 add_executable(test_model_named test_model_named.c)
 target_link_libraries(test_model_named PRIVATE impactsph_model m)
@@ -47,6 +50,8 @@ endif()
 # the committed sweep's fit and the shipped sweep-d10 are what impactsph-fit writes today
 add_test(NAME studies_sweep_refit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_refit.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:impactsph-fit>
                                           ${CMAKE_CURRENT_BINARY_DIR}/sweep_refit)
+add_test(NAME studies_sweep_refit_d20 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_refit.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:impactsph-fit>
+                                              ${CMAKE_CURRENT_BINARY_DIR}/sweep_refit_d20 parametric-sweep-20 sweep-d20)
 
 add_test(NAME studies_model_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_cli.sh $<TARGET_FILE:impactsph-model>
                                         $<$<TARGET_EXISTS:impactsph-model-fortran>:$<TARGET_FILE:impactsph-model-fortran>>)

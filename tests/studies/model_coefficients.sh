@@ -27,6 +27,13 @@ d=$(echo "$out" | awk -F, '$1=="D_star_end"{print $2}')
 python3 -c "import sys; v=0.86729076223801116*(250/241)**0.30659045089384629*(25/24.7)**0.3081509442707292; sys.exit(0 if abs($d/v-1)<1e-9 else 1)" \
   || fail "sweep-d10 D_star_end $d"
 "$model" "${ref[@]}" -coefficients sweep-d10 | head -1 | grep -q "coefficients sweep-d10: /.*sweep-d10.txt" || fail "table header names the set"
+# sweep-d20 (D0/dx 20) by name: its resolution18 line enters as u_resolution = 0.03536 D*
+echo "$list" | grep -Eq "^sweep-d20 +/.*/share/impactsph/coefficients/sweep-d20.txt$" || fail "-list-coefficients: no sweep-d20"
+out=$("$model" "${ref[@]}" -coefficients sweep-d20 -csv) || fail "-coefficients sweep-d20 failed"
+d=$(echo "$out" | awk -F, '$1=="D_star_end"{print $2}')
+ur=$(echo "$out" | awk -F, '$1=="u_resolution_D_star_end"{print $2}')
+python3 -c "import sys; sys.exit(0 if abs($ur/($d*0.03536)-1)<1e-9 else 1)" \
+  || fail "sweep-d20 u_resolution_D_star_end $ur for D_star_end $d (resolution18 0.03536)"
 t4=$("$model" "${ref[@]}" -coefficients table4 -csv | awk -F, '$1=="D_star_end"{print $2}')
 dflt=$("$model" "${ref[@]}" -csv | awk -F, '$1=="D_star_end"{print $2}')
 [ "$t4" = "$dflt" ] || fail "table4 ($t4) is not the default ($dflt)"

@@ -4,12 +4,15 @@
 # examples/studies/results/parametric-sweep/collected.csv gives coefficients.txt, table4.md and the
 # data lines of predictions.csv and table4.csv byte-identical to the committed ones (the a..f
 # values cannot drift; the tables' names and units the same in either header form), and the
-# shipped set model/coefficients/sweep-d10.txt holds those coefficient lines unchanged.
-# usage: sweep_refit.sh SOURCE_DIR IMPACTSPH_FIT WORK_DIR
+# shipped set model/coefficients/SET.txt holds those coefficient lines unchanged (its own
+# resolution18 lines, written by hand from a resolution study, aside).
+# usage: sweep_refit.sh SOURCE_DIR IMPACTSPH_FIT WORK_DIR [RESULTS SET]
+#   RESULTS: the folder under examples/studies/results/ (default parametric-sweep), SET the
+#   shipped set that repeats its fit (default sweep-d10)
 set -uo pipefail
-src=$1 fit=$2 work=$3
+src=$1 fit=$2 work=$3 results=${4:-parametric-sweep} set=${5:-sweep-d10}
 fail() { echo "FAIL: $*"; exit 1; }
-res=$src/examples/studies/results/parametric-sweep
+res=$src/examples/studies/results/$results
 rm -rf "$work"
 "$fit" eq18 -csv "$res/collected.csv" -out "$work" || fail "impactsph-fit eq18"
 for f in coefficients.txt table4.md; do
@@ -21,6 +24,7 @@ for f in predictions.csv table4.csv; do
   /usr/bin/python3 "$src/tests/support/same_table.py" "$src/python" "$work/$f" "$res/$f" || fail "$f differs from the refit"
 done
 grep -c "^cov18 " "$work/coefficients.txt" | grep -qx 10 || fail "the refit has not 10 cov18 lines"
-diff <(grep -v '^#' "$src/model/coefficients/sweep-d10.txt") <(grep -v '^#' "$res/coefficients.txt") \
-  || fail "model/coefficients/sweep-d10.txt is not the sweep's coefficients.txt"
-echo "PASS: the sweep's fit is reproduced byte for byte; sweep-d10 is it"
+shipped=$src/model/coefficients/$set.txt
+diff <(grep -v -e '^#' -e '^resolution18 ' "$shipped") <(grep -v '^#' "$res/coefficients.txt") \
+  || fail "model/coefficients/$set.txt is not the coefficients.txt of results/$results"
+echo "PASS: the fit of results/$results is reproduced byte for byte; $set is it"
