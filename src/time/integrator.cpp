@@ -310,16 +310,11 @@ PetscErrorCode Integrator::CheckTSType(MPI_Comm comm, bool kdk) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Integrator::NewSolution() {
+PetscErrorCode Integrator::SwarmToVec(Vec X) {
   PetscFunctionBeginUser;
   const int dim = domain_->Dim();
   PetscInt n;
   PetscCall(particles_->LocalSize(&n));
-  Vec X;
-  PetscCall(VecCreate(particles_->Comm(), &X));
-  PetscCall(VecSetSizes(X, n * 2 * dim, PETSC_DETERMINE));
-  PetscCall(VecSetBlockSize(X, 2 * dim));
-  PetscCall(VecSetType(X, VECMPI));
   Real *xs, *us, *a;
   PetscCall(particles_->GetField(field::kPosition, &xs));
   PetscCall(particles_->GetField(field::kVelocity, &us));
@@ -332,6 +327,50 @@ PetscErrorCode Integrator::NewSolution() {
   PetscCall(VecRestoreArray(X, &a));
   PetscCall(particles_->RestoreField(field::kVelocity, &us));
   PetscCall(particles_->RestoreField(field::kPosition, &xs));
+  PetscFunctionReturn(0);
+}
+
+// Collective: true when any rank's particles differ from X_'s, in number or order (a migration
+// that moved or removed one, an inlet layer, a removal in a wall, a new load balance).
+PetscErrorCode Integrator::LayoutChanged(bool *changed) {
+  PetscFunctionBeginUser;
+  PetscInt n;
+  PetscCall(particles_->LocalSize(&n));
+  int local = X_ == nullptr || (size_t)n != layout_ids_.size();
+  if (!local && n > 0) {
+    GlobalId *id;
+    PetscCall(particles_->GetField(field::kId, &id));
+    local = !std::equal(layout_ids_.begin(), layout_ids_.end(), id);
+    PetscCall(particles_->RestoreField(field::kId, &id));
+  }
+  int global = 0;
+  PetscCallMPI(MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, particles_->Comm()));
+  *changed = global != 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::UpdateSolution() {
+  PetscFunctionBeginUser;
+  PetscCall(SwarmToVec(X_));
+  // What TSReset did for the stepper's history: FSAL tableaus (-ts_rk_type 3bs, 5dp) evaluate
+  // their first stage again, since PostStep may have moved particles (periodic wrap, openings).
+  PetscCall(TSRestartStep(ts_));
+  x_implicit_.clear();
+  ++solutions_kept_;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::NewSolution() {
+  PetscFunctionBeginUser;
+  const int dim = domain_->Dim();
+  PetscInt n;
+  PetscCall(particles_->LocalSize(&n));
+  Vec X;
+  PetscCall(VecCreate(particles_->Comm(), &X));
+  PetscCall(VecSetSizes(X, n * 2 * dim, PETSC_DETERMINE));
+  PetscCall(VecSetBlockSize(X, 2 * dim));
+  PetscCall(VecSetType(X, VECMPI));
+  PetscCall(SwarmToVec(X));
   if (X_) {
     PetscCall(TSReset(ts_));  // keeps time, step number and dt; drops vectors of the old size
     PetscCall(VecDestroy(&X_));
@@ -350,6 +389,11 @@ PetscErrorCode Integrator::NewSolution() {
     PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobianTrampoline, this));
     x_implicit_.clear();
   }
+  GlobalId *id;
+  PetscCall(particles_->GetField(field::kId, &id));
+  layout_ids_.assign(id, id + n);
+  PetscCall(particles_->RestoreField(field::kId, &id));
+  ++solutions_new_;
   PetscFunctionReturn(0);
 }
 
@@ -819,7 +863,9 @@ PetscErrorCode Integrator::PostStep() {
   }
   PetscCall(ierr);
   PetscCall(scheme_->Rebuild(*particles_));
-  PetscCall(NewSolution());
+  bool changed = true;
+  PetscCall(LayoutChanged(&changed));
+  PetscCall(changed ? NewSolution() : UpdateSolution());
   PetscCall(RunStage(StepStage::kAfterMigration));
   const double now = MPI_Wtime();
   PetscCall(stops_.Check(domain_->Comm(), last_step_wall_ < 0 ? 0 : now - last_step_wall_,

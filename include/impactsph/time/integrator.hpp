@@ -131,7 +131,15 @@ class Integrator {
   PetscErrorCode SetupImplicitKick(MPI_Comm comm);
   PetscErrorCode SetupImexStages();
   PetscErrorCode CheckTSType(MPI_Comm comm, bool kdk);
+  // The TS vector holds the particles in the swarm's order. NewSolution makes a vector (and the
+  // implicit Jacobian) for a new order; UpdateSolution copies x, u into the kept vector when no
+  // rank's order changed since (LayoutChanged), which is then the only per-step copy.
   PetscErrorCode NewSolution();
+  PetscErrorCode UpdateSolution();
+  PetscErrorCode LayoutChanged(bool *changed);
+  PetscErrorCode SwarmToVec(Vec X);
+  std::vector<GlobalId> layout_ids_;  // the ids of this rank's particles in X_'s order
+  long long solutions_new_ = 0, solutions_kept_ = 0;
   PetscErrorCode Unpack(Vec X);  // x_, u_ from the packed state
   PetscErrorCode EvaluateImplicit(Vec X);
   Mat J_ = nullptr;
