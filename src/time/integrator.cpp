@@ -157,6 +157,7 @@ PetscErrorCode Integrator::Setup(Particles &particles, const Domain &domain, Sch
   PetscCall(EvaluateSwarmState());
   PetscCall(TSSetTimeStep(ts_, last_limit_.dt));
   PetscCall(TSSetFromOptions(ts_));
+  PetscCall(TSKDKSetHost(ts_, this));
   PetscCall(CheckTSType(comm, time.kdk));
   if (monitor_every_ > 0) PetscCall(TSMonitorSet(ts_, MonitorTrampoline, this, nullptr));
   PetscFunctionReturn(0);
@@ -839,6 +840,12 @@ PetscErrorCode Integrator::CheckBlowUp() {
   PetscCheck(!gbad, particles_->Comm(), PETSC_ERR_FP,
              "numerical blow-up at step %d, t = %g s (see the message above)", (int)StepNumber(),
              (double)Time());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Integrator::KdkImplicitKick(Vec X, Real dt) {
+  PetscFunctionBeginUser;
+  if (scheme_->Imex()) PetscCall(ImplicitKick(X, dt));
   PetscFunctionReturn(0);
 }
 

@@ -22,7 +22,10 @@
 
 #include <algorithm>
 
-#include "impactsph/time/integrator.hpp"
+#include "impactsph/time/kick_drift_kick.hpp"
+
+#include "impactsph/particles/particles.hpp"
+#include "impactsph/time/time_scheme.hpp"
 
 namespace impactsph {
 
@@ -32,22 +35,19 @@ struct KDK {
   Vec Y = nullptr, F = nullptr;  // the evaluation's state and its right-hand side
   bool primed = false;           // step rates valid for this process's run (kept over TSReset)
   std::vector<Real> uh;          // u_h of the step [m/s]
+  KickDriftKickHost *host = nullptr;
 };
 
-Integrator &Owner(TS ts) {
-  void *ctx = nullptr;
-  TSGetApplicationContext(ts, &ctx);
-  return *static_cast<Integrator *>(ctx);
-}
+KickDriftKickHost &Host(TS ts) { return *static_cast<KDK *>(ts->data)->host; }
 
 // Fills the step rates of every particle from F (the right-hand side at the state X).
-PetscErrorCode StoreRates(Integrator &I, Vec F) {
+PetscErrorCode StoreRates(KickDriftKickHost &H, Vec F) {
   PetscFunctionBeginUser;
-  Particles &P = I.GetParticles();
+  Particles &P = H.KdkParticles();
   const int dim = P.Dim(), bs = 2 * dim + 1;
   PetscInt n;
   PetscCall(P.LocalSize(&n));
-  const std::vector<Real> &drift = I.GetScheme().LastEvaluation().drift;
+  const std::vector<Real> &drift = H.KdkLastDrift();
   const Real *f;
   Real *r;
   PetscCall(VecGetArrayRead(F, &f));
@@ -68,8 +68,8 @@ PetscErrorCode StoreRates(Integrator &I, Vec F) {
 // they are; otherwise (a fresh start, a packed state) they are evaluated at the initial state.
 PetscErrorCode Prime(TS ts, KDK *k) {
   PetscFunctionBeginUser;
-  Integrator &I = Owner(ts);
-  Particles &P = I.GetParticles();
+  KickDriftKickHost &H = Host(ts);
+  Particles &P = H.KdkParticles();
   const int dim = P.Dim(), bs = 2 * dim + 1;
   PetscInt n;
   PetscCall(P.LocalSize(&n));
@@ -81,7 +81,7 @@ PetscErrorCode Prime(TS ts, KDK *k) {
   PetscCallMPI(MPI_Allreduce(&invalid, &any, 1, MPI_INT, MPI_MAX, P.Comm()));
   if (any) {
     PetscCall(TSComputeRHSFunction(ts, ts->ptime, ts->vec_sol, k->F));
-    PetscCall(StoreRates(I, k->F));
+    PetscCall(StoreRates(H, k->F));
   }
   k->primed = true;
   PetscFunctionReturn(0);
@@ -90,8 +90,8 @@ PetscErrorCode Prime(TS ts, KDK *k) {
 PetscErrorCode TSStep_KDK(TS ts) {
   PetscFunctionBeginUser;
   KDK *k = static_cast<KDK *>(ts->data);
-  Integrator &I = Owner(ts);
-  Particles &P = I.GetParticles();
+  KickDriftKickHost &H = Host(ts);
+  Particles &P = H.KdkParticles();
   const int dim = P.Dim(), bs = 2 * dim + 1;
   const Real dt = ts->time_step, t = ts->ptime;
   if (!k->primed) PetscCall(Prime(ts, k));
@@ -135,9 +135,8 @@ PetscErrorCode TSStep_KDK(TS ts) {
     PetscCall(VecRestoreArrayRead(k->F, &f));
     PetscCall(VecRestoreArrayRead(k->Y, &y));
   }
-  PetscCall(StoreRates(I, k->F));
-  if (I.GetScheme().Imex())
-    PetscCall(I.ImplicitKick(ts->vec_sol, dt));  // F holds the explicit part only
+  PetscCall(StoreRates(H, k->F));
+  PetscCall(H.KdkImplicitKick(ts->vec_sol, dt));  // F holds the explicit part only
   PetscCall(TSPostStage(ts, t + dt, 0, &ts->vec_sol));
   // eq. (10) at the new velocities and the accelerations just evaluated (TSAdapt sph)
   PetscReal next = dt;
@@ -154,11 +153,9 @@ PetscErrorCode TSSetUp_KDK(TS ts) {
   PetscFunctionBeginUser;
   KDK *k = static_cast<KDK *>(ts->data);
   PetscCall(TSCheckImplicitTerm(ts));
-  void *ctx = nullptr;
-  PetscCall(TSGetApplicationContext(ts, &ctx));
-  PetscCheck(ctx, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_WRONGSTATE,
-             "TS type kdk needs an impactsph Integrator");
-  PetscCheck(Owner(ts).GetParticles().HasField(field::kStepRate), PetscObjectComm((PetscObject)ts),
+  PetscCheck(k->host, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_WRONGSTATE,
+             "TS type kdk needs a host for its particles (TSKDKSetHost)");
+  PetscCheck(k->host->KdkParticles().HasField(field::kStepRate), PetscObjectComm((PetscObject)ts),
              PETSC_ERR_ORDER,
              "-ts_type kdk: the particle field %s was not registered (TimeScheme::RegisterFields "
              "before Particles::FinalizeFields)",
@@ -181,6 +178,7 @@ PetscErrorCode TSReset_KDK(TS ts) {
 PetscErrorCode TSDestroy_KDK(TS ts) {
   PetscFunctionBeginUser;
   PetscCall(TSReset_KDK(ts));
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSKDKSetHost_C", nullptr));
   delete static_cast<KDK *>(ts->data);
   ts->data = nullptr;
   PetscFunctionReturn(0);
@@ -196,6 +194,12 @@ PetscErrorCode TSView_KDK(TS ts, PetscViewer viewer) {
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode TSKDKSetHost_KDK(TS ts, KickDriftKickHost *host) {
+  PetscFunctionBeginUser;
+  static_cast<KDK *>(ts->data)->host = host;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode TSCreate_KDK(TS ts) {
   PetscFunctionBeginUser;
   ts->data = new KDK;
@@ -205,6 +209,7 @@ PetscErrorCode TSCreate_KDK(TS ts) {
   ts->ops->destroy = TSDestroy_KDK;
   ts->ops->view = TSView_KDK;
   ts->default_adapt_type = "sph";
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSKDKSetHost_C", TSKDKSetHost_KDK));
   ts->usessnes = PETSC_FALSE;
   PetscFunctionReturn(0);
 }
@@ -216,6 +221,12 @@ PetscErrorCode RegisterTSKDK() {
   PetscFunctionBeginUser;
   if (!done) PetscCall(TSRegister(kTSKickDriftKick, TSCreate_KDK));
   done = true;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TSKDKSetHost(TS ts, KickDriftKickHost *host) {
+  PetscFunctionBeginUser;
+  PetscTryMethod(ts, "TSKDKSetHost_C", (TS, KickDriftKickHost *), (ts, host));
   PetscFunctionReturn(0);
 }
 

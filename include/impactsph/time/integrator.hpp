@@ -5,8 +5,8 @@
 // 2b amplifies the gas's undamped acoustic modes), with the step of eq. (10) from the
 // TSAdapt type "sph" (registered here, the default). After each step (PostStep): the state
 // goes back to the swarm, blow-up check, the processes of the stage before migration (the
-// openings), migration, halo and units rebuilt, a TS vector of the new local size
-// (TSReset + TSSetSolution), then the processes after migration (the case, diagnostics)
+// openings), migration, halo and units rebuilt, the TS vector refilled (a new one, TSReset,
+// when some rank's particles changed), then the processes after migration (the case, diagnostics)
 // and the output processes (snapshots, checkpoints). See docs/architecture.md.
 // IMEX (-ts_type arkimex, any -ts_arkimex_type): the implicit-capable units (the viscous
 // force, eqs. 5b-6) in the IFunction F = Xdot - [0 ; a_I(X)] with the Jacobian assembled by
@@ -24,6 +24,7 @@
 
 #include "impactsph/parallel/migrate.hpp"
 #include "impactsph/scheme/scheme.hpp"
+#include "impactsph/time/kick_drift_kick.hpp"
 #include "impactsph/time/stop_request.hpp"
 #include "impactsph/time/time_scheme.hpp"
 
@@ -37,7 +38,7 @@ enum class StepStage {
   kOutput = 2           // last: snapshots and checkpoints see the step's final state
 };
 
-class Integrator {
+class Integrator : private KickDriftKickHost {
  public:
   using Hook = std::function<PetscErrorCode(Integrator &)>;
   Integrator() = default;
@@ -127,6 +128,10 @@ class Integrator {
   PetscErrorCode Monitor(PetscInt step, Real t);
 
  private:
+  // KickDriftKickHost: what the kdk TS needs (its particles, drift, implicit kick)
+  Particles &KdkParticles() override { return *particles_; }
+  const std::vector<Real> &KdkLastDrift() const override { return scheme_->LastEvaluation().drift; }
+  PetscErrorCode KdkImplicitKick(Vec X, Real dt) override;
   PetscErrorCode ReadOptions(MPI_Comm comm);
   PetscErrorCode SetupImplicitKick(MPI_Comm comm);
   PetscErrorCode SetupImexStages();
@@ -183,8 +188,5 @@ class Integrator {
 
 // Registers the TSAdapt type "sph" (eq. 10); idempotent.
 PetscErrorCode RegisterTSAdaptSPH();
-
-// Registers the TS type of kick-drift-kick leapfrog (-ts_type kdk, kTSKickDriftKick); idempotent.
-PetscErrorCode RegisterTSKDK();
 
 }  // namespace impactsph
