@@ -965,6 +965,11 @@ PetscErrorCode Integrator::Solve() {
                (double)t_max, steps, (double)dt, kMaxRunSteps);
   }
   PetscCall(TSSolve(ts_, nullptr));
+  PetscCall(
+      PetscInfo(ts_,
+                "TS vector: made %lld times (a new particle order on some rank), kept on %lld "
+                "steps\n",
+                solutions_new_, solutions_kept_));
   Vec X;
   PetscCall(TSGetSolution(ts_, &X));
   PetscCall(VecToSwarm(X));
