@@ -412,6 +412,53 @@ bool HaveAVX2Rows() {
 }
 #endif
 
+// The distance from x to the slab [c0, c1] of a row of cells along one axis (0 inside it).
+inline Real GapToCell(Real x, Real c0, Real c1) {
+  return std::max<Real>(std::max<Real>(c0 - x, x - c1), 0.0);
+}
+
+// Passes (1) and (2) of a scan over the rows [ranges, ranges + nr): the (slot, r2) with
+// r2 < R2 appended to B, RR from entry n on, rows in order, slots ascending; returns the new
+// count. The widest row pass the CPU has (AVX-512, AVX2), else the portable one: the same
+// entries, order and bits. B and RR hold n + the rows' candidates + 8 entries.
+inline PetscInt AcceptRows(Real xa, Real ya, Real za, const Real *X, const Real *Y, const Real *Z,
+                           const SlotRange *ranges, int nr, Real R2, PetscInt n, PetscInt *B,
+                           Real *RR) {
+#ifdef IMPACTSPH_AVX512_ROWS
+  if (HaveAVX512Rows()) {
+    for (int r = 0; r < nr; ++r) {
+      const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
+      n += RowAcceptAVX512(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n,
+                           RR + n);
+    }
+    return n;
+  }
+  if (HaveAVX2Rows()) {
+    for (int r = 0; r < nr; ++r) {
+      const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
+      n +=
+          RowAcceptAVX2(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n, RR + n);
+    }
+    return n;
+  }
+#endif
+  for (int r = 0; r < nr; ++r) {
+    const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
+    Real *cand =
+        RR + n;  // candidates' r2 at [n, n + len); compacted in place (write index <= read index)
+    RowDistances(xa, ya, za, X + begin, Y + begin, Z + begin, len, cand);
+    PetscInt m = n;
+    for (PetscInt k = 0; k < len; ++k) {
+      const Real r2 = cand[k];
+      B[m] = begin + k;
+      RR[m] = r2;
+      m += (r2 < R2);
+    }
+    n = m;
+  }
+  return n;
+}
+
 }  // namespace
 
 template <bool kDisplacements>
@@ -437,43 +484,13 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
   SlotRange ranges[kMaxRanges];
   int nr = 0;
   PetscInt ncand = 0;
-  auto flush = [&]() {
+  // Out of line, one copy, as the compiler made it before its passes moved to AcceptRows (so the
+  // scan's code is unchanged): it is called at three places.
+  auto flush = [&]() __attribute__((noinline)) {
     nl.Reserve(
         (size_t)(n + ncand + 8));  // 8: the whole-vector stores of the AVX-512 / AVX2 row passes
-    PetscInt *B = nl.b.data();
-    Real *RR = nl.r2.data();
     const PetscInt first = n;
-    (void)first;
-#ifdef IMPACTSPH_AVX512_ROWS
-    if (HaveAVX512Rows()) {
-      for (int r = 0; r < nr; ++r) {
-        const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
-        n += RowAcceptAVX512(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n,
-                             RR + n);
-      }
-    } else if (HaveAVX2Rows()) {
-      for (int r = 0; r < nr; ++r) {
-        const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
-        n += RowAcceptAVX2(xa, ya, za, X + begin, Y + begin, Z + begin, begin, len, R2, B + n,
-                           RR + n);
-      }
-    } else
-#endif
-      for (int r = 0; r < nr; ++r) {
-        const PetscInt begin = ranges[r].begin, len = ranges[r].end - begin;
-        Real *cand =
-            RR +
-            n;  // candidates' r2 at [n, n + len); compacted in place (write index <= read index)
-        RowDistances(xa, ya, za, X + begin, Y + begin, Z + begin, len, cand);
-        PetscInt m = n;
-        for (PetscInt k = 0; k < len; ++k) {
-          const Real r2 = cand[k];
-          B[m] = begin + k;
-          RR[m] = r2;
-          m += (r2 < R2);
-        }
-        n = m;
-      }
+    n = AcceptRows(xa, ya, za, X, Y, Z, ranges, nr, R2, n, nl.b.data(), nl.r2.data());
     if (kDisplacements) Displacements(xa, ya, za, X, Y, Z, first, n, nl);
     nr = 0;
     ncand = 0;
@@ -508,12 +525,12 @@ IMPACTSPH_SIMD_CLONES void CellList::Scan(PetscInt a, Real radius, NeighbourList
   for (int cz = zlo; cz <= zhi; ++cz) {
     Real dzmin = 0;
     if (dim_ == 3) {
-      const Real zc0 = lz + (cz + c0_[2]) * csz, zc1 = zc0 + csz;
-      dzmin = std::max<Real>(std::max<Real>(zc0 - za, za - zc1), 0.0);
+      const Real zc0 = lz + (cz + c0_[2]) * csz;
+      dzmin = GapToCell(za, zc0, zc0 + csz);
     }
     for (int cy = ylo; cy <= yhi; ++cy) {
-      const Real yc0 = ly + (cy + c0_[1]) * csy, yc1 = yc0 + csy;
-      const Real dymin = std::max<Real>(std::max<Real>(yc0 - ya, ya - yc1), 0.0);
+      const Real yc0 = ly + (cy + c0_[1]) * csy;
+      const Real dymin = GapToCell(ya, yc0, yc0 + csy);
       rem[nrows] = Rpad * Rpad - dymin * dymin - dzmin * dzmin;
       row_of[nrows++] = nc_[0] * (cy + nc_[1] * cz);
       if (nrows == kMaxRows) rows();
