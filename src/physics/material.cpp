@@ -15,6 +15,39 @@ const char *const kWallKindNames[] = {"none", "noslip", "slip", "WallKind", "WAL
 // step 0.
 constexpr double kMaxDensity = 1e6, kMaxViscosity = 1e15, kMaxSoundSpeed = 1e8,
                  kMaxSurfaceTension = 1e3, kMaxPressure = 1e12;
+
+// -<name>_rho0, _mu, _c, _gamma and _wall of one phase (its name set), each checked.
+PetscErrorCode ReadPhase(MPI_Comm comm, Phase *phase) {
+  PetscFunctionBeginUser;
+  Phase &ph = *phase;
+  const std::string pre = ph.name + "_";
+  PetscInt wall = 0;
+  PetscOptionsBegin(comm, pre.c_str(), ("Phase " + ph.name).c_str(), "impactsph");
+  PetscCall(OptionsReal("-rho0", "Reference density rho0 of eq. (7) [kg/m^3]", "Materials", ph.rho0,
+                        &ph.rho0, nullptr));
+  PetscCall(OptionsReal("-mu", "Dynamic viscosity mu [Pa s]", "Materials", ph.mu, &ph.mu, nullptr));
+  PetscCall(OptionsReal("-c", "Artificial speed of sound c of eq. (7) [m/s]", "Materials", ph.c,
+                        &ph.c, nullptr));
+  PetscCall(OptionsReal("-gamma", "Polytropic ratio gamma of eq. (7) [-]", "Materials", ph.gamma,
+                        &ph.gamma, nullptr));
+  PetscCall(OptionsEList("-wall", "Wall kind: none (fluid), noslip or slip wall particles",
+                         "Materials", kWallKindNames, 3, kWallKindNames[0], &wall, nullptr));
+  PetscOptionsEnd();
+  ph.wall = static_cast<WallKind>(wall);
+  PetscCheck(std::isfinite(ph.rho0) && ph.rho0 > 0 && ph.rho0 <= kMaxDensity, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-%srho0 must be in (0, %g] kg/m^3, got %g", pre.c_str(),
+             kMaxDensity, (double)ph.rho0);
+  PetscCheck(std::isfinite(ph.mu) && ph.mu >= 0 && ph.mu <= kMaxViscosity, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-%smu must be in [0, %g] Pa s, got %g", pre.c_str(),
+             kMaxViscosity, (double)ph.mu);
+  PetscCheck(std::isfinite(ph.c) && ph.c > 0 && ph.c <= kMaxSoundSpeed, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-%sc must be in (0, %g] m/s, got %g", pre.c_str(),
+             kMaxSoundSpeed, (double)ph.c);
+  PetscCheck(std::isfinite(ph.gamma) && ph.gamma >= 1 && ph.gamma <= 10, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-%sgamma must be in [1, 10], got %g", pre.c_str(),
+             (double)ph.gamma);
+  PetscFunctionReturn(0);
+}
 }  // namespace
 
 PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
@@ -58,37 +91,18 @@ PetscErrorCode Materials::SetFromOptions(MPI_Comm comm, int dim) {
   for (int d = 0; d < 3; ++d) gravity_[d] = d < dim ? g[d] : 0;
   phases_.assign(nphase, Phase());
   for (PetscInt i = 0; i < nphase; ++i) {
-    Phase &ph = phases_[i];
-    ph.name = names[i];
+    phases_[i].name = names[i];
     PetscCall(PetscFree(names[i]));
-    const std::string pre = ph.name + "_";
-    PetscInt wall = 0;
-    PetscOptionsBegin(comm, pre.c_str(), ("Phase " + ph.name).c_str(), "impactsph");
-    PetscCall(OptionsReal("-rho0", "Reference density rho0 of eq. (7) [kg/m^3]", "Materials",
-                          ph.rho0, &ph.rho0, nullptr));
-    PetscCall(
-        OptionsReal("-mu", "Dynamic viscosity mu [Pa s]", "Materials", ph.mu, &ph.mu, nullptr));
-    PetscCall(OptionsReal("-c", "Artificial speed of sound c of eq. (7) [m/s]", "Materials", ph.c,
-                          &ph.c, nullptr));
-    PetscCall(OptionsReal("-gamma", "Polytropic ratio gamma of eq. (7) [-]", "Materials", ph.gamma,
-                          &ph.gamma, nullptr));
-    PetscCall(OptionsEList("-wall", "Wall kind: none (fluid), noslip or slip wall particles",
-                           "Materials", kWallKindNames, 3, kWallKindNames[0], &wall, nullptr));
-    PetscOptionsEnd();
-    ph.wall = static_cast<WallKind>(wall);
-    PetscCheck(std::isfinite(ph.rho0) && ph.rho0 > 0 && ph.rho0 <= kMaxDensity, comm,
-               PETSC_ERR_ARG_OUTOFRANGE, "-%srho0 must be in (0, %g] kg/m^3, got %g", pre.c_str(),
-               kMaxDensity, (double)ph.rho0);
-    PetscCheck(std::isfinite(ph.mu) && ph.mu >= 0 && ph.mu <= kMaxViscosity, comm,
-               PETSC_ERR_ARG_OUTOFRANGE, "-%smu must be in [0, %g] Pa s, got %g", pre.c_str(),
-               kMaxViscosity, (double)ph.mu);
-    PetscCheck(std::isfinite(ph.c) && ph.c > 0 && ph.c <= kMaxSoundSpeed, comm,
-               PETSC_ERR_ARG_OUTOFRANGE, "-%sc must be in (0, %g] m/s, got %g", pre.c_str(),
-               kMaxSoundSpeed, (double)ph.c);
-    PetscCheck(std::isfinite(ph.gamma) && ph.gamma >= 1 && ph.gamma <= 10, comm,
-               PETSC_ERR_ARG_OUTOFRANGE, "-%sgamma must be in [1, 10], got %g", pre.c_str(),
-               (double)ph.gamma);
+    PetscCall(ReadPhase(comm, &phases_[i]));
   }
+  PetscCall(ReadSurfaceTension(comm));
+  PetscFunctionReturn(0);
+}
+
+// -sigma_<a>_<b> (or -sigma_<b>_<a>) of every pair of phases [N/m], for eq. (5c).
+PetscErrorCode Materials::ReadSurfaceTension(MPI_Comm comm) {
+  PetscFunctionBeginUser;
+  const PetscInt nphase = NumPhases();
   sigma_.assign(nphase * nphase, 0.0);
   PetscOptionsBegin(comm, nullptr, "Surface tension", "impactsph");
   for (PetscInt a = 0; a < nphase; ++a)

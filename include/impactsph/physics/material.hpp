@@ -56,6 +56,8 @@ class Materials {
   PetscErrorCode ReportStability(MPI_Comm comm, Real u_max) const;
 
  private:
+  // -sigma_<a>_<b> of every phase pair, after the phases are read (SetFromOptions).
+  PetscErrorCode ReadSurfaceTension(MPI_Comm comm);
   std::vector<Phase> phases_;
   std::vector<Real> sigma_;
   Real p_back_ = 0;
