@@ -151,22 +151,50 @@ PetscErrorCode CostMeter::Stop(Simulation &sim) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
-  PetscFunctionBeginUser;
-  if (!enabled_) PetscFunctionReturn(0);
-  MPI_Comm comm = sim.domain.Comm();
-  PetscMPIInt P;
-  PetscCallMPI(MPI_Comm_size(comm, &P));
-  auto line = [&](const char *name, double v, const char *unit) {
-    return PetscPrintf(comm, "cost_%s %.6e %s\n", name, v, unit);
-  };
-  if (!started_) {
-    PetscCall(PetscPrintf(comm, "# cost: the run ended before the window (t* >= %g)\n",
-                          (double)from_t_star_));
+// The report's lines in order: rows "cost_<name> <value> <unit>" and comment lines, collected
+// by the sections of Print and printed at once (rank 0).
+class CostMeter::Table {
+ public:
+  // A row with a number, printed %.6e.
+  PetscErrorCode Row(const std::string &name, double value, const char *unit) {
+    char v[32];
+    PetscFunctionBeginUser;
+    PetscCall(PetscSNPrintf(v, sizeof v, "%.6e", value));
+    Word(name, v, unit);
     PetscFunctionReturn(0);
   }
+  // A row whose value is a word (the name of a term).
+  void Word(const std::string &name, const char *value, const char *unit) {
+    lines_.push_back("cost_" + name + " " + value + " " + unit + "\n");
+  }
+  void Comment(const char *line) { lines_.push_back(line); }  // with its "# " and newline
+  PetscErrorCode Print(MPI_Comm comm) const {
+    PetscFunctionBeginUser;
+    for (const std::string &line : lines_) PetscCall(PetscPrintf(comm, "%s", line.c_str()));
+    PetscFunctionReturn(0);
+  }
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+// The window's sums and maxima over ranks and the rates of the report.
+struct CostMeter::Totals {
+  MPI_Comm comm;
+  PetscMPIInt ranks;
+  double steps, span, N, evals;  // steps, window in t*, mean particles, right-hand sides
+  double wall, cpu, core_s;      // wall (max over ranks) [s], CPU summed, wall x ranks [core-s]
+  double rate, rate_cpu;         // particle evaluations per core-second, of wall and of CPU
+  double owned_max, ghosts_sum, ghosts_max, remote_sum, remote_max, sources_max, bytes_sum,
+      bytes_max;  // over the window's steps (owned, ghosts, remote) or its evaluations (bytes)
+};
+
+PetscErrorCode CostMeter::SumOverRanks(Simulation &sim, Totals *w) const {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = sim.domain.Comm();
+  w->comm = comm;
+  PetscCallMPI(MPI_Comm_size(comm, &w->ranks));
   const Snapshot &end = end_;
-  // Sums and maxima over ranks.
   double loc[6] = {owned_sum_,
                    ghost_sum_,
                    remote_sum_,
@@ -180,117 +208,160 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
          gmx[5];
   PetscCallMPI(MPI_Allreduce(lmx, gmx, 5, MPI_DOUBLE, MPI_MAX, comm));
   PetscCallMPI(MPI_Allreduce(loc, mx, 6, MPI_DOUBLE, MPI_MAX, comm));
-  const double wall = mx[5], cpu = sum[3];
-  const double steps = steps_, span = (end.t - start_.t) / t_unit_;
-  const double N = steps > 0 ? sum[0] / steps : 0;
+  w->wall = mx[5];
+  w->cpu = sum[3];
+  w->steps = steps_;
+  w->span = (end.t - start_.t) / t_unit_;
+  w->N = w->steps > 0 ? sum[0] / w->steps : 0;
   int fe = -1;
   for (size_t k = 0; k < event_names_.size(); ++k)
     if (event_names_[k] == "TSFunctionEval") fe = (int)k;
-  const double evals = fe >= 0 ? end.event_count[fe] - start_.event_count[fe] : 3 * steps;
-  const double core_s = wall * P;
-  PetscCall(PetscPrintf(
-      comm, "# cost: window t* %.4f .. %.4f (%d steps) on %d ranks; core-seconds = wall x ranks\n",
-      (double)(start_.t / t_unit_), (double)(end.t / t_unit_), (int)steps, (int)P));
-  PetscCall(line("resolution", r, "D0/dx"));
-  PetscCall(line("ranks", P, "-"));
-  {
-    const char *names[3] = {"process_grid_x", "process_grid_y", "process_grid_z"};
-    for (int d = 0; d < 3; ++d) PetscCall(line(names[d], sim.domain.ProcGrid(d), "ranks"));
-  }
-  PetscCall(line("window_t_star", span, "-"));
-  PetscCall(line("particles", N, "-"));
-  PetscCall(line("dx", sim.cfg.dx, "m"));
-  for (int d = 0; d < sim.domain.Dim(); ++d) {
-    const char *names[3] = {"domain_extent_x", "domain_extent_y", "domain_extent_z"};
-    PetscCall(line(names[d], sim.domain.Upper()[d] - sim.domain.Lower()[d], "m"));
-  }
-  PetscCall(line("steps_per_t_star", steps / span, "1/t*"));
-  PetscCall(line("evaluations_per_t_star", evals / span, "1/t*"));
-  PetscCall(line("evaluations_per_step", evals / std::max(steps, 1.0), "-"));
-  PetscCall(line("dt_mean", (end.t - start_.t) / std::max(steps, 1.0), "s"));
-  PetscCall(line("core_seconds_per_t_star", core_s / span, "core-s/t*"));
-  PetscCall(line("cpu_seconds_per_t_star", cpu / span, "core-s/t*"));
-  const double rate = N * evals / core_s, rate_cpu = N * evals / cpu;
-  PetscCall(line("job_rhs_rate", rate, "particles/s/core"));
-  PetscCall(line("job_rhs_rate_cpu", rate_cpu, "particles/s/core"));
+  w->evals = fe >= 0 ? end.event_count[fe] - start_.event_count[fe] : 3 * w->steps;
+  w->core_s = w->wall * w->ranks;
+  w->rate = w->N * w->evals / w->core_s;
+  w->rate_cpu = w->N * w->evals / w->cpu;
+  w->ghosts_sum = sum[1];
+  w->remote_sum = sum[2];
+  w->bytes_sum = sum[4];
+  w->ghosts_max = gmx[0];
+  w->remote_max = gmx[1];
+  w->sources_max = gmx[2];
+  w->bytes_max = gmx[3];
+  w->owned_max = gmx[4];
+  PetscFunctionReturn(0);
+}
+
+// The window, the run's size, and its rates per t* and per core-second.
+PetscErrorCode CostMeter::AddWindow(Simulation &sim, Real r, const Totals &w, Table *tab) const {
+  PetscFunctionBeginUser;
+  char head[256];
+  PetscCall(PetscSNPrintf(
+      head, sizeof head,
+      "# cost: window t* %.4f .. %.4f (%d steps) on %d ranks; core-seconds = wall x ranks\n",
+      (double)(start_.t / t_unit_), (double)(end_.t / t_unit_), (int)w.steps, (int)w.ranks));
+  tab->Comment(head);
+  PetscCall(tab->Row("resolution", r, "D0/dx"));
+  PetscCall(tab->Row("ranks", w.ranks, "-"));
+  const char *grid[3] = {"process_grid_x", "process_grid_y", "process_grid_z"};
+  for (int d = 0; d < 3; ++d) PetscCall(tab->Row(grid[d], sim.domain.ProcGrid(d), "ranks"));
+  PetscCall(tab->Row("window_t_star", w.span, "-"));
+  PetscCall(tab->Row("particles", w.N, "-"));
+  PetscCall(tab->Row("dx", sim.cfg.dx, "m"));
+  const char *extent[3] = {"domain_extent_x", "domain_extent_y", "domain_extent_z"};
+  for (int d = 0; d < sim.domain.Dim(); ++d)
+    PetscCall(tab->Row(extent[d], sim.domain.Upper()[d] - sim.domain.Lower()[d], "m"));
+  const double steps = w.steps, span = w.span, evals = w.evals;
+  PetscCall(tab->Row("steps_per_t_star", steps / span, "1/t*"));
+  PetscCall(tab->Row("evaluations_per_t_star", evals / span, "1/t*"));
+  PetscCall(tab->Row("evaluations_per_step", evals / std::max(steps, 1.0), "-"));
+  PetscCall(tab->Row("dt_mean", (end_.t - start_.t) / std::max(steps, 1.0), "s"));
+  PetscCall(tab->Row("core_seconds_per_t_star", w.core_s / span, "core-s/t*"));
+  PetscCall(tab->Row("cpu_seconds_per_t_star", w.cpu / span, "core-s/t*"));
+  PetscCall(tab->Row("job_rhs_rate", w.rate, "particles/s/core"));
+  PetscCall(tab->Row("job_rhs_rate_cpu", w.rate_cpu, "particles/s/core"));
+  PetscFunctionReturn(0);
+}
+
+// The term of eq. (10) that bound the step most often, and each term's share of the steps.
+PetscErrorCode CostMeter::AddBindingTerms(const Totals &w, Table *tab) const {
+  PetscFunctionBeginUser;
   int bind = 0;
   for (int k = 1; k < 4; ++k)
     if (binding_[k] > binding_[bind]) bind = k;
-  PetscCall(PetscPrintf(
-      comm, "cost_binding_term %s (eq. 10, most steps; rank 0's view of the global minimum)\n",
-      kBindingNames[bind]));
-  for (int k = 0; k < 4; ++k) {
-    char name[64];
-    PetscCall(PetscSNPrintf(name, sizeof name, "binding_share_%s", kBindingNames[k]));
-    PetscCall(line(name, binding_[k] / std::max(steps, 1.0), "-"));
-  }
-  // Per event: inclusive time (nested events overlap), maximum over ranks, as core-seconds.
+  tab->Word("binding_term", kBindingNames[bind],
+            "(eq. 10, most steps; rank 0's view of the global minimum)");
+  for (int k = 0; k < 4; ++k)
+    PetscCall(tab->Row(std::string("binding_share_") + kBindingNames[k],
+                       binding_[k] / std::max(w.steps, 1.0), "-"));
+  PetscFunctionReturn(0);
+}
+
+// Per event: inclusive time (nested events overlap), maximum over ranks, as a share of the wall
+// time. Collective.
+PetscErrorCode CostMeter::AddEventShares(const Totals &w, Table *tab) const {
+  PetscFunctionBeginUser;
   for (size_t k = 0; k < event_names_.size(); ++k) {
-    double t = end.event_time[k] - start_.event_time[k], tmax;
-    PetscCallMPI(MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, comm));
-    char name[128];
-    PetscCall(PetscSNPrintf(name, sizeof name, "event_%s_share", event_names_[k].c_str()));
-    PetscCall(line(name, tmax / wall, "-"));
+    double t = end_.event_time[k] - start_.event_time[k], tmax;
+    PetscCallMPI(MPI_Allreduce(&t, &tmax, 1, MPI_DOUBLE, MPI_MAX, w.comm));
+    PetscCall(tab->Row("event_" + event_names_[k] + "_share", tmax / w.wall, "-"));
   }
-  // Halo: ghosts per rank, messages, bytes received from other ranks per evaluation.
-  const double bcasts = (double)(end.broadcasts - start_.broadcasts);
-  PetscCall(line("owned_per_rank_max", gmx[4] / std::max(steps, 1.0), "-"));
+  PetscFunctionReturn(0);
+}
+
+// Halo: ghosts per rank, messages, bytes received from other ranks per evaluation.
+PetscErrorCode CostMeter::AddHalo(const Totals &w, Table *tab) const {
+  PetscFunctionBeginUser;
+  const double steps = w.steps, evals = w.evals, N = w.N, P = w.ranks;
+  const double bcasts = (double)(end_.broadcasts - start_.broadcasts);
+  PetscCall(tab->Row("owned_per_rank_max", w.owned_max / std::max(steps, 1.0), "-"));
+  PetscCall(tab->Row("load_imbalance", N > 0 ? w.owned_max / std::max(steps, 1.0) / (N / P) : 1.0,
+                     "max/mean"));
+  PetscCall(tab->Row("ghosts_per_rank_mean", w.ghosts_sum / std::max(steps, 1.0) / P, "-"));
+  PetscCall(tab->Row("ghosts_per_rank_max", w.ghosts_max, "-"));
+  PetscCall(tab->Row("remote_ghosts_per_rank_mean", w.remote_sum / std::max(steps, 1.0) / P, "-"));
+  PetscCall(tab->Row("remote_ghosts_per_rank_max", w.remote_max, "-"));
+  PetscCall(tab->Row("source_ranks_max", w.sources_max, "-"));
+  PetscCall(tab->Row("halo_broadcasts_per_evaluation", bcasts / std::max(evals, 1.0), "-"));
+  PetscCall(tab->Row("halo_bytes_per_evaluation_per_rank_mean",
+                     w.bytes_sum / std::max(evals, 1.0) / P, "B"));
   PetscCall(
-      line("load_imbalance", N > 0 ? gmx[4] / std::max(steps, 1.0) / (N / P) : 1.0, "max/mean"));
-  PetscCall(line("ghosts_per_rank_mean", sum[1] / std::max(steps, 1.0) / P, "-"));
-  PetscCall(line("ghosts_per_rank_max", gmx[0], "-"));
-  PetscCall(line("remote_ghosts_per_rank_mean", sum[2] / std::max(steps, 1.0) / P, "-"));
-  PetscCall(line("remote_ghosts_per_rank_max", gmx[1], "-"));
-  PetscCall(line("source_ranks_max", gmx[2], "-"));
-  PetscCall(line("halo_broadcasts_per_evaluation", bcasts / std::max(evals, 1.0), "-"));
-  PetscCall(
-      line("halo_bytes_per_evaluation_per_rank_mean", sum[4] / std::max(evals, 1.0) / P, "B"));
-  PetscCall(line("halo_bytes_per_evaluation_per_rank_max", gmx[3] / std::max(evals, 1.0), "B"));
-  // Implicit kicks: rows per kick (all ranks, the most loaded rank), the rows' bounding box
-  // (extent and centre, means over the kicks), Krylov iterations per kick. The kick's rows sit
-  // where the droplet is, so on many ranks a few do its work (bench/scaling-model).
-  if (kicks_ > 0) {
-    double rows_tot = 0, rows_max = 0;
-    PetscCallMPI(MPI_Allreduce(&kick_rows_sum_, &rows_tot, 1, MPI_DOUBLE, MPI_SUM, comm));
-    PetscCallMPI(MPI_Allreduce(&kick_rows_sum_, &rows_max, 1, MPI_DOUBLE, MPI_MAX, comm));
-    const size_t nk = kick_lo_.size();
-    std::vector<double> lo(nk), hi(nk);
-    PetscCallMPI(MPI_Allreduce(kick_lo_.data(), lo.data(), (int)nk, MPI_DOUBLE, MPI_MIN, comm));
-    PetscCallMPI(MPI_Allreduce(kick_hi_.data(), hi.data(), (int)nk, MPI_DOUBLE, MPI_MAX, comm));
-    double ext[3] = {0, 0, 0}, mid[3] = {0, 0, 0}, with_rows = 0;
-    for (size_t k = 0; k + 2 < nk; k += 3) {
-      if (!(hi[k] >= lo[k])) continue;  // no rows on any rank at this kick
-      with_rows += 1;
-      for (int d = 0; d < 3; ++d) {
-        if (!(hi[k + d] >= lo[k + d])) continue;
-        ext[d] += hi[k + d] - lo[k + d];
-        mid[d] += 0.5 * (hi[k + d] + lo[k + d]) - sim.domain.Lower()[d];
-      }
+      tab->Row("halo_bytes_per_evaluation_per_rank_max", w.bytes_max / std::max(evals, 1.0), "B"));
+  PetscFunctionReturn(0);
+}
+
+// Implicit kicks: rows per kick (all ranks, the most loaded rank), the rows' bounding box
+// (extent and centre, means over the kicks), Krylov iterations per kick. The kick's rows sit
+// where the droplet is, so on many ranks a few do its work (bench/scaling-model). Collective.
+PetscErrorCode CostMeter::AddImplicitKicks(Simulation &sim, const Totals &w, Table *tab) const {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = w.comm;
+  const double steps = w.steps, P = w.ranks;
+  double rows_tot = 0, rows_max = 0;
+  PetscCallMPI(MPI_Allreduce(&kick_rows_sum_, &rows_tot, 1, MPI_DOUBLE, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(&kick_rows_sum_, &rows_max, 1, MPI_DOUBLE, MPI_MAX, comm));
+  const size_t nk = kick_lo_.size();
+  std::vector<double> lo(nk), hi(nk);
+  PetscCallMPI(MPI_Allreduce(kick_lo_.data(), lo.data(), (int)nk, MPI_DOUBLE, MPI_MIN, comm));
+  PetscCallMPI(MPI_Allreduce(kick_hi_.data(), hi.data(), (int)nk, MPI_DOUBLE, MPI_MAX, comm));
+  double ext[3] = {0, 0, 0}, mid[3] = {0, 0, 0}, with_rows = 0;
+  for (size_t k = 0; k + 2 < nk; k += 3) {
+    if (!(hi[k] >= lo[k])) continue;  // no rows on any rank at this kick
+    with_rows += 1;
+    for (int d = 0; d < 3; ++d) {
+      if (!(hi[k + d] >= lo[k + d])) continue;
+      ext[d] += hi[k + d] - lo[k + d];
+      mid[d] += 0.5 * (hi[k + d] + lo[k + d]) - sim.domain.Lower()[d];
     }
-    PetscCall(line("implicit_kicks_per_step", kicks_ / std::max(steps, 1.0), "-"));
-    PetscCall(line("implicit_rows_mean", rows_tot / kicks_, "-"));
-    PetscCall(line("implicit_rows_per_rank_max", rows_max / kicks_, "-"));
-    PetscCall(line("implicit_rows_imbalance", rows_tot > 0 ? rows_max / (rows_tot / P) : 1.0,
-                   "max/mean"));
-    // the load of a rank in explicit particle evaluations, owned + w rows (w: -cost_kick_weight),
-    // most loaded over the mean
-    double load = owned_sum_ / std::max(steps, 1.0) + kick_weight_ * kick_rows_sum_ / kicks_,
-           load_max = 0, load_sum = 0;
-    PetscCallMPI(MPI_Allreduce(&load, &load_max, 1, MPI_DOUBLE, MPI_MAX, comm));
-    PetscCallMPI(MPI_Allreduce(&load, &load_sum, 1, MPI_DOUBLE, MPI_SUM, comm));
-    PetscCall(line("implicit_weighted_load_imbalance",
-                   load_sum > 0 ? load_max / (load_sum / P) : 1.0, "max/mean"));
-    const char *names[3] = {"implicit_extent_x", "implicit_extent_y", "implicit_extent_z"};
-    const char *centres[3] = {"implicit_centre_x", "implicit_centre_y",
-                              "implicit_centre_z"};  // from the domain's lower corner
-    for (int d = 0; d < 3; ++d)
-      PetscCall(line(names[d], with_rows > 0 ? ext[d] / with_rows : 0.0, "m"));
-    for (int d = 0; d < 3; ++d)
-      PetscCall(line(centres[d], with_rows > 0 ? mid[d] / with_rows : 0.0, "m"));
-    PetscCall(line("implicit_ksp_iterations_per_kick", kick_iterations_ / kicks_, "-"));
   }
-  // Projection. Step bounds of eq. (10) at rest: acoustic C1 h/(c + U0) ~ dx, viscous
-  // C2 h^2/nu ~ dx^2, surface tension C3 (rho h^3/(2 pi sigma))^1/2 ~ dx^1.5.
+  PetscCall(tab->Row("implicit_kicks_per_step", kicks_ / std::max(steps, 1.0), "-"));
+  PetscCall(tab->Row("implicit_rows_mean", rows_tot / kicks_, "-"));
+  PetscCall(tab->Row("implicit_rows_per_rank_max", rows_max / kicks_, "-"));
+  PetscCall(tab->Row("implicit_rows_imbalance", rows_tot > 0 ? rows_max / (rows_tot / P) : 1.0,
+                     "max/mean"));
+  // the load of a rank in explicit particle evaluations, owned + w rows (w: -cost_kick_weight),
+  // most loaded over the mean
+  double load = owned_sum_ / std::max(steps, 1.0) + kick_weight_ * kick_rows_sum_ / kicks_,
+         load_max = 0, load_sum = 0;
+  PetscCallMPI(MPI_Allreduce(&load, &load_max, 1, MPI_DOUBLE, MPI_MAX, comm));
+  PetscCallMPI(MPI_Allreduce(&load, &load_sum, 1, MPI_DOUBLE, MPI_SUM, comm));
+  PetscCall(tab->Row("implicit_weighted_load_imbalance",
+                     load_sum > 0 ? load_max / (load_sum / P) : 1.0, "max/mean"));
+  const char *names[3] = {"implicit_extent_x", "implicit_extent_y", "implicit_extent_z"};
+  const char *centres[3] = {"implicit_centre_x", "implicit_centre_y",
+                            "implicit_centre_z"};  // from the domain's lower corner
+  for (int d = 0; d < 3; ++d)
+    PetscCall(tab->Row(names[d], with_rows > 0 ? ext[d] / with_rows : 0.0, "m"));
+  for (int d = 0; d < 3; ++d)
+    PetscCall(tab->Row(centres[d], with_rows > 0 ? mid[d] / with_rows : 0.0, "m"));
+  PetscCall(tab->Row("implicit_ksp_iterations_per_kick", kick_iterations_ / kicks_, "-"));
+  PetscFunctionReturn(0);
+}
+
+// Projection. Step bounds of eq. (10) at rest: acoustic C1 h/(c + U0) ~ dx, viscous
+// C2 h^2/nu ~ dx^2, surface tension C3 (rho h^3/(2 pi sigma))^1/2 ~ dx^1.5.
+PetscErrorCode CostMeter::AddProjection(Simulation &sim, Real r, const Totals &w,
+                                        Table *tab) const {
+  PetscFunctionBeginUser;
   const TimeStepConstants &k = sim.integrator.Constants();
   const Real h = sim.scheme.Kernel().H(), U0 = sim.cfg.dx * r / t_unit_;
   Real dta = INFINITY, dtv = INFINITY, dts = INFINITY;
@@ -299,7 +370,7 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
                              0);  // IMEX: the implicit phases' viscosity leaves eq. (10)
   if (sim.scheme.Imex()) {
     bool some_explicit = false;
-    PetscCall(ReadImplicitPhases(comm, sim.materials, &implicit, &some_explicit));
+    PetscCall(ReadImplicitPhases(w.comm, sim.materials, &implicit, &some_explicit));
   }
   for (size_t i = 0; i < phases.size(); ++i) {
     const Phase &ph = phases[i];
@@ -312,29 +383,54 @@ PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
   const Real s = r / project_to_;
   const Real dt_r = std::min({dta, dtv, dts}),
              dt_p = std::min({dta * s, dtv * s * s, dts * s * std::sqrt(s)});
-  PetscCall(line("dt_bound_acoustic", dta, "s"));
-  PetscCall(line("dt_bound_viscous", dtv, "s"));
-  PetscCall(line("dt_bound_surface_tension", dts, "s"));
-  const double q = project_to_ / r;
-  const double N_p = N * q * q * q, steps_p = steps / span * dt_r / dt_p,
-               evals_p = steps_p * evals / std::max(steps, 1.0);
-  PetscCall(PetscPrintf(
-      comm,
+  PetscCall(tab->Row("dt_bound_acoustic", dta, "s"));
+  PetscCall(tab->Row("dt_bound_viscous", dtv, "s"));
+  PetscCall(tab->Row("dt_bound_surface_tension", dts, "s"));
+  const double q = project_to_ / r, steps = w.steps;
+  const double N_p = w.N * q * q * q, steps_p = steps / w.span * dt_r / dt_p,
+               evals_p = steps_p * w.evals / std::max(steps, 1.0);
+  char rule[512];
+  PetscCall(PetscSNPrintf(
+      rule, sizeof rule,
       "# projection to D0/dx = %g: N = N_r (%g/r)^3; dt = min(dt_ac s, dt_visc s^2, dt_st s^1.5) "
       "(implicit viscosity, IMEX or kdk: dt_visc of the explicit phases only), s = r/%g; "
       "steps/t* = steps_r/t* x dt_r/dt; core-h/t* = N x evaluations/t* / job_rhs_rate / 3600\n",
       (double)project_to_, (double)project_to_, (double)project_to_));
-  PetscCall(line("projected_resolution", project_to_, "D0/dx"));
-  PetscCall(line("projected_particles", N_p, "-"));
-  PetscCall(line("projected_steps_per_t_star", steps_p, "1/t*"));
-  PetscCall(line("projected_evaluations_per_t_star", evals_p, "1/t*"));
-  PetscCall(PetscPrintf(comm, "cost_projected_binding_term %s -\n",
-                        dt_p == dta * s       ? "convection"
-                        : dt_p == dtv * s * s ? "viscosity"
-                                              : "surface_tension"));
-  PetscCall(line("projected_core_hours_per_t_star", N_p * evals_p / rate / 3600, "core-h/t*"));
+  tab->Comment(rule);
+  PetscCall(tab->Row("projected_resolution", project_to_, "D0/dx"));
+  PetscCall(tab->Row("projected_particles", N_p, "-"));
+  PetscCall(tab->Row("projected_steps_per_t_star", steps_p, "1/t*"));
+  PetscCall(tab->Row("projected_evaluations_per_t_star", evals_p, "1/t*"));
+  tab->Word("projected_binding_term",
+            dt_p == dta * s       ? "convection"
+            : dt_p == dtv * s * s ? "viscosity"
+                                  : "surface_tension",
+            "-");
   PetscCall(
-      line("projected_core_hours_per_t_star_cpu", N_p * evals_p / rate_cpu / 3600, "core-h/t*"));
+      tab->Row("projected_core_hours_per_t_star", N_p * evals_p / w.rate / 3600, "core-h/t*"));
+  PetscCall(tab->Row("projected_core_hours_per_t_star_cpu", N_p * evals_p / w.rate_cpu / 3600,
+                     "core-h/t*"));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CostMeter::Print(Simulation &sim, Real r) {
+  PetscFunctionBeginUser;
+  if (!enabled_) PetscFunctionReturn(0);
+  if (!started_) {
+    PetscCall(PetscPrintf(sim.domain.Comm(), "# cost: the run ended before the window (t* >= %g)\n",
+                          (double)from_t_star_));
+    PetscFunctionReturn(0);
+  }
+  Totals w;
+  PetscCall(SumOverRanks(sim, &w));
+  Table tab;
+  PetscCall(AddWindow(sim, r, w, &tab));
+  PetscCall(AddBindingTerms(w, &tab));
+  PetscCall(AddEventShares(w, &tab));
+  PetscCall(AddHalo(w, &tab));
+  if (kicks_ > 0) PetscCall(AddImplicitKicks(sim, w, &tab));
+  PetscCall(AddProjection(sim, r, w, &tab));
+  PetscCall(tab.Print(w.comm));
   PetscFunctionReturn(0);
 }
 

@@ -37,8 +37,18 @@ class CostMeter {
     std::vector<double> event_time;
     std::vector<int> event_count;
   };
+  class Table;    // the report's lines, printed at once (cost_meter.cpp)
+  struct Totals;  // the window's sums and maxima over ranks (cost_meter.cpp)
   PetscErrorCode Take(Simulation &sim, Snapshot *s);
   PetscErrorCode Sample(Simulation &sim);
+  // The sections of Print, in its order; each adds its rows to the table.
+  PetscErrorCode SumOverRanks(Simulation &sim, Totals *w) const;
+  PetscErrorCode AddWindow(Simulation &sim, Real r, const Totals &w, Table *tab) const;
+  PetscErrorCode AddBindingTerms(const Totals &w, Table *tab) const;
+  PetscErrorCode AddEventShares(const Totals &w, Table *tab) const;
+  PetscErrorCode AddHalo(const Totals &w, Table *tab) const;
+  PetscErrorCode AddImplicitKicks(Simulation &sim, const Totals &w, Table *tab) const;
+  PetscErrorCode AddProjection(Simulation &sim, Real r, const Totals &w, Table *tab) const;
   bool enabled_ = false, started_ = false;
   Real from_t_star_ = 0, project_to_ = 41.7, t_unit_ = 1;  // t_unit_: D0/U0 [s]
   Real kick_weight_ = 7;                                   // -cost_kick_weight [-]
