@@ -26,10 +26,10 @@ PetscErrorCode RegisterImpactFields(Particles &particles) {
 Real ImpactReference::UN0() const { return U0 * std::cos(theta_deg * M_PI / 180); }
 Real ImpactReference::UT0() const { return U0 * std::sin(theta_deg * M_PI / 180); }
 
-PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
+namespace {
+// The case's reference values, checked before any option is read. Collective.
+PetscErrorCode CheckReference(MPI_Comm comm, const ImpactReference &r) {
   PetscFunctionBeginUser;
-  comm_ = comm;
-  const ImpactReference &r = ref_;
   PetscCheck(r.D0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "impact diagnostics: D0 must be > 0 m, got %g", (double)r.D0);
   PetscCheck(r.U0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -45,21 +45,59 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   const Real tn = std::hypot(r.tangent[0], r.tangent[1]);
   PetscCheck(std::fabs(tn - 1) < 1e-12, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "impact diagnostics: tangent must be a unit vector, |t| = %g", (double)tn);
+  PetscFunctionReturn(0);
+}
+}  // namespace
 
+// The options read as arrays and as strings, checked once the block is read.
+struct ImpactDiagnostics::ArrayOptions {
   char dir[PETSC_MAX_PATH_LEN], csv[PETSC_MAX_PATH_LEN];
-  PetscCall(PetscStrncpy(dir, output_dir_.c_str(), sizeof dir));
-  PetscCall(PetscStrncpy(csv, csv_name_.c_str(), sizeof csv));
-  Real point[8] = {r.impact_point[0],
-                   r.impact_point[1]};  // room beyond 2: extra values are seen, not dropped
-  PetscInt npoint = 8, ntimes = 65;     // at most 64 times; the 65th slot shows one too many
+  Real point[8] = {};                // room beyond 2: extra values are seen, not dropped
+  PetscInt npoint = 8, ntimes = 65;  // at most 64 times; the 65th slot shows one too many
   PetscBool point_set = PETSC_FALSE;
-  std::vector<Real> times(ntimes);
+  std::vector<Real> times = std::vector<Real>(65);
+};
+
+PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
+  PetscFunctionBeginUser;
+  comm_ = comm;
+  PetscCall(CheckReference(comm, ref_));
+  ArrayOptions a;
+  PetscCall(PetscStrncpy(a.dir, output_dir_.c_str(), sizeof a.dir));
+  PetscCall(PetscStrncpy(a.csv, csv_name_.c_str(), sizeof a.csv));
+  a.point[0] = ref_.impact_point[0];
+  a.point[1] = ref_.impact_point[1];
   PetscOptionsBegin(comm, "diag_", "Impact diagnostics (Sections 3.2, 4.1-4.4)", "impactsph");
+  PetscCall(ReadSeriesOptions(PetscOptionsObject, &a));
+  PetscCall(ReadPressureMapOptions(PetscOptionsObject, &a));
+  PetscOptionsEnd();
+  PetscCall(TakeOutputOptions(a));
+  PetscCall(CheckOptionRanges(a));
+  if (a.point_set) {
+    ref_.has_impact_point = true;
+    ref_.impact_point[0] = a.point[0];
+    ref_.impact_point[1] = a.point[1];
+  }
+  char *opts = nullptr;  // the options of the run, for summary.json
+  PetscCall(PetscOptionsGetAll(nullptr, &opts));
+  options_ = opts ? opts : "";
+  PetscCall(PetscFree(opts));
+  map_times_.assign(a.times.begin(), a.times.begin() + a.ntimes);
+  std::sort(map_times_.begin(), map_times_.end());
+  next_map_ = 0;
+  PetscFunctionReturn(0);
+}
+
+// The time series: its file, its progress line, its measures (Sections 3.2, 4.1-4.4) and
+// when it is written.
+PetscErrorCode ImpactDiagnostics::ReadSeriesOptions(PetscOptionItems *PetscOptionsObject,
+                                                    ArrayOptions *a) {
+  PetscFunctionBeginUser;
   PetscCall(OptionsString("-output_dir",
                           "Directory of the time series, summary.json and pressure maps", "impact",
-                          dir, dir, sizeof dir, nullptr));
-  PetscCall(OptionsString("-csv", "Time series file name inside -diag_output_dir", "impact", csv,
-                          csv, sizeof csv, nullptr));
+                          a->dir, a->dir, sizeof a->dir, nullptr));
+  PetscCall(OptionsString("-csv", "Time series file name inside -diag_output_dir", "impact", a->csv,
+                          a->csv, sizeof a->csv, nullptr));
   PetscCall(OptionsInt("-monitor", "Progress line every N samples (0: none) [-]", "impact",
                        monitor_every_, &monitor_every_, nullptr));
   PetscCall(OptionsReal(
@@ -88,13 +126,20 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
                         "impact", area_diameter_, &area_diameter_, nullptr));
   PetscCall(OptionsRealArray(
       "-impact_point", "Impact point x,y [m] (default: centroid of the first particles in contact)",
-      "impact", point, &npoint, &point_set));
+      "impact", a->point, &a->npoint, &a->point_set));
   PetscCall(OptionsReal("-tip_prominence",
                         "Depth of a dip of D* counted as a tip of a rolling cube [-]", "impact",
                         tip_prominence_, &tip_prominence_, nullptr));
+  PetscFunctionReturn(0);
+}
+
+// The (r, z) mean pressure maps of Figure 4: when, and their bins.
+PetscErrorCode ImpactDiagnostics::ReadPressureMapOptions(PetscOptionItems *PetscOptionsObject,
+                                                         ArrayOptions *a) {
+  PetscFunctionBeginUser;
   PetscCall(OptionsRealArray("-axisymmetric_pressure_times",
                              "t* after the impact at which to write the (r, z) mean pressure [-]",
-                             "impact", times.data(), &ntimes, nullptr));
+                             "impact", a->times.data(), &a->ntimes, nullptr));
   PetscCall(OptionsReal("-axisymmetric_dr", "Radial bin of the pressure map, in dx [-]", "impact",
                         map_dr_, &map_dr_, nullptr));
   PetscCall(OptionsReal("-axisymmetric_dz", "Axial bin of the pressure map, in dx [-]", "impact",
@@ -104,19 +149,30 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscCall(OptionsReal("-axisymmetric_zmax",
                         "Height of the pressure map above the wall, in D0 [-]", "impact", map_zmax_,
                         &map_zmax_, nullptr));
-  PetscOptionsEnd();
-  output_dir_ = dir;
-  csv_name_ = csv;
-  PetscCheck(csv[0] && !std::strchr(csv, '/'), comm, PETSC_ERR_ARG_WRONG,
+  PetscFunctionReturn(0);
+}
+
+// -diag_output_dir and -diag_csv checked and the directory made, before the first step rather
+// than after the run.
+PetscErrorCode ImpactDiagnostics::TakeOutputOptions(const ArrayOptions &a) {
+  PetscFunctionBeginUser;
+  output_dir_ = a.dir;
+  csv_name_ = a.csv;
+  PetscCheck(a.csv[0] && !std::strchr(a.csv, '/'), comm_, PETSC_ERR_ARG_WRONG,
              "-diag_csv must be a file name without '/', got '%s' (use -diag_output_dir for the "
              "directory)",
-             csv);
-  PetscCall(CheckPathLength(comm, "-diag_output_dir, -diag_csv", OutputPath(csv_name_)));
-  PetscCall(CheckPathLength(comm, "-diag_output_dir, -diag_csv (its units: FILE-metadata.json)",
+             a.csv);
+  PetscCall(CheckPathLength(comm_, "-diag_output_dir, -diag_csv", OutputPath(csv_name_)));
+  PetscCall(CheckPathLength(comm_, "-diag_output_dir, -diag_csv (its units: FILE-metadata.json)",
                             CsvMetadataPath(OutputPath(csv_name_))));
-  PetscCall(PrepareOutputDir(comm, "-diag_output_dir",
-                             output_dir_));  // before the first step, not after the run
-  PetscCallMPI(MPI_Comm_size(comm, &ranks_));
+  PetscCall(PrepareOutputDir(comm_, "-diag_output_dir", output_dir_));
+  PetscCallMPI(MPI_Comm_size(comm_, &ranks_));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImpactDiagnostics::CheckOptionRanges(const ArrayOptions &a) const {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = comm_;
   PetscCheck(monitor_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_monitor must be >= 0, got %d", (int)monitor_every_);
   PetscCheck(smooth_window_ >= 0 && std::isfinite(smooth_window_), comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -137,19 +193,19 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
   PetscCheck(flush_every_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_flush_every must be >= 0 samples (0: at checkpoints only), got %d",
              (int)flush_every_);
-  PetscCheck(ntimes <= 64, comm, PETSC_ERR_ARG_SIZ,
+  PetscCheck(a.ntimes <= 64, comm, PETSC_ERR_ARG_SIZ,
              "-diag_axisymmetric_pressure_times takes at most 64 times");
-  for (PetscInt k = 0; k < ntimes; ++k)
-    PetscCheck(times[k] >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+  for (PetscInt k = 0; k < a.ntimes; ++k)
+    PetscCheck(a.times[k] >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
                "-diag_axisymmetric_pressure_times must be >= 0 (t* after the impact), got %g",
-               (double)times[k]);
-  PetscCheck(!point_set || npoint == 2, comm, PETSC_ERR_ARG_WRONG,
-             "-diag_impact_point takes x,y (2 values), got %d", (int)npoint);
-  PetscCheck(!point_set || std::hypot(point[0], point[1]) <= 10 * ref_.D0, comm,
+               (double)a.times[k]);
+  PetscCheck(!a.point_set || a.npoint == 2, comm, PETSC_ERR_ARG_WRONG,
+             "-diag_impact_point takes x,y (2 values), got %d", (int)a.npoint);
+  PetscCheck(!a.point_set || std::hypot(a.point[0], a.point[1]) <= 10 * ref_.D0, comm,
              PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_impact_point (%g, %g) m must lie within 10 D0 = %g m of the droplet's axis (x "
              "= y = 0)",
-             (double)point[0], (double)point[1], (double)(10 * ref_.D0));
+             (double)a.point[0], (double)a.point[1], (double)(10 * ref_.D0));
   PetscCheck(IsFinitePositive(tip_prominence_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-diag_tip_prominence must be finite and > 0, got %g", (double)tip_prominence_);
   PetscCheck(IsFinitePositive(map_dr_) && IsFinitePositive(map_dz_) &&
@@ -158,18 +214,6 @@ PetscErrorCode ImpactDiagnostics::SetFromOptions(MPI_Comm comm) {
              "-diag_axisymmetric_dr, _dz (dx), _rmax, _zmax (D0) must be finite and > 0, got %g, "
              "%g, %g, %g",
              (double)map_dr_, (double)map_dz_, (double)map_rmax_, (double)map_zmax_);
-  if (point_set) {
-    ref_.has_impact_point = true;
-    ref_.impact_point[0] = point[0];
-    ref_.impact_point[1] = point[1];
-  }
-  char *opts = nullptr;  // the options of the run, for summary.json
-  PetscCall(PetscOptionsGetAll(nullptr, &opts));
-  options_ = opts ? opts : "";
-  PetscCall(PetscFree(opts));
-  map_times_.assign(times.begin(), times.begin() + ntimes);
-  std::sort(map_times_.begin(), map_times_.end());
-  next_map_ = 0;
   PetscFunctionReturn(0);
 }
 

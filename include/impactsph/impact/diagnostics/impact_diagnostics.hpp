@@ -211,6 +211,12 @@ class ImpactDiagnostics {
   std::string OutputPath(const std::string &name) const;
 
  private:
+  struct ArrayOptions;  // impact_diagnostics.cpp
+  // SetFromOptions' option groups (inside its PetscOptionsBegin/End) and checks, in its order
+  PetscErrorCode ReadSeriesOptions(PetscOptionItems *PetscOptionsObject, ArrayOptions *a);
+  PetscErrorCode ReadPressureMapOptions(PetscOptionItems *PetscOptionsObject, ArrayOptions *a);
+  PetscErrorCode TakeOutputOptions(const ArrayOptions &a);
+  PetscErrorCode CheckOptionRanges(const ArrayOptions &a) const;
   PetscErrorCode PressureMap(const Particles &particles, Real t_star_impact, int request);
   PetscErrorCode Monitor(const Particles &particles);
   PetscErrorCode Derive();
