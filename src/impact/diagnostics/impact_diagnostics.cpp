@@ -529,6 +529,27 @@ void RigidBodyMotion(const ExactSums &S, const ImpactReference &ref_, Real mu_, 
   }
 }
 
+// The contact area and spread factor of Methods 2, 3 and 4 (eq. 11) and the contact layer's
+// centroid, from the droplet's fixed-point sums; dz the layer's thickness [m].
+void ContactMeasures(const ExactSums &S, Real D0, Real dx, Real dz, ImpactSample *sp) {
+  ImpactSample &s = *sp;
+  const Real dx3 = dx * dx * dx, dx4 = dx3 * dx;
+  s.V_c = S.Value(kVc, dx3);
+  s.S_c = s.V_c / dz;                             // Method 2
+  s.D_star = 2.0 / D0 * std::sqrt(s.S_c / M_PI);  // eq. (11)
+  s.V_c3 = S.Value(kVc3, dx3);
+  s.S_c3 = s.V_c3 / dz;  // Method 3
+  s.D_star3 = 2.0 / D0 * std::sqrt(s.S_c3 / M_PI);
+  s.V_c4 = S.Value(kVc4, dx3);
+  s.S_c4 =
+      std::max<Real>(2 * s.S_c3 - s.V_c4 / dz, 0.0);  // Method 4: extrapolated to the wall plane
+  s.D_star4 = 2.0 / D0 * std::sqrt(s.S_c4 / M_PI);
+  if (s.V_c > 0) {
+    s.contact_xy[0] = S.Value(kVcR, dx4) / s.V_c;
+    s.contact_xy[1] = S.Value(kVcR + 1, dx4) / s.V_c;
+  }
+}
+
 // Method 1 (Section 3.2): cylindrical coordinates about (cx, cy), the largest radius per
 // sector of the contact-layer particles; empty sectors are left out of the mean. Collective.
 PetscErrorCode ContactDiameterMethod1(MPI_Comm comm_, const Real *x,
@@ -559,8 +580,35 @@ PetscErrorCode ContactDiameterMethod1(MPI_Comm comm_, const Real *x,
 
 }  // namespace
 
-// (About 90 lines: one check-out of the fields and one collective reduction, then the sample's
-// derived values in order; the per-particle pass and the rigid-body and Method 1 parts are apart.)
+// The time of impact and the impact point (Section 3.2): the first sample with n_trig > 0
+// droplet particles within -diag_impact_distance of the wall; the point given, or their
+// centroid.
+void ImpactDiagnostics::FindImpact(const ExactSums &S, long long n_trig) {
+  if (impact_index_ >= 0 || n_trig <= 0) return;
+  const Real dx = ref_.dx;
+  impact_index_ = (long)samples_.size();
+  if (ref_.has_impact_point) {
+    impact_xy_[0] = ref_.impact_point[0];
+    impact_xy_[1] = ref_.impact_point[1];
+  } else {
+    impact_xy_[0] = S.Value(kTrig, dx) / (Real)n_trig;
+    impact_xy_[1] = S.Value(kTrig + 1, dx) / (Real)n_trig;
+  }
+}
+
+// Figure 4: the (r, z) mean pressure maps whose t* after the impact the sample at t has reached.
+PetscErrorCode ImpactDiagnostics::WriteDueMaps(const Particles &particles, Real t) {
+  PetscFunctionBeginUser;
+  if (impact_index_ < 0) PetscFunctionReturn(0);
+  const Real ts = ref_.U0 * (t - samples_[impact_index_].t) / ref_.D0;
+  while (next_map_ < map_times_.size() && ts >= map_times_[next_map_]) {
+    PetscCall(PressureMap(particles, ts, (int)next_map_));
+    ++next_map_;
+  }
+  PetscFunctionReturn(0);
+}
+
+// One check-out of the fields and one collective reduction, then the sample's values in order.
 PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, PetscInt step) {
   PetscFunctionBeginUser;
   PetscCheck(comm_ != MPI_COMM_NULL, particles.Comm(), PETSC_ERR_ORDER,
@@ -577,7 +625,6 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   }
   const Real dx = ref_.dx, zw = ref_.z_wall, dz = contact_layer_ * dx, trig = impact_distance_ * dx;
   const Real mu_ = ref_.rho * dx * dx * dx, U0 = ref_.U0;  // units of the fixed-point sums
-  const Real dx3 = dx * dx * dx, dx4 = dx3 * dx;
   const bool flag = HasField(particles, field::kContact);
 
   PetscInt n;
@@ -609,31 +656,8 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   s.below_wall = (PetscInt)gcnt[kNBelow];
   s.z_min = gzmin;
   RigidBodyMotion(S, ref_, mu_, zw, &s);
-  s.V_c = S.Value(kVc, dx3);
-  s.S_c = s.V_c / dz;                                  // Method 2
-  s.D_star = 2.0 / ref_.D0 * std::sqrt(s.S_c / M_PI);  // eq. (11)
-  s.V_c3 = S.Value(kVc3, dx3);
-  s.S_c3 = s.V_c3 / dz;  // Method 3
-  s.D_star3 = 2.0 / ref_.D0 * std::sqrt(s.S_c3 / M_PI);
-  s.V_c4 = S.Value(kVc4, dx3);
-  s.S_c4 =
-      std::max<Real>(2 * s.S_c3 - s.V_c4 / dz, 0.0);  // Method 4: extrapolated to the wall plane
-  s.D_star4 = 2.0 / ref_.D0 * std::sqrt(s.S_c4 / M_PI);
-  if (s.V_c > 0) {
-    s.contact_xy[0] = S.Value(kVcR, dx4) / s.V_c;
-    s.contact_xy[1] = S.Value(kVcR + 1, dx4) / s.V_c;
-  }
-  // time of impact and impact point (Section 3.2)
-  if (impact_index_ < 0 && gcnt[kNTrig] > 0) {
-    impact_index_ = (long)samples_.size();
-    if (ref_.has_impact_point) {
-      impact_xy_[0] = ref_.impact_point[0];
-      impact_xy_[1] = ref_.impact_point[1];
-    } else {
-      impact_xy_[0] = S.Value(kTrig, dx) / (Real)gcnt[kNTrig];
-      impact_xy_[1] = S.Value(kTrig + 1, dx) / (Real)gcnt[kNTrig];
-    }
-  }
+  ContactMeasures(S, ref_.D0, dx, dz, &s);
+  FindImpact(S, gcnt[kNTrig]);
   // slip L: from the impact point to the contact centroid, in the plane of the wall
   if (impact_index_ < 0)
     s.slip = 0;
@@ -658,14 +682,7 @@ PetscErrorCode ImpactDiagnostics::Sample(const Particles &particles, Real t, Pet
   samples_.push_back(s);
   if (samples_.size() == 1) PetscCall(particles.GlobalSize(&total_particles_));
 
-  // Figure 4: the (r, z) mean pressure at the requested t* after the impact
-  if (impact_index_ >= 0) {
-    const Real ts = ref_.U0 * (t - samples_[impact_index_].t) / ref_.D0;
-    while (next_map_ < map_times_.size() && ts >= map_times_[next_map_]) {
-      PetscCall(PressureMap(particles, ts, (int)next_map_));
-      ++next_map_;
-    }
-  }
+  PetscCall(WriteDueMaps(particles, t));
   if (monitor_every_ > 0 && (samples_.size() - 1) % monitor_every_ == 0)
     PetscCall(Monitor(particles));
   PetscFunctionReturn(0);
@@ -704,17 +721,22 @@ PetscErrorCode ImpactDiagnostics::Monitor(const Particles &particles) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t_star_impact,
-                                              int request) {
+namespace {
+// The (r, z) bins of a pressure map (Figure 4) about the impact point, above the plate.
+struct MapBins {
+  int nr, nz;
+  Real dr, dz, rmax, zmax;  // [m]
+};
+
+// The particle sums of p [unit punit] and the particle counts per bin (ir nz + iz) of the
+// map's phases, centre the impact point. Collective.
+PetscErrorCode BinPressure(MPI_Comm comm, const Particles &particles, const MapBins &b,
+                           const std::vector<PetscInt> &phases, const Real centre[2], Real z_wall,
+                           Real punit, ExactSums *S, std::vector<long long> *gcnt) {
   PetscFunctionBeginUser;
-  const Real dr = map_dr_ * ref_.dx, dzb = map_dz_ * ref_.dx, rmax = map_rmax_ * ref_.D0,
-             zmax = map_zmax_ * ref_.D0;
-  const int nr = (int)std::ceil(rmax / dr - 1e-9), nz = (int)std::ceil(zmax / dzb - 1e-9);
-  const Real punit = ref_.rho * ref_.U0 * ref_.U0;
-  std::vector<PetscInt> phases = ref_.pressure_phases;
-  if (phases.empty()) phases.push_back(ref_.droplet_phase);
-  ExactSums S(nr * nz);
-  std::vector<long long> cnt((size_t)nr * nz, 0), gcnt((size_t)nr * nz);
+  const int nr = b.nr, nz = b.nz;
+  std::vector<long long> cnt((size_t)nr * nz, 0);
+  gcnt->resize((size_t)nr * nz);
   PetscInt n;
   Real *x, *p;
   PetscInt *phase;
@@ -724,18 +746,79 @@ PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t
   PetscCall(particles.GetField(field::kPhase, &phase));
   for (PetscInt i = 0; i < n; ++i) {
     if (std::find(phases.begin(), phases.end(), phase[i]) == phases.end()) continue;
-    const Real r = std::hypot(x[3 * i] - impact_xy_[0], x[3 * i + 1] - impact_xy_[1]),
-               z = x[3 * i + 2] - ref_.z_wall;
-    if (r >= rmax || z < 0 || z >= zmax) continue;
-    const int ir = std::min(nr - 1, (int)(r / dr)), iz = std::min(nz - 1, (int)(z / dzb));
-    S.Add(ir * nz + iz, p[i], punit);
+    const Real r = std::hypot(x[3 * i] - centre[0], x[3 * i + 1] - centre[1]),
+               z = x[3 * i + 2] - z_wall;
+    if (r >= b.rmax || z < 0 || z >= b.zmax) continue;
+    const int ir = std::min(nr - 1, (int)(r / b.dr)), iz = std::min(nz - 1, (int)(z / b.dz));
+    S->Add(ir * nz + iz, p[i], punit);
     ++cnt[(size_t)ir * nz + iz];
   }
   PetscCall(particles.RestoreField(field::kPhase, &phase));
   PetscCall(particles.RestoreField(field::kPressure, &p));
   PetscCall(particles.RestoreField(field::kPosition, &x));
-  PetscCall(S.Reduce(comm_));
-  PetscCallMPI(MPI_Allreduce(cnt.data(), gcnt.data(), nr * nz, MPI_LONG_LONG, MPI_SUM, comm_));
+  PetscCall(S->Reduce(comm));
+  PetscCallMPI(MPI_Allreduce(cnt.data(), gcnt->data(), nr * nz, MPI_LONG_LONG, MPI_SUM, comm));
+  PetscFunctionReturn(0);
+}
+
+// Writes the map taken at t* after the impact (t_requested asked for) to path and its units
+// beside it (rank 0); false with a message on failure.
+bool WriteMapFile(const std::string &path, const MapBins &b, const ExactSums &S,
+                  const std::vector<long long> &gcnt, Real punit, Real t_star_impact,
+                  Real t_requested, std::string *error) {
+  FILE *fp = std::fopen(path.c_str(), "w");
+  if (!fp) {
+    *error = "cannot write " + path + " (-diag_output_dir)";
+    return false;
+  }
+  // axisymmetric mean: particle average of p over the annulus [r, r + dr) x [z, z + dz)
+  // the header of names, the units in the sidecar pressure_rz_NN.csv-metadata.json
+  // (core/csv_table.hpp)
+  static const std::vector<CsvColumn> columns = {
+      {"t_star_impact", "-", "double", "t* after the impact of the sample the map is taken at"},
+      {"t_star_requested", "-", "double",
+       "the t* after the impact asked for (-diag_axisymmetric_pressure_times)"},
+      {"r", "m", "double", "radius of the annulus' centre from the impact point"},
+      {"z", "m", "double", "height of the bin's centre above the plate surface z_wall"},
+      {"particles", "-", "integer", "particles of the map's phases in the bin"},
+      {"p_mean", "Pa", "double",
+       "particle mean of the pressure p over the bin (nan: no particle)"}};
+  std::fputs(CsvHeader(columns).c_str(), fp);
+  const int nr = b.nr, nz = b.nz;
+  for (int ir = 0; ir < nr; ++ir)
+    for (int iz = 0; iz < nz; ++iz) {
+      const long long c = gcnt[(size_t)ir * nz + iz];
+      const double pm = c > 0 ? (double)(S.Value(ir * nz + iz, punit) / (Real)c) : NAN;
+      std::fprintf(fp, "%.6e,%.6e,%.6e,%.6e,%lld,%.9e\n", (double)t_star_impact,
+                   (double)t_requested, (double)((ir + 0.5) * b.dr), (double)((iz + 0.5) * b.dz), c,
+                   pm);
+    }
+  if (std::fclose(fp) != 0) {
+    *error = "cannot write " + path + " (-diag_output_dir): " + std::strerror(errno);
+    return false;
+  }
+  return WriteCsvMetadata(
+      path, columns,
+      "impactsph axisymmetric pressure map: one row per (r, z) bin about the impact point", error);
+}
+}  // namespace
+
+PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t_star_impact,
+                                              int request) {
+  PetscFunctionBeginUser;
+  MapBins b;
+  b.dr = map_dr_ * ref_.dx;
+  b.dz = map_dz_ * ref_.dx;
+  b.rmax = map_rmax_ * ref_.D0;
+  b.zmax = map_zmax_ * ref_.D0;
+  b.nr = (int)std::ceil(b.rmax / b.dr - 1e-9);
+  b.nz = (int)std::ceil(b.zmax / b.dz - 1e-9);
+  const Real punit = ref_.rho * ref_.U0 * ref_.U0;
+  std::vector<PetscInt> phases = ref_.pressure_phases;
+  if (phases.empty()) phases.push_back(ref_.droplet_phase);
+  ExactSums S(b.nr * b.nz);
+  std::vector<long long> gcnt;
+  PetscCall(BinPressure(comm_, particles, b, phases, impact_xy_, ref_.z_wall, punit, &S, &gcnt));
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
   char name[64];
@@ -743,47 +826,9 @@ PetscErrorCode ImpactDiagnostics::PressureMap(const Particles &particles, Real t
   const std::string path = OutputPath(name);
   std::string error;
   int ok = 1;
-  FILE *fp = nullptr;
-  if (rank == 0) {
-    ok = MakeOutputDir(&error);
-    if (ok) fp = std::fopen(path.c_str(), "w");
-    if (ok && !fp) {
-      ok = 0;
-      error = "cannot write " + path + " (-diag_output_dir)";
-    }
-  }
-  if (fp) {
-    // axisymmetric mean: particle average of p over the annulus [r, r + dr) x [z, z + dz)
-    // the header of names, the units in the sidecar pressure_rz_NN.csv-metadata.json
-    // (core/csv_table.hpp)
-    static const std::vector<CsvColumn> columns = {
-        {"t_star_impact", "-", "double", "t* after the impact of the sample the map is taken at"},
-        {"t_star_requested", "-", "double",
-         "the t* after the impact asked for (-diag_axisymmetric_pressure_times)"},
-        {"r", "m", "double", "radius of the annulus' centre from the impact point"},
-        {"z", "m", "double", "height of the bin's centre above the plate surface z_wall"},
-        {"particles", "-", "integer", "particles of the map's phases in the bin"},
-        {"p_mean", "Pa", "double",
-         "particle mean of the pressure p over the bin (nan: no particle)"}};
-    std::fputs(CsvHeader(columns).c_str(), fp);
-    for (int ir = 0; ir < nr; ++ir)
-      for (int iz = 0; iz < nz; ++iz) {
-        const long long c = gcnt[(size_t)ir * nz + iz];
-        const double pm = c > 0 ? (double)(S.Value(ir * nz + iz, punit) / (Real)c) : NAN;
-        std::fprintf(fp, "%.6e,%.6e,%.6e,%.6e,%lld,%.9e\n", (double)t_star_impact,
-                     (double)map_times_[request], (double)((ir + 0.5) * dr),
-                     (double)((iz + 0.5) * dzb), c, pm);
-      }
-    if (std::fclose(fp) != 0) {
-      ok = 0;
-      error = "cannot write " + path + " (-diag_output_dir): " + std::strerror(errno);
-    }
-    if (ok)
-      ok = WriteCsvMetadata(
-          path, columns,
-          "impactsph axisymmetric pressure map: one row per (r, z) bin about the impact point",
-          &error);
-  }
+  if (rank == 0)
+    ok = MakeOutputDir(&error) &&
+         WriteMapFile(path, b, S, gcnt, punit, t_star_impact, map_times_[request], &error);
   PetscCall(RootCheck(ok, error));
   PetscCall(PetscPrintf(comm_, "impact: wrote %s (t* after impact %.4f)\n", path.c_str(),
                         (double)t_star_impact));

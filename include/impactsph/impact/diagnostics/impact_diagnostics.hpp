@@ -28,6 +28,7 @@
 
 namespace impactsph {
 
+class ExactSums;
 class Integrator;
 struct StateSection;
 
@@ -217,6 +218,8 @@ class ImpactDiagnostics {
   PetscErrorCode ReadPressureMapOptions(PetscOptionItems *PetscOptionsObject, ArrayOptions *a);
   PetscErrorCode TakeOutputOptions(const ArrayOptions &a);
   PetscErrorCode CheckOptionRanges(const ArrayOptions &a) const;
+  void FindImpact(const ExactSums &sums, long long n_trig);
+  PetscErrorCode WriteDueMaps(const Particles &particles, Real t);
   PetscErrorCode PressureMap(const Particles &particles, Real t_star_impact, int request);
   PetscErrorCode Monitor(const Particles &particles);
   PetscErrorCode Derive();
