@@ -284,10 +284,6 @@ PetscErrorCode Scheme::RefreshGhosts(unsigned fields) {
   PetscFunctionReturn(0);
 }
 
-// One evaluation of eq. (4): positions to the neighbourhood, then the units group by group;
-// before a unit that reads a field of its neighbours written since the last refresh, the
-// stale fields are refreshed together. After the forces: du/dt = force / rho, then the
-// accelerations.
 bool Scheme::Runs(const Term &unit, EvalPart part) const {
   if (part == EvalPart::kAll || unit.Group() == TermGroup::kState) return true;
   // f_I needs of the boundary units only the fields the implicit units read (the walls'
@@ -297,13 +293,27 @@ bool Scheme::Runs(const Term &unit, EvalPart part) const {
   return (part == EvalPart::kImplicit) == unit.ImplicitCapable();
 }
 
+// One evaluation of eq. (4): positions to the neighbourhood, then the units group by group;
+// before a unit that reads a field of its neighbours written since the last refresh, the
+// stale fields are refreshed together. After the forces: du/dt = force / rho, then the
+// accelerations.
 PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPart part) {
   PetscFunctionBeginUser;
-  const int dim = e_.dim;
+  bool same_x;
+  PetscCall(UpdatePositions(x, &same_x));
+  BeginEvaluation(x, u, part);
+  PetscCall(ApplyUnits(part, same_x));
+  StoreAccelerations(part, dudt);
+  PetscFunctionReturn(0);
+}
+
+// The neighbourhood at the owned positions x, unless they are those of the last evaluation
+// (IMEX: the IFunction at the previous stage's value): then the cell list and the
+// position-only state units keep their results (*same_x).
+PetscErrorCode Scheme::UpdatePositions(const Real *x, bool *same_x) {
+  PetscFunctionBeginUser;
   const PetscInt n = nb_.NumOwned(), nt = nb_.NumTotal();
-  // The positions of the last evaluation again (IMEX: the IFunction at the previous stage's
-  // value): the cell list and the position-only state units keep their results.
-  const size_t nx = (size_t)n * dim;
+  const size_t nx = (size_t)n * e_.dim;
   // A decision of all ranks: the neighbour update is collective (a rank whose particles did
   // not move, e.g. only walls and fluid at rest, must not skip it alone).
   int same_local = reuse_state_ && positions_valid_ && positions_.size() == nx &&
@@ -311,8 +321,8 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   int same_all = same_local;
   if (reuse_state_)
     PetscCallMPI(MPI_Allreduce(&same_local, &same_all, 1, MPI_INT, MPI_MIN, domain_->Comm()));
-  const bool same_x = same_all != 0;
-  if (!same_x) {
+  *same_x = same_all != 0;
+  if (!*same_x) {
     PetscCall(nb_.Update(x));
     const CellList &cells = nb_.Cells();
     e_.s.phase.resize(nt);
@@ -323,6 +333,13 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
     positions_valid_ = true;
     ++e_.positions_version;
   }
+  PetscFunctionReturn(0);
+}
+
+// The evaluation's input (x, u) and its owned outputs sized, the force zeroed.
+void Scheme::BeginEvaluation(const Real *x, const Real *u, EvalPart part) {
+  const int dim = e_.dim;
+  const PetscInt n = nb_.NumOwned(), nt = nb_.NumTotal();
   e_.part = part;
   e_.n = n;
   e_.n_total = nt;
@@ -338,19 +355,23 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
   e_.prescribed.resize(n);
   e_.drift.clear();
   for (PetscInt i = 0; i < n; ++i) e_.prescribed[i] = materials_->Get((int)e_.phase[i]).IsWall();
+}
+
+// The units of this part in run order; before a unit that reads a field of its neighbours
+// written since the last refresh, the stale fields are refreshed together. The forces become
+// accelerations before the first acceleration unit (or at the end).
+PetscErrorCode Scheme::ApplyUnits(EvalPart part, bool same_x) {
+  PetscFunctionBeginUser;
   unsigned stale = kFieldV | kFieldRho | kFieldP | kFieldNu | kFieldU;
   bool accelerations = false;
-  auto to_accelerations = [&]() {  // eq. (4): rho du/dt = sum of the force densities
-    for (PetscInt i = 0; i < n; ++i)
-      for (int d = 0; d < dim; ++d)
-        e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
-    accelerations = true;
-  };
   for (auto &unit : units_) {
     if (!Runs(*unit, part)) continue;
     if (same_x && unit->PositionsOnly())
       continue;  // its owned output (e_.V, rho, p, nu) is that of these positions
-    if (unit->Group() == TermGroup::kAcceleration && !accelerations) to_accelerations();
+    if (unit->Group() == TermGroup::kAcceleration && !accelerations) {
+      ToAccelerations();
+      accelerations = true;
+    }
     if (unit->ReadsNeighbours() & stale) {
       PetscCall(RefreshGhosts(stale));
       stale = 0;
@@ -360,7 +381,24 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
     PetscCall(PetscLogEventEnd(unit->Event(), 0, 0, 0, 0));
     stale |= unit->Writes();
   }
-  if (!accelerations) to_accelerations();
+  if (!accelerations) ToAccelerations();
+  PetscFunctionReturn(0);
+}
+
+// Eq. (4): rho du/dt = sum of the force densities (prescribed particles: 0).
+void Scheme::ToAccelerations() {
+  const int dim = e_.dim;
+  const PetscInt n = e_.n;
+  for (PetscInt i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d)
+      e_.accel[dim * i + d] = e_.prescribed[i] ? 0.0 : e_.force[dim * i + d] / e_.rho[i];
+}
+
+// du/dt of this part into dudt, and |a| for eq. (10): of the whole right-hand side (IMEX: from
+// the last evaluation of each part).
+void Scheme::StoreAccelerations(EvalPart part, Real *dudt) {
+  const int dim = e_.dim;
+  const PetscInt n = e_.n;
   amag_.resize(n);
   if (part == EvalPart::kAll) {
     for (PetscInt i = 0; i < n; ++i) {
@@ -372,9 +410,8 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
       }
       amag_[i] = std::sqrt(a2);
     }
-    PetscFunctionReturn(0);
+    return;
   }
-  // IMEX: |a| for eq. (10) from the last evaluation of each part
   std::vector<Real> &mine = accel_part_[part == EvalPart::kImplicit],
                     &other = accel_part_[part != EvalPart::kImplicit];
   mine.assign(e_.accel.begin(), e_.accel.end());
@@ -388,7 +425,6 @@ PetscErrorCode Scheme::Evaluate(const Real *x, const Real *u, Real *dudt, EvalPa
     }
     amag_[i] = std::sqrt(a2);
   }
-  PetscFunctionReturn(0);
 }
 
 PetscErrorCode Scheme::AssembleImplicitJacobian(Real shift, Mat J) {

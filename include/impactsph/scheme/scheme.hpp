@@ -102,6 +102,12 @@ class Scheme {
   PetscErrorCode CreateUnits(const std::vector<std::string> &names, bool some_explicit);
   PetscErrorCode CheckStateFields() const;
   PetscErrorCode RefreshGhosts(unsigned fields);
+  // the steps of Evaluate
+  PetscErrorCode UpdatePositions(const Real *x, bool *same_x);
+  void BeginEvaluation(const Real *x, const Real *u, EvalPart part);
+  PetscErrorCode ApplyUnits(EvalPart part, bool same_x);
+  void ToAccelerations();
+  void StoreAccelerations(EvalPart part, Real *dudt);
   PetscErrorCode Insert(std::unique_ptr<Term> unit);
   PetscErrorCode ImplicitRowsOf(Real shift, Mat J, bool written_only);
   bool setup_ = false;
