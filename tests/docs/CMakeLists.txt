@@ -5,8 +5,9 @@
 # over the cases). docs_version: impactsph -version prints the version the build recorded.
 # docs_layering: the layering of docs/architecture.md on the #include lines of src/ and include/
 # (check_layering.py): no folder-level cycle, no engine folder includes a package (impact/,
-# verification/), neither package includes the other; docs_layering_self_test: the check fails on
-# scratch copies with an injected include of each kind.
+# verification/, and the case package outside src/, tests/case_package/), no package includes
+# another; docs_layering_self_test: the check fails on scratch copies with an injected include of
+# each kind.
 add_test(NAME docs_columns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/columns.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:impactsph-app>
                  ${CMAKE_CURRENT_BINARY_DIR}/columns)

@@ -3,13 +3,15 @@
 """The layering of docs/architecture.md, checked on the code: reads every #include of src/ and
 include/ that names a project header ("impactsph/..." or a private header beside the file),
 maps each file to its folder (include/impactsph/X/... and src/X/... are the same folder X) and
-derives the folder-level dependencies. Fails when
+derives the folder-level dependencies. The case package outside the source tree,
+tests/case_package/ (issue 36: a case over the engine with no edit of it), is read too, as a
+package of its own. Fails when
 
 - two or more folders include each other, directly or through others (a folder-level cycle);
 - a folder of the engine (every folder outside the packages and the application) includes a
   header of a package: the impact package (impact/...) or the verification package
   (verification/...);
-- one package includes the other (each sits on the engine only);
+- one package includes another (each sits on the engine only), tests/case_package/ included;
 - anything but the application includes the application (app/).
 
 usage: check_layering.py SOURCE_DIR          the check; prints the folder graph
@@ -17,7 +19,8 @@ usage: check_layering.py SOURCE_DIR          the check; prints the folder graph
                                              on a scratch copy of src/ and include/: the copy
                                              passes, and fails once an engine header includes
                                              the impact package, once two folders include each
-                                             other, and once one package includes the other
+                                             other, once one package includes the other and
+                                             once the case package includes one
 """
 import os
 import re
@@ -26,6 +29,8 @@ import sys
 import tempfile
 
 PACKAGES = ("impact", "verification")  # first path component of a package's folders
+# Packages outside src/ and include/ (a folder of the source tree each, one folder to the check).
+OUTSIDE_PACKAGES = ("tests/case_package",)
 APPLICATION = "app"
 INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]*"([^"]+)"', re.M)
 SOURCE_SUFFIXES = (".cpp", ".hpp", ".h", ".c", ".cc")
@@ -34,6 +39,9 @@ SOURCE_SUFFIXES = (".cpp", ".hpp", ".h", ".c", ".cc")
 def folder_of(rel):
     """The folder of a file given relative to SOURCE_DIR, or None outside src/ and include/impactsph/."""
     parts = rel.split("/")
+    for top in OUTSIDE_PACKAGES:
+        if rel.startswith(top + "/"):
+            return top
     if parts[0] == "src" and len(parts) > 2:
         return "/".join(parts[1:-1])
     if parts[:2] == ["include", "impactsph"] and len(parts) > 3:
@@ -42,6 +50,8 @@ def folder_of(rel):
 
 
 def kind(folder):
+    if folder in OUTSIDE_PACKAGES:
+        return folder
     top = folder.split("/")[0]
     if top == APPLICATION:
         return "application"
@@ -53,7 +63,7 @@ def kind(folder):
 def read_edges(src):
     """{(from folder, to folder): [(file, line, included)]}, the folders of every file."""
     edges, folders = {}, set()
-    for top in ("src", "include/impactsph"):
+    for top in ("src", "include/impactsph") + OUTSIDE_PACKAGES:
         for root, _, files in os.walk(os.path.join(src, top)):
             for name in sorted(files):
                 if not name.endswith(SOURCE_SUFFIXES):
@@ -134,9 +144,9 @@ def check(src, verbose=True):
         ka, kb = kind(a), kind(b)
         if kb == "application" and ka != "application":
             errors.append(f"{a} includes the application {b}: {where(edges, a, b)}")
-        elif ka == "engine" and kb in PACKAGES:
+        elif ka == "engine" and kb in PACKAGES + OUTSIDE_PACKAGES:
             errors.append(f"the engine folder {a} includes the {kb} package ({b}): {where(edges, a, b)}")
-        elif ka in PACKAGES and kb in PACKAGES and ka != kb:
+        elif ka in PACKAGES + OUTSIDE_PACKAGES and kb in PACKAGES + OUTSIDE_PACKAGES and ka != kb:
             errors.append(f"the {ka} package ({a}) includes the {kb} package ({b}): {where(edges, a, b)}")
     if verbose:
         for f in sorted(folders):
@@ -164,10 +174,12 @@ def self_test(src):
          '#include "impactsph/time/integrator.hpp"'),
         ("one package includes the other", "src/impact/case/impact_case.cpp",
          '#include "impactsph/verification/verify.hpp"'),
+        ("the case package includes a package", "tests/case_package/inclined_droplet.cpp",
+         '#include "impactsph/verification/verify.hpp"'),
     ]
     for what, rel, line in cases:
         with tempfile.TemporaryDirectory() as tmp:
-            for top in ("src", "include"):
+            for top in ("src", "include") + OUTSIDE_PACKAGES:
                 shutil.copytree(os.path.join(src, top), os.path.join(tmp, top))
             if rel is not None:
                 inject(tmp, rel, line)
