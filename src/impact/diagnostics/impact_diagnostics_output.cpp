@@ -167,6 +167,129 @@ const std::vector<CsvColumn> &ImpactColumns() {
   return columns;
 }
 
+// summary.json's "units": the unit of every dimensional entry ("-": dimensionless; "t*": U0 t /
+// D0 from the impact).
+void UnitsJSON(FILE *fp) {
+  std::fprintf(
+      fp,
+      "  \"units\": {\"inputs.D0\": \"m\", \"inputs.U0\": \"m/s\", \"inputs.theta_i\": \"deg\", "
+      "\"inputs.U_N0\": \"m/s\", "
+      "\"inputs.U_T0\": \"m/s\", \"inputs.tangent\": \"-\", \"inputs.rho\": \"kg/m^3\", "
+      "\"inputs.mu\": \"Pa s\", "
+      "\"inputs.sigma\": \"N/m\", \"inputs.rho_gas\": \"kg/m^3\", \"inputs.mu_gas\": \"Pa s\", "
+      "\"inputs.dx\": \"m\", "
+      "\"inputs.D0_over_dx\": \"-\", \"inputs.z_wall\": \"m\", \"inputs.droplet_particles\": "
+      "\"-\", "
+      "\"inputs.total_particles\": \"-\", \"inputs.Re\": \"-\", \"inputs.We\": \"-\", "
+      "\"inputs.Oh\": \"-\", "
+      "\"settings.smooth_window_t_star\": \"t*\", \"settings.impact_distance_dx\": \"dx\", "
+      "\"settings.contact_layer_dx\": \"dx\", \"settings.sectors\": \"-\", "
+      "\"settings.pressure_min_contact\": \"-\", \"settings.pressure_area_diameter_D0\": \"D0\", "
+      "\"settings.tip_prominence\": \"-\", \"samples\": \"-\", \"t_last\": \"s\", "
+      "\"characteristic.t_impact\": \"s\", "
+      "\"characteristic.impact_point\": \"m\", \"characteristic.D_star_end\": \"-\", "
+      "\"characteristic.D_star_m1_end\": \"-\", "
+      "\"characteristic.T95_D\": \"t*\", \"characteristic.D_star3_end\": \"-\", "
+      "\"characteristic.T95_D3\": \"t*\", "
+      "\"characteristic.D_star4_end\": \"-\", \"characteristic.T95_D4\": \"t*\", "
+      "\"characteristic.*.max\": \"-\", \"characteristic.*.T_max\": \"t*\", "
+      "\"characteristic.*.T_5\": \"t*\", \"characteristic.*.mean\": \"-\", "
+      "\"characteristic.L_star_end\": \"-\", "
+      "\"characteristic.slip_end_over_D0\": \"-\", \"characteristic.roll_angle_end_deg\": \"deg\", "
+      "\"characteristic.tips\": \"-\", "
+      "\"characteristic.q_*\": \"-\", \"characteristic.impulse_*\": \"-\", "
+      "\"table4_correlation.T_*\": \"t*\", "
+      "\"table4_correlation.*\": \"-\", \"run.*\": \"see run_units\"},\n");
+}
+
+// summary.json's "inputs": the case's reference values and its numbers Re, We, Oh.
+void InputsJSON(FILE *fp, const ImpactReference &r, int droplet_particles, int total_particles) {
+  const Real Re = r.rho * r.U0 * r.D0 / r.mu, We = r.rho * r.U0 * r.U0 * r.D0 / r.sigma;
+  const Real Oh = r.mu / std::sqrt(r.rho * r.sigma * r.D0);
+  std::fprintf(fp, "  \"inputs\": {\n");
+  std::fprintf(fp, "    \"label\": %s,\n", Quote(r.label).c_str());
+  std::fprintf(fp, "    \"D0\": %s, \"D0_unit\": \"m\",\n", Num(r.D0).c_str());
+  std::fprintf(fp, "    \"U0\": %s, \"U0_unit\": \"m/s\",\n", Num(r.U0).c_str());
+  std::fprintf(fp, "    \"theta_i\": %s, \"theta_i_unit\": \"deg\",\n", Num(r.theta_deg).c_str());
+  std::fprintf(fp, "    \"U_N0\": %s, \"U_T0\": %s,\n", Num(r.UN0()).c_str(), Num(r.UT0()).c_str());
+  std::fprintf(fp, "    \"tangent\": [%s, %s],\n", Num(r.tangent[0]).c_str(),
+               Num(r.tangent[1]).c_str());
+  std::fprintf(fp, "    \"rho\": %s, \"mu\": %s, \"sigma\": %s, \"rho_gas\": %s, \"mu_gas\": %s,\n",
+               Num(r.rho).c_str(), Num(r.mu).c_str(), Num(r.sigma).c_str(), Num(r.rho_gas).c_str(),
+               Num(r.mu_gas).c_str());
+  std::fprintf(fp, "    \"dx\": %s, \"D0_over_dx\": %s, \"z_wall\": %s,\n", Num(r.dx).c_str(),
+               Num(r.D0 / r.dx).c_str(), Num(r.z_wall).c_str());
+  std::fprintf(fp, "    \"droplet_particles\": %d, \"total_particles\": %d,\n", droplet_particles,
+               total_particles);
+  std::fprintf(fp, "    \"Re\": %s, \"We\": %s, \"Oh\": %s\n  },\n", Num(Re).c_str(),
+               Num(We).c_str(), Num(Oh).c_str());
+}
+
+// summary.json's characteristic values (Section 4.2); a run that stopped early has them under
+// another key, so that no reader takes them for results.
+void CharacteristicJSON(FILE *fp, const ImpactSummary &R, bool final) {
+  std::fprintf(fp, "  \"%s\": {\n    \"times_from\": \"impact, t* = U0 (t - t_impact) / D0\",\n",
+               final ? "characteristic" : "characteristic_so_far");
+  std::fprintf(fp, "    \"impacted\": %s, \"t_impact\": %s, \"impact_point\": [%s, %s],\n",
+               R.impacted ? "true" : "false", Num(R.t_impact).c_str(),
+               Num(R.impact_point[0]).c_str(), Num(R.impact_point[1]).c_str());
+  std::fprintf(fp, "    \"D_star_end\": %s, \"D_star_m1_end\": %s, \"T95_D\": %s,\n",
+               Num(R.D_star_end).c_str(), Num(R.D_star_m1_end).c_str(),
+               Num(R.T95_found ? R.T95_D : NAN).c_str());
+  PulseJSON(fp, "F_N", R.F_N, false);
+  PulseJSON(fp, "p_N", R.p_N, false);
+  PulseJSON(fp, "tau", R.tau, false);
+  ContactJSON(fp, 3, R.m3);
+  ContactJSON(fp, 4, R.m4);
+  PulseJSON(fp, "p_Nf", R.p_Nf, false);
+  std::fprintf(fp,
+               "    \"L_star_end\": %s, \"slip_end_over_D0\": %s, \"roll_angle_end_deg\": %s, "
+               "\"tips\": %d,\n",
+               Num(R.L_star_end).c_str(), Num(R.slip_end_over_D0).c_str(),
+               Num(R.roll_angle_end).c_str(), R.tips);
+  std::fprintf(
+      fp, "    \"q_N_start\": %s, \"q_N_end\": %s, \"impulse_N\": %s, \"impulse_N_raw\": %s,\n",
+      Num(R.q_N_start).c_str(), Num(R.q_N_end).c_str(), Num(R.impulse_N).c_str(),
+      Num(R.impulse_N_raw).c_str());
+  std::fprintf(fp, "    \"q_T_start\": %s, \"q_T_end\": %s, \"impulse_T\": %s\n  },\n",
+               Num(R.q_T_start).c_str(), Num(R.q_T_end).c_str(), Num(R.impulse_T).c_str());
+}
+
+// eq. (18) with Table 4 at this case's parameters (normal impact of a sphere).
+void Table4JSON(FILE *fp, const ImpactReference &r) {
+  std::fprintf(fp, "  \"table4_correlation\": {\n");
+  const size_t nc = sizeof kTable4 / sizeof kTable4[0];
+  for (size_t k = 0; k < nc; ++k) {
+    const Correlation &c = kTable4[k];
+    const Real v = c.a * std::pow(r.UN0() / 241.0, c.b) * std::pow(r.D0 / 24.7e-6, c.c) *
+                   std::pow(r.mu / 11.0, c.d) * std::pow(r.rho / 2665.0, c.e);
+    std::fprintf(fp, "    %s: %s%s\n", Quote(c.name).c_str(), Num(v).c_str(),
+                 k + 1 < nc ? "," : "");
+  }
+  std::fprintf(fp, "  },\n");
+}
+
+// The run's results (also printed), one per line; run_units gives their units, run_notes why a
+// null is not measured.
+void RunJSON(FILE *fp, const std::vector<RunResult> &results) {
+  std::fprintf(fp, "  \"run\": {\n");
+  for (size_t k = 0; k < results.size(); ++k)
+    std::fprintf(fp, "    %s: %s%s\n", Quote(results[k].name).c_str(),
+                 Num(results[k].value).c_str(), k + 1 < results.size() ? "," : "");
+  std::fprintf(fp, "  },\n  \"run_units\": {");
+  for (size_t k = 0; k < results.size(); ++k)
+    std::fprintf(fp, "%s: %s%s", Quote(results[k].name).c_str(), Quote(results[k].unit).c_str(),
+                 k + 1 < results.size() ? ", " : "");
+  std::fprintf(fp, "},\n  \"run_notes\": {");  // why a null of "run" is not measured
+  const char *sep = "";
+  for (const RunResult &r : results)
+    if (!r.note.empty()) {
+      std::fprintf(fp, "%s%s: %s", sep, Quote(r.name).c_str(), Quote(r.note).c_str());
+      sep = ", ";
+    }
+  std::fprintf(fp, "},\n");
+}
+
 bool CloseAndRename(FILE *fp, const std::string &tmp, const std::string &path, const char *option,
                     std::string *error) {
   return CloseAndRenameFile(fp, tmp, path, std::string(" (") + option + ")", error);
@@ -195,117 +318,154 @@ PetscErrorCode ImpactDiagnostics::RootCheck(int ok, const std::string &error) co
   PetscFunctionReturn(0);
 }
 
-// (About 85 lines: the derived series in the order in which the later ones use the earlier.)
-PetscErrorCode ImpactDiagnostics::Derive() {
-  PetscFunctionBeginUser;
-  const size_t n = samples_.size();
-  const Real D0 = ref_.D0, U0 = ref_.U0, UN0 = ref_.UN0(), UT0 = ref_.UT0();
-  const Real t_imp = impact_index_ >= 0 ? samples_[impact_index_].t : NAN;
-  ImpactSeries &S = series_;
-  S = ImpactSeries();
-  std::vector<Real> qN(n), qT(n), omega(n), t(n);
-  for (size_t k = 0; k < n; ++k) {
-    const ImpactSample &s = samples_[k];
-    t[k] = s.t;
-    S.t_star.push_back(U0 * s.t / D0);  // eq. (12)
-    S.t_N_star.push_back(UN0 * s.t / D0);
-    S.t_star_impact.push_back(U0 * (s.t - t_imp) / D0);
-    S.t_N_star_impact.push_back(UN0 * (s.t - t_imp) / D0);
-    qN[k] = s.q_N;
-    qT[k] = s.q_T;
-    omega[k] = s.omega_roll;
-    // eq. (19): L* = L / D0 cot(theta_i), undefined for a normal impact
-    S.L_star.push_back(UT0 > 0 ? s.slip / D0 * UN0 / UT0 : NAN);
+namespace {
+// One value of every sample.
+std::vector<Real> Column(const std::vector<ImpactSample> &samples, Real ImpactSample::*value) {
+  std::vector<Real> v(samples.size());
+  for (size_t k = 0; k < samples.size(); ++k) v[k] = samples[k].*value;
+  return v;
+}
+
+// eq. (12) from t = 0 and from the time of impact t_imp; eq. (19): L* = L / D0 cot(theta_i),
+// undefined for a normal impact.
+void TimeAxes(const std::vector<ImpactSample> &samples, const ImpactReference &ref, Real t_imp,
+              ImpactSeries *S) {
+  const Real D0 = ref.D0, U0 = ref.U0, UN0 = ref.UN0(), UT0 = ref.UT0();
+  for (const ImpactSample &s : samples) {
+    S->t_star.push_back(U0 * s.t / D0);
+    S->t_N_star.push_back(UN0 * s.t / D0);
+    S->t_star_impact.push_back(U0 * (s.t - t_imp) / D0);
+    S->t_N_star_impact.push_back(UN0 * (s.t - t_imp) / D0);
+    S->L_star.push_back(UT0 > 0 ? s.slip / D0 * UN0 / UT0 : NAN);
   }
-  // eq. (13) with the sign of the force exerted on the plate: F* = -dq*/dt*
-  auto negate = [](std::vector<Real> v) {
-    for (Real &x : v) x = 0.0 - x;  // +0 rather than -0 in the CSV
-    return v;
-  };
-  S.F_N_raw = negate(BackwardDerivative(S.t_star, qN));
-  S.F_N = negate(SmoothedDerivative(S.t_star, qN, smooth_window_));
-  if (UT0 > 0) {
-    S.F_T_raw = negate(BackwardDerivative(S.t_star, qT));
-    S.F_T = negate(SmoothedDerivative(S.t_star, qT, smooth_window_));
+}
+
+std::vector<Real> Negated(std::vector<Real> v) {
+  for (Real &x : v) x = 0.0 - x;  // +0 rather than -0 in the CSV
+  return v;
+}
+
+// eq. (13) with the sign of the force exerted on the plate, F* = -dq*/dt* (16): raw (backward
+// differences) and smoothed over the half-width W; F_T* only for an oblique impact.
+void Forces(const std::vector<ImpactSample> &samples, Real W, bool oblique, ImpactSeries *S) {
+  const std::vector<Real> qN = Column(samples, &ImpactSample::q_N);
+  S->F_N_raw = Negated(BackwardDerivative(S->t_star, qN));
+  S->F_N = Negated(SmoothedDerivative(S->t_star, qN, W));
+  if (oblique) {
+    const std::vector<Real> qT = Column(samples, &ImpactSample::q_T);
+    S->F_T_raw = Negated(BackwardDerivative(S->t_star, qT));
+    S->F_T = Negated(SmoothedDerivative(S->t_star, qT, W));
   } else {
-    S.F_T_raw.assign(n, NAN);
-    S.F_T.assign(n, NAN);
+    S->F_T_raw.assign(samples.size(), NAN);
+    S->F_T.assign(samples.size(), NAN);
   }
-  // eq. (17): p* = F* D0^2 / S_c, only when the contact layer holds >= min_contact particles
-  const Real S_f = 0.25 * M_PI * std::pow(area_diameter_ * D0, 2);  // the disc of p_Nf* [m^2]
-  for (size_t k = 0; k < n; ++k) {
-    const bool ok = samples_[k].contact >= min_contact_ && samples_[k].S_c > 0;
-    const Real f = ok ? D0 * D0 / samples_[k].S_c : 0;
-    S.p_N_raw.push_back(f * S.F_N_raw[k]);
-    S.p_N.push_back(f * S.F_N[k]);
-    S.p_T_raw.push_back(UT0 > 0 ? f * S.F_T_raw[k] : NAN);
-    S.p_T.push_back(UT0 > 0 ? f * S.F_T[k] : NAN);
+}
+
+// eq. (17): p* = F* D0^2 / S_c, only when the contact layer holds >= min_contact particles;
+// with the areas of Methods 3 and 4, and over at least the disc of diameter D_f (p_Nf*).
+void Pressures(const std::vector<ImpactSample> &samples, PetscInt min_contact, Real D0, Real dx,
+               Real D_f_over_D0, bool oblique, ImpactSeries *S) {
+  const Real S_f = 0.25 * M_PI * std::pow(D_f_over_D0 * D0, 2);  // the disc of p_Nf* [m^2]
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const bool ok = samples[k].contact >= min_contact && samples[k].S_c > 0;
+    const Real f = ok ? D0 * D0 / samples[k].S_c : 0;
+    S->p_N_raw.push_back(f * S->F_N_raw[k]);
+    S->p_N.push_back(f * S->F_N[k]);
+    S->p_T_raw.push_back(oblique ? f * S->F_T_raw[k] : NAN);
+    S->p_T.push_back(oblique ? f * S->F_T[k] : NAN);
     // Methods 3 and 4: a contact area of at least min_contact particles' worth (min_contact dx^2)
-    const Real min_area = min_contact_ * ref_.dx * ref_.dx;
-    S.p_N3.push_back(ContactPressure(samples_[k].S_c3, S.F_N[k], D0, min_area));
-    S.p_N4.push_back(ContactPressure(samples_[k].S_c4, S.F_N[k], D0, min_area));
+    const Real min_area = min_contact * dx * dx;
+    S->p_N3.push_back(ContactPressure(samples[k].S_c3, S->F_N[k], D0, min_area));
+    S->p_N4.push_back(ContactPressure(samples[k].S_c4, S->F_N[k], D0, min_area));
     // the fixed-area pressure: Method 4's area, never below the disc of diameter D_f (NaN before
     // Method 4)
-    const Real S_c4 = samples_[k].S_c4;
-    S.p_Nf.push_back(std::isnan(S_c4) ? NAN : D0 * D0 / std::max(S_c4, S_f) * S.F_N[k]);
+    const Real S_c4 = samples[k].S_c4;
+    S->p_Nf.push_back(std::isnan(S_c4) ? NAN : D0 * D0 / std::max(S_c4, S_f) * S->F_N[k]);
   }
-  // roll angle: trapezoid of omega_roll over t
-  S.roll_angle.assign(n, 0);
-  for (size_t k = 1; k < n; ++k)
-    S.roll_angle[k] =
-        S.roll_angle[k - 1] + 0.5 * (omega[k] + omega[k - 1]) * (t[k] - t[k - 1]) * 180 / M_PI;
+}
 
+// The roll angle: trapezoid of omega_roll over t [deg].
+std::vector<Real> RollAngle(const std::vector<ImpactSample> &samples) {
+  std::vector<Real> angle(samples.size(), 0);
+  for (size_t k = 1; k < samples.size(); ++k)
+    angle[k] = angle[k - 1] + 0.5 * (samples[k].omega_roll + samples[k - 1].omega_roll) *
+                                  (samples[k].t - samples[k - 1].t) * 180 / M_PI;
+  return angle;
+}
+
+// The values of the whole record (at least one sample): q* at its ends, the impulses
+// (trapezoid and the raw rule), the roll angle at the end, the tips of D*.
+void SummariseRecord(const std::vector<ImpactSample> &samples, const ImpactSeries &S, bool oblique,
+                     Real tip_prominence, ImpactSummary *R) {
+  R->q_N_start = samples.front().q_N;
+  R->q_N_end = samples.back().q_N;
+  R->impulse_N = Trapezoid(S.t_star, S.F_N);
+  Real raw = 0;  // the raw rule: F_raw_k is the derivative on (t*_{k-1}, t*_k]
+  for (size_t k = 1; k < samples.size(); ++k) raw += S.F_N_raw[k] * (S.t_star[k] - S.t_star[k - 1]);
+  R->impulse_N_raw = raw;
+  if (oblique) {
+    R->q_T_start = samples.front().q_T;
+    R->q_T_end = samples.back().q_T;
+    R->impulse_T = Trapezoid(S.t_star, S.F_T);
+  }
+  R->roll_angle_end = S.roll_angle.back();
+  R->tips = CountDips(Column(samples, &ImpactSample::D_star), tip_prominence);
+}
+
+// The characteristic values of Section 4.2 after an impact at t_imp, (x, y) = xy.
+void SummariseImpact(const std::vector<ImpactSample> &samples, const ImpactSeries &S, Real t_imp,
+                     const Real xy[2], Real D0, bool oblique, ImpactSummary *R) {
+  R->t_impact = t_imp;
+  R->impact_point[0] = xy[0];
+  R->impact_point[1] = xy[1];
+  R->D_star_end = samples.back().D_star;
+  R->D_star_m1_end = samples.back().D_star_m1;
+  R->T95_found = TimeToFractionOfFinal(S.t_star_impact, Column(samples, &ImpactSample::D_star), 0,
+                                       0.95, &R->T95_D);
+  R->F_N = AnalysePulse(S.t_star_impact, S.F_N, 0);
+  R->p_N = AnalysePulse(S.t_star_impact, S.p_N, 0);
+  R->m3 = SummariseContact(
+      samples, S.t_star_impact, [](const ImpactSample &q) { return q.D_star3; }, S.p_N3);
+  R->m4 = SummariseContact(
+      samples, S.t_star_impact, [](const ImpactSample &q) { return q.D_star4; }, S.p_N4);
+  R->p_Nf = AnalysePulse(S.t_star_impact, S.p_Nf, 0);
+  if (oblique) R->tau = AnalysePulse(S.t_star_impact, S.p_T, 0);
+  R->slip_end_over_D0 = samples.back().slip / D0;
+  R->L_star_end = S.L_star.back();
+}
+
+// A run that stopped before its end: no value that needs the end.
+void DropEndValues(ImpactSummary *R) {
+  R->D_star_end = R->D_star_m1_end = R->L_star_end = R->slip_end_over_D0 = R->q_N_end = R->q_T_end =
+      NAN;
+  R->T95_found = false;
+  R->F_N.decayed = R->p_N.decayed = R->tau.decayed = R->p_Nf.decayed = false;
+  for (ContactMeasureSummary *m : {&R->m3, &R->m4}) {
+    m->D_star_end = NAN;
+    m->T95_found = false;
+    m->p_N.decayed = false;
+  }
+}
+}  // namespace
+
+// The derived series in the order in which the later ones use the earlier, then the
+// characteristic values.
+PetscErrorCode ImpactDiagnostics::Derive() {
+  PetscFunctionBeginUser;
+  const Real t_imp = impact_index_ >= 0 ? samples_[impact_index_].t : NAN;
+  const bool oblique = ref_.UT0() > 0;
+  ImpactSeries &S = series_;
+  S = ImpactSeries();
+  TimeAxes(samples_, ref_, t_imp, &S);
+  Forces(samples_, smooth_window_, oblique, &S);
+  Pressures(samples_, min_contact_, ref_.D0, ref_.dx, area_diameter_, oblique, &S);
+  S.roll_angle = RollAngle(samples_);
   ImpactSummary &R = summary_;
   R = ImpactSummary();
   R.impacted = impact_index_ >= 0;
-  if (n > 0) {
-    R.q_N_start = qN.front();
-    R.q_N_end = qN.back();
-    R.impulse_N = Trapezoid(S.t_star, S.F_N);
-    Real raw = 0;  // the raw rule: F_raw_k is the derivative on (t*_{k-1}, t*_k]
-    for (size_t k = 1; k < n; ++k) raw += S.F_N_raw[k] * (S.t_star[k] - S.t_star[k - 1]);
-    R.impulse_N_raw = raw;
-    if (UT0 > 0) {
-      R.q_T_start = qT.front();
-      R.q_T_end = qT.back();
-      R.impulse_T = Trapezoid(S.t_star, S.F_T);
-    }
-    R.roll_angle_end = S.roll_angle.back();
-    std::vector<Real> D(n);
-    for (size_t k = 0; k < n; ++k) D[k] = samples_[k].D_star;
-    R.tips = CountDips(D, tip_prominence_);
-  }
-  if (R.impacted) {
-    R.t_impact = t_imp;
-    R.impact_point[0] = impact_xy_[0];
-    R.impact_point[1] = impact_xy_[1];
-    R.D_star_end = samples_.back().D_star;
-    R.D_star_m1_end = samples_.back().D_star_m1;
-    std::vector<Real> D(n);
-    for (size_t k = 0; k < n; ++k) D[k] = samples_[k].D_star;
-    R.T95_found = TimeToFractionOfFinal(S.t_star_impact, D, 0, 0.95, &R.T95_D);
-    R.F_N = AnalysePulse(S.t_star_impact, S.F_N, 0);
-    R.p_N = AnalysePulse(S.t_star_impact, S.p_N, 0);
-    R.m3 = SummariseContact(
-        samples_, S.t_star_impact, [](const ImpactSample &q) { return q.D_star3; }, S.p_N3);
-    R.m4 = SummariseContact(
-        samples_, S.t_star_impact, [](const ImpactSample &q) { return q.D_star4; }, S.p_N4);
-    R.p_Nf = AnalysePulse(S.t_star_impact, S.p_Nf, 0);
-    if (UT0 > 0) R.tau = AnalysePulse(S.t_star_impact, S.p_T, 0);
-    R.slip_end_over_D0 = samples_.back().slip / D0;
-    R.L_star_end = S.L_star.back();
-  }
-  if (!final_) {  // the run stopped before its end: no value that needs the end
-    R.D_star_end = R.D_star_m1_end = R.L_star_end = R.slip_end_over_D0 = R.q_N_end = R.q_T_end =
-        NAN;
-    R.T95_found = false;
-    R.F_N.decayed = R.p_N.decayed = R.tau.decayed = R.p_Nf.decayed = false;
-    for (ContactMeasureSummary *m : {&R.m3, &R.m4}) {
-      m->D_star_end = NAN;
-      m->T95_found = false;
-      m->p_N.decayed = false;
-    }
-  }
+  if (!samples_.empty()) SummariseRecord(samples_, S, oblique, tip_prominence_, &R);
+  if (R.impacted) SummariseImpact(samples_, S, t_imp, impact_xy_, ref_.D0, oblique, &R);
+  if (!final_) DropEndValues(&R);
   PetscFunctionReturn(0);
 }
 
@@ -378,62 +538,11 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
     *error = "cannot write " + tmp + " (-diag_output_dir): " + std::strerror(errno);
     return false;
   }
-  const ImpactReference &r = ref_;
-  const ImpactSummary &R = summary_;
-  const Real Re = r.rho * r.U0 * r.D0 / r.mu, We = r.rho * r.U0 * r.U0 * r.D0 / r.sigma;
-  const Real Oh = r.mu / std::sqrt(r.rho * r.sigma * r.D0);
-  const ImpactSample *first = samples_.empty() ? nullptr : &samples_.front();
   std::fprintf(fp, "{\n  \"code_version\": %s, \"ranks\": %d, \"status\": %s, \"final\": %s,\n",
                Quote(CodeVersion()).c_str(), ranks_, Quote(status_).c_str(),
                final_ ? "true" : "false");
-  // the unit of every dimensional entry ("-": dimensionless; "t*": U0 t / D0 from the impact)
-  std::fprintf(
-      fp,
-      "  \"units\": {\"inputs.D0\": \"m\", \"inputs.U0\": \"m/s\", \"inputs.theta_i\": \"deg\", "
-      "\"inputs.U_N0\": \"m/s\", "
-      "\"inputs.U_T0\": \"m/s\", \"inputs.tangent\": \"-\", \"inputs.rho\": \"kg/m^3\", "
-      "\"inputs.mu\": \"Pa s\", "
-      "\"inputs.sigma\": \"N/m\", \"inputs.rho_gas\": \"kg/m^3\", \"inputs.mu_gas\": \"Pa s\", "
-      "\"inputs.dx\": \"m\", "
-      "\"inputs.D0_over_dx\": \"-\", \"inputs.z_wall\": \"m\", \"inputs.droplet_particles\": "
-      "\"-\", "
-      "\"inputs.total_particles\": \"-\", \"inputs.Re\": \"-\", \"inputs.We\": \"-\", "
-      "\"inputs.Oh\": \"-\", "
-      "\"settings.smooth_window_t_star\": \"t*\", \"settings.impact_distance_dx\": \"dx\", "
-      "\"settings.contact_layer_dx\": \"dx\", \"settings.sectors\": \"-\", "
-      "\"settings.pressure_min_contact\": \"-\", \"settings.pressure_area_diameter_D0\": \"D0\", "
-      "\"settings.tip_prominence\": \"-\", \"samples\": \"-\", \"t_last\": \"s\", "
-      "\"characteristic.t_impact\": \"s\", "
-      "\"characteristic.impact_point\": \"m\", \"characteristic.D_star_end\": \"-\", "
-      "\"characteristic.D_star_m1_end\": \"-\", "
-      "\"characteristic.T95_D\": \"t*\", \"characteristic.D_star3_end\": \"-\", "
-      "\"characteristic.T95_D3\": \"t*\", "
-      "\"characteristic.D_star4_end\": \"-\", \"characteristic.T95_D4\": \"t*\", "
-      "\"characteristic.*.max\": \"-\", \"characteristic.*.T_max\": \"t*\", "
-      "\"characteristic.*.T_5\": \"t*\", \"characteristic.*.mean\": \"-\", "
-      "\"characteristic.L_star_end\": \"-\", "
-      "\"characteristic.slip_end_over_D0\": \"-\", \"characteristic.roll_angle_end_deg\": \"deg\", "
-      "\"characteristic.tips\": \"-\", "
-      "\"characteristic.q_*\": \"-\", \"characteristic.impulse_*\": \"-\", "
-      "\"table4_correlation.T_*\": \"t*\", "
-      "\"table4_correlation.*\": \"-\", \"run.*\": \"see run_units\"},\n");
-  std::fprintf(fp, "  \"inputs\": {\n");
-  std::fprintf(fp, "    \"label\": %s,\n", Quote(r.label).c_str());
-  std::fprintf(fp, "    \"D0\": %s, \"D0_unit\": \"m\",\n", Num(r.D0).c_str());
-  std::fprintf(fp, "    \"U0\": %s, \"U0_unit\": \"m/s\",\n", Num(r.U0).c_str());
-  std::fprintf(fp, "    \"theta_i\": %s, \"theta_i_unit\": \"deg\",\n", Num(r.theta_deg).c_str());
-  std::fprintf(fp, "    \"U_N0\": %s, \"U_T0\": %s,\n", Num(r.UN0()).c_str(), Num(r.UT0()).c_str());
-  std::fprintf(fp, "    \"tangent\": [%s, %s],\n", Num(r.tangent[0]).c_str(),
-               Num(r.tangent[1]).c_str());
-  std::fprintf(fp, "    \"rho\": %s, \"mu\": %s, \"sigma\": %s, \"rho_gas\": %s, \"mu_gas\": %s,\n",
-               Num(r.rho).c_str(), Num(r.mu).c_str(), Num(r.sigma).c_str(), Num(r.rho_gas).c_str(),
-               Num(r.mu_gas).c_str());
-  std::fprintf(fp, "    \"dx\": %s, \"D0_over_dx\": %s, \"z_wall\": %s,\n", Num(r.dx).c_str(),
-               Num(r.D0 / r.dx).c_str(), Num(r.z_wall).c_str());
-  std::fprintf(fp, "    \"droplet_particles\": %d, \"total_particles\": %d,\n",
-               first ? (int)first->droplet : 0, (int)total_particles_);
-  std::fprintf(fp, "    \"Re\": %s, \"We\": %s, \"Oh\": %s\n  },\n", Num(Re).c_str(),
-               Num(We).c_str(), Num(Oh).c_str());
+  UnitsJSON(fp);
+  InputsJSON(fp, ref_, samples_.empty() ? 0 : (int)samples_.front().droplet, (int)total_particles_);
   std::fprintf(fp,
                "  \"settings\": {\"smooth_window_t_star\": %s, \"impact_distance_dx\": %s, "
                "\"contact_layer_dx\": %s, "
@@ -444,63 +553,9 @@ bool ImpactDiagnostics::WriteJSON(const std::string &options, const std::vector<
                Num(area_diameter_).c_str(), Num(tip_prominence_).c_str());
   std::fprintf(fp, "  \"samples\": %d, \"t_last\": %s,\n", (int)samples_.size(),
                Num(samples_.empty() ? NAN : samples_.back().t).c_str());
-  // a run that stopped early: the values so far under another key, so that no reader takes them for
-  // results
-  std::fprintf(fp, "  \"%s\": {\n    \"times_from\": \"impact, t* = U0 (t - t_impact) / D0\",\n",
-               final_ ? "characteristic" : "characteristic_so_far");
-  std::fprintf(fp, "    \"impacted\": %s, \"t_impact\": %s, \"impact_point\": [%s, %s],\n",
-               R.impacted ? "true" : "false", Num(R.t_impact).c_str(),
-               Num(R.impact_point[0]).c_str(), Num(R.impact_point[1]).c_str());
-  std::fprintf(fp, "    \"D_star_end\": %s, \"D_star_m1_end\": %s, \"T95_D\": %s,\n",
-               Num(R.D_star_end).c_str(), Num(R.D_star_m1_end).c_str(),
-               Num(R.T95_found ? R.T95_D : NAN).c_str());
-  PulseJSON(fp, "F_N", R.F_N, false);
-  PulseJSON(fp, "p_N", R.p_N, false);
-  PulseJSON(fp, "tau", R.tau, false);
-  ContactJSON(fp, 3, R.m3);
-  ContactJSON(fp, 4, R.m4);
-  PulseJSON(fp, "p_Nf", R.p_Nf, false);
-  std::fprintf(fp,
-               "    \"L_star_end\": %s, \"slip_end_over_D0\": %s, \"roll_angle_end_deg\": %s, "
-               "\"tips\": %d,\n",
-               Num(R.L_star_end).c_str(), Num(R.slip_end_over_D0).c_str(),
-               Num(R.roll_angle_end).c_str(), R.tips);
-  std::fprintf(
-      fp, "    \"q_N_start\": %s, \"q_N_end\": %s, \"impulse_N\": %s, \"impulse_N_raw\": %s,\n",
-      Num(R.q_N_start).c_str(), Num(R.q_N_end).c_str(), Num(R.impulse_N).c_str(),
-      Num(R.impulse_N_raw).c_str());
-  std::fprintf(fp, "    \"q_T_start\": %s, \"q_T_end\": %s, \"impulse_T\": %s\n  },\n",
-               Num(R.q_T_start).c_str(), Num(R.q_T_end).c_str(), Num(R.impulse_T).c_str());
-  // eq. (18) with Table 4 at this case's parameters (normal impact of a sphere)
-  std::fprintf(fp, "  \"table4_correlation\": {\n");
-  const size_t nc = sizeof kTable4 / sizeof kTable4[0];
-  for (size_t k = 0; k < nc; ++k) {
-    const Correlation &c = kTable4[k];
-    const Real v = c.a * std::pow(r.UN0() / 241.0, c.b) * std::pow(r.D0 / 24.7e-6, c.c) *
-                   std::pow(r.mu / 11.0, c.d) * std::pow(r.rho / 2665.0, c.e);
-    std::fprintf(fp, "    %s: %s%s\n", Quote(c.name).c_str(), Num(v).c_str(),
-                 k + 1 < nc ? "," : "");
-  }
-  std::fprintf(fp, "  },\n");
-  if (!results.empty()) {  // the run's results (also printed), one per line; run_units gives their
-                           // units
-    std::fprintf(fp, "  \"run\": {\n");
-    for (size_t k = 0; k < results.size(); ++k)
-      std::fprintf(fp, "    %s: %s%s\n", Quote(results[k].name).c_str(),
-                   Num(results[k].value).c_str(), k + 1 < results.size() ? "," : "");
-    std::fprintf(fp, "  },\n  \"run_units\": {");
-    for (size_t k = 0; k < results.size(); ++k)
-      std::fprintf(fp, "%s: %s%s", Quote(results[k].name).c_str(), Quote(results[k].unit).c_str(),
-                   k + 1 < results.size() ? ", " : "");
-    std::fprintf(fp, "},\n  \"run_notes\": {");  // why a null of "run" is not measured
-    const char *sep = "";
-    for (const RunResult &r : results)
-      if (!r.note.empty()) {
-        std::fprintf(fp, "%s%s: %s", sep, Quote(r.name).c_str(), Quote(r.note).c_str());
-        sep = ", ";
-      }
-    std::fprintf(fp, "},\n");
-  }
+  CharacteristicJSON(fp, summary_, final_);
+  Table4JSON(fp, ref_);
+  if (!results.empty()) RunJSON(fp, results);
   std::fprintf(fp, "  \"petsc_options\": %s\n}\n", Quote(options).c_str());
   return CloseAndRename(fp, tmp, path, "-diag_output_dir", error);
 }
