@@ -18,16 +18,20 @@ const char *const kCentreSearchNames[] = {"xy", "xyz", "CentreSearch", "CENTRE_S
 const char *const kWallPenetrationNames[] = {
     "stop", "remove", "warn", "WallPenetration", "WALL_PENETRATION_", nullptr};
 
-PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
+namespace {
+// -impact_cube_angles and -impact_centre_shift, read into arrays with room beyond their values:
+// PETSc drops values past the array's end, extra ones must be seen.
+struct PlacementArrays {
+  PetscInt n_angles = 8, n_shift = 8;
+  Real angles[8] = {}, shift[8] = {};
+  PetscBool angles_set = PETSC_FALSE, shift_set = PETSC_FALSE;
+};
+
+// The droplet (Sections 2.2-2.3): size, speed, angle, resolution, shape, its place on the
+// lattice, the lattice, the gap to the plate, the end of the run.
+PetscErrorCode ReadDropletOptions(PetscOptionItems *PetscOptionsObject, ImpactParams *P,
+                                  PlacementArrays *a) {
   PetscFunctionBeginUser;
-  PetscInt na = 8;  // room beyond the 2 angles: PETSc drops values past the array's end, extra ones
-                    // must be seen
-  Real angles[8] = {P->angles[0], P->angles[1]};
-  PetscBool angles_set = PETSC_FALSE;
-  PetscInt nshift = 8;
-  Real shift[8] = {0, 0, 0};
-  PetscBool shift_set = PETSC_FALSE;
-  PetscOptionsBegin(comm, "impact_", "Droplet impact (Sections 2.2-2.3, 4)", "impactsph");
   PetscCall(OptionsReal("-D0", "Droplet diameter D0 (cube: of the sphere of equal volume) [m]",
                         "impact", P->D0, &P->D0, nullptr));
   PetscCall(
@@ -40,14 +44,14 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
                         nullptr));
   PetscCall(OptionsRealArray(
       "-cube_angles", "Cube rotation about x, then y [deg]: 0,0 face; 45,0 edge; 45,45 corner",
-      "impact", angles, &na, &angles_set));
+      "impact", a->angles, &a->n_angles, &a->angles_set));
   PetscCall(OptionsRealArray("-centre_shift",
                              "Offset of the droplet centre on the lattice, x,y,z in dx, each in "
                              "[0, 1) [-] (default: of the offsets k/4 dx "
                              "along the axes of -impact_centre_search, the first whose lattice "
                              "volume is nearest pi D0^3 / 6; a "
                              "placement study gives others)",
-                             "impact", shift, &nshift, &shift_set));
+                             "impact", a->shift, &a->n_shift, &a->shift_set));
   PetscCall(OptionsEnum("-centre_search",
                         "Axes of the default centre offset's search: xy holds the droplet's "
                         "height, so its lowest point is "
@@ -63,6 +67,12 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
                         "impact", P->gap_over_dx, &P->gap_over_dx, nullptr));
   PetscCall(OptionsReal("-t_star_end", "End of the run in t* = U0 t / D0 [-]", "impact",
                         P->t_star_end, &P->t_star_end, nullptr));
+  PetscFunctionReturn(0);
+}
+
+// The domain (Table 1): the inlet's air speed, the tube and the plate, and the droplet's phase.
+PetscErrorCode ReadDomainOptions(PetscOptionItems *PetscOptionsObject, ImpactParams *P) {
+  PetscFunctionBeginUser;
   PetscCall(OptionsReal("-inlet_ratio", "Inlet air speed along the tube / U0 [-] (paper: 0.1)",
                         "impact", P->inlet_ratio, &P->inlet_ratio, nullptr));
   PetscCall(OptionsReal("-D_in", "Inlet tube diameter D_in [m] (Table 1)", "impact", P->g.D_in,
@@ -75,6 +85,13 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
                         &P->g.H_out, nullptr));
   PetscCall(OptionsString("-droplet_phase", "Name of the droplet's phase in -phases", "impact",
                           P->droplet_phase, P->droplet_phase, sizeof P->droplet_phase, nullptr));
+  PetscFunctionReturn(0);
+}
+
+// The stage (the impact or the packing procedure of Section 2.3), the wall penetration watch
+// and the packed state to start from.
+PetscErrorCode ReadStageOptions(PetscOptionItems *PetscOptionsObject, ImpactParams *P) {
+  PetscFunctionBeginUser;
   PetscCall(OptionsEnum("-stage",
                         "run: the impact; pack: the packing procedure of Section 2.3 (gas only)",
                         "impact", kStageNames, P->stage, &P->stage, nullptr));
@@ -101,23 +118,33 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
       "-packed_state",
       "Start from this packed gas state (from -impact_stage pack) instead of a lattice", "impact",
       P->packed, P->packed, sizeof P->packed, nullptr));
-  PetscOptionsEnd();
-  PetscCheck(!angles_set || na == 2, comm, PETSC_ERR_ARG_SIZ,
-             "-impact_cube_angles takes 2 values (about x, then y [deg]), got %d", (int)na);
-  P->angles[0] = angles[0];
-  P->angles[1] = angles[1];
-  PetscCheck(!shift_set || nshift == 3, comm, PETSC_ERR_ARG_SIZ,
-             "-impact_centre_shift takes 3 values (x,y,z in dx), got %d", (int)nshift);
-  for (int d = 0; shift_set && d < 3; ++d) {
+  PetscFunctionReturn(0);
+}
+
+// The arrays' lengths and ranges checked, then taken.
+PetscErrorCode TakePlacementArrays(MPI_Comm comm, const PlacementArrays &a, ImpactParams *P) {
+  PetscFunctionBeginUser;
+  PetscCheck(!a.angles_set || a.n_angles == 2, comm, PETSC_ERR_ARG_SIZ,
+             "-impact_cube_angles takes 2 values (about x, then y [deg]), got %d", (int)a.n_angles);
+  P->angles[0] = a.angles[0];
+  P->angles[1] = a.angles[1];
+  PetscCheck(!a.shift_set || a.n_shift == 3, comm, PETSC_ERR_ARG_SIZ,
+             "-impact_centre_shift takes 3 values (x,y,z in dx), got %d", (int)a.n_shift);
+  for (int d = 0; a.shift_set && d < 3; ++d) {
     char given[96];  // PETSc's %g prints 0 as "0."
-    std::snprintf(given, sizeof given, "%g,%g,%g", (double)shift[0], (double)shift[1],
-                  (double)shift[2]);
-    PetscCheck(std::isfinite(shift[d]) && shift[d] >= 0 && shift[d] < 1, comm,
+    std::snprintf(given, sizeof given, "%g,%g,%g", (double)a.shift[0], (double)a.shift[1],
+                  (double)a.shift[2]);
+    PetscCheck(std::isfinite(a.shift[d]) && a.shift[d] >= 0 && a.shift[d] < 1, comm,
                PETSC_ERR_ARG_OUTOFRANGE,
                "-impact_centre_shift: each offset must be in [0, 1) dx, got %s", given);
   }
-  P->centre_shift_given = shift_set;
-  for (int d = 0; d < 3; ++d) P->centre_shift[d] = shift_set ? shift[d] : 0;
+  P->centre_shift_given = a.shift_set;
+  for (int d = 0; d < 3; ++d) P->centre_shift[d] = a.shift_set ? a.shift[d] : 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckImpactRanges(MPI_Comm comm, const ImpactParams *P) {
+  PetscFunctionBeginUser;
   PetscCheck(IsFiniteNonNegative(P->pack_flush_ratio) && IsFiniteNonNegative(P->pack_flush_t) &&
                  IsFiniteNonNegative(P->pack_relax_t),
              comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -150,6 +177,22 @@ PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
              "need finite -impact_D_w > -impact_D_in > 0 and -impact_H_in, -impact_H_out > 0 (got "
              "%g, %g, %g, %g m)",
              (double)P->g.D_w, (double)P->g.D_in, (double)P->g.H_in, (double)P->g.H_out);
+  PetscFunctionReturn(0);
+}
+}  // namespace
+
+PetscErrorCode ReadImpactParams(MPI_Comm comm, ImpactParams *P) {
+  PetscFunctionBeginUser;
+  PlacementArrays a;
+  a.angles[0] = P->angles[0];
+  a.angles[1] = P->angles[1];
+  PetscOptionsBegin(comm, "impact_", "Droplet impact (Sections 2.2-2.3, 4)", "impactsph");
+  PetscCall(ReadDropletOptions(PetscOptionsObject, P, &a));
+  PetscCall(ReadDomainOptions(PetscOptionsObject, P));
+  PetscCall(ReadStageOptions(PetscOptionsObject, P));
+  PetscOptionsEnd();
+  PetscCall(TakePlacementArrays(comm, a, P));
+  PetscCall(CheckImpactRanges(comm, P));
   PetscFunctionReturn(0);
 }
 
