@@ -80,6 +80,12 @@ class ImpactCase {
   PetscErrorCode ReportDisorder(const char *label);
   PetscErrorCode MeasureEndState(EndState *e);
   PetscErrorCode WatchWalls(Integrator &in);
+  PetscErrorCode FindWallPenetrations(Particles &particles, std::vector<PetscInt> *deep,
+                                      std::vector<Real> *depth, Real *deepest) const;
+  PetscErrorCode PrintWallPenetrations(Integrator &in, const std::vector<PetscInt> &deep,
+                                       const std::vector<Real> &depth) const;
+  PetscErrorCode RemoveFromWalls(Integrator &in, const std::vector<PetscInt> &deep,
+                                 long long global);
   PetscErrorCode Report(double wall, Real t_start);
 
   MPI_Comm comm_;
