@@ -87,6 +87,10 @@ class ImpactCase {
   PetscErrorCode RemoveFromWalls(Integrator &in, const std::vector<PetscInt> &deep,
                                  long long global);
   PetscErrorCode Report(double wall, Real t_start);
+  PetscErrorCode ReportInletFluxes(std::vector<RunResult> *results);
+  PetscErrorCode ReportMassBalance(const std::vector<long long> &count1, const EndState &end,
+                                   std::vector<RunResult> *results);
+  PetscErrorCode ReportWallPenetration(const EndState &end, std::vector<RunResult> *results);
 
   MPI_Comm comm_;
   ImpactParams P_;

@@ -141,22 +141,100 @@ PetscErrorCode ImpactCase::MeasureEndState(EndState *e) {
   PetscFunctionReturn(0);
 }
 
-// The run block of the output: steps, inlet and outflow fluxes, gas density, the exact mass
-// balance by counts (each phase has one particle mass), wall penetration, the packed state.
-PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
+namespace {
+// The entry k of a per-phase count, 0 past its end.
+long long CountOf(const std::vector<long long> &v, PetscInt k) {
+  return (size_t)k < v.size() ? v[k] : 0LL;
+}
+}  // namespace
+
+// Section 2.2: the inlet delivers rho_gas w pi (D_in/2)^2 (measured between layer crossings);
+// the gas in and out over the second half of the run.
+PetscErrorCode ImpactCase::ReportInletFluxes(std::vector<RunResult> *results) {
   PetscFunctionBeginUser;
   const ImpactGeometry &g = P_.g;
-  const bool packing = P_.Packing();
+  const Real w = P_.Packing() ? w_start_ : w_,
+             prescribed = roles_.rho_gas * w * M_PI * g.Rin() * g.Rin();
+  const Real measured = openings_.MeasuredInletMassFlux();  // NaN before two layer crossings
+  char why_in[160];
+  PetscCall(
+      PetscSNPrintf(why_in, sizeof why_in,
+                    "fewer than two inlet layer crossings in the run, one every dx / w = %.3e s",
+                    (double)(w > 0 ? g.dx / w : INFINITY)));
+  PetscCall(diag_->Report(results, "inlet_mass_flux_prescribed", "%.6e", (double)prescribed, "kg/s",
+                          "kg/s"));
+  PetscCall(diag_->Report(results, "inlet_mass_flux_measured", "%.6e", (double)measured, "kg/s",
+                          "kg/s", why_in));
+  PetscCall(diag_->Report(results, "inlet_mass_flux_rel_error", "%.4e",
+                          (double)(std::fabs(measured - prescribed) / prescribed), "-", "-",
+                          prescribed > 0 ? why_in : "no prescribed inflow (inlet speed 0)"));
+  const Real span = sim_.integrator.Time() - t_half_, m = openings_.GasMass();
+  const bool half = span > 0;  // false also when the run stopped before t_end / 2 (t_half_ nan)
+  const Real in2 = half ? (openings_.Entered() - entered_half_) * m / span : (Real)NAN;
+  const Real out2 = half ? (openings_.OutflowCrossings() - outflow_half_) * m / span : (Real)NAN;
+  const char *why_half = "the run has no second half: it ended at or before t_end / 2";
+  PetscCall(diag_->Report(results, "inlet_mass_flux_second_half", "%.6e", (double)in2, "kg/s",
+                          "kg/s", why_half));
+  PetscCall(diag_->Report(results, "outflow_mass_flux_second_half", "%.6e", (double)out2, "kg/s",
+                          "kg/s", why_half));
+  PetscCall(diag_->Report(
+      results, "outflow_over_inflow_second_half", "%.4f",
+      (double)(half && in2 > 0 ? out2 / in2 : NAN), "-", "-",
+      half ? "no net gas inflow through the inlet plane in the second half" : why_half));
+  PetscFunctionReturn(0);
+}
+
+// The gas density at the end, and the exact mass balance by counts (each phase has one
+// particle mass): count1 the particles per phase now.
+PetscErrorCode ImpactCase::ReportMassBalance(const std::vector<long long> &count1,
+                                             const EndState &end, std::vector<RunResult> *results) {
+  PetscFunctionBeginUser;
   const PetscInt gas = gas_, drop = drop_;
+  const MassBookkeeping &book = sim_.integrator.Book();
+  const long long balance = count1[gas] - count0_[gas] - CountOf(book.added_per_phase, gas) +
+                            CountOf(book.removed_per_phase, gas);
+  const long long balance_drop =
+      count1[drop] - count0_[drop] + CountOf(book.removed_per_phase, drop);
+  PetscCall(diag_->Report(results, "gas_density_mean_deviation", "%.4e", (double)end.rho_mean_dev,
+                          "- (interior gas, mean of rho/rho0 - 1)", "-"));
+  PetscCall(diag_->Report(results, "gas_density_max_deviation", "%.4e", (double)end.rho_max_dev,
+                          "- (max |rho/rho0 - 1|)", "-"));
+  PetscCall(diag_->Report(results, "gas_mass_balance", "%.0f", (double)balance, "particles",
+                          "particles"));
+  PetscCall(diag_->Report(results, "droplet_mass_balance", "%.0f", (double)balance_drop,
+                          "particles", "particles"));
+  PetscFunctionReturn(0);
+}
+
+// Fluid in the walls at the end and over the run (-impact_wall_penetration, wall_watch.cpp).
+PetscErrorCode ImpactCase::ReportWallPenetration(const EndState &end,
+                                                 std::vector<RunResult> *results) {
+  PetscFunctionBeginUser;
+  PetscCall(diag_->Report(results, "fluid_particles_in_walls", "%.0f", (double)end.in_walls, "-",
+                          "particles"));
+  PetscCall(diag_->Report(results, "deepest_wall_penetration", "%.3e", (double)end.depth,
+                          "m (past the nominal wall surface)", "m"));
+  PetscCall(diag_->Report(results, "fluid_particles_past_first_wall_layer", "%.0f",
+                          (double)end.past_layer, "- (deeper than dx/2)", "particles"));
+  PetscCall(diag_->Report(results, "deepest_wall_penetration_run", "%.3e",
+                          (double)deepest_in_walls_,
+                          "m (the deepest fluid excursion into a wall at any step)", "m"));
+  PetscCall(diag_->Report(results, "wall_penetration_events", "%.0f", (double)penetrations_,
+                          "- (particle-steps deeper than -impact_wall_penetration_depth)",
+                          "particles"));
+  PetscCall(diag_->Report(results, "fluid_particles_removed_in_walls", "%.0f",
+                          (double)removed_in_walls_, "- (-impact_wall_penetration remove)",
+                          "particles"));
+  PetscFunctionReturn(0);
+}
+
+// The run block of the output: steps, inlet and outflow fluxes, gas density, the exact mass
+// balance by counts, wall penetration, the packed state, the wall time.
+PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
+  PetscFunctionBeginUser;
   std::vector<long long> count1;
   PetscCall(CountPhases(&count1));
   const MassBookkeeping &book = sim_.integrator.Book();
-  auto at = [](const std::vector<long long> &v, PetscInt k) {
-    return (size_t)k < v.size() ? v[k] : 0LL;
-  };
-  const long long balance =
-      count1[gas] - count0_[gas] - at(book.added_per_phase, gas) + at(book.removed_per_phase, gas);
-  const long long balance_drop = count1[drop] - count0_[drop] + at(book.removed_per_phase, drop);
   EndState end;
   PetscCall(MeasureEndState(&end));
   PetscCall(PetscPrintf(comm_, "# run\n"));
@@ -174,61 +252,11 @@ PetscErrorCode ImpactCase::Report(double wall, Real t_start) {
   PetscCall(diag_->Report(&results, "gas_entered_through_inlet", "%.0f",
                           (double)openings_.Entered(), "-", "particles"));
   PetscCall(diag_->Report(&results, "gas_removed_at_outflow", "%.0f",
-                          (double)at(book.removed_per_phase, gas), "-", "particles"));
-  {  // Section 2.2: the inlet delivers rho_gas w pi (D_in/2)^2 (measured between layer crossings)
-    const Real w = packing ? w_start_ : w_,
-               prescribed = roles_.rho_gas * w * M_PI * g.Rin() * g.Rin();
-    const Real measured = openings_.MeasuredInletMassFlux();  // NaN before two layer crossings
-    char why_in[160];
-    PetscCall(
-        PetscSNPrintf(why_in, sizeof why_in,
-                      "fewer than two inlet layer crossings in the run, one every dx / w = %.3e s",
-                      (double)(w > 0 ? g.dx / w : INFINITY)));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_prescribed", "%.6e", (double)prescribed,
-                            "kg/s", "kg/s"));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_measured", "%.6e", (double)measured, "kg/s",
-                            "kg/s", why_in));
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_rel_error", "%.4e",
-                            (double)(std::fabs(measured - prescribed) / prescribed), "-", "-",
-                            prescribed > 0 ? why_in : "no prescribed inflow (inlet speed 0)"));
-    const Real span = sim_.integrator.Time() - t_half_, m = openings_.GasMass();
-    const bool half = span > 0;  // false also when the run stopped before t_end / 2 (t_half_ nan)
-    const Real in2 = half ? (openings_.Entered() - entered_half_) * m / span : (Real)NAN;
-    const Real out2 = half ? (openings_.OutflowCrossings() - outflow_half_) * m / span : (Real)NAN;
-    const char *why_half = "the run has no second half: it ended at or before t_end / 2";
-    PetscCall(diag_->Report(&results, "inlet_mass_flux_second_half", "%.6e", (double)in2, "kg/s",
-                            "kg/s", why_half));
-    PetscCall(diag_->Report(&results, "outflow_mass_flux_second_half", "%.6e", (double)out2, "kg/s",
-                            "kg/s", why_half));
-    PetscCall(diag_->Report(
-        &results, "outflow_over_inflow_second_half", "%.4f",
-        (double)(half && in2 > 0 ? out2 / in2 : NAN), "-", "-",
-        half ? "no net gas inflow through the inlet plane in the second half" : why_half));
-  }
-  PetscCall(diag_->Report(&results, "gas_density_mean_deviation", "%.4e", (double)end.rho_mean_dev,
-                          "- (interior gas, mean of rho/rho0 - 1)", "-"));
-  PetscCall(diag_->Report(&results, "gas_density_max_deviation", "%.4e", (double)end.rho_max_dev,
-                          "- (max |rho/rho0 - 1|)", "-"));
-  PetscCall(diag_->Report(&results, "gas_mass_balance", "%.0f", (double)balance, "particles",
-                          "particles"));
-  PetscCall(diag_->Report(&results, "droplet_mass_balance", "%.0f", (double)balance_drop,
-                          "particles", "particles"));
-  PetscCall(diag_->Report(&results, "fluid_particles_in_walls", "%.0f", (double)end.in_walls, "-",
-                          "particles"));
-  PetscCall(diag_->Report(&results, "deepest_wall_penetration", "%.3e", (double)end.depth,
-                          "m (past the nominal wall surface)", "m"));
-  PetscCall(diag_->Report(&results, "fluid_particles_past_first_wall_layer", "%.0f",
-                          (double)end.past_layer, "- (deeper than dx/2)", "particles"));
-  PetscCall(diag_->Report(&results, "deepest_wall_penetration_run", "%.3e",
-                          (double)deepest_in_walls_,
-                          "m (the deepest fluid excursion into a wall at any step)", "m"));
-  PetscCall(diag_->Report(&results, "wall_penetration_events", "%.0f", (double)penetrations_,
-                          "- (particle-steps deeper than -impact_wall_penetration_depth)",
-                          "particles"));
-  PetscCall(diag_->Report(&results, "fluid_particles_removed_in_walls", "%.0f",
-                          (double)removed_in_walls_, "- (-impact_wall_penetration remove)",
-                          "particles"));
-  if (packing) {
+                          (double)CountOf(book.removed_per_phase, gas_), "-", "particles"));
+  PetscCall(ReportInletFluxes(&results));
+  PetscCall(ReportMassBalance(count1, end, &results));
+  PetscCall(ReportWallPenetration(end, &results));
+  if (P_.Packing()) {
     PetscCall(ReportDisorder("packed"));
     PetscCall(WriteCheckpoint(P_.pack_out, sim_.integrator, StateKind::PackedState));
     PetscCall(PetscPrintf(comm_, "packed_state %s -\n", P_.pack_out));
