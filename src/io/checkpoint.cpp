@@ -236,46 +236,62 @@ int RunRecordIntact(const std::string &path) {
   return result;
 }
 
-// The record of the file against this run's (CurrentRun); an error naming the mismatch.
-PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, const char *option,
-                             StateKind expect, PetscInt step, Real t,
-                             std::vector<long long> *counts) {
-  PetscFunctionBeginUser;
-  const RunIdentity &run = CurrentRun();
+// The record of a file as written (run_identity.hpp): what it is and which run wrote it.
+struct FileRecord {
   std::string kind, case_name, version, phases_text, dom_text, drop_text;
   PetscReal dx, h_over_dx;
-  PetscCall(ReadStringAttr(v, path, "kind", &kind));
-  PetscCall(ReadStringAttr(v, path, "case", &case_name));
-  PetscCall(ReadStringAttr(v, path, "code_version", &version));
-  PetscCall(ReadStringAttr(v, path, "phases", &phases_text));
-  PetscCall(ReadStringAttr(v, path, "geometry_domain", &dom_text));
-  PetscCall(ReadStringAttr(v, path, "geometry_droplet", &drop_text));
-  PetscCall(ReadAttr(v, path, "dx", PETSC_REAL, &dx));
-  PetscCall(ReadAttr(v, path, "h_over_dx", PETSC_REAL, &h_over_dx));
-  std::vector<Real> mat;
+  std::vector<Real> mat;  // per phase, RunIdentity::materials order
+  bool packed;            // a packed state, else a checkpoint
+};
+
+PetscErrorCode ReadFileRecord(MPI_Comm comm, PetscViewer v, const char *path, const char *option,
+                              FileRecord *f, std::vector<long long> *counts) {
+  PetscFunctionBeginUser;
+  PetscCall(ReadStringAttr(v, path, "kind", &f->kind));
+  PetscCall(ReadStringAttr(v, path, "case", &f->case_name));
+  PetscCall(ReadStringAttr(v, path, "code_version", &f->version));
+  PetscCall(ReadStringAttr(v, path, "phases", &f->phases_text));
+  PetscCall(ReadStringAttr(v, path, "geometry_domain", &f->dom_text));
+  PetscCall(ReadStringAttr(v, path, "geometry_droplet", &f->drop_text));
+  PetscCall(ReadAttr(v, path, "dx", PETSC_REAL, &f->dx));
+  PetscCall(ReadAttr(v, path, "h_over_dx", PETSC_REAL, &f->h_over_dx));
   const std::string source = std::string(option) + " " + path;
-  PetscCall(ReadReplicatedReal(v, comm, "/run/materials", &mat, source.c_str()));
+  PetscCall(ReadReplicatedReal(v, comm, "/run/materials", &f->mat, source.c_str()));
   PetscCall(ReadReplicatedInt64(v, comm, "/run/count_per_phase", counts, source.c_str()));
-  const bool packed = kind == StateKindName(StateKind::PackedState);
-  PetscCheck(kind == StateKindName(StateKind::Checkpoint) || packed, comm,
-             PETSC_ERR_FILE_UNEXPECTED, "%s %s: unknown kind '%s'", option, path, kind.c_str());
-  PetscCheck(!(expect == StateKind::Checkpoint && packed), comm, PETSC_ERR_ARG_WRONG,
+  f->packed = f->kind == StateKindName(StateKind::PackedState);
+  PetscFunctionReturn(0);
+}
+
+// The file's kind is the one expected, and its case this run's.
+PetscErrorCode CheckKindAndCase(MPI_Comm comm, const FileRecord &f, const RunIdentity &run,
+                                const char *path, const char *option, StateKind expect,
+                                PetscInt step, Real t) {
+  PetscFunctionBeginUser;
+  PetscCheck(f.kind == StateKindName(StateKind::Checkpoint) || f.packed, comm,
+             PETSC_ERR_FILE_UNEXPECTED, "%s %s: unknown kind '%s'", option, path, f.kind.c_str());
+  PetscCheck(!(expect == StateKind::Checkpoint && f.packed), comm, PETSC_ERR_ARG_WRONG,
              "%s %s is a packed state (written by -impact_stage pack), not a checkpoint: start a "
              "run from it with "
              "-impact_packed_state %s",
              option, path, path);
-  PetscCheck(!(expect == StateKind::PackedState && !packed), comm, PETSC_ERR_ARG_WRONG,
+  PetscCheck(!(expect == StateKind::PackedState && !f.packed), comm, PETSC_ERR_ARG_WRONG,
              "%s %s is a checkpoint (step %d, t = %g s), not a packed state: continue that run "
              "with -restart %s, or write a "
              "packed state with -impact_stage pack",
              option, path, (int)step, (double)t, path);
-  PetscCheck(run.case_name.empty() || case_name == run.case_name, comm, PETSC_ERR_ARG_WRONG,
-             "%s %s was written by -case %s; this run is -case %s", option, path, case_name.c_str(),
-             run.case_name.c_str());
-  // the options that shape the geometry (a packed state: those of the domain only)
+  PetscCheck(run.case_name.empty() || f.case_name == run.case_name, comm, PETSC_ERR_ARG_WRONG,
+             "%s %s was written by -case %s; this run is -case %s", option, path,
+             f.case_name.c_str(), run.case_name.c_str());
+  PetscFunctionReturn(0);
+}
+
+// The options that shape the geometry (a packed state: those of the domain only), dx and h / dx.
+PetscErrorCode CheckGeometry(MPI_Comm comm, const FileRecord &f, const RunIdentity &run,
+                             const char *path, const char *option) {
+  PetscFunctionBeginUser;
   std::vector<GeometryOption> file_geometry;
-  ParseGeometry(dom_text, true, &file_geometry);
-  if (!packed) ParseGeometry(drop_text, false, &file_geometry);
+  ParseGeometry(f.dom_text, true, &file_geometry);
+  if (!f.packed) ParseGeometry(f.drop_text, false, &file_geometry);
   for (const auto &fg : file_geometry)
     for (const auto &rg : run.geometry)
       PetscCheck(rg.option != fg.option || SameReal(rg.value, fg.value), comm, PETSC_ERR_ARG_WRONG,
@@ -283,69 +299,93 @@ PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, con
                  "geometry and physics)",
                  option, path, fg.option.c_str(), GeometryValueText(fg.value, rg.names).c_str(),
                  rg.option.c_str(), GeometryValueText(rg.value, rg.names).c_str());
-  PetscCheck(run.dx <= 0 || SameReal(dx, run.dx), comm, PETSC_ERR_ARG_WRONG,
+  PetscCheck(run.dx <= 0 || SameReal(f.dx, run.dx), comm, PETSC_ERR_ARG_WRONG,
              "%s %s has the particle spacing dx = %g m; this run has dx = %g m (another "
              "resolution: -impact_resolution or -dx)",
-             option, path, (double)dx, (double)run.dx);
-  PetscCheck(run.h_over_dx <= 0 || SameReal(h_over_dx, run.h_over_dx), comm, PETSC_ERR_ARG_WRONG,
+             option, path, (double)f.dx, (double)run.dx);
+  PetscCheck(run.h_over_dx <= 0 || SameReal(f.h_over_dx, run.h_over_dx), comm, PETSC_ERR_ARG_WRONG,
              "%s %s was written with -sph_h_over_dx %g; this run has %g", option, path,
-             (double)h_over_dx, (double)run.h_over_dx);
-  const std::vector<std::string> fp = Split(phases_text, ',');
-  if (!run.phases.empty() && fp != run.phases) {
-    std::vector<std::string> a = fp, b = run.phases;
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
-    PetscCheck(a != b, comm, PETSC_ERR_ARG_WRONG,
-               "%s %s holds the phases %s in this order, -phases gives %s: each particle stores "
-               "its phase number, so give "
-               "-phases %s",
-               option, path, phases_text.c_str(), Join(run.phases).c_str(), phases_text.c_str());
-    SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s holds the phases %s; this run's -phases are %s",
-            option, path, phases_text.c_str(), Join(run.phases).c_str());
-  }
-  PetscCheck(fp.empty() || (mat.size() == 5 * fp.size() && counts->size() == fp.size()), comm,
-             PETSC_ERR_FILE_UNEXPECTED,
-             "%s %s: the materials or counts of its %d phases are incomplete", option, path,
-             (int)fp.size());
-  if (!run.phases.empty())
-    for (size_t i = 0; i < fp.size(); ++i) {
-      if (packed && (*counts)[i] == 0)
-        continue;  // a phase without particles in a packed state (the droplet's)
-      for (int k = 0; k < 5; ++k) {
-        const Real f = mat[5 * i + k], r = run.materials[i][k];
-        if (SameReal(f, r)) continue;
-        if (k == 4)
-          SETERRQ(comm, PETSC_ERR_ARG_WRONG,
-                  "%s %s: phase %s is a wall of kind %s in the file; this run has -%s_wall %s",
-                  option, path, fp[i].c_str(), WallName(f), fp[i].c_str(), WallName(r));
-        SETERRQ(comm, PETSC_ERR_ARG_WRONG,
-                "%s %s: phase %s has %s = %g in the file; this run has -%s_%s %g", option, path,
-                fp[i].c_str(), kMaterialOptionSuffix[k], (double)f, fp[i].c_str(),
-                kMaterialOptionSuffix[k], (double)r);
-      }
-    }
-  PetscCall(PetscPrintf(
-      comm, "# %s %s: %s of -case %s, dx = %g m, phases %s, written by impactsph %s\n", option,
-      path, kind.c_str(), case_name.c_str(), (double)dx, phases_text.c_str(), version.c_str()));
+             (double)f.h_over_dx, (double)run.h_over_dx);
   PetscFunctionReturn(0);
 }
 
-// The particle fields, the run record and the modules' sections (WriteCheckpoint).
-PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp,
-                                       Integrator &integrator, StateKind kind) {
+// The file's phases fp are this run's -phases, in the same order (each particle stores its
+// phase number).
+PetscErrorCode CheckPhaseNames(MPI_Comm comm, const FileRecord &f, const RunIdentity &run,
+                               const std::vector<std::string> &fp, const char *path,
+                               const char *option) {
+  PetscFunctionBeginUser;
+  if (run.phases.empty() || fp == run.phases) PetscFunctionReturn(0);
+  std::vector<std::string> a = fp, b = run.phases;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  PetscCheck(a != b, comm, PETSC_ERR_ARG_WRONG,
+             "%s %s holds the phases %s in this order, -phases gives %s: each particle stores "
+             "its phase number, so give "
+             "-phases %s",
+             option, path, f.phases_text.c_str(), Join(run.phases).c_str(), f.phases_text.c_str());
+  SETERRQ(comm, PETSC_ERR_ARG_WRONG, "%s %s holds the phases %s; this run's -phases are %s", option,
+          path, f.phases_text.c_str(), Join(run.phases).c_str());
+}
+
+// The materials of the file's phases fp are this run's (a packed state: of the phases with
+// particles).
+PetscErrorCode CheckMaterials(MPI_Comm comm, const FileRecord &f, const RunIdentity &run,
+                              const std::vector<std::string> &fp,
+                              const std::vector<long long> &counts, const char *path,
+                              const char *option) {
+  PetscFunctionBeginUser;
+  PetscCheck(fp.empty() || (f.mat.size() == 5 * fp.size() && counts.size() == fp.size()), comm,
+             PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: the materials or counts of its %d phases are incomplete", option, path,
+             (int)fp.size());
+  if (run.phases.empty()) PetscFunctionReturn(0);
+  for (size_t i = 0; i < fp.size(); ++i) {
+    // a phase without particles in a packed state (the droplet's)
+    if (f.packed && counts[i] == 0) continue;
+    for (int k = 0; k < 5; ++k) {
+      const Real fv = f.mat[5 * i + k], r = run.materials[i][k];
+      if (SameReal(fv, r)) continue;
+      if (k == 4)
+        SETERRQ(comm, PETSC_ERR_ARG_WRONG,
+                "%s %s: phase %s is a wall of kind %s in the file; this run has -%s_wall %s",
+                option, path, fp[i].c_str(), WallName(fv), fp[i].c_str(), WallName(r));
+      SETERRQ(comm, PETSC_ERR_ARG_WRONG,
+              "%s %s: phase %s has %s = %g in the file; this run has -%s_%s %g", option, path,
+              fp[i].c_str(), kMaterialOptionSuffix[k], (double)fv, fp[i].c_str(),
+              kMaterialOptionSuffix[k], (double)r);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+// The record of the file against this run's (CurrentRun); an error naming the mismatch.
+PetscErrorCode CheckIdentity(MPI_Comm comm, PetscViewer v, const char *path, const char *option,
+                             StateKind expect, PetscInt step, Real t,
+                             std::vector<long long> *counts) {
+  PetscFunctionBeginUser;
+  const RunIdentity &run = CurrentRun();
+  FileRecord f;
+  PetscCall(ReadFileRecord(comm, v, path, option, &f, counts));
+  PetscCall(CheckKindAndCase(comm, f, run, path, option, expect, step, t));
+  PetscCall(CheckGeometry(comm, f, run, path, option));
+  const std::vector<std::string> fp = Split(f.phases_text, ',');
+  PetscCall(CheckPhaseNames(comm, f, run, fp, path, option));
+  PetscCall(CheckMaterials(comm, f, run, fp, *counts, path, option));
+  PetscCall(PetscPrintf(comm,
+                        "# %s %s: %s of -case %s, dx = %g m, phases %s, written by impactsph %s\n",
+                        option, path, f.kind.c_str(), f.case_name.c_str(), (double)f.dx,
+                        f.phases_text.c_str(), f.version.c_str()));
+  PetscFunctionReturn(0);
+}
+
+// The run's state in /run: step, time, dt, counts and the mass bookkeeping.
+PetscErrorCode WriteRunState(PetscViewer v, Integrator &integrator) {
   PetscFunctionBeginUser;
   Particles &particles = integrator.GetParticles();
   MPI_Comm comm = particles.Comm();
-  PetscCall(WriteParticleFields(v, kGroup, particles, {}));
-  PetscMPIInt size, rank;
+  PetscMPIInt size;
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (integrator.StepNumber() == g_kill_at_step &&
-      kind == StateKind::Checkpoint) {  // testing: a crash in mid-write
-    PetscCallMPI(MPI_Barrier(comm));
-    if (rank == 0) raise(SIGKILL);
-    PetscCallMPI(MPI_Barrier(comm));
-  }
   PetscReal t = integrator.Time(), dt, removed_mass = integrator.Book().removed_mass;
   PetscCall(TSGetTimeStep(integrator.GetTS(), &dt));
   PetscInt step = integrator.StepNumber(), dim = particles.Dim(), ranks = size, N;
@@ -368,38 +408,44 @@ PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp,
       WriteReplicatedInt64(v, comm, "/run/removed_per_phase", integrator.Book().removed_per_phase));
   PetscCall(
       WriteReplicatedInt64(v, comm, "/run/added_per_phase", integrator.Book().added_per_phase));
-  {  // what the file is and which run wrote it (run_identity.hpp)
-    const RunIdentity &run = CurrentRun();
-    const std::string phases = Join(run.phases), dom = GeometryText(run, true),
-                      drop = GeometryText(run, false);
-    PetscReal rdx = run.dx, rh = run.h_over_dx;
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "kind", PETSC_STRING, StateKindName(kind)));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "case", PETSC_STRING, run.case_name.c_str()));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "code_version", PETSC_STRING, CodeVersion()));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "phases", PETSC_STRING, phases.c_str()));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_domain", PETSC_STRING, dom.c_str()));
-    PetscCall(
-        PetscViewerHDF5WriteAttribute(v, kRun, "geometry_droplet", PETSC_STRING, drop.c_str()));
-    std::string physics;
-    for (const auto &t : run.physics)
-      physics += (physics.empty() ? "" : ";") + t.option + "=" + t.text;
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "physics", PETSC_STRING, physics.c_str()));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "dx", PETSC_REAL, &rdx));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "h_over_dx", PETSC_REAL, &rh));
-    std::vector<Real> mat;
-    for (const auto &m : run.materials) mat.insert(mat.end(), m.begin(), m.end());
-    std::vector<long long> counts;
-    PetscCall(CountPerPhase(particles, (int)run.phases.size(), &counts));
-    if (run.phases.empty())
-      mat.assign(5 * counts.size(), 0);  // no record of the materials (a unit test)
-    PetscCall(WriteReplicatedReal(v, comm, "/run/materials", mat));
-    PetscCall(WriteReplicatedInt64(v, comm, "/run/count_per_phase", counts));
-  }
-  {
-    std::string sum;
-    PetscCall(RunRecordChecksum(v, tmp.c_str(), &sum));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "run_checksum", PETSC_STRING, sum.c_str()));
-  }
+  PetscFunctionReturn(0);
+}
+
+// What the file is and which run wrote it (run_identity.hpp), into /run.
+PetscErrorCode WriteRunIdentity(PetscViewer v, const Particles &particles, StateKind kind) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = particles.Comm();
+  const RunIdentity &run = CurrentRun();
+  const std::string phases = Join(run.phases), dom = GeometryText(run, true),
+                    drop = GeometryText(run, false);
+  PetscReal rdx = run.dx, rh = run.h_over_dx;
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "kind", PETSC_STRING, StateKindName(kind)));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "case", PETSC_STRING, run.case_name.c_str()));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "code_version", PETSC_STRING, CodeVersion()));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "phases", PETSC_STRING, phases.c_str()));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_domain", PETSC_STRING, dom.c_str()));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "geometry_droplet", PETSC_STRING, drop.c_str()));
+  std::string physics;
+  for (const auto &t : run.physics)
+    physics += (physics.empty() ? "" : ";") + t.option + "=" + t.text;
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "physics", PETSC_STRING, physics.c_str()));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "dx", PETSC_REAL, &rdx));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "h_over_dx", PETSC_REAL, &rh));
+  std::vector<Real> mat;
+  for (const auto &m : run.materials) mat.insert(mat.end(), m.begin(), m.end());
+  std::vector<long long> counts;
+  PetscCall(CountPerPhase(particles, (int)run.phases.size(), &counts));
+  if (run.phases.empty())
+    mat.assign(5 * counts.size(), 0);  // no record of the materials (a unit test)
+  PetscCall(WriteReplicatedReal(v, comm, "/run/materials", mat));
+  PetscCall(WriteReplicatedInt64(v, comm, "/run/count_per_phase", counts));
+  PetscFunctionReturn(0);
+}
+
+// The modules' sections (Integrator::CheckpointStates) under /state.
+PetscErrorCode WriteStateSections(PetscViewer v, Integrator &integrator) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = integrator.GetParticles().Comm();
   if (!integrator.CheckpointStates().empty()) {
     PetscCall(PetscViewerHDF5PushGroup(v, kState));
     PetscCall(PetscViewerHDF5WriteGroup(v, nullptr));
@@ -412,6 +458,30 @@ PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp,
     PetscCall(WriteReplicatedReal(v, comm, (base + ".reals").c_str(), section.reals));
     PetscCall(WriteReplicatedInt64(v, comm, (base + ".ints").c_str(), section.ints));
   }
+  PetscFunctionReturn(0);
+}
+
+// The particle fields, the run record and the modules' sections (WriteCheckpoint).
+PetscErrorCode WriteCheckpointContents(PetscViewer v, const std::string &tmp,
+                                       Integrator &integrator, StateKind kind) {
+  PetscFunctionBeginUser;
+  Particles &particles = integrator.GetParticles();
+  MPI_Comm comm = particles.Comm();
+  PetscCall(WriteParticleFields(v, kGroup, particles, {}));
+  if (integrator.StepNumber() == g_kill_at_step &&
+      kind == StateKind::Checkpoint) {  // testing: a crash in mid-write
+    PetscMPIInt rank;
+    PetscCallMPI(MPI_Comm_rank(comm, &rank));
+    PetscCallMPI(MPI_Barrier(comm));
+    if (rank == 0) raise(SIGKILL);
+    PetscCallMPI(MPI_Barrier(comm));
+  }
+  PetscCall(WriteRunState(v, integrator));
+  PetscCall(WriteRunIdentity(v, particles, kind));
+  std::string sum;  // written last: the checksum of all the attributes above
+  PetscCall(RunRecordChecksum(v, tmp.c_str(), &sum));
+  PetscCall(PetscViewerHDF5WriteAttribute(v, kRun, "run_checksum", PETSC_STRING, sum.c_str()));
+  PetscCall(WriteStateSections(v, integrator));
   PetscFunctionReturn(0);
 }
 
@@ -621,38 +691,37 @@ static PetscErrorCode KeepFieldValuesById(Particles &particles, const char *path
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain,
-                              RestartState *st, StateKind expect, const char *option) {
-  PetscFunctionBeginUser;
-  MPI_Comm comm = particles.Comm();
-  PetscCheck(domain.Comm() != MPI_COMM_NULL, comm, PETSC_ERR_ORDER,
-             "restart: set up the domain before loading %s", path);
-  PetscMPIInt size, rank;
-  PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(CheckReadableHDF5(comm, path, option));
-  const IOEvents *ev;
-  PetscCall(GetIOEvents(&ev));
-  PetscCall(PetscLogEventBegin(ev->restart, 0, 0, 0, 0));
-  PetscViewer v;
-  PetscCall(OpenHDF5(comm, path, FILE_MODE_READ, &v));
-  bool legacy;
-  PetscCall(CheckRunRecord(comm, v, path, option, &legacy));
+namespace {
+// The run state of /run as LoadCheckpoint reads it.
+struct RunAttributes {
   PetscInt dim, step, ranks;
   long n64, next_id, removed;
   PetscReal t, dt, removed_mass;
-  PetscCall(ReadAttr(v, path, "dim", PETSC_INT, &dim));
-  PetscCall(ReadAttr(v, path, "step", PETSC_INT, &step));
-  PetscCall(ReadAttr(v, path, "ranks", PETSC_INT, &ranks));
-  PetscCall(ReadAttr(v, path, "particles", PETSC_LONG, &n64));
-  PetscCall(ReadAttr(v, path, "next_id", PETSC_LONG, &next_id));
-  PetscCall(ReadAttr(v, path, "removed_count", PETSC_LONG, &removed));
-  PetscCall(ReadAttr(v, path, "time", PETSC_REAL, &t));
-  PetscCall(ReadAttr(v, path, "dt", PETSC_REAL, &dt));
-  PetscCall(ReadAttr(v, path, "removed_mass", PETSC_REAL, &removed_mass));
-  PetscCheck(dim == particles.Dim(), comm, PETSC_ERR_ARG_WRONG,
-             "%s %s is %dD, this run is %dD (-dim)", option, path, (int)dim, particles.Dim());
-  std::vector<long long> counts;  // per phase, as recorded
+};
+}  // namespace
+
+static PetscErrorCode ReadRunAttributes(PetscViewer v, const char *path, RunAttributes *r) {
+  PetscFunctionBeginUser;
+  PetscCall(ReadAttr(v, path, "dim", PETSC_INT, &r->dim));
+  PetscCall(ReadAttr(v, path, "step", PETSC_INT, &r->step));
+  PetscCall(ReadAttr(v, path, "ranks", PETSC_INT, &r->ranks));
+  PetscCall(ReadAttr(v, path, "particles", PETSC_LONG, &r->n64));
+  PetscCall(ReadAttr(v, path, "next_id", PETSC_LONG, &r->next_id));
+  PetscCall(ReadAttr(v, path, "removed_count", PETSC_LONG, &r->removed));
+  PetscCall(ReadAttr(v, path, "time", PETSC_REAL, &r->t));
+  PetscCall(ReadAttr(v, path, "dt", PETSC_REAL, &r->dt));
+  PetscCall(ReadAttr(v, path, "removed_mass", PETSC_REAL, &r->removed_mass));
+  PetscFunctionReturn(0);
+}
+
+// The file's record of the run against this run's (a legacy file: a warning instead; *counts
+// the recorded particles per phase), and the scheme's record into st, compared by
+// FinishRestart (the scheme is set up after the load).
+static PetscErrorCode CheckLoadedRecord(MPI_Comm comm, PetscViewer v, const char *path,
+                                        const char *option, StateKind expect, bool legacy,
+                                        const RunAttributes &r, std::vector<long long> *counts,
+                                        RestartState *st) {
+  PetscFunctionBeginUser;
   if (legacy)
     PetscCall(PetscPrintf(comm,
                           "# WARNING: %s %s was written by an older impactsph without a record of "
@@ -660,18 +729,25 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
                           "materials and geometry cannot be checked against this run\n",
                           option, path));
   else
-    PetscCall(CheckIdentity(comm, v, path, option, expect, step, t, &counts));
-  {  // the scheme's record, compared by FinishRestart (the scheme is set up after the load)
-    PetscBool has = PETSC_FALSE;
-    PetscCall(PetscViewerHDF5HasAttribute(v, kRun, "physics", &has));
-    st->has_physics = has && expect == StateKind::Checkpoint;
-    st->physics.clear();
-    if (st->has_physics) PetscCall(ReadStringAttr(v, path, "physics", &st->physics));
-  }
-  PetscCheck(n64 >= 0 && n64 <= PETSC_MAX_INT, comm, PETSC_ERR_FILE_UNEXPECTED,
-             "checkpoint %s: bad particle count %lld", path, (long long)n64);
-  // Even split in file order; Migrate below sends each particle to its owner.
-  const PetscInt N = (PetscInt)n64, n = N / size + (rank < N % size ? 1 : 0);
+    PetscCall(CheckIdentity(comm, v, path, option, expect, r.step, r.t, counts));
+  PetscBool has = PETSC_FALSE;
+  PetscCall(PetscViewerHDF5HasAttribute(v, kRun, "physics", &has));
+  st->has_physics = has && expect == StateKind::Checkpoint;
+  st->physics.clear();
+  if (st->has_physics) PetscCall(ReadStringAttr(v, path, "physics", &st->physics));
+  PetscFunctionReturn(0);
+}
+
+// The file's N particles, split evenly over the ranks in file order, and the per-phase
+// bookkeeping, into particles and st.
+static PetscErrorCode ReadParticles(PetscViewer v, const char *path, const char *option, PetscInt N,
+                                    Particles &particles, RestartState *st) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = particles.Comm();
+  PetscMPIInt size, rank;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  const PetscInt n = N / size + (rank < N % size ? 1 : 0);
   PetscCall(particles.SetLocalSize(0));
   PetscCall(particles.SetLocalSize(n));
   const std::string source = std::string(option) + " " + path;
@@ -680,6 +756,36 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
                                 source.c_str()));
   PetscCall(ReadReplicatedInt64(v, comm, "/run/added_per_phase", &st->book.added_per_phase,
                                 source.c_str()));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Domain &domain,
+                              RestartState *st, StateKind expect, const char *option) {
+  PetscFunctionBeginUser;
+  MPI_Comm comm = particles.Comm();
+  PetscCheck(domain.Comm() != MPI_COMM_NULL, comm, PETSC_ERR_ORDER,
+             "restart: set up the domain before loading %s", path);
+  PetscMPIInt size;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(CheckReadableHDF5(comm, path, option));
+  const IOEvents *ev;
+  PetscCall(GetIOEvents(&ev));
+  PetscCall(PetscLogEventBegin(ev->restart, 0, 0, 0, 0));
+  PetscViewer v;
+  PetscCall(OpenHDF5(comm, path, FILE_MODE_READ, &v));
+  bool legacy;
+  PetscCall(CheckRunRecord(comm, v, path, option, &legacy));
+  RunAttributes r;
+  PetscCall(ReadRunAttributes(v, path, &r));
+  PetscCheck(r.dim == particles.Dim(), comm, PETSC_ERR_ARG_WRONG,
+             "%s %s is %dD, this run is %dD (-dim)", option, path, (int)r.dim, particles.Dim());
+  std::vector<long long> counts;  // per phase, as recorded
+  PetscCall(CheckLoadedRecord(comm, v, path, option, expect, legacy, r, &counts, st));
+  PetscCheck(r.n64 >= 0 && r.n64 <= PETSC_MAX_INT, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint %s: bad particle count %lld", path, (long long)r.n64);
+  // An even split in file order (ReadParticles); Migrate below sends each particle to its owner.
+  const PetscInt N = (PetscInt)r.n64;
+  PetscCall(ReadParticles(v, path, option, N, particles, st));
   PetscCall(PetscViewerDestroy(&v));
   if (!legacy) {  // the particles read hold the recorded counts per phase
     std::vector<long long> read;
@@ -688,7 +794,7 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
                "%s %s is damaged: its particles' phases do not match its counts per phase", option,
                path);
   }
-  particles.SetNextId(next_id);
+  particles.SetNextId(r.next_id);
   MassBookkeeping scratch;
   PetscCall(Migrate(particles, domain, &scratch));
   PetscCall(PetscLogEventEnd(ev->restart, 0, 0, 0, 0));
@@ -699,81 +805,84 @@ PetscErrorCode LoadCheckpoint(const char *path, Particles &particles, const Doma
 
   st->pending = true;
   st->file = path;
-  st->time = t;
-  st->dt = dt;
-  st->step = step;
-  st->book.removed_count = removed;
-  st->book.removed_mass = removed_mass;
-  st->written_ranks = (int)ranks;
+  st->time = r.t;
+  st->dt = r.dt;
+  st->step = r.step;
+  st->book.removed_count = r.removed;
+  st->book.removed_mass = r.removed_mass;
+  st->written_ranks = (int)r.ranks;
   PetscCall(KeepFieldValuesById(particles, path, st));
   PetscCall(PetscPrintf(comm,
                         "# restart: %s: %d particles, step %d, t = %.9e s, dt = %.6e s (written on "
                         "%d ranks, read on %d)\n",
-                        path, (int)N, (int)step, (double)t, (double)dt, (int)ranks, (int)size));
+                        path, (int)N, (int)r.step, (double)r.t, (double)r.dt, (int)r.ranks,
+                        (int)size));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
+// A restart must have something left to run: its time before -ts_max_time, its step before
+// -ts_max_steps.
+static PetscErrorCode CheckRunLeft(TS ts, MPI_Comm comm, const RestartState &st) {
   PetscFunctionBeginUser;
-  PetscCheck(st->pending, PETSC_COMM_SELF, PETSC_ERR_ORDER, "FinishRestart without LoadCheckpoint");
-  Particles &particles = integrator.GetParticles();
-  MPI_Comm comm = particles.Comm();
-  TS ts = integrator.GetTS();
-  PetscCall(TSSetTime(ts, st->time));
-  PetscCall(TSSetStepNumber(ts, st->step));
-  PetscCall(TSSetTimeStep(ts, st->dt));
-  {  // a restart must have something left to run
-    PetscReal t_max;
-    PetscInt max_steps;
-    PetscCall(TSGetMaxTime(ts, &t_max));
-    PetscCall(TSGetMaxSteps(ts, &max_steps));
-    PetscCheck(st->time < t_max * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "-restart %s: the checkpoint is at t = %.9e s, at or after the end of the run t = "
-               "%.9e s (-ts_max_time, "
-               "-impact_t_star_end): nothing left to run",
-               st->file.c_str(), (double)st->time, (double)t_max);
-    PetscCheck(
-        st->step < max_steps, comm, PETSC_ERR_ARG_OUTOFRANGE,
-        "-restart %s: the checkpoint is at step %d, -ts_max_steps is %d: nothing left to run",
-        st->file.c_str(), (int)st->step, (int)max_steps);
+  PetscReal t_max;
+  PetscInt max_steps;
+  PetscCall(TSGetMaxTime(ts, &t_max));
+  PetscCall(TSGetMaxSteps(ts, &max_steps));
+  PetscCheck(st.time < t_max * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-restart %s: the checkpoint is at t = %.9e s, at or after the end of the run t = "
+             "%.9e s (-ts_max_time, "
+             "-impact_t_star_end): nothing left to run",
+             st.file.c_str(), (double)st.time, (double)t_max);
+  PetscCheck(st.step < max_steps, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-restart %s: the checkpoint is at step %d, -ts_max_steps is %d: nothing left to run",
+             st.file.c_str(), (int)st.step, (int)max_steps);
+  PetscFunctionReturn(0);
+}
+
+// The units and their choices (-sph_terms, -viscosity_K_mode, ...) as recorded by the run that
+// wrote the file are this run's.
+static PetscErrorCode CheckPhysicsRecord(MPI_Comm comm, const RestartState &st) {
+  PetscFunctionBeginUser;
+  std::vector<std::pair<std::string, std::string>> file;
+  for (const auto &item : Split(st.physics, ';')) {
+    const size_t eq = item.find('=');
+    if (eq != std::string::npos) file.emplace_back(item.substr(0, eq), item.substr(eq + 1));
   }
-  if (st->has_physics) {  // the units and their choices (-sph_terms, -viscosity_K_mode, ...) as
-                          // recorded by the run that wrote it
-    std::vector<std::pair<std::string, std::string>> file;
-    for (const auto &item : Split(st->physics, ';')) {
-      const size_t eq = item.find('=');
-      if (eq != std::string::npos) file.emplace_back(item.substr(0, eq), item.substr(eq + 1));
-    }
-    const auto &mine = CurrentRun().physics;
-    for (const auto &f : file) {
-      std::string r;
-      bool has = false;
-      for (const auto &m : mine)
-        if (m.option == f.first) has = true, r = m.text;
-      PetscCheck(has && r == f.second, comm, PETSC_ERR_ARG_WRONG,
-                 "-restart %s was written with %s %s; this run has %s %s (a restart continues the "
-                 "same geometry and physics)",
-                 st->file.c_str(), f.first.c_str(), f.second.c_str(), f.first.c_str(),
-                 has ? r.c_str() : "(no such unit or option)");
-    }
-    // an option of this run the file does not record: a unit the file's -sph_terms lacks (its
-    // mismatch is reported above) or a record added by a later version; not compared
+  const auto &mine = CurrentRun().physics;
+  for (const auto &f : file) {
+    std::string r;
+    bool has = false;
+    for (const auto &m : mine)
+      if (m.option == f.first) has = true, r = m.text;
+    PetscCheck(has && r == f.second, comm, PETSC_ERR_ARG_WRONG,
+               "-restart %s was written with %s %s; this run has %s %s (a restart continues the "
+               "same geometry and physics)",
+               st.file.c_str(), f.first.c_str(), f.second.c_str(), f.first.c_str(),
+               has ? r.c_str() : "(no such unit or option)");
   }
-  integrator.Book() = st->book;
+  // an option of this run the file does not record: a unit the file's -sph_terms lacks (its
+  // mismatch is reported above) or a record added by a later version; not compared
+  PetscFunctionReturn(0);
+}
+
+// The loaded field values (KeepFieldValuesById) back into the particles after Setup, by id;
+// position and velocity are left to Setup's values (the TS solution holds them).
+static PetscErrorCode RestoreFieldValuesById(Particles &particles, const RestartState &st) {
+  PetscFunctionBeginUser;
   PetscInt n;
   PetscCall(particles.LocalSize(&n));
   PetscCheck(
-      n == (PetscInt)st->ids.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
+      n == (PetscInt)st.ids.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
       "restart: %d particles after Setup, %d after loading (Setup moved particles between ranks)",
-      (int)n, (int)st->ids.size());
+      (int)n, (int)st.ids.size());
   GlobalId *id;
   PetscCall(particles.GetField(field::kId, &id));
   std::vector<PetscInt> slot(n);
   bool found = true;
   for (PetscInt i = 0; i < n; ++i) {
-    auto it = std::lower_bound(st->ids.begin(), st->ids.end(), id[i]);
-    found = found && it != st->ids.end() && *it == id[i];
-    slot[i] = found ? (PetscInt)(it - st->ids.begin()) : 0;
+    auto it = std::lower_bound(st.ids.begin(), st.ids.end(), id[i]);
+    found = found && it != st.ids.end() && *it == id[i];
+    slot[i] = found ? (PetscInt)(it - st.ids.begin()) : 0;
   }
   PetscCall(particles.RestoreField(field::kId, &id));
   PetscCheck(found, PETSC_COMM_SELF, PETSC_ERR_PLIB,
@@ -786,10 +895,25 @@ PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
     const size_t row = tsize * (size_t)spec.bs;
     char *data;
     PetscCall(particles.GetField(spec.name.c_str(), &data));
-    for (PetscInt i = 0; i < n; ++i)
-      std::memcpy(data + row * i, &st->values[f][row * slot[i]], row);
+    for (PetscInt i = 0; i < n; ++i) std::memcpy(data + row * i, &st.values[f][row * slot[i]], row);
     PetscCall(particles.RestoreField(spec.name.c_str(), &data));
   }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FinishRestart(RestartState *st, Integrator &integrator) {
+  PetscFunctionBeginUser;
+  PetscCheck(st->pending, PETSC_COMM_SELF, PETSC_ERR_ORDER, "FinishRestart without LoadCheckpoint");
+  Particles &particles = integrator.GetParticles();
+  MPI_Comm comm = particles.Comm();
+  TS ts = integrator.GetTS();
+  PetscCall(TSSetTime(ts, st->time));
+  PetscCall(TSSetStepNumber(ts, st->step));
+  PetscCall(TSSetTimeStep(ts, st->dt));
+  PetscCall(CheckRunLeft(ts, comm, *st));
+  if (st->has_physics) PetscCall(CheckPhysicsRecord(comm, *st));
+  integrator.Book() = st->book;
+  PetscCall(RestoreFieldValuesById(particles, *st));
   st->pending = false;
   st->ids.clear();
   st->values.clear();
