@@ -180,10 +180,24 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   PetscFunctionBeginUser;
   PetscCheck(written_only_, comm, PETSC_ERR_ORDER,
              "JacobianRows::EndReduced: Begin without written_only");
-  const int bs = dim_, bs2 = dim_ * dim_;
-  // the reduced index of each owned particle with a written row (-1: none), in id order
   PetscCheck(id_, comm, PETSC_ERR_ORDER,
              "JacobianRows::EndReduced: Begin without the particles' ids");
+  PetscInt m, r0;
+  PetscCall(NumberReducedRows(comm, &m, &r0));
+  PetscCall(FetchRemoteReduced(comm));
+  std::vector<PetscInt> dnnz(m, 0), onnz(m, 0);
+  ReduceKeptColumns(m, r0, &dnnz, &onnz);
+  PetscCall(CreateReducedMatrix(comm, m, dnnz, onnz, Jr));
+  PetscCall(InsertReducedRows(*Jr));
+  PetscCall(MatAssemblyBegin(*Jr, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(*Jr, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+// The reduced index of each owned particle with a written row (-1: none), in id order after
+// the rows of the ranks before (*r0); *m: this rank's rows. Collective.
+PetscErrorCode JacobianRows::NumberReducedRows(MPI_Comm comm, PetscInt *m_out, PetscInt *r0_out) {
+  PetscFunctionBeginUser;
   PetscInt m = 0, r0 = 0;
   red_of_local_.assign(n_, -1);
   reduced_rows_.clear();
@@ -198,7 +212,15 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   if (rank == 0) r0 = 0;  // MPI_Exscan leaves rank 0's result undefined
   for (PetscInt i = 0; i < n_; ++i)
     if (red_of_local_[i] >= 0) red_of_local_[i] += r0;
-  // ... and of the other ranks' particles among the columns, from their owners
+  *m_out = m;
+  *r0_out = r0;
+  PetscFunctionReturn(0);
+}
+
+// ... and of the other ranks' particles among the kept columns, from their owners (remote_gid_,
+// ascending, and remote_red_). Collective.
+PetscErrorCode JacobianRows::FetchRemoteReduced(MPI_Comm comm) {
+  PetscFunctionBeginUser;
   remote_gid_.clear();
   for (size_t k = 0; k < kept_used_; ++k)
     if (kept_cols_[k] < first_ || kept_cols_[k] >= first_ + n_)
@@ -206,38 +228,50 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   std::sort(remote_gid_.begin(), remote_gid_.end());
   remote_gid_.erase(std::unique(remote_gid_.begin(), remote_gid_.end()), remote_gid_.end());
   remote_red_.assign(remote_gid_.size(), -1);
-  {
-    PetscLayout layout;
-    PetscSF sf;
-    PetscCall(PetscLayoutCreateFromSizes(comm, n_, PETSC_DECIDE, 1, &layout));
-    PetscCall(PetscSFCreate(comm, &sf));
-    PetscCall(PetscSFSetGraphLayout(sf, layout, (PetscInt)remote_gid_.size(), nullptr,
-                                    PETSC_OWN_POINTER, remote_gid_.data()));
-    PetscCall(
-        PetscSFBcastBegin(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
-    PetscCall(PetscSFBcastEnd(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
-    PetscCall(PetscSFDestroy(&sf));
-    PetscCall(PetscLayoutDestroy(&layout));
-  }
-  auto reduced = [&](PetscInt c) -> PetscInt {
-    if (c >= first_ && c < first_ + n_) return red_of_local_[c - first_];
-    return remote_red_[std::lower_bound(remote_gid_.begin(), remote_gid_.end(), c) -
-                       remote_gid_.begin()];
-  };
-  // kept columns -> reduced columns (in place; dropped: -1); rows counted for the preallocation
-  std::vector<PetscInt> dnnz(m, 0), onnz(m, 0);
+  PetscLayout layout;
+  PetscSF sf;
+  PetscCall(PetscLayoutCreateFromSizes(comm, n_, PETSC_DECIDE, 1, &layout));
+  PetscCall(PetscSFCreate(comm, &sf));
+  PetscCall(PetscSFSetGraphLayout(sf, layout, (PetscInt)remote_gid_.size(), nullptr,
+                                  PETSC_OWN_POINTER, remote_gid_.data()));
+  PetscCall(PetscSFBcastBegin(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(sf, MPIU_INT, red_of_local_.data(), remote_red_.data(), MPI_REPLACE));
+  PetscCall(PetscSFDestroy(&sf));
+  PetscCall(PetscLayoutDestroy(&layout));
+  PetscFunctionReturn(0);
+}
+
+// The reduced index of the particle with global index c (-1: it has no written row).
+PetscInt JacobianRows::ReducedColumn(PetscInt c) const {
+  if (c >= first_ && c < first_ + n_) return red_of_local_[c - first_];
+  return remote_red_[std::lower_bound(remote_gid_.begin(), remote_gid_.end(), c) -
+                     remote_gid_.begin()];
+}
+
+// Kept columns -> reduced columns (in place; dropped: -1), the m rows' diagonal and
+// off-diagonal blocks counted for the preallocation.
+void JacobianRows::ReduceKeptColumns(PetscInt m, PetscInt r0, std::vector<PetscInt> *dnnz,
+                                     std::vector<PetscInt> *onnz) {
   for (size_t r = 0; r < kept_row_.size(); ++r) {
     const PetscInt row = red_of_local_[kept_row_[r]] - r0;
     for (PetscInt k = kept_start_[r]; k < kept_start_[r + 1]; ++k) {
-      const PetscInt rc = reduced(kept_cols_[k]);
+      const PetscInt rc = ReducedColumn(kept_cols_[k]);
       kept_cols_[k] = rc;
       if (rc < 0) continue;
       if (rc >= r0 && rc < r0 + m)
-        dnnz[row]++;
+        (*dnnz)[row]++;
       else
-        onnz[row]++;
+        (*onnz)[row]++;
     }
   }
+}
+
+// *Jr with this rank's m block rows of dim x dim, preallocated. Collective.
+PetscErrorCode JacobianRows::CreateReducedMatrix(MPI_Comm comm, PetscInt m,
+                                                 const std::vector<PetscInt> &dnnz,
+                                                 const std::vector<PetscInt> &onnz, Mat *Jr) {
+  PetscFunctionBeginUser;
+  const int bs = dim_;
   PetscCall(MatCreate(comm, Jr));
   PetscCall(MatSetSizes(*Jr, m * bs, m * bs, PETSC_DETERMINE, PETSC_DETERMINE));
   PetscCall(MatSetBlockSize(*Jr, bs));
@@ -247,7 +281,14 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
   PetscCall(MatXAIJSetPreallocation(*Jr, bs, dnnz.data(), onnz.data(), nullptr, nullptr));
   PetscCall(MatSetOption(*Jr, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   PetscCall(MatSetOption(*Jr, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));  // every row is this rank's
-  for (size_t r = 0; r < kept_row_.size(); ++r) {  // each row without its dropped columns
+  PetscFunctionReturn(0);
+}
+
+// Each kept row into Jr without its dropped columns (compacted in place).
+PetscErrorCode JacobianRows::InsertReducedRows(Mat Jr) {
+  PetscFunctionBeginUser;
+  const int bs2 = dim_ * dim_;
+  for (size_t r = 0; r < kept_row_.size(); ++r) {
     const PetscInt b = kept_start_[r], e = kept_start_[r + 1];
     PetscInt nc = 0;
     for (PetscInt k = b; k < e; ++k) {
@@ -258,11 +299,9 @@ PetscErrorCode JacobianRows::EndReduced(MPI_Comm comm, Mat *Jr) {
       }
       ++nc;
     }
-    PetscCall(SetBlockRow(*Jr, red_of_local_[kept_row_[r]], &kept_cols_[b], nc,
+    PetscCall(SetBlockRow(Jr, red_of_local_[kept_row_[r]], &kept_cols_[b], nc,
                           &kept_vals_[(size_t)b * bs2]));
   }
-  PetscCall(MatAssemblyBegin(*Jr, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(*Jr, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 

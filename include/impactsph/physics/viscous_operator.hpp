@@ -137,6 +137,15 @@ class JacobianRows {
   PetscErrorCode InsertRow(PetscInt i, const PetscInt *cols, PetscInt nc, const Real *vals);
   PetscErrorCode SetBlockRow(Mat M, PetscInt brow, const PetscInt *bcols, PetscInt nc,
                              const Real *vals);
+  // the steps of EndReduced
+  PetscErrorCode NumberReducedRows(MPI_Comm comm, PetscInt *m, PetscInt *r0);
+  PetscErrorCode FetchRemoteReduced(MPI_Comm comm);
+  PetscInt ReducedColumn(PetscInt c) const;
+  void ReduceKeptColumns(PetscInt m, PetscInt r0, std::vector<PetscInt> *dnnz,
+                         std::vector<PetscInt> *onnz);
+  PetscErrorCode CreateReducedMatrix(MPI_Comm comm, PetscInt m, const std::vector<PetscInt> &dnnz,
+                                     const std::vector<PetscInt> &onnz, Mat *Jr);
+  PetscErrorCode InsertReducedRows(Mat Jr);
 };
 
 // The walls' Shepard chains of the Jacobian: for a no-slip wall particle b, the factor of its
