@@ -82,21 +82,9 @@ PetscErrorCode SurfaceTension::AddForce(Neighbourhood &nb, const SortedState &s,
   PetscFunctionReturn(0);
 }
 
-void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
-  const int dim = kernel_.Dim(), nph = materials_->NumPhases();
-  const Real h = kernel_.H();
-  PairWork work;
-  // Pass 1: grad C_a = 1/V_a sum_b (V_a^2 + V_b^2) C_ab grad_a W_ab over particles b of phases
-  // that share a surface tension with a (colour 0 in a's phase, 1 in the other), with the
-  // density-weighted C_ab = rho_a/(rho_a + rho_b) of Hu & Adams (2006) / Adami et al. (2010)
-  // for the force. Normal and interface flag come from the same sum with C_ab = 1/2 (the
-  // geometry of the interface): with the weighted one the light phase's gradient is
-  // rho_l/rho_h of the heavy phase's, falls under the threshold at large density ratios, and
-  // the curvature sums of pass 2 became one-sided (+91% in 2D at rho ratio 1000).
-  // A particle without a neighbour of a phase it interacts with sums exact zeros (grad C = +0,
-  // no flag): it is skipped on its kept slots, before its list and kernel values are formed.
-  // The box of each phase's particles (owned and ghosts): a particle farther than R from the
-  // box of every phase it interacts with has no such neighbour, and its list is not walked.
+// The box of each phase's particles (owned and ghosts) into box_: lower and upper corner.
+void SurfaceTension::PhaseBoxes(const CellList &cells, const SortedState &s) {
+  const int nph = materials_->NumPhases();
   const PetscInt nt = cells.NumTotal();
   const int dim3 = 3;
   box_.assign((size_t)nph * 2 * dim3, 0.0);
@@ -113,29 +101,58 @@ void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
       hi[d] = std::max(hi[d], X[k]);
     }
   }
+}
+
+// Whether slot a lies within the kernel's support of the box of phase q (PhaseBoxes).
+bool SurfaceTension::NearPhaseBox(const CellList &cells, PetscInt a, int q) const {
+  const int dim3 = 3;
   const Real reach = kernel_.Support() * (1 + 1e-9);
-  auto near_box = [&](PetscInt a, int q) {
-    for (int d = 0; d < dim3; ++d) {
-      const Real x = cells.X(d)[a];
-      if (x < box_[(q * 2 + 0) * dim3 + d] - reach || x > box_[(q * 2 + 1) * dim3 + d] + reach)
-        return false;
-    }
-    return true;
-  };
-  auto no_sigma = [&](PetscInt a, PetscInt) {
-    const PetscInt pa = s.phase[a];
-    if (materials_->SigmaMax((int)pa) <= 0 || materials_->Get((int)pa).IsWall()) return true;
-    bool near = false;
-    for (int q = 0; q < nph && !near; ++q) near = interacts_[pa * nph + q] != 0 && near_box(a, q);
-    if (!near) return true;  // as the list walk below would find
-    PetscInt nk;
-    const PetscInt *kept = cells.KeptSlots(a, kernel_.Support(), &nk);
-    if (!kept) return false;
-    const Real *on = &interacts_[pa * nph];
-    for (PetscInt j = 0; j < nk; ++j)
-      if (on[s.phase[kept[j]]] != 0) return false;
-    return true;
-  };
+  for (int d = 0; d < dim3; ++d) {
+    const Real x = cells.X(d)[a];
+    if (x < box_[(q * 2 + 0) * dim3 + d] - reach || x > box_[(q * 2 + 1) * dim3 + d] + reach)
+      return false;
+  }
+  return true;
+}
+
+// Whether slot a has no neighbour of a phase it shares a surface tension with (then its sums
+// of pass 1 are exact zeros): its phase has none, or it is far from the boxes of those phases,
+// or its kept list holds none of them.
+bool SurfaceTension::NoInterfaceNeighbour(const CellList &cells, const SortedState &s,
+                                          PetscInt a) const {
+  const int nph = materials_->NumPhases();
+  const PetscInt pa = s.phase[a];
+  if (materials_->SigmaMax((int)pa) <= 0 || materials_->Get((int)pa).IsWall()) return true;
+  bool near = false;
+  for (int q = 0; q < nph && !near; ++q)
+    near = interacts_[pa * nph + q] != 0 && NearPhaseBox(cells, a, q);
+  if (!near) return true;  // as the list walk would find
+  PetscInt nk;
+  const PetscInt *kept = cells.KeptSlots(a, kernel_.Support(), &nk);
+  if (!kept) return false;
+  const Real *on = &interacts_[pa * nph];
+  for (PetscInt j = 0; j < nk; ++j)
+    if (on[s.phase[kept[j]]] != 0) return false;
+  return true;
+}
+
+void SurfaceTension::NormalsPass(const CellList &cells, const SortedState &s) {
+  const int dim = kernel_.Dim(), nph = materials_->NumPhases();
+  const Real h = kernel_.H();
+  PairWork work;
+  // Pass 1: grad C_a = 1/V_a sum_b (V_a^2 + V_b^2) C_ab grad_a W_ab over particles b of phases
+  // that share a surface tension with a (colour 0 in a's phase, 1 in the other), with the
+  // density-weighted C_ab = rho_a/(rho_a + rho_b) of Hu & Adams (2006) / Adami et al. (2010)
+  // for the force. Normal and interface flag come from the same sum with C_ab = 1/2 (the
+  // geometry of the interface): with the weighted one the light phase's gradient is
+  // rho_l/rho_h of the heavy phase's, falls under the threshold at large density ratios, and
+  // the curvature sums of pass 2 became one-sided (+91% in 2D at rho ratio 1000).
+  // A particle without a neighbour of a phase it interacts with sums exact zeros (grad C = +0,
+  // no flag): it is skipped on its kept slots, before its list and kernel values are formed.
+  // The box of each phase's particles (owned and ghosts): a particle farther than R from the
+  // box of every phase it interacts with has no such neighbour, and its list is not walked.
+  PhaseBoxes(cells, s);
+  auto no_sigma = [&](PetscInt a, PetscInt) { return NoInterfaceNeighbour(cells, s, a); };
   ForEachOwnedNeighbourhood<PairValues::kF, true>(
       cells, kernel_, kernel_.Support(), work, no_sigma,
       [&](PetscInt a, PetscInt i, const NeighbourList &nl, const Real *F) {

@@ -42,6 +42,10 @@ class SurfaceTension {
                    const SortedState &s);  // grad C, normals, interface flags
   void CurvaturePass(const CellList &cells, const SortedState &s,
                      Real *force_owned);  // kappa, eq. (5c)
+  // pass 1's skip of particles without an interacting neighbour
+  void PhaseBoxes(const CellList &cells, const SortedState &s);
+  bool NearPhaseBox(const CellList &cells, PetscInt a, int q) const;
+  bool NoInterfaceNeighbour(const CellList &cells, const SortedState &s, PetscInt a) const;
   const Materials *materials_ = nullptr;
   QuinticKernel kernel_;
   bool active_ = false;
