@@ -14,8 +14,8 @@ set(_incline_run ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(_incline_opts -options_file ${CMAKE_CURRENT_SOURCE_DIR}/inclined-droplet.opts)
 # The known answers on 1 rank and on 2 (each run asserts them and exits non-zero on a failure);
 # the 2-rank run's INCLINE lines (%.17g) must be those of the 1-rank run: the same bits.
-# 700 steps: 0.4 s CPU on 1 rank; the 2-rank run waits at each of a step's collectives, 70 s to
-# over 300 s of wall time at a load of 10 on 2 cores (hence the timeout).
+# 700 steps: 0.7 s on 1 and on 2 ranks on an idle machine; at a load of 10 on 2 cores the 2-rank
+# run waits at each of a step's collectives, 70 s to over 300 s of wall time (hence the timeout).
 foreach(np 1 2)
   add_test(NAME case_package_inclined_droplet_np${np}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${CMAKE_CURRENT_BINARY_DIR}/runs ${np}
