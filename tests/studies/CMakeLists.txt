@@ -52,6 +52,9 @@ add_test(NAME studies_sweep_refit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep
                                           ${CMAKE_CURRENT_BINARY_DIR}/sweep_refit)
 add_test(NAME studies_sweep_refit_d20 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_refit.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:impactsph-fit>
                                               ${CMAKE_CURRENT_BINARY_DIR}/sweep_refit_d20 parametric-sweep-20 sweep-d20)
+# sweep-d20 corrected to the resolution study's extrapolated values (issue 33, item 6)
+add_test(NAME studies_sweep_extrapolated COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_extrapolated.sh ${PROJECT_SOURCE_DIR}
+                                                 $<TARGET_FILE:impactsph-model> ${CMAKE_CURRENT_BINARY_DIR}/sweep_extrapolated)
 
 add_test(NAME studies_model_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/model_cli.sh $<TARGET_FILE:impactsph-model>
                                         $<$<TARGET_EXISTS:impactsph-model-fortran>:$<TARGET_FILE:impactsph-model-fortran>>)
