@@ -134,14 +134,28 @@ void DropBasis(int dim, int n, double R, cplx s, const Fluid &in, const Fluid &o
   b[3] = rot(q2, z2, r2);
 }
 
-void WaveBasis(double k, cplx s, const Fluid &lo, const Fluid &up, Basis b[4]) {
+// coth(m a) for Re m > 0, a > 0, without overflow at large |m a|; 1 at a = infinity.
+cplx Coth(cplx m, double a) {
+  if (!std::isfinite(a)) return 1.0;
+  const cplx e = std::exp(-2.0 * m * a);
+  return (1.0 + e) / (1.0 - e);
+}
+
+// The plane y = 0 between a lower and an upper layer of half-thicknesses a_lo, a_up, each
+// mirror-symmetric about its midplane (the varicose mode of a periodic stack of layers; a =
+// infinity: two half-spaces). U = u_y, V = u_x; fields e^{i k x} times, below, cosh k(y + a_lo)
+// and the stream function sinh m1 (y + a_lo); above, cosh k(y - a_up) and sinh m2 (y - a_up),
+// each scaled to the plane. u = grad phi + curl(psi z).
+void WaveBasis(double k, double a_lo, double a_up, cplx s, const Fluid &lo, const Fluid &up,
+               Basis b[4]) {
   const cplx I(0, 1);
   const cplx m1 = std::sqrt(k * k + s * lo.rho / lo.mu), m2 = std::sqrt(k * k + s * up.rho / up.mu);
-  // U = u_y, V = u_x, fields e^{i k x} e^{+-k y}, e^{m1 y}, e^{-m2 y}; u = grad phi + curl(psi z)
-  b[0] = {k, k * k, I * k, I * k * k, 1.0};
-  b[1] = {-I * k, -I * k * m1, m1, m1 * m1, 0.0};
-  b[2] = {-k, k * k, I * k, -I * k * k, 1.0};
-  b[3] = {-I * k, I * k * m2, -m2, m2 * m2, 0.0};
+  const double T1 = std::tanh(k * a_lo), T2 = std::tanh(k * a_up);
+  const cplx C1 = Coth(m1, a_lo), C2 = Coth(m2, a_up);
+  b[0] = {k * T1, k * k, I * k, I * k * k * T1, 1.0};
+  b[1] = {-I * k, -I * k * m1 * C1, m1 * C1, m1 * m1, 0.0};
+  b[2] = {-k * T2, k * k, I * k, -I * k * k * T2, 1.0};
+  b[3] = {-I * k, I * k * m2 * C2, -m2 * C2, m2 * m2, 0.0};
 }
 
 // det M(s): rows continuity of U and V, of the shear stress, and the normal-stress jump
@@ -261,11 +275,41 @@ PetscErrorCode WaveMode(double k, Fluid lower, Fluid upper, double sigma, Mode *
   auto eval = [&](cplx s, double f) {
     const Fluid a{lower.rho, lower.mu * f}, b{upper.rho, upper.mu * f};
     Basis basis[4];
-    WaveBasis(k, s, a, b, basis);
+    WaveBasis(k, INFINITY, INFINITY, s, a, b, basis);
     return Determinant(basis, s, a, b, sigma, k * k, true, k);
   };
   PetscCall(FollowRoot(eval, omega0, StartFactor(omega0, 1.0 / k, lower, upper),
                        "capillary theory (planar wave)", mode));
+  PetscFunctionReturn(0);
+}
+
+double LambSlabWaveFrequency(double k, double d_lo, double d_up, double rho_l, double rho_u,
+                             double sigma) {
+  return std::sqrt(sigma * k * k * k /
+                   (rho_l / std::tanh(0.5 * k * d_lo) + rho_u / std::tanh(0.5 * k * d_up)));
+}
+
+PetscErrorCode SlabWaveMode(double k, double d_lower, double d_upper, Fluid lower, Fluid upper,
+                            double sigma, Mode *mode) {
+  PetscFunctionBeginUser;
+  PetscCheck(std::isfinite(k) && k > 0 && std::isfinite(sigma) && sigma > 0, PETSC_COMM_SELF,
+             PETSC_ERR_ARG_OUTOFRANGE,
+             "capillary theory: k [1/m] and sigma [N/m] must be finite and > 0");
+  PetscCheck(d_lower > 0 && d_upper > 0 && !std::isnan(d_lower) && !std::isnan(d_upper),
+             PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "capillary theory: the layer thicknesses must be > 0 m, got %g and %g", d_lower,
+             d_upper);
+  PetscCall(CheckFluid("lower", lower));
+  PetscCall(CheckFluid("upper", upper));
+  const double omega0 = LambSlabWaveFrequency(k, d_lower, d_upper, lower.rho, upper.rho, sigma);
+  auto eval = [&](cplx s, double f) {
+    const Fluid a{lower.rho, lower.mu * f}, b{upper.rho, upper.mu * f};
+    Basis basis[4];
+    WaveBasis(k, 0.5 * d_lower, 0.5 * d_upper, s, a, b, basis);
+    return Determinant(basis, s, a, b, sigma, k * k, true, k);
+  };
+  PetscCall(FollowRoot(eval, omega0, StartFactor(omega0, 1.0 / k, lower, upper),
+                       "capillary theory (periodic layers)", mode));
   PetscFunctionReturn(0);
 }
 

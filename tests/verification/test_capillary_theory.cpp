@@ -4,7 +4,8 @@
 // determinant, its Muller root finder started at Lamb's frequency), and against its limits:
 // Lamb's inviscid frequency, and the damping of a drop in a void, (n - 1)(2 n + 1) nu / R^2
 // (3D) and 2 n (n - 1) nu / R^2 (2D), of a bubble, (n + 2)(2 n + 1) nu / R^2, and of deep
-// water, 2 nu k^2, which the viscous roots approach as sqrt(nu).
+// water, 2 nu k^2, which the viscous roots approach as sqrt(nu). The periodic stack of layers
+// (SlabWaveMode) against the same computation without its symmetry (slab_wave_reference.py).
 #include <petscsys.h>
 
 #include <cmath>
@@ -88,6 +89,27 @@ int main(int argc, char **argv) {
               capillary::WaveMode(8 * M_PI, {1000, 0.02}, {10, 0.0002}, 1, &m) == 0);
     CheckComplex("planar wave k=8 pi, density ratio 100", m.s,
                  {-0.026626605018558154, 3.9605066277120471}, 1e-10);
+    // The periodic stack of capillary-wave-2d (k = 2 pi / 0.5 m, layers of 0.25 m), against the
+    // full 8 x 8 system of both interfaces without the symmetry (slab_wave_reference.py)
+    const double kw = 2 * M_PI / 0.5;
+    CheckTrue("SlabWaveMode returns",
+              capillary::SlabWaveMode(kw, 0.25, 0.25, {1000, 0.5}, {1000, 0.5}, 1, &m) == 0);
+    CheckComplex("slab wave, capillary-wave-2d, mu 0.5", m.s,
+                 {-0.12954098173678418, 0.8480125826816718}, 1e-10);
+    CheckTrue("SlabWaveMode returns", capillary::SlabWaveMode(kw, 0.25, 0.25, w, w, 1, &m) == 0);
+    CheckComplex("slab wave, capillary-wave-2d, mu 0.05", m.s,
+                 {-0.035818177580843011, 0.92049513332832865}, 1e-10);
+    CheckClose("slab wave: Lamb's varicose omega", m.omega_inviscid, 0.95393885049611387, 1e-14);
+    CheckTrue("SlabWaveMode returns",
+              capillary::SlabWaveMode(kw, 0.2, 0.3, w, {10, 0.0005}, 1, &m) == 0);
+    CheckComplex("slab wave, layers 0.2 / 0.3 m, density ratio 100", m.s,
+                 {-0.016111967168833766, 1.2909050234360877}, 1e-10);
+    // deep layers (k d / 2 = 20): the two half-spaces' mode
+    capillary::Mode deep{};
+    CheckTrue("WaveMode returns", capillary::WaveMode(kw, w, w, 1, &deep) == 0);
+    CheckTrue("SlabWaveMode returns",
+              capillary::SlabWaveMode(kw, 40 / kw, 40 / kw, w, w, 1, &m) == 0);
+    CheckComplex("slab wave, deep layers = planar wave", m.s, deep.s, 1e-12);
   }
 
   // Limits: nearly inviscid -> Lamb; a drop in a void, a bubble, deep water -> the classical
@@ -115,6 +137,10 @@ int main(int argc, char **argv) {
     CheckTrue("WaveMode returns", capillary::WaveMode(k, {1000, 1000 * nu}, thin, 1, &m) == 0);
     CheckClose("deep water: gamma / (2 nu k^2)", m.Gamma() / (2 * nu * k * k), 1, 6e-3);
     CheckClose("deep water: omega / Lamb", m.Omega() / m.omega_inviscid, 1, 1e-3);
+    CheckTrue("SlabWaveMode returns",
+              capillary::SlabWaveMode(k, 0.25, 0.25, {1000, 1e-9}, {1000, 1e-9}, 1, &m) == 0);
+    CheckClose("slab wave: omega / Lamb's varicose omega at mu 1e-9 Pa s",
+               m.Omega() / m.omega_inviscid, 1, 1e-4);
   }
 
   // The damped-sine fit on a synthetic series (three periods, a deterministic +-1e-4 wiggle
@@ -143,6 +169,8 @@ int main(int argc, char **argv) {
   CheckTrue("R = 0 refused", capillary::DropMode(3, 2, 0, w, w, 1, &m) != 0);
   CheckTrue("mu = 0 refused", capillary::DropMode(2, 2, 0.17, w, {1000, 0}, 1, &m) != 0);
   CheckTrue("sigma NaN refused", capillary::WaveMode(1, w, w, NAN, &m) != 0);
+  CheckTrue("layer 0 m refused", capillary::SlabWaveMode(1, 0, 1, w, w, 1, &m) != 0);
+  CheckTrue("layer NaN refused", capillary::SlabWaveMode(1, 1, NAN, w, w, 1, &m) != 0);
   PetscCall(PetscPopErrorHandler());
   const int verdict = impactsph_test::Verdict();
   PetscCall(PetscFinalize());

@@ -2,8 +2,8 @@
 // Linear theory of capillary oscillations between two viscous, incompressible fluids: the
 // normal mode e^{s t}, s = -gamma + i omega, of a drop (2D circle, mode cos n theta; 3D
 // sphere, mode P_n(cos theta)) in an outer fluid, and of a planar interface (wavenumber k)
-// between two semi-infinite fluids. The reference against which the dynamics of eq. (5c)
-// are verified (issue "Surface tension in motion").
+// between two semi-infinite fluids or in a periodic stack of layers. The reference against which
+// the dynamics of eq. (5c) are verified (issue "Surface tension in motion").
 //
 // Each fluid's velocity is grad phi (potential, pressure p = -rho s phi) plus a rotational
 // part (2D stream function / 3D poloidal field, Helmholtz equation with q^2 = s rho / mu:
@@ -48,6 +48,15 @@ PetscErrorCode DropMode(int dim, int n, double R, Fluid inner, Fluid outer, doub
                         Mode *mode);
 // Normal mode of a planar interface, wavenumber k [1/m], fluid 'lower' below.
 PetscErrorCode WaveMode(double k, Fluid lower, Fluid upper, double sigma, Mode *mode);
+// A periodic stack of layers, 'lower' d_lower [m] thick and 'upper' d_upper [m] (the
+// capillary-wave-2d box: a slab in its periodic images), in the varicose mode: neighbouring
+// interfaces in opposite phase, each layer mirror-symmetric about its midplane. Two
+// half-spaces as d -> infinity. Inviscid: omega^2 = sigma k^3 / (rho_l coth(k d_l / 2) +
+// rho_u coth(k d_u / 2)).
+PetscErrorCode SlabWaveMode(double k, double d_lower, double d_upper, Fluid lower, Fluid upper,
+                            double sigma, Mode *mode);
+double LambSlabWaveFrequency(double k, double d_lower, double d_upper, double rho_lower,
+                             double rho_upper, double sigma);
 
 // Bessel-function pieces, public for their tests: I_{nu-1}(z) / I_nu(z) (continued fraction,
 // nu > 0), K_{n-1}(z) / K_n(z) for integer n >= 1, and the spherical k_{n-1}(z) / k_n(z)
