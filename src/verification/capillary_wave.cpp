@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: BSD-2-Clause
 // Planar capillary wave at small amplitude (issue "Surface tension in motion"), 2D: a slab of
 // 'liquid' (y in [Ly/4, 3Ly/4)) in 'gas', periodic box Lx x Ly with Lx one wavelength, no
-// gravity. Each interface y_i is started with the potential flow of its linear mode,
-// u_y = U cos(k x) e^{-k |y - y_i|} on both sides, the slab's two interfaces in opposite
-// phase (the slab thickens where cos k x > 0); the other interface's field is e^{-k Ly/2}
-// smaller (1.9e-3 at Ly = Lx). The amplitude is read from the liquid's Fourier moment, exact
-// to first order: zeta = (1/Lx) sum_liquid cos(k x) dx^2 (both interfaces: 2 zeta Lx / 2),
-// reported as eps = k zeta. Checked against the two-fluid viscous normal mode
-// (verification/capillary_theory.hpp; Lamb's omega^2 = sigma k^3 / (rho_1 + rho_2) beside it),
-// frequency and damping from a damped-sine fit of the odd part of a +u and a -u run.
+// gravity. The box is a periodic stack of the liquid slab and the gas layer, Ly/2 thick each,
+// whose two interfaces are coupled through both layers (by e^{-k Ly/2}: 4% at Ly = Lx). It is
+// started with the inviscid varicose mode of that stack (the interfaces in opposite phase, the
+// slab thickening where cos k x > 0; ModeVelocity). The amplitude is read from the liquid's
+// Fourier moment, exact to first order: zeta = (1/Lx) sum_liquid cos(k x) dx^2 (both
+// interfaces: 2 zeta Lx / 2), reported as eps = k zeta. Checked against the viscous normal mode
+// of the same stack (verification/capillary_theory.hpp, SlabWaveMode; Lamb's omega^2 = sigma
+// k^3 / (rho_1 coth(k Ly/4) + rho_2 coth(k Ly/4)) beside it, and the two half-spaces' mode in
+// the header line), frequency and damping from a damped-sine fit of the odd part of a +u and a
+// -u run.
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -78,17 +80,18 @@ Real PeriodicOffset(Real y, Real y0, Real Ly) {
   return d;
 }
 
-// Velocity of the two interfaces' modes at (x, y): interface y1 = Ly/4 with amplitude -U,
-// y2 = 3 Ly/4 with +U; each u = grad phi, phi = -+ (U/k) cos(k x) e^{-k |y - y_i|}.
+// Velocity of the slab's inviscid varicose mode at (x, y): interface y1 = Ly/4 moving with
+// amplitude -U, y2 = 3 Ly/4 with +U (the slab thickens where cos k x > 0); u = grad phi with
+// phi = A cos(k x) cosh(k (y - Ly/2)) in the liquid and -A cos(k x) cosh(k y) in the gas (y
+// taken to the nearest image), A = U / (k sinh(k Ly/4)): the normal velocity is continuous,
+// the tangential one jumps (the vortex sheet of an irrotational start).
 void ModeVelocity(Real k, Real Ly, Real U, Real x, Real y, Real *u) {
-  u[0] = u[1] = 0;
-  const Real yi[2] = {0.25 * Ly, 0.75 * Ly}, Ui[2] = {-U, U};
-  for (int i = 0; i < 2; ++i) {
-    const Real d = PeriodicOffset(y, yi[i], Ly), e = std::exp(-k * std::fabs(d));
-    u[1] += Ui[i] * std::cos(k * x) * e;  // continuous across y_i
-    u[0] += (d >= 0 ? 1.0 : -1.0) * Ui[i] * std::sin(k * x) *
-            e;  // tangential: a jump of 2 U sin at y_i
-  }
+  const Real A = U / (k * std::sinh(0.25 * k * Ly));
+  const Real yl = PeriodicOffset(y, 0.5 * Ly, Ly);  // from the liquid's midplane
+  const bool liquid = std::fabs(yl) < 0.25 * Ly;
+  const Real yc = liquid ? yl : PeriodicOffset(y, 0, Ly), a = liquid ? A : -A;
+  u[0] = -a * k * std::sin(k * x) * std::cosh(k * yc);
+  u[1] = a * k * std::cos(k * x) * std::sinh(k * yc);
 }
 
 // k zeta from the liquid's Fourier moment (see the head of the file).
@@ -128,7 +131,12 @@ PetscErrorCode Simulate(MPI_Comm comm, const WaveOptions &o, Real sign, Oscillat
              name, (double)(0.25 * o.Ly), (double)dx);
   const Phase &pl = sim.materials.Get((int)liquid), &pg = sim.materials.Get((int)gas);
   const Real k = 2 * M_PI / o.Lx;
-  PetscCall(capillary::WaveMode(k, {pl.rho0, pl.mu}, {pg.rho0, pg.mu}, sigma, &out->theory));
+  // the box is a periodic stack of the liquid slab and the gas layer, Ly/2 thick each: its
+  // varicose mode is the reference; two half-spaces' mode printed beside (e^{-k Ly/2} apart)
+  PetscCall(capillary::SlabWaveMode(k, 0.5 * o.Ly, 0.5 * o.Ly, {pl.rho0, pl.mu}, {pg.rho0, pg.mu},
+                                    sigma, &out->theory));
+  capillary::Mode planar;
+  PetscCall(capillary::WaveMode(k, {pl.rho0, pl.mu}, {pg.rho0, pg.mu}, sigma, &planar));
   const Real omega0 = out->theory.omega_inviscid,
              U = sign * o.eps / k * omega0;  // zeta0 = U / omega, eps0 = k zeta0
   PetscCall(PaintPhase(
@@ -140,10 +148,12 @@ PetscErrorCode Simulate(MPI_Comm comm, const WaveOptions &o, Real sign, Oscillat
                         "dx, box height %.4e m, eps0 = %+.3g "
                         "(u = %.3e m/s); Lamb omega = %.6e rad/s; two-fluid viscous mode omega = "
                         "%.6e rad/s (period %.6e s), "
-                        "gamma = %.4e 1/s\n",
+                        "gamma = %.4e 1/s (the periodic layers' varicose mode; two half-spaces: "
+                        "omega %.6e rad/s, gamma %.4e 1/s)\n",
                         name, ntotal, nliq, (double)dx, (double)o.Lx, (double)(o.Lx / dx),
                         (double)o.Ly, (double)(sign * o.eps), (double)std::fabs(U), (double)omega0,
-                        (double)omega, (double)(2 * M_PI / omega), (double)out->theory.Gamma()));
+                        (double)omega, (double)(2 * M_PI / omega), (double)out->theory.Gamma(),
+                        (double)planar.Omega(), (double)planar.Gamma()));
   PetscCall(sim.Prepare(2 * M_PI / omega * o.periods,
                         std::max<Real>(std::fabs(U), std::sqrt(sigma * k / pl.rho0))));
   PetscCall(AttachOutput(sim));
