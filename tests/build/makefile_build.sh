@@ -17,11 +17,12 @@ mkdir -p "$work"
 # A make that runs this test (ctest under make) must not lend us its jobserver or flags.
 unset MAKEFLAGS MFLAGS MAKELEVEL
 start=$(date +%s)
-# -O0: this test checks the makefile system (sources, flags, links), not the optimiser, and
+# -O0 -g0: this test checks the makefile system (sources, flags, links), not the optimiser or
+# the debugger (-g0 undoes the -g of PETSc's CXX_FLAGS: 10% less compile time), and
 # -O0 halves the suite's longest test; with -ffp-contract=off the numbers are the -O3 build's
 # (the diff below checks that too).
 if ! make -C "$src/makefiles" PETSC_DIR="$petsc_dir" OBJDIR="$work/obj" BINDIR="$work/bin" \
-     IMPACTSPH_OPTFLAGS="-O0 -DNDEBUG" -j2 >"$work/make.log" 2>&1; then
+     IMPACTSPH_OPTFLAGS="-O0 -g0 -DNDEBUG" -j2 >"$work/make.log" 2>&1; then
   tail -n 60 "$work/make.log"
   echo "FAIL: make -C makefiles PETSC_DIR=$petsc_dir failed (log: $work/make.log)"
   exit 1
@@ -56,7 +57,7 @@ done
 [[ $failed == 0 ]] || exit 1
 # `check`: mpiexec as the tests run it (the flags include --allow-run-as-root as root)
 if ! make -C "$src/makefiles" PETSC_DIR="$petsc_dir" OBJDIR="$work/obj" BINDIR="$work/bin" \
-     IMPACTSPH_OPTFLAGS="-O0 -DNDEBUG" MPIEXEC="$mpiexec" MPIEXEC_FLAGS="${mpiflags[*]}" check >"$work/check.log" 2>&1; then
+     IMPACTSPH_OPTFLAGS="-O0 -g0 -DNDEBUG" MPIEXEC="$mpiexec" MPIEXEC_FLAGS="${mpiflags[*]}" check >"$work/check.log" 2>&1; then
   cat "$work/check.log"
   echo "FAIL: make check"
   exit 1
@@ -70,7 +71,7 @@ got=$(sed -n 's/^#define IMPACTSPH_VERSION "\(.*\)"$/\1/p' "$work/obj/generated/
 echo "PASS: code version $got (project version + git describe)"
 # install, then a pkg-config consumer of the installed model (tests/package/consumers/make-c)
 prefix=$work/prefix
-make -C "$src/makefiles" PETSC_DIR="$petsc_dir" OBJDIR="$work/obj" BINDIR="$work/bin" IMPACTSPH_OPTFLAGS="-O0 -DNDEBUG" \
+make -C "$src/makefiles" PETSC_DIR="$petsc_dir" OBJDIR="$work/obj" BINDIR="$work/bin" IMPACTSPH_OPTFLAGS="-O0 -g0 -DNDEBUG" \
   PREFIX="$prefix" install >"$work/install.log" 2>&1 || { cat "$work/install.log"; echo "FAIL: make install"; exit 1; }
 for f in "${exes[@]/#/bin/}" lib/libimpactsph.a lib/libimpactsph_model.a lib/libimpactsph_fit.a lib/pkgconfig/impactsph.pc \
          lib/pkgconfig/impactsph-model.pc include/impactsph/model/impact_model.h include/impactsph/fit/fit.hpp \
