@@ -113,25 +113,27 @@ PetscErrorCode ReadSquareOptions(MPI_Comm comm, const char *name, SquareOptions 
   PetscFunctionReturn(0);
 }
 
-// (About 100 lines: the case in order — box, square, run with the time-averaging process that
-// captures its locals, report; options and the painting of the square are apart.)
-PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
+// The case as set up: its phases, R of the circle (sphere) of the square's area (volume), the
+// Laplace pressure jump, the capillary velocity, the margin about r = R.
+struct SquareCase {
+  const char *name;
+  int dim;
+  PetscInt liquid = -1, gas = -1;
+  Real sigma = 0, R = 0, dp_exact = 0, u_cap = 0, margin = 0;
+};
+
+// The box of both fluids with the square (cube) of liquid near its centre. Collective.
+PetscErrorCode SetupSquare(MPI_Comm comm, const SquareOptions &o, Simulation &sim, SquareCase *c) {
   PetscFunctionBeginUser;
-  const char *name = dim == 2 ? "square-droplet-2d" : "square-droplet-3d";
-  Simulation sim;
-  SquareOptions o;
-  PetscCall(ReadSquareOptions(comm, name, &o));
-  const Real L = o.L, a = o.a, tol = o.tol, margin_over_h = o.margin_over_h,
-             settle_fraction = o.settle_fraction;
-  const PetscInt report_every = o.report_every;
-  PetscInt liquid, gas;
+  const char *name = c->name;
+  const int dim = c->dim;
+  const Real L = o.L, a = o.a;
   PetscCall(sim.BeginCase(comm, name, dim, L / (dim == 2 ? 50 : 30),
-                          {{"liquid", &liquid}, {"gas", &gas}}));
+                          {{"liquid", &c->liquid}, {"gas", &c->gas}}));
   const Real dx = sim.cfg.dx, h = sim.cfg.H();
   const Real side[3] = {L, L, L};
-  Real sigma;
   long long ntotal;
-  PetscCall(PeriodicTwoPhaseBox(sim, name, dim, side, liquid, gas, &sigma, &ntotal));
+  PetscCall(PeriodicTwoPhaseBox(sim, name, dim, side, c->liquid, c->gas, &c->sigma, &ntotal));
   // The square snapped to whole lattice cells near the box centre: its area (volume) is
   // exactly that of its particles, na^dim dx^dim.
   const long long na = std::llround(a / dx);
@@ -140,7 +142,7 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   const Real a_lat = na * dx, sq_lo = std::round((0.5 * L - 0.5 * a_lat) / dx) * dx;
   // the square (cube) of liquid: the lattice particles inside [sq_lo, sq_lo + a_lat)^dim
   PetscCall(PaintPhase(
-      sim, liquid,
+      sim, c->liquid,
       [&](const Real *x) {
         bool inside = true;
         for (int d = 0; d < dim; ++d) inside = inside && x[d] > sq_lo && x[d] < sq_lo + a_lat;
@@ -149,53 +151,66 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
       nullptr, nullptr));
   // R of the circle / sphere of the same area / volume.
   const Real R = dim == 2 ? a_lat / std::sqrt(M_PI) : a_lat * std::cbrt(3.0 / (4.0 * M_PI));
-  const Real dp_exact = (dim - 1) * sigma / R;
+  const Real sigma = c->sigma;
+  c->R = R;
+  c->dp_exact = (dim - 1) * sigma / R;
   // Capillary velocity scale sqrt(sigma / (rho R)) for c >= 10 u_max (eqs. 8-9 report).
-  const Phase &pl = sim.materials.Get((int)liquid), &pg = sim.materials.Get((int)gas);
-  const Real u_cap = std::sqrt(sigma / (std::min(pl.rho0, pg.rho0) * R));
+  const Phase &pl = sim.materials.Get((int)c->liquid), &pg = sim.materials.Get((int)c->gas);
+  c->u_cap = std::sqrt(sigma / (std::min(pl.rho0, pg.rho0) * R));
+  c->margin = o.margin_over_h * h;
   PetscCall(PetscPrintf(
       comm,
       "# %s: %lld particles, dx = %.4e m, square side %.4e m (%lld dx; -droplet_side %.4e m), "
       "R = %.4e m = %.2f dx, Laplace dp = %.4e Pa, capillary velocity %.3e m/s, Oh = %.3e\n",
       name, ntotal, (double)dx, (double)a_lat, na, (double)a, (double)R, (double)(R / dx),
-      (double)dp_exact, (double)u_cap, (double)(pl.mu / std::sqrt(pl.rho0 * sigma * R))));
-  PetscCall(sim.Prepare(1.0, u_cap));
-  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
-  const Real margin = margin_over_h * h;
-  PetscReal t_end;
-  PetscCall(TSGetMaxTime(sim.integrator.GetTS(), &t_end));
-  const Real t_settle = (1.0 - settle_fraction) * t_end;
-  // Time averages over the last settle_fraction of the run (the droplet keeps a slowly
-  // damped capillary oscillation and acoustic noise).
-  Real avg_dp = 0, avg_t = 0, max_u_settled = 0, t_prev = 0;
-  sim.integrator.AddPostStepHook([&](Integrator &in) -> PetscErrorCode {
+      (double)c->dp_exact, (double)c->u_cap, (double)(pl.mu / std::sqrt(pl.rho0 * sigma * R))));
+  PetscFunctionReturn(0);
+}
+
+// Time averages over the last settle fraction of the run, from t_settle on (the droplet keeps
+// a slowly damped capillary oscillation and acoustic noise).
+struct SettledAverages {
+  Real t_settle = 0;
+  Real dp = 0, t = 0, max_u = 0, t_prev = 0;  // integral of dp dt, its span, max|u|
+};
+
+// The process after every step that sums the averages and prints every -droplet_report_every
+// steps.
+void AttachSettling(MPI_Comm comm, Simulation &sim, const SquareOptions &o, const SquareCase &c,
+                    SettledAverages *avg) {
+  const PetscInt report_every = o.report_every;
+  sim.integrator.AddPostStepHook([comm, report_every, &c, avg](Integrator &in) -> PetscErrorCode {
     PetscFunctionBeginUser;
-    const Real t = in.Time();
+    const Real t = in.Time(), t_settle = avg->t_settle;
     const bool report = report_every > 0 && in.StepNumber() % report_every == 0;
     if (t > t_settle || report) {
       DropletStats st;
-      PetscCall(Measure(in.GetParticles(), dim, liquid, R, margin, &st));
+      PetscCall(Measure(in.GetParticles(), c.dim, c.liquid, c.R, c.margin, &st));
       if (t > t_settle) {
-        avg_dp += (st.p_in - st.p_out) * (t - std::max(t_prev, t_settle));
-        avg_t += t - std::max(t_prev, t_settle);
-        max_u_settled = std::max(max_u_settled, st.umax);
+        avg->dp += (st.p_in - st.p_out) * (t - std::max(avg->t_prev, t_settle));
+        avg->t += t - std::max(avg->t_prev, t_settle);
+        avg->max_u = std::max(avg->max_u, st.umax);
       }
       if (report)
         PetscCall(PetscPrintf(
             comm, "# %s step %d t = %.4e s: dp = %.4e Pa (%.4f of Laplace), max|u| = %.3e m/s\n",
-            name, (int)in.StepNumber(), (double)t, (double)(st.p_in - st.p_out),
-            (double)((st.p_in - st.p_out) / dp_exact), (double)st.umax));
+            c.name, (int)in.StepNumber(), (double)t, (double)(st.p_in - st.p_out),
+            (double)((st.p_in - st.p_out) / c.dp_exact), (double)st.umax));
     }
-    t_prev = t;
+    avg->t_prev = t;
     PetscFunctionReturn(0);
   });
-  const double w0 = MPI_Wtime();
-  PetscCall(sim.integrator.Solve());
-  if (ListingOnly())
-    PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
-  const double wall = MPI_Wtime() - w0;
+}
+
+// The pressures at the end, the spurious velocities, and the check of the time-averaged jump
+// against Laplace's. wall: the solve's wall time [s].
+PetscErrorCode ReportSquare(MPI_Comm comm, Simulation &sim, const SquareOptions &o,
+                            const SquareCase &c, const SettledAverages &avg, double wall) {
+  PetscFunctionBeginUser;
+  const char *name = c.name;
+  const Real margin_over_h = o.margin_over_h;
   DropletStats st;
-  PetscCall(Measure(sim.particles, dim, liquid, R, margin, &st));
+  PetscCall(Measure(sim.particles, c.dim, c.liquid, c.R, c.margin, &st));
   const Real dp = st.p_in - st.p_out;
   PetscCall(PetscPrintf(comm,
                         "# %s: t = %.4e s, %d steps, %.2f s wall; inner liquid %lld particles (r < "
@@ -209,10 +224,10 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
       "# %s: spurious velocity max|u| = %.4e m/s at the end, %.4e m/s over the last %.0f%% of the "
       "run "
       "(%.3e and %.3e of the capillary velocity); time-averaged dp = %.6e Pa (%.4f of Laplace)\n",
-      name, (double)st.umax, (double)max_u_settled, (double)(100 * settle_fraction),
-      (double)(st.umax / u_cap), (double)(max_u_settled / u_cap),
-      (double)(avg_t > 0 ? avg_dp / avg_t : NAN),
-      (double)(avg_t > 0 ? avg_dp / avg_t / dp_exact : NAN)));
+      name, (double)st.umax, (double)avg.max_u, (double)(100 * o.settle_fraction),
+      (double)(st.umax / c.u_cap), (double)(avg.max_u / c.u_cap),
+      (double)(avg.t > 0 ? avg.dp / avg.t : NAN),
+      (double)(avg.t > 0 ? avg.dp / avg.t / c.dp_exact : NAN)));
   PetscCheck(st.n_in > 0 && st.n_out > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "%s: no particle farther than %g h from the interface inside (%lld) or outside "
              "(%lld): refine -dx or lower "
@@ -221,9 +236,35 @@ PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
   // The check uses the time average: a box acoustic mode (period L/c) keeps the
   // instantaneous dp oscillating by ~15% long after the droplet has settled.
   VerifyReport report(comm, name);
-  PetscCall(report.Check("laplace_pressure_jump", avg_t > 0 ? avg_dp / avg_t : NAN, dp_exact, tol));
-  PetscCall(report.Report("laplace_pressure_jump_final", dp, dp_exact, tol));
+  PetscCall(
+      report.Check("laplace_pressure_jump", avg.t > 0 ? avg.dp / avg.t : NAN, c.dp_exact, o.tol));
+  PetscCall(report.Report("laplace_pressure_jump_final", dp, c.dp_exact, o.tol));
   PetscCall(report.Finish());
+  PetscFunctionReturn(0);
+}
+
+// The case in order: box and square, the run with the time averages, the report.
+PetscErrorCode RunSquareDroplet(MPI_Comm comm, int dim) {
+  PetscFunctionBeginUser;
+  Simulation sim;
+  SquareOptions o;
+  SquareCase c;
+  c.name = dim == 2 ? "square-droplet-2d" : "square-droplet-3d";
+  c.dim = dim;
+  PetscCall(ReadSquareOptions(comm, c.name, &o));
+  PetscCall(SetupSquare(comm, o, sim, &c));
+  PetscCall(sim.Prepare(1.0, c.u_cap));
+  PetscCall(AttachOutput(sim));  // -output_*, -checkpoint_* (cases/setup.hpp)
+  PetscReal t_end;
+  PetscCall(TSGetMaxTime(sim.integrator.GetTS(), &t_end));
+  SettledAverages avg;
+  avg.t_settle = (1.0 - o.settle_fraction) * t_end;
+  AttachSettling(comm, sim, o, c, &avg);
+  const double w0 = MPI_Wtime();
+  PetscCall(sim.integrator.Solve());
+  if (ListingOnly())
+    PetscFunctionReturn(0);  // -help: set up for the listing, no step taken, nothing to check
+  PetscCall(ReportSquare(comm, sim, o, c, avg, MPI_Wtime() - w0));
   PetscFunctionReturn(0);
 }
 
