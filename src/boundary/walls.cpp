@@ -80,7 +80,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
 PetscErrorCode WallBoundary::SetFromOptions(const TermEnv &env) {
   PetscFunctionBeginUser;
   active_ = env.materials->AnyWall();
-  split_ = active_ && env.imex_split;
+  by_phase_ = active_ && split_ && split_->ByPhase();
   PetscFunctionReturn(0);
 }
 
@@ -88,11 +88,11 @@ PetscErrorCode WallBoundary::Apply(const TermEnv &env, Evaluation &e) {
   PetscFunctionBeginUser;
   if (!active_) PetscFunctionReturn(0);
   const unsigned char *selected = nullptr;
-  if (e.part == EvalPart::kImplicit && split_) {
-    // f_I of the IMEX split reads only the walls an implicit pair reaches (the others enter
-    // it with a zero factor); the explicit part that follows extrapolates every wall
-    PetscCall(UpdateImexReach(env, e, work_));
-    selected = e.imex.wall_reach.data();
+  if (by_phase_ && split_->Part() == EvalPart::kImplicit) {
+    // the implicit part under the phase split reads only the walls an implicit pair reaches
+    // (the others enter it with a zero factor); the explicit part extrapolates every wall
+    PetscCall(UpdateWallReach(env, e, *split_, work_));
+    selected = split_->Share().wall_reach.data();
   }
   PetscCall(ExtrapolateWalls(env.nb->Cells(), *env.kernel, *env.materials, e.s, e.u_given,
                              e.p.data(), e.rho.data(), e.nu.data(), e.u.data(), selected));

@@ -157,22 +157,20 @@ PetscErrorCode Scheme::Setup(const SphConfig &cfg, const Domain &domain, const M
   kernel_.Set(domain.Dim(), cfg.H());
   nb_.KeepListsAt(kernel_.Support());  // one neighbour scan per evaluation, shared by the units
   e_.dim = e_.s.dim = domain.Dim();
-  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_,
-                 &nb_,          false, {},      false};  // IMEX fields below
+  env_ = TermEnv{domain.Comm(), &cfg_, domain_, materials_, &kernel_, &nb_};
   std::vector<std::string> names;
   PetscCall(ReadOptions(needs, &names));
   listed_ = names;
   imex_ = needs.implicit_split;
   bool some_explicit = false;
-  env_.imex = imex_;
-  env_.implicit_phase.clear();
+  std::vector<char> implicit_phase;
   if (imex_) {
     PetscCall(NamedEvent("implicit_jacobian", &jacobian_event_));
     PetscCall(NamedEvent("implicit_matrix",
                          &matrix_event_));  // of the Jacobian: numbering, preallocation, insertion
-    PetscCall(ReadImplicitPhases(domain.Comm(), materials, &env_.implicit_phase, &some_explicit));
+    PetscCall(ReadImplicitPhases(domain.Comm(), materials, &implicit_phase, &some_explicit));
   }
-  env_.imex_split = some_explicit;
+  split_.Set(std::move(implicit_phase), some_explicit);
   units_.clear();
   implicit_reads_ = 0;
   PetscCall(CreateUnits(names, some_explicit));
@@ -194,6 +192,7 @@ PetscErrorCode Scheme::AddUnit(std::unique_ptr<Term> unit) {
 
 PetscErrorCode Scheme::Insert(std::unique_ptr<Term> unit) {
   PetscFunctionBeginUser;
+  if (auto *user = dynamic_cast<UsesOperatorSplit *>(unit.get())) user->UseSplit(&split_);
   PetscCall(unit->SetFromOptions(env_));
   PetscLogEvent ev;
   PetscCall(NamedEvent(unit->Name(), &ev));
@@ -340,7 +339,7 @@ PetscErrorCode Scheme::UpdatePositions(const Real *x, bool *same_x) {
 void Scheme::BeginEvaluation(const Real *x, const Real *u, EvalPart part) {
   const int dim = e_.dim;
   const PetscInt n = nb_.NumOwned(), nt = nb_.NumTotal();
-  e_.part = part;
+  split_.Begin(part);
   e_.n = n;
   e_.n_total = nt;
   e_.x = x;

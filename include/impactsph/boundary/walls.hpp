@@ -5,6 +5,7 @@
 #include "impactsph/kernel/quintic.hpp"
 #include "impactsph/neighbour/cell_list.hpp"
 #include "impactsph/physics/material.hpp"
+#include "impactsph/physics/operator_split.hpp"
 #include "impactsph/physics/state.hpp"
 #include "impactsph/physics/term.hpp"
 
@@ -24,7 +25,7 @@ PetscErrorCode ExtrapolateWalls(const CellList &cells, const QuinticKernel &kern
 
 // The unit "walls": the extrapolation above in every evaluation, when -phases has walls.
 // Runs after the openings (priority 10) so that buffer particles hold their values.
-class WallBoundary : public Term {
+class WallBoundary : public Term, public UsesOperatorSplit {
  public:
   const char *Name() const override { return "walls"; }
   TermGroup Group() const override { return TermGroup::kBoundary; }
@@ -35,12 +36,14 @@ class WallBoundary : public Term {
   unsigned ReadsNeighbours() const override {
     return active_ ? kFieldRho | kFieldP | kFieldNu | kFieldU : 0u;
   }
+  void UseSplit(OperatorSplit *split) override { split_ = split; }
   PetscErrorCode SetFromOptions(const TermEnv &env) override;
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
 
  private:
-  bool active_ = false;  // -phases has walls
-  bool split_ = false;   // IMEX with -imex_implicit_phases leaving some fluid phases explicit
+  bool active_ = false;             // -phases has walls
+  OperatorSplit *split_ = nullptr;  // the scheme's (UseSplit)
+  bool by_phase_ = false;           // -imex_implicit_phases leaves some fluid phases explicit
   NeighbourList work_;
 };
 

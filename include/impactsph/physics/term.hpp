@@ -39,25 +39,6 @@ enum EvalField : unsigned {
 // (per unit mass: gravity 5d, body forces) after du/dt = force / rho.
 enum class TermGroup { kState = 0, kBoundary = 1, kForce = 2, kAcceleration = 3 };
 
-// Which units one evaluation runs (IMEX, -ts_type arkimex): every unit (explicit time
-// stepping); the explicit part (state, boundaries, the units not treated implicitly,
-// accelerations: the RHSFunction); the implicit part (state, boundaries, the implicit
-// units only: f_I of the IFunction F = Xdot - f_I).
-enum class EvalPart { kAll, kExplicit, kImplicit };
-
-// The IMEX split of eq. (5b) by phase (-imex_implicit_phases) at one set of positions: shared
-// by the explicit and the implicit viscous unit, the walls and the Jacobian, computed once per
-// positions_version (physics/terms.hpp, UpdateImexReach and MomentumTerm).
-struct ImexSplitState {
-  PetscInt version = -1;          // positions_version it belongs to (-1: none)
-  PetscInt reach_version = -1;    // that of wall_reach (made first, by the walls)
-  std::vector<Real> implicit_nu;  // per sorted slot: the implicit part of nu [m^2/s]
-  std::vector<unsigned char>
-      wall_reach;  // per owned particle: a no-slip wall with implicit-phase fluid in reach
-  std::vector<unsigned char>
-      active;  // per sorted slot (owned ones set): the row has a pair with an implicit part
-};
-
 // One evaluation's data. Owned arrays in local order, n = owned particles; sorted arrays
 // (s) over owned + ghosts in cell-list order.
 struct Evaluation {
@@ -76,9 +57,7 @@ struct Evaluation {
       prescribed;           // owned: 1 where the motion is prescribed (walls, buffers): du/dt = 0
   std::vector<Real> drift;  // owned dx/dt - u [m/s], dim each (particle shifting); empty: dx/dt = u
   SortedState s;            // sorted slots
-  EvalPart part = EvalPart::kAll;  // the part being evaluated
   PetscInt positions_version = 0;  // changes whenever the positions change (cache key)
-  ImexSplitState imex;
 };
 
 // What every unit may use, fixed for a run.
@@ -89,11 +68,6 @@ struct TermEnv {
   const Materials *materials = nullptr;
   const QuinticKernel *kernel = nullptr;
   Neighbourhood *nb = nullptr;
-  bool imex = false;  // the run is IMEX (-ts_type arkimex): EvalPart::kImplicit evaluations occur
-  // IMEX: per phase, whether its viscosity is implicit (-imex_implicit_phases, read once by the
-  // scheme); imex_split when some fluid phase is left explicit (the split of eq. 5b).
-  std::vector<char> implicit_phase;
-  bool imex_split = false;
 };
 
 class Particles;

@@ -5,6 +5,7 @@
 #pragma once
 #include "impactsph/operators/pair_loop.hpp"
 #include "impactsph/physics/momentum.hpp"
+#include "impactsph/physics/operator_split.hpp"
 #include "impactsph/physics/surface_tension.hpp"
 #include "impactsph/physics/term.hpp"
 #include "impactsph/physics/viscous_operator.hpp"
@@ -41,12 +42,12 @@ class EquationOfStateTerm : public Term {
 // "pressure_viscous" (5a + 5b in one pair loop, the default), "pressure" (5a) and
 // "viscosity" (5b with eq. 6; linear in u: implicit-capable). Options -viscosity_K_mode,
 // -viscosity_K. The viscous ones bound dt by C2 h^2 / nu.
-// IMEX with -imex_implicit_phases (a strict subset of the fluid phases): eq. (6) is linear in
+// Split by phase (-imex_implicit_phases, a strict subset of the fluid phases): eq. (6) is linear in
 // the nu of the pair, so (5b) splits exactly by splitting nu per particle into an implicit
 // part (the listed phases; of a no-slip wall's extrapolated nu, the listed phases' share) and
 // an explicit part (the rest): "viscosity" sums the implicit part, "pressure_viscous_explicit"
 // (5a + the explicit part in one loop) the rest; only the explicit phases bound dt by C2 h^2/nu.
-class MomentumTerm : public Term {
+class MomentumTerm : public Term, public UsesOperatorSplit {
  public:
   explicit MomentumTerm(MomentumParts parts, bool explicit_part = false)
       : parts_(parts), explicit_part_(explicit_part) {}
@@ -66,6 +67,7 @@ class MomentumTerm : public Term {
     return {};
   }
   PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) override;
+  void UseSplit(OperatorSplit *split) override { split_ = split; }
   PetscErrorCode SetFromOptions(const TermEnv &env) override;
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
   void StepLimit(const TermEnv &env, const Evaluation &e, const Real *u, const TimeStepConstants &k,
@@ -73,11 +75,12 @@ class MomentumTerm : public Term {
   Real K() const { return K_; }  // K of eq. (5b) [-]
 
  private:
-  PetscErrorCode UpdateImexSplit(const TermEnv &env, Evaluation &e);
-  PetscErrorCode SplitViscosity(const TermEnv &env, Evaluation &e);
+  PetscErrorCode UpdatePhaseShare(const TermEnv &env, const Evaluation &e);
+  PetscErrorCode SplitViscosity(const TermEnv &env, const Evaluation &e);
   MomentumParts parts_;
   bool explicit_part_;              // the explicit part of the split (5b)
-  bool split_ = false;              // -imex_implicit_phases leaves some fluid phases explicit
+  OperatorSplit *split_ = nullptr;  // the scheme's (UseSplit)
+  bool by_phase_ = false;           // -imex_implicit_phases leaves some fluid phases explicit
   std::vector<Real> nu_part_;       // this unit's part of nu per sorted slot
   std::vector<Real> pair_records_;  // work space of the AVX-512 pair pass (AddMomentumForces)
   std::vector<Real> wall_nu_owned_,
@@ -87,14 +90,12 @@ class MomentumTerm : public Term {
   NeighbourList ghost_list_;
 };
 
-// -imex_implicit_phases: per phase, whether its viscosity is implicit (default: every fluid
-// phase); *some_explicit when a fluid phase is left explicit. Errors name the option.
-PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials,
-                                  std::vector<char> *implicit, bool *some_explicit);
-// e.imex.wall_reach at e.positions_version: the owned no-slip walls with fluid of an implicit
-// phase (env.implicit_phase) in reach. Found from the implicit particles' own lists: the
-// neighbour relation is symmetric to the bit (r2 the same both ways); a ghost's list is scanned.
-PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, NeighbourList &work);
+// split.Share().wall_reach at e.positions_version: the owned no-slip walls with fluid of an
+// implicit phase (split.ImplicitPhase) in reach. Found from the implicit particles' own lists:
+// the neighbour relation is symmetric to the bit (r2 the same both ways); a ghost's list is
+// scanned.
+PetscErrorCode UpdateWallReach(const TermEnv &env, const Evaluation &e, OperatorSplit &split,
+                               NeighbourList &work);
 
 // "surface_tension": eq. (5c) (CSF; physics/surface_tension.hpp). Options
 // -surface_tension_curvature, -surface_tension_normal_threshold. Bounds dt by C3.

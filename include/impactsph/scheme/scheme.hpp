@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "impactsph/physics/operator_split.hpp"
 #include "impactsph/physics/term.hpp"
 #include "impactsph/physics/terms.hpp"
 #include "impactsph/physics/viscous_operator.hpp"
@@ -41,7 +42,7 @@ class Scheme {
   PetscErrorCode Rebuild(const Particles &particles);
   // du/dt of the owned particles (dim each, local order) at positions x and velocities u
   // (dim each). Particles with prescribed motion (walls, buffers) get du/dt = 0. Collective.
-  // part: which units run (EvalPart, physics/term.hpp); kImplicit gives f_I's du/dt.
+  // part: which units run (EvalPart, physics/operator_split.hpp); kImplicit gives f_I's du/dt.
   PetscErrorCode Evaluate(const Real *x, const Real *u, Real *dudt, EvalPart part = EvalPart::kAll);
   // IMEX: J = shift I - d[0 ; du/dt of the implicit units]/dX at the state of the last
   // kImplicit evaluation, into J (MATAIJ, block size dim, 2 dim rows per owned particle in
@@ -127,6 +128,7 @@ class Scheme {
   QuinticKernel kernel_;
   Neighbourhood nb_;
   TermEnv env_;
+  OperatorSplit split_;  // handed to the units that use it (UsesOperatorSplit)
   std::vector<std::unique_ptr<Term>> units_;
   std::vector<std::string> listed_;  // in run order (group, priority, order added)
   Real verlet_skin_ = 0.05;          // -neighbour_verlet_skin

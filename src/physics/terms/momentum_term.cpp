@@ -44,8 +44,8 @@ PetscErrorCode MomentumTerm::SetFromOptions(const TermEnv &env) {
       OptionsReal("-viscosity_K", "Override K of eq. (5b) [-]", "MomentumTerm", K, &K, &K_set));
   PetscOptionsEnd();
   if (parts_ == MomentumParts::kViscous || explicit_part_) {
-    split_ = env.imex_split;
-    PetscCheck(split_ || !explicit_part_, env.comm, PETSC_ERR_ARG_WRONG,
+    by_phase_ = split_ && split_->ByPhase();
+    PetscCheck(by_phase_ || !explicit_part_, env.comm, PETSC_ERR_ARG_WRONG,
                "unit pressure_viscous_explicit is the explicit part of the IMEX split of eq. (5b): "
                "it needs -ts_type arkimex with "
                "-imex_implicit_phases naming some, not all, of the fluid phases");
@@ -74,11 +74,11 @@ PetscErrorCode MomentumTerm::Apply(const TermEnv &env, Evaluation &e) {
       e.s.visc[k] = mat.Get((int)e.s.phase[k]).wall == WallKind::Slip ? 0.0 : 1.0;
   }
   const Real eta = mat.EtaOverH() * env.kernel->H();
-  if (split_) {
+  if (by_phase_) {
     PetscCall(SplitViscosity(env, e));
-    PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_,
-                                e.force.data(), nu_part_.data(),
-                                explicit_part_ ? nullptr : e.imex.active.data(), &pair_records_));
+    PetscCall(AddMomentumForces(
+        parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_, e.force.data(),
+        nu_part_.data(), explicit_part_ ? nullptr : split_->Share().active.data(), &pair_records_));
   } else {
     PetscCall(AddMomentumForces(parts_, env.nb->Cells(), *env.kernel, mat, e.s, eta * eta, K_,
                                 e.force.data(), nullptr, nullptr, &pair_records_));
@@ -98,9 +98,10 @@ const PetscInt *SlotNeighbours(const CellList &cells, Real R, PetscInt k, PetscI
 }
 }  // namespace
 
-PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, NeighbourList &work) {
+PetscErrorCode UpdateWallReach(const TermEnv &env, const Evaluation &e, OperatorSplit &split,
+                               NeighbourList &work) {
   PetscFunctionBeginUser;
-  ImexSplitState &sp = e.imex;
+  OperatorSplit::PhaseShare &sp = split.Share();
   if (sp.reach_version == e.positions_version) PetscFunctionReturn(0);
   const Materials &mat = *env.materials;
   const CellList &cells = env.nb->Cells();
@@ -109,11 +110,11 @@ PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, NeighbourList 
   const PetscInt n = e.n, nt = e.n_total;
   sp.wall_reach.assign(n, 0);
   for (PetscInt k = 0; k < nt; ++k) {
-    if (!env.implicit_phase[e.s.phase[k]]) continue;  // walls are never implicit phases
+    if (!split.ImplicitPhase(e.s.phase[k])) continue;  // walls are never implicit phases
     PetscInt m = 0;
     const PetscInt *list = SlotNeighbours(cells, R, k, n, work, &m);
     PetscCheck(list, PETSC_COMM_SELF, PETSC_ERR_PLIB,
-               "UpdateImexReach: no neighbour lists at the kernel support");
+               "UpdateWallReach: no neighbour lists at the kernel support");
     for (PetscInt j = 0; j < m; ++j) {
       const PetscInt b = list[j];
       if (order[b] < n && mat.Get((int)e.s.phase[b]).wall == WallKind::NoSlip)
@@ -129,18 +130,18 @@ PetscErrorCode UpdateImexReach(const TermEnv &env, Evaluation &e, NeighbourList 
 // same way, into the mean over the implicit-phase neighbours and the rest (same weights,
 // same divisor), so that the gas next to the plate far from the droplet has no implicit part.
 // The two parts add up to nu. It depends on the positions only (nu = mu / rho): computed
-// once per positions_version into e.imex for both parts, the walls and the Jacobian.
-// Collective (the walls' parts go to their ghost copies).
-PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) {
+// once per positions_version into the split's share for both parts, the walls and the
+// Jacobian. Collective (the walls' parts go to their ghost copies).
+PetscErrorCode MomentumTerm::UpdatePhaseShare(const TermEnv &env, const Evaluation &e) {
   PetscFunctionBeginUser;
-  ImexSplitState &sp = e.imex;
+  OperatorSplit::PhaseShare &sp = split_->Share();
   if (sp.version == e.positions_version) PetscFunctionReturn(0);
   const Materials &mat = *env.materials;
   const CellList &cells = env.nb->Cells();
   const Real R = env.kernel->Support();
   const auto &order = cells.Order();
   const PetscInt n = e.n, nt = e.n_total;
-  PetscCall(UpdateImexReach(env, e, ghost_list_));
+  PetscCall(UpdateWallReach(env, e, *split_, ghost_list_));
   // their share of nu, owned walls in local order
   wall_nu_owned_.assign(n, 0.0);
   const Real *X = cells.X(0), *Y = cells.X(1), *Z = cells.X(2);
@@ -156,7 +157,7 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
       const Real dx = X[a] - X[b], dy = Y[a] - Y[b], dz = Z[a] - Z[b];
       const Real w = env.kernel->W(std::sqrt(dx * dx + dy * dy + dz * dz));
       sw += w;
-      if (env.implicit_phase[pb]) snu += w * e.s.nu[b];
+      if (split_->ImplicitPhase(pb)) snu += w * e.s.nu[b];
     }
     wall_nu_owned_[order[a]] = sw > 0 ? snu / sw : 0.0;
   }
@@ -170,7 +171,7 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
     else if (p.IsWall())
       sp.implicit_nu[k] = 0;  // slip walls take no part in (5b)
     else
-      sp.implicit_nu[k] = env.implicit_phase[ph] ? e.s.nu[k] : 0.0;
+      sp.implicit_nu[k] = split_->ImplicitPhase(ph) ? e.s.nu[k] : 0.0;
   }
   // rows with an implicit pair: their own part or a neighbour's is nonzero (self is in its list)
   sp.active.assign(nt, 0);
@@ -186,10 +187,10 @@ PetscErrorCode MomentumTerm::UpdateImexSplit(const TermEnv &env, Evaluation &e) 
 }
 
 // This unit's part of nu per sorted slot (nu_part_).
-PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, Evaluation &e) {
+PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation &e) {
   PetscFunctionBeginUser;
-  PetscCall(UpdateImexSplit(env, e));
-  const std::vector<Real> &implicit_nu = e.imex.implicit_nu;
+  PetscCall(UpdatePhaseShare(env, e));
+  const std::vector<Real> &implicit_nu = split_->Share().implicit_nu;
   nu_part_.resize(e.n_total);
   for (PetscInt k = 0; k < e.n_total; ++k)
     nu_part_[k] = explicit_part_ ? e.s.nu[k] - implicit_nu[k] : implicit_nu[k];
@@ -201,13 +202,14 @@ PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e
                                          JacobianRows &rows) {
   PetscFunctionBeginUser;
   if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
-  if (split_) {
+  if (by_phase_) {
     // the split of the last evaluation's positions (its Apply made it)
-    PetscCheck(e.imex.version == e.positions_version, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+    const OperatorSplit::PhaseShare &sp = split_->Share();
+    PetscCheck(sp.version == e.positions_version, PETSC_COMM_SELF, PETSC_ERR_ORDER,
                "MomentumTerm::AddJacobian: the IMEX split is not that of the last evaluation");
     PetscCall(WallShepardWeights(env, e, rows, &chains_,
-                                 e.imex.wall_reach.data()));  // walls an implicit pair reaches
-    PetscCall(AddViscousJacobian(env, e, K_, chains_, rows, nu_part_.data(), e.imex.active.data()));
+                                 sp.wall_reach.data()));  // walls an implicit pair reaches
+    PetscCall(AddViscousJacobian(env, e, K_, chains_, rows, nu_part_.data(), sp.active.data()));
   } else {
     PetscCall(WallShepardWeights(env, e, rows, &chains_));
     PetscCall(AddViscousJacobian(env, e, K_, chains_, rows));
@@ -222,55 +224,11 @@ void MomentumTerm::StepLimit(const TermEnv &env, const Evaluation &e, const Real
   const Real h = env.kernel->H();
   for (PetscInt i = 0; i < e.n; ++i) {
     const Phase &ph = mat.Get((int)e.phase[i]);
-    if (ph.IsWall() || (split_ && env.implicit_phase[e.phase[i]]))
+    if (ph.IsWall() || (by_phase_ && split_->ImplicitPhase(e.phase[i])))
       continue;  // split: only the explicit phases bound dt
     const Real nu = ph.mu / e.rho[i];
     if (nu > 0) lim->Min(ViscousStep(k, h, nu), kViscosity);
   }
-}
-
-PetscErrorCode ReadImplicitPhases(MPI_Comm comm, const Materials &materials,
-                                  std::vector<char> *implicit, bool *some_explicit) {
-  PetscFunctionBeginUser;
-  const int np = materials.NumPhases();
-  char *names[16];
-  PetscInt count = 16;
-  PetscBool set = PETSC_FALSE;
-  PetscOptionsBegin(comm, nullptr, "IMEX split of the viscous term (5b)", "impactsph");
-  PetscCall(OptionsStringArray("-imex_implicit_phases",
-                               "IMEX: fluid phases whose viscosity (5b) is implicit (default: "
-                               "all); the others stay explicit and bound dt by C2 h^2/nu",
-                               "MomentumTerm", names, &count, &set));
-  PetscOptionsEnd();
-  implicit->assign(np, 0);
-  std::string fluids;
-  for (int k = 0; k < np; ++k)
-    if (!materials.Get(k).IsWall()) fluids += (fluids.empty() ? "" : ", ") + materials.Get(k).name;
-  if (!set) {
-    for (int k = 0; k < np; ++k) (*implicit)[k] = !materials.Get(k).IsWall();
-    *some_explicit = false;
-    PetscFunctionReturn(0);
-  }
-  std::string unknown;
-  for (PetscInt c = 0; c < count; ++c) {
-    int found = -1;
-    for (int k = 0; k < np; ++k)
-      if (materials.Get(k).name == names[c] && !materials.Get(k).IsWall()) found = k;
-    if (found < 0 && unknown.empty())
-      unknown = names[c];
-    else if (found >= 0)
-      (*implicit)[found] = 1;
-    PetscCall(PetscFree(names[c]));
-  }
-  PetscCheck(unknown.empty(), comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-imex_implicit_phases: '%s' is not a fluid phase (fluid phases: %s)", unknown.c_str(),
-             fluids.c_str());
-  PetscCheck(count > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-imex_implicit_phases: give at least one of the fluid phases %s", fluids.c_str());
-  *some_explicit = false;
-  for (int k = 0; k < np; ++k)
-    if (!materials.Get(k).IsWall() && !(*implicit)[k]) *some_explicit = true;
-  PetscFunctionReturn(0);
 }
 
 }  // namespace impactsph
