@@ -44,6 +44,24 @@ PetscErrorCode TermRegistry::Register(const std::string &name, Factory factory) 
   PetscFunctionReturn(0);
 }
 
+std::map<std::string, TermRegistry::Split> &TermRegistry::Splits() {
+  static std::map<std::string, Split> splits;
+  return splits;
+}
+
+PetscErrorCode TermRegistry::RegisterSplit(const std::string &fused, std::vector<std::string> parts,
+                                           std::vector<std::string> by_phase) {
+  PetscFunctionBeginUser;
+  Splits()[fused] = Split{std::move(parts), std::move(by_phase)};
+  PetscFunctionReturn(0);
+}
+
+std::vector<std::string> TermRegistry::SplitOf(const std::string &name, bool by_phase) {
+  auto it = Splits().find(name);
+  if (it == Splits().end()) return {};
+  return by_phase ? it->second.by_phase : it->second.parts;
+}
+
 std::vector<std::string> TermRegistry::Names() {
   std::vector<std::string> names;
   for (const auto &kv : Table()) names.push_back(kv.first);
@@ -84,6 +102,8 @@ PetscErrorCode RegisterBuiltinTerms() {
   PetscCall(TermRegistry::Register("pressure_viscous_explicit", [] {
     return std::unique_ptr<Term>(new MomentumTerm(MomentumParts::kPressureViscous, true));
   }));
+  PetscCall(TermRegistry::RegisterSplit("pressure_viscous", {"pressure", "viscosity"},
+                                        {"pressure_viscous_explicit", "viscosity"}));
   PetscCall(TermRegistry::Register("surface_tension",
                                    [] { return std::unique_ptr<Term>(new SurfaceTensionTerm); }));
   PetscCall(

@@ -82,8 +82,9 @@ PetscErrorCode Scheme::ReadOptions(const SchemeNeeds &needs, std::vector<std::st
 }
 
 // The listed units made and inserted in their groups; under the implicit split a fused unit
-// is replaced by its ImexSplit() parts (some_explicit: -imex_implicit_phases leaves phases
-// explicit). A force added twice or a unit given twice is an error. Collective.
+// is replaced by the units of its split (TermRegistry::SplitOf; some_explicit:
+// -imex_implicit_phases leaves phases explicit). A force added twice or a unit given twice is an
+// error. Collective.
 PetscErrorCode Scheme::CreateUnits(const std::vector<std::string> &names, bool some_explicit) {
   PetscFunctionBeginUser;
   MPI_Comm comm = domain_->Comm();
@@ -101,7 +102,7 @@ PetscErrorCode Scheme::CreateUnits(const std::vector<std::string> &names, bool s
                  name.c_str(), other.first.c_str());
     adds.emplace_back(name, unit->Adds());
     const std::vector<std::string> split =
-        imex_ ? unit->ImexSplit(some_explicit) : std::vector<std::string>();
+        imex_ ? TermRegistry::SplitOf(name, some_explicit) : std::vector<std::string>();
     if (split.empty()) {
       expanded.push_back(name);
       made.push_back(std::move(unit));
@@ -197,7 +198,7 @@ PetscErrorCode Scheme::Insert(std::unique_ptr<Term> unit) {
   PetscLogEvent ev;
   PetscCall(NamedEvent(unit->Name(), &ev));
   unit->SetEvent(ev);
-  if (imex_ && unit->ImplicitCapable()) implicit_reads_ |= unit->ReadsNeighbours();
+  if (imex_ && unit->Implicit()) implicit_reads_ |= unit->ReadsNeighbours();
   // stable: units of one group and priority keep the order in which they were added
   auto pos = std::upper_bound(units_.begin(), units_.end(), unit,
                               [](const std::unique_ptr<Term> &a, const std::unique_ptr<Term> &b) {
@@ -289,7 +290,7 @@ bool Scheme::Runs(const Term &unit, EvalPart part) const {
   // mirrored velocities): an outflow that writes none of them is left out
   if (unit.Group() == TermGroup::kBoundary)
     return part == EvalPart::kExplicit || (unit.Writes() & implicit_reads_) != 0;
-  return (part == EvalPart::kImplicit) == unit.ImplicitCapable();
+  return (part == EvalPart::kImplicit) == (unit.Implicit() != nullptr);
 }
 
 // One evaluation of eq. (4): positions to the neighbourhood, then the units group by group;
@@ -462,7 +463,8 @@ PetscErrorCode Scheme::ImplicitRowsOf(Real shift, Mat J, bool written_only) {
   rows_.Begin(e_.dim, e_.n, first_gid_, &gid_sorted_, e_.rho.data(), e_.prescribed.data(), shift, J,
               written_only, id_local_.data());
   for (auto &unit : units_)
-    if (unit->ImplicitCapable()) PetscCall(unit->AddJacobian(env_, e_, rows_));
+    if (const LinearImplicitOperator *op = unit->Implicit())
+      PetscCall(op->AddJacobian(env_, e_, rows_));
   PetscFunctionReturn(0);
 }
 
@@ -492,7 +494,7 @@ PetscErrorCode Scheme::StableTimeStep(const Real *u, const TimeStepConstants &k,
   PetscFunctionBeginUser;
   TimeStepLimit lim;
   for (const auto &unit : units_)
-    if (!(imex_ && unit->ImplicitCapable()))
+    if (!(imex_ && unit->Implicit()))
       unit->StepLimit(env_, e_, u, k, &lim);  // implicit units do not bound dt
   const Real h = kernel_.H();
   for (PetscInt i = 0; i < e_.n; ++i)

@@ -285,7 +285,7 @@ PetscErrorCode Integrator::CheckTSType(MPI_Comm comm, bool kdk) {
   PetscCall(PetscPrintf(comm, kdk ? "kick-drift-kick, backward Euler for the implicit units:"
                                   : "IMEX (TS arkimex): implicit units:"));
   for (const auto &u : scheme_->Units())
-    if (u->ImplicitCapable()) PetscCall(PetscPrintf(comm, " %s", u->Name()));
+    if (u->Implicit()) PetscCall(PetscPrintf(comm, " %s", u->Name()));
   PetscCall(PetscPrintf(comm, "; their bound (C2 h^2/nu) is not part of eq. (10)\n"));
   if (check_jacobian_) {
     Real err;

@@ -2,7 +2,7 @@
 // The unit of the scheme (PySPH's Equation, ABLATE's process): one physical term of eq. (4)
 // or one boundary condition. A unit reads its options (SetFromOptions, its own prefix),
 // declares the fields it writes and the fields it reads from neighbours, logs its own event,
-// may bound the step (eq. 10) and says whether it may be treated implicitly. The scheme runs
+// may bound the step (eq. 10) and may provide a linear implicit operator. The scheme runs
 // the units in their groups and refreshes ghost copies only where a unit reads a field that
 // an earlier one wrote (docs/architecture.md).
 #pragma once
@@ -73,6 +73,19 @@ struct TermEnv {
 class Particles;
 class JacobianRows;
 
+// The second operator part a unit may provide besides its explicit contribution (Apply): a
+// term linear in u at fixed positions (the viscous term, eqs. 5b-6) as a linear operator with
+// its Jacobian, which the scheme puts in the implicit part when the time integration splits
+// the operator (physics/operator_split.hpp).
+class LinearImplicitOperator {
+ public:
+  virtual ~LinearImplicitOperator() = default;
+  // Adds d(force density)/du of the owned particles at the state of the last evaluation e
+  // (fixed positions, V, rho, nu) to rows. Collective.
+  virtual PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e,
+                                     JacobianRows &rows) const = 0;
+};
+
 // Contributions to eq. (4): pressure (5a), viscosity (5b), surface tension (5c), gravity (5d),
 // the shifting velocity.
 enum AddsBits : unsigned {
@@ -102,19 +115,11 @@ class Term {
   virtual unsigned ReadsNeighbours() const { return 0; }  // EvalField bits read at neighbour slots
   // Its output is a function of the positions (and of what only a rebuild changes: masses,
   // phases, zones): a state unit the scheme may skip when the positions equal those of the
-  // last evaluation (IMEX evaluates f_I at the last stage's positions).
+  // last evaluation (an implicit part is evaluated at the last stage's positions).
   virtual bool PositionsOnly() const { return false; }
-  // May be integrated implicitly (IMEX): linear in the velocities at fixed positions.
-  virtual bool ImplicitCapable() const { return false; }
-  // Under IMEX a fused unit is replaced by these registered units (one of them implicit-
-  // capable); empty: the unit stays as it is. some_explicit: -imex_implicit_phases leaves
-  // some fluid phases explicit.
-  virtual std::vector<std::string> ImexSplit(bool some_explicit) const { return {}; }
-  // An implicit-capable unit: adds d(force density)/du of the owned particles at the state
-  // of the last evaluation e (fixed positions, V, rho, nu) to rows. Collective.
-  virtual PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) {
-    return 0;
-  }
+  // The operator parts it provides: every unit its explicit contribution (Apply); a unit
+  // linear in u at fixed positions also its linear implicit operator (nullptr: none).
+  virtual const LinearImplicitOperator *Implicit() const { return nullptr; }
   // Options and constants; after the materials and the kernel are known. Collective.
   virtual PetscErrorCode SetFromOptions(const TermEnv &env) { return 0; }
   // After each migration (new local particles and halo). Collective.
@@ -150,9 +155,20 @@ class TermRegistry {
   static PetscErrorCode Register(const std::string &name, Factory factory);
   static PetscErrorCode Create(MPI_Comm comm, const std::string &name, std::unique_ptr<Term> *term);
   static std::vector<std::string> Names();
+  // The scheme's composition under an operator split: the fused unit is replaced by these
+  // registered units, each of which provides one part (parts; by_phase when some fluid
+  // phases stay explicit, eq. 5b split by phase). Built-in: pressure_viscous.
+  static PetscErrorCode RegisterSplit(const std::string &fused, std::vector<std::string> parts,
+                                      std::vector<std::string> by_phase);
+  // The units that replace name under the split; empty: it stays as it is.
+  static std::vector<std::string> SplitOf(const std::string &name, bool by_phase);
 
  private:
+  struct Split {
+    std::vector<std::string> parts, by_phase;
+  };
   static std::map<std::string, Factory> &Table();
+  static std::map<std::string, Split> &Splits();
 };
 
 }  // namespace impactsph

@@ -40,14 +40,14 @@ class EquationOfStateTerm : public Term {
 };
 
 // "pressure_viscous" (5a + 5b in one pair loop, the default), "pressure" (5a) and
-// "viscosity" (5b with eq. 6; linear in u: implicit-capable). Options -viscosity_K_mode,
-// -viscosity_K. The viscous ones bound dt by C2 h^2 / nu.
-// Split by phase (-imex_implicit_phases, a strict subset of the fluid phases): eq. (6) is linear in
-// the nu of the pair, so (5b) splits exactly by splitting nu per particle into an implicit
-// part (the listed phases; of a no-slip wall's extrapolated nu, the listed phases' share) and
-// an explicit part (the rest): "viscosity" sums the implicit part, "pressure_viscous_explicit"
-// (5a + the explicit part in one loop) the rest; only the explicit phases bound dt by C2 h^2/nu.
-class MomentumTerm : public Term, public UsesOperatorSplit {
+// "viscosity" (5b with eq. 6; linear in u: it provides a linear implicit operator). Options
+// -viscosity_K_mode, -viscosity_K. The viscous ones bound dt by C2 h^2 / nu. Split by phase
+// (-imex_implicit_phases, a strict subset of the fluid phases): eq. (6) is linear in the nu of the
+// pair, so (5b) splits exactly by splitting nu per particle into an implicit part (the listed
+// phases; of a no-slip wall's extrapolated nu, the listed phases' share) and an explicit part (the
+// rest): "viscosity" sums the implicit part, "pressure_viscous_explicit" (5a + the explicit part in
+// one loop) the rest; only the explicit phases bound dt by C2 h^2/nu.
+class MomentumTerm : public Term, public LinearImplicitOperator, public UsesOperatorSplit {
  public:
   explicit MomentumTerm(MomentumParts parts, bool explicit_part = false)
       : parts_(parts), explicit_part_(explicit_part) {}
@@ -59,14 +59,11 @@ class MomentumTerm : public Term, public UsesOperatorSplit {
                                                : kAddsPressure | kAddsViscosity;
   }
   unsigned ReadsNeighbours() const override;
-  bool ImplicitCapable() const override { return parts_ == MomentumParts::kViscous; }
-  std::vector<std::string> ImexSplit(bool some_explicit) const override {
-    if (parts_ == MomentumParts::kPressureViscous && !explicit_part_)
-      return some_explicit ? std::vector<std::string>{"pressure_viscous_explicit", "viscosity"}
-                           : std::vector<std::string>{"pressure", "viscosity"};
-    return {};
+  const LinearImplicitOperator *Implicit() const override {
+    return parts_ == MomentumParts::kViscous ? this : nullptr;
   }
-  PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e, JacobianRows &rows) override;
+  PetscErrorCode AddJacobian(const TermEnv &env, const Evaluation &e,
+                             JacobianRows &rows) const override;
   void UseSplit(OperatorSplit *split) override { split_ = split; }
   PetscErrorCode SetFromOptions(const TermEnv &env) override;
   PetscErrorCode Apply(const TermEnv &env, Evaluation &e) override;
@@ -86,7 +83,7 @@ class MomentumTerm : public Term, public UsesOperatorSplit {
   std::vector<Real> wall_nu_owned_,
       wall_nu_sorted_;  // no-slip walls: the implicit phases' share of nu
   Real K_ = 8;
-  WallChains chains_;  // walls' Shepard chains of the Jacobian being assembled
+  mutable WallChains chains_;  // walls' Shepard chains of the Jacobian being assembled (work)
   NeighbourList ghost_list_;
 };
 

@@ -31,7 +31,9 @@ class Scheme {
   // Reads -sph_terms (the list of units, default volume,eos,walls,pressure_viscous,
   // surface_tension,gravity) and -sph_terms_add (extra registered units), creates them and
   // runs their SetFromOptions. With needs.implicit_split (IMEX, kdk's implicit kick) a fused
-  // unit is replaced by its ImexSplit() units (pressure_viscous -> pressure, viscosity).
+  // unit is replaced by the units of its split (TermRegistry::SplitOf: pressure_viscous ->
+  // pressure, viscosity); the units with a linear implicit operator (Term::Implicit) make
+  // the implicit part.
   // Collective.
   PetscErrorCode Setup(const SphConfig &cfg, const Domain &domain, const Materials &materials,
                        const SchemeNeeds &needs);

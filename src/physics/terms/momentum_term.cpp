@@ -199,7 +199,7 @@ PetscErrorCode MomentumTerm::SplitViscosity(const TermEnv &env, const Evaluation
 
 // d f_v / du (physics/viscous_operator.hpp); the walls' chains once per assembly.
 PetscErrorCode MomentumTerm::AddJacobian(const TermEnv &env, const Evaluation &e,
-                                         JacobianRows &rows) {
+                                         JacobianRows &rows) const {
   PetscFunctionBeginUser;
   if (parts_ != MomentumParts::kViscous) PetscFunctionReturn(0);
   if (by_phase_) {
