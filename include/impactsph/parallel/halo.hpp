@@ -14,7 +14,7 @@ namespace impactsph {
 
 // The halo restricted to some owned particles (Halo::Subset): roots are the selected owned
 // particles in local order, leaves their ghost copies in ghost order. For fields too wide
-// to broadcast for every particle (the walls' Shepard chains of the IMEX Jacobian).
+// to broadcast for every particle (the walls' Shepard chains of the implicit operator's Jacobian).
 struct HaloSubset {
   HaloSubset() = default;
   HaloSubset(const HaloSubset &) = delete;

@@ -18,7 +18,7 @@ enum class MomentumParts { kPressureViscous, kPressure, kViscous };
 // force_owned (dim per owned particle, local order) += f_p and/or f_v [N/m^3] for fluid
 // particles; walls get nothing. eta2 = eta^2 [m^2], K the factor of eq. (5b).
 // nu: the kinematic viscosity per sorted slot that eq. (6) averages (nullptr: s.nu), a part of
-// it for an additive split of (5b) (IMEX with -imex_implicit_phases); active: per sorted
+// it for an additive split of (5b) (the split by phase, -imex_implicit_phases); active: per sorted
 // slot, 0 skips the row (nullptr: every fluid row). records: work space of the AVX-512 pair
 // pass, kept by the caller between calls (nullptr: one for this call).
 PetscErrorCode AddMomentumForces(MomentumParts parts, const CellList &cells,

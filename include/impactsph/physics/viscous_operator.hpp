@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-2-Clause
-// The implicit part of IMEX time stepping (-ts_type arkimex): the Jacobian of
-// f_I = [0 ; a_visc] with respect to the packed state X = [x (dim), u (dim)] per particle,
-// J = shift I - d f_I / dX, as a MATAIJ with block size dim (two blocks per particle: x rows,
-// u rows). The viscous force of eqs. (5b)-(6) is linear in u at fixed positions and
-// densities; its derivative with respect to the positions is not assembled (the x rows of J
-// are shift I: f_I has no x part).
+// The viscous term's linear implicit operator (Term::Implicit, the implicit part of a split
+// time integration): the Jacobian of f_I = [0 ; a_visc] with respect to the packed state
+// X = [x (dim), u (dim)] per particle, J = shift I - d f_I / dX, as a MATAIJ with block size
+// dim (two blocks per particle: x rows, u rows). The viscous force of eqs. (5b)-(6) is linear
+// in u at fixed positions and densities; its derivative with respect to the positions is not
+// assembled (the x rows of J are shift I: f_I has no x part).
 #pragma once
 #include <petscmat.h>
 
@@ -174,7 +174,7 @@ PetscErrorCode AddViscousJacobian(const TermEnv &env, const Evaluation &e, Real 
 
 // The chains of the owned no-slip walls and of their ghost copies (sent by global index, only
 // for the walls that have one). reach (per owned particle, nullptr: every no-slip wall): the
-// walls an implicit pair can reach (the IMEX split); the others get none. Collective.
+// walls an implicit pair can reach (the phase split); the others get none. Collective.
 PetscErrorCode WallShepardWeights(const TermEnv &env, const Evaluation &e, JacobianRows &rows,
                                   WallChains *chains, const unsigned char *reach = nullptr);
 
